@@ -1,0 +1,14 @@
+# One executable, `ltlmp`; each subcommand lives in its own cmd_*.cpp and
+# registers itself (see command.hpp), so adding a subcommand touches no other
+# file.
+file(GLOB LTLMP_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ltlmp/cmd_*.cpp)
+find_package(CLI11 REQUIRED)
+add_executable(ltlmp ltlmp/main.cpp ltlmp/command.cpp ${LTLMP_COMMAND_SOURCES})
+target_link_libraries(ltlmp PRIVATE ltlmp_warnings ltlmp_sanitizers CLI11::CLI11 fmt::fmt
+                      nlohmann_json::nlohmann_json)
+foreach(lib IN LISTS LTLMP_LIBRARIES)
+  if(TARGET ltlmp::${lib})
+    target_link_libraries(ltlmp PRIVATE ltlmp::${lib})
+  endif()
+endforeach()
+install(TARGETS ltlmp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

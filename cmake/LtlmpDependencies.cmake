@@ -1,0 +1,9 @@
+# Third-party packages, found once for the build tree and again (through
+# ltlmpConfig.cmake) by projects that use an installed ltlmp. find_package
+# only: nothing is downloaded.
+include(CMakeFindDependencyMacro)
+find_dependency(fmt)
+find_dependency(nlohmann_json 3.10)
+find_dependency(Eigen3 3.3 NO_MODULE)
+find_dependency(yaml-cpp)
+find_dependency(Boost 1.74)

@@ -1,0 +1,20 @@
+# Warnings and sanitizers as INTERFACE targets, linked PRIVATE by our own
+# targets only: third-party headers come in as SYSTEM includes and never fail
+# the -Werror build.
+add_library(ltlmp_warnings INTERFACE)
+target_compile_options(ltlmp_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
+  -Wnull-dereference -Wdouble-promotion -Wimplicit-fallthrough
+  $<$<BOOL:${LTLMP_WERROR}>:-Werror>)
+
+add_library(ltlmp_sanitizers INTERFACE)
+if(LTLMP_SANITIZE)
+  target_compile_options(ltlmp_sanitizers INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(ltlmp_sanitizers INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Exported (empty for consumers: the options are BUILD_INTERFACE only) so that
+# installed targets may name them in their link interface.
+install(TARGETS ltlmp_warnings ltlmp_sanitizers EXPORT ltlmpTargets)

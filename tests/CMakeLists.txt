@@ -1,0 +1,28 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# ltlmp_add_test(NAME LABELS label... SOURCES src... LIBS lib...)
+#
+# One Catch2 executable; each TEST_CASE becomes a CTest test carrying the
+# given labels plus "unit" (the set the asan preset runs), so that
+# `ctest -L automaton` runs one module's tests alone.
+function(ltlmp_add_test name)
+  cmake_parse_arguments(ARG "" "" "LABELS;SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} Catch2::Catch2WithMain
+                        ltlmp_warnings ltlmp_sanitizers)
+  target_compile_definitions(${name} PRIVATE
+    LTLMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LTLMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set(labels unit ${ARG_LABELS})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${labels}"
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# One directory per library (and one for the CLI); a directory that does not
+# exist yet is skipped.
+foreach(dir IN LISTS LTLMP_LIBRARIES ITEMS cli install)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
