@@ -6,7 +6,10 @@ target_compile_options(ltlmp_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
   -Wnull-dereference -Wdouble-promotion -Wimplicit-fallthrough
-  $<$<BOOL:${LTLMP_WERROR}>:-Werror>)
+  $<$<BOOL:${LTLMP_WERROR}>:-Werror>
+  # GCC 12 reports -Wrestrict on std::string concatenation at -O2/-O3 where
+  # there is none (GCC bug 105329).
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 add_library(ltlmp_sanitizers INTERFACE)
 if(LTLMP_SANITIZE)

@@ -1,4 +1,3 @@
 ltlmp_add_library(automaton
-  SOURCES src/dfa.cpp src/bdd.cpp src/translate.cpp src/minimize.cpp
-          src/hoa_write.cpp src/dot_write.cpp src/hoa_read.cpp
+  SOURCES src/dfa.cpp
   PUBLIC_DEPS ltlmp::ltl)
