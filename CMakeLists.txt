@@ -41,6 +41,11 @@ find_package(Boost 1.74 REQUIRED)
 # Libraries, bottom up (no arrow points up): each directory defines one
 # target ltlmp::NAME. A library directory that does not exist yet is skipped.
 set(LTLMP_LIBRARIES ltl automaton scene abstraction product search motion planner)
+# For working on a few modules alone: -DLTLMP_ONLY="ltl;automaton".
+set(LTLMP_ONLY "" CACHE STRING "Build only these libraries (default: all)")
+if(LTLMP_ONLY)
+  set(LTLMP_LIBRARIES ${LTLMP_ONLY})
+endif()
 foreach(lib IN LISTS LTLMP_LIBRARIES)
   if(EXISTS ${PROJECT_SOURCE_DIR}/libs/${lib}/CMakeLists.txt)
     add_subdirectory(libs/${lib})

@@ -1,0 +1,109 @@
+// ltlmp translate: LTL formula -> minimal DFA (text, JSON statistics, HOA, DOT).
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <fmt/core.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include <ltlmp/automaton/io.hpp>
+#include <ltlmp/automaton/translate.hpp>
+#include <ltlmp/ltl/parse.hpp>
+
+#include "command.hpp"
+
+namespace ltlmp::cli {
+namespace {
+
+struct Options {
+  std::string formula;
+  std::string file;
+  std::string semantics = "cosafe";
+  std::string format = "text";
+};
+
+// A task file: '#' comment lines, then the formula (lines joined).
+std::string read_task_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw BadInput("cannot read formula file '" + path + "'");
+  std::string line, text;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    if (!text.empty()) text += ' ';
+    text += line;
+  }
+  if (text.empty()) throw BadInput("formula file '" + path + "' holds no formula");
+  return text;
+}
+
+void print_text(const automaton::Dfa& dfa, const std::string& formula) {
+  fmt::print("formula: {}\n", formula);
+  fmt::print("states: {} (accepting {}, sink {})\n", dfa.num_states(), dfa.num_accepting(),
+             dfa.sink() ? "yes" : "no");
+  fmt::print("initial: {}\n", dfa.initial());
+  std::string aps;
+  for (std::size_t i = 0; i < dfa.aps().size(); ++i) aps += fmt::format("{}{}={}", i ? " " : "", i, dfa.aps()[i]);
+  fmt::print("propositions: {}\n", aps.empty() ? "(none)" : aps);
+  for (automaton::State s = 0; s < dfa.num_states(); ++s) {
+    fmt::print("state {}{}{} (distance to acceptance {}):\n", s, dfa.accepting(s) ? " accepting" : "",
+               dfa.is_sink(s) ? " sink" : "",
+               dfa.distance(s) == automaton::kUnreachable ? std::string("-") : std::to_string(dfa.distance(s)));
+    for (const auto& e : dfa.edges(s)) {
+      std::string label;
+      for (unsigned i = 0; i < dfa.aps().size(); ++i) {
+        const automaton::Letter bit = automaton::Letter{1} << i;
+        if (!(e.cube.care & bit)) continue;
+        label += fmt::format("{}{}{}", label.empty() ? "" : " & ", (e.cube.value & bit) ? "" : "!", dfa.aps()[i]);
+      }
+      fmt::print("  [{}] -> {}\n", label.empty() ? "true" : label, e.target);
+    }
+  }
+}
+
+Runner setup(CLI::App& app) {
+  auto opt = std::make_shared<Options>();
+  app.add_option("formula", opt->formula, "LTL formula (contracts §1 syntax)");
+  app.add_option("-F,--file", opt->file, "read the formula from a file ('#' starts a comment line)");
+  app.add_option("--semantics", opt->semantics, "cosafe (good prefixes, default) or ltlf (finite traces)")
+      ->check(CLI::IsMember({"cosafe", "ltlf"}));
+  app.add_option("--format", opt->format, "text, json, hoa or dot")
+      ->check(CLI::IsMember({"text", "json", "hoa", "dot"}));
+  return [opt]() -> int {
+    if (opt->formula.empty() == opt->file.empty())
+      throw BadInput(opt->file.empty() ? "give a FORMULA or --file FILE" : "give either a FORMULA or --file, not both");
+    const std::string text = opt->file.empty() ? opt->formula : read_task_file(opt->file);
+    const auto sem = opt->semantics == "ltlf" ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe;
+    ltl::ParseResult parsed = ltl::parse(text);
+    if (!parsed) throw BadInput(parsed.error_report());
+    const auto t0 = std::chrono::steady_clock::now();
+    automaton::TranslateResult r = automaton::translate(*parsed.formula, sem);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (!r) throw BadInput(r.error);
+    const automaton::Dfa& dfa = *r.dfa;
+    const std::string printed = parsed.formula->to_string();
+    if (opt->format == "json") {
+      nlohmann::json j = {{"formula", printed},
+                          {"semantics", opt->semantics},
+                          {"aps", dfa.aps()},
+                          {"states", dfa.num_states()},
+                          {"accepting", dfa.num_accepting()},
+                          {"sink", dfa.sink().has_value()},
+                          {"edges", dfa.num_edges()},
+                          {"time_ms", ms}};
+      fmt::print("{}\n", j.dump());
+    } else if (opt->format == "hoa") {
+      fmt::print("{}", automaton::to_hoa(dfa, printed));
+    } else if (opt->format == "dot") {
+      fmt::print("{}", automaton::to_dot(dfa, printed));
+    } else {
+      print_text(dfa, printed);
+    }
+    return kExitOk;
+  };
+}
+
+const Registration reg{"translate", "Translate an LTL formula into its minimal DFA", setup};
+
+}  // namespace
+}  // namespace ltlmp::cli

@@ -1,0 +1,65 @@
+#pragma once
+// A small reduced ordered decision diagram package, private to the
+// automaton library. One structure serves two uses:
+//  - BDDs (leaves 0 and 1) over proposition variables followed by
+//    obligation variables, for symbolic formula progression;
+//  - multi-terminal diagrams over proposition variables whose leaves are
+//    state or block numbers, the canonical form of a state's transition
+//    function used by minimisation.
+// A reference is a 32-bit word: the high bit marks a leaf, whose value is the
+// low 31 bits; otherwise it indexes an internal node. Nodes are never freed:
+// a diagram lives for one translation.
+#include <cstdint>
+#include <vector>
+
+namespace ltlmp::automaton::detail {
+
+using Ref = std::uint32_t;
+inline constexpr Ref kLeafBit = 0x80000000u;
+inline constexpr Ref leaf(std::uint32_t v) { return kLeafBit | v; }
+inline constexpr bool is_leaf(Ref r) { return (r & kLeafBit) != 0; }
+inline constexpr std::uint32_t leaf_value(Ref r) { return r & ~kLeafBit; }
+inline constexpr Ref kFalse = leaf(0);
+inline constexpr Ref kTrue = leaf(1);
+inline constexpr std::uint32_t kLeafVar = 0xFFFFFFFFu;
+
+class Diagram {
+ public:
+  Diagram();
+
+  Ref mk(std::uint32_t var, Ref lo, Ref hi);
+  std::uint32_t var(Ref r) const { return is_leaf(r) ? kLeafVar : nodes_[r].var; }
+  Ref lo(Ref r) const { return nodes_[r].lo; }
+  Ref hi(Ref r) const { return nodes_[r].hi; }
+  std::size_t size() const { return nodes_.size(); }
+
+  // BDD operations (leaves kFalse / kTrue only).
+  Ref bdd_var(std::uint32_t v) { return mk(v, kFalse, kTrue); }
+  Ref bdd_nvar(std::uint32_t v) { return mk(v, kTrue, kFalse); }
+  Ref bdd_and(Ref a, Ref b);
+  Ref bdd_or(Ref a, Ref b);
+  Ref bdd_not(Ref a);
+
+ private:
+  struct Node {
+    std::uint32_t var;
+    Ref lo, hi;
+  };
+  struct CacheEntry {
+    Ref a = 0, b = 0, r = 0;
+    std::uint32_t op = 0xFFFFFFFFu;
+  };
+
+  Ref apply(std::uint32_t op, Ref a, Ref b);
+  void grow();
+  static std::uint64_t hash(std::uint32_t v, Ref lo, Ref hi) {
+    std::uint64_t h = (static_cast<std::uint64_t>(lo) << 32 | hi) * 0x9E3779B97F4A7C15ull;
+    return h ^ (static_cast<std::uint64_t>(v) * 0xC2B2AE3D27D4EB4Full) ^ (h >> 29);
+  }
+
+  std::vector<Node> nodes_;
+  std::vector<Ref> buckets_;  // open addressing over node indices; kFalse = empty
+  std::vector<CacheEntry> cache_;
+};
+
+}  // namespace ltlmp::automaton::detail
