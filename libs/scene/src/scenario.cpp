@@ -1,0 +1,131 @@
+#include <ltlmp/scene/scenario.hpp>
+
+#include <algorithm>
+#include <deque>
+#include <stdexcept>
+
+namespace ltlmp::scene {
+
+const std::string& Scenario::node_name(std::uint32_t node) const noexcept {
+  return node < locations_.size() ? locations_[node].name
+                                  : intermediates_[node - locations_.size()];
+}
+
+std::optional<std::uint32_t> Scenario::node_index(std::string_view name) const noexcept {
+  for (std::uint32_t i = 0; i < num_nodes(); ++i)
+    if (node_name(i) == name) return i;
+  return std::nullopt;
+}
+
+std::optional<std::uint32_t> Scenario::object_index(std::string_view name) const noexcept {
+  for (std::uint32_t i = 0; i < objects_.size(); ++i)
+    if (objects_[i].name == name) return i;
+  return std::nullopt;
+}
+
+bool Scenario::has_label(std::uint32_t loc, std::string_view label) const noexcept {
+  if (loc >= locations_.size()) return false;
+  const Location& l = locations_[loc];
+  return l.name == label || std::find(l.labels.begin(), l.labels.end(), label) != l.labels.end();
+}
+
+std::optional<std::string> Scenario::task(std::string_view name) const {
+  for (const auto& [n, f] : tasks_)
+    if (n == name) return f;
+  return std::nullopt;
+}
+
+void Scenario::finish() {
+  all_labels_.clear();
+  for (const Location& l : locations_) {
+    all_labels_.push_back(l.name);
+    all_labels_.insert(all_labels_.end(), l.labels.begin(), l.labels.end());
+  }
+  std::sort(all_labels_.begin(), all_labels_.end());
+  all_labels_.erase(std::unique(all_labels_.begin(), all_labels_.end()), all_labels_.end());
+  for (auto& adj : adjacency_) {
+    std::sort(adj.begin(), adj.end());
+    adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
+  }
+  const std::size_t n = num_nodes();
+  hops_.assign(n * n, kNoPath);
+  for (std::uint32_t s = 0; s < n; ++s) {
+    std::deque<std::uint32_t> q{s};
+    hops_[s * n + s] = 0;
+    while (!q.empty()) {
+      std::uint32_t u = q.front();
+      q.pop_front();
+      for (std::uint32_t v : adjacency_[u])
+        if (hops_[s * n + v] == kNoPath) {
+          hops_[s * n + v] = hops_[s * n + u] + 1;
+          q.push_back(v);
+        }
+    }
+  }
+}
+
+std::vector<std::uint32_t> Scenario::shortest_path(std::uint32_t from, std::uint32_t to) const {
+  if (hops(from, to) == kNoPath) return {};
+  std::vector<std::uint32_t> path{from};
+  std::uint32_t u = from;
+  while (u != to) {
+    for (std::uint32_t v : adjacency_[u])
+      if (hops(v, to) + 1 == hops(u, to)) { u = v; break; }
+    path.push_back(u);
+  }
+  return path;
+}
+
+namespace {
+std::string join(std::span<const std::string> xs) {
+  std::string out;
+  for (const auto& x : xs) out += (out.empty() ? "" : ", ") + x;
+  return out;
+}
+}  // namespace
+
+Scenario::PropositionLookup Scenario::proposition(std::string_view ap) const {
+  const auto at = ap.find('@');
+  if (at == std::string_view::npos) {
+    std::vector<std::string> objs;
+    for (const auto& o : objects_) objs.push_back(o.name);
+    return {std::nullopt, "proposition '" + std::string(ap) +
+                              "' is not of the form OBJECT@LABEL (objects: " + join(objs) +
+                              "; labels: " + join(all_labels_) + ")"};
+  }
+  const std::string_view obj = ap.substr(0, at), label = ap.substr(at + 1);
+  auto o = object_index(obj);
+  if (!o) {
+    std::vector<std::string> objs;
+    for (const auto& x : objects_) objs.push_back(x.name);
+    return {std::nullopt, "proposition '" + std::string(ap) + "' names unknown object '" +
+                              std::string(obj) + "' (valid objects: " + join(objs) + ")"};
+  }
+  if (!std::binary_search(all_labels_.begin(), all_labels_.end(), label))
+    return {std::nullopt, "proposition '" + std::string(ap) + "' names unknown label '" +
+                              std::string(label) + "' (valid labels: " + join(all_labels_) + ")"};
+  return {Proposition{*o, std::string(label)}, {}};
+}
+
+std::string Scenario::check_formula(const ltl::Formula& f) const {
+  for (const ltl::Formula& a : f.aps()) {
+    auto r = proposition(a.ap_name());
+    if (!r.proposition) return r.error;
+  }
+  return {};
+}
+
+std::vector<std::uint64_t> Scenario::letter_masks(std::span<const std::string> aps) const {
+  if (aps.size() > 64) throw std::invalid_argument("more than 64 propositions");
+  std::vector<std::uint64_t> masks(objects_.size() * locations_.size(), 0);
+  for (std::size_t i = 0; i < aps.size(); ++i) {
+    auto r = proposition(aps[i]);
+    if (!r.proposition) throw std::invalid_argument(r.error);
+    for (std::uint32_t loc = 0; loc < locations_.size(); ++loc)
+      if (has_label(loc, r.proposition->label))
+        masks[r.proposition->object * locations_.size() + loc] |= std::uint64_t{1} << i;
+  }
+  return masks;
+}
+
+}  // namespace ltlmp::scene
