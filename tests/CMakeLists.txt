@@ -21,7 +21,12 @@ endfunction()
 
 # One directory per library (and one for the CLI); a directory that does not
 # exist yet is skipped.
-foreach(dir IN LISTS LTLMP_LIBRARIES ITEMS cli install)
+set(LTLMP_TEST_DIRS "" CACHE STRING "Build only these test directories (default: all)")
+set(test_dirs ${LTLMP_LIBRARIES} cli install)
+if(LTLMP_TEST_DIRS)
+  set(test_dirs ${LTLMP_TEST_DIRS})
+endif()
+foreach(dir IN LISTS test_dirs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

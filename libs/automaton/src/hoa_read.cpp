@@ -285,9 +285,9 @@ class Reader {
       if (cur_.kind == T::Ident && cur_.text == "--END--") return;
       if (!at_header("State")) fail("expected 'State:' or '--END--'");
       advance();
+      if (cur_.kind == T::LBracket) fail("state labels are not supported; label the transitions");
       const long s = integer("a state number");
       if (s < 0 || s >= states_) fail("state " + std::to_string(s) + " is out of range (States: " + std::to_string(states_) + ")");
-      if (cur_.kind == T::LBracket) fail("state labels are not supported; label the transitions");
       if (cur_.kind == T::Str) advance();  // state name
       state_acc_[s] = marks() || all_accepting_;
       while (cur_.kind == T::LBracket) {
