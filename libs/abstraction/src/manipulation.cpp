@@ -1,0 +1,56 @@
+#include <ltlmp/abstraction/manipulation.hpp>
+
+namespace ltlmp::abstraction {
+
+Manipulation::Manipulation(const scene::Scenario& s)
+    : scene_(&s),
+      pack_(static_cast<std::uint32_t>(s.num_objects()), static_cast<std::uint32_t>(s.num_locations() + 1),
+            static_cast<std::uint32_t>(s.num_nodes()), 2),
+      num_locations_(static_cast<std::uint32_t>(s.num_locations())),
+      gripper_code_(static_cast<std::uint32_t>(s.num_locations())) {
+  adj_begin_.push_back(0);
+  for (const auto& nbrs : s.adjacency()) {
+    adj_.insert(adj_.end(), nbrs.begin(), nbrs.end());
+    adj_begin_.push_back(static_cast<std::uint32_t>(adj_.size()));
+  }
+  Step init;
+  init.action = Action::Move;
+  init.ee = s.robot_start();
+  for (const auto& o : s.objects()) init.objects.push_back(o.at);
+  initial_ = encode(init);
+}
+
+std::vector<CarryEdge> Manipulation::carry_edges() const {
+  std::vector<CarryEdge> out;
+  for (std::uint32_t u = 0; u + 1 < adj_begin_.size(); ++u)
+    for (std::uint32_t k = adj_begin_[u]; k < adj_begin_[u + 1]; ++k)
+      out.push_back({u, adj_[k], initial_weight(Rule::HoldHold)});
+  return out;
+}
+
+Step Manipulation::decode(node_type n) const {
+  Step s;
+  s.action = action(n);
+  s.ee = ee(n);
+  s.holding = holding(n);
+  for (std::uint32_t i = 0; i < pack_.num_objects; ++i) s.objects.push_back(object_location(n, i));
+  return s;
+}
+
+Manipulation::node_type Manipulation::encode(const Step& s) const {
+  node_type n = 0;
+  for (std::uint32_t i = 0; i < pack_.num_objects; ++i)
+    n = pack_.set_pos(n, i, s.objects[i] == kGripper ? gripper_code_ : s.objects[i]);
+  n = pack_.ee.set(n, s.ee);
+  n = pack_.held.set(n, s.holding ? *s.holding + 1 : 0);
+  return pack_.action.set(n, static_cast<std::uint64_t>(s.action));
+}
+
+std::vector<Step> Manipulation::explain(const std::vector<node_type>& path) const {
+  std::vector<Step> out;
+  out.reserve(path.size());
+  for (node_type n : path) out.push_back(decode(n));
+  return out;
+}
+
+}  // namespace ltlmp::abstraction
