@@ -1,0 +1,200 @@
+#pragma once
+// One best-first engine (Fast Downward's eager search): Dijkstra, A*, weighted
+// A* and greedy best-first are priority policies of the same loop. Open list:
+// a Boost.Heap d-ary heap of {f, g, id} with lazy deletion (a popped entry
+// whose g is stale or whose state is closed is skipped); per-state data (g,
+// parent) live in chunked arrays indexed by the registry's ids.
+//
+// With a consistent heuristic (docs/search.md) A* never needs to reopen a
+// closed state, and the first goal popped is optimal. Weighted A* (f = g + w h)
+// returns a plan within w times the optimum for an admissible h, without
+// reopening (the usual bound holds for consistent h).
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include <boost/heap/d_ary_heap.hpp>
+
+#include <ltlmp/search/graph.hpp>
+#include <ltlmp/search/state_registry.hpp>
+#include <ltlmp/search/stop.hpp>
+
+namespace ltlmp::search {
+
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// --- priority policies ------------------------------------------------------
+struct Dijkstra {
+  static constexpr bool uses_heuristic = false;
+  static constexpr bool goal_on_generation = false;
+  double operator()(double g, double) const noexcept { return g; }
+};
+struct AStar {
+  static constexpr bool uses_heuristic = true;
+  static constexpr bool goal_on_generation = false;
+  double operator()(double g, double h) const noexcept { return g + h; }
+};
+struct WeightedAStar {
+  static constexpr bool uses_heuristic = true;
+  static constexpr bool goal_on_generation = false;
+  double weight = 2.0;
+  double operator()(double g, double h) const noexcept { return g + weight * h; }
+};
+struct Greedy {
+  static constexpr bool uses_heuristic = true;
+  static constexpr bool goal_on_generation = true;   // any goal will do
+  double operator()(double, double h) const noexcept { return h; }
+};
+
+// --- visitor hooks (Boost.Graph's events) -----------------------------------
+struct NullVisitor {
+  template <class S> void examine(S, double) noexcept {}          // about to expand
+  template <class S> void generate(S, S, double) noexcept {}      // edge from, to, cost
+};
+
+template <class S>
+struct Result {
+  Status status = Status::Infeasible;
+  std::vector<S> path;     // initial state first, goal last (when solved)
+  double cost = kInfinity;
+  Stats stats;
+  explicit operator bool() const noexcept { return status == Status::Solved; }
+};
+
+namespace detail {
+struct OpenEntry {
+  double f, g;
+  StateId id;
+};
+// boost heaps put the greatest on top: "less" means "popped later".
+struct OpenLater {
+  bool operator()(const OpenEntry& a, const OpenEntry& b) const noexcept {
+    if (a.f != b.f) return a.f > b.f;
+    if (a.g != b.g) return a.g < b.g;   // ties: deeper first
+    return a.id < b.id;                 // then newest first
+  }
+};
+using OpenList = boost::heap::d_ary_heap<OpenEntry, boost::heap::arity<4>,
+                                         boost::heap::compare<OpenLater>, boost::heap::mutable_<false>>;
+}  // namespace detail
+
+template <ImplicitGraph G, class Heuristic = ZeroHeuristic, class Priority = Dijkstra,
+          class Visitor = NullVisitor>
+Result<typename G::state_type> best_first(const G& graph, Heuristic&& h = {}, Priority priority = {},
+                                          const StopCondition& stop = {}, Visitor&& visitor = {}) {
+  using S = typename G::state_type;
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  Result<S> result;
+  StateRegistry<S> registry;
+  ChunkedArray<double> g;
+  ChunkedArray<StateId> parent;   // top bit: closed
+  constexpr StateId kClosed = 0x80000000u;
+  constexpr StateId kNoParent = 0x7fffffffu;
+  detail::OpenList open;
+
+  auto heuristic = [&](S s) -> double {
+    if constexpr (Priority::uses_heuristic) return h(s);
+    else return 0.0;
+  };
+  auto finish = [&](Status st, std::optional<StateId> goal) {
+    result.status = st;
+    if (goal) {
+      result.cost = g[*goal];
+      for (StateId id = *goal; id != kNoState;) {
+        result.path.push_back(registry[id]);
+        const StateId p = parent[id] & ~kClosed;
+        id = p == kNoParent ? kNoState : p;
+      }
+      std::reverse(result.path.begin(), result.path.end());
+    }
+    result.stats.stored = registry.size();
+    result.stats.bytes_per_node =
+        registry.size() == 0 ? 0.0
+                             : static_cast<double>(registry.bytes() + g.bytes() + parent.bytes()) /
+                                   static_cast<double>(registry.size());
+    result.stats.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    return std::move(result);
+  };
+
+  const S init = graph.initial();
+  registry.insert(init);
+  g.push_back(0.0);
+  parent.push_back(kNoParent);
+  if (graph.is_goal(init)) return finish(Status::Solved, StateId{0});
+  const double h0 = heuristic(init);
+  if (h0 == kInfinity) return finish(Status::Infeasible, std::nullopt);
+  open.push({priority(0.0, h0), 0.0, 0});
+
+  std::optional<StateId> goal_found;
+  while (!open.empty()) {
+    const detail::OpenEntry e = open.top();
+    open.pop();
+    if ((parent[e.id] & kClosed) || e.g > g[e.id]) continue;   // lazy deletion
+    parent[e.id] |= kClosed;
+    const S s = registry[e.id];
+    if (!Priority::goal_on_generation && graph.is_goal(s)) return finish(Status::Solved, e.id);
+    if ((++result.stats.expanded & 1023) == 0) {
+      if (std::chrono::duration<double>(Clock::now() - t0).count() > stop.time_limit_s)
+        return finish(Status::Stopped, std::nullopt);
+    }
+    if (result.stats.expanded > stop.max_expanded || registry.size() > stop.max_stored)
+      return finish(Status::Stopped, std::nullopt);
+    visitor.examine(s, e.g);
+    graph.for_each_successor(s, [&](S t, double cost) {
+      ++result.stats.generated;
+      visitor.generate(s, t, cost);
+      if (goal_found) return;
+      const double ng = e.g + cost;
+      auto [id, fresh] = registry.insert(t);
+      if (fresh) {
+        g.push_back(ng);
+        parent.push_back(e.id);
+        if (Priority::goal_on_generation && graph.is_goal(t)) { goal_found = id; return; }
+        const double ht = heuristic(t);
+        if (ht == kInfinity) { parent[id] |= kClosed; return; }   // dead end
+        open.push({priority(ng, ht), ng, id});
+      } else if (!(parent[id] & kClosed) && ng < g[id]) {
+        g[id] = ng;
+        parent[id] = e.id;
+        ++result.stats.reopened;
+        open.push({priority(ng, heuristic(t)), ng, id});
+      }
+    });
+    if (goal_found) return finish(Status::Solved, *goal_found);
+  }
+  return finish(Status::Infeasible, std::nullopt);
+}
+
+// Every state reachable from the initial one, goals included and expanded
+// (the size of the whole reachable graph). Breadth-first: ids are handed out
+// in visiting order, so the queue is implicit.
+template <ImplicitGraph G>
+Stats explore_all(const G& graph, const StopCondition& stop = {}) {
+  using S = typename G::state_type;
+  const auto t0 = std::chrono::steady_clock::now();
+  Stats st;
+  StateRegistry<S> registry;
+  registry.insert(graph.initial());
+  for (StateId next = 0; next < registry.size(); ++next) {
+    ++st.expanded;
+    if (registry.size() > stop.max_stored) break;
+    graph.for_each_successor(registry[next], [&](S t, double) {
+      ++st.generated;
+      registry.insert(t);
+    });
+  }
+  st.stored = registry.size();
+  st.bytes_per_node = static_cast<double>(registry.bytes()) / static_cast<double>(registry.size());
+  st.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return st;
+}
+
+}  // namespace ltlmp::search

@@ -1,0 +1,143 @@
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <ltlmp/search/best_first.hpp>
+
+using namespace ltlmp::search;
+
+namespace {
+// A random weighted digraph with small integer costs (zeros included).
+struct RandomGraph {
+  using state_type = std::uint64_t;
+  std::vector<std::vector<std::pair<std::uint64_t, double>>> adj;
+  std::uint64_t goal;
+  state_type initial() const { return 0; }
+  bool is_goal(state_type s) const { return s == goal; }
+  template <class F>
+  void for_each_successor(state_type s, F&& f) const {
+    for (auto [t, c] : adj[s]) f(t, c);
+  }
+};
+static_assert(ImplicitGraph<RandomGraph>);
+
+RandomGraph make(std::mt19937& rng, std::size_t n) {
+  RandomGraph g;
+  g.adj.resize(n);
+  std::uniform_int_distribution<std::size_t> node(0, n - 1);
+  std::uniform_int_distribution<int> cost(0, 3);
+  for (std::size_t e = 0; e < 3 * n; ++e) g.adj[node(rng)].push_back({node(rng), cost(rng)});
+  g.goal = node(rng);
+  return g;
+}
+
+double bellman_ford(const RandomGraph& g) {
+  std::vector<double> d{0.0};
+  d.resize(g.adj.size(), kInfinity);
+  for (std::size_t it = 0; it < g.adj.size(); ++it)
+    for (std::size_t u = 0; u < g.adj.size(); ++u)
+      for (auto [t, c] : g.adj[u]) d[t] = std::min(d[t], d[u] + c);
+  return d[g.goal];
+}
+
+// An infinite chain.
+struct Chain {
+  using state_type = std::uint64_t;
+  state_type initial() const { return 0; }
+  bool is_goal(state_type) const { return false; }
+  template <class F> void for_each_successor(state_type s, F&& f) const { f(s + 1, 1.0); }
+};
+
+struct CountingVisitor {
+  std::uint64_t examined = 0, generated = 0;
+  void examine(std::uint64_t, double) { ++examined; }
+  void generate(std::uint64_t, std::uint64_t, double) { ++generated; }
+};
+}  // namespace
+
+TEST_CASE("Dijkstra finds least costs on random graphs; the path is valid", "[search]") {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    RandomGraph g = make(rng, 40);
+    const double want = bellman_ford(g);
+    auto r = best_first(g);
+    if (want == kInfinity) {
+      CHECK(r.status == Status::Infeasible);
+      continue;
+    }
+    REQUIRE(r.status == Status::Solved);
+    CHECK(r.cost == want);
+    REQUIRE(r.path.front() == 0);
+    REQUIRE(r.path.back() == g.goal);
+    double c = 0;
+    for (std::size_t i = 1; i < r.path.size(); ++i) {
+      double best = kInfinity;
+      for (auto [t, w] : g.adj[r.path[i - 1]]) if (t == r.path[i]) best = std::min(best, w);
+      REQUIRE(best < kInfinity);
+      c += best;
+    }
+    CHECK(c == want);
+  }
+}
+
+TEST_CASE("A* with an exact heuristic, weighted A* bound, greedy", "[search]") {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 100; ++trial) {
+    RandomGraph g = make(rng, 30);
+    // exact distances to the goal (reverse Bellman-Ford) are consistent
+    std::vector<double> h(g.adj.size(), kInfinity);
+    h[g.goal] = 0;
+    for (std::size_t it = 0; it < g.adj.size(); ++it)
+      for (std::size_t u = 0; u < g.adj.size(); ++u)
+        for (auto [t, c] : g.adj[u]) h[u] = std::min(h[u], c + h[t]);
+    auto H = [&](std::uint64_t s) { return h[s]; };
+    auto d = best_first(g);
+    auto a = best_first(g, H, AStar{});
+    auto w = best_first(g, H, WeightedAStar{3.0});
+    auto gr = best_first(g, H, Greedy{});
+    REQUIRE(d.status == a.status);
+    REQUIRE(d.status == gr.status);
+    if (!d) continue;
+    CHECK(a.cost == d.cost);
+    CHECK(w.cost <= 3.0 * d.cost + 1e-9);
+    CHECK(a.stats.expanded <= d.stats.expanded);
+  }
+}
+
+TEST_CASE("visitor hooks and statistics", "[search]") {
+  std::mt19937 rng(3);
+  RandomGraph g = make(rng, 50);
+  g.goal = 1u << 30;   // unreachable: exhausts
+  CountingVisitor v;
+  auto r = best_first(g, ZeroHeuristic{}, Dijkstra{}, StopCondition{}, v);
+  CHECK(r.status == Status::Infeasible);
+  CHECK(v.examined == r.stats.expanded);
+  CHECK(v.generated == r.stats.generated);
+  CHECK(r.stats.stored >= r.stats.expanded);
+  CHECK(r.stats.bytes_per_node > 0);
+  auto all = explore_all(g);
+  CHECK(all.stored == r.stats.stored);
+}
+
+TEST_CASE("stop conditions: node budget", "[search]") {
+  Chain chain;
+  auto r = best_first(chain, ZeroHeuristic{}, Dijkstra{}, StopCondition::nodes(1000));
+  CHECK(r.status == Status::Stopped);
+  CHECK(r.stats.stored <= 1002);
+  auto t = best_first(chain, ZeroHeuristic{}, Dijkstra{}, StopCondition::time(0.05));
+  CHECK(t.status == Status::Stopped);
+}
+
+TEST_CASE("state registry: ids are dense and stable", "[search]") {
+  StateRegistry<std::uint64_t> reg;
+  for (std::uint64_t i = 0; i < 100000; ++i) REQUIRE(reg.insert(i * 7919).first == i);
+  for (std::uint64_t i = 0; i < 100000; ++i) {
+    auto [id, fresh] = reg.insert(i * 7919);
+    REQUIRE(id == i);
+    REQUIRE_FALSE(fresh);
+  }
+  CHECK(reg.size() == 100000);
+}
