@@ -1,0 +1,245 @@
+#pragma once
+// The carry heuristic (docs/search.md has the proof that it is consistent,
+// hence admissible, for every weight assignment the synergistic layer can
+// produce: weights raised above, or set below, their initial values).
+//
+// Idea: to leave DFA state q along a cube c, every object that c needs at
+// some label (a positive literal) must be carried to a location that
+// satisfies c's literals on it; carrying costs at least the shortest path in
+// that object's *carry graph* (location graph; an edge a->b weighs the least
+// weight in force of any transition carrying the object from a to b, never
+// more than the initial weight). Grasps, places and empty moves are counted
+// as free. Summed over objects (each carry transition moves one object) and
+// chained along the DFA: H(t) is the least sum of such per-transition bounds
+// from t to acceptance, where the bound of a DFA edge leaving t minimises
+// over the positions an object can have when t is entered.
+//
+//   h(v, q) = 0                                       if q accepts
+//           = min over cubes c: q -> t != q of  sum_o need(c, o, pos_o(v)) + H(t)
+//
+// pos_o(v) is the object's location, or the end effector's node when held.
+// Values are memoised per (q, positions of the objects the DFA mentions).
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <ltlmp/abstraction/abstraction.hpp>
+#include <ltlmp/product/product.hpp>
+#include <ltlmp/search/state_registry.hpp>
+
+namespace ltlmp::product {
+
+template <abstraction::Abstraction A>
+class CarryHeuristic {
+ public:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  // Reads the product's weights in force now; build a new one (or refresh())
+  // after changing weights.
+  explicit CarryHeuristic(const Product<A>& p) : p_(&p) { refresh(); }
+
+  void refresh();
+  std::uint64_t weights_version() const noexcept { return version_; }
+
+  double operator()(typename Product<A>::state_type s) const {
+    const auto q = p_->dfa_state(s);
+    if (exits_begin_[q] == exits_begin_[q + 1]) return base_[q];   // accepting (0) or dead (inf)
+    const auto v = p_->node(s);
+    std::uint64_t key = q;
+    if (memoise_) {
+      for (std::uint32_t o : relevant_) key = key * num_nodes_ + pos(v, o);
+      if (double* hit = memo_find(key)) return *hit;
+    }
+    double best = kInf;
+    for (std::uint32_t k = exits_begin_[q]; k < exits_begin_[q + 1]; ++k) {
+      const Exit& e = exits_[k];
+      double sum = H_[e.target];
+      for (std::uint32_t j = e.need_begin; j < e.need_end && sum < best; ++j)
+        sum += need_[j].dist[pos(v, need_[j].object)];
+      best = std::min(best, sum);
+    }
+    if (memoise_) memo_insert(key, best);
+    return best;
+  }
+
+  // H(q): the DFA-level part of the bound (exposed for tests and docs).
+  double dfa_bound(automaton::State q) const { return H_[q]; }
+
+ private:
+  struct Need {
+    std::uint32_t object;
+    std::vector<double> dist;   // by position (location-graph node)
+  };
+  struct Exit {
+    automaton::State target;
+    std::uint32_t need_begin, need_end;
+  };
+
+  std::uint32_t pos(typename A::node_type v, std::uint32_t o) const noexcept {
+    const std::uint32_t l = p_->abstraction().object_location(v, o);
+    return l == abstraction::kGripper ? p_->abstraction().ee(v) : l;
+  }
+
+  double* memo_find(std::uint64_t key) const {
+    const std::size_t mask = memo_keys_.size() - 1;
+    for (std::size_t i = search::mix_hash(key) & mask;; i = (i + 1) & mask) {
+      if (memo_keys_[i] == key) return &memo_vals_[i];
+      if (memo_keys_[i] == kEmpty) return nullptr;
+    }
+  }
+  void memo_insert(std::uint64_t key, double val) const {
+    if ((memo_size_ + 1) * 2 > memo_keys_.size()) {
+      std::vector<std::uint64_t> keys(memo_keys_.size() * 2, kEmpty);
+      std::vector<double> vals(keys.size());
+      const std::size_t mask = keys.size() - 1;
+      for (std::size_t i = 0; i < memo_keys_.size(); ++i)
+        if (memo_keys_[i] != kEmpty) {
+          std::size_t j = search::mix_hash(memo_keys_[i]) & mask;
+          while (keys[j] != kEmpty) j = (j + 1) & mask;
+          keys[j] = memo_keys_[i];
+          vals[j] = memo_vals_[i];
+        }
+      memo_keys_.swap(keys);
+      memo_vals_.swap(vals);
+    }
+    const std::size_t mask = memo_keys_.size() - 1;
+    std::size_t i = search::mix_hash(key) & mask;
+    while (memo_keys_[i] != kEmpty) i = (i + 1) & mask;
+    memo_keys_[i] = key;
+    memo_vals_[i] = val;
+    ++memo_size_;
+  }
+
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  const Product<A>* p_;
+  std::uint64_t version_ = 0;
+  std::uint32_t num_nodes_ = 0;
+  bool memoise_ = true;                     // false when the key would not fit a word
+  std::vector<std::uint32_t> relevant_;     // objects some cube needs somewhere
+  std::vector<double> base_;                // per DFA state when it has no exit: 0 or inf
+  std::vector<double> H_;
+  std::vector<std::uint32_t> exits_begin_;
+  std::vector<Exit> exits_;
+  std::vector<Need> need_;
+  mutable std::vector<std::uint64_t> memo_keys_;
+  mutable std::vector<double> memo_vals_;
+  mutable std::size_t memo_size_ = 0;
+};
+
+template <abstraction::Abstraction A>
+void CarryHeuristic<A>::refresh() {
+  const A& abs = p_->abstraction();
+  const automaton::Dfa& dfa = p_->dfa();
+  const auto& scene = abs.scenario();
+  version_ = p_->weights().version();
+  const auto N = static_cast<std::uint32_t>(scene.num_nodes());
+  const auto L = static_cast<std::uint32_t>(scene.num_locations());
+  const auto O = static_cast<std::uint32_t>(abs.num_objects());
+  num_nodes_ = N;
+
+  // Carry graphs: per object, all-pairs least carry cost (Floyd-Warshall).
+  std::vector<std::vector<double>> d(O, std::vector<double>(std::size_t{N} * N, kInf));
+  for (std::uint32_t o = 0; o < O; ++o) {
+    for (std::uint32_t a = 0; a < N; ++a) d[o][a * N + a] = 0;
+    for (const auto& e : abs.carry_edges())
+      d[o][e.from * N + e.to] = std::min(d[o][e.from * N + e.to], e.weight);
+  }
+  p_->weights().for_each_changed([&](std::uint64_t from, std::uint64_t to, double w) {
+    if (auto c = abs.carried(static_cast<typename A::node_type>(from), static_cast<typename A::node_type>(to)))
+      d[c->object][c->from * N + c->to] = std::min(d[c->object][c->from * N + c->to], w);
+  });
+  for (auto& m : d)
+    for (std::uint32_t k = 0; k < N; ++k)
+      for (std::uint32_t i = 0; i < N; ++i)
+        for (std::uint32_t j = 0; j < N; ++j)
+          m[i * N + j] = std::min(m[i * N + j], m[i * N + k] + m[k * N + j]);
+
+  // Object o's part of a cube: care/value restricted to o's propositions.
+  auto obj_bits = [&](std::uint32_t o) {
+    Letter m = 0;
+    for (std::uint32_t l = 0; l < L; ++l) m |= p_->mask(o, l);
+    return m;
+  };
+  std::vector<Letter> obits(O);
+  for (std::uint32_t o = 0; o < O; ++o) obits[o] = obj_bits(o);
+  auto allowed = [&](std::uint32_t o, const automaton::Cube& c, std::uint32_t l) {
+    return (p_->mask(o, l) & c.care & obits[o]) == (c.value & obits[o]);
+  };
+
+  const std::size_t Q = dfa.num_states();
+  // Positions an object can have when a state is entered: all, or those
+  // allowed by an incoming cube that needs the object somewhere.
+  std::vector<std::vector<std::vector<bool>>> enter(Q, std::vector<std::vector<bool>>(O, std::vector<bool>(N, false)));
+  std::vector<bool> enter_any(Q * O, false);
+  for (std::uint32_t o = 0; o < O; ++o) enter_any[dfa.initial() * O + o] = true;
+  for (automaton::State q = 0; q < Q; ++q)
+    for (const auto& e : dfa.edges(static_cast<automaton::State>(q))) {
+      if (e.target == q || dfa.is_sink(e.target)) continue;
+      for (std::uint32_t o = 0; o < O; ++o) {
+        if ((e.cube.value & obits[o]) == 0) { enter_any[e.target * O + o] = true; continue; }
+        for (std::uint32_t l = 0; l < L; ++l)
+          if (allowed(o, e.cube, l)) enter[e.target][o][l] = true;
+      }
+    }
+
+  relevant_.clear();
+  need_.clear();
+  exits_.clear();
+  exits_begin_.assign(1, 0);
+  base_.assign(Q, kInf);
+  std::vector<std::vector<std::pair<automaton::State, double>>> dfa_edges(Q);   // q -> (t, bound)
+  std::vector<bool> is_relevant(O, false);
+  for (automaton::State q = 0; q < Q; ++q) {
+    if (dfa.accepting(q)) { base_[q] = 0; exits_begin_.push_back(static_cast<std::uint32_t>(exits_.size())); continue; }
+    if (!dfa.is_sink(q))
+      for (const auto& e : dfa.edges(q)) {
+        if (e.target == q || dfa.is_sink(e.target)) continue;
+        Exit x{e.target, static_cast<std::uint32_t>(need_.size()), 0};
+        bool possible = true;
+        double bound = 0;
+        for (std::uint32_t o = 0; o < O && possible; ++o) {
+          if ((e.cube.value & obits[o]) == 0) continue;   // no positive literal: grasping is free
+          Need nd{o, std::vector<double>(N, kInf)};
+          bool any = false;
+          for (std::uint32_t a = 0; a < N; ++a)
+            for (std::uint32_t l = 0; l < L; ++l)
+              if (allowed(o, e.cube, l)) { nd.dist[a] = std::min(nd.dist[a], d[o][a * N + l]); any = true; }
+          if (!any) { possible = false; break; }
+          double m = kInf;
+          for (std::uint32_t a = 0; a < N; ++a)
+            if (enter_any[q * O + o] || (a < L && enter[q][o][a])) m = std::min(m, nd.dist[a]);
+          bound += m;
+          is_relevant[o] = true;
+          need_.push_back(std::move(nd));
+        }
+        if (!possible) { need_.resize(x.need_begin); continue; }
+        x.need_end = static_cast<std::uint32_t>(need_.size());
+        exits_.push_back(x);
+        dfa_edges[q].emplace_back(e.target, bound);
+      }
+    exits_begin_.push_back(static_cast<std::uint32_t>(exits_.size()));
+  }
+  for (std::uint32_t o = 0; o < O; ++o)
+    if (is_relevant[o]) relevant_.push_back(o);
+  double key_space = static_cast<double>(Q);
+  for (std::size_t i = 0; i < relevant_.size(); ++i) key_space *= N;
+  memoise_ = key_space < 1e18;
+
+  // H: least bound to acceptance over the DFA (Bellman-Ford; DFAs are small).
+  H_.assign(Q, kInf);
+  for (automaton::State q = 0; q < Q; ++q)
+    if (dfa.accepting(q)) H_[q] = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (automaton::State q = 0; q < Q; ++q)
+      for (const auto& [t, b] : dfa_edges[q])
+        if (H_[t] + b < H_[q]) { H_[q] = H_[t] + b; changed = true; }
+  }
+  memo_keys_.assign(1024, kEmpty);
+  memo_vals_.assign(1024, 0.0);
+  memo_size_ = 0;
+}
+
+}  // namespace ltlmp::product

@@ -1,0 +1,56 @@
+#pragma once
+// Weights of abstraction transitions (thesis Sec. 4.2.3). Every transition
+// starts at its rule's initial weight (GRASP/PLACE edges 0, others 1); the
+// synergistic layer raises the weights of failed segments and sets those of
+// solved segments to zero. Only changed transitions are stored, so the common
+// case (nothing changed) costs one branch per edge.
+
+#include <cstdint>
+#include <functional>
+#include <unordered_map>
+#include <utility>
+
+#include <ltlmp/abstraction/abstraction.hpp>
+
+namespace ltlmp::product {
+
+class Weights {
+ public:
+  using Key = std::pair<std::uint64_t, std::uint64_t>;   // (from node, to node)
+
+  double get(std::uint64_t from, std::uint64_t to, abstraction::Rule r) const {
+    if (changed_.empty()) [[likely]] return abstraction::initial_weight(r);
+    auto it = changed_.find({from, to});
+    return it == changed_.end() ? abstraction::initial_weight(r) : it->second;
+  }
+  // Adds `amount` (>= 0) to the transition's current weight.
+  void raise(std::uint64_t from, std::uint64_t to, abstraction::Rule r, double amount) {
+    changed_[{from, to}] = get(from, to, r) + amount;
+    ++version_;
+  }
+  void set_zero(std::uint64_t from, std::uint64_t to) {
+    changed_[{from, to}] = 0.0;
+    ++version_;
+  }
+  void reset() { changed_.clear(); ++version_; }
+
+  bool all_initial() const noexcept { return changed_.empty(); }
+  std::size_t num_changed() const noexcept { return changed_.size(); }
+  // Bumped by every change: heuristics built on older weights must refresh.
+  std::uint64_t version() const noexcept { return version_; }
+  template <class F>
+  void for_each_changed(F&& f) const {
+    for (const auto& [k, w] : changed_) f(k.first, k.second, w);
+  }
+
+ private:
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const noexcept {
+      return std::hash<std::uint64_t>{}(k.first * 0x9e3779b97f4a7c15ull ^ k.second);
+    }
+  };
+  std::unordered_map<Key, double, KeyHash> changed_;
+  std::uint64_t version_ = 0;
+};
+
+}  // namespace ltlmp::product

@@ -1,0 +1,131 @@
+// A* with the carry heuristic must return Dijkstra's cost on random scenarios
+// and tasks, under random sequences of the synergistic layer's weight changes
+// (raise the transitions of a "failed" segment, zero those of a "solved" one).
+#include <random>
+
+#include "helpers.hpp"
+
+using namespace ltlmp;
+using namespace ltlmp::product;
+
+namespace {
+
+std::string random_scenario(std::mt19937& rng) {
+  std::uniform_int_distribution<int> nl(3, 5), no(1, 3), coin(0, 1), lab(0, 2);
+  const int L = nl(rng), O = std::min(no(rng), L - 1);
+  std::string y = "locations:\n";
+  const char* labels[] = {"a", "b", "c"};
+  for (int i = 0; i < L; ++i) {
+    y += "  - {name: L" + std::to_string(i) + ", labels: [";
+    const int which = lab(rng);
+    if (coin(rng)) y += labels[which];
+    y += "]}\n";
+  }
+  std::vector<int> locs(L);
+  for (int i = 0; i < L; ++i) locs[i] = i;
+  std::shuffle(locs.begin(), locs.end(), rng);
+  y += "objects:\n";
+  for (int o = 0; o < O; ++o) y += "  - {name: o" + std::to_string(o) + ", at: L" + std::to_string(locs[o]) + "}\n";
+  if (coin(rng)) {   // a chain-ish location graph with two intermediate areas
+    y += "location_graph:\n  intermediate: [M, N]\n  edges: [[M, N]";
+    for (int i = 0; i < L; ++i) y += std::string(", [L") + std::to_string(i) + (i % 2 ? ", M]" : ", N]");
+    y += "]\n";
+  }
+  return y;
+}
+
+std::string random_formula(std::mt19937& rng, const scene::Scenario& s) {
+  std::vector<std::string> props;
+  for (const auto& o : s.objects())
+    for (const auto& l : s.labels()) props.push_back(o.name + "@" + l);
+  std::uniform_int_distribution<std::size_t> pick(0, props.size() - 1);
+  auto p = [&] { return props[pick(rng)]; };
+  std::uniform_int_distribution<int> t(0, 8);
+  switch (t(rng)) {
+    case 0: return "F(" + p() + ")";
+    case 1: return "F(" + p() + " & F(" + p() + "))";
+    case 2: return "F(" + p() + ") & F(" + p() + ")";
+    case 3: return "!" + p() + " U " + p();
+    case 4: return "F(" + p() + " & " + p() + ")";
+    case 5: return "F(" + p() + ") | (F(" + p() + ") & F(" + p() + "))";
+    case 6: return p() + " U (" + p() + " & F(" + p() + "))";
+    case 7: return "F(" + p() + " & X(" + p() + "))";
+    default: return "F(" + p() + " & F(" + p() + " & F(" + p() + ")))";
+  }
+}
+
+template <class A>
+void compare(std::mt19937& rng, const scene::Scenario& s, const automaton::Dfa& dfa, const std::string& f,
+             int& solved_cases) {
+  A abs(s);
+  Product<A> p(abs, dfa, s);
+  std::uniform_real_distribution<double> amount(0.1, 4.0);
+  std::uniform_int_distribution<int> coin(0, 2);
+  for (int round = 0; round < 4; ++round) {
+    auto d = find_guide(p, Strategy::Dijkstra);
+    auto a = find_guide(p, Strategy::AStar);
+    auto w = find_guide(p, Strategy::WeightedAStar, 1.5);
+    auto g = find_guide(p, Strategy::Greedy);
+    INFO(f << " / " << abs.name() << " / round " << round << " / changed " << p.weights().num_changed());
+    REQUIRE(d.status == a.status);
+    REQUIRE(d.status == w.status);
+    REQUIRE(d.status == g.status);
+    if (!d) return;
+    ++solved_cases;
+    REQUIRE(a.cost == Approx(d.cost).margin(1e-9));
+    CHECK(w.cost <= 1.5 * d.cost + 1e-9);
+    // Weight changes along the guide (segments = random runs of transitions)
+    // and along a random walk of the abstraction.
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> edges;
+    for (std::size_t i = 1; i < d.states.size(); ++i) edges.push_back({p.node(d.states[i - 1]), p.node(d.states[i])});
+    auto v = abs.initial();
+    for (int k = 0; k < 12; ++k) {
+      std::vector<typename A::node_type> next;
+      abs.for_each_successor(v, [&](typename A::node_type u, abstraction::Rule) { next.push_back(u); });
+      if (next.empty()) break;
+      auto u = next[std::uniform_int_distribution<std::size_t>(0, next.size() - 1)(rng)];
+      edges.push_back({v, u});
+      v = u;
+    }
+    for (const auto& [x, y] : edges) {
+      switch (coin(rng)) {
+        case 0: p.raise_weight(x, y, amount(rng)); break;
+        case 1: p.zero_weight(x, y); break;
+        default: break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("A* cost equals Dijkstra cost on random scenarios under random weight changes", "[product][admissible]") {
+  std::mt19937 rng(20150526);
+  int scenarios = 0, solved_cases = 0;
+  while (scenarios < 250) {
+    auto yaml = random_scenario(rng);
+    auto r = scene::load_scenario_string(yaml);
+    REQUIRE(r);
+    const auto& s = *r.scenario;
+    const std::string f = random_formula(rng, s);
+    auto t = automaton::translate(f);
+    if (!t) continue;
+    ++scenarios;
+    INFO(yaml);
+    compare<abstraction::Manipulation>(rng, s, *t.dfa, f, solved_cases);
+    compare<abstraction::Naive>(rng, s, *t.dfa, f, solved_cases);
+  }
+  CHECK(solved_cases > 1000);
+}
+
+TEST_CASE("the carry heuristic is informative on PR2-2 phi3", "[product][admissible]") {
+  auto s = testing::load("generated/pr2_2_k3.yaml");
+  abstraction::Manipulation abs(s);
+  auto dfa = testing::dfa_of(*s.task("phi3"));
+  Product<abstraction::Manipulation> p(abs, dfa, s);
+  CarryHeuristic<abstraction::Manipulation> h(p);
+  auto d = find_guide(p, Strategy::Dijkstra);
+  REQUIRE(d);
+  CHECK(h(p.initial()) <= d.cost);
+  CHECK(h(p.initial()) >= 6);   // three carries of two HOLD moves each
+}
