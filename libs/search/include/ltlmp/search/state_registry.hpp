@@ -20,7 +20,7 @@ inline constexpr StateId kNoState = 0xffffffffu;
 template <class T>
 class ChunkedArray {
  public:
-  static constexpr unsigned kShift = 16;
+  static constexpr unsigned kShift = 12;
   static constexpr std::size_t kChunk = std::size_t{1} << kShift;
 
   std::size_t size() const noexcept { return size_; }

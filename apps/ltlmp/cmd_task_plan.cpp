@@ -1,0 +1,208 @@
+// ltlmp task-plan: a guide for a scenario's task on the product of an
+// abstraction with the task's DFA (contracts §3, §5; docs/plan-format.md).
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+
+#include <ltlmp/abstraction/manipulation.hpp>
+#include <ltlmp/abstraction/naive.hpp>
+#include <ltlmp/automaton/translate.hpp>
+#include <ltlmp/ltl/parse.hpp>
+#include <ltlmp/product/guide.hpp>
+#include <ltlmp/scene/load.hpp>
+
+#include "command.hpp"
+
+namespace ltlmp::cli {
+namespace {
+
+struct Options {
+  std::string scenario, task, formula, json;
+  std::string abstraction = "manipulation";
+  std::string search = "dijkstra";
+  std::string semantics = "cosafe";
+  double weight = 2.0;
+  double time_limit = 0;
+  bool product_size = false;
+  bool quiet = false;
+};
+
+using abstraction::Action;
+using abstraction::kGripper;
+
+std::string where(const scene::Scenario& s, std::uint32_t node) {
+  return node == kGripper ? "gripper" : s.node_name(node);
+}
+
+// One line per action: "move to A1", "grasp can at A1", "carry can to C (via I)", "place can at C".
+std::vector<std::string> readable(const scene::Scenario& s, const std::vector<product::GuideStep>& steps) {
+  std::vector<std::string> out;
+  std::size_t i = 1;
+  while (i < steps.size()) {
+    const auto& prev = steps[i - 1].step;
+    const auto& cur = steps[i].step;
+    std::string dfa;
+    if (cur.action == prev.action && (cur.action == Action::Move || cur.action == Action::Hold)) {
+      std::size_t j = i;
+      std::vector<std::string> via;
+      while (j + 1 < steps.size() && steps[j + 1].step.action == cur.action) via.push_back(where(s, steps[j++].step.ee));
+      const auto& last = steps[j].step;
+      std::string line = cur.action == Action::Move
+                             ? fmt::format("move to {}", where(s, last.ee))
+                             : fmt::format("carry {} to {}", s.objects()[*last.holding].name, where(s, last.ee));
+      if (!via.empty()) {
+        line += " (via";
+        for (const auto& v : via) line += " " + v;
+        line += ")";
+      }
+      out.push_back(line);
+      i = j + 1;
+      continue;
+    }
+    if (cur.action == Action::Hold && prev.action == Action::Grasp)
+      out.push_back(fmt::format("grasp {} at {}", s.objects()[*cur.holding].name, where(s, cur.ee)));
+    else if (cur.action == Action::Move && prev.action == Action::Place)
+      out.push_back(fmt::format("place {} at {}", s.objects()[*prev.holding].name, where(s, cur.ee)));
+    if (steps[i].dfa_state != steps[i - 1].dfa_state && !out.empty())
+      out.back() += fmt::format("   [task state {} -> {}]", steps[i - 1].dfa_state, steps[i].dfa_state);
+    ++i;
+  }
+  return out;
+}
+
+nlohmann::json step_json(const scene::Scenario& s, const product::GuideStep& g) {
+  nlohmann::json objs = nlohmann::json::object();
+  for (std::size_t o = 0; o < s.num_objects(); ++o) objs[s.objects()[o].name] = where(s, g.step.objects[o]);
+  return {{"action", std::string(abstraction::to_string(g.step.action))},
+          {"ee", s.node_name(g.step.ee)},
+          {"holding", g.step.holding ? nlohmann::json(s.objects()[*g.step.holding].name) : nlohmann::json(nullptr)},
+          {"objects", objs},
+          {"dfa_state", g.dfa_state}};
+}
+
+template <class A>
+int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa, const std::string& formula) {
+  std::optional<A> abs;
+  try {
+    abs.emplace(s);
+  } catch (const std::length_error& e) {
+    throw BadInput(std::string(e.what()));
+  }
+  std::optional<product::Product<A>> prod;
+  try {
+    prod.emplace(*abs, dfa, s);
+  } catch (const std::length_error& e) {
+    throw BadInput(std::string(e.what()));
+  }
+  product::Strategy strat = product::Strategy::Dijkstra;
+  if (opt.search == "astar") strat = product::Strategy::AStar;
+  else if (opt.search == "wastar") strat = product::Strategy::WeightedAStar;
+  else if (opt.search == "greedy") strat = product::Strategy::Greedy;
+  search::StopCondition stop;
+  if (opt.time_limit > 0) stop.time_limit_s = opt.time_limit;
+  auto g = product::find_guide(*prod, strat, opt.weight, stop);
+
+  std::optional<search::Stats> whole;
+  if (opt.product_size) whole = search::explore_all(*prod);
+
+  const char* status = search::to_string(g.status);
+  if (!opt.quiet) {
+    fmt::print("task-plan {}: {} ({} abstraction, {} search{}), DFA {} states\n", s.name(), status, abs->name(),
+               opt.search, strat == product::Strategy::WeightedAStar ? fmt::format(" w={}", opt.weight) : "",
+               dfa.num_states());
+    if (g) {
+      fmt::print("guide: cost {} under the initial weights, {} steps\n", g.initial_cost, g.steps.size());
+      int n = 0;
+      for (const auto& line : readable(s, g.steps)) fmt::print("  {:3}. {}\n", ++n, line);
+    } else if (g.status == search::Status::Infeasible) {
+      fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", abs->name());
+    } else {
+      fmt::print("no guide within the time limit\n");
+    }
+    fmt::print("search: {} expanded, {} generated, {} stored ({:.1f} bytes/node), {:.3f} s\n", g.stats.expanded,
+               g.stats.generated, g.stats.stored, g.stats.bytes_per_node, g.stats.time_s);
+    if (whole) fmt::print("reachable product |P|: {} nodes ({:.3f} s)\n", whole->stored, whole->time_s);
+  }
+
+  if (!opt.json.empty()) {
+    nlohmann::json j;
+    j["status"] = status;
+    j["formula"] = formula;
+    j["semantics"] = opt.semantics;
+    j["abstraction"] = std::string(abs->name());
+    j["search"] = opt.search;
+    j["cost"] = g ? nlohmann::json(g.initial_cost) : nlohmann::json(nullptr);
+    nlohmann::json steps = nlohmann::json::array();
+    for (const auto& st : g.steps) steps.push_back(step_json(s, st));
+    j["steps"] = steps;
+    nlohmann::json stats = {{"dfa_states", dfa.num_states()},
+                            {"product_nodes", g.stats.stored},
+                            {"expanded", g.stats.expanded},
+                            {"generated", g.stats.generated},
+                            {"bytes_per_node", g.stats.bytes_per_node},
+                            {"task_time_s", g.stats.time_s},
+                            {"motion_time_s", 0.0},
+                            {"iterations", 1}};
+    if (whole) stats["reachable_product_nodes"] = whole->stored;
+    j["stats"] = stats;
+    std::ofstream out(opt.json);
+    if (!out) throw BadInput("cannot write '" + opt.json + "'");
+    out << j.dump(2) << "\n";
+  }
+  return g ? kExitOk : kExitNoPlan;
+}
+
+Runner setup(CLI::App& app) {
+  auto opt = std::make_shared<Options>();
+  app.add_option("scenario", opt->scenario, "scenario file (YAML, docs/scenarios.md)")->required();
+  app.add_option("--task", opt->task, "name of a formula in the scenario's tasks: map");
+  app.add_option("--formula", opt->formula, "task formula (co-safe LTL, docs/ltl.md)");
+  app.add_option("--abstraction", opt->abstraction, "manipulation (thesis Sec. 4.1, default) or naive (Sec. 5.5)")
+      ->check(CLI::IsMember({"manipulation", "naive"}));
+  app.add_option("--search", opt->search, "dijkstra (default), astar, wastar or greedy")
+      ->check(CLI::IsMember({"dijkstra", "astar", "wastar", "greedy"}));
+  app.add_option("--weight", opt->weight, "weight w >= 1 of weighted A* (default 2)");
+  app.add_option("--semantics", opt->semantics, "cosafe (default) or ltlf")->check(CLI::IsMember({"cosafe", "ltlf"}));
+  app.add_option("--time-limit", opt->time_limit, "give up after SECONDS (status timeout, exit 1)");
+  app.add_option("--json", opt->json, "write the plan JSON (docs/plan-format.md) to FILE");
+  app.add_flag("--product-size", opt->product_size,
+               "also explore the whole reachable product and report its size (the thesis' |P|)");
+  app.add_flag("-q,--quiet", opt->quiet, "print nothing on stdout");
+  return [opt]() -> int {
+    if (opt->task.empty() == opt->formula.empty())
+      throw BadInput(opt->task.empty() ? "give --task NAME or --formula F" : "give --task or --formula, not both");
+    if (!(opt->weight >= 1.0)) throw BadInput(fmt::format("--weight {}: must be at least 1", opt->weight));
+    auto loaded = scene::load_scenario_file(opt->scenario);
+    if (!loaded) throw BadInput(loaded.error);
+    const scene::Scenario& s = *loaded.scenario;
+    std::string formula = opt->formula;
+    if (!opt->task.empty()) {
+      auto t = s.task(opt->task);
+      if (!t) {
+        std::string names;
+        for (const auto& [n, f] : s.tasks()) names += (names.empty() ? "" : ", ") + n;
+        throw BadInput(fmt::format("--task {}: no such task in {} (tasks: {})", opt->task, opt->scenario,
+                                   names.empty() ? "none" : names));
+      }
+      formula = *t;
+    }
+    auto parsed = ltl::parse(formula);
+    if (!parsed) throw BadInput(fmt::format("formula '{}': {}", formula, parsed.error_line()));
+    if (std::string err = s.check_formula(*parsed.formula); !err.empty())
+      throw BadInput(fmt::format("formula '{}': {}", formula, err));
+    const auto sem = opt->semantics == "ltlf" ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe;
+    auto t = automaton::translate(*parsed.formula, sem);
+    if (!t) throw BadInput(fmt::format("formula '{}': {}", formula, t.error));
+    if (opt->abstraction == "naive") return run_with<abstraction::Naive>(*opt, s, *t.dfa, formula);
+    return run_with<abstraction::Manipulation>(*opt, s, *t.dfa, formula);
+  };
+}
+
+const Registration reg{"task-plan", "plan a guide for a scenario's task on the abstraction x DFA product", setup};
+
+}  // namespace
+}  // namespace ltlmp::cli
