@@ -1,0 +1,115 @@
+// Task planning benchmarks: thesis Table 5.1 (PR2-1, PR2-2 phi3 k = 2..8,
+// Baxter) and Table 5.2 (Baxter task, 3 objects in 6..12 locations, 4 and 5
+// objects in 6), for both abstractions and every search strategy, plus the
+// whole reachable product |P|. Counters: generated / expanded / stored nodes,
+// bytes per stored node, generated nodes per second, guide cost.
+//
+//   bench_task_planning --benchmark_filter='pr2_2_k5/'     one instance
+//   LTLMP_BENCH_BIG=1 bench_task_planning                  adds Dijkstra at k = 7, 8
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <ltlmp/abstraction/manipulation.hpp>
+#include <ltlmp/abstraction/naive.hpp>
+#include <ltlmp/automaton/translate.hpp>
+#include <ltlmp/product/guide.hpp>
+#include <ltlmp/scene/load.hpp>
+
+using namespace ltlmp;
+
+namespace {
+
+struct Instance {
+  std::string name;
+  std::shared_ptr<scene::Scenario> scene;
+  std::shared_ptr<automaton::Dfa> dfa;
+};
+
+Instance load(const std::string& file, const std::string& task, const std::string& name) {
+  auto r = scene::load_scenario_file(std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + file);
+  if (!r) throw std::runtime_error(r.error);
+  auto t = automaton::translate(*r.scenario->task(task));
+  if (!t) throw std::runtime_error(t.error);
+  return {name, std::make_shared<scene::Scenario>(std::move(*r.scenario)), std::make_shared<automaton::Dfa>(std::move(*t.dfa))};
+}
+
+template <class A>
+void plan(benchmark::State& state, Instance in, product::Strategy strat) {
+  A abs(*in.scene);
+  product::Product<A> p(abs, *in.dfa, *in.scene);
+  product::Guide<std::uint64_t> g;
+  for (auto _ : state) {
+    g = product::find_guide(p, strat, 2.0);
+    benchmark::DoNotOptimize(g.cost);
+  }
+  state.counters["generated"] = static_cast<double>(g.stats.generated);
+  state.counters["expanded"] = static_cast<double>(g.stats.expanded);
+  state.counters["stored"] = static_cast<double>(g.stats.stored);
+  state.counters["bytes_per_node"] = g.stats.bytes_per_node;
+  state.counters["gen_per_s"] = benchmark::Counter(static_cast<double>(g.stats.generated), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["cost"] = g.initial_cost;
+  state.counters["dfa_states"] = static_cast<double>(in.dfa->num_states());
+}
+
+template <class A>
+void reachable(benchmark::State& state, Instance in) {
+  A abs(*in.scene);
+  product::Product<A> p(abs, *in.dfa, *in.scene);
+  search::Stats st;
+  for (auto _ : state) st = search::explore_all(p);
+  state.counters["P"] = static_cast<double>(st.stored);
+  state.counters["gen_per_s"] = benchmark::Counter(static_cast<double>(st.generated), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+const char* strat_name(product::Strategy s) {
+  switch (s) {
+    case product::Strategy::Dijkstra: return "dijkstra";
+    case product::Strategy::AStar: return "astar";
+    case product::Strategy::WeightedAStar: return "wastar2";
+    case product::Strategy::Greedy: return "greedy";
+  }
+  return "?";
+}
+
+void add(const Instance& in, bool dijkstra = true) {
+  for (auto s : {product::Strategy::Dijkstra, product::Strategy::AStar, product::Strategy::WeightedAStar,
+                 product::Strategy::Greedy}) {
+    if (s == product::Strategy::Dijkstra && !dijkstra) continue;
+    benchmark::RegisterBenchmark((in.name + "/manipulation/" + strat_name(s)).c_str(),
+                                 plan<abstraction::Manipulation>, in, s)
+        ->Unit(benchmark::kMillisecond)->MinTime(0.2);
+    benchmark::RegisterBenchmark((in.name + "/naive/" + strat_name(s)).c_str(), plan<abstraction::Naive>, in, s)
+        ->Unit(benchmark::kMillisecond)->MinTime(0.2);
+  }
+}
+
+int register_all() {
+  const bool big = std::getenv("LTLMP_BENCH_BIG") != nullptr;
+  // Table 5.1
+  add(load("pr2_1.yaml", "phi1", "table51/pr2_1_phi1"));
+  add(load("pr2_1.yaml", "phi2", "table51/pr2_1_phi2"));
+  for (int k = 2; k <= 8; ++k)
+    add(load("generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi3", "table51/pr2_2_k" + std::to_string(k)),
+        k <= 6 || big);
+  add(load("baxter.yaml", "phi4", "table51/baxter_phi4"));
+  // Table 5.2
+  for (const char* v : {"o3_l6", "o3_l8", "o3_l10", "o3_l12", "o4_l6", "o5_l6"})
+    add(load(std::string("generated/table52_") + v + ".yaml", "phi4", std::string("table52/") + v));
+  // Whole reachable product (the anchor of Table 5.1's |P|)
+  for (int k = 2; k <= 4; ++k) {
+    auto in = load("generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi3", "reachable/pr2_2_k" + std::to_string(k));
+    benchmark::RegisterBenchmark((in.name + "/manipulation").c_str(), reachable<abstraction::Manipulation>, in)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((in.name + "/naive").c_str(), reachable<abstraction::Naive>, in)
+        ->Unit(benchmark::kMillisecond);
+  }
+  return 0;
+}
+const int registered = register_all();
+
+}  // namespace
