@@ -90,7 +90,10 @@ class Table {
         g = gn = g && gn;
         s = sn = s && sn;
         break;
-      case Op::X: case Op::StrongX: n.boolean = false; break;
+      // Under LTLf X[!] a demands a next letter, so it is no safety formula
+      // (and neither is !X a = X[!] !a).
+      case Op::X: n.boolean = false; sn = false; break;
+      case Op::StrongX: n.boolean = false; s = false; break;
       case Op::F: n.boolean = false; gn = false; s = false; break;
       case Op::G: n.boolean = false; g = false; sn = false; break;
       case Op::U: n.boolean = false; gn = false; s = false; break;

@@ -82,9 +82,13 @@ class Lexer {
       return t;
     }
     if (detail::is_ident_start(c)) return word(t);
+    // Name the whole character, not the first byte of a UTF-8 sequence.
+    std::size_t n = 1;
+    if (static_cast<unsigned char>(c) >= 0xC0)
+      while (i_ + n < s_.size() && (static_cast<unsigned char>(s_[i_ + n]) & 0xC0) == 0x80) ++n;
     t.kind = Tok::Error;
-    t.len = 1;
-    t.text = std::string("unexpected character '") + c + "'";
+    t.len = 1;   // one character on screen
+    t.text = "unexpected character '" + std::string(s_.substr(i_, n)) + "'";
     return t;
   }
 
@@ -237,7 +241,10 @@ class Parser {
 
   // The right operand of a binary operator (prev_ is the operator).
   Formula operand(Formula (Parser::*rule)()) {
-    if (starts_formula(cur_.kind)) return (this->*rule)();
+    if (starts_formula(cur_.kind)) {
+      Nest nest(*this, cur_);
+      return (this->*rule)();
+    }
     fail(cur_, "expected a formula after " + describe(prev_, src_) + ", found " + describe(cur_, src_));
   }
 
@@ -268,6 +275,7 @@ class Parser {
       case Tok::True: advance(); return tt();
       case Tok::False: advance(); return ff();
       case Tok::LParen: {
+        Nest nest(*this, t);
         advance();
         if (cur_.kind == Tok::RParen) fail(cur_, "empty parentheses: expected a formula after '('");
         Formula f = equiv();
@@ -287,9 +295,24 @@ class Parser {
     }
   }
 
+  // Bounds the recursion (parentheses, unary operators, right-associative
+  // chains), so that hostile input gets a diagnostic, not a stack overflow.
+  static constexpr int kMaxDepth = 1000;
+  struct Nest {
+    Nest(Parser& p, const Token& t) : p_(p) {
+      if (++p_.depth_ > kMaxDepth)
+        p_.fail(t, "formula nested too deeply (more than " + std::to_string(kMaxDepth) + " levels)");
+    }
+    ~Nest() { --p_.depth_; }
+    Nest(const Nest&) = delete;
+    Nest& operator=(const Nest&) = delete;
+    Parser& p_;
+  };
+
   std::string_view src_;
   Lexer lex_;
   Token cur_, prev_;
+  int depth_ = 0;
 };
 
 }  // namespace
