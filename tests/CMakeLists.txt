@@ -14,9 +14,10 @@ function(ltlmp_add_test name)
   target_compile_definitions(${name} PRIVATE
     LTLMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LTLMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  set(labels unit ${ARG_LABELS})
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS "${labels}"
-                       DISCOVERY_TIMEOUT 60)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " DISCOVERY_TIMEOUT 60)
+  # Catch2 v2's catch_discover_tests flattens a list-valued property, so the
+  # labels go on the calling directory, whose tests all inherit them.
+  set_property(DIRECTORY APPEND PROPERTY LABELS unit ${ARG_LABELS})
 endfunction()
 
 # One directory per library (and one for the CLI); a directory that does not
