@@ -32,22 +32,26 @@ inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // --- priority policies ------------------------------------------------------
 struct Dijkstra {
+  static constexpr bool prefer_deep = true;      // ties on f: larger g first
   static constexpr bool uses_heuristic = false;
   static constexpr bool goal_on_generation = false;
   double operator()(double g, double) const noexcept { return g; }
 };
 struct AStar {
+  static constexpr bool prefer_deep = true;      // ties on f: larger g first
   static constexpr bool uses_heuristic = true;
   static constexpr bool goal_on_generation = false;
   double operator()(double g, double h) const noexcept { return g + h; }
 };
 struct WeightedAStar {
+  static constexpr bool prefer_deep = true;      // ties on f: larger g first
   static constexpr bool uses_heuristic = true;
   static constexpr bool goal_on_generation = false;
   double weight = 2.0;
   double operator()(double g, double h) const noexcept { return g + weight * h; }
 };
 struct Greedy {
+  static constexpr bool prefer_deep = false;     // ties on h: cheaper paths first
   static constexpr bool uses_heuristic = true;
   static constexpr bool goal_on_generation = true;   // any goal will do
   double operator()(double, double h) const noexcept { return h; }
@@ -74,15 +78,17 @@ struct OpenEntry {
   StateId id;
 };
 // boost heaps put the greatest on top: "less" means "popped later".
+template <bool PreferDeep>
 struct OpenLater {
   bool operator()(const OpenEntry& a, const OpenEntry& b) const noexcept {
     if (a.f != b.f) return a.f > b.f;
-    if (a.g != b.g) return a.g < b.g;   // ties: deeper first
+    if (a.g != b.g) return PreferDeep ? a.g < b.g : a.g > b.g;
     return a.id < b.id;                 // then newest first
   }
 };
+template <bool PreferDeep>
 using OpenList = boost::heap::d_ary_heap<OpenEntry, boost::heap::arity<4>,
-                                         boost::heap::compare<OpenLater>, boost::heap::mutable_<false>>;
+                                         boost::heap::compare<OpenLater<PreferDeep>>, boost::heap::mutable_<false>>;
 }  // namespace detail
 
 template <ImplicitGraph G, class Heuristic = ZeroHeuristic, class Priority = Dijkstra,
@@ -98,7 +104,7 @@ Result<typename G::state_type> best_first(const G& graph, Heuristic&& h = {}, Pr
   ChunkedArray<StateId> parent;   // top bit: closed
   constexpr StateId kClosed = 0x80000000u;
   constexpr StateId kNoParent = 0x7fffffffu;
-  detail::OpenList open;
+  detail::OpenList<Priority::prefer_deep> open;
 
   auto heuristic = [&](S s) -> double {
     if constexpr (Priority::uses_heuristic) return h(s);
