@@ -1,0 +1,38 @@
+# ltlmp::motion — robot models (URDF), FCL collision world, IK pre-images and
+# the motion backends (OMPL and a scripted one). OMPL, FCL and urdfdom stay
+# private: no public header names their types.
+find_package(ompl REQUIRED)
+find_package(fcl REQUIRED)
+find_package(urdfdom REQUIRED)
+
+# OMPL 1.5.2 exports variables only, and names libboost_{filesystem,system}.so
+# by absolute path although libompl.so already links them (docs: deps.md).
+# Its headers come in as SYSTEM includes (private to ltlmp_motion) so that
+# their warnings do not fail our -Werror build.
+if(TARGET ompl::ompl)
+  set(LTLMP_OMPL_LINK ompl::ompl)
+else()
+  set(LTLMP_OMPL_LIBS ${OMPL_LIBRARIES})
+  list(FILTER LTLMP_OMPL_LIBS EXCLUDE REGEX "libboost_(filesystem|system)\\.so$")
+  # Exported (libraries only) so that a static ltlmp_motion links when installed.
+  add_library(ltlmp_ompl INTERFACE)
+  target_link_libraries(ltlmp_ompl INTERFACE ${LTLMP_OMPL_LIBS})
+  install(TARGETS ltlmp_ompl EXPORT ltlmpTargets)
+  set(LTLMP_OMPL_LINK ltlmp_ompl)
+endif()
+
+ltlmp_add_library(motion
+  SOURCES
+    src/robot_model.cpp
+    src/ik.cpp
+    src/shapes.cpp
+    src/world.cpp
+    src/preimages.cpp
+    src/collision.cpp
+    src/ompl_backend.cpp
+    src/scripted_backend.cpp
+  PUBLIC_DEPS Eigen3::Eigen
+  PRIVATE_DEPS ${LTLMP_OMPL_LINK} fcl urdfdom::urdfdom_model yaml-cpp)
+if(NOT TARGET ompl::ompl)
+  target_include_directories(ltlmp_motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+endif()

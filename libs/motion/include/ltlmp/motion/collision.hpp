@@ -1,0 +1,50 @@
+#pragma once
+// Collision checking on FCL: robot links against static obstacles and resting
+// objects (a dynamic AABB tree broad phase), self-collision with the skip
+// list, and the held object attached to the tool, checked against everything
+// but the gripper. One CollisionScene is not thread-safe (it caches link
+// transforms); make one per thread. The World must outlive it.
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <utility>
+
+#include "ltlmp/motion/world.hpp"
+
+namespace ltlmp::motion {
+
+struct Contact {
+  std::string first;   // "robot:<link>", "held:<object>"
+  std::string second;  // "robot:<link>", "obstacle:<name>", "object:<name>"
+};
+
+class CollisionScene {
+ public:
+  explicit CollisionScene(const World& world);
+  ~CollisionScene();
+  CollisionScene(CollisionScene&&) noexcept;
+  CollisionScene& operator=(CollisionScene&&) noexcept;
+  CollisionScene(const CollisionScene&) = delete;
+  CollisionScene& operator=(const CollisionScene&) = delete;
+
+  // Places the resting objects and attaches the held one. Throws
+  // std::invalid_argument on a malformed state.
+  void set_state(const WorldState& state);
+  [[nodiscard]] const WorldState& state() const;
+
+  // True when q (within limits) collides; q.size() must be the robot's dof.
+  [[nodiscard]] bool in_collision(std::span<const double> q);
+  // The first contact found, for diagnostics and tests.
+  [[nodiscard]] std::optional<Contact> first_contact(std::span<const double> q);
+  // Joint limits and no collision.
+  [[nodiscard]] bool valid(std::span<const double> q);
+
+  [[nodiscard]] std::size_t checks() const;  // in_collision calls so far
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ltlmp::motion

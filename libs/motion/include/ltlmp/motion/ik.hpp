@@ -1,0 +1,46 @@
+#pragma once
+// Inverse kinematics by damped least squares with seeded random restarts
+// (robots.md: λ 0.05, step ≤ 0.5 rad, tol 1e-4 m / 1e-3 rad, ≤ 300 iterations,
+// limits clamped every iteration).
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "ltlmp/motion/robot_model.hpp"
+
+namespace ltlmp::motion {
+
+struct IkOptions {
+  int max_iterations = 300;
+  double damping = 0.05;
+  double max_step = 0.5;               // rad (or m) per iteration, max norm
+  double position_tolerance = 1e-4;    // m
+  double orientation_tolerance = 1e-3; // rad
+  bool orientation = true;             // false: position only
+  int restarts = 20;                   // random seeds after the given one
+  std::size_t max_solutions = 1;
+  double min_separation = 0.3;         // rad, max-norm distance between kept solutions
+  std::uint64_t seed = 1;              // of the restart generator: same seed, same answers
+};
+
+using Configuration = std::vector<double>;
+
+// One damped-least-squares descent from `start`; the converged configuration
+// (within limits) or nothing.
+[[nodiscard]] std::optional<Configuration> ik_descend(const RobotModel& robot,
+                                                      const Eigen::Isometry3d& target,
+                                                      std::span<const double> start,
+                                                      const IkOptions& options = {});
+
+// Up to max_solutions distinct solutions: first from `seed_configuration`
+// (when given), then from random restarts. `accept` filters solutions (e.g.
+// collision-free ones).
+[[nodiscard]] std::vector<Configuration> solve_ik(
+    const RobotModel& robot, const Eigen::Isometry3d& target, const IkOptions& options = {},
+    std::span<const double> seed_configuration = {},
+    const std::function<bool(std::span<const double>)>& accept = {});
+
+}  // namespace ltlmp::motion

@@ -1,0 +1,74 @@
+#pragma once
+// A robot as one kinematic chain from a base link to a tool link, loaded from
+// URDF. Joints off the chain (and chain joints named in fixed_joints) are
+// frozen, so every link is rigidly attached to one chain frame: frame 0 is
+// the base, frame i+1 follows movable joint i.
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <map>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ltlmp/motion/shapes.hpp"
+
+namespace ltlmp::motion {
+
+struct Joint {
+  enum class Type { revolute, continuous, prismatic };
+  std::string name;
+  Type type = Type::revolute;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // from previous chain frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in the joint frame
+  double lower = 0.0;  // continuous joints get [-pi, pi]
+  double upper = 0.0;
+};
+
+// One URDF link's collision geometry, rigidly attached to a chain frame.
+struct Body {
+  std::string link;
+  std::size_t frame = 0;  // 0: base (static), i+1: after movable joint i
+  std::vector<Shape> shapes;  // poses in the chain frame (not the link frame)
+};
+
+class RobotModel {
+ public:
+  // Loads base_link → tool_link from a URDF file. fixed_joints freezes joints
+  // (chain or not) at a value; other off-chain joints freeze at 0 clamped into
+  // their limits. Throws GeometryError naming the file and link/joint.
+  static RobotModel load(const std::filesystem::path& urdf, const std::string& base_link,
+                         const std::string& tool_link,
+                         const std::map<std::string, double>& fixed_joints = {});
+
+  [[nodiscard]] std::size_t dof() const { return joints_.size(); }
+  [[nodiscard]] const std::vector<Joint>& joints() const { return joints_; }
+  [[nodiscard]] const std::vector<Body>& bodies() const { return bodies_; }
+  [[nodiscard]] const std::string& name() const { return name_; }
+  [[nodiscard]] const std::string& base_link() const { return base_link_; }
+  [[nodiscard]] const std::string& tool_link() const { return tool_link_; }
+  // Index of a body by link name, or bodies().size() when there is none.
+  [[nodiscard]] std::size_t body_index(const std::string& link) const;
+  [[nodiscard]] const Eigen::Isometry3d& tool_offset() const { return tool_offset_; }
+
+  [[nodiscard]] bool within_limits(std::span<const double> q, double tol = 1e-9) const;
+  void clamp(std::span<double> q) const;
+
+  // Forward kinematics, allocation-free: frames.size() must be dof() + 1;
+  // frames[0] is the base (identity), frames[i+1] the frame after joint i.
+  void forward(std::span<const double> q, std::span<Eigen::Isometry3d> frames) const;
+  // Tool pose in the base frame (allocation-free).
+  [[nodiscard]] Eigen::Isometry3d tool_pose(std::span<const double> q) const;
+  // Tool pose and the 6 x dof geometric Jacobian (rows: linear, angular; base
+  // frame). frames.size() must be dof() + 1; jac must be 6 x dof().
+  Eigen::Isometry3d tool_jacobian(std::span<const double> q, std::span<Eigen::Isometry3d> frames,
+                                  Eigen::Ref<Eigen::MatrixXd> jac) const;
+
+ private:
+  std::string name_, base_link_, tool_link_;
+  std::vector<Joint> joints_;
+  std::vector<Body> bodies_;
+  Eigen::Isometry3d tool_offset_ = Eigen::Isometry3d::Identity();  // from last chain frame
+};
+
+}  // namespace ltlmp::motion

@@ -1,0 +1,128 @@
+#pragma once
+// The geometric world of a scenario: robot, static obstacles, location poses,
+// object shapes, the grasp convention and the pre-/post-images of GRASP and
+// PLACE (thesis Sec. 4.2.1). Loaded from a scenario file's `geometry:` key
+// (docs/geometry.md).
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ltlmp/motion/ik.hpp"
+#include "ltlmp/motion/robot_model.hpp"
+#include "ltlmp/motion/shapes.hpp"
+
+namespace ltlmp::motion {
+
+// Where every object is: placement[o] is a location index, or
+// WorldState::nowhere for an object that is not resting anywhere (the held
+// one, or one left out of the scene); `held` is the object in the gripper.
+// Cheap to copy and compare.
+struct WorldState {
+  static constexpr int nowhere = -1;
+  std::vector<int> placement;
+  std::optional<std::size_t> held;
+
+  friend bool operator==(const WorldState&, const WorldState&) = default;
+};
+
+struct Obstacle {
+  std::string name;
+  Shape shape;  // pose in the world frame
+};
+
+struct Location {
+  std::string name;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // on the supporting surface; z up
+};
+
+struct ObjectModel {
+  std::string name;
+  Shape shape;  // centred on the object's frame, local z up
+};
+
+struct GraspConvention {
+  int approach_axis = 2;  // tool axis (0 x, 1 y, 2 z) pointing into the object
+  int closing_axis = 1;   // tool axis along which the fingers close
+  double pregrasp_distance = 0.10;  // m back along the approach: GRASP pre-image
+  double lift = 0.05;               // m up from the resting pose: GRASP post-image
+  double clearance = 0.005;         // objects rest this far above the surface
+  std::vector<double> yaw_offsets{0.0, 0.2618, -0.2618, 0.5236, -0.5236};  // rad
+  // The horizontal approach direction: away from this world xy point, or
+  // along a fixed world direction when approach_direction is set.
+  Eigen::Vector2d approach_from = Eigen::Vector2d::Zero();
+  std::optional<Eigen::Vector2d> approach_direction;
+  std::size_t max_solutions = 4;
+  int restarts = 20;  // IK restarts per approach direction
+  double min_separation = 0.3;
+};
+
+enum class Action { grasp, place };
+
+// Pre-/post-images for one (location, object), paired by index: the GRASP
+// controller started at grasp_pre[i] ends at grasp_post[i]; PLACE is the
+// reverse (place pre-image i = grasp_post[i], place post-image i = grasp_pre[i]).
+struct GraspImages {
+  std::vector<Configuration> grasp_pre;   // gripper empty, object resting at the location
+  std::vector<Configuration> grasp_post;  // object held, lifted by `lift`
+};
+
+class World {
+ public:
+  std::string scenario_name;
+  std::filesystem::path source;  // the scenario file
+
+  RobotModel robot;
+  Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  // robot base in the world
+  std::vector<std::pair<std::size_t, std::size_t>> disabled_pairs;  // robot body indices
+  std::vector<bool> gripper_body;  // per robot body: not checked against the held object
+  Configuration home;              // the robot's start configuration
+
+  std::vector<Obstacle> obstacles;
+  std::vector<Location> locations;
+  std::vector<ObjectModel> objects;
+  GraspConvention grasp;
+  WorldState initial;  // from the task-level `objects: [{name, at}]`
+
+  // images[location][object]
+  std::vector<std::vector<GraspImages>> images;
+
+  [[nodiscard]] std::optional<std::size_t> location_index(const std::string& name) const;
+  [[nodiscard]] std::optional<std::size_t> object_index(const std::string& name) const;
+
+  // Resting pose of `object` at `location`, and the held object's pose in
+  // the tool frame (the same for every grasp: side grasp at mid-height).
+  [[nodiscard]] Eigen::Isometry3d resting_pose(std::size_t location, std::size_t object) const;
+  [[nodiscard]] Eigen::Isometry3d held_offset(std::size_t object) const;
+  // Tool pose (world frame) grasping `object` at `location` from approach
+  // direction number `k` (yaw offset), at distance `back` along the approach
+  // and `up` above the grasp.
+  [[nodiscard]] Eigen::Isometry3d grasp_tool_pose(std::size_t location, std::size_t object,
+                                                  std::size_t k, double back, double up) const;
+  // World pose to robot base frame (IK targets are in the base frame).
+  [[nodiscard]] Eigen::Isometry3d to_base(const Eigen::Isometry3d& world_pose) const {
+    return base_pose.inverse() * world_pose;
+  }
+
+  [[nodiscard]] const std::vector<Configuration>& pre_images(Action a, std::size_t location,
+                                                             std::size_t object) const;
+  [[nodiscard]] const std::vector<Configuration>& post_images(Action a, std::size_t location,
+                                                              std::size_t object) const;
+};
+
+struct LoadOptions {
+  bool compute_images = true;  // false: skip the IK pre-images (fast, for tools that only inspect)
+};
+
+// Loads the scenario file's `geometry:` (inline or `geometry: {include: F}`),
+// the task-level location and object names and initial placement, and
+// computes every pre-image. Throws GeometryError (one line, naming the file
+// and the key or location) on any problem, including an unreachable location.
+[[nodiscard]] std::shared_ptr<const World> load_world(const std::filesystem::path& scenario_file,
+                                                      const LoadOptions& options = {});
+
+}  // namespace ltlmp::motion

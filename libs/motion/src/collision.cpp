@@ -1,0 +1,264 @@
+#include "ltlmp/motion/collision.hpp"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+
+#include <stdexcept>
+#include <vector>
+
+namespace ltlmp::motion {
+namespace {
+
+std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const Shape& s) {
+  switch (s.kind) {
+    case Shape::Kind::box: return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
+    case Shape::Kind::cylinder: return std::make_shared<fcl::Cylinderd>(s.size.x(), s.size.y());
+    case Shape::Kind::capsule: return std::make_shared<fcl::Capsuled>(s.size.x(), s.size.y());
+    case Shape::Kind::sphere: return std::make_shared<fcl::Sphered>(s.size.x());
+  }
+  throw std::logic_error("unknown shape kind");
+}
+
+enum class Role { robot_static, robot_moving, obstacle, object, held };
+
+// What an FCL object stands for; its address is the object's user data.
+struct Entity {
+  Role role;
+  std::size_t index;  // robot body, obstacle or object index
+};
+
+}  // namespace
+
+struct CollisionScene::Impl {
+  const World& world;
+  WorldState state;
+  std::size_t check_count = 0;
+
+  // Robot shapes: one FCL object each.
+  struct RobotShape {
+    std::size_t body;
+    std::size_t frame;
+    Eigen::Isometry3d local;
+    std::unique_ptr<fcl::CollisionObjectd> obj;
+    Entity entity;
+  };
+  std::vector<RobotShape> moving;       // frame > 0
+  std::vector<RobotShape> fixed;        // frame 0 (static robot parts)
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> obstacle_objs;
+  std::vector<Entity> obstacle_entities;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> object_objs;  // per object
+  std::vector<Entity> object_entities;
+  std::optional<std::size_t> held;
+
+  std::vector<std::vector<bool>> skip;  // robot body x robot body
+  std::vector<std::pair<std::size_t, std::size_t>> self_pairs;  // indices into `moving`
+  std::vector<std::size_t> held_vs_moving;  // moving shapes the held object is checked against
+
+  fcl::DynamicAABBTreeCollisionManagerd env;  // obstacles, resting objects, static robot parts
+  std::vector<Eigen::Isometry3d> frames;
+  fcl::CollisionRequestd request;  // one contact, no details
+
+  explicit Impl(const World& w) : world(w), frames(w.robot.dof() + 1) {
+    const auto& bodies = w.robot.bodies();
+    const std::size_t nb = bodies.size();
+    skip.assign(nb, std::vector<bool>(nb, false));
+    for (std::size_t i = 0; i < nb; ++i)
+      for (std::size_t j = 0; j < nb; ++j) {
+        const auto fi = bodies[i].frame, fj = bodies[j].frame;
+        // Rigidly joined or adjacent links are never checked.
+        if (fi == fj || fi + 1 == fj || fj + 1 == fi) skip[i][j] = true;
+      }
+    for (auto [a, b] : w.disabled_pairs) skip[a][b] = skip[b][a] = true;
+
+    for (std::size_t b = 0; b < nb; ++b)
+      for (const Shape& s : bodies[b].shapes) {
+        RobotShape rs{b, bodies[b].frame, s.pose,
+                      std::make_unique<fcl::CollisionObjectd>(make_geometry(s)),
+                      Entity{bodies[b].frame == 0 ? Role::robot_static : Role::robot_moving, b}};
+        if (rs.frame == 0) fixed.push_back(std::move(rs));
+        else moving.push_back(std::move(rs));
+      }
+    for (auto& rs : fixed) {
+      rs.obj->setTransform(w.base_pose * rs.local);
+      rs.obj->computeAABB();
+      rs.obj->setUserData(&rs.entity);
+    }
+    for (auto& rs : moving) rs.obj->setUserData(&rs.entity);
+    for (std::size_t i = 0; i < moving.size(); ++i)
+      for (std::size_t j = i + 1; j < moving.size(); ++j)
+        if (!skip[moving[i].body][moving[j].body]) self_pairs.emplace_back(i, j);
+    for (std::size_t i = 0; i < moving.size(); ++i)
+      if (!w.gripper_body[moving[i].body]) held_vs_moving.push_back(i);
+
+    obstacle_entities.reserve(w.obstacles.size());
+    for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
+      obstacle_entities.push_back({Role::obstacle, i});
+      auto o = std::make_unique<fcl::CollisionObjectd>(make_geometry(w.obstacles[i].shape),
+                                                       w.obstacles[i].shape.pose);
+      o->computeAABB();
+      obstacle_objs.push_back(std::move(o));
+    }
+    for (std::size_t i = 0; i < obstacle_objs.size(); ++i) obstacle_objs[i]->setUserData(&obstacle_entities[i]);
+    object_entities.reserve(w.objects.size());
+    for (std::size_t i = 0; i < w.objects.size(); ++i) {
+      object_entities.push_back({Role::object, i});
+      object_objs.push_back(std::make_unique<fcl::CollisionObjectd>(make_geometry(w.objects[i].shape)));
+    }
+    for (std::size_t i = 0; i < object_objs.size(); ++i) object_objs[i]->setUserData(&object_entities[i]);
+    WorldState none;
+    none.placement.assign(w.objects.size(), WorldState::nowhere);
+    apply(none, /*validate=*/false);
+  }
+
+  void apply(const WorldState& s, bool validate) {
+    if (validate) {
+      if (s.placement.size() != world.objects.size())
+        throw std::invalid_argument("world state has " + std::to_string(s.placement.size()) +
+                                    " placements for " + std::to_string(world.objects.size()) + " objects");
+      std::vector<bool> used(world.locations.size(), false);
+      for (std::size_t o = 0; o < s.placement.size(); ++o) {
+        const int p = s.placement[o];
+        if (p == WorldState::nowhere) continue;
+        if (p < 0 || static_cast<std::size_t>(p) >= world.locations.size())
+          throw std::invalid_argument("world state places object '" + world.objects[o].name +
+                                      "' at unknown location index " + std::to_string(p));
+        if (used[static_cast<std::size_t>(p)])
+          throw std::invalid_argument("world state places two objects at location '" +
+                                      world.locations[static_cast<std::size_t>(p)].name + "'");
+        used[static_cast<std::size_t>(p)] = true;
+      }
+      if (s.held && (*s.held >= world.objects.size() || s.placement[*s.held] != WorldState::nowhere))
+        throw std::invalid_argument("world state holds an object that is unknown or resting somewhere");
+    }
+    state = s;
+    held = s.held;
+    env.clear();
+    std::vector<fcl::CollisionObjectd*> objs;
+    for (auto& o : obstacle_objs) objs.push_back(o.get());
+    for (auto& rs : fixed) objs.push_back(rs.obj.get());
+    for (std::size_t o = 0; o < s.placement.size(); ++o) {
+      const int p = s.placement[o];
+      if (p >= 0 && !(s.held && *s.held == o)) {
+        object_objs[o]->setTransform(world.resting_pose(static_cast<std::size_t>(p), o));
+        object_objs[o]->computeAABB();
+        objs.push_back(object_objs[o].get());
+      }
+    }
+    env.registerObjects(objs);
+    env.setup();
+  }
+
+  struct Query {
+    Impl* self;
+    const Entity* probe;
+    const Entity* hit = nullptr;
+  };
+
+  // Broad-phase callback: true stops the traversal.
+  static bool on_pair(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+    auto* q = static_cast<Query*>(data);
+    const auto* ea = static_cast<const Entity*>(a->getUserData());
+    const auto* eb = static_cast<const Entity*>(b->getUserData());
+    const Entity* other = ea == q->probe ? eb : ea;
+    if (q->probe->role == Role::robot_moving && other->role == Role::robot_static &&
+        q->self->skip[q->probe->index][other->index])
+      return false;
+    if (q->probe->role == Role::held && other->role == Role::object && other->index == q->probe->index)
+      return false;
+    fcl::CollisionResultd result;
+    fcl::collide(a, b, q->self->request, result);
+    if (result.isCollision()) {
+      q->hit = other;
+      return true;
+    }
+    return false;
+  }
+
+  std::string name(const Entity& e) const {
+    switch (e.role) {
+      case Role::robot_static:
+      case Role::robot_moving: return "robot:" + world.robot.bodies()[e.index].link;
+      case Role::obstacle: return "obstacle:" + world.obstacles[e.index].name;
+      case Role::object: return "object:" + world.objects[e.index].name;
+      case Role::held: return "held:" + world.objects[e.index].name;
+    }
+    return "?";
+  }
+
+  std::optional<Contact> check(std::span<const double> q, bool want_names) {
+    ++check_count;
+    world.robot.forward(q, frames);
+    for (auto& rs : moving) {
+      rs.obj->setTransform(world.base_pose * frames[rs.frame] * rs.local);
+      rs.obj->computeAABB();
+    }
+    auto hit = [&](const Entity& a, const Entity& b) -> std::optional<Contact> {
+      if (!want_names) return Contact{};
+      return Contact{name(a), name(b)};
+    };
+    // Self-collision: AABB overlap first, then the narrow phase.
+    for (auto [i, j] : self_pairs) {
+      auto& a = *moving[i].obj;
+      auto& b = *moving[j].obj;
+      if (!a.getAABB().overlap(b.getAABB())) continue;
+      fcl::CollisionResultd result;
+      if (fcl::collide(&a, &b, request, result) > 0) return hit(moving[i].entity, moving[j].entity);
+    }
+    for (auto& rs : moving) {
+      Query qd{this, &rs.entity};
+      env.collide(rs.obj.get(), &qd, &Impl::on_pair);
+      if (qd.hit) return hit(rs.entity, *qd.hit);
+    }
+    if (held) {
+      const std::size_t o = *held;
+      auto& obj = *object_objs[o];
+      const Eigen::Isometry3d tool =
+          world.base_pose * frames[world.robot.dof()] * world.robot.tool_offset();
+      obj.setTransform(tool * world.held_offset(o));
+      obj.computeAABB();
+      Entity probe{Role::held, o};
+      Query qd{this, &probe};
+      env.collide(&obj, &qd, &Impl::on_pair);
+      if (qd.hit) return hit(probe, *qd.hit);
+      for (std::size_t i : held_vs_moving) {
+        auto& b = *moving[i].obj;
+        if (!obj.getAABB().overlap(b.getAABB())) continue;
+        fcl::CollisionResultd result;
+        if (fcl::collide(&obj, &b, request, result) > 0) return hit(probe, moving[i].entity);
+      }
+      // Static robot parts are in `env` already (never gripper links).
+    }
+    return std::nullopt;
+  }
+};
+
+CollisionScene::CollisionScene(const World& world) : impl_(std::make_unique<Impl>(world)) {
+  impl_->apply(world.initial, /*validate=*/world.initial.placement.size() == world.objects.size());
+}
+CollisionScene::~CollisionScene() = default;
+CollisionScene::CollisionScene(CollisionScene&&) noexcept = default;
+CollisionScene& CollisionScene::operator=(CollisionScene&&) noexcept = default;
+
+void CollisionScene::set_state(const WorldState& state) { impl_->apply(state, true); }
+const WorldState& CollisionScene::state() const { return impl_->state; }
+
+bool CollisionScene::in_collision(std::span<const double> q) {
+  return impl_->check(q, false).has_value();
+}
+
+std::optional<Contact> CollisionScene::first_contact(std::span<const double> q) {
+  return impl_->check(q, true);
+}
+
+bool CollisionScene::valid(std::span<const double> q) {
+  return impl_->world.robot.within_limits(q) && !in_collision(q);
+}
+
+std::size_t CollisionScene::checks() const { return impl_->check_count; }
+
+}  // namespace ltlmp::motion

@@ -1,0 +1,73 @@
+#include "ltlmp/motion/ik.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace ltlmp::motion {
+
+std::optional<Configuration> ik_descend(const RobotModel& robot, const Eigen::Isometry3d& target,
+                                        std::span<const double> start, const IkOptions& o) {
+  const std::size_t n = robot.dof();
+  const auto ni = static_cast<Eigen::Index>(n);
+  Configuration q(start.begin(), start.end());
+  robot.clamp(q);
+  std::vector<Eigen::Isometry3d> frames(n + 1);
+  Eigen::MatrixXd jac(6, ni);
+  Eigen::VectorXd err(6);
+  const Eigen::Index rows = o.orientation ? 6 : 3;
+  Eigen::MatrixXd jjt(rows, rows);
+  for (int it = 0; it <= o.max_iterations; ++it) {
+    const Eigen::Isometry3d tool = robot.tool_jacobian(q, frames, jac);
+    err.head<3>() = target.translation() - tool.translation();
+    const Eigen::AngleAxisd rot(target.linear() * tool.linear().transpose());
+    err.tail<3>() = rot.angle() * rot.axis();
+    const bool pos_ok = err.head<3>().norm() < o.position_tolerance;
+    const bool rot_ok = !o.orientation || err.tail<3>().norm() < o.orientation_tolerance;
+    if (pos_ok && rot_ok) return q;
+    if (it == o.max_iterations) break;
+    const auto j = jac.topRows(rows);
+    jjt.noalias() = j * j.transpose();
+    jjt.diagonal().array() += o.damping * o.damping;
+    Eigen::VectorXd dq = j.transpose() * jjt.ldlt().solve(err.head(rows));
+    const double m = dq.cwiseAbs().maxCoeff();
+    if (m > o.max_step) dq *= o.max_step / m;
+    for (std::size_t k = 0; k < n; ++k) q[k] += dq(static_cast<Eigen::Index>(k));
+    robot.clamp(q);
+  }
+  return std::nullopt;
+}
+
+std::vector<Configuration> solve_ik(const RobotModel& robot, const Eigen::Isometry3d& target,
+                                    const IkOptions& o, std::span<const double> seed_configuration,
+                                    const std::function<bool(std::span<const double>)>& accept) {
+  std::vector<Configuration> out;
+  std::mt19937_64 rng(o.seed);
+  const std::size_t n = robot.dof();
+  Configuration seed(n);
+  auto distinct = [&](const Configuration& q) {
+    return std::all_of(out.begin(), out.end(), [&](const Configuration& s) {
+      double d = 0.0;
+      for (std::size_t k = 0; k < n; ++k) d = std::max(d, std::abs(s[k] - q[k]));
+      return d > o.min_separation;
+    });
+  };
+  const int tries = o.restarts + (seed_configuration.size() == n ? 1 : 0);
+  for (int t = 0; t < tries && out.size() < o.max_solutions; ++t) {
+    if (t == 0 && seed_configuration.size() == n) {
+      std::copy(seed_configuration.begin(), seed_configuration.end(), seed.begin());
+    } else {
+      for (std::size_t k = 0; k < n; ++k) {
+        const auto& jt = robot.joints()[k];
+        seed[k] = std::uniform_real_distribution<double>(jt.lower, jt.upper)(rng);
+      }
+    }
+    auto q = ik_descend(robot, target, seed, o);
+    if (!q || !distinct(*q)) continue;
+    if (accept && !accept(*q)) continue;
+    out.push_back(std::move(*q));
+  }
+  return out;
+}
+
+}  // namespace ltlmp::motion

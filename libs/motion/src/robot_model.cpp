@@ -1,0 +1,265 @@
+#include "ltlmp/motion/robot_model.hpp"
+
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <unordered_map>
+
+#include "ltlmp/motion/errors.hpp"
+
+namespace ltlmp::motion {
+namespace {
+
+Eigen::Isometry3d to_eigen(const urdf::Pose& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return t;
+}
+
+// Motion of a joint frozen at value v (identity for fixed/floating/planar).
+Eigen::Isometry3d frozen_motion(const urdf::Joint& j, double v) {
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+  if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS) {
+    m.linear() = Eigen::AngleAxisd(v, axis.normalized()).toRotationMatrix();
+  } else if (j.type == urdf::Joint::PRISMATIC) {
+    m.translation() = v * axis.normalized();
+  }
+  return m;
+}
+
+bool movable(const urdf::Joint& j) {
+  return j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS ||
+         j.type == urdf::Joint::PRISMATIC;
+}
+
+double frozen_value(const urdf::Joint& j, const std::map<std::string, double>& fixed) {
+  if (auto it = fixed.find(j.name); it != fixed.end()) return it->second;
+  if (j.limits && j.type != urdf::Joint::CONTINUOUS)
+    return std::clamp(0.0, j.limits->lower, j.limits->upper);
+  return 0.0;
+}
+
+}  // namespace
+
+RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::string& base_link,
+                            const std::string& tool_link,
+                            const std::map<std::string, double>& fixed_joints) {
+  const std::string file = urdf_path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(urdf_path, ec))
+    throw GeometryError("robot URDF '" + file + "' not found");
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
+  if (!model) throw GeometryError("robot URDF '" + file + "' could not be parsed");
+
+  auto link_of = [&](const std::string& name, const char* what) {
+    urdf::LinkConstSharedPtr l = model->getLink(name);
+    if (!l) throw GeometryError("robot URDF '" + file + "': " + what + " '" + name + "' is not a link");
+    return l;
+  };
+  urdf::LinkConstSharedPtr base = link_of(base_link, "base_link");
+  urdf::LinkConstSharedPtr tool = link_of(tool_link, "tool_link");
+  for (const auto& [name, value] : fixed_joints) {
+    auto j = model->getJoint(name);
+    if (!j) throw GeometryError("robot URDF '" + file + "': fixed_joints names unknown joint '" + name + "'");
+    if (!std::isfinite(value))
+      throw GeometryError("robot URDF '" + file + "': fixed_joints value for '" + name + "' is not finite");
+  }
+
+  // Movable chain joints, base → tool.
+  std::vector<urdf::JointConstSharedPtr> chain;
+  for (urdf::LinkConstSharedPtr l = tool; l->name != base->name;) {
+    urdf::JointConstSharedPtr j = l->parent_joint;
+    if (!j) throw GeometryError("robot URDF '" + file + "': tool_link '" + tool_link +
+                                "' is not below base_link '" + base_link + "'");
+    if (movable(*j) && !fixed_joints.contains(j->name)) chain.push_back(j);
+    else if (j->type == urdf::Joint::FLOATING || j->type == urdf::Joint::PLANAR)
+      throw GeometryError("robot URDF '" + file + "': joint '" + j->name +
+                          "' on the chain is floating/planar (unsupported)");
+    l = model->getLink(j->parent_link_name);
+  }
+  std::reverse(chain.begin(), chain.end());
+  std::unordered_map<std::string, std::size_t> chain_index;
+  for (std::size_t i = 0; i < chain.size(); ++i) chain_index[chain[i]->name] = i;
+
+  // Transform from the root to the base, with everything above it frozen.
+  Eigen::Isometry3d root_to_base = Eigen::Isometry3d::Identity();
+  for (urdf::LinkConstSharedPtr l = base; l->parent_joint;) {
+    const auto& j = *l->parent_joint;
+    root_to_base = to_eigen(j.parent_to_joint_origin_transform) *
+                   frozen_motion(j, frozen_value(j, fixed_joints)) * root_to_base;
+    l = model->getLink(j.parent_link_name);
+  }
+  const Eigen::Isometry3d base_from_root = root_to_base.inverse();
+
+  // Attachment of every link to a chain frame.
+  std::unordered_map<std::string, std::pair<std::size_t, Eigen::Isometry3d>> memo;
+  auto attach = [&](auto&& self, const urdf::Link& l) -> std::pair<std::size_t, Eigen::Isometry3d> {
+    if (auto it = memo.find(l.name); it != memo.end()) return it->second;
+    std::pair<std::size_t, Eigen::Isometry3d> r{0, Eigen::Isometry3d::Identity()};
+    if (l.name == base->name) {
+      // identity
+    } else if (!l.parent_joint) {
+      r.second = base_from_root;
+    } else if (auto ci = chain_index.find(l.parent_joint->name); ci != chain_index.end()) {
+      r.first = ci->second + 1;
+    } else {
+      const auto& j = *l.parent_joint;
+      auto parent = model->getLink(j.parent_link_name);
+      auto [f, t] = self(self, *parent);
+      r = {f, t * to_eigen(j.parent_to_joint_origin_transform) *
+                  frozen_motion(j, frozen_value(j, fixed_joints))};
+    }
+    memo.emplace(l.name, r);
+    return r;
+  };
+
+  RobotModel m;
+  m.name_ = model->getName();
+  m.base_link_ = base_link;
+  m.tool_link_ = tool_link;
+  for (std::size_t i = 0; i < chain.size(); ++i) {
+    const auto& j = *chain[i];
+    Joint out;
+    out.name = j.name;
+    out.type = j.type == urdf::Joint::PRISMATIC   ? Joint::Type::prismatic
+               : j.type == urdf::Joint::CONTINUOUS ? Joint::Type::continuous
+                                                   : Joint::Type::revolute;
+    auto [f, t] = attach(attach, *model->getLink(j.parent_link_name));
+    if (f != i) throw GeometryError("robot URDF '" + file + "': chain broken at joint '" + j.name + "'");
+    out.origin = t * to_eigen(j.parent_to_joint_origin_transform);
+    out.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
+    if (out.axis.norm() < 1e-9) throw GeometryError("robot URDF '" + file + "': joint '" + j.name + "' has a zero axis");
+    out.axis.normalize();
+    if (out.type == Joint::Type::continuous) {
+      out.lower = -std::numbers::pi;
+      out.upper = std::numbers::pi;
+    } else {
+      if (!j.limits) throw GeometryError("robot URDF '" + file + "': joint '" + j.name + "' has no <limit>");
+      out.lower = j.limits->lower;
+      out.upper = j.limits->upper;
+      if (!(out.lower < out.upper))
+        throw GeometryError("robot URDF '" + file + "': joint '" + j.name + "' has empty limits");
+    }
+    m.joints_.push_back(out);
+  }
+  {
+    auto [f, t] = attach(attach, *tool);
+    m.tool_offset_ = t;
+    (void)f;
+  }
+
+  std::vector<urdf::LinkSharedPtr> links;
+  model->getLinks(links);
+  std::sort(links.begin(), links.end(), [](const auto& a, const auto& b) { return a->name < b->name; });
+  for (const auto& l : links) {
+    if (l->collision_array.empty()) continue;
+    auto [f, t] = attach(attach, *l);
+    Body b;
+    b.link = l->name;
+    b.frame = f;
+    for (const auto& c : l->collision_array) {
+      if (!c || !c->geometry) continue;
+      Shape s;
+      switch (c->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& g = dynamic_cast<const urdf::Box&>(*c->geometry);
+          s = Shape::box(g.dim.x, g.dim.y, g.dim.z);
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& g = dynamic_cast<const urdf::Cylinder&>(*c->geometry);
+          s = Shape::cylinder(g.radius, g.length);
+          break;
+        }
+        case urdf::Geometry::SPHERE: {
+          const auto& g = dynamic_cast<const urdf::Sphere&>(*c->geometry);
+          s = Shape::sphere(g.radius);
+          break;
+        }
+        default:
+          throw GeometryError("robot URDF '" + file + "': link '" + l->name +
+                              "' has mesh collision geometry; use box/cylinder/sphere");
+      }
+      if (!(s.size.minCoeff() >= 0.0) || !(s.size.maxCoeff() > 0.0))
+        throw GeometryError("robot URDF '" + file + "': link '" + l->name + "' has a degenerate shape");
+      s.pose = t * to_eigen(c->origin);
+      b.shapes.push_back(s);
+    }
+    if (!b.shapes.empty()) m.bodies_.push_back(std::move(b));
+  }
+  return m;
+}
+
+std::size_t RobotModel::body_index(const std::string& link) const {
+  for (std::size_t i = 0; i < bodies_.size(); ++i)
+    if (bodies_[i].link == link) return i;
+  return bodies_.size();
+}
+
+bool RobotModel::within_limits(std::span<const double> q, double tol) const {
+  if (q.size() != joints_.size()) return false;
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (!(q[i] >= joints_[i].lower - tol && q[i] <= joints_[i].upper + tol)) return false;
+  return true;
+}
+
+void RobotModel::clamp(std::span<double> q) const {
+  for (std::size_t i = 0; i < q.size() && i < joints_.size(); ++i)
+    q[i] = std::clamp(q[i], joints_[i].lower, joints_[i].upper);
+}
+
+void RobotModel::forward(std::span<const double> q, std::span<Eigen::Isometry3d> frames) const {
+  frames[0].setIdentity();
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    const Joint& j = joints_[i];
+    Eigen::Isometry3d f = frames[i] * j.origin;
+    if (j.type == Joint::Type::prismatic) {
+      f.translation() += f.linear() * (q[i] * j.axis);
+    } else {
+      f.linear() = f.linear() * Eigen::AngleAxisd(q[i], j.axis).toRotationMatrix();
+    }
+    frames[i + 1] = f;
+  }
+}
+
+Eigen::Isometry3d RobotModel::tool_pose(std::span<const double> q) const {
+  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    const Joint& j = joints_[i];
+    f = f * j.origin;
+    if (j.type == Joint::Type::prismatic) f.translation() += f.linear() * (q[i] * j.axis);
+    else f.linear() = f.linear() * Eigen::AngleAxisd(q[i], j.axis).toRotationMatrix();
+  }
+  return f * tool_offset_;
+}
+
+Eigen::Isometry3d RobotModel::tool_jacobian(std::span<const double> q,
+                                            std::span<Eigen::Isometry3d> frames,
+                                            Eigen::Ref<Eigen::MatrixXd> jac) const {
+  forward(q, frames);
+  const Eigen::Isometry3d tool = frames[joints_.size()] * tool_offset_;
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    const Eigen::Vector3d z = frames[i + 1].linear() * joints_[i].axis;
+    const auto c = static_cast<Eigen::Index>(i);
+    if (joints_[i].type == Joint::Type::prismatic) {
+      jac.block<3, 1>(0, c) = z;
+      jac.block<3, 1>(3, c).setZero();
+    } else {
+      // The joint's axis passes through frames[i+1]'s origin before the
+      // prismatic shift; for revolute joints that origin does not move.
+      jac.block<3, 1>(0, c) = z.cross(tool.translation() - frames[i + 1].translation());
+      jac.block<3, 1>(3, c) = z;
+    }
+  }
+  return tool;
+}
+
+}  // namespace ltlmp::motion

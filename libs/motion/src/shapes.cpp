@@ -1,0 +1,56 @@
+#include "ltlmp/motion/shapes.hpp"
+
+namespace ltlmp::motion {
+
+Shape Shape::box(double x, double y, double z) {
+  Shape s;
+  s.kind = Kind::box;
+  s.size = Eigen::Vector3d(x, y, z);
+  return s;
+}
+
+Shape Shape::cylinder(double radius, double length) {
+  Shape s;
+  s.kind = Kind::cylinder;
+  s.size = Eigen::Vector3d(radius, length, 0.0);
+  return s;
+}
+
+Shape Shape::sphere(double radius) {
+  Shape s;
+  s.kind = Kind::sphere;
+  s.size = Eigen::Vector3d(radius, 0.0, 0.0);
+  return s;
+}
+
+double Shape::height() const {
+  switch (kind) {
+    case Kind::box: return size.z();
+    case Kind::cylinder: return size.y();
+    case Kind::capsule: return size.y() + 2.0 * size.x();
+    case Kind::sphere: return 2.0 * size.x();
+  }
+  return 0.0;
+}
+
+const char* to_string(Shape::Kind kind) {
+  switch (kind) {
+    case Shape::Kind::box: return "box";
+    case Shape::Kind::cylinder: return "cylinder";
+    case Shape::Kind::sphere: return "sphere";
+    case Shape::Kind::capsule: return "capsule";
+  }
+  return "?";
+}
+
+Eigen::Isometry3d pose_from_xyz_rpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = xyz;
+  t.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  return t;
+}
+
+}  // namespace ltlmp::motion

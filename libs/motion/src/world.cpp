@@ -1,0 +1,414 @@
+#include "ltlmp/motion/world.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "ltlmp/motion/collision.hpp"
+#include "ltlmp/motion/errors.hpp"
+#include "preimages.hpp"
+
+namespace ltlmp::motion {
+
+std::optional<std::size_t> World::location_index(const std::string& name) const {
+  for (std::size_t i = 0; i < locations.size(); ++i)
+    if (locations[i].name == name) return i;
+  return std::nullopt;
+}
+
+std::optional<std::size_t> World::object_index(const std::string& name) const {
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    if (objects[i].name == name) return i;
+  return std::nullopt;
+}
+
+Eigen::Isometry3d World::resting_pose(std::size_t location, std::size_t object) const {
+  Eigen::Isometry3d p = locations.at(location).pose;
+  p.translate(Eigen::Vector3d(0, 0, grasp.clearance + 0.5 * objects.at(object).shape.height()));
+  return p;
+}
+
+namespace {
+// Rotation from the object frame to the tool frame while held: the object's
+// x is the approach axis, its z (up) is approach × closing.
+Eigen::Matrix3d tool_from_object(const GraspConvention& g) {
+  const Eigen::Vector3d a = Eigen::Vector3d::Unit(g.approach_axis);
+  const Eigen::Vector3d c = Eigen::Vector3d::Unit(g.closing_axis);
+  const Eigen::Vector3d up = a.cross(c);
+  Eigen::Matrix3d r;
+  r.col(0) = a;
+  r.col(1) = up.cross(a);
+  r.col(2) = up;
+  return r;
+}
+}  // namespace
+
+Eigen::Isometry3d World::held_offset(std::size_t /*object*/) const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = tool_from_object(grasp);
+  return t;
+}
+
+Eigen::Isometry3d World::grasp_tool_pose(std::size_t location, std::size_t object, std::size_t k,
+                                         double back, double up) const {
+  const Eigen::Vector3d c = resting_pose(location, object).translation();
+  Eigen::Vector2d d0 = grasp.approach_direction ? *grasp.approach_direction
+                                                : Eigen::Vector2d(c.head<2>() - grasp.approach_from);
+  if (d0.norm() < 1e-9) d0 = Eigen::Vector2d::UnitX();
+  d0.normalize();
+  const double yaw = k < grasp.yaw_offsets.size() ? grasp.yaw_offsets[k] : 0.0;
+  const Eigen::Vector2d d = Eigen::Rotation2Dd(yaw) * d0;
+  const Eigen::Vector3d a(d.x(), d.y(), 0.0);
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  Eigen::Matrix3d world_from_object;
+  world_from_object.col(0) = a;
+  world_from_object.col(1) = z.cross(a);
+  world_from_object.col(2) = z;
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = world_from_object * tool_from_object(grasp).transpose();
+  t.translation() = c - back * a + up * z;
+  return t;
+}
+
+const std::vector<Configuration>& World::pre_images(Action a, std::size_t location,
+                                                    std::size_t object) const {
+  const auto& im = images.at(location).at(object);
+  return a == Action::grasp ? im.grasp_pre : im.grasp_post;
+}
+
+const std::vector<Configuration>& World::post_images(Action a, std::size_t location,
+                                                     std::size_t object) const {
+  const auto& im = images.at(location).at(object);
+  return a == Action::grasp ? im.grasp_post : im.grasp_pre;
+}
+
+// ---------------------------------------------------------------- loading
+
+namespace {
+
+struct Reader {
+  std::string file;  // for messages
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw GeometryError(file + ": " + key + ": " + what);
+  }
+
+  void only_keys(const YAML::Node& n, const std::string& key, std::initializer_list<const char*> allowed) const {
+    if (!n.IsMap()) fail(key, "expected a mapping");
+    for (const auto& kv : n) {
+      const auto k = kv.first.as<std::string>();
+      bool ok = false;
+      std::string list;
+      for (const char* a : allowed) {
+        ok = ok || k == a;
+        list += (list.empty() ? "" : ", ") + std::string(a);
+      }
+      if (!ok) fail(key, "unknown key '" + k + "' (expected one of: " + list + ")");
+    }
+  }
+
+  double number(const YAML::Node& n, const std::string& key) const {
+    if (!n || !n.IsScalar()) fail(key, "expected a number");
+    double v = 0.0;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected a number, got '" + n.Scalar() + "'");
+    }
+    if (!std::isfinite(v)) fail(key, "expected a finite number");
+    return v;
+  }
+
+  double positive(const YAML::Node& n, const std::string& key) const {
+    const double v = number(n, key);
+    if (!(v > 0.0)) fail(key, "expected a positive number, got " + n.Scalar());
+    return v;
+  }
+
+  std::string string(const YAML::Node& n, const std::string& key) const {
+    if (!n || !n.IsScalar() || n.Scalar().empty()) fail(key, "expected a non-empty string");
+    return n.Scalar();
+  }
+
+  std::vector<double> numbers(const YAML::Node& n, const std::string& key, std::size_t size) const {
+    if (!n || !n.IsSequence()) fail(key, "expected a list of " + std::to_string(size) + " numbers");
+    if (size != 0 && n.size() != size)
+      fail(key, "expected " + std::to_string(size) + " numbers, got " + std::to_string(n.size()));
+    std::vector<double> out;
+    for (std::size_t i = 0; i < n.size(); ++i) out.push_back(number(n[i], key + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
+  Eigen::Vector3d vec3(const YAML::Node& n, const std::string& key) const {
+    auto v = numbers(n, key, 3);
+    return {v[0], v[1], v[2]};
+  }
+
+  // A shape from one of the keys box: [x,y,z], cylinder: [r, length], sphere: r.
+  Shape shape(const YAML::Node& n, const std::string& key) const {
+    int kinds = 0;
+    Shape s;
+    if (n["box"]) {
+      ++kinds;
+      auto v = numbers(n["box"], key + ".box", 3);
+      for (std::size_t i = 0; i < 3; ++i) positive(n["box"][i], key + ".box");
+      s = Shape::box(v[0], v[1], v[2]);
+    }
+    if (n["cylinder"]) {
+      ++kinds;
+      numbers(n["cylinder"], key + ".cylinder", 2);
+      s = Shape::cylinder(positive(n["cylinder"][0], key + ".cylinder radius"),
+                          positive(n["cylinder"][1], key + ".cylinder length"));
+    }
+    if (n["sphere"]) {
+      ++kinds;
+      s = Shape::sphere(positive(n["sphere"], key + ".sphere"));
+    }
+    if (kinds != 1) fail(key, "expected exactly one of box: [x, y, z], cylinder: [radius, length], sphere: radius");
+    return s;
+  }
+
+  int axis(const YAML::Node& n, const std::string& key) const {
+    const auto v = string(n, key);
+    if (v == "x") return 0;
+    if (v == "y") return 1;
+    if (v == "z") return 2;
+    fail(key, "expected x, y or z, got '" + v + "'");
+  }
+};
+
+YAML::Node load_yaml(const std::filesystem::path& path, const std::string& what) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw GeometryError(what + " '" + path.string() + "' not found");
+  try {
+    return YAML::LoadFile(path.string());
+  } catch (const YAML::Exception& e) {
+    throw GeometryError(path.string() + ": YAML error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+}
+
+std::filesystem::path relative_to(const std::filesystem::path& file, const std::string& p) {
+  const std::filesystem::path q(p);
+  return q.is_absolute() ? q : file.parent_path() / q;
+}
+
+void read_skip_list(const Reader& r, const YAML::Node& list, const std::string& key, const RobotModel& robot,
+                    std::vector<std::pair<std::size_t, std::size_t>>& out) {
+  if (!list.IsSequence()) r.fail(key, "expected a list of [link, link] pairs");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    if (!list[i].IsSequence() || list[i].size() != 2) r.fail(k, "expected a pair [link, link]");
+    const auto a = r.string(list[i][0], k), b = r.string(list[i][1], k);
+    const auto ia = robot.body_index(a), ib = robot.body_index(b);
+    // Links without collision geometry are accepted and ignored.
+    if (ia == robot.bodies().size() || ib == robot.bodies().size()) continue;
+    out.emplace_back(ia, ib);
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<const World> load_world(const std::filesystem::path& scenario_file, const LoadOptions& options) {
+  auto world = std::make_shared<World>();
+  World& w = *world;
+  w.source = scenario_file;
+  YAML::Node root = load_yaml(scenario_file, "scenario file");
+  Reader r{scenario_file.string()};
+  if (!root.IsMap()) r.fail("(top level)", "expected a mapping");
+  if (root["name"] && root["name"].IsScalar()) w.scenario_name = root["name"].Scalar();
+
+  // Task-level names (ltlmp::scene owns their full validation).
+  const YAML::Node locs = root["locations"];
+  if (!locs || !locs.IsSequence() || locs.size() == 0) r.fail("locations", "expected a non-empty list of locations");
+  std::vector<std::string> location_names;
+  for (std::size_t i = 0; i < locs.size(); ++i) {
+    const std::string k = "locations[" + std::to_string(i) + "]";
+    if (!locs[i].IsMap()) r.fail(k, "expected a mapping with a name");
+    location_names.push_back(r.string(locs[i]["name"], k + ".name"));
+  }
+  std::vector<std::pair<std::string, std::string>> object_at;
+  if (const YAML::Node objs = root["objects"]) {
+    if (!objs.IsSequence()) r.fail("objects", "expected a list");
+    for (std::size_t i = 0; i < objs.size(); ++i) {
+      const std::string k = "objects[" + std::to_string(i) + "]";
+      if (!objs[i].IsMap()) r.fail(k, "expected a mapping with name and at");
+      object_at.emplace_back(r.string(objs[i]["name"], k + ".name"), r.string(objs[i]["at"], k + ".at"));
+    }
+  }
+
+  YAML::Node g = root["geometry"];
+  if (!g) r.fail("geometry", "missing: this scenario has no geometry (task-level only)");
+  std::filesystem::path gfile = scenario_file;  // relative paths resolve against the file they are written in
+  if (g.IsMap() && g["include"]) {
+    if (g.size() != 1) r.fail("geometry.include", "include must be the only key of geometry");
+    gfile = relative_to(scenario_file, r.string(g["include"], "geometry.include"));
+    g = load_yaml(gfile, "geometry include file");
+    if (g.IsMap() && g["geometry"]) g = g["geometry"];
+    r.file = gfile.string();
+    if (g.IsMap() && g["include"]) r.fail("geometry.include", "nested includes are not supported");
+  }
+  r.only_keys(g, "geometry", {"robot", "obstacles", "locations", "objects", "grasp"});
+
+  // Robot.
+  const YAML::Node rb = g["robot"];
+  if (!rb) r.fail("geometry.robot", "missing");
+  r.only_keys(rb, "geometry.robot",
+              {"urdf", "base_link", "tool_link", "base_pose", "fixed_joints", "gripper_links",
+               "disable_collisions", "collision_skip", "home"});
+  std::map<std::string, double> fixed;
+  if (const auto fj = rb["fixed_joints"]) {
+    if (!fj.IsMap()) r.fail("geometry.robot.fixed_joints", "expected a mapping joint: value");
+    for (const auto& kv : fj)
+      fixed[kv.first.as<std::string>()] = r.number(kv.second, "geometry.robot.fixed_joints." + kv.first.as<std::string>());
+  }
+  try {
+    w.robot = RobotModel::load(relative_to(gfile, r.string(rb["urdf"], "geometry.robot.urdf")),
+                               r.string(rb["base_link"], "geometry.robot.base_link"),
+                               r.string(rb["tool_link"], "geometry.robot.tool_link"), fixed);
+  } catch (const GeometryError& e) {
+    r.fail("geometry.robot", e.what());
+  }
+  if (w.robot.dof() == 0) r.fail("geometry.robot", "the chain from base_link to tool_link has no movable joint");
+  if (const auto bp = rb["base_pose"]) {
+    r.only_keys(bp, "geometry.robot.base_pose", {"xyz", "rpy"});
+    w.base_pose = pose_from_xyz_rpy(bp["xyz"] ? r.vec3(bp["xyz"], "geometry.robot.base_pose.xyz") : Eigen::Vector3d::Zero(),
+                                    bp["rpy"] ? r.vec3(bp["rpy"], "geometry.robot.base_pose.rpy") : Eigen::Vector3d::Zero());
+  }
+  w.gripper_body.assign(w.robot.bodies().size(), false);
+  if (const auto gl = rb["gripper_links"]) {
+    if (!gl.IsSequence()) r.fail("geometry.robot.gripper_links", "expected a list of link names");
+    for (std::size_t i = 0; i < gl.size(); ++i) {
+      const auto name = r.string(gl[i], "geometry.robot.gripper_links");
+      const auto b = w.robot.body_index(name);
+      if (b == w.robot.bodies().size())
+        r.fail("geometry.robot.gripper_links", "'" + name + "' is not a link with collision geometry on the robot");
+      w.gripper_body[b] = true;
+    }
+  }
+  if (const auto dc = rb["disable_collisions"]) read_skip_list(r, dc, "geometry.robot.disable_collisions", w.robot, w.disabled_pairs);
+  if (const auto cs = rb["collision_skip"]) {
+    const auto path = relative_to(gfile, r.string(cs, "geometry.robot.collision_skip"));
+    YAML::Node skip = load_yaml(path, "collision skip file");
+    Reader sr{path.string()};
+    if (!skip.IsMap() || !skip["disable_collisions"]) sr.fail("disable_collisions", "missing");
+    read_skip_list(sr, skip["disable_collisions"], "disable_collisions", w.robot, w.disabled_pairs);
+  }
+  if (const auto h = rb["home"]) {
+    w.home = r.numbers(h, "geometry.robot.home", w.robot.dof());
+    if (!w.robot.within_limits(w.home)) r.fail("geometry.robot.home", "outside the joint limits");
+  } else {
+    for (const auto& j : w.robot.joints()) w.home.push_back(std::clamp(0.0, j.lower, j.upper));
+  }
+
+  // Obstacles.
+  if (const auto obs = g["obstacles"]) {
+    if (!obs.IsSequence()) r.fail("geometry.obstacles", "expected a list");
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      const std::string k = "geometry.obstacles[" + std::to_string(i) + "]";
+      r.only_keys(obs[i], k, {"name", "box", "cylinder", "sphere", "xyz", "rpy"});
+      Obstacle o;
+      o.name = r.string(obs[i]["name"], k + ".name");
+      if (!seen.insert(o.name).second) r.fail(k + ".name", "duplicate obstacle '" + o.name + "'");
+      o.shape = r.shape(obs[i], k);
+      o.shape.pose = pose_from_xyz_rpy(obs[i]["xyz"] ? r.vec3(obs[i]["xyz"], k + ".xyz") : Eigen::Vector3d::Zero(),
+                                       obs[i]["rpy"] ? r.vec3(obs[i]["rpy"], k + ".rpy") : Eigen::Vector3d::Zero());
+      w.obstacles.push_back(o);
+    }
+  }
+
+  // Locations: one pose per task-level location.
+  const auto gl = g["locations"];
+  if (!gl || !gl.IsMap()) r.fail("geometry.locations", "expected a mapping from location name to {xyz, yaw}");
+  for (const auto& kv : gl) {
+    const auto name = kv.first.as<std::string>();
+    if (std::find(location_names.begin(), location_names.end(), name) == location_names.end())
+      r.fail("geometry.locations." + name, "not a location of the scenario");
+  }
+  for (const auto& name : location_names) {
+    const std::string k = "geometry.locations." + name;
+    const auto n = gl[name];
+    if (!n) r.fail(k, "missing: every location needs a pose");
+    r.only_keys(n, k, {"xyz", "yaw"});
+    Location l;
+    l.name = name;
+    l.pose = pose_from_xyz_rpy(r.vec3(n["xyz"], k + ".xyz"),
+                               {0.0, 0.0, n["yaw"] ? r.number(n["yaw"], k + ".yaw") : 0.0});
+    w.locations.push_back(l);
+  }
+
+  // Objects: one shape per task-level object.
+  const auto go = g["objects"];
+  if (!object_at.empty() && (!go || !go.IsMap()))
+    r.fail("geometry.objects", "expected a mapping from object name to its shape");
+  if (go) {
+    if (!go.IsMap()) r.fail("geometry.objects", "expected a mapping from object name to its shape");
+    for (const auto& kv : go) {
+      const auto name = kv.first.as<std::string>();
+      if (std::none_of(object_at.begin(), object_at.end(), [&](const auto& p) { return p.first == name; }))
+        r.fail("geometry.objects." + name, "not an object of the scenario");
+    }
+  }
+  w.initial.placement.assign(object_at.size(), WorldState::nowhere);
+  for (std::size_t i = 0; i < object_at.size(); ++i) {
+    const auto& [name, at] = object_at[i];
+    const std::string k = "geometry.objects." + name;
+    const auto n = go[name];
+    if (!n) r.fail(k, "missing: every object needs a shape");
+    r.only_keys(n, k, {"box", "cylinder", "sphere"});
+    w.objects.push_back({name, r.shape(n, k)});
+    const auto li = w.location_index(at);
+    if (!li) r.fail("objects[" + std::to_string(i) + "].at", "unknown location '" + at + "'");
+    w.initial.placement[i] = static_cast<int>(*li);
+  }
+
+  // Grasp convention.
+  w.grasp.approach_from = w.base_pose.translation().head<2>();
+  if (const auto gr = g["grasp"]) {
+    const std::string k = "geometry.grasp";
+    r.only_keys(gr, k, {"approach_axis", "closing_axis", "pregrasp_distance", "lift", "clearance",
+                        "yaw_offsets_deg", "approach_from", "approach_direction", "max_solutions",
+                        "restarts", "min_separation"});
+    auto& gc = w.grasp;
+    if (gr["approach_axis"]) gc.approach_axis = r.axis(gr["approach_axis"], k + ".approach_axis");
+    if (gr["closing_axis"]) gc.closing_axis = r.axis(gr["closing_axis"], k + ".closing_axis");
+    if (gc.approach_axis == gc.closing_axis) r.fail(k + ".closing_axis", "must differ from approach_axis");
+    if (gr["pregrasp_distance"]) gc.pregrasp_distance = r.positive(gr["pregrasp_distance"], k + ".pregrasp_distance");
+    if (gr["lift"]) gc.lift = r.positive(gr["lift"], k + ".lift");
+    if (gr["clearance"]) gc.clearance = r.positive(gr["clearance"], k + ".clearance");
+    if (gr["yaw_offsets_deg"]) {
+      gc.yaw_offsets.clear();
+      for (double d : r.numbers(gr["yaw_offsets_deg"], k + ".yaw_offsets_deg", 0)) gc.yaw_offsets.push_back(d * std::numbers::pi / 180.0);
+      if (gc.yaw_offsets.empty()) r.fail(k + ".yaw_offsets_deg", "expected at least one angle");
+    }
+    if (gr["approach_from"]) {
+      auto v = r.numbers(gr["approach_from"], k + ".approach_from", 2);
+      gc.approach_from = {v[0], v[1]};
+    }
+    if (gr["approach_direction"]) {
+      auto v = r.numbers(gr["approach_direction"], k + ".approach_direction", 2);
+      if (std::hypot(v[0], v[1]) < 1e-9) r.fail(k + ".approach_direction", "must not be zero");
+      gc.approach_direction = Eigen::Vector2d(v[0], v[1]);
+    }
+    if (gr["max_solutions"]) gc.max_solutions = static_cast<std::size_t>(r.positive(gr["max_solutions"], k + ".max_solutions"));
+    if (gr["restarts"]) gc.restarts = static_cast<int>(r.positive(gr["restarts"], k + ".restarts"));
+    if (gr["min_separation"]) gc.min_separation = r.number(gr["min_separation"], k + ".min_separation");
+  }
+
+  // The start configuration must be free in the initial world.
+  {
+    CollisionScene scene(w);
+    scene.set_state(w.initial);
+    if (auto c = scene.first_contact(w.home))
+      r.fail("geometry.robot.home", "the start configuration is in collision (" + c->first + " vs " + c->second + ")");
+  }
+  if (options.compute_images) detail::compute_images(w, r.file);
+  return world;
+}
+
+}  // namespace ltlmp::motion

@@ -1,0 +1,3 @@
+ltlmp_add_test(test_motion LABELS motion
+  SOURCES test_kinematics.cpp test_world.cpp test_collision.cpp test_backends.cpp
+  LIBS ltlmp::motion)
