@@ -63,15 +63,16 @@ void print_text(const automaton::Dfa& dfa, const std::string& formula) {
 
 Runner setup(CLI::App& app) {
   auto opt = std::make_shared<Options>();
-  app.add_option("formula", opt->formula, "LTL formula (contracts §1 syntax)");
-  app.add_option("-F,--file", opt->file, "read the formula from a file ('#' starts a comment line)");
+  CLI::Option* formula = app.add_option("formula", opt->formula, "LTL formula (docs/ltl.md)");
+  CLI::Option* file = app.add_option("-F,--file", opt->file, "read the formula from a file ('#' starts a comment line)");
   app.add_option("--semantics", opt->semantics, "cosafe (good prefixes, default) or ltlf (finite traces)")
       ->check(CLI::IsMember({"cosafe", "ltlf"}));
   app.add_option("--format", opt->format, "text, json, hoa or dot")
       ->check(CLI::IsMember({"text", "json", "hoa", "dot"}));
-  return [opt]() -> int {
-    if (opt->formula.empty() == opt->file.empty())
-      throw BadInput(opt->file.empty() ? "give a FORMULA or --file FILE" : "give either a FORMULA or --file, not both");
+  return [opt, formula, file]() -> int {
+    const bool given = formula->count() > 0, from_file = file->count() > 0;
+    if (given == from_file)
+      throw BadInput(given ? "give either a FORMULA or --file, not both" : "give a FORMULA or --file FILE");
     const std::string text = opt->file.empty() ? opt->formula : read_task_file(opt->file);
     const auto sem = opt->semantics == "ltlf" ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe;
     ltl::ParseResult parsed = ltl::parse(text);
