@@ -1,1 +1,146 @@
+// Motion-layer benchmarks (numbers in docs/results.md, "Motion layer"):
+// state-validity checks per second, IK time per solution, and one segment
+// query per planner on the Baxter scene (median over seeds and segments).
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <random>
+
+#include "ltlmp/motion/collision.hpp"
+#include "ltlmp/motion/ik.hpp"
+#include "ltlmp/motion/ompl_backend.hpp"
+
+using namespace ltlmp::motion;
+
+namespace {
+
+std::shared_ptr<const World> world(const char* name) {
+  return load_world(std::filesystem::path(LTLMP_SOURCE_DIR) / "tests/motion/data" / name);
+}
+const std::shared_ptr<const World>& baxter() {
+  static const auto w = world("baxter.yaml");
+  return w;
+}
+const std::shared_ptr<const World>& pr2() {
+  static const auto w = world("pr2.yaml");
+  return w;
+}
+
+std::vector<Configuration> random_configurations(const RobotModel& r, std::size_t n) {
+  std::mt19937_64 rng(3);
+  std::vector<Configuration> out(n);
+  for (auto& q : out)
+    for (const auto& j : r.joints()) q.push_back(std::uniform_real_distribution<double>(j.lower, j.upper)(rng));
+  return out;
+}
+
+void validity(benchmark::State& state, const World& w, bool holding) {
+  CollisionScene scene(w);
+  WorldState s = w.initial;
+  if (holding) {
+    s.placement[0] = WorldState::nowhere;
+    s.held = 0;
+  }
+  scene.set_state(s);
+  const auto qs = random_configurations(w.robot, 4096);
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) {
+    hits += scene.in_collision(qs[i++ & 4095]) ? 1 : 0;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.counters["colliding_%"] = 100.0 * static_cast<double>(hits) / static_cast<double>(state.iterations());
+}
+
+void BM_ValidityBaxter(benchmark::State& s) { validity(s, *baxter(), false); }
+void BM_ValidityBaxterHolding(benchmark::State& s) { validity(s, *baxter(), true); }
+void BM_ValidityPR2(benchmark::State& s) { validity(s, *pr2(), false); }
+BENCHMARK(BM_ValidityBaxter);
+BENCHMARK(BM_ValidityBaxterHolding);
+BENCHMARK(BM_ValidityPR2);
+
+void BM_ForwardKinematicsBaxter(benchmark::State& state) {
+  const auto& r = baxter()->robot;
+  const auto qs = random_configurations(r, 1024);
+  std::vector<Eigen::Isometry3d> frames(r.dof() + 1);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    r.forward(qs[i++ & 1023], frames);
+    benchmark::DoNotOptimize(frames.back());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_ForwardKinematicsBaxter);
+
+// Time per IK solution: random reachable 6-D targets, <= 20 restarts.
+void ik(benchmark::State& state, const World& w) {
+  const auto qs = random_configurations(w.robot, 256);
+  std::size_t i = 0, solved = 0, tried = 0;
+  IkOptions o;
+  for (auto _ : state) {
+    o.seed = i + 1;
+    const auto sol = solve_ik(w.robot, w.robot.tool_pose(qs[i++ & 255]), o);
+    solved += sol.size();
+    ++tried;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(solved));
+  state.counters["success_%"] = 100.0 * static_cast<double>(solved) / static_cast<double>(tried);
+}
+void BM_IkBaxter(benchmark::State& s) { ik(s, *baxter()); }
+void BM_IkPR2(benchmark::State& s) { ik(s, *pr2()); }
+BENCHMARK(BM_IkBaxter)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IkPR2)->Unit(benchmark::kMicrosecond);
+
+// Typical Baxter segments: MOVE from the start to each object's GRASP
+// pre-images, HOLD the can from L3 to the PLACE pre-images of L2, L4, L6.
+std::vector<MotionQuery> baxter_segments() {
+  const World& w = *baxter();
+  std::vector<MotionQuery> out;
+  for (std::size_t o = 0; o < w.objects.size(); ++o) {
+    MotionQuery q;
+    q.start = w.home;
+    q.state = w.initial;
+    const auto l = static_cast<std::size_t>(w.initial.placement[o]);
+    q.goals = w.pre_images(Action::grasp, l, o);
+    out.push_back(q);
+  }
+  const std::size_t can = *w.object_index("can"), l3 = *w.location_index("L3");
+  for (const char* to : {"L2", "L4", "L6"}) {
+    MotionQuery q;
+    q.start = w.post_images(Action::grasp, l3, can).front();
+    q.state = w.initial;
+    q.state.placement[can] = WorldState::nowhere;
+    q.state.held = can;
+    q.goals = w.pre_images(Action::place, *w.location_index(to), can);
+    out.push_back(q);
+  }
+  return out;
+}
+
+void segment(benchmark::State& state, const char* planner) {
+  const auto segments = baxter_segments();
+  OmplOptions o;
+  o.planner = planner;
+  OmplBackend backend(baxter(), o);
+  std::vector<double> ms;
+  std::size_t i = 0, solved = 0;
+  for (auto _ : state) {
+    // Each call draws a fresh sampler seed (the backend's query counter).
+    const auto r = backend.plan(segments[i++ % segments.size()], StopCondition::within(5.0));
+    ms.push_back(1e3 * r.time_s);
+    solved += r ? 1 : 0;
+  }
+  std::sort(ms.begin(), ms.end());
+  state.counters["median_ms"] = ms[ms.size() / 2];
+  state.counters["solved_%"] = 100.0 * static_cast<double>(solved) / static_cast<double>(ms.size());
+}
+void BM_SegmentBaxter(benchmark::State& s, const char* planner) { segment(s, planner); }
+BENCHMARK_CAPTURE(BM_SegmentBaxter, RRTConnect, "RRTConnect")->Unit(benchmark::kMillisecond)->Iterations(60);
+BENCHMARK_CAPTURE(BM_SegmentBaxter, KPIECE1, "KPIECE1")->Unit(benchmark::kMillisecond)->Iterations(60);
+BENCHMARK_CAPTURE(BM_SegmentBaxter, BiTRRT, "BiTRRT")->Unit(benchmark::kMillisecond)->Iterations(60);
+BENCHMARK_CAPTURE(BM_SegmentBaxter, LBKPIECE1, "LBKPIECE1")->Unit(benchmark::kMillisecond)->Iterations(60);
+BENCHMARK_CAPTURE(BM_SegmentBaxter, PRM, "PRM")->Unit(benchmark::kMillisecond)->Iterations(60);
+BENCHMARK_CAPTURE(BM_SegmentBaxter, RRT, "RRT")->Unit(benchmark::kMillisecond)->Iterations(60);
+
+}  // namespace

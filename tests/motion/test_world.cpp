@@ -113,3 +113,38 @@ TEST_CASE("Geometry errors name the key, value or location", "[motion][world][er
   CHECK(w->locations.size() == 2);
   CHECK(!w->pre_images(Action::grasp, 0, 0).empty());
 }
+
+TEST_CASE("Malformed geometry never crashes: always a GeometryError", "[motion][world][errors]") {
+  const std::string head = "locations: [{name: A}]\nobjects: [{name: o, at: A}]\n";
+  const std::string urdf = source("data/robots/planar3.urdf").string();
+  const std::string robot = "  robot: {urdf: " + urdf + ", base_link: base, tool_link: tool}\n";
+  const std::vector<std::string> bodies = {
+      "geometry: 5\n",
+      "geometry: [1, 2]\n",
+      "geometry: {include: nothing.yaml}\n",
+      "geometry: {include: [a]}\n",
+      "geometry:\n  robot: 3\n",
+      "geometry:\n  robot: {urdf: " + urdf + "}\n",
+      "geometry:\n  robot: {urdf: " + urdf + ", base_link: base, tool_link: nolink}\n",
+      "geometry:\n" + robot + "  locations: 5\n",
+      "geometry:\n" + robot + "  locations: {A: 5}\n",
+      "geometry:\n" + robot + "  locations: {A: {xyz: 5}}\n",
+      "geometry:\n" + robot + "  locations: {A: {xyz: [1, 2]}}\n",
+      "geometry:\n" + robot + "  locations: {[x]: {xyz: [1, 2, 3]}}\n",
+      "geometry:\n" + robot + "  locations: {A: {xyz: [0.5, 0, 0]}}\n  objects: {o: {cone: 1}}\n",
+      "geometry:\n" + robot + "  locations: {A: {xyz: [0.5, 0, 0]}}\n  objects: {o: {sphere: [1]}}\n",
+      "geometry:\n" + robot + "  locations: {A: {xyz: [0.5, 0, 0]}}\n  objects: {o: {sphere: 0.01}}\n  grasp: {approach_axis: w}\n",
+      "geometry:\n" + robot + "  locations: {A: {xyz: [0.5, 0, 0]}}\n  objects: {o: {sphere: 0.01}}\n  grasp: {approach_axis: x, closing_axis: x}\n",
+      "geometry:\n" + robot + "  obstacles: {a: 1}\n",
+      "geometry:\n" + robot + "  obstacles: [{name: a, box: [1, 1, 1], sphere: 1}]\n",
+      "geometry:\n" + robot + "  obstacles: [{name: a, box: [.nan, 1, 1]}]\n",
+  };
+  int i = 0;
+  for (const auto& b : bodies) {
+    const auto file = write_temp("malformed" + std::to_string(i++) + ".yaml", head + b);
+    INFO(head + b);
+    CHECK_THROWS_AS(load_world(file), GeometryError);
+  }
+  // Without task-level locations.
+  CHECK_THROWS_AS(load_world(write_temp("noloc.yaml", "geometry: {}\n")), GeometryError);
+}

@@ -213,7 +213,9 @@ void read_skip_list(const Reader& r, const YAML::Node& list, const std::string& 
 
 }  // namespace
 
-std::shared_ptr<const World> load_world(const std::filesystem::path& scenario_file, const LoadOptions& options) {
+namespace {
+std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& scenario_file,
+                                                  const LoadOptions& options) {
   auto world = std::make_shared<World>();
   World& w = *world;
   w.source = scenario_file;
@@ -409,6 +411,20 @@ std::shared_ptr<const World> load_world(const std::filesystem::path& scenario_fi
   }
   if (options.compute_images) detail::compute_images(w, r.file);
   return world;
+}
+}  // namespace
+
+std::shared_ptr<const World> load_world(const std::filesystem::path& scenario_file, const LoadOptions& options) {
+  // Whatever yaml-cpp throws on a malformed document (a key that is not a
+  // string, a subscript of a scalar) becomes a GeometryError too.
+  try {
+    return load_world_unchecked(scenario_file, options);
+  } catch (const YAML::Exception& e) {
+    throw GeometryError(scenario_file.string() + ": malformed geometry (line " + std::to_string(e.mark.line + 1) +
+                        "): " + e.msg);
+  } catch (const std::invalid_argument& e) {
+    throw GeometryError(scenario_file.string() + ": " + e.what());
+  }
 }
 
 }  // namespace ltlmp::motion
