@@ -42,6 +42,8 @@ class CarryHeuristic {
 
   void refresh();
   std::uint64_t weights_version() const noexcept { return version_; }
+  // Integral weights give integral values (sums and minima of weights).
+  bool integral() const noexcept { return integral_; }
 
   double operator()(typename Product<A>::state_type s) const {
     const auto q = p_->dfa_state(s);
@@ -116,6 +118,7 @@ class CarryHeuristic {
   const Product<A>* p_;
   std::uint64_t version_ = 0;
   std::uint32_t num_nodes_ = 0;
+  bool integral_ = true;
   bool memoise_ = true;                     // false when the key would not fit a word
   std::vector<std::uint32_t> relevant_;     // objects some cube needs somewhere
   std::vector<double> base_;                // per DFA state when it has no exit: 0 or inf
@@ -134,6 +137,7 @@ void CarryHeuristic<A>::refresh() {
   const automaton::Dfa& dfa = p_->dfa();
   const auto& scene = abs.scenario();
   version_ = p_->weights().version();
+  integral_ = p_->weights().integral();
   const auto N = static_cast<std::uint32_t>(scene.num_nodes());
   const auto L = static_cast<std::uint32_t>(scene.num_locations());
   const auto O = static_cast<std::uint32_t>(abs.num_objects());

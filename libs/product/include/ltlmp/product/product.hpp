@@ -71,6 +71,8 @@ class Product {
   Letter mask(std::uint32_t i, std::uint32_t loc) const noexcept { return masks_[i * num_locations_ + loc]; }
 
   state_type initial() const noexcept { return initial_; }
+  // All edge costs are integers (the initial weights are 0/1).
+  bool integral_costs() const noexcept { return weights_.integral(); }
   bool is_goal(state_type s) const noexcept { return dfa_->accepting(dfa_state(s)); }
 
   template <class F>

@@ -5,6 +5,7 @@
 // solved segments to zero. Only changed transitions are stored, so the common
 // case (nothing changed) costs one branch per edge.
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <unordered_map>
@@ -25,14 +26,18 @@ class Weights {
   }
   // Adds `amount` (>= 0) to the transition's current weight.
   void raise(std::uint64_t from, std::uint64_t to, abstraction::Rule r, double amount) {
-    changed_[{from, to}] = get(from, to, r) + amount;
+    const double w = get(from, to, r) + amount;
+    changed_[{from, to}] = w;
+    integral_ = integral_ && w == std::floor(w);
     ++version_;
   }
   void set_zero(std::uint64_t from, std::uint64_t to) {
     changed_[{from, to}] = 0.0;
     ++version_;
   }
-  void reset() { changed_.clear(); ++version_; }
+  void reset() { changed_.clear(); integral_ = true; ++version_; }
+  // Whether every weight in force is an integer (bucket queues apply).
+  bool integral() const noexcept { return integral_; }
 
   bool all_initial() const noexcept { return changed_.empty(); }
   std::size_t num_changed() const noexcept { return changed_.size(); }
@@ -51,6 +56,7 @@ class Weights {
   };
   std::unordered_map<Key, double, KeyHash> changed_;
   std::uint64_t version_ = 0;
+  bool integral_ = true;   // conservative: stays false once a fractional weight was set
 };
 
 }  // namespace ltlmp::product

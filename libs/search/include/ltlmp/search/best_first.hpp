@@ -32,18 +32,21 @@ inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // --- priority policies ------------------------------------------------------
 struct Dijkstra {
+  static constexpr bool bucketable = true;       // f is integral when costs are
   static constexpr bool prefer_deep = true;      // ties on f: larger g first
   static constexpr bool uses_heuristic = false;
   static constexpr bool goal_on_generation = false;
   double operator()(double g, double) const noexcept { return g; }
 };
 struct AStar {
+  static constexpr bool bucketable = true;       // ... and h is
   static constexpr bool prefer_deep = true;      // ties on f: larger g first
   static constexpr bool uses_heuristic = true;
   static constexpr bool goal_on_generation = false;
   double operator()(double g, double h) const noexcept { return g + h; }
 };
 struct WeightedAStar {
+  static constexpr bool bucketable = false;
   static constexpr bool prefer_deep = true;      // ties on f: larger g first
   static constexpr bool uses_heuristic = true;
   static constexpr bool goal_on_generation = false;
@@ -51,6 +54,7 @@ struct WeightedAStar {
   double operator()(double g, double h) const noexcept { return g + weight * h; }
 };
 struct Greedy {
+  static constexpr bool bucketable = false;
   static constexpr bool prefer_deep = false;     // ties on h: cheaper paths first
   static constexpr bool uses_heuristic = true;
   static constexpr bool goal_on_generation = true;   // any goal will do
@@ -86,15 +90,58 @@ struct OpenLater {
     return a.id < b.id;                 // then newest first
   }
 };
+// Open list on a Boost.Heap 4-ary heap: any costs.
 template <bool PreferDeep>
-using OpenList = boost::heap::d_ary_heap<OpenEntry, boost::heap::arity<4>,
-                                         boost::heap::compare<OpenLater<PreferDeep>>, boost::heap::mutable_<false>>;
+class HeapOpen {
+ public:
+  bool empty() const noexcept { return heap_.empty(); }
+  void push(double f, double g, StateId id) { heap_.push({f, g, id}); }
+  OpenEntry pop() {
+    OpenEntry e = heap_.top();
+    heap_.pop();
+    return e;
+  }
+
+ private:
+  boost::heap::d_ary_heap<OpenEntry, boost::heap::arity<4>, boost::heap::compare<OpenLater<PreferDeep>>,
+                          boost::heap::mutable_<false>>
+      heap_;
+};
+
+// Bucket queue for integral priorities (the thesis' initial weights are 0/1):
+// one LIFO bucket of ids per f value, 4 bytes an entry. With a consistent
+// heuristic f never decreases along an edge, so the cursor only moves on;
+// a stale entry (its state improved and re-pushed into a lower bucket) is
+// found closed when popped.
+class BucketOpen {
+ public:
+  bool empty() const noexcept { return size_ == 0; }
+  void push(double f, double g, StateId id) {
+    const auto b = static_cast<std::size_t>(f);
+    if (b >= buckets_.size()) buckets_.resize(b + 1);
+    if (b < cur_) cur_ = b;
+    buckets_[b].push_back(id);
+    ++size_;
+    (void)g;
+  }
+  OpenEntry pop() {
+    while (buckets_[cur_].empty()) ++cur_;
+    const StateId id = buckets_[cur_].back();
+    buckets_[cur_].pop_back();
+    --size_;
+    return {static_cast<double>(cur_), -1.0, id};   // g < 0: read it from the state
+  }
+
+ private:
+  std::vector<std::vector<StateId>> buckets_;
+  std::size_t cur_ = 0, size_ = 0;
+};
 }  // namespace detail
 
-template <ImplicitGraph G, class Heuristic = ZeroHeuristic, class Priority = Dijkstra,
-          class Visitor = NullVisitor>
-Result<typename G::state_type> best_first(const G& graph, Heuristic&& h = {}, Priority priority = {},
-                                          const StopCondition& stop = {}, Visitor&& visitor = {}) {
+namespace detail {
+template <class Open, ImplicitGraph G, class Heuristic, class Priority, class Visitor>
+Result<typename G::state_type> best_first_with(const G& graph, Heuristic& h, Priority priority,
+                                               const StopCondition& stop, Visitor& visitor) {
   using S = typename G::state_type;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
@@ -104,7 +151,7 @@ Result<typename G::state_type> best_first(const G& graph, Heuristic&& h = {}, Pr
   ChunkedArray<StateId> parent;   // top bit: closed
   constexpr StateId kClosed = 0x80000000u;
   constexpr StateId kNoParent = 0x7fffffffu;
-  detail::OpenList<Priority::prefer_deep> open;
+  Open open;
 
   auto heuristic = [&](S s) -> double {
     if constexpr (Priority::uses_heuristic) return h(s);
@@ -137,13 +184,13 @@ Result<typename G::state_type> best_first(const G& graph, Heuristic&& h = {}, Pr
   if (graph.is_goal(init)) return finish(Status::Solved, StateId{0});
   const double h0 = heuristic(init);
   if (h0 == kInfinity) return finish(Status::Infeasible, std::nullopt);
-  open.push({priority(0.0, h0), 0.0, 0});
+  open.push(priority(0.0, h0), 0.0, 0);
 
   std::optional<StateId> goal_found;
   while (!open.empty()) {
-    const detail::OpenEntry e = open.top();
-    open.pop();
+    detail::OpenEntry e = open.pop();
     if ((parent[e.id] & kClosed) || e.g > g[e.id]) continue;   // lazy deletion
+    if (e.g < 0) e.g = g[e.id];
     parent[e.id] |= kClosed;
     const S s = registry[e.id];
     if (!Priority::goal_on_generation && graph.is_goal(s)) return finish(Status::Solved, e.id);
@@ -166,17 +213,34 @@ Result<typename G::state_type> best_first(const G& graph, Heuristic&& h = {}, Pr
         if (Priority::goal_on_generation && graph.is_goal(t)) { goal_found = id; return; }
         const double ht = heuristic(t);
         if (ht == kInfinity) { parent[id] |= kClosed; return; }   // dead end
-        open.push({priority(ng, ht), ng, id});
+        open.push(priority(ng, ht), ng, id);
       } else if (!(parent[id] & kClosed) && ng < g[id]) {
         g[id] = ng;
         parent[id] = e.id;
         ++result.stats.reopened;
-        open.push({priority(ng, heuristic(t)), ng, id});
+        open.push(priority(ng, heuristic(t)), ng, id);
       }
     });
     if (goal_found) return finish(Status::Solved, *goal_found);
   }
   return finish(Status::Infeasible, std::nullopt);
+}
+}  // namespace detail
+
+// Graphs may say that all their edge costs are integers (`integral_costs()`)
+// and heuristics that all their values are (`integral()`); then Dijkstra and
+// A* run on a bucket queue instead of the heap.
+template <ImplicitGraph G, class Heuristic = ZeroHeuristic, class Priority = Dijkstra,
+          class Visitor = NullVisitor>
+Result<typename G::state_type> best_first(const G& graph, Heuristic&& h = {}, Priority priority = {},
+                                          const StopCondition& stop = {}, Visitor&& visitor = {}) {
+  if constexpr (Priority::bucketable && requires { graph.integral_costs(); }) {
+    bool integral_h = !Priority::uses_heuristic;
+    if constexpr (requires { h.integral(); }) integral_h = integral_h || h.integral();
+    if (graph.integral_costs() && integral_h)
+      return detail::best_first_with<detail::BucketOpen>(graph, h, priority, stop, visitor);
+  }
+  return detail::best_first_with<detail::HeapOpen<Priority::prefer_deep>>(graph, h, priority, stop, visitor);
 }
 
 // Every state reachable from the initial one, goals included and expanded

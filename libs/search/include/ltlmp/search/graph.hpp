@@ -21,6 +21,7 @@ concept ImplicitGraph = requires(const G& g, typename G::state_type s) {
 struct ZeroHeuristic {
   template <class S>
   double operator()(S) const noexcept { return 0.0; }
+  static constexpr bool integral() noexcept { return true; }
 };
 
 }  // namespace ltlmp::search
