@@ -1,6 +1,7 @@
 // A* with the carry heuristic must return Dijkstra's cost on random scenarios
 // and tasks, under random sequences of the synergistic layer's weight changes
 // (raise the transitions of a "failed" segment, zero those of a "solved" one).
+#include <cmath>
 #include <random>
 
 #include "helpers.hpp"
@@ -89,7 +90,9 @@ void compare(std::mt19937& rng, const scene::Scenario& s, const automaton::Dfa& 
     }
     for (const auto& [x, y] : edges) {
       switch (coin(rng)) {
-        case 0: p.raise_weight(x, y, amount(rng)); break;
+        case 0:   // integral raises keep the bucket queue in use, fractional ones switch to the heap
+          p.raise_weight(x, y, s.num_locations() % 2 ? std::floor(amount(rng)) + 1 : amount(rng));
+          break;
         case 1: p.zero_weight(x, y); break;
         default: break;
       }
