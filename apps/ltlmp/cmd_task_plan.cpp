@@ -118,6 +118,7 @@ int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa&
       fmt::print("guide: cost {} under the initial weights, {} steps\n", g.initial_cost, g.steps.size());
       int n = 0;
       for (const auto& line : readable(s, g.steps)) fmt::print("  {:3}. {}\n", ++n, line);
+      if (g.steps.size() == 1) fmt::print("  (nothing to do: the initial state already satisfies the task)\n");
     } else if (g.status == search::Status::Infeasible) {
       fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", abs->name());
     } else {
