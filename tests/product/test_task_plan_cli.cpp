@@ -1,0 +1,106 @@
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+struct Run {
+  int rc;
+  std::string out;   // stdout and stderr
+};
+Run run(const std::string& args) {
+  const std::string cmd = std::string(LTLMP_EXE) + " task-plan " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p);
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+std::string data(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
+std::string tmp(const std::string& f) { return std::string(LTLMP_BINARY_DIR) + "/" + f; }
+}  // namespace
+
+TEST_CASE("task-plan solves a case study: readable guide and plan JSON", "[cli]") {
+  const std::string json = tmp("task_plan_phi1.json");
+  auto r = run(data("pr2_1.yaml") + " --task phi1 --json " + json);
+  INFO(r.out);
+  REQUIRE(r.rc == 0);
+  CHECK(r.out.find("grasp drink1 at P1") != std::string::npos);
+  CHECK(r.out.find("place drink1 at A") != std::string::npos);
+  std::ifstream in(json);
+  auto j = nlohmann::json::parse(in);
+  CHECK(j["status"] == "solved");
+  CHECK(j["formula"] == "F(drink1@cus1)");
+  CHECK(j["semantics"] == "cosafe");
+  CHECK(j["abstraction"] == "manipulation");
+  CHECK(j["cost"] == 7);
+  REQUIRE(j["steps"].size() == 16);
+  const auto& s0 = j["steps"][0];
+  CHECK(s0["action"] == "MOVE");
+  CHECK(s0["ee"] == "I");
+  CHECK(s0["holding"].is_null());
+  CHECK(s0["objects"]["drink1"] == "P1");
+  CHECK(s0["dfa_state"] == 0);
+  bool held = false;
+  for (const auto& s : j["steps"]) held |= s["holding"] == "drink1" && s["objects"]["drink1"] == "gripper";
+  CHECK(held);
+  for (const char* k : {"dfa_states", "product_nodes", "expanded", "task_time_s", "motion_time_s", "iterations"})
+    CHECK(j["stats"].contains(k));
+}
+
+TEST_CASE("task-plan: strategies and abstractions agree on the cost", "[cli]") {
+  for (const char* a : {"manipulation", "naive"})
+    for (const char* s : {"dijkstra", "astar", "wastar", "greedy"}) {
+      const std::string json = tmp("task_plan_phi4.json");
+      auto r = run(data("baxter.yaml") + " --task phi4 -q --abstraction " + a + " --search " + s + " --json " + json);
+      REQUIRE(r.rc == 0);
+      std::ifstream in(json);
+      auto j = nlohmann::json::parse(in);
+      CHECK(j["cost"] == 17);
+      CHECK(j["abstraction"] == a);
+    }
+}
+
+TEST_CASE("task-plan --product-size reports the whole reachable product", "[cli]") {
+  auto r = run(data("generated/pr2_2_k2.yaml") + " --task phi3 --product-size");
+  REQUIRE(r.rc == 0);
+  CHECK(r.out.find("reachable product |P|: 30888 nodes") != std::string::npos);
+}
+
+TEST_CASE("task-plan: infeasible exits 1 with status infeasible", "[cli]") {
+  const std::string json = tmp("task_plan_inf.json");
+  auto r = run(data("baxter.yaml") + " --formula \"F(can@L1 & snack@L1)\" --json " + json);
+  CHECK(r.rc == 1);
+  CHECK(r.out.find("infeasible") != std::string::npos);
+  std::ifstream in(json);
+  auto j = nlohmann::json::parse(in);
+  CHECK(j["status"] == "infeasible");
+  CHECK(j["steps"].empty());
+}
+
+TEST_CASE("task-plan: bad input exits 2 with a one-line error", "[cli]") {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {data("baxter.yaml") + " --formula \"F(cup@cus1)\"", "unknown object 'cup'"},
+      {data("baxter.yaml") + " --formula \"F(can@mars)\"", "unknown label 'mars'"},
+      {data("baxter.yaml") + " --task nope", "no such task"},
+      {data("baxter.yaml") + " --formula \"F(can@trash\"", "column"},
+      {data("baxter.yaml") + " --formula \"G(can@L1)\"", "co-safe"},
+      {data("baxter.yaml"), "--task NAME or --formula"},
+      {data("baxter.yaml") + " --task phi4 --weight 0.5", "at least 1"},
+      {"/nonexistent.yaml --task phi4", "cannot open"},
+      {data("baxter.yaml") + " --task phi4 --search bfs", "bfs"},
+  };
+  for (const auto& [args, what] : cases) {
+    auto r = run(args);
+    INFO(args << "\n" << r.out);
+    CHECK(r.rc == 2);
+    CHECK(r.out.find(what) != std::string::npos);
+    CHECK(r.out.find("terminate") == std::string::npos);
+  }
+}
