@@ -102,6 +102,7 @@ int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa&
   if (opt.search == "astar") strat = product::Strategy::AStar;
   else if (opt.search == "wastar") strat = product::Strategy::WeightedAStar;
   else if (opt.search == "greedy") strat = product::Strategy::Greedy;
+  else if (opt.search == "anytime") strat = product::Strategy::Anytime;
   search::StopCondition stop;
   if (opt.time_limit > 0) stop.time_limit_s = opt.time_limit;
   auto g = product::find_guide(*prod, strat, opt.weight, stop);
@@ -164,8 +165,9 @@ Runner setup(CLI::App& app) {
   app.add_option("--formula", opt->formula, "task formula (co-safe LTL, docs/ltl.md)");
   app.add_option("--abstraction", opt->abstraction, "manipulation (thesis Sec. 4.1, default) or naive (Sec. 5.5)")
       ->check(CLI::IsMember({"manipulation", "naive"}));
-  app.add_option("--search", opt->search, "dijkstra (default), astar, wastar or greedy")
-      ->check(CLI::IsMember({"dijkstra", "astar", "wastar", "greedy"}));
+  app.add_option("--search", opt->search,
+                 "dijkstra (default), astar, wastar (weighted A*), greedy, or anytime (restarting weighted A*)")
+      ->check(CLI::IsMember({"dijkstra", "astar", "wastar", "greedy", "anytime"}));
   app.add_option("--weight", opt->weight, "weight w >= 1 of weighted A* (default 2)");
   app.add_option("--semantics", opt->semantics, "cosafe (default) or ltlf")->check(CLI::IsMember({"cosafe", "ltlf"}));
   app.add_option("--time-limit", opt->time_limit, "give up after SECONDS (status timeout, exit 1)");

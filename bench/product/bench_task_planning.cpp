@@ -72,13 +72,14 @@ const char* strat_name(product::Strategy s) {
     case product::Strategy::AStar: return "astar";
     case product::Strategy::WeightedAStar: return "wastar2";
     case product::Strategy::Greedy: return "greedy";
+    case product::Strategy::Anytime: return "anytime";
   }
   return "?";
 }
 
 void add(const Instance& in, bool dijkstra = true) {
   for (auto s : {product::Strategy::Dijkstra, product::Strategy::AStar, product::Strategy::WeightedAStar,
-                 product::Strategy::Greedy}) {
+                 product::Strategy::Greedy, product::Strategy::Anytime}) {
     if (s == product::Strategy::Dijkstra && !dijkstra) continue;
     benchmark::RegisterBenchmark((in.name + "/manipulation/" + strat_name(s)).c_str(),
                                  plan<abstraction::Manipulation>, in, s)

@@ -67,6 +67,7 @@ void compare(std::mt19937& rng, const scene::Scenario& s, const automaton::Dfa& 
     auto a = find_guide(p, Strategy::AStar);
     auto w = find_guide(p, Strategy::WeightedAStar, 1.5);
     auto g = find_guide(p, Strategy::Greedy);
+    auto any = find_guide(p, Strategy::Anytime);
     INFO(f << " / " << abs.name() << " / round " << round << " / changed " << p.weights().num_changed());
     REQUIRE(d.status == a.status);
     REQUIRE(d.status == w.status);
@@ -74,6 +75,7 @@ void compare(std::mt19937& rng, const scene::Scenario& s, const automaton::Dfa& 
     if (!d) return;
     ++solved_cases;
     REQUIRE(a.cost == Approx(d.cost).margin(1e-9));
+    REQUIRE(any.cost == Approx(d.cost).margin(1e-9));   // its last round is A*
     CHECK(w.cost <= 1.5 * d.cost + 1e-9);
     // Weight changes along the guide (segments = random runs of transitions)
     // and along a random walk of the abstraction.

@@ -46,7 +46,7 @@ TEST_CASE("guides satisfy their formula (replayed through an independent evaluat
       {&pr2, "F(drink1@cus2 & drink2@prep & F(snack@cus1))"},
   };
   for (const auto& [s, f] : cases)
-    for (Strategy st : {Strategy::Dijkstra, Strategy::AStar, Strategy::WeightedAStar, Strategy::Greedy}) {
+    for (Strategy st : {Strategy::Dijkstra, Strategy::AStar, Strategy::WeightedAStar, Strategy::Greedy, Strategy::Anytime}) {
       check_guide<abstraction::Manipulation>(*s, f, st);
       check_guide<abstraction::Naive>(*s, f, st);
     }

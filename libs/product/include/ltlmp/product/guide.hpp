@@ -3,6 +3,7 @@
 // chosen strategy, and turn it into explicit manipulation steps annotated
 // with DFA states (contracts §5).
 
+#include <chrono>
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -14,7 +15,10 @@
 
 namespace ltlmp::product {
 
-enum class Strategy : std::uint8_t { Dijkstra, AStar, WeightedAStar, Greedy };
+// Anytime: restarting weighted A* (w = 5, 3, 2, 1.5, then 1, as Fast
+// Downward's LAMA configuration does), keeping the best guide; its last round
+// is A*, so when it finishes the guide is optimal.
+enum class Strategy : std::uint8_t { Dijkstra, AStar, WeightedAStar, Greedy, Anytime };
 std::string_view to_string(Strategy s) noexcept;
 
 struct GuideStep {
@@ -88,6 +92,31 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, Strategy 
     case Strategy::Greedy:
       r = search::best_first(p, CarryHeuristic<A>(p), search::Greedy{}, stop);
       break;
+    case Strategy::Anytime: {
+      const auto t0 = std::chrono::steady_clock::now();
+      search::Stats total;
+      bool stopped = false;
+      for (double w : {5.0, 3.0, 2.0, 1.5, 1.0}) {
+        search::StopCondition left = stop;
+        left.time_limit_s -= std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        auto ri = w == 1.0 ? search::best_first(p, CarryHeuristic<A>(p), search::AStar{}, left)
+                           : search::best_first(p, CarryHeuristic<A>(p), search::WeightedAStar{w}, left);
+        total.expanded += ri.stats.expanded;
+        total.generated += ri.stats.generated;
+        total.reopened += ri.stats.reopened;
+        if (ri.stats.stored >= total.stored) {
+          total.stored = ri.stats.stored;
+          total.bytes_per_node = ri.stats.bytes_per_node;
+        }
+        if (ri.status == search::Status::Stopped) { stopped = true; break; }
+        if (ri.status == search::Status::Infeasible) { r = std::move(ri); break; }
+        if (!r || ri.cost < r.cost) r = std::move(ri);
+      }
+      if (stopped && !r) r.status = search::Status::Stopped;
+      total.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      r.stats = total;
+      break;
+    }
   }
   Guide<S> g;
   g.status = r.status;
@@ -107,6 +136,7 @@ inline std::string_view to_string(Strategy s) noexcept {
     case Strategy::AStar: return "astar";
     case Strategy::WeightedAStar: return "wastar";
     case Strategy::Greedy: return "greedy";
+    case Strategy::Anytime: return "anytime";
   }
   return "?";
 }
