@@ -118,11 +118,25 @@ std::vector<MotionQuery> baxter_segments() {
   return out;
 }
 
-void segment(benchmark::State& state, const char* planner) {
-  const auto segments = baxter_segments();
+// PR2: MOVE from the start (base at y = 0) to every object's GRASP pre-images.
+std::vector<MotionQuery> pr2_segments() {
+  const World& w = *pr2();
+  std::vector<MotionQuery> out;
+  for (std::size_t o = 0; o < w.objects.size(); ++o) {
+    MotionQuery q;
+    q.start = w.home;
+    q.state = w.initial;
+    q.goals = w.pre_images(Action::grasp, static_cast<std::size_t>(w.initial.placement[o]), o);
+    out.push_back(q);
+  }
+  return out;
+}
+
+void segment(benchmark::State& state, const char* planner, bool on_pr2 = false) {
+  const auto segments = on_pr2 ? pr2_segments() : baxter_segments();
   OmplOptions o;
   o.planner = planner;
-  OmplBackend backend(baxter(), o);
+  OmplBackend backend(on_pr2 ? pr2() : baxter(), o);
   std::vector<double> ms;
   std::size_t i = 0, solved = 0;
   for (auto _ : state) {
@@ -133,6 +147,7 @@ void segment(benchmark::State& state, const char* planner) {
   }
   std::sort(ms.begin(), ms.end());
   state.counters["median_ms"] = ms[ms.size() / 2];
+  state.counters["max_ms"] = ms.back();
   state.counters["solved_%"] = 100.0 * static_cast<double>(solved) / static_cast<double>(ms.size());
 }
 void BM_SegmentBaxter(benchmark::State& s, const char* planner) { segment(s, planner); }
@@ -142,5 +157,8 @@ BENCHMARK_CAPTURE(BM_SegmentBaxter, BiTRRT, "BiTRRT")->Unit(benchmark::kMillisec
 BENCHMARK_CAPTURE(BM_SegmentBaxter, LBKPIECE1, "LBKPIECE1")->Unit(benchmark::kMillisecond)->Iterations(60);
 BENCHMARK_CAPTURE(BM_SegmentBaxter, PRM, "PRM")->Unit(benchmark::kMillisecond)->Iterations(60);
 BENCHMARK_CAPTURE(BM_SegmentBaxter, RRT, "RRT")->Unit(benchmark::kMillisecond)->Iterations(60);
+void BM_SegmentPR2(benchmark::State& s, const char* planner) { segment(s, planner, true); }
+BENCHMARK_CAPTURE(BM_SegmentPR2, RRTConnect, "RRTConnect")->Unit(benchmark::kMillisecond)->Iterations(40);
+BENCHMARK_CAPTURE(BM_SegmentPR2, KPIECE1, "KPIECE1")->Unit(benchmark::kMillisecond)->Iterations(40);
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <sstream>
 
 #include "ltlmp/motion/collision.hpp"
 #include "ltlmp/motion/errors.hpp"
@@ -147,4 +148,30 @@ TEST_CASE("Malformed geometry never crashes: always a GeometryError", "[motion][
   }
   // Without task-level locations.
   CHECK_THROWS_AS(load_world(write_temp("noloc.yaml", "geometry: {}\n")), GeometryError);
+}
+
+TEST_CASE("The case-study scenario files load with their geometry", "[motion][world]") {
+  // data/scenarios/{baxter,pr2_1}.yaml are the task-level files; with the
+  // include line of docs/geometry.md their geometry must load (names and
+  // initial placements agree, every pre-image found).
+  for (const auto& [scenario, geometry] : {std::pair{"baxter.yaml", "baxter.geometry.yaml"},
+                                           std::pair{"pr2_1.yaml", "pr2.geometry.yaml"}}) {
+    const auto file = source(std::string("data/scenarios/") + scenario);
+    if (!std::filesystem::exists(file)) continue;  // written by the task-planning side
+    std::ifstream in(file);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    std::string text = buffer.str();
+    std::filesystem::path load = file;
+    if (text.find("\ngeometry:") == std::string::npos) {
+      text += "\ngeometry: {include: " + source(std::string("data/scenarios/geometry/") + geometry).string() + "}\n";
+      load = write_temp(std::string("case_") + scenario, text);
+    }
+    INFO(scenario);
+    const auto w = load_world(load);
+    for (std::size_t o = 0; o < w->objects.size(); ++o) {
+      const auto l = static_cast<std::size_t>(w->initial.placement[o]);
+      CHECK(!w->pre_images(Action::grasp, l, o).empty());
+    }
+  }
 }

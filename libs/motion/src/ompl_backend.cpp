@@ -151,9 +151,9 @@ struct OmplBackend::Impl {
     c->pdef->addStartState(start);
     auto goals = std::make_shared<ob::GoalStates>(c->si);
     for (std::size_t g = 0; g < q.goals.size(); ++g) {
-      if (!scene->valid(q.goals[g])) continue;
       ob::ScopedState<ob::RealVectorStateSpace> gs(space);
       for (std::size_t i = 0; i < n; ++i) gs[static_cast<unsigned>(i)] = q.goals[g][i];
+      if (!c->si->isValid(gs.get())) continue;  // the planner's own check, bounds included
       goals->addState(gs);
       c->goal_map.push_back(g);
     }

@@ -1,5 +1,6 @@
 #include "ltlmp/motion/robot_model.hpp"
 
+#include <console_bridge/console.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -56,7 +57,12 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::s
   std::error_code ec;
   if (!std::filesystem::is_regular_file(urdf_path, ec))
     throw GeometryError("robot URDF '" + file + "' not found");
+  // urdfdom reports parse errors on stderr through console_bridge; ours is
+  // the one-line GeometryError, so silence it while parsing.
+  const auto level = console_bridge::getLogLevel();
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
+  console_bridge::setLogLevel(level);
   if (!model) throw GeometryError("robot URDF '" + file + "' could not be parsed");
 
   auto link_of = [&](const std::string& name, const char* what) {
