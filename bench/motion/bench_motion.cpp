@@ -60,6 +60,13 @@ BENCHMARK(BM_ValidityBaxter);
 BENCHMARK(BM_ValidityBaxterHolding);
 BENCHMARK(BM_ValidityPR2);
 
+// Loading a scenario: URDF, geometry and every pre-image by IK.
+void BM_LoadWorld(benchmark::State& state, const char* file) {
+  for (auto _ : state) benchmark::DoNotOptimize(world(file));
+}
+BENCHMARK_CAPTURE(BM_LoadWorld, baxter, "baxter.yaml")->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK_CAPTURE(BM_LoadWorld, pr2, "pr2.yaml")->Unit(benchmark::kMillisecond)->Iterations(5);
+
 void BM_ForwardKinematicsBaxter(benchmark::State& state) {
   const auto& r = baxter()->robot;
   const auto qs = random_configurations(r, 1024);
