@@ -6,10 +6,10 @@
 #                   2K+2 locations P1 P2 (prep), CiA CiB (cus i); 4 objects:
 #                   snack on P1, drink1 on P2, drink2 and tipjar on both
 #                   customer-1 locations; task phi3 = F(snack@cus1) & ... & F(snack@cusK).
-#   table52_oO_lN.yaml  Table 5.2 variants of the Baxter scenario: O objects
-#                   (can, snack, tipjar, then box4, box5 on L1, L2) in N
-#                   locations (L1 cus1, L2 cus2, L3 trash, L4.. unlabelled);
-#                   task phi4.
+#   table52_oO_lN.yaml  Table 5.2 variants of the Baxter scenario (baxter.yaml:
+#                   L1 cus1, L2 L3 cus2, L4 L5 L6 trash): O objects (can,
+#                   snack, tipjar, then box4 on L1 and box5 on L3, in the way)
+#                   in N locations (L7.. unlabelled); task phi4.
 set -euo pipefail
 cd "$(dirname "$0")/generated"
 
@@ -44,14 +44,17 @@ variant() {   # objects locations
     echo "locations:"
     echo "  - {name: L1, labels: [cus1]}"
     echo "  - {name: L2, labels: [cus2]}"
-    echo "  - {name: L3, labels: [trash]}"
-    for i in $(seq 4 "$n"); do echo "  - {name: L$i}"; done
+    echo "  - {name: L3, labels: [cus2]}"
+    echo "  - {name: L4, labels: [trash]}"
+    echo "  - {name: L5, labels: [trash]}"
+    echo "  - {name: L6, labels: [trash]}"
+    for i in $(seq 7 "$n"); do echo "  - {name: L$i}"; done
     echo "objects:"
-    echo "  - {name: can, at: L4}"
+    echo "  - {name: can, at: L2}"
     echo "  - {name: snack, at: L5}"
     echo "  - {name: tipjar, at: L6}"
     if [ "$o" -ge 4 ]; then echo "  - {name: box4, at: L1}"; fi
-    if [ "$o" -ge 5 ]; then echo "  - {name: box5, at: L2}"; fi
+    if [ "$o" -ge 5 ]; then echo "  - {name: box5, at: L3}"; fi
     echo "tasks:"
     echo "  phi4: \"F(can@trash & F(snack@cus1 & F(tipjar@cus1)) & F(snack@cus2 & F(tipjar@cus2)))\""
   } > "table52_o${o}_l${n}.yaml"

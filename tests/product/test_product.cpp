@@ -78,15 +78,15 @@ TEST_CASE("PR2-1 phi1: an object leaves customer 1 before drink1 is served", "[p
 }
 
 TEST_CASE("the letter is read only when the labelling changes", "[product]") {
-  // Over the DFA's propositions ({can@L4}) the labelling changes only when the
-  // can leaves L4, so the word's second letter never has can@L4 ...
+  // Over the DFA's propositions ({can@L2}) the labelling changes only when the
+  // can leaves L2, so the word's second letter never has can@L2 ...
   auto s = testing::load("baxter.yaml");
   abstraction::Manipulation abs(s);
-  auto stays = testing::dfa_of("X(can@L4)");
+  auto stays = testing::dfa_of("X(can@L2)");
   Product<abstraction::Manipulation> p(abs, stays, s);
   CHECK(find_guide(p, Strategy::Dijkstra).status == Status::Infeasible);
-  // ... and X(!can@L4) is met by lifting the can: I->L4, GRASP, HOLD.
-  auto leaves = testing::dfa_of("X(!can@L4)");
+  // ... and X(!can@L2) is met by lifting the can: I->L2, GRASP, HOLD.
+  auto leaves = testing::dfa_of("X(!can@L2)");
   Product<abstraction::Manipulation> q(abs, leaves, s);
   auto g = find_guide(q, Strategy::Dijkstra);
   REQUIRE(g);
@@ -127,7 +127,7 @@ TEST_CASE("weights: raise and zero change the chosen guide", "[product]") {
   Product<abstraction::Manipulation> p(abs, dfa, s);
   auto g = find_guide(p, Strategy::Dijkstra);
   REQUIRE(g);
-  CHECK(g.cost == 3);   // I->L4, grasp, L4->I->L3, place
+  CHECK(g.cost == 3);   // I->L2, grasp, L2->I->L4, place
   // make the first move expensive
   const auto v0 = p.node(g.states[0]), v1 = p.node(g.states[1]);
   p.raise_weight(v0, v1, 10);

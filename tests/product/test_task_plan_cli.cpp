@@ -62,7 +62,7 @@ TEST_CASE("task-plan: strategies and abstractions agree on the cost", "[cli]") {
       REQUIRE(r.rc == 0);
       std::ifstream in(json);
       auto j = nlohmann::json::parse(in);
-      CHECK(j["cost"] == 17);
+      CHECK(j["cost"] == 15);
       CHECK(j["abstraction"] == a);
     }
 }

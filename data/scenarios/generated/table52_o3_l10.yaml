@@ -3,16 +3,16 @@ name: table52-o3-l10
 locations:
   - {name: L1, labels: [cus1]}
   - {name: L2, labels: [cus2]}
-  - {name: L3, labels: [trash]}
-  - {name: L4}
-  - {name: L5}
-  - {name: L6}
+  - {name: L3, labels: [cus2]}
+  - {name: L4, labels: [trash]}
+  - {name: L5, labels: [trash]}
+  - {name: L6, labels: [trash]}
   - {name: L7}
   - {name: L8}
   - {name: L9}
   - {name: L10}
 objects:
-  - {name: can, at: L4}
+  - {name: can, at: L2}
   - {name: snack, at: L5}
   - {name: tipjar, at: L6}
 tasks:

@@ -3,12 +3,12 @@ name: table52-o4-l6
 locations:
   - {name: L1, labels: [cus1]}
   - {name: L2, labels: [cus2]}
-  - {name: L3, labels: [trash]}
-  - {name: L4}
-  - {name: L5}
-  - {name: L6}
+  - {name: L3, labels: [cus2]}
+  - {name: L4, labels: [trash]}
+  - {name: L5, labels: [trash]}
+  - {name: L6, labels: [trash]}
 objects:
-  - {name: can, at: L4}
+  - {name: can, at: L2}
   - {name: snack, at: L5}
   - {name: tipjar, at: L6}
   - {name: box4, at: L1}
