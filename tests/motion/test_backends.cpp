@@ -57,7 +57,7 @@ StopCondition cancel_now() {
 
 }  // namespace
 
-TEST_CASE("Baxter: a feasible segment is solved by RRTConnect", "[motion][ompl]") {
+TEST_CASE("Baxter feasible segments are solved by RRTConnect", "[motion][ompl]") {
   const auto w = ltlmp::motion::test::baxter();
   OmplBackend backend(w, with_planner("RRTConnect"));
   // MOVE from the start to the can at L3, then HOLD it over to L2.
@@ -82,7 +82,7 @@ TEST_CASE("Baxter: a feasible segment is solved by RRTConnect", "[motion][ompl]"
   check_path(*w, hold, h);
 }
 
-TEST_CASE("PR2: a feasible segment along the bar is solved", "[motion][ompl]") {
+TEST_CASE("PR2 feasible segment along the bar is solved", "[motion][ompl]") {
   const auto w = ltlmp::motion::test::pr2();
   OmplBackend backend(w, with_planner("RRTConnect"));
   auto q = to_grasp(*w, "P1", "drink1");  // the base must slide ~2 m
@@ -92,7 +92,7 @@ TEST_CASE("PR2: a feasible segment along the bar is solved", "[motion][ompl]") {
   check_path(*w, q, r);
 }
 
-TEST_CASE("A goal enclosed by obstacles fails within its time limit, and resumes", "[motion][ompl]") {
+TEST_CASE("A goal enclosed by obstacles fails within its time limit and resumes", "[motion][ompl]") {
   const auto w = ltlmp::motion::test::planar();
   OmplBackend backend(w, with_planner("RRTConnect"));
   MotionQuery q;
@@ -122,7 +122,7 @@ TEST_CASE("A goal enclosed by obstacles fails within its time limit, and resumes
   CHECK(cancelled.time_s < 1.0);
 }
 
-TEST_CASE("Planners by name; bad queries are reported, not crashed on", "[motion][ompl]") {
+TEST_CASE("Planners by name and bad queries are reported not crashed on", "[motion][ompl]") {
   const auto w = ltlmp::motion::test::planar();
   MotionQuery q;
   q.start = w->home;
@@ -163,7 +163,7 @@ TEST_CASE("Planners by name; bad queries are reported, not crashed on", "[motion
   CHECK(b.plan(bad, StopCondition::within(1.0)).status == MotionStatus::invalid_query);
 }
 
-TEST_CASE("Same seed and key, same path", "[motion][ompl]") {
+TEST_CASE("Same seed and key give the same path", "[motion][ompl]") {
   const auto w = ltlmp::motion::test::baxter();
   auto q = to_grasp(*w, "L5", "tipjar");
   q.resume_key = 99;
@@ -176,7 +176,7 @@ TEST_CASE("Same seed and key, same path", "[motion][ompl]") {
   CHECK(ra.path == rb.path);
 }
 
-TEST_CASE("Scripted backend: segments fail or succeed as scripted", "[motion][scripted]") {
+TEST_CASE("Scripted backend segments fail or succeed as scripted", "[motion][scripted]") {
   const SegmentLabel blocked{0, 1, std::nullopt};
   auto backend = ScriptedBackend::forbidding({blocked}, 0.002);
   MotionQuery q;

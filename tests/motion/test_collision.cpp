@@ -18,7 +18,7 @@ Configuration reach(const World& w, const Eigen::Isometry3d& tool_world,
 }
 }  // namespace
 
-TEST_CASE("Held object against the table is found; lifted it is free", "[motion][collision]") {
+TEST_CASE("Held object against the table is found and lifted it is free", "[motion][collision]") {
   const auto w = ltlmp::motion::test::baxter();
   const std::size_t can = *w->object_index("can"), l3 = *w->location_index("L3");
   CollisionScene scene(*w);
@@ -53,7 +53,7 @@ TEST_CASE("Held object against the table is found; lifted it is free", "[motion]
   CHECK(found);
 }
 
-TEST_CASE("The arm against an occupied location is found; empty it is free", "[motion][collision]") {
+TEST_CASE("The arm against an occupied location is found and empty it is free", "[motion][collision]") {
   const auto w = ltlmp::motion::test::baxter();
   const std::size_t snack = *w->object_index("snack"), l3 = *w->location_index("L3");
   WorldState empty;

@@ -48,7 +48,7 @@ TEST_CASE("PR2 forward kinematics at q = 0 matches robots.md", "[motion][fk]") {
   CHECK(pw.z() == Approx(0.051 + 0.739675 + 0.2).margin(1e-6));
 }
 
-TEST_CASE("Frames, tool pose and Jacobian agree", "[motion][fk]") {
+TEST_CASE("Frames and tool pose and Jacobian agree", "[motion][fk]") {
   const auto r = baxter_to("right_gripper_tool");
   std::mt19937_64 rng(7);
   std::vector<Eigen::Isometry3d> frames(r.dof() + 1);
@@ -67,7 +67,7 @@ TEST_CASE("Frames, tool pose and Jacobian agree", "[motion][fk]") {
   }
 }
 
-TEST_CASE("IK round trips: FK(IK(pose)) = pose within 1e-4 m", "[motion][ik]") {
+TEST_CASE("IK round trips FK(IK(pose)) = pose within 1e-4 m", "[motion][ik]") {
   struct Case {
     RobotModel robot;
     bool orientation;

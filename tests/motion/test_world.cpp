@@ -71,7 +71,7 @@ std::string planar_scenario(const std::string& locations_geometry, const std::st
 
 }  // namespace
 
-TEST_CASE("Baxter scene: every location's pre-images found", "[motion][world]") {
+TEST_CASE("Baxter scene has every pre-image", "[motion][world]") {
   const auto w = ltlmp::motion::test::baxter();
   REQUIRE(w->locations.size() == 6);
   REQUIRE(w->objects.size() == 3);
@@ -81,14 +81,14 @@ TEST_CASE("Baxter scene: every location's pre-images found", "[motion][world]") 
   check_images(*w);
 }
 
-TEST_CASE("PR2 scene: every location's pre-images found", "[motion][world]") {
+TEST_CASE("PR2 scene has every pre-image", "[motion][world]") {
   const auto w = ltlmp::motion::test::pr2();
   REQUIRE(w->robot.dof() == 8);
   REQUIRE(w->locations.size() == 8);
   check_images(*w);
 }
 
-TEST_CASE("Geometry errors name the key, value or location", "[motion][world][errors]") {
+TEST_CASE("Geometry errors name the key or value or location", "[motion][world][errors]") {
   CHECK_THAT(error_of("/nonexistent/scenario.yaml"), Catch::Contains("not found"));
   CHECK_THAT(error_of(write_temp("nogeo.yaml", "locations: [{name: A}]\n")), Catch::Contains("geometry"));
   CHECK_THAT(error_of(write_temp("yaml.yaml", "locations: [{name: A}\n")), Catch::Contains("YAML error"));
@@ -115,7 +115,7 @@ TEST_CASE("Geometry errors name the key, value or location", "[motion][world][er
   CHECK(!w->pre_images(Action::grasp, 0, 0).empty());
 }
 
-TEST_CASE("Malformed geometry never crashes: always a GeometryError", "[motion][world][errors]") {
+TEST_CASE("Malformed geometry never crashes but is a GeometryError", "[motion][world][errors]") {
   const std::string head = "locations: [{name: A}]\nobjects: [{name: o, at: A}]\n";
   const std::string urdf = source("data/robots/planar3.urdf").string();
   const std::string robot = "  robot: {urdf: " + urdf + ", base_link: base, tool_link: tool}\n";
