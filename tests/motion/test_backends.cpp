@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "ltlmp/motion/collision.hpp"
 #include "ltlmp/motion/ompl_backend.hpp"
@@ -158,6 +159,12 @@ TEST_CASE("Planners by name and bad queries are reported not crashed on", "[moti
   bad = q;
   bad.goals.clear();
   CHECK(b.plan(bad, StopCondition::within(1.0)).status == MotionStatus::invalid_query);
+  bad = q;
+  bad.goals = {{std::nan(""), 0.0, 0.0}};
+  CHECK(b.plan(bad, StopCondition::within(1.0)).status == MotionStatus::invalid_query);
+  CHECK(b.plan(q, StopCondition::within(-1.0)).status == MotionStatus::invalid_query);
+  CollisionScene scene(*w);
+  CHECK_THROWS_AS(scene.in_collision(Configuration{0.0}), std::invalid_argument);
   bad = q;
   bad.state.placement = {3};
   CHECK(b.plan(bad, StopCondition::within(1.0)).status == MotionStatus::invalid_query);

@@ -191,6 +191,9 @@ struct CollisionScene::Impl {
   }
 
   std::optional<Contact> check(std::span<const double> q, bool want_names) {
+    if (q.size() != world.robot.dof())
+      throw std::invalid_argument("configuration has " + std::to_string(q.size()) + " joints, robot has " +
+                                  std::to_string(world.robot.dof()));
     ++check_count;
     world.robot.forward(q, frames);
     for (auto& rs : moving) {

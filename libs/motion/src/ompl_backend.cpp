@@ -25,6 +25,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -237,7 +238,11 @@ MotionResult OmplBackend::plan(const MotionQuery& q, const StopCondition& stop) 
   if (q.goals.empty()) return finish(MotionStatus::invalid_query, "no goal configuration");
   for (const auto& g : q.goals)
     if (g.size() != n) return finish(MotionStatus::invalid_query, "a goal has " + std::to_string(g.size()) + " joints, robot has " + std::to_string(n));
-  if (!(stop.time_limit_s > 0.0)) return finish(MotionStatus::invalid_query, "time limit must be positive");
+  if (!(stop.time_limit_s > 0.0) || !std::isfinite(stop.time_limit_s))
+    return finish(MotionStatus::invalid_query, "time limit must be positive and finite");
+  auto finite = [](const Configuration& c) { return std::all_of(c.begin(), c.end(), [](double v) { return std::isfinite(v); }); };
+  if (!finite(q.start) || !std::all_of(q.goals.begin(), q.goals.end(), finite))
+    return finish(MotionStatus::invalid_query, "a joint value is not finite");
 
   std::unique_ptr<Context> ctx;
   if (q.resume_key) {

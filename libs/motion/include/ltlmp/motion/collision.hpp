@@ -33,7 +33,8 @@ class CollisionScene {
   void set_state(const WorldState& state);
   [[nodiscard]] const WorldState& state() const;
 
-  // True when q (within limits) collides; q.size() must be the robot's dof.
+  // True when q collides (limits are not looked at); throws
+  // std::invalid_argument when q.size() is not the robot's dof.
   [[nodiscard]] bool in_collision(std::span<const double> q);
   // The first contact found, for diagnostics and tests.
   [[nodiscard]] std::optional<Contact> first_contact(std::span<const double> q);

@@ -10,6 +10,9 @@
 // planner whose randomness is its sampler repeats a query exactly; in general
 // the same process running the same queries in the same order gets the same
 // paths. Path simplification is deterministic (greedy shortcutting).
+//
+// One backend is not thread-safe: use one per thread (they may share the
+// World). The first backend also lowers OMPL's console log level to warnings.
 #include <memory>
 #include <string>
 #include <vector>
