@@ -56,7 +56,13 @@ void validity(benchmark::State& state, const World& w, bool holding) {
 void BM_ValidityBaxter(benchmark::State& s) { validity(s, *baxter(), false); }
 void BM_ValidityBaxterHolding(benchmark::State& s) { validity(s, *baxter(), true); }
 void BM_ValidityPR2(benchmark::State& s) { validity(s, *pr2(), false); }
+void BM_ValidityBaxterCapsules(benchmark::State& s) {
+  World w = *baxter();
+  w.capsules = true;
+  validity(s, w, false);
+}
 BENCHMARK(BM_ValidityBaxter);
+BENCHMARK(BM_ValidityBaxterCapsules);
 BENCHMARK(BM_ValidityBaxterHolding);
 BENCHMARK(BM_ValidityPR2);
 

@@ -111,3 +111,21 @@ TEST_CASE("Arm against static obstacles and malformed world states", "[motion][c
   bad.held = 0;  // held but also resting
   CHECK_THROWS_AS(bs.set_state(bad), std::invalid_argument);
 }
+
+TEST_CASE("Cylinders as capsules reach further but the scene stays usable", "[motion][collision]") {
+  const auto b = ltlmp::motion::test::baxter();
+  World w = *b;
+  w.capsules = true;
+  CollisionScene capsules(w), cylinders(*b);
+  CHECK(!capsules.in_collision(w.home));
+  // Conservative: whatever collides with cylinders collides with capsules.
+  std::mt19937_64 rng(5);
+  int more = 0;
+  for (int i = 0; i < 300; ++i) {
+    const auto q = ltlmp::motion::test::random_configuration(w.robot, rng);
+    const bool cy = cylinders.in_collision(q), ca = capsules.in_collision(q);
+    if (cy) CHECK(ca);
+    if (ca && !cy) ++more;
+  }
+  CHECK(more > 0);
+}

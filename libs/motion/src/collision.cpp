@@ -76,7 +76,8 @@ struct CollisionScene::Impl {
     for (auto [a, b] : w.disabled_pairs) skip[a][b] = skip[b][a] = true;
 
     for (std::size_t b = 0; b < nb; ++b)
-      for (const Shape& s : bodies[b].shapes) {
+      for (Shape s : bodies[b].shapes) {
+        if (w.capsules && s.kind == Shape::Kind::cylinder) s.kind = Shape::Kind::capsule;
         RobotShape rs{b, bodies[b].frame, s.pose,
                       std::make_unique<fcl::CollisionObjectd>(make_geometry(s)),
                       Entity{bodies[b].frame == 0 ? Role::robot_static : Role::robot_moving, b}};

@@ -261,7 +261,7 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
   if (!rb) r.fail("geometry.robot", "missing");
   r.only_keys(rb, "geometry.robot",
               {"urdf", "base_link", "tool_link", "base_pose", "fixed_joints", "gripper_links",
-               "disable_collisions", "collision_skip", "home"});
+               "disable_collisions", "collision_skip", "home", "capsules"});
   std::map<std::string, double> fixed;
   if (const auto fj = rb["fixed_joints"]) {
     if (!fj.IsMap()) r.fail("geometry.robot.fixed_joints", "expected a mapping joint: value");
@@ -299,6 +299,11 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
     Reader sr{path.string()};
     if (!skip.IsMap() || !skip["disable_collisions"]) sr.fail("disable_collisions", "missing");
     read_skip_list(sr, skip["disable_collisions"], "disable_collisions", w.robot, w.disabled_pairs);
+  }
+  if (const auto cp = rb["capsules"]) {
+    if (!cp.IsScalar() || (cp.Scalar() != "true" && cp.Scalar() != "false"))
+      r.fail("geometry.robot.capsules", "expected true or false");
+    w.capsules = cp.Scalar() == "true";
   }
   if (const auto h = rb["home"]) {
     w.home = r.numbers(h, "geometry.robot.home", w.robot.dof());

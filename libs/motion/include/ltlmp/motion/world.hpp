@@ -81,6 +81,9 @@ class World {
   std::vector<std::pair<std::size_t, std::size_t>> disabled_pairs;  // robot body indices
   std::vector<bool> gripper_body;  // per robot body: not checked against the held object
   Configuration home;              // the robot's start configuration
+  // Robot link cylinders checked as FCL capsules of the same radius and
+  // segment length (conservative: rounded ends reach r further).
+  bool capsules = false;
 
   std::vector<Obstacle> obstacles;
   std::vector<Location> locations;
