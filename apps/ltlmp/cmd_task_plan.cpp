@@ -1,6 +1,7 @@
 // ltlmp task-plan: a guide for a scenario's task on the product of an
 // abstraction with the task's DFA (contracts §3, §5; docs/plan-format.md).
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <fmt/core.h>
 #include <fstream>
 #include <memory>
@@ -84,6 +85,24 @@ nlohmann::json step_json(const scene::Scenario& s, const product::GuideStep& g) 
           {"dfa_state", g.dfa_state}};
 }
 
+// Progress on stderr for searches longer than about a second (contracts §3).
+struct Progress {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(), last = start;
+  std::uint64_t expanded = 0;
+  bool quiet = false;
+  template <class S>
+  void examine(S, double g) {
+    if ((++expanded & 0xfffff) != 0 || quiet) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::seconds(1)) return;
+    last = now;
+    fmt::print(stderr, "task-plan: {} nodes expanded, cost so far {}, {:.1f} s\n", expanded, g,
+               std::chrono::duration<double>(now - start).count());
+  }
+  template <class S>
+  void generate(S, S, double) noexcept {}
+};
+
 template <class A>
 int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa, const std::string& formula) {
   std::optional<A> abs;
@@ -105,7 +124,9 @@ int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa&
   else if (opt.search == "anytime") strat = product::Strategy::Anytime;
   search::StopCondition stop;
   if (opt.time_limit > 0) stop.time_limit_s = opt.time_limit;
-  auto g = product::find_guide(*prod, strat, opt.weight, stop);
+  Progress progress;
+  progress.quiet = opt.quiet;
+  auto g = product::find_guide(*prod, strat, opt.weight, stop, progress);
 
   std::optional<search::Stats> whole;
   if (opt.product_size) whole = search::explore_all(*prod);

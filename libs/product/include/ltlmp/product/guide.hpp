@@ -74,23 +74,25 @@ std::vector<GuideStep> explain(const Product<A>& p, const std::vector<typename P
   return out;
 }
 
-template <abstraction::Abstraction A>
+// `visitor` receives the search's hooks (search::NullVisitor by default),
+// e.g. for progress reports.
+template <abstraction::Abstraction A, class Visitor = search::NullVisitor>
 Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, Strategy strategy, double weight = 2.0,
-                                                  const search::StopCondition& stop = {}) {
+                                                  const search::StopCondition& stop = {}, Visitor&& visitor = {}) {
   using S = typename Product<A>::state_type;
   search::Result<S> r;
   switch (strategy) {
     case Strategy::Dijkstra:
-      r = search::best_first(p, search::ZeroHeuristic{}, search::Dijkstra{}, stop);
+      r = search::best_first(p, search::ZeroHeuristic{}, search::Dijkstra{}, stop, visitor);
       break;
     case Strategy::AStar:
-      r = search::best_first(p, CarryHeuristic<A>(p), search::AStar{}, stop);
+      r = search::best_first(p, CarryHeuristic<A>(p), search::AStar{}, stop, visitor);
       break;
     case Strategy::WeightedAStar:
-      r = search::best_first(p, CarryHeuristic<A>(p), search::WeightedAStar{weight}, stop);
+      r = search::best_first(p, CarryHeuristic<A>(p), search::WeightedAStar{weight}, stop, visitor);
       break;
     case Strategy::Greedy:
-      r = search::best_first(p, CarryHeuristic<A>(p), search::Greedy{}, stop);
+      r = search::best_first(p, CarryHeuristic<A>(p), search::Greedy{}, stop, visitor);
       break;
     case Strategy::Anytime: {
       const auto t0 = std::chrono::steady_clock::now();
@@ -99,8 +101,8 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, Strategy 
       for (double w : {5.0, 3.0, 2.0, 1.5, 1.0}) {
         search::StopCondition left = stop;
         left.time_limit_s -= std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        auto ri = w == 1.0 ? search::best_first(p, CarryHeuristic<A>(p), search::AStar{}, left)
-                           : search::best_first(p, CarryHeuristic<A>(p), search::WeightedAStar{w}, left);
+        auto ri = w == 1.0 ? search::best_first(p, CarryHeuristic<A>(p), search::AStar{}, left, visitor)
+                           : search::best_first(p, CarryHeuristic<A>(p), search::WeightedAStar{w}, left, visitor);
         total.expanded += ri.stats.expanded;
         total.generated += ri.stats.generated;
         total.reopened += ri.stats.reopened;
