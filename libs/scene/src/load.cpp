@@ -220,6 +220,7 @@ Scenario build(const YAML::Node& root, const std::filesystem::path& file) {
       tasks.emplace_back(name, scalar(kv.second, "tasks." + name));
     }
   }
+  b.tasks() = tasks;
   Scenario s = b.finish();
   for (const auto& [n, f] : tasks) {
     auto pr = ltl::parse(f);
@@ -227,27 +228,22 @@ Scenario build(const YAML::Node& root, const std::filesystem::path& file) {
     std::string err = s.check_formula(*pr.formula);
     if (!err.empty()) refuse("tasks." + n, err);
   }
-  ScenarioBuilder b2;
-  b2.s = std::move(s);
-  b2.tasks() = std::move(tasks);
-  return b2.finish();
+  return s;
 }
 
 }  // namespace
 
 LoadResult load_scenario_string(std::string_view yaml, std::string_view source) {
-  return [&]() -> LoadResult {
-    try {
-      YAML::Node root = YAML::Load(std::string(yaml));
-      std::filesystem::path p = source == "<string>" ? std::filesystem::path{} : std::filesystem::path(source);
-      return {build(root, p), {}};
-    } catch (const Refused& r) {
-      return {std::nullopt, std::string(source) + ": " + r.message};
-    } catch (const YAML::Exception& e) {
-      return {std::nullopt, std::string(source) + ": YAML error at line " + std::to_string(e.mark.line + 1) +
-                                ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg};
-    }
-  }();
+  try {
+    const YAML::Node root = YAML::Load(std::string(yaml));
+    const std::filesystem::path p = source == "<string>" ? std::filesystem::path{} : std::filesystem::path(source);
+    return {build(root, p), {}};
+  } catch (const Refused& r) {
+    return {std::nullopt, std::string(source) + ": " + r.message};
+  } catch (const YAML::Exception& e) {
+    return {std::nullopt, std::string(source) + ": YAML error at line " + std::to_string(e.mark.line + 1) +
+                              ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg};
+  }
 }
 
 LoadResult load_scenario_file(const std::filesystem::path& file) {
