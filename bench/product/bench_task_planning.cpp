@@ -56,6 +56,28 @@ void plan(benchmark::State& state, Instance in, product::Strategy strat) {
   state.counters["dfa_states"] = static_cast<double>(in.dfa->num_states());
 }
 
+// After synergistic weight changes: the first guide's transitions zeroed
+// except its first segment, which is raised by 3.5 (a "failed" segment).
+template <class A>
+void replan(benchmark::State& state, Instance in, product::Strategy strat) {
+  A abs(*in.scene);
+  product::Product<A> p(abs, *in.dfa, *in.scene);
+  auto first = product::find_guide(p, product::Strategy::AStar);
+  for (std::size_t i = 1; i < first.states.size(); ++i) {
+    const auto a = p.node(first.states[i - 1]), b = p.node(first.states[i]);
+    if (i < 4) p.raise_weight(a, b, 3.5);
+    else p.zero_weight(a, b);
+  }
+  product::Guide<std::uint64_t> g;
+  for (auto _ : state) {
+    g = product::find_guide(p, strat, 2.0);
+    benchmark::DoNotOptimize(g.cost);
+  }
+  state.counters["generated"] = static_cast<double>(g.stats.generated);
+  state.counters["stored"] = static_cast<double>(g.stats.stored);
+  state.counters["cost"] = g.cost;
+}
+
 template <class A>
 void reachable(benchmark::State& state, Instance in) {
   A abs(*in.scene);
@@ -101,6 +123,14 @@ int register_all() {
   // Table 5.2
   for (const char* v : {"o3_l6", "o3_l8", "o3_l10", "o3_l12", "o4_l6", "o5_l6"})
     add(load(std::string("generated/table52_") + v + ".yaml", "phi4", std::string("table52/") + v));
+  // Replanning under changed weights (heap open list: fractional weights)
+  for (int k : {4, 5}) {
+    auto in = load("generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi3", "replan/pr2_2_k" + std::to_string(k));
+    for (auto s : {product::Strategy::Dijkstra, product::Strategy::AStar})
+      benchmark::RegisterBenchmark((in.name + "/manipulation/" + strat_name(s)).c_str(),
+                                   replan<abstraction::Manipulation>, in, s)
+          ->Unit(benchmark::kMillisecond)->MinTime(0.2);
+  }
   // Whole reachable product (the anchor of Table 5.1's |P|)
   for (int k = 2; k <= 4; ++k) {
     auto in = load("generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi3", "reachable/pr2_2_k" + std::to_string(k));
