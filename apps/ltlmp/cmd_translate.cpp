@@ -2,13 +2,13 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <fmt/core.h>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include <ltlmp/automaton/io.hpp>
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/ltl/parse.hpp>
+#include <ltlmp/ltl/task_file.hpp>
 
 #include "command.hpp"
 
@@ -21,21 +21,6 @@ struct Options {
   std::string semantics = "cosafe";
   std::string format = "text";
 };
-
-// A task file: '#' comment lines, then the formula (lines joined).
-std::string read_task_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw BadInput("cannot read formula file '" + path + "'");
-  std::string line, text;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    if (!text.empty()) text += ' ';
-    text += line;
-  }
-  if (text.empty()) throw BadInput("formula file '" + path + "' holds no formula");
-  return text;
-}
 
 void print_text(const automaton::Dfa& dfa, const std::string& formula) {
   fmt::print("formula: {}\n", formula);
@@ -73,7 +58,12 @@ Runner setup(CLI::App& app) {
     const bool given = formula->count() > 0, from_file = file->count() > 0;
     if (given == from_file)
       throw BadInput(given ? "give either a FORMULA or --file, not both" : "give a FORMULA or --file FILE");
-    const std::string text = opt->file.empty() ? opt->formula : read_task_file(opt->file);
+    std::string text = opt->formula;
+    if (from_file) {
+      ltl::TaskFile task = ltl::read_task_file(opt->file);
+      if (!task) throw BadInput(task.error);
+      text = *task.formula;
+    }
     const auto sem = opt->semantics == "ltlf" ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe;
     ltl::ParseResult parsed = ltl::parse(text);
     if (!parsed) throw BadInput(parsed.error_report());

@@ -14,24 +14,17 @@
 
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/ltl/parse.hpp>
+#include <ltlmp/ltl/task_file.hpp>
 
 namespace {
 
 using namespace ltlmp;
 
-// A task file: '#' comment lines, then the formula (lines joined).
 std::string read_task(const std::string& name) {
   const std::string path = std::string(LTLMP_SOURCE_DIR) + "/data/tasks/" + name + ".ltl";
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::string line, text;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    if (!text.empty()) text += ' ';
-    text += line;
-  }
-  return text;
+  ltl::TaskFile task = ltl::read_task_file(path);
+  if (!task) throw std::runtime_error(task.error);
+  return *task.formula;
 }
 
 ltl::Formula parse_task(const std::string& name) {

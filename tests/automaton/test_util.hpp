@@ -9,6 +9,7 @@
 #include <ltlmp/automaton/dfa.hpp>
 #include <ltlmp/ltl/formula.hpp>
 #include <ltlmp/ltl/parse.hpp>
+#include <ltlmp/ltl/task_file.hpp>
 
 namespace ltlmp::test {
 
@@ -111,11 +112,8 @@ inline bool no_equivalent_states(const automaton::Dfa& d) {
 }
 
 inline std::string task_formula(const std::string& name) {
-  std::ifstream in(std::string(LTLMP_SOURCE_DIR) + "/data/tasks/" + name + ".ltl");
-  std::string line, text;
-  while (std::getline(in, line))
-    if (!line.empty() && line[0] != '#') text += line;
-  return text;
+  ltl::TaskFile task = ltl::read_task_file(std::string(LTLMP_SOURCE_DIR) + "/data/tasks/" + name + ".ltl");
+  return task.formula.value_or("");
 }
 
 }  // namespace ltlmp::test
