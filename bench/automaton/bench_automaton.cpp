@@ -6,7 +6,6 @@
 // measure the translation proper.
 #include <benchmark/benchmark.h>
 
-#include <fstream>
 #include <random>
 #include <stdexcept>
 #include <string>

@@ -1,7 +1,6 @@
 #pragma once
 // Helpers shared by the automaton tests: random formulas, explicit-letter
 // DFA runs and an independent equivalence check.
-#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
