@@ -20,3 +20,6 @@ objects:
 tasks:
   phi4: "F(can@trash & F(snack@cus1 & F(tipjar@cus1)) & F(snack@cus2 & F(tipjar@cus2)))"
   trash_can: "F(can@trash)"
+
+# Robot, obstacles and location poses for `ltlmp plan` (docs/geometry.md).
+geometry: {include: geometry/baxter.geometry.yaml}

@@ -21,3 +21,6 @@ tasks:
   phi1: "F(drink1@cus1)"
   phi2: "F(drink1@cus2 & drink2@prep & F(snack@cus1 & F(tipjar@cus1)) & F(snack@cus2 & F(tipjar@cus2)) & F(snack@cus3 & F(tipjar@cus3)))"
   phi3: "F(snack@cus1) & F(snack@cus2) & F(snack@cus3)"
+
+# Robot, obstacles and location poses for `ltlmp plan` (docs/geometry.md).
+geometry: {include: geometry/pr2.geometry.yaml}

@@ -151,24 +151,13 @@ TEST_CASE("Malformed geometry never crashes but is a GeometryError", "[motion][w
 }
 
 TEST_CASE("The case-study scenario files load with their geometry", "[motion][world]") {
-  // data/scenarios/{baxter,pr2_1}.yaml are the task-level files; with the
-  // include line of docs/geometry.md their geometry must load (names and
-  // initial placements agree, every pre-image found).
-  for (const auto& [scenario, geometry] : {std::pair{"baxter.yaml", "baxter.geometry.yaml"},
-                                           std::pair{"pr2_1.yaml", "pr2.geometry.yaml"}}) {
-    const auto file = source(std::string("data/scenarios/") + scenario);
-    if (!std::filesystem::exists(file)) continue;  // written by the task-planning side
-    std::ifstream in(file);
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    std::string text = buffer.str();
-    std::filesystem::path load = file;
-    if (text.find("\ngeometry:") == std::string::npos) {
-      text += "\ngeometry: {include: " + source(std::string("data/scenarios/geometry/") + geometry).string() + "}\n";
-      load = write_temp(std::string("case_") + scenario, text);
-    }
+  // data/scenarios/{baxter,pr2_1}.yaml include their geometry (docs/geometry.md):
+  // names and initial placements agree with the task level, and every
+  // object's GRASP pre-image at its initial location is found.
+  for (const char* scenario : {"baxter.yaml", "pr2_1.yaml"}) {
     INFO(scenario);
-    const auto w = load_world(load);
+    const auto w = load_world(source(std::string("data/scenarios/") + scenario));
+    REQUIRE(!w->objects.empty());
     for (std::size_t o = 0; o < w->objects.size(); ++o) {
       const auto l = static_cast<std::size_t>(w->initial.placement[o]);
       CHECK(!w->pre_images(Action::grasp, l, o).empty());

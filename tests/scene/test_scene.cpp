@@ -159,7 +159,9 @@ TEST_CASE("bundled scenarios load", "[scene]") {
                         "generated/table52_o3_l12.yaml", "generated/table52_o5_l6.yaml"}) {
     auto r = load_scenario_file(std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f);
     INFO(f << ": " << r.error);
-    CHECK(r);
+    REQUIRE(r);
+    // The two case studies carry geometry for `ltlmp plan`; generated ones do not.
+    CHECK(r.scenario->has_geometry() == (std::string(f).find('/') == std::string::npos));
   }
   auto missing = load_scenario_file("/nonexistent.yaml");
   CHECK(missing.error.find("cannot open") != std::string::npos);
