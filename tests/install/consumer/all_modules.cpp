@@ -1,0 +1,23 @@
+// Links every installed module: a scenario through ltlmp::scene, and
+// ltlmp::motion's loader refusing a missing file.
+#include <cstdio>
+
+#include <ltlmp/motion/errors.hpp>
+#include <ltlmp/motion/world.hpp>
+#include <ltlmp/scene/load.hpp>
+
+int main() {
+  auto r = ltlmp::scene::load_scenario_string(
+      "name: t\nlocations: [{name: A}, {name: B}]\nobjects: [{name: can, at: A}]\n");
+  if (!r) {
+    std::fprintf(stderr, "%s\n", r.error.c_str());
+    return 1;
+  }
+  try {
+    (void)ltlmp::motion::load_world("/nonexistent/scenario.yaml");
+  } catch (const ltlmp::motion::GeometryError& e) {
+    std::printf("modules ok: %s\n", e.what());
+    return 0;
+  }
+  return 1;
+}
