@@ -55,6 +55,8 @@ std::string random_formula(std::mt19937& rng, const scene::Scenario& s) {
   }
 }
 
+int blocking_active = 0;   // cases where the blocking penalty raised h at the initial state
+
 template <class A>
 void compare(std::mt19937& rng, const scene::Scenario& s, const automaton::Dfa& dfa, const std::string& f,
              int& solved_cases) {
@@ -68,13 +70,19 @@ void compare(std::mt19937& rng, const scene::Scenario& s, const automaton::Dfa& 
     auto w = find_guide(p, Strategy::WeightedAStar, 1.5);
     auto g = find_guide(p, Strategy::Greedy);
     auto any = find_guide(p, Strategy::Anytime);
+    // A* with the blocking penalty (what weighted A* and greedy use) is optimal too.
+    CarryHeuristic<A> hb(p, true);
+    auto ab = search::best_first(p, hb, search::AStar{});
     INFO(f << " / " << abs.name() << " / round " << round << " / changed " << p.weights().num_changed());
     REQUIRE(d.status == a.status);
     REQUIRE(d.status == w.status);
     REQUIRE(d.status == g.status);
+    REQUIRE((d.status == search::Status::Solved) == bool(ab));
     if (!d) return;
+    if (hb(p.initial()) > CarryHeuristic<A>(p)(p.initial())) ++blocking_active;
     ++solved_cases;
     REQUIRE(a.cost == Approx(d.cost).margin(1e-9));
+    REQUIRE(ab.cost == Approx(d.cost).margin(1e-9));
     REQUIRE(any.cost == Approx(d.cost).margin(1e-9));   // its last round is A*
     CHECK(w.cost <= 1.5 * d.cost + 1e-9);
     // Weight changes along the guide (segments = random runs of transitions)
@@ -121,6 +129,8 @@ TEST_CASE("A* cost equals Dijkstra cost on random scenarios under random weight 
     compare<abstraction::Naive>(rng, s, *t.dfa, f, solved_cases);
   }
   CHECK(solved_cases > 1000);
+  CHECK(blocking_active > 50);
+  WARN("solved cases " << solved_cases << ", blocking penalty active at the start in " << blocking_active);
 }
 
 TEST_CASE("the carry heuristic is informative on PR2-2 phi3", "[product][admissible]") {
@@ -133,4 +143,31 @@ TEST_CASE("the carry heuristic is informative on PR2-2 phi3", "[product][admissi
   REQUIRE(d);
   CHECK(h(p.initial()) <= d.cost);
   CHECK(h(p.initial()) >= 6);   // three carries of two HOLD moves each
+}
+
+TEST_CASE("the blocking penalty: greedy is optimal on PR2-2 phi3 and Baxter phi4", "[product][admissible]") {
+  auto check = [](const std::string& file, const std::string& task, double k) {
+    auto s = testing::load(file);
+    auto dfa = testing::dfa_of(*s.task(task));
+    auto run = [&](auto abs) {
+      using A = decltype(abs);
+      Product<A> p(abs, dfa, s);
+      auto a = find_guide(p, Strategy::AStar);
+      auto g = find_guide(p, Strategy::Greedy);
+      auto w = find_guide(p, Strategy::WeightedAStar, 2.0);
+      INFO(file << " / " << abs.name());
+      REQUIRE(a);
+      CHECK(g.cost == a.cost);
+      // Weighted A* (w = 2) is optimal on Baxter; on PR2-2 it still clears
+      // the customer-1 location after serving customer k (docs/search.md).
+      CHECK(w.cost <= a.cost + k);
+      CarryHeuristic<A> h(p), hb(p, true);
+      CHECK(hb(p.initial()) <= a.cost);
+      CHECK(hb(p.initial()) >= h(p.initial()));
+    };
+    run(abstraction::Manipulation(s));
+    run(abstraction::Naive(s));
+  };
+  for (int k = 2; k <= 6; ++k) check("generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi3", 2);
+  check("baxter.yaml", "phi4", 0);
 }

@@ -89,10 +89,10 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, Strategy 
       r = search::best_first(p, CarryHeuristic<A>(p), search::AStar{}, stop, visitor);
       break;
     case Strategy::WeightedAStar:
-      r = search::best_first(p, CarryHeuristic<A>(p), search::WeightedAStar{weight}, stop, visitor);
+      r = search::best_first(p, CarryHeuristic<A>(p, true), search::WeightedAStar{weight}, stop, visitor);
       break;
     case Strategy::Greedy:
-      r = search::best_first(p, CarryHeuristic<A>(p), search::Greedy{}, stop, visitor);
+      r = search::best_first(p, CarryHeuristic<A>(p, true), search::Greedy{}, stop, visitor);
       break;
     case Strategy::Anytime: {
       const auto t0 = std::chrono::steady_clock::now();
@@ -102,7 +102,7 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, Strategy 
         search::StopCondition left = stop;
         left.time_limit_s -= std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         auto ri = w == 1.0 ? search::best_first(p, CarryHeuristic<A>(p), search::AStar{}, left, visitor)
-                           : search::best_first(p, CarryHeuristic<A>(p), search::WeightedAStar{w}, left, visitor);
+                           : search::best_first(p, CarryHeuristic<A>(p, true), search::WeightedAStar{w}, left, visitor);
         total.expanded += ri.stats.expanded;
         total.generated += ri.stats.generated;
         total.reopened += ri.stats.reopened;

@@ -21,6 +21,7 @@
 // Values are memoised per (q, positions of the objects the DFA mentions).
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -37,8 +38,9 @@ class CarryHeuristic {
   static constexpr double kInf = std::numeric_limits<double>::infinity();
 
   // Reads the product's weights in force now; build a new one (or refresh())
-  // after changing weights.
-  explicit CarryHeuristic(const Product<A>& p) : p_(&p) { refresh(); }
+  // after changing weights. `blocking` adds the blocking penalty (consistent
+  // too, docs/search.md; guide.hpp uses it for weighted A* and greedy).
+  explicit CarryHeuristic(const Product<A>& p, bool blocking = false) : p_(&p), blocking_(blocking) { refresh(); }
 
   void refresh();
   std::uint64_t weights_version() const noexcept { return version_; }
@@ -49,15 +51,19 @@ class CarryHeuristic {
     const auto q = p_->dfa_state(s);
     if (exits_begin_[q] == exits_begin_[q + 1]) return base_[q];   // accepting (0) or dead (inf)
     const auto v = p_->node(s);
+    const std::uint64_t blocked = block_ ? blocked_regions(v) : 0;
     std::uint64_t key = q;
     if (memoise_) {
       for (std::uint32_t o : relevant_) key = key * num_nodes_ + pos(v, o);
+      if (block_) key = (key << regions_.size()) | blocked;
       if (double* hit = memo_find(key)) return *hit;
     }
+    const double* avoid = blocked ? avoiding(blocked) : H_.data();
     double best = kInf;
     for (std::uint32_t k = exits_begin_[q]; k < exits_begin_[q + 1]; ++k) {
       const Exit& e = exits_[k];
-      double sum = H_[e.target];
+      // The blocking penalty: kappa once the DFA path meets a blocked region.
+      double sum = (e.touch & blocked) ? H_[e.target] + kappa_ : std::min(H_[e.target] + kappa_, avoid[e.target]);
       for (std::uint32_t j = e.need_begin; j < e.need_end && sum < best; ++j)
         sum += need_[j].dist[pos(v, need_[j].object)];
       best = std::min(best, sum);
@@ -77,7 +83,48 @@ class CarryHeuristic {
   struct Exit {
     automaton::State target;
     std::uint32_t need_begin, need_end;
+    std::uint64_t touch = 0;   // regions (bit i: regions_[i]) its cube needs an object in
   };
+
+  // Regions every location of which is occupied by an object no cube needs:
+  // the resting object, or else the held one at the end effector's node.
+  std::uint64_t blocked_regions(typename A::node_type v) const noexcept {
+    const A& abs = p_->abstraction();
+    std::uint64_t rest = 0, irr = 0;
+    for (std::uint32_t o = 0; o < num_objects_; ++o) {
+      const std::uint32_t l = abs.object_location(v, o);
+      if (l < num_locations_) {
+        rest |= std::uint64_t{1} << l;
+        if (!is_relevant_[o]) irr |= std::uint64_t{1} << l;
+      }
+    }
+    if (auto h = abs.holding(v); h && !is_relevant_[*h]) {
+      const std::uint32_t e = abs.ee(v);
+      if (e < num_locations_ && !(rest >> e & 1)) irr |= std::uint64_t{1} << e;
+    }
+    std::uint64_t b = 0;
+    for (std::size_t i = 0; i < regions_.size(); ++i)
+      if ((regions_[i] & ~irr) == 0) b |= std::uint64_t{1} << i;
+    return b;
+  }
+  // H restricted to DFA paths whose edges touch none of the regions in `blocked`.
+  const double* avoiding(std::uint64_t blocked) const {
+    for (const auto& [m, h] : avoid_cache_)
+      if (m == blocked) return h.data();
+    std::vector<double> h(H_.size(), kInf);
+    for (std::size_t q = 0; q < h.size(); ++q)
+      if (p_->dfa().accepting(static_cast<automaton::State>(q))) h[q] = 0;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const auto& de : dfa_edges_)
+        if (!(de.touch & blocked) && h[de.target] + de.bound < h[de.from]) {
+          h[de.from] = h[de.target] + de.bound;
+          changed = true;
+        }
+    }
+    avoid_cache_.emplace_back(blocked, std::move(h));
+    return avoid_cache_.back().second.data();
+  }
 
   std::uint32_t pos(typename A::node_type v, std::uint32_t o) const noexcept {
     const std::uint32_t l = p_->abstraction().object_location(v, o);
@@ -116,11 +163,26 @@ class CarryHeuristic {
 
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
   const Product<A>* p_;
+  bool blocking_ = false;
   std::uint64_t version_ = 0;
   std::uint32_t num_nodes_ = 0;
   bool integral_ = true;
   bool memoise_ = true;                     // false when the key would not fit a word
   std::vector<std::uint32_t> relevant_;     // objects some cube needs somewhere
+  std::vector<bool> is_relevant_;
+  std::uint32_t num_locations_ = 0, num_objects_ = 0;
+  // Blocking: location sets S(c, o) as bitsets, the least weight of carrying
+  // an object no cube needs out of one of their locations, whether in use.
+  std::vector<std::uint64_t> regions_;
+  double kappa_ = 0;
+  bool block_ = false;
+  struct DfaEdge {
+    automaton::State from, target;
+    double bound;
+    std::uint64_t touch;
+  };
+  std::vector<DfaEdge> dfa_edges_;
+  mutable std::vector<std::pair<std::uint64_t, std::vector<double>>> avoid_cache_;
   std::vector<double> base_;                // per DFA state when it has no exit: 0 or inf
   std::vector<double> H_;
   std::vector<std::uint32_t> exits_begin_;
@@ -142,6 +204,8 @@ void CarryHeuristic<A>::refresh() {
   const auto L = static_cast<std::uint32_t>(scene.num_locations());
   const auto O = static_cast<std::uint32_t>(abs.num_objects());
   num_nodes_ = N;
+  num_locations_ = L;
+  num_objects_ = O;
 
   // Carry graphs: per object, all-pairs least carry cost (Floyd-Warshall).
   std::vector<std::vector<double>> d(O, std::vector<double>(std::size_t{N} * N, kInf));
@@ -189,6 +253,17 @@ void CarryHeuristic<A>::refresh() {
     }
 
   relevant_.clear();
+  regions_.clear();
+  dfa_edges_.clear();
+  avoid_cache_.clear();
+  bool regions_fit = L <= 64;
+  auto region_of = [&](std::uint64_t bits) -> std::uint64_t {
+    for (std::size_t i = 0; i < regions_.size(); ++i)
+      if (regions_[i] == bits) return std::uint64_t{1} << i;
+    if (regions_.size() == 64) { regions_fit = false; return 0; }
+    regions_.push_back(bits);
+    return std::uint64_t{1} << (regions_.size() - 1);
+  };
   need_.clear();
   exits_.clear();
   exits_begin_.assign(1, 0);
@@ -207,6 +282,9 @@ void CarryHeuristic<A>::refresh() {
           if ((e.cube.value & obits[o]) == 0) continue;   // no positive literal: grasping is free
           Need nd{o, std::vector<double>(N, kInf)};
           bool any = false;
+          std::uint64_t bits = 0;
+          for (std::uint32_t l = 0; l < L && regions_fit; ++l)
+            if (allowed(o, e.cube, l)) bits |= std::uint64_t{1} << l;
           for (std::uint32_t a = 0; a < N; ++a)
             for (std::uint32_t l = 0; l < L; ++l)
               if (allowed(o, e.cube, l)) { nd.dist[a] = std::min(nd.dist[a], d[o][a * N + l]); any = true; }
@@ -215,6 +293,7 @@ void CarryHeuristic<A>::refresh() {
           for (std::uint32_t a = 0; a < N; ++a)
             if (enter_any[q * O + o] || (a < L && enter[q][o][a])) m = std::min(m, nd.dist[a]);
           bound += m;
+          if (regions_fit) x.touch |= region_of(bits);
           is_relevant[o] = true;
           need_.push_back(std::move(nd));
         }
@@ -222,13 +301,30 @@ void CarryHeuristic<A>::refresh() {
         x.need_end = static_cast<std::uint32_t>(need_.size());
         exits_.push_back(x);
         dfa_edges[q].emplace_back(e.target, bound);
+        dfa_edges_.push_back({q, e.target, bound, x.touch});
       }
     exits_begin_.push_back(static_cast<std::uint32_t>(exits_.size()));
   }
   for (std::uint32_t o = 0; o < O; ++o)
     if (is_relevant[o]) relevant_.push_back(o);
+  is_relevant_ = is_relevant;
+  // kappa: the least weight of carrying an object no cube needs one step out
+  // of a location of some region (docs/search.md, "Blocking").
+  std::uint64_t all_regions = 0;
+  for (std::uint64_t r : regions_) all_regions |= r;
+  kappa_ = kInf;
+  for (std::uint32_t o = 0; o < O; ++o) {
+    if (is_relevant[o]) continue;
+    for (std::uint32_t a = 0; a < L; ++a)
+      if (all_regions >> a & 1)
+        for (std::uint32_t b = 0; b < N; ++b)
+          if (b != a) kappa_ = std::min(kappa_, d[o][a * N + b]);
+  }
+  block_ = blocking_ && regions_fit && !regions_.empty() && kappa_ > 0 && kappa_ < kInf;
+  if (!block_) kappa_ = 0;
   double key_space = static_cast<double>(Q);
   for (std::size_t i = 0; i < relevant_.size(); ++i) key_space *= N;
+  if (block_) key_space *= std::ldexp(1.0, static_cast<int>(regions_.size()));
   memoise_ = key_space < 1e18;
 
   // H: least bound to acceptance over the DFA (Bellman-Ford; DFAs are small).
