@@ -1,0 +1,7 @@
+# The synergistic layer (thesis Ch. 4): guides -> motion queries -> plans, and
+# the plan file with its validation. Sources are globbed: one idea per file.
+file(GLOB LTLMP_PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+ltlmp_add_library(planner
+  SOURCES ${LTLMP_PLANNER_SOURCES}
+  PUBLIC_DEPS ltlmp::product ltlmp::motion ltlmp::scene ltlmp::abstraction ltlmp::automaton
+  PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)

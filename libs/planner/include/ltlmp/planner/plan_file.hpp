@@ -1,0 +1,70 @@
+#pragma once
+// The plan file of contracts §5 (docs/plan-format.md), as written by
+// `ltlmp task-plan --json` and `ltlmp plan --json` and read by
+// `ltlmp validate`. Names, not indices: a plan file stands on its own and is
+// checked against a scenario by name.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ltlmp::planner {
+
+struct PlanStep {
+  std::string action;                                       // MOVE, GRASP, HOLD, PLACE
+  std::string ee;                                           // end-effector node
+  std::optional<std::string> holding;                       // object in the gripper
+  std::vector<std::pair<std::string, std::string>> objects; // object -> location or "gripper", scenario order
+  std::uint32_t dfa_state = 0;
+  friend bool operator==(const PlanStep&, const PlanStep&) = default;
+};
+
+// One run of MOVE/HOLD steps (a segment, thesis Sec. 4.2.2) and its joint path
+// from the post-image after step first_step - 1 (or the robot's start) to the
+// pre-image of step last_step + 1's GRASP or PLACE.
+struct PlanMotion {
+  std::size_t first_step = 0, last_step = 0;
+  std::optional<std::string> holding;
+  std::vector<std::vector<double>> path;
+  friend bool operator==(const PlanMotion&, const PlanMotion&) = default;
+};
+
+struct PlanStats {
+  std::size_t dfa_states = 0;
+  std::size_t product_nodes = 0;
+  std::size_t expanded = 0;
+  double task_time_s = 0;
+  double motion_time_s = 0;
+  std::size_t iterations = 0;
+  friend bool operator==(const PlanStats&, const PlanStats&) = default;
+};
+
+struct PlanFile {
+  std::string status = "solved";        // solved, infeasible, timeout
+  std::string formula;
+  std::string semantics = "cosafe";
+  std::string abstraction = "manipulation";
+  std::optional<double> cost;           // under the thesis' initial weights
+  std::vector<PlanStep> steps;          // the guide, initial node first
+  PlanStats stats;
+  std::vector<std::string> joints;      // `plan` only
+  std::vector<PlanMotion> motions;      // `plan` only
+  friend bool operator==(const PlanFile&, const PlanFile&) = default;
+};
+
+// Pretty-printed JSON (2-space indent), keys as in contracts §5.
+std::string to_json(const PlanFile& plan);
+
+struct PlanFileResult {
+  std::optional<PlanFile> plan;
+  std::string error;   // "FILE: key steps[3].action: ..." when plan is empty
+  explicit operator bool() const noexcept { return plan.has_value(); }
+};
+
+PlanFileResult parse_plan(std::string_view json, std::string_view source = "<string>");
+PlanFileResult read_plan_file(const std::filesystem::path& path);
+
+}  // namespace ltlmp::planner

@@ -1,0 +1,208 @@
+// Plan files (contracts §5): writing, and reading with errors that name the
+// key.
+#include <ltlmp/planner/plan_file.hpp>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace ltlmp::planner {
+namespace {
+
+using nlohmann::json;
+
+json step_json(const PlanStep& s) {
+  json objects = json::object();
+  for (const auto& [name, where] : s.objects) objects[name] = where;
+  return {{"action", s.action},
+          {"ee", s.ee},
+          {"holding", s.holding ? json(*s.holding) : json(nullptr)},
+          {"objects", objects},
+          {"dfa_state", s.dfa_state}};
+}
+
+struct Bad : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Reader {
+ public:
+  const json& at(const json& j, const char* key, const std::string& where) {
+    if (!j.is_object()) throw Bad(where + ": expected an object");
+    auto it = j.find(key);
+    if (it == j.end()) throw Bad(where + (where.empty() ? "" : ".") + key + ": missing");
+    return *it;
+  }
+  std::string str(const json& j, const char* key, const std::string& where) {
+    const json& v = at(j, key, where);
+    if (!v.is_string()) throw Bad(path(where, key) + ": expected a string");
+    return v.get<std::string>();
+  }
+  std::optional<std::string> opt_str(const json& j, const char* key, const std::string& where) {
+    const json& v = at(j, key, where);
+    if (v.is_null()) return std::nullopt;
+    if (!v.is_string()) throw Bad(path(where, key) + ": expected a string or null");
+    return v.get<std::string>();
+  }
+  std::size_t count(const json& j, const char* key, const std::string& where) {
+    const json& v = at(j, key, where);
+    if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<long long>() >= 0))
+      throw Bad(path(where, key) + ": expected a non-negative integer");
+    return v.get<std::size_t>();
+  }
+  double number(const json& j, const char* key, const std::string& where) {
+    const json& v = at(j, key, where);
+    if (!v.is_number()) throw Bad(path(where, key) + ": expected a number");
+    return v.get<double>();
+  }
+  static std::string path(const std::string& where, const char* key) {
+    return where.empty() ? key : where + "." + key;
+  }
+};
+
+PlanFile read(const json& j) {
+  Reader r;
+  PlanFile p;
+  if (!j.is_object()) throw Bad("expected a JSON object at the top level");
+  p.status = r.str(j, "status", "");
+  if (p.status != "solved" && p.status != "infeasible" && p.status != "timeout")
+    throw Bad("status: '" + p.status + "' is not one of solved, infeasible, timeout");
+  p.formula = r.str(j, "formula", "");
+  p.semantics = r.str(j, "semantics", "");
+  p.abstraction = r.str(j, "abstraction", "");
+  const json& cost = r.at(j, "cost", "");
+  if (!cost.is_null()) {
+    if (!cost.is_number()) throw Bad("cost: expected a number or null");
+    p.cost = cost.get<double>();
+  }
+  const json& steps = r.at(j, "steps", "");
+  if (!steps.is_array()) throw Bad("steps: expected an array");
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const std::string w = "steps[" + std::to_string(i) + "]";
+    PlanStep s;
+    s.action = r.str(steps[i], "action", w);
+    if (s.action != "MOVE" && s.action != "GRASP" && s.action != "HOLD" && s.action != "PLACE")
+      throw Bad(w + ".action: '" + s.action + "' is not one of MOVE, GRASP, HOLD, PLACE");
+    s.ee = r.str(steps[i], "ee", w);
+    s.holding = r.opt_str(steps[i], "holding", w);
+    const json& objs = r.at(steps[i], "objects", w);
+    if (!objs.is_object()) throw Bad(w + ".objects: expected an object");
+    for (auto it = objs.begin(); it != objs.end(); ++it) {
+      if (!it->is_string()) throw Bad(w + ".objects." + it.key() + ": expected a location name");
+      s.objects.emplace_back(it.key(), it->get<std::string>());
+    }
+    s.dfa_state = static_cast<std::uint32_t>(r.count(steps[i], "dfa_state", w));
+    p.steps.push_back(std::move(s));
+  }
+  if (auto it = j.find("stats"); it != j.end()) {
+    const json& st = *it;
+    auto get = [&](const char* k, auto& field) {
+      if (st.contains(k)) {
+        if (!st[k].is_number()) throw Bad(std::string("stats.") + k + ": expected a number");
+        field = st[k].get<std::remove_reference_t<decltype(field)>>();
+      }
+    };
+    get("dfa_states", p.stats.dfa_states);
+    get("product_nodes", p.stats.product_nodes);
+    get("expanded", p.stats.expanded);
+    get("task_time_s", p.stats.task_time_s);
+    get("motion_time_s", p.stats.motion_time_s);
+    get("iterations", p.stats.iterations);
+  }
+  if (auto it = j.find("joints"); it != j.end()) {
+    if (!it->is_array()) throw Bad("joints: expected an array of names");
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      if (!(*it)[i].is_string()) throw Bad("joints[" + std::to_string(i) + "]: expected a name");
+      p.joints.push_back((*it)[i].get<std::string>());
+    }
+  }
+  if (auto it = j.find("motions"); it != j.end()) {
+    if (!it->is_array()) throw Bad("motions: expected an array");
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const std::string w = "motions[" + std::to_string(i) + "]";
+      const json& m = (*it)[i];
+      PlanMotion mo;
+      mo.first_step = r.count(m, "first_step", w);
+      mo.last_step = r.count(m, "last_step", w);
+      mo.holding = r.opt_str(m, "holding", w);
+      const json& path = r.at(m, "path", w);
+      if (!path.is_array()) throw Bad(w + ".path: expected an array of configurations");
+      for (std::size_t k = 0; k < path.size(); ++k) {
+        const std::string wk = w + ".path[" + std::to_string(k) + "]";
+        if (!path[k].is_array()) throw Bad(wk + ": expected an array of joint values");
+        std::vector<double> q;
+        for (const json& x : path[k]) {
+          if (!x.is_number()) throw Bad(wk + ": expected numbers");
+          q.push_back(x.get<double>());
+        }
+        mo.path.push_back(std::move(q));
+      }
+      p.motions.push_back(std::move(mo));
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+std::string to_json(const PlanFile& p) {
+  json j;
+  j["status"] = p.status;
+  j["formula"] = p.formula;
+  j["semantics"] = p.semantics;
+  j["abstraction"] = p.abstraction;
+  j["cost"] = p.cost ? json(*p.cost) : json(nullptr);
+  json steps = json::array();
+  for (const PlanStep& s : p.steps) steps.push_back(step_json(s));
+  j["steps"] = std::move(steps);
+  j["stats"] = {{"dfa_states", p.stats.dfa_states},     {"product_nodes", p.stats.product_nodes},
+                {"expanded", p.stats.expanded},         {"task_time_s", p.stats.task_time_s},
+                {"motion_time_s", p.stats.motion_time_s}, {"iterations", p.stats.iterations}};
+  if (!p.joints.empty() || !p.motions.empty()) {
+    j["joints"] = p.joints;
+    json motions = json::array();
+    for (const PlanMotion& m : p.motions)
+      motions.push_back({{"first_step", m.first_step},
+                         {"last_step", m.last_step},
+                         {"holding", m.holding ? json(*m.holding) : json(nullptr)},
+                         {"path", m.path}});
+    j["motions"] = std::move(motions);
+  }
+  return j.dump(2) + "\n";
+}
+
+PlanFileResult parse_plan(std::string_view text, std::string_view source) {
+  PlanFileResult r;
+  json j;
+  try {
+    j = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    // e.what() says "[json.exception.parse_error.101] parse error at line L, column C: ..."
+    std::string what = e.what();
+    const auto at = what.find("parse error");
+    r.error = std::string(source) + ": not valid JSON: " + (at == std::string::npos ? what : what.substr(at));
+    return r;
+  }
+  try {
+    r.plan = read(j);
+  } catch (const Bad& e) {
+    r.error = std::string(source) + ": " + e.what();
+  }
+  return r;
+}
+
+PlanFileResult read_plan_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) {
+    PlanFileResult r;
+    r.error = "cannot read plan file '" + path.string() + "'";
+    return r;
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse_plan(buffer.str(), path.string());
+}
+
+}  // namespace ltlmp::planner

@@ -1,0 +1,66 @@
+#include <catch2/catch.hpp>
+
+#include <ltlmp/planner/plan_file.hpp>
+
+using namespace ltlmp::planner;
+
+namespace {
+PlanFile sample() {
+  PlanFile p;
+  p.formula = "F(can@trash)";
+  p.cost = 3;
+  p.steps = {{"MOVE", "I", std::nullopt, {{"can", "A1"}, {"snack", "P"}}, 0},
+             {"MOVE", "A1", std::nullopt, {{"can", "A1"}, {"snack", "P"}}, 0},
+             {"GRASP", "A1", std::nullopt, {{"can", "A1"}, {"snack", "P"}}, 0},
+             {"HOLD", "A1", "can", {{"can", "gripper"}, {"snack", "P"}}, 0}};
+  p.stats.dfa_states = 2;
+  p.stats.iterations = 1;
+  p.joints = {"j1", "j2"};
+  p.motions = {{0, 1, std::nullopt, {{0.0, 0.5}, {0.25, 0.75}}}};
+  return p;
+}
+}  // namespace
+
+TEST_CASE("plan files round-trip through JSON", "[plan_file]") {
+  const PlanFile p = sample();
+  const std::string text = to_json(p);
+  CHECK(text.find("\"status\": \"solved\"") != std::string::npos);
+  auto back = parse_plan(text);
+  INFO(back.error);
+  REQUIRE(back);
+  CHECK(*back.plan == p);
+  // A task-level plan has no joints/motions keys.
+  PlanFile t = p;
+  t.joints.clear();
+  t.motions.clear();
+  CHECK(to_json(t).find("motions") == std::string::npos);
+  CHECK(*parse_plan(to_json(t)).plan == t);
+}
+
+TEST_CASE("malformed plan files are refused naming the key", "[plan_file]") {
+  const std::pair<const char*, const char*> bad[] = {
+      {"{", "not valid JSON"},
+      {"[]", "top level"},
+      {R"({"formula": "F a"})", "status: missing"},
+      {R"({"status": "done"})", "'done'"},
+      {R"({"status": "solved", "formula": "F a", "semantics": "cosafe", "abstraction": "m", "cost": 1,
+          "steps": [{"action": "JUMP", "ee": "I", "holding": null, "objects": {}, "dfa_state": 0}]})",
+       "steps[0].action"},
+      {R"({"status": "solved", "formula": "F a", "semantics": "cosafe", "abstraction": "m", "cost": 1,
+          "steps": [{"action": "MOVE", "ee": "I", "holding": null, "objects": {"can": 3}, "dfa_state": 0}]})",
+       "steps[0].objects.can"},
+      {R"({"status": "solved", "formula": "F a", "semantics": "cosafe", "abstraction": "m", "cost": 1,
+          "steps": [], "motions": [{"first_step": 0, "last_step": 1, "holding": null, "path": [[0, "x"]]}]})",
+       "motions[0].path[0]"},
+      {R"({"status": "solved", "formula": "F a", "semantics": "cosafe", "abstraction": "m", "cost": "1", "steps": []})",
+       "cost"},
+  };
+  for (const auto& [text, needle] : bad) {
+    auto r = parse_plan(text, "plan.json");
+    INFO(text << "\n=> " << r.error);
+    CHECK_FALSE(r);
+    CHECK(r.error.rfind("plan.json: ", 0) == 0);
+    CHECK(r.error.find(needle) != std::string::npos);
+  }
+  CHECK(read_plan_file("/no/such/plan.json").error.find("cannot read") != std::string::npos);
+}
