@@ -126,7 +126,8 @@ int register_all() {
   // Replanning under changed weights (heap open list: fractional weights)
   for (int k : {4, 5}) {
     auto in = load("generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi3", "replan/pr2_2_k" + std::to_string(k));
-    for (auto s : {product::Strategy::Dijkstra, product::Strategy::AStar})
+    for (auto s : {product::Strategy::Dijkstra, product::Strategy::AStar, product::Strategy::WeightedAStar,
+                   product::Strategy::Greedy})
       benchmark::RegisterBenchmark((in.name + "/manipulation/" + strat_name(s)).c_str(),
                                    replan<abstraction::Manipulation>, in, s)
           ->Unit(benchmark::kMillisecond)->MinTime(0.2);
