@@ -13,6 +13,7 @@
 #include <ltlmp/abstraction/naive.hpp>
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/ltl/parse.hpp>
+#include <ltlmp/planner/steps.hpp>
 #include <ltlmp/product/guide.hpp>
 #include <ltlmp/scene/load.hpp>
 
@@ -32,57 +33,16 @@ struct Options {
   bool quiet = false;
 };
 
-using abstraction::Action;
-using abstraction::kGripper;
-
-std::string where(const scene::Scenario& s, std::uint32_t node) {
-  return node == kGripper ? "gripper" : s.node_name(node);
-}
-
-// One line per action: "move to A1", "grasp can at A1", "carry can to C (via I)", "place can at C".
-std::vector<std::string> readable(const scene::Scenario& s, const std::vector<product::GuideStep>& steps) {
-  std::vector<std::string> out;
-  std::size_t i = 1;
-  while (i < steps.size()) {
-    const auto& prev = steps[i - 1].step;
-    const auto& cur = steps[i].step;
-    std::string dfa;
-    if (cur.action == prev.action && (cur.action == Action::Move || cur.action == Action::Hold)) {
-      std::size_t j = i;
-      std::vector<std::string> via;
-      while (j + 1 < steps.size() && steps[j + 1].step.action == cur.action) via.push_back(where(s, steps[j++].step.ee));
-      const auto& last = steps[j].step;
-      std::string line = cur.action == Action::Move
-                             ? fmt::format("move to {}", where(s, last.ee))
-                             : fmt::format("carry {} to {}", s.objects()[*last.holding].name, where(s, last.ee));
-      if (!via.empty()) {
-        line += " (via";
-        for (const auto& v : via) line += " " + v;
-        line += ")";
-      }
-      out.push_back(line);
-      i = j + 1;
-      continue;
-    }
-    if (cur.action == Action::Hold && prev.action == Action::Grasp)
-      out.push_back(fmt::format("grasp {} at {}", s.objects()[*cur.holding].name, where(s, cur.ee)));
-    else if (cur.action == Action::Move && prev.action == Action::Place)
-      out.push_back(fmt::format("place {} at {}", s.objects()[*prev.holding].name, where(s, cur.ee)));
-    if (steps[i].dfa_state != steps[i - 1].dfa_state && !out.empty())
-      out.back() += fmt::format("   [task state {} -> {}]", steps[i - 1].dfa_state, steps[i].dfa_state);
-    ++i;
-  }
-  return out;
-}
-
+// One JSON object per explicit step (contracts §5), by name.
 nlohmann::json step_json(const scene::Scenario& s, const product::GuideStep& g) {
+  const planner::PlanStep p = planner::to_plan_step(s, g);
   nlohmann::json objs = nlohmann::json::object();
-  for (std::size_t o = 0; o < s.num_objects(); ++o) objs[s.objects()[o].name] = where(s, g.step.objects[o]);
-  return {{"action", std::string(abstraction::to_string(g.step.action))},
-          {"ee", s.node_name(g.step.ee)},
-          {"holding", g.step.holding ? nlohmann::json(s.objects()[*g.step.holding].name) : nlohmann::json(nullptr)},
+  for (const auto& [name, at] : p.objects) objs[name] = at;
+  return {{"action", p.action},
+          {"ee", p.ee},
+          {"holding", p.holding ? nlohmann::json(*p.holding) : nlohmann::json(nullptr)},
           {"objects", objs},
-          {"dfa_state", g.dfa_state}};
+          {"dfa_state", p.dfa_state}};
 }
 
 // Progress on stderr for searches longer than about a second (contracts §3).
@@ -139,7 +99,7 @@ int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa&
     if (g) {
       fmt::print("guide: cost {} under the initial weights, {} steps\n", g.initial_cost, g.steps.size());
       int n = 0;
-      for (const auto& line : readable(s, g.steps)) fmt::print("  {:3}. {}\n", ++n, line);
+      for (const auto& line : planner::readable_guide(s, g.steps)) fmt::print("  {:3}. {}\n", ++n, line);
       if (g.steps.size() == 1) fmt::print("  (nothing to do: the initial state already satisfies the task)\n");
     } else if (g.status == search::Status::Infeasible) {
       fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", abs->name());

@@ -1,0 +1,171 @@
+// ltlmp plan: the synergistic planner (thesis Sec. 4.2, docs/planner.md): a
+// guide on the abstraction x DFA product whose every MOVE/HOLD segment has a
+// collision-free joint path from OMPL (contracts §3, §5).
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <fmt/core.h>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include <ltlmp/automaton/translate.hpp>
+#include <ltlmp/ltl/parse.hpp>
+#include <ltlmp/motion/errors.hpp>
+#include <ltlmp/motion/ompl_backend.hpp>
+#include <ltlmp/motion/world.hpp>
+#include <ltlmp/planner/synergistic.hpp>
+#include <ltlmp/scene/load.hpp>
+
+#include "command.hpp"
+
+namespace ltlmp::cli {
+namespace {
+
+struct Options {
+  std::string scenario, task, formula, json;
+  std::string planner = "RRTConnect";
+  std::string abstraction = "manipulation";
+  std::string search = "dijkstra";
+  double weight = 2.0;
+  double time_limit = 60.0;
+  double query_time = 1.0;
+  double weight_increase = 10.0;
+  std::uint32_t seed = 42;
+  double resolution = 0.0005;
+  bool quiet = false;
+};
+
+product::Strategy strategy(const std::string& name) {
+  if (name == "astar") return product::Strategy::AStar;
+  if (name == "wastar") return product::Strategy::WeightedAStar;
+  if (name == "greedy") return product::Strategy::Greedy;
+  if (name == "anytime") return product::Strategy::Anytime;
+  return product::Strategy::Dijkstra;
+}
+
+int run(const Options& opt) {
+  if (opt.task.empty() == opt.formula.empty())
+    throw BadInput(opt.task.empty() ? "give --task NAME or --formula F" : "give --task or --formula, not both");
+  if (!(opt.time_limit > 0)) throw BadInput(fmt::format("--time-limit {}: must be positive", opt.time_limit));
+  if (!(opt.query_time > 0)) throw BadInput(fmt::format("--query-time {}: must be positive", opt.query_time));
+  if (!(opt.weight >= 1.0)) throw BadInput(fmt::format("--weight {}: must be at least 1", opt.weight));
+  if (!(opt.weight_increase >= 0)) throw BadInput(fmt::format("--weight-increase {}: must be >= 0", opt.weight_increase));
+  auto loaded = scene::load_scenario_file(opt.scenario);
+  if (!loaded) throw BadInput(loaded.error);
+  const scene::Scenario& s = *loaded.scenario;
+  std::string formula = opt.formula;
+  if (!opt.task.empty()) {
+    auto t = s.task(opt.task);
+    if (!t) {
+      std::string names;
+      for (const auto& [n, f] : s.tasks()) names += (names.empty() ? "" : ", ") + n;
+      throw BadInput(fmt::format("--task {}: no such task in {} (tasks: {})", opt.task, opt.scenario,
+                                 names.empty() ? "none" : names));
+    }
+    formula = *t;
+  }
+  auto parsed = ltl::parse(formula);
+  if (!parsed) throw BadInput(fmt::format("formula '{}': {}", formula, parsed.error_line()));
+  if (std::string err = s.check_formula(*parsed.formula); !err.empty())
+    throw BadInput(fmt::format("formula '{}': {}", formula, err));
+  auto t = automaton::translate(*parsed.formula);
+  if (!t) throw BadInput(fmt::format("formula '{}': {}", formula, t.error));
+  if (!s.has_geometry())
+    throw BadInput(fmt::format("{}: the scenario has no `geometry:` key, so there is nothing to plan motions in "
+                               "(docs/geometry.md; `ltlmp task-plan` needs none)",
+                               opt.scenario));
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::shared_ptr<const motion::World> world;
+  std::unique_ptr<motion::OmplBackend> backend;
+  try {
+    world = motion::load_world(opt.scenario);
+    motion::OmplOptions oo;
+    oo.planner = opt.planner;
+    oo.seed = opt.seed;
+    oo.resolution = opt.resolution;
+    backend = std::make_unique<motion::OmplBackend>(world, oo);
+  } catch (const motion::GeometryError& e) {
+    throw BadInput(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(fmt::format("--planner {}: {}", opt.planner, e.what()));
+  }
+  const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  planner::SynergisticOptions so;
+  so.abstraction = opt.abstraction;
+  so.search = strategy(opt.search);
+  so.weight = opt.weight;
+  so.time_limit_s = opt.time_limit;
+  so.query_time_s = opt.query_time;
+  so.weight_increase = opt.weight_increase;
+  const auto p0 = std::chrono::steady_clock::now();
+  so.progress = [&](std::string_view line) {
+    if (!opt.quiet && std::chrono::steady_clock::now() - p0 > std::chrono::seconds(1))
+      fmt::print(stderr, "plan: {}\n", line);
+  };
+  planner::WorldGeometry geometry(world);
+  planner::SynergisticResult r;
+  try {
+    r = planner::plan(s, *t.dfa, formula, geometry, *backend, so);
+  } catch (const std::length_error& e) {
+    throw BadInput(e.what());
+  }
+  const auto& pf = r.plan;
+
+  if (!opt.quiet) {
+    fmt::print("plan {}: {} ({} abstraction, {} search, {} motion planner, seed {})\n", s.name(), pf.status,
+               opt.abstraction, opt.search, opt.planner, opt.seed);
+    fmt::print("iterations {}; segment queries {} ({} solved, {} failed), {} recalled\n", pf.stats.iterations,
+               r.queries, r.segments_solved, r.segments_failed, r.segments_recalled);
+    fmt::print("time: task {:.3f} s, motion {:.3f} s, total {:.3f} s (+ {:.3f} s loading the geometry and images)\n",
+               pf.stats.task_time_s, pf.stats.motion_time_s, r.time_s, load_s);
+    if (!r.guide.empty()) {
+      fmt::print("{}:\n", pf.status == "solved" ? fmt::format("guide (cost {:g}, {} steps, {} motions)", *pf.cost,
+                                                             pf.steps.size(), pf.motions.size())
+                                                : std::string("last guide tried"));
+      int n = 0;
+      for (const auto& line : r.guide) fmt::print("  {:3}. {}\n", ++n, line);
+    }
+    if (pf.status == "infeasible")
+      fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", opt.abstraction);
+    else if (pf.status == "timeout")
+      fmt::print("no plan within the time limit ({} s)\n", opt.time_limit);
+  }
+  if (!opt.json.empty()) {
+    std::ofstream out(opt.json);
+    if (!out) throw BadInput("cannot write '" + opt.json + "'");
+    out << planner::to_json(pf);
+  }
+  return r.solved() ? kExitOk : kExitNoPlan;
+}
+
+Runner setup(CLI::App& app) {
+  auto opt = std::make_shared<Options>();
+  app.add_option("scenario", opt->scenario, "scenario file with a geometry: key (docs/scenarios.md, docs/geometry.md)")
+      ->required();
+  app.add_option("--task", opt->task, "name of a formula in the scenario's tasks: map");
+  app.add_option("--formula", opt->formula, "task formula (co-safe LTL, docs/ltl.md)");
+  app.add_option("--planner", opt->planner, "OMPL planner (default RRTConnect; the thesis used KPIECE1)");
+  app.add_option("--time-limit", opt->time_limit, "give up after SECONDS (default 60; status timeout, exit 1)");
+  app.add_option("--query-time", opt->query_time, "motion planning budget per segment query, SECONDS (default 1)");
+  app.add_option("--weight-increase", opt->weight_increase,
+                 "weight added per second of motion planning on a failed segment (default 10)");
+  app.add_option("--seed", opt->seed, "seed of the motion planner (default 42)");
+  app.add_option("--resolution", opt->resolution,
+                 "motion-check step as a fraction of the joint space's extent (default 0.0005, finer than "
+                 "OMPL's usual 0.01 so that `ltlmp validate`'s 0.01 rad edge check agrees)");
+  app.add_option("--abstraction", opt->abstraction, "manipulation (default) or naive")
+      ->check(CLI::IsMember({"manipulation", "naive"}));
+  app.add_option("--search", opt->search, "dijkstra (default), astar, wastar, greedy or anytime")
+      ->check(CLI::IsMember({"dijkstra", "astar", "wastar", "greedy", "anytime"}));
+  app.add_option("--weight", opt->weight, "weight w >= 1 of weighted A* (default 2)");
+  app.add_option("--json", opt->json, "write the plan JSON (docs/plan-format.md) to FILE");
+  app.add_flag("-q,--quiet", opt->quiet, "print nothing on stdout");
+  return [opt]() -> int { return run(*opt); };
+}
+
+const Registration reg{"plan", "plan a task and its motions with the synergistic planner (thesis Ch. 4)", setup};
+
+}  // namespace
+}  // namespace ltlmp::cli

@@ -1,0 +1,24 @@
+#pragma once
+// Guide steps by name: the PlanStep of a product::GuideStep (contracts §5) and
+// one readable line per action ("move to A1", "grasp can at A1", ...), as
+// `ltlmp task-plan` and `ltlmp plan` print them.
+
+#include <string>
+#include <vector>
+
+#include <ltlmp/planner/plan_file.hpp>
+#include <ltlmp/product/guide.hpp>
+#include <ltlmp/scene/scenario.hpp>
+
+namespace ltlmp::planner {
+
+// "gripper" for abstraction::kGripper, else the scenario's node name.
+std::string node_name(const scene::Scenario& s, std::uint32_t node);
+
+PlanStep to_plan_step(const scene::Scenario& s, const product::GuideStep& g);
+
+// One line per action; runs of MOVE/HOLD become one "move to"/"carry ... to"
+// line (with "(via ...)"), a DFA state change is appended as "[task state a -> b]".
+std::vector<std::string> readable_guide(const scene::Scenario& s, const std::vector<product::GuideStep>& steps);
+
+}  // namespace ltlmp::planner

@@ -1,0 +1,106 @@
+#pragma once
+// The synergistic layer for manipulation (thesis Sec. 4.2, docs/planner.md):
+// find a guide on the product under the current weights, split its explicit
+// steps into segments (maximal runs of MOVE/HOLD between GRASP/PLACE), ask the
+// motion planner for each segment in guide order, recall solved segments,
+// lower the weights of solved segments to 0 and raise those of failed ones in
+// proportion to the motion planning time spent, and search again, until a
+// whole guide has motions (solved), no guide exists (infeasible) or the time
+// limit passes (timeout).
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <ltlmp/abstraction/abstraction.hpp>
+#include <ltlmp/automaton/dfa.hpp>
+#include <ltlmp/motion/backend.hpp>
+#include <ltlmp/motion/world.hpp>
+#include <ltlmp/planner/plan_file.hpp>
+#include <ltlmp/product/guide.hpp>
+#include <ltlmp/scene/scenario.hpp>
+
+namespace ltlmp::planner {
+
+// What the planner needs of the geometry: the robot's start configuration and
+// the pre-/post-images of GRASP and PLACE per (location, object), paired by
+// index (the controller started at pre-image i ends at post-image i).
+// Location and object indices are the scenario's.
+class Geometry {
+ public:
+  virtual ~Geometry() = default;
+  [[nodiscard]] virtual motion::Configuration start() const = 0;
+  [[nodiscard]] virtual const std::vector<motion::Configuration>& pre_images(motion::Action a, std::size_t location,
+                                                                             std::size_t object) const = 0;
+  [[nodiscard]] virtual const std::vector<motion::Configuration>& post_images(motion::Action a, std::size_t location,
+                                                                              std::size_t object) const = 0;
+  [[nodiscard]] virtual std::vector<std::string> joint_names() const = 0;
+};
+
+// Geometry of a motion::World (its `home`, its images, its robot's joints).
+class WorldGeometry final : public Geometry {
+ public:
+  explicit WorldGeometry(std::shared_ptr<const motion::World> world);
+  [[nodiscard]] motion::Configuration start() const override;
+  [[nodiscard]] const std::vector<motion::Configuration>& pre_images(motion::Action a, std::size_t location,
+                                                                     std::size_t object) const override;
+  [[nodiscard]] const std::vector<motion::Configuration>& post_images(motion::Action a, std::size_t location,
+                                                                      std::size_t object) const override;
+  [[nodiscard]] std::vector<std::string> joint_names() const override;
+
+ private:
+  std::shared_ptr<const motion::World> world_;
+};
+
+// One run of MOVE/HOLD steps first..last followed by the GRASP or PLACE step
+// `end` (= last + 1). A trailing run after the guide's last GRASP/PLACE is no
+// segment: it needs no motion (the robot stays at the last post-image).
+struct Segment {
+  std::size_t first = 0, last = 0, end = 0;
+  friend bool operator==(const Segment&, const Segment&) = default;
+};
+std::vector<Segment> split_segments(const std::vector<abstraction::Step>& steps);
+std::vector<Segment> split_segments(const std::vector<product::GuideStep>& steps);
+
+struct SynergisticOptions {
+  std::string abstraction = "manipulation";  // or "naive"
+  product::Strategy search = product::Strategy::Dijkstra;
+  double weight = 2.0;           // of weighted A*
+  double query_time_s = 1.0;     // motion planning budget per segment query
+  double time_limit_s = 60.0;    // the whole run (task search + motion planning)
+  // A failed segment's transitions get weight += weight_increase * (seconds
+  // the motion planner spent on that call).
+  double weight_increase = 10.0;
+  std::size_t max_iterations = 0;  // 0: no limit
+  // Called after every iteration with a one-line summary (progress reports).
+  std::function<void(std::string_view)> progress;
+};
+
+struct SynergisticResult {
+  PlanFile plan;                   // contracts §5; status solved, infeasible or timeout
+  std::vector<std::string> guide;  // readable actions of the last guide searched
+  std::size_t queries = 0;            // motion planner calls
+  std::size_t segments_solved = 0;    // queries that found a path
+  std::size_t segments_recalled = 0;  // segments taken from the cache instead of a query
+  std::size_t segments_failed = 0;    // queries that did not
+  double time_s = 0;                  // wall clock of the whole run
+  [[nodiscard]] bool solved() const { return plan.status == "solved"; }
+};
+
+// Throws std::invalid_argument for an unknown abstraction name and
+// std::length_error when a product state does not fit in one word.
+SynergisticResult plan(const scene::Scenario& scenario, const automaton::Dfa& dfa, const std::string& formula,
+                       const Geometry& geometry, motion::MotionBackend& backend,
+                       const SynergisticOptions& options = {});
+
+// The same for a formula (co-safe LTL, docs/ltl.md); throws
+// std::invalid_argument when it does not parse, names no proposition of the
+// scenario or cannot be translated.
+SynergisticResult plan(const scene::Scenario& scenario, const std::string& formula, const Geometry& geometry,
+                       motion::MotionBackend& backend, const SynergisticOptions& options = {});
+
+}  // namespace ltlmp::planner

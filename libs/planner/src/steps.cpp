@@ -1,0 +1,58 @@
+#include "ltlmp/planner/steps.hpp"
+
+#include <fmt/core.h>
+
+namespace ltlmp::planner {
+
+using abstraction::Action;
+using abstraction::kGripper;
+
+std::string node_name(const scene::Scenario& s, std::uint32_t node) {
+  return node == kGripper ? "gripper" : s.node_name(node);
+}
+
+PlanStep to_plan_step(const scene::Scenario& s, const product::GuideStep& g) {
+  PlanStep p;
+  p.action = std::string(abstraction::to_string(g.step.action));
+  p.ee = s.node_name(g.step.ee);
+  if (g.step.holding) p.holding = s.objects()[*g.step.holding].name;
+  for (std::size_t o = 0; o < s.num_objects(); ++o) p.objects.emplace_back(s.objects()[o].name, node_name(s, g.step.objects[o]));
+  p.dfa_state = g.dfa_state;
+  return p;
+}
+
+std::vector<std::string> readable_guide(const scene::Scenario& s, const std::vector<product::GuideStep>& steps) {
+  std::vector<std::string> out;
+  std::size_t i = 1;
+  while (i < steps.size()) {
+    const auto& prev = steps[i - 1].step;
+    const auto& cur = steps[i].step;
+    if (cur.action == prev.action && (cur.action == Action::Move || cur.action == Action::Hold)) {
+      std::size_t j = i;
+      std::vector<std::string> via;
+      while (j + 1 < steps.size() && steps[j + 1].step.action == cur.action) via.push_back(node_name(s, steps[j++].step.ee));
+      const auto& last = steps[j].step;
+      std::string line = cur.action == Action::Move
+                             ? fmt::format("move to {}", node_name(s, last.ee))
+                             : fmt::format("carry {} to {}", s.objects()[*last.holding].name, node_name(s, last.ee));
+      if (!via.empty()) {
+        line += " (via";
+        for (const auto& v : via) line += " " + v;
+        line += ")";
+      }
+      out.push_back(line);
+      i = j + 1;
+      continue;
+    }
+    if (cur.action == Action::Hold && prev.action == Action::Grasp)
+      out.push_back(fmt::format("grasp {} at {}", s.objects()[*cur.holding].name, node_name(s, cur.ee)));
+    else if (cur.action == Action::Move && prev.action == Action::Place)
+      out.push_back(fmt::format("place {} at {}", s.objects()[*prev.holding].name, node_name(s, cur.ee)));
+    if (steps[i].dfa_state != steps[i - 1].dfa_state && !out.empty())
+      out.back() += fmt::format("   [task state {} -> {}]", steps[i - 1].dfa_state, steps[i].dfa_state);
+    ++i;
+  }
+  return out;
+}
+
+}  // namespace ltlmp::planner

@@ -1,0 +1,293 @@
+#include "ltlmp/planner/synergistic.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <fmt/core.h>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
+
+#include <ltlmp/abstraction/manipulation.hpp>
+#include <ltlmp/abstraction/naive.hpp>
+#include <ltlmp/automaton/translate.hpp>
+#include <ltlmp/ltl/parse.hpp>
+#include <ltlmp/planner/steps.hpp>
+#include <ltlmp/product/product.hpp>
+
+namespace ltlmp::planner {
+
+// ------------------------------------------------------------ geometry
+
+WorldGeometry::WorldGeometry(std::shared_ptr<const motion::World> world) : world_(std::move(world)) {
+  if (!world_) throw std::invalid_argument("WorldGeometry: no world");
+}
+motion::Configuration WorldGeometry::start() const { return world_->home; }
+const std::vector<motion::Configuration>& WorldGeometry::pre_images(motion::Action a, std::size_t location,
+                                                                    std::size_t object) const {
+  return world_->pre_images(a, location, object);
+}
+const std::vector<motion::Configuration>& WorldGeometry::post_images(motion::Action a, std::size_t location,
+                                                                     std::size_t object) const {
+  return world_->post_images(a, location, object);
+}
+std::vector<std::string> WorldGeometry::joint_names() const {
+  std::vector<std::string> out;
+  for (const auto& j : world_->robot.joints()) out.push_back(j.name);
+  return out;
+}
+
+// ------------------------------------------------------------ segments
+
+namespace {
+bool free_motion(abstraction::Action a) { return a == abstraction::Action::Move || a == abstraction::Action::Hold; }
+}  // namespace
+
+std::vector<Segment> split_segments(const std::vector<abstraction::Step>& steps) {
+  std::vector<Segment> out;
+  std::size_t i = 0;
+  while (i < steps.size()) {
+    if (!free_motion(steps[i].action)) { ++i; continue; }
+    std::size_t j = i;
+    while (j + 1 < steps.size() && free_motion(steps[j + 1].action)) ++j;
+    if (j + 1 < steps.size()) out.push_back({i, j, j + 1});
+    i = j + 1;
+  }
+  return out;
+}
+
+std::vector<Segment> split_segments(const std::vector<product::GuideStep>& steps) {
+  std::vector<abstraction::Step> s;
+  s.reserve(steps.size());
+  for (const auto& g : steps) s.push_back(g.step);
+  return split_segments(s);
+}
+
+// ------------------------------------------------------------ the loop
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// A query's identity: a solved one recalled under this key is exactly valid
+// (same start, same goals, same obstacles).
+struct QueryKey {
+  motion::Configuration start;
+  motion::Action action;
+  std::size_t location, object;
+  std::vector<int> placement;
+  std::optional<std::size_t> held;
+  friend bool operator<(const QueryKey& a, const QueryKey& b) {
+    return std::tie(a.start, a.action, a.location, a.object, a.placement, a.held) <
+           std::tie(b.start, b.action, b.location, b.object, b.placement, b.held);
+  }
+};
+
+struct Entry {
+  std::uint64_t resume_key = 0;
+  bool solved = false;
+  bool dead = false;  // failed for a reason more time will not cure (invalid start/goal, no goals)
+  std::vector<motion::Configuration> path;
+  std::size_t goal_index = 0;
+};
+
+template <class A>
+class Loop {
+ public:
+  using P = product::Product<A>;
+  using S = typename P::state_type;
+
+  Loop(const scene::Scenario& s, const automaton::Dfa& dfa, const Geometry& geo, motion::MotionBackend& backend,
+       const SynergisticOptions& opt)
+      : s_(s), abs_(s), prod_(abs_, dfa, s), geo_(geo), backend_(backend), opt_(opt) {}
+
+  SynergisticResult run(const std::string& formula) {
+    const auto t0 = Clock::now();
+    SynergisticResult r;
+    PlanFile& pf = r.plan;
+    pf.formula = formula;
+    pf.abstraction = std::string(abs_.name());
+    pf.stats.dfa_states = prod_.dfa().num_states();
+    pf.joints = geo_.joint_names();
+    pf.status = "timeout";
+    while (true) {
+      const double left = opt_.time_limit_s - since(t0);
+      if (left <= 0 || (opt_.max_iterations != 0 && pf.stats.iterations >= opt_.max_iterations)) break;
+      ++pf.stats.iterations;
+      auto g = product::find_guide(prod_, opt_.search, opt_.weight, search::StopCondition::time(left));
+      pf.stats.task_time_s += g.stats.time_s;
+      pf.stats.expanded += g.stats.expanded;
+      pf.stats.product_nodes = std::max<std::size_t>(pf.stats.product_nodes, g.stats.stored);
+      if (g.status == search::Status::Infeasible) { pf.status = "infeasible"; r.guide.clear(); break; }
+      if (!g) break;  // stopped: timeout
+      r.guide = readable_guide(s_, g.steps);
+      std::vector<PlanMotion> motions;
+      const bool ok = realize(g, motions, r, pf.stats.motion_time_s, t0);
+      if (opt_.progress)
+        opt_.progress(fmt::format("iteration {}: guide cost {:g} ({} steps), {}; {} queries ({} solved, {} failed), "
+                                  "{} recalled, {:.2f} s",
+                                  pf.stats.iterations, g.cost, g.steps.size(), ok ? "all segments solved" : "a segment failed",
+                                  r.queries, r.segments_solved, r.segments_failed, r.segments_recalled, since(t0)));
+      if (ok) {
+        pf.status = "solved";
+        pf.cost = g.initial_cost;
+        for (const auto& st : g.steps) pf.steps.push_back(to_plan_step(s_, st));
+        pf.motions = std::move(motions);
+        break;
+      }
+    }
+    r.time_s = since(t0);
+    return r;
+  }
+
+ private:
+  // Steps each product edge covers: edge k (states k -> k+1) makes explicit
+  // steps cover_[k] + 1 .. cover_[k + 1] (one each in the manipulation
+  // abstraction; a naive move may become several).
+  std::vector<std::size_t> cover(const std::vector<S>& states, std::size_t num_steps) const {
+    std::vector<std::size_t> c(states.size());
+    if constexpr (std::is_same_v<A, abstraction::Manipulation>) {
+      for (std::size_t k = 0; k < states.size(); ++k) c[k] = k;
+    } else {
+      std::vector<typename A::node_type> nodes;
+      for (std::size_t k = 0; k < states.size(); ++k) {
+        nodes.push_back(prod_.node(states[k]));
+        c[k] = abs_.explain(nodes).size() - 1;
+      }
+    }
+    if (!c.empty() && c.back() + 1 != num_steps) throw std::logic_error("guide steps do not follow its states");
+    return c;
+  }
+
+  // The abstraction transitions of a segment: those making steps first+1 .. end
+  // (its MOVE/HOLD edges and the edge into its GRASP/PLACE).
+  std::vector<std::pair<typename A::node_type, typename A::node_type>> transitions(
+      const std::vector<S>& states, const std::vector<std::size_t>& cov, const Segment& seg) const {
+    std::vector<std::pair<typename A::node_type, typename A::node_type>> out;
+    for (std::size_t k = 0; k + 1 < states.size(); ++k) {
+      const std::size_t lo = cov[k] + 1, hi = cov[k + 1];
+      if (hi >= seg.first + 1 && lo <= seg.end) out.emplace_back(prod_.node(states[k]), prod_.node(states[k + 1]));
+    }
+    return out;
+  }
+
+  bool realize(const product::Guide<S>& g, std::vector<PlanMotion>& motions, SynergisticResult& r, double& motion_time,
+               Clock::time_point t0) {
+    const auto segments = split_segments(g.steps);
+    const auto cov = cover(g.states, g.steps.size());
+    motion::Configuration start = geo_.start();
+    std::optional<std::size_t> from;  // location of the previous GRASP/PLACE
+    for (const auto& seg : segments) {
+      const auto& end = g.steps[seg.end].step;
+      const auto& first = g.steps[seg.first].step;
+      const bool grasp = end.action == abstraction::Action::Grasp;
+      const motion::Action action = grasp ? motion::Action::grasp : motion::Action::place;
+      const std::size_t loc = end.ee;
+      std::size_t obj = 0;
+      if (grasp) {
+        const auto it = std::find(end.objects.begin(), end.objects.end(), end.ee);
+        if (it == end.objects.end()) throw std::logic_error("a guide grasps where nothing is");
+        obj = static_cast<std::size_t>(it - end.objects.begin());
+      } else {
+        obj = *end.holding;
+      }
+      motion::WorldState state;
+      for (auto p : first.objects)
+        state.placement.push_back(p < s_.num_locations() ? static_cast<int>(p) : motion::WorldState::nowhere);
+      if (first.holding) state.held = *first.holding;
+
+      QueryKey key{start, action, loc, obj, state.placement, state.held};
+      auto [it, fresh] = cache_.try_emplace(key);
+      Entry& e = it->second;
+      if (fresh) e.resume_key = next_key_++;
+      const auto trans = transitions(g.states, cov, seg);
+
+      if (e.solved) {
+        ++r.segments_recalled;
+      } else {
+        const auto& goals = geo_.pre_images(action, loc, obj);
+        double spent = opt_.query_time_s;  // charged for a segment that cannot be queried
+        bool solved = false;
+        if (!e.dead && !goals.empty()) {
+          const double left = opt_.time_limit_s - since(t0);
+          if (left <= 0) return false;
+          motion::MotionQuery q;
+          q.start = start;
+          q.goals = goals;
+          q.state = state;
+          q.resume_key = e.resume_key;
+          q.segment = {from, loc, first.holding ? std::optional<std::size_t>(*first.holding) : std::nullopt};
+          const auto res = backend_.plan(q, motion::StopCondition::within(std::min(opt_.query_time_s, left)));
+          ++r.queries;
+          motion_time += res.time_s;
+          if (res) {
+            solved = true;
+            e.solved = true;
+            e.path = res.path;
+            e.goal_index = res.goal_index;
+          } else if (res.status == motion::MotionStatus::timeout) {
+            spent = res.time_s;
+          } else {
+            e.dead = true;
+            backend_.forget(e.resume_key);
+          }
+        } else {
+          e.dead = true;
+        }
+        if (solved) {
+          ++r.segments_solved;
+        } else {
+          ++r.segments_failed;
+          const double amount = opt_.weight_increase * std::max(spent, 1e-3);
+          for (const auto& [a, b] : trans) prod_.raise_weight(a, b, amount);
+          return false;
+        }
+      }
+      for (const auto& [a, b] : trans) prod_.zero_weight(a, b);
+      PlanMotion m;
+      m.first_step = seg.first;
+      m.last_step = seg.last;
+      if (first.holding) m.holding = s_.objects()[*first.holding].name;
+      m.path = e.path;
+      motions.push_back(std::move(m));
+      start = geo_.post_images(action, loc, obj).at(e.goal_index);
+      from = loc;
+    }
+    return true;
+  }
+
+  const scene::Scenario& s_;
+  A abs_;
+  P prod_;
+  const Geometry& geo_;
+  motion::MotionBackend& backend_;
+  const SynergisticOptions& opt_;
+  std::map<QueryKey, Entry> cache_;
+  std::uint64_t next_key_ = 1;
+};
+
+}  // namespace
+
+SynergisticResult plan(const scene::Scenario& scenario, const automaton::Dfa& dfa, const std::string& formula,
+                       const Geometry& geometry, motion::MotionBackend& backend, const SynergisticOptions& options) {
+  if (!(options.query_time_s > 0)) throw std::invalid_argument("query time must be positive");
+  if (options.abstraction == "manipulation")
+    return Loop<abstraction::Manipulation>(scenario, dfa, geometry, backend, options).run(formula);
+  if (options.abstraction == "naive")
+    return Loop<abstraction::Naive>(scenario, dfa, geometry, backend, options).run(formula);
+  throw std::invalid_argument("unknown abstraction '" + options.abstraction + "' (manipulation or naive)");
+}
+
+SynergisticResult plan(const scene::Scenario& scenario, const std::string& formula, const Geometry& geometry,
+                       motion::MotionBackend& backend, const SynergisticOptions& options) {
+  auto parsed = ltl::parse(formula);
+  if (!parsed) throw std::invalid_argument(fmt::format("formula '{}': {}", formula, parsed.error_line()));
+  if (std::string err = scenario.check_formula(*parsed.formula); !err.empty())
+    throw std::invalid_argument(fmt::format("formula '{}': {}", formula, err));
+  auto t = automaton::translate(*parsed.formula);
+  if (!t) throw std::invalid_argument(fmt::format("formula '{}': {}", formula, t.error));
+  return plan(scenario, *t.dfa, formula, geometry, backend, options);
+}
+
+}  // namespace ltlmp::planner
