@@ -99,10 +99,13 @@ int run(const Options& opt) {
   so.time_limit_s = opt.time_limit;
   so.query_time_s = opt.query_time;
   so.weight_increase = opt.weight_increase;
-  const auto p0 = std::chrono::steady_clock::now();
+  // Progress on stderr about once a second, from the first second on.
+  auto last = std::chrono::steady_clock::now();
   so.progress = [&](std::string_view line) {
-    if (!opt.quiet && std::chrono::steady_clock::now() - p0 > std::chrono::seconds(1))
-      fmt::print(stderr, "plan: {}\n", line);
+    const auto now = std::chrono::steady_clock::now();
+    if (opt.quiet || now - last < std::chrono::seconds(1)) return;
+    last = now;
+    fmt::print(stderr, "plan: {}\n", line);
   };
   planner::WorldGeometry geometry(world);
   planner::SynergisticResult r;
