@@ -1,0 +1,243 @@
+// Motion-level plan validation (docs/validate.md): joint names, segment
+// coverage, configurations, endpoints at pre-/post-images, collisions.
+#include <ltlmp/planner/validate.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/core.h>
+#include <stdexcept>
+
+#include <ltlmp/motion/collision.hpp>
+
+namespace ltlmp::planner {
+namespace {
+
+struct Run {
+  std::size_t first = 0, last = 0;
+  bool followed = false;   // a GRASP or PLACE follows at last + 1
+};
+
+std::vector<Run> runs_of(const PlanFile& p) {
+  std::vector<Run> out;
+  const auto travel = [&](std::size_t i) { return p.steps[i].action == "MOVE" || p.steps[i].action == "HOLD"; };
+  for (std::size_t i = 0; i < p.steps.size();) {
+    if (!travel(i)) { ++i; continue; }
+    std::size_t j = i;
+    while (j + 1 < p.steps.size() && travel(j + 1)) ++j;
+    const bool followed = j + 1 < p.steps.size() &&
+                          (p.steps[j + 1].action == "GRASP" || p.steps[j + 1].action == "PLACE");
+    out.push_back({i, j, followed});
+    i = j + 1;
+  }
+  return out;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+std::optional<std::string> object_in(const PlanStep& st, const std::string& loc) {
+  for (const auto& [o, l] : st.objects)
+    if (l == loc) return o;
+  return std::nullopt;
+}
+
+double distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
+  return d;
+}
+
+// Indices i of `images` with images[i] within tol of q.
+std::vector<std::size_t> matching(const std::vector<motion::Configuration>& images, const std::vector<double>& q,
+                                  double tol) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < images.size(); ++i)
+    if (images[i].size() == q.size() && distance(images[i], q) <= tol) out.push_back(i);
+  return out;
+}
+
+std::string contact_text(const std::optional<motion::Contact>& c) {
+  return c ? fmt::format("{} with {}", c->first, c->second) : std::string("contact unknown");
+}
+
+}  // namespace
+
+void validate_motions(const scene::Scenario& s, const PlanFile& plan, const motion::World& world,
+                      const ValidateOptions& opt, ValidationReport& r) {
+  (void)s;
+  r.motions_checked = true;
+  r.motions = plan.motions.size();
+  auto fail = [&](std::size_t k, std::string msg) { r.problems.push_back({Problem::Kind::Motion, k, std::move(msg)}); };
+  auto plan_fail = [&](std::string msg) { r.problems.push_back({Problem::Kind::Plan, std::nullopt, std::move(msg)}); };
+
+  const auto& robot = world.robot;
+  std::vector<std::string> names;
+  for (const auto& j : robot.joints()) names.push_back(j.name);
+  if (plan.joints != names)
+    plan_fail(fmt::format("joints [{}] ({}) are not the robot's [{}] ({})", join(plan.joints), plan.joints.size(),
+                          join(names), names.size()));
+
+  // Coverage: one motion per MOVE/HOLD run that a GRASP or PLACE follows, in
+  // order; the final run may have one too (it has no goal).
+  const auto runs = runs_of(plan);
+  std::size_t needed = 0;
+  for (const auto& run : runs) needed += run.followed ? 1 : 0;
+  const bool final_optional = !runs.empty() && !runs.back().followed;
+  if (plan.motions.size() != needed && !(final_optional && plan.motions.size() == needed + 1)) {
+    plan_fail(fmt::format("{} motions, but the steps have {} MOVE/HOLD segments ending at a GRASP or PLACE{}",
+                          plan.motions.size(), needed, final_optional ? " (and a final segment that may have one)" : ""));
+    return;
+  }
+  bool coverage = true;
+  for (std::size_t k = 0; k < plan.motions.size(); ++k) {
+    const auto& m = plan.motions[k];
+    if (m.first_step != runs[k].first || m.last_step != runs[k].last) {
+      fail(k, fmt::format("covers steps {}..{}, but segment {} is steps {}..{} (a maximal run of MOVE/HOLD steps)",
+                          m.first_step, m.last_step, k, runs[k].first, runs[k].last));
+      coverage = false;
+    }
+  }
+  if (!coverage) return;
+
+  motion::CollisionScene scene(world);
+  std::optional<std::vector<std::size_t>> paired;   // image indices matched by the previous motion's end
+  for (std::size_t k = 0; k < plan.motions.size(); ++k) {
+    const auto& m = plan.motions[k];
+    const PlanStep& first = plan.steps[m.first_step];
+    const std::optional<std::string> want = first.action == "HOLD" ? first.holding : std::nullopt;
+    if (m.holding != want)
+      fail(k, fmt::format("holding {} but steps {}..{} hold {}", m.holding.value_or("nothing"), m.first_step,
+                          m.last_step, want.value_or("nothing")));
+    if (m.path.empty()) {
+      fail(k, "empty path");
+      paired.reset();
+      continue;
+    }
+    // Configurations: size, finite, within limits (the first bad one).
+    bool configs_ok = true;
+    for (std::size_t w = 0; w < m.path.size() && configs_ok; ++w) {
+      const auto& q = m.path[w];
+      if (q.size() != robot.dof()) {
+        fail(k, fmt::format("waypoint {} has {} joint values, the robot has {} joints", w, q.size(), robot.dof()));
+        configs_ok = false;
+        break;
+      }
+      for (std::size_t j = 0; j < q.size(); ++j) {
+        const auto& jt = robot.joints()[j];
+        if (!std::isfinite(q[j])) {
+          fail(k, fmt::format("waypoint {}: joint {} is not finite", w, jt.name));
+          configs_ok = false;
+          break;
+        }
+        if (q[j] < jt.lower - opt.limit_tolerance || q[j] > jt.upper + opt.limit_tolerance) {
+          fail(k, fmt::format("waypoint {}: joint {} = {} outside its limits [{}, {}]", w, jt.name, q[j], jt.lower,
+                              jt.upper));
+          configs_ok = false;
+          break;
+        }
+      }
+    }
+    if (!configs_ok) {
+      paired.reset();
+      continue;
+    }
+
+    // Start: the robot's home, or the post-image of the GRASP/PLACE before.
+    const auto& q0 = m.path.front();
+    if (m.first_step == 0) {
+      if (world.home.size() != q0.size() || distance(world.home, q0) > opt.endpoint_tolerance)
+        fail(k, "does not start at the robot's home configuration");
+    } else {
+      const PlanStep& prev = plan.steps[m.first_step - 1];
+      const auto loc = world.location_index(prev.ee);
+      const auto obj_name = prev.action == "GRASP" ? object_in(prev, prev.ee) : prev.holding;
+      const auto obj = obj_name ? world.object_index(*obj_name) : std::nullopt;
+      if (loc && obj && (prev.action == "GRASP" || prev.action == "PLACE")) {
+        const auto a = prev.action == "GRASP" ? motion::Action::grasp : motion::Action::place;
+        const auto& post = world.post_images(a, *loc, *obj);
+        const auto hit = matching(post, q0, opt.endpoint_tolerance);
+        if (hit.empty())
+          fail(k, fmt::format("does not start at a post-image of step {}'s {} ({} at {})", m.first_step - 1,
+                              prev.action, *obj_name, prev.ee));
+        else if (paired && std::none_of(hit.begin(), hit.end(), [&](std::size_t i) {
+                   return std::find(paired->begin(), paired->end(), i) != paired->end();
+                 }))
+          fail(k, fmt::format("starts at {} post-image {} but motion {} ended at pre-image {} (pre-image i pairs "
+                              "with post-image i)", prev.action, hit.front(), k - 1, paired->front()));
+      }
+    }
+    paired.reset();
+
+    // End: a pre-image of the GRASP/PLACE that follows.
+    if (m.last_step + 1 < plan.steps.size()) {
+      const PlanStep& next = plan.steps[m.last_step + 1];
+      const auto loc = world.location_index(next.ee);
+      const auto obj_name = next.action == "GRASP" ? object_in(next, next.ee) : next.holding;
+      const auto obj = obj_name ? world.object_index(*obj_name) : std::nullopt;
+      if (loc && obj && (next.action == "GRASP" || next.action == "PLACE")) {
+        const auto a = next.action == "GRASP" ? motion::Action::grasp : motion::Action::place;
+        const auto hit = matching(world.pre_images(a, *loc, *obj), m.path.back(), opt.endpoint_tolerance);
+        if (hit.empty())
+          fail(k, fmt::format("does not end at a pre-image of step {}'s {} ({} at {}) within {} rad", m.last_step + 1,
+                              next.action, *obj_name, next.ee, opt.endpoint_tolerance));
+        else
+          paired = hit;
+      }
+    }
+
+    // The world state of the segment: placements and the held object.
+    motion::WorldState state;
+    state.placement.assign(world.objects.size(), motion::WorldState::nowhere);
+    bool state_ok = true;
+    for (const auto& [o, l] : first.objects) {
+      const auto oi = world.object_index(o);
+      if (!oi) { state_ok = false; break; }
+      if (l == "gripper") continue;
+      const auto li = world.location_index(l);
+      if (!li) { state_ok = false; break; }
+      state.placement[*oi] = static_cast<int>(*li);
+    }
+    if (state_ok && m.holding) {
+      if (auto h = world.object_index(*m.holding)) state.held = *h;
+      else state_ok = false;
+    }
+    if (!state_ok) {
+      fail(k, fmt::format("the objects of step {} do not name the world's objects and locations", m.first_step));
+      continue;
+    }
+    try {
+      scene.set_state(state);
+    } catch (const std::invalid_argument& e) {
+      fail(k, fmt::format("world state of step {}: {}", m.first_step, e.what()));
+      continue;
+    }
+
+    // Collisions: every waypoint, then every edge at the resolution.
+    bool hit = false;
+    for (std::size_t w = 0; w < m.path.size() && !hit; ++w)
+      if (auto c = scene.first_contact(m.path[w])) {
+        fail(k, fmt::format("waypoint {} in collision ({})", w, contact_text(c)));
+        hit = true;
+      }
+    std::vector<double> q;
+    for (std::size_t w = 0; w + 1 < m.path.size() && !hit; ++w) {
+      const auto& a = m.path[w];
+      const auto& b = m.path[w + 1];
+      const auto n = static_cast<std::size_t>(std::ceil(distance(a, b) / opt.resolution));
+      for (std::size_t t = 1; t < n && !hit; ++t) {
+        q.resize(a.size());
+        const double f = static_cast<double>(t) / static_cast<double>(n);
+        for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + f * (b[j] - a[j]);
+        if (auto c = scene.first_contact(q)) {
+          fail(k, fmt::format("edge {} -> {} in collision at {:.3f} of the way ({})", w, w + 1, f, contact_text(c)));
+          hit = true;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace ltlmp::planner

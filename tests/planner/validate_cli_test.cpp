@@ -1,0 +1,144 @@
+// `ltlmp validate` end to end: exit codes 0 / 1 / 2 and messages, on plans
+// written by `ltlmp task-plan --json` itself.
+#include "validate_support.hpp"
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+using namespace ltlmp::planner;
+using namespace ltlmp::planner::test;
+
+namespace {
+struct Run {
+  int rc;
+  std::string out;   // stdout and stderr
+};
+const std::string& exe() {
+  static const std::string e = std::string(LTLMP_BINARY_DIR) + "/apps/ltlmp";
+  return e;
+}
+bool have_exe() {
+  if (std::filesystem::exists(exe())) return true;
+  WARN("the ltlmp executable is not built (" << exe() << "); build the ltlmp target to run the CLI tests");
+  return false;
+}
+Run run(const std::string& args) {
+  const std::string cmd = exe() + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p);
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+std::string tmp(const std::string& f) {
+  auto dir = std::filesystem::path(LTLMP_BINARY_DIR) / "validate_cli_test";
+  std::filesystem::create_directories(dir);
+  return (dir / f).string();
+}
+std::string write(const std::string& f, const std::string& text) {
+  const std::string p = tmp(f);
+  std::ofstream(p) << text;
+  return p;
+}
+}  // namespace
+
+TEST_CASE("ltlmp validate: task-plan output is valid (exit 0)", "[validate][cli]") {
+  if (!have_exe()) return;
+  for (const char* a : {"manipulation", "naive"}) {
+    const std::string json = tmp(std::string("phi4_") + a + ".json");
+    auto t = run("task-plan " + data("baxter.yaml") + " --task phi4 -q --abstraction " + a + " --json " + json);
+    REQUIRE(t.rc == 0);
+    auto r = run("validate " + data("baxter.yaml") + " " + json);
+    INFO(r.out);
+    CHECK(r.rc == 0);
+    CHECK(r.out == "valid: 36 steps, 0 motions (task level only: the plan has no motions)\n");
+  }
+  const std::string json = tmp("phi2.json");
+  REQUIRE(run("task-plan " + data("pr2_1.yaml") + " --task phi2 -q --json " + json).rc == 0);
+  auto r = run("validate " + data("pr2_1.yaml") + " " + json + " --resolution 0.02");
+  INFO(r.out);
+  CHECK(r.rc == 0);
+}
+
+TEST_CASE("ltlmp validate: invalid plans exit 1, one problem per line", "[validate][cli]") {
+  if (!have_exe()) return;
+  const std::string json = tmp("phi4.json");
+  REQUIRE(run("task-plan " + data("baxter.yaml") + " --task phi4 -q --json " + json).rc == 0);
+  auto plan = read_plan_file(json);
+  REQUIRE(plan);
+  PlanFile p = *plan.plan;
+  p.cost = 3;
+  p.steps[20].ee = "L4";
+  p.steps[19].ee = "L4";
+  const std::string bad = write("phi4_bad.json", to_json(p));
+  auto r = run("validate " + data("baxter.yaml") + " " + bad);
+  INFO(r.out);
+  CHECK(r.rc == 1);
+  CHECK(r.out.rfind("step 20: PLACE at L4 onto an occupied location (can is there)\n", 0) == 0);
+  CHECK(r.out.find("plan: cost 3 but the steps cost 15") != std::string::npos);
+  CHECK(r.out.find("invalid: ") != std::string::npos);
+}
+
+TEST_CASE("ltlmp validate: bad input exits 2", "[validate][cli]") {
+  if (!have_exe()) return;
+  const std::string json = tmp("phi4_ok.json");
+  REQUIRE(run("task-plan " + data("baxter.yaml") + " --task phi4 -q --json " + json).rc == 0);
+  // Unreadable or malformed plan file: plan_file's message naming the key.
+  auto r = run("validate " + data("baxter.yaml") + " " + tmp("missing.json"));
+  CHECK(r.rc == 2);
+  r = run("validate " + data("baxter.yaml") + " " + write("malformed.json", "{\"status\": \"solved\", \"formula\": \"F(can@L1)\", \"steps\": 3}"));
+  INFO(r.out);
+  CHECK(r.rc == 2);
+  CHECK(r.out.find("malformed.json: semantics: missing") != std::string::npos);
+  CHECK(run("validate " + data("baxter.yaml") + " " + write("broken.json", "{\"status\": ")).rc == 2);
+  // Unreadable scenario.
+  r = run("validate " + tmp("missing.yaml") + " " + json);
+  CHECK(r.rc == 2);
+  r = run("validate " + write("bad.yaml", "name: x\nlocations: 3\n") + " " + json);
+  CHECK(r.rc == 2);
+  // Bad option.
+  r = run("validate " + data("baxter.yaml") + " " + json + " --resolution 0");
+  CHECK(r.rc == 2);
+  // A plan with motions against a scenario without geometry.
+  auto plan = read_plan_file(json);
+  REQUIRE(plan);
+  PlanFile p = *plan.plan;
+  p.joints = {"j1"};
+  p.motions = {{0, 1, std::nullopt, {{0.0}, {0.1}}}};
+  const std::string with_motions = write("with_motions.json", to_json(p));
+  const std::string task_only = write("task_only.yaml",
+                                      "name: baxter-task\n"
+                                      "locations:\n"
+                                      "  - {name: L1, labels: [cus1]}\n  - {name: L2, labels: [cus2]}\n"
+                                      "  - {name: L3, labels: [cus2]}\n  - {name: L4, labels: [trash]}\n"
+                                      "  - {name: L5, labels: [trash]}\n  - {name: L6, labels: [trash]}\n"
+                                      "objects:\n  - {name: can, at: L2}\n  - {name: snack, at: L5}\n"
+                                      "  - {name: tipjar, at: L6}\n");
+  REQUIRE(run("validate " + task_only + " " + json).rc == 0);
+  r = run("validate " + task_only + " " + with_motions);
+  INFO(r.out);
+  CHECK(r.rc == 2);
+  CHECK(r.out.find("no geometry") != std::string::npos);
+  // With geometry the motions are checked (and these are wrong: exit 1).
+  r = run("validate " + data("baxter.yaml") + " " + with_motions);
+  INFO(r.out);
+  CHECK(r.rc == 1);
+  CHECK(r.out.find("plan: joints [j1]") != std::string::npos);
+}
+
+TEST_CASE("ltlmp validate: an `ltlmp plan` result is valid with its motions", "[validate][cli]") {
+  if (!have_exe()) return;
+  const std::string json = tmp("plan_trash_can.json");
+  auto p = run("plan " + data("baxter.yaml") + " --task trash_can --time-limit 20 --json " + json);
+  INFO(p.out);
+  REQUIRE(p.rc == 0);
+  auto r = run("validate " + data("baxter.yaml") + " " + json);
+  INFO(r.out);
+  CHECK(r.rc == 0);
+  CHECK(r.out == "valid: 8 steps, 2 motions\n");
+}
