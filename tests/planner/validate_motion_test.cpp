@@ -206,3 +206,25 @@ TEST_CASE("validate motions: coverage and holding", "[validate][motion]") {
   p.motions[0].path.clear();
   CHECK(mentions(check(p), "motion 0: empty path"));
 }
+
+TEST_CASE("validate motions: pre-image i pairs with post-image i", "[validate][motion]") {
+  const auto w = baxter_world();
+  PlanFile p = motion_plan();
+  const std::size_t can = *w->object_index("can"), l2 = *w->location_index(p.steps[2].ee);
+  const auto& pre = w->pre_images(motion::Action::grasp, l2, can);
+  const auto& post = w->post_images(motion::Action::grasp, l2, can);
+  REQUIRE(pre.size() == post.size());
+  if (post.size() < 2) {
+    WARN("one grasp image only; pairing not exercised");
+    return;
+  }
+  std::size_t i = 0;
+  while (i < pre.size() && pre[i] != p.motions[0].path.back()) ++i;
+  REQUIRE(i < pre.size());
+  const std::size_t j = (i + 1) % post.size();
+  p.motions[1].path.front() = post[j];
+  const auto r = check(p);
+  INFO(joined(r));
+  CHECK(mentions(r, "motion 1: starts at GRASP post-image " + std::to_string(j) + " but motion 0 ended at pre-image " +
+                        std::to_string(i) + " (pre-image i pairs with post-image i)"));
+}
