@@ -17,13 +17,13 @@ struct Run {
   std::string out;   // stdout and stderr
 };
 const std::string& exe() {
-  static const std::string e = std::string(LTLMP_BINARY_DIR) + "/apps/ltlmp";
+  static const std::string e = LTLMP_EXE;
   return e;
 }
 bool have_exe() {
-  if (std::filesystem::exists(exe())) return true;
-  WARN("the ltlmp executable is not built (" << exe() << "); build the ltlmp target to run the CLI tests");
-  return false;
+  // Built with the test (add_dependencies in CMakeLists.txt): missing is a failure.
+  REQUIRE(std::filesystem::exists(exe()));
+  return true;
 }
 Run run(const std::string& args) {
   const std::string cmd = exe() + " " + args + " 2>&1";

@@ -1,9 +1,11 @@
-// Links every installed module: a scenario through ltlmp::scene, and
-// ltlmp::motion's loader refusing a missing file.
+// Links every installed module: a scenario through ltlmp::scene, a plan
+// file refused by ltlmp::planner, ltlmp::motion's loader refusing a missing
+// file.
 #include <cstdio>
 
 #include <ltlmp/motion/errors.hpp>
 #include <ltlmp/motion/world.hpp>
+#include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/scene/load.hpp>
 
 int main() {
@@ -13,6 +15,7 @@ int main() {
     std::fprintf(stderr, "%s\n", r.error.c_str());
     return 1;
   }
+  if (ltlmp::planner::parse_plan("{}")) return 1;  // a plan file needs its keys
   try {
     (void)ltlmp::motion::load_world("/nonexistent/scenario.yaml");
   } catch (const ltlmp::motion::GeometryError& e) {
