@@ -7,11 +7,4 @@ cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
 cmake --preset release >/dev/null
 cmake --build --preset release -j "${LTLMP_JOBS:-2}" --target ltlmp
-exe=build/release/apps/ltlmp
-if "$exe" --help 2>/dev/null | grep -qE "^ +plan "; then
-  exec "$exe" plan data/scenarios/baxter.yaml --task phi4 "$@"
-fi
-if "$exe" --help 2>/dev/null | grep -q "task-plan"; then
-  exec "$exe" task-plan data/scenarios/baxter.yaml --task phi4 "$@"
-fi
-exec "$exe" translate -F data/tasks/phi4.ltl "$@"
+exec build/release/apps/ltlmp plan data/scenarios/baxter.yaml --task phi4 "$@"
