@@ -11,6 +11,7 @@ function(ltlmp_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} Catch2::Catch2WithMain
                         ltlmp_warnings ltlmp_sanitizers)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   target_compile_definitions(${name} PRIVATE
     LTLMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LTLMP_BINARY_DIR="${PROJECT_BINARY_DIR}")

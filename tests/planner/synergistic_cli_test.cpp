@@ -1,39 +1,17 @@
 // `ltlmp plan` end to end: exit codes 0 / 1 / 2, the summary and the plan
-// JSON (contracts §3, §5). Needs the ltlmp target built (warns otherwise).
+// JSON (contracts §3, §5).
 #include <catch2/catch.hpp>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <sys/wait.h>
+#include "run_cli.hpp"
 
 #include <ltlmp/planner/plan_file.hpp>
 
 namespace {
-struct Run {
-  int rc;
-  std::string out;  // stdout and stderr
-};
-const std::string& exe() {
-  static const std::string e = LTLMP_EXE;
-  return e;
-}
-bool have_exe() {
-  // Built with the test (add_dependencies in CMakeLists.txt): missing is a failure.
-  REQUIRE(std::filesystem::exists(exe()));
-  return true;
-}
-Run run(const std::string& args) {
-  const std::string cmd = exe() + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Run = ltlmp::test::CliRun;
+Run run(const std::string& args) { return ltlmp::test::run_ltlmp(args); }
 std::string data(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
 std::string tmp(const std::string& f) {
   auto dir = std::filesystem::path(LTLMP_BINARY_DIR) / "synergistic_cli_test";
@@ -43,7 +21,6 @@ std::string tmp(const std::string& f) {
 }  // namespace
 
 TEST_CASE("ltlmp plan: Baxter trash_can solved, summary and plan JSON", "[planner][cli]") {
-  if (!have_exe()) return;
   const auto json = tmp("trash_can.json");
   auto r = run("plan " + data("baxter.yaml") + " --task trash_can --time-limit 20 --json " + json);
   INFO(r.out);
@@ -61,7 +38,6 @@ TEST_CASE("ltlmp plan: Baxter trash_can solved, summary and plan JSON", "[planne
 }
 
 TEST_CASE("ltlmp plan: infeasible exits 1, bad input exits 2", "[planner][cli]") {
-  if (!have_exe()) return;
   auto inf = run("plan " + data("baxter.yaml") + " --formula 'F(can@cus1 & snack@cus1)' --json " + tmp("inf.json"));
   CHECK(inf.rc == 1);
   CHECK(inf.out.find("infeasible") != std::string::npos);

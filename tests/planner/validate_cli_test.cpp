@@ -2,39 +2,17 @@
 // written by `ltlmp task-plan --json` itself.
 #include "validate_support.hpp"
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
+#include "run_cli.hpp"
 
 using namespace ltlmp::planner;
 using namespace ltlmp::planner::test;
 
 namespace {
-struct Run {
-  int rc;
-  std::string out;   // stdout and stderr
-};
-const std::string& exe() {
-  static const std::string e = LTLMP_EXE;
-  return e;
-}
-bool have_exe() {
-  // Built with the test (add_dependencies in CMakeLists.txt): missing is a failure.
-  REQUIRE(std::filesystem::exists(exe()));
-  return true;
-}
-Run run(const std::string& args) {
-  const std::string cmd = exe() + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Run = ltlmp::test::CliRun;
+Run run(const std::string& args) { return ltlmp::test::run_ltlmp(args); }
 std::string tmp(const std::string& f) {
   auto dir = std::filesystem::path(LTLMP_BINARY_DIR) / "validate_cli_test";
   std::filesystem::create_directories(dir);
@@ -48,7 +26,6 @@ std::string write(const std::string& f, const std::string& text) {
 }  // namespace
 
 TEST_CASE("ltlmp validate: task-plan output is valid (exit 0)", "[validate][cli]") {
-  if (!have_exe()) return;
   for (const char* a : {"manipulation", "naive"}) {
     const std::string json = tmp(std::string("phi4_") + a + ".json");
     auto t = run("task-plan " + data("baxter.yaml") + " --task phi4 -q --abstraction " + a + " --json " + json);
@@ -66,7 +43,6 @@ TEST_CASE("ltlmp validate: task-plan output is valid (exit 0)", "[validate][cli]
 }
 
 TEST_CASE("ltlmp validate: invalid plans exit 1, one problem per line", "[validate][cli]") {
-  if (!have_exe()) return;
   const std::string json = tmp("phi4.json");
   REQUIRE(run("task-plan " + data("baxter.yaml") + " --task phi4 -q --json " + json).rc == 0);
   auto plan = read_plan_file(json);
@@ -85,7 +61,6 @@ TEST_CASE("ltlmp validate: invalid plans exit 1, one problem per line", "[valida
 }
 
 TEST_CASE("ltlmp validate: bad input exits 2", "[validate][cli]") {
-  if (!have_exe()) return;
   const std::string json = tmp("phi4_ok.json");
   REQUIRE(run("task-plan " + data("baxter.yaml") + " --task phi4 -q --json " + json).rc == 0);
   // Unreadable or malformed plan file: plan_file's message naming the key.
@@ -132,7 +107,6 @@ TEST_CASE("ltlmp validate: bad input exits 2", "[validate][cli]") {
 }
 
 TEST_CASE("ltlmp validate: an `ltlmp plan` result is valid with its motions", "[validate][cli]") {
-  if (!have_exe()) return;
   const std::string json = tmp("plan_trash_can.json");
   auto p = run("plan " + data("baxter.yaml") + " --task trash_can --time-limit 20 --json " + json);
   INFO(p.out);

@@ -1,27 +1,15 @@
 #include <catch2/catch.hpp>
 
-#include <array>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
+
+#include "run_cli.hpp"
 
 namespace {
-struct Run {
-  int rc;
-  std::string out;   // stdout and stderr
-};
-Run run(const std::string& args) {
-  const std::string cmd = std::string(LTLMP_EXE) + " task-plan " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p);
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using Run = ltlmp::test::CliRun;
+Run run(const std::string& args) { return ltlmp::test::run_ltlmp("task-plan " + args); }
 std::string data(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
 std::string tmp(const std::string& f) { return std::string(LTLMP_BINARY_DIR) + "/" + f; }
 }  // namespace

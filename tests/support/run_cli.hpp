@@ -1,0 +1,34 @@
+#pragma once
+// Runs the built `ltlmp` executable (LTLMP_EXE, defined by the test's
+// CMakeLists) through the shell and returns its exit code and its stdout and
+// stderr together. For tests of the command line.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <sys/wait.h>
+
+namespace ltlmp::test {
+
+struct CliRun {
+  int rc = -1;        // exit status, -1 when killed by a signal
+  std::string out;    // stdout and stderr
+};
+
+// `args` is appended to the executable's path as shell words.
+inline CliRun run_ltlmp(const std::string& args) {
+  if (!std::filesystem::exists(LTLMP_EXE))
+    throw std::runtime_error(std::string("the ltlmp executable is not built: ") + LTLMP_EXE);
+  const std::string cmd = std::string(LTLMP_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) throw std::runtime_error("cannot run " + cmd);
+  CliRun r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), static_cast<int>(buf.size()), p)) r.out += buf.data();
+  const int status = pclose(p);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+}  // namespace ltlmp::test
