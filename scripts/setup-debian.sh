@@ -5,9 +5,9 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build
   libeigen3-dev
-  libboost-dev libboost-graph-dev
+  libboost-dev                                 # Boost.Heap (header-only)
   libboost-filesystem-dev libboost-system-dev   # named by omplConfig.cmake
   libompl-dev libfcl-dev
   liburdfdom-dev
