@@ -8,7 +8,6 @@ PACKAGES=(
   build-essential cmake ninja-build
   libeigen3-dev
   libboost-dev                                 # Boost.Heap (header-only)
-  libboost-filesystem-dev libboost-system-dev   # named by omplConfig.cmake
   libompl-dev libfcl-dev
   liburdfdom-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev

@@ -5,15 +5,17 @@ find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
 find_package(urdfdom REQUIRED)
 
-# OMPL 1.5.2 exports variables only, and names libboost_{filesystem,system}.so
-# by absolute path although libompl.so already links them (docs: deps.md).
+# OMPL 1.5.2 exports variables only, and appends libboost_{serialization,
+# filesystem,system}.so by absolute path (and ode) although libompl.so already
+# links what it needs; those .so links exist only with extra -dev packages, so
+# we keep OMPL's own library alone (docs: deps.md).
 # Its headers come in as SYSTEM includes (private to ltlmp_motion) so that
 # their warnings do not fail our -Werror build.
 if(TARGET ompl::ompl)
   set(LTLMP_OMPL_LINK ompl::ompl)
 else()
   set(LTLMP_OMPL_LIBS ${OMPL_LIBRARIES})
-  list(FILTER LTLMP_OMPL_LIBS EXCLUDE REGEX "libboost_(filesystem|system)\\.so$")
+  list(FILTER LTLMP_OMPL_LIBS INCLUDE REGEX "libompl[^/]*$")
   # Exported (libraries only) so that a static ltlmp_motion links when installed.
   add_library(ltlmp_ompl INTERFACE)
   target_link_libraries(ltlmp_ompl INTERFACE ${LTLMP_OMPL_LIBS})
