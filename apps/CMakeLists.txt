@@ -3,7 +3,7 @@
 # file.
 file(GLOB LTLMP_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ltlmp/cmd_*.cpp)
 find_package(CLI11 REQUIRED)
-add_executable(ltlmp ltlmp/main.cpp ltlmp/command.cpp ${LTLMP_COMMAND_SOURCES})
+add_executable(ltlmp ltlmp/main.cpp ltlmp/command.cpp ltlmp/task_input.cpp ${LTLMP_COMMAND_SOURCES})
 target_link_libraries(ltlmp PRIVATE ltlmp_warnings ltlmp_sanitizers CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json)
 foreach(lib IN LISTS LTLMP_LIBRARIES)

@@ -17,6 +17,7 @@
 #include <ltlmp/scene/load.hpp>
 
 #include "command.hpp"
+#include "task_input.hpp"
 
 namespace ltlmp::cli {
 namespace {
@@ -35,17 +36,7 @@ struct Options {
   bool quiet = false;
 };
 
-product::Strategy strategy(const std::string& name) {
-  if (name == "astar") return product::Strategy::AStar;
-  if (name == "wastar") return product::Strategy::WeightedAStar;
-  if (name == "greedy") return product::Strategy::Greedy;
-  if (name == "anytime") return product::Strategy::Anytime;
-  return product::Strategy::Dijkstra;
-}
-
 int run(const Options& opt) {
-  if (opt.task.empty() == opt.formula.empty())
-    throw BadInput(opt.task.empty() ? "give --task NAME or --formula F" : "give --task or --formula, not both");
   if (!(opt.time_limit > 0)) throw BadInput(fmt::format("--time-limit {}: must be positive", opt.time_limit));
   if (!(opt.query_time > 0)) throw BadInput(fmt::format("--query-time {}: must be positive", opt.query_time));
   if (!(opt.weight >= 1.0)) throw BadInput(fmt::format("--weight {}: must be at least 1", opt.weight));
@@ -53,23 +44,8 @@ int run(const Options& opt) {
   auto loaded = scene::load_scenario_file(opt.scenario);
   if (!loaded) throw BadInput(loaded.error);
   const scene::Scenario& s = *loaded.scenario;
-  std::string formula = opt.formula;
-  if (!opt.task.empty()) {
-    auto t = s.task(opt.task);
-    if (!t) {
-      std::string names;
-      for (const auto& [n, f] : s.tasks()) names += (names.empty() ? "" : ", ") + n;
-      throw BadInput(fmt::format("--task {}: no such task in {} (tasks: {})", opt.task, opt.scenario,
-                                 names.empty() ? "none" : names));
-    }
-    formula = *t;
-  }
-  auto parsed = ltl::parse(formula);
-  if (!parsed) throw BadInput(fmt::format("formula '{}': {}", formula, parsed.error_line()));
-  if (std::string err = s.check_formula(*parsed.formula); !err.empty())
-    throw BadInput(fmt::format("formula '{}': {}", formula, err));
-  auto t = automaton::translate(*parsed.formula);
-  if (!t) throw BadInput(fmt::format("formula '{}': {}", formula, t.error));
+  const TaskInput task = read_task(s, opt.scenario, opt.task, opt.formula, automaton::Semantics::CoSafe);
+  const std::string& formula = task.formula;
   if (!s.has_geometry())
     throw BadInput(fmt::format("{}: the scenario has no `geometry:` key, so there is nothing to plan motions in "
                                "(docs/geometry.md; `ltlmp task-plan` needs none)",
@@ -94,7 +70,7 @@ int run(const Options& opt) {
 
   planner::SynergisticOptions so;
   so.abstraction = opt.abstraction;
-  so.search = strategy(opt.search);
+  so.search = parse_strategy(opt.search);
   so.weight = opt.weight;
   so.time_limit_s = opt.time_limit;
   so.query_time_s = opt.query_time;
@@ -110,7 +86,7 @@ int run(const Options& opt) {
   planner::WorldGeometry geometry(world);
   planner::SynergisticResult r;
   try {
-    r = planner::plan(s, *t.dfa, formula, geometry, *backend, so);
+    r = planner::plan(s, task.dfa, formula, geometry, *backend, so);
   } catch (const std::length_error& e) {
     throw BadInput(e.what());
   }

@@ -18,6 +18,7 @@
 #include <ltlmp/scene/load.hpp>
 
 #include "command.hpp"
+#include "task_input.hpp"
 
 namespace ltlmp::cli {
 namespace {
@@ -77,11 +78,7 @@ int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa&
   } catch (const std::length_error& e) {
     throw BadInput(std::string(e.what()));
   }
-  product::Strategy strat = product::Strategy::Dijkstra;
-  if (opt.search == "astar") strat = product::Strategy::AStar;
-  else if (opt.search == "wastar") strat = product::Strategy::WeightedAStar;
-  else if (opt.search == "greedy") strat = product::Strategy::Greedy;
-  else if (opt.search == "anytime") strat = product::Strategy::Anytime;
+  const product::Strategy strat = parse_strategy(opt.search);
   search::StopCondition stop;
   if (opt.time_limit > 0) stop.time_limit_s = opt.time_limit;
   Progress progress;
@@ -157,32 +154,14 @@ Runner setup(CLI::App& app) {
                "also explore the whole reachable product and report its size (the thesis' |P|)");
   app.add_flag("-q,--quiet", opt->quiet, "print nothing on stdout");
   return [opt]() -> int {
-    if (opt->task.empty() == opt->formula.empty())
-      throw BadInput(opt->task.empty() ? "give --task NAME or --formula F" : "give --task or --formula, not both");
     if (!(opt->weight >= 1.0)) throw BadInput(fmt::format("--weight {}: must be at least 1", opt->weight));
     auto loaded = scene::load_scenario_file(opt->scenario);
     if (!loaded) throw BadInput(loaded.error);
     const scene::Scenario& s = *loaded.scenario;
-    std::string formula = opt->formula;
-    if (!opt->task.empty()) {
-      auto t = s.task(opt->task);
-      if (!t) {
-        std::string names;
-        for (const auto& [n, f] : s.tasks()) names += (names.empty() ? "" : ", ") + n;
-        throw BadInput(fmt::format("--task {}: no such task in {} (tasks: {})", opt->task, opt->scenario,
-                                   names.empty() ? "none" : names));
-      }
-      formula = *t;
-    }
-    auto parsed = ltl::parse(formula);
-    if (!parsed) throw BadInput(fmt::format("formula '{}': {}", formula, parsed.error_line()));
-    if (std::string err = s.check_formula(*parsed.formula); !err.empty())
-      throw BadInput(fmt::format("formula '{}': {}", formula, err));
     const auto sem = opt->semantics == "ltlf" ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe;
-    auto t = automaton::translate(*parsed.formula, sem);
-    if (!t) throw BadInput(fmt::format("formula '{}': {}", formula, t.error));
-    if (opt->abstraction == "naive") return run_with<abstraction::Naive>(*opt, s, *t.dfa, formula);
-    return run_with<abstraction::Manipulation>(*opt, s, *t.dfa, formula);
+    const TaskInput task = read_task(s, opt->scenario, opt->task, opt->formula, sem);
+    if (opt->abstraction == "naive") return run_with<abstraction::Naive>(*opt, s, task.dfa, task.formula);
+    return run_with<abstraction::Manipulation>(*opt, s, task.dfa, task.formula);
   };
 }
 

@@ -3,11 +3,7 @@
 namespace ltlmp::abstraction {
 
 Manipulation::Manipulation(const scene::Scenario& s)
-    : scene_(&s),
-      pack_(static_cast<std::uint32_t>(s.num_objects()), static_cast<std::uint32_t>(s.num_locations() + 1),
-            static_cast<std::uint32_t>(s.num_nodes()), 2),
-      num_locations_(static_cast<std::uint32_t>(s.num_locations())),
-      gripper_code_(static_cast<std::uint32_t>(s.num_locations())) {
+    : PackedPlacements(s, /*action_bits=*/2) {
   adj_begin_.push_back(0);
   for (const auto& nbrs : s.adjacency()) {
     adj_.insert(adj_.end(), nbrs.begin(), nbrs.end());

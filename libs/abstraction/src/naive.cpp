@@ -3,11 +3,7 @@
 namespace ltlmp::abstraction {
 
 Naive::Naive(const scene::Scenario& s)
-    : scene_(&s),
-      pack_(static_cast<std::uint32_t>(s.num_objects()), static_cast<std::uint32_t>(s.num_locations() + 1),
-            static_cast<std::uint32_t>(s.num_nodes()), 0),
-      num_locations_(static_cast<std::uint32_t>(s.num_locations())),
-      gripper_code_(static_cast<std::uint32_t>(s.num_locations())) {
+    : PackedPlacements(s, /*action_bits=*/0) {
   node_type n = 0;
   for (std::uint32_t i = 0; i < s.num_objects(); ++i) n = pack_.set_pos(n, i, s.objects()[i].at);
   initial_ = pack_.ee.set(n, s.robot_start());

@@ -16,41 +16,18 @@
 #include <vector>
 
 #include <ltlmp/abstraction/abstraction.hpp>
-#include <ltlmp/abstraction/packing.hpp>
-#include <ltlmp/scene/scenario.hpp>
+#include <ltlmp/abstraction/placements.hpp>
 
 namespace ltlmp::abstraction {
 
-class Manipulation {
+class Manipulation : public PackedPlacements {
  public:
-  using node_type = std::uint64_t;
-
   // Throws std::length_error when a node does not fit in 64 bits.
   explicit Manipulation(const scene::Scenario& s);
 
   std::string_view name() const noexcept { return "manipulation"; }
-  const scene::Scenario& scenario() const noexcept { return *scene_; }
-  node_type initial() const noexcept { return initial_; }
-  unsigned node_bits() const noexcept { return pack_.total_bits; }
-  std::size_t num_objects() const noexcept { return pack_.num_objects; }
-  std::size_t num_locations() const noexcept { return num_locations_; }
 
   Action action(node_type n) const noexcept { return static_cast<Action>(pack_.action.get(n)); }
-  std::uint32_t ee(node_type n) const noexcept { return pack_.ee.get(n); }
-  std::optional<std::uint32_t> holding(node_type n) const noexcept {
-    const std::uint32_t h = pack_.held.get(n);
-    return h == 0 ? std::nullopt : std::optional<std::uint32_t>(h - 1);
-  }
-  std::uint32_t object_location(node_type n, std::uint32_t i) const noexcept {
-    const std::uint32_t p = pack_.pos(n, i);
-    return p == gripper_code_ ? kGripper : p;
-  }
-  // Index of the object resting on location `loc`, if any.
-  std::optional<std::uint32_t> object_at(node_type n, std::uint32_t loc) const noexcept {
-    for (std::uint32_t i = 0; i < pack_.num_objects; ++i)
-      if (pack_.pos(n, i) == loc) return i;
-    return std::nullopt;
-  }
 
   template <class F>
   void for_each_successor(node_type n, F&& f) const {
@@ -95,12 +72,7 @@ class Manipulation {
   std::vector<Step> explain(const std::vector<node_type>& path) const;
 
  private:
-  const scene::Scenario* scene_;
-  Packing pack_;
-  std::uint32_t num_locations_ = 0;
-  std::uint32_t gripper_code_ = 0;
   std::vector<std::uint32_t> adj_begin_, adj_;
-  node_type initial_ = 0;
 };
 
 static_assert(Abstraction<Manipulation>);

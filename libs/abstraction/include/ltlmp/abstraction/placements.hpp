@@ -1,0 +1,62 @@
+#pragma once
+// What both abstractions' packed nodes share: every object's position, the
+// end effector's node and the held object, in one 64-bit word (packing.hpp).
+// The manipulation abstraction adds an action field; the naive one does not
+// (action_bits = 0). Accessors are inline and non-virtual: they sit on the
+// product's hot path.
+
+#include <cstdint>
+#include <optional>
+
+#include <ltlmp/abstraction/abstraction.hpp>
+#include <ltlmp/abstraction/packing.hpp>
+#include <ltlmp/scene/scenario.hpp>
+
+namespace ltlmp::abstraction {
+
+class PackedPlacements {
+ public:
+  using node_type = std::uint64_t;
+
+  const scene::Scenario& scenario() const noexcept { return *scene_; }
+  node_type initial() const noexcept { return initial_; }
+  unsigned node_bits() const noexcept { return pack_.total_bits; }
+  std::size_t num_objects() const noexcept { return pack_.num_objects; }
+  std::size_t num_locations() const noexcept { return num_locations_; }
+
+  std::uint32_t ee(node_type n) const noexcept { return pack_.ee.get(n); }
+  std::optional<std::uint32_t> holding(node_type n) const noexcept {
+    const std::uint32_t h = pack_.held.get(n);
+    return h == 0 ? std::nullopt : std::optional<std::uint32_t>(h - 1);
+  }
+  // A location of interest, or kGripper.
+  std::uint32_t object_location(node_type n, std::uint32_t i) const noexcept {
+    const std::uint32_t p = pack_.pos(n, i);
+    return p == gripper_code_ ? kGripper : p;
+  }
+  // Index of the object resting on location `loc`, if any.
+  std::optional<std::uint32_t> object_at(node_type n, std::uint32_t loc) const noexcept {
+    for (std::uint32_t i = 0; i < pack_.num_objects; ++i)
+      if (pack_.pos(n, i) == loc) return i;
+    return std::nullopt;
+  }
+
+ protected:
+  // Objects take a location or the gripper (code |L|); the end effector any
+  // node of the location graph. Throws std::length_error (from Packing) when
+  // a node does not fit in 64 bits.
+  PackedPlacements(const scene::Scenario& s, std::uint32_t action_bits)
+      : scene_(&s),
+        pack_(static_cast<std::uint32_t>(s.num_objects()), static_cast<std::uint32_t>(s.num_locations() + 1),
+              static_cast<std::uint32_t>(s.num_nodes()), action_bits),
+        num_locations_(static_cast<std::uint32_t>(s.num_locations())),
+        gripper_code_(static_cast<std::uint32_t>(s.num_locations())) {}
+
+  const scene::Scenario* scene_;
+  Packing pack_;
+  std::uint32_t num_locations_ = 0;
+  std::uint32_t gripper_code_ = 0;
+  node_type initial_ = 0;
+};
+
+}  // namespace ltlmp::abstraction
