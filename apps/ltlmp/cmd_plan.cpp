@@ -33,6 +33,8 @@ struct Options {
   double weight_increase = 10.0;
   std::uint32_t seed = 42;
   double resolution = 0.0005;
+  std::string max_memory;
+  std::string symmetry = "on";
   bool quiet = false;
 };
 
@@ -75,6 +77,8 @@ int run(const Options& opt) {
   so.time_limit_s = opt.time_limit;
   so.query_time_s = opt.query_time;
   so.weight_increase = opt.weight_increase;
+  so.max_memory_bytes = opt.max_memory.empty() ? default_memory_budget() : parse_memory(opt.max_memory);
+  so.symmetry = opt.symmetry == "on";
   // Progress on stderr about once a second, from the first second on.
   auto last = std::chrono::steady_clock::now();
   so.progress = [&](std::string_view line) {
@@ -110,6 +114,9 @@ int run(const Options& opt) {
       fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", opt.abstraction);
     else if (pf.status == "timeout")
       fmt::print("no plan within the time limit ({} s)\n", opt.time_limit);
+    else if (pf.status == "stopped")
+      fmt::print("no plan: a guide search reached the memory budget ({}, --max-memory)\n",
+                 format_bytes(so.max_memory_bytes));
   }
   if (!opt.json.empty()) {
     std::ofstream out(opt.json);
@@ -139,6 +146,11 @@ Runner setup(CLI::App& app) {
   app.add_option("--search", opt->search, "dijkstra (default), astar, wastar, greedy or anytime")
       ->check(CLI::IsMember({"dijkstra", "astar", "wastar", "greedy", "anytime"}));
   app.add_option("--weight", opt->weight, "weight w >= 1 of weighted A* (default 2)");
+  app.add_option("--max-memory", opt->max_memory,
+                 "memory budget of each guide search, e.g. 2G (default: half of the physical memory; status "
+                 "stopped, exit 1)");
+  app.add_option("--symmetry", opt->symmetry, "on (default) or off: guide searches on the task's symmetry quotient")
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--json", opt->json, "write the plan JSON (docs/plan-format.md) to FILE");
   app.add_flag("-q,--quiet", opt->quiet, "print nothing on stdout");
   return [opt]() -> int { return run(*opt); };

@@ -14,7 +14,9 @@
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/ltl/parse.hpp>
 #include <ltlmp/planner/steps.hpp>
+#include <ltlmp/product/dispatch.hpp>
 #include <ltlmp/product/guide.hpp>
+#include <ltlmp/search/best_first.hpp>
 #include <ltlmp/scene/load.hpp>
 
 #include "command.hpp"
@@ -30,6 +32,8 @@ struct Options {
   std::string semantics = "cosafe";
   double weight = 2.0;
   double time_limit = 0;
+  std::string max_memory;
+  std::string symmetry = "on";
   bool product_size = false;
   bool quiet = false;
 };
@@ -46,66 +50,58 @@ nlohmann::json step_json(const scene::Scenario& s, const product::GuideStep& g) 
           {"dfa_state", p.dfa_state}};
 }
 
-// Progress on stderr for searches longer than about a second (contracts §3).
-struct Progress {
-  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(), last = start;
-  std::uint64_t expanded = 0;
-  bool quiet = false;
-  template <class S>
-  void examine(S, double g) {
-    if ((++expanded & 0xfffff) != 0 || quiet) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last < std::chrono::seconds(1)) return;
-    last = now;
-    fmt::print(stderr, "task-plan: {} nodes expanded, cost so far {}, {:.1f} s\n", expanded, g,
-               std::chrono::duration<double>(now - start).count());
-  }
-  template <class S>
-  void generate(S, S, double) noexcept {}
-};
-
 template <class A>
 int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa, const std::string& formula) {
   std::optional<A> abs;
-  try {
-    abs.emplace(s);
-  } catch (const std::length_error& e) {
-    throw BadInput(std::string(e.what()));
-  }
   std::optional<product::Product<A>> prod;
   try {
+    abs.emplace(s);
     prod.emplace(*abs, dfa, s);
   } catch (const std::length_error& e) {
     throw BadInput(std::string(e.what()));
   }
   const product::Strategy strat = parse_strategy(opt.search);
-  search::StopCondition stop;
-  if (opt.time_limit > 0) stop.time_limit_s = opt.time_limit;
-  Progress progress;
-  progress.quiet = opt.quiet;
-  auto g = product::find_guide(*prod, strat, opt.weight, stop, progress);
+  product::GuideOptions go;
+  go.strategy = strat;
+  go.weight = opt.weight;
+  if (opt.time_limit > 0) go.stop.time_limit_s = opt.time_limit;
+  go.stop.max_memory_bytes = opt.max_memory.empty() ? default_memory_budget() : parse_memory(opt.max_memory);
+  go.symmetry = opt.symmetry == "on";
+  go.progress = progress_printer("task-plan", opt.quiet);
+  auto g = product::find_guide(*prod, go);
 
   std::optional<search::Stats> whole;
-  if (opt.product_size) whole = search::explore_all(*prod);
+  if (opt.product_size) whole = search::explore_all(*prod, search::StopCondition::memory(go.stop.max_memory_bytes));
 
-  const char* status = search::to_string(g.status);
+  const char* status = search::to_string(g.status, g.stats.stop_reason);
   if (!opt.quiet) {
     fmt::print("task-plan {}: {} ({} abstraction, {} search{}), DFA {} states\n", s.name(), status, abs->name(),
                opt.search, strat == product::Strategy::WeightedAStar ? fmt::format(" w={}", opt.weight) : "",
                dfa.num_states());
     if (g) {
-      fmt::print("guide: cost {} under the initial weights, {} steps\n", g.initial_cost, g.steps.size());
+      std::string optimal;
+      if (g.optimal)
+        optimal = g.cost == g.initial_cost ? " (optimal)"
+                                           : fmt::format(" (optimal: {} moves of the {} abstraction)", g.cost, abs->name());
+      fmt::print("guide: cost {} under the initial weights{}, {} steps\n", g.initial_cost, optimal, g.steps.size());
       int n = 0;
       for (const auto& line : planner::readable_guide(s, g.steps)) fmt::print("  {:3}. {}\n", ++n, line);
       if (g.steps.size() == 1) fmt::print("  (nothing to do: the initial state already satisfies the task)\n");
     } else if (g.status == search::Status::Infeasible) {
       fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", abs->name());
     } else {
-      fmt::print("no guide within the time limit\n");
+      fmt::print("no guide: the search stopped at {}\n", search::describe(g.stats.stop_reason, go.stop));
     }
-    fmt::print("search: {} expanded, {} generated, {} stored ({:.1f} bytes/node), {:.3f} s\n", g.stats.expanded,
-               g.stats.generated, g.stats.stored, g.stats.bytes_per_node, g.stats.time_s);
-    if (whole) fmt::print("reachable product |P|: {} nodes ({:.3f} s)\n", whole->stored, whole->time_s);
+    fmt::print("search: {} expanded, {} generated, {} stored ({:.1f} bytes/node, peak {}), {:.3f} s\n",
+               g.stats.expanded, g.stats.generated, g.stats.stored, g.stats.bytes_per_node,
+               format_bytes(g.stats.peak_bytes), g.stats.time_s);
+    if (whole) {
+      if (whole->stop_reason != search::StopReason::None)
+        fmt::print("reachable product |P|: more than {} nodes (stopped at {})\n", whole->stored,
+                   search::describe(whole->stop_reason, go.stop));
+      else
+        fmt::print("reachable product |P|: {} nodes ({:.3f} s)\n", whole->stored, whole->time_s);
+    }
   }
 
   if (!opt.json.empty()) {
@@ -127,7 +123,11 @@ int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa&
                             {"task_time_s", g.stats.time_s},
                             {"motion_time_s", 0.0},
                             {"iterations", 1}};
-    if (whole) stats["reachable_product_nodes"] = whole->stored;
+    stats["optimal"] = g.optimal;
+    stats["peak_bytes"] = g.stats.peak_bytes;
+    stats["symmetry"] = go.symmetry;
+    if (g.status == search::Status::Stopped) stats["stopped_at"] = search::describe(g.stats.stop_reason, go.stop);
+    if (whole && whole->stop_reason == search::StopReason::None) stats["reachable_product_nodes"] = whole->stored;
     j["stats"] = stats;
     std::ofstream out(opt.json);
     if (!out) throw BadInput("cannot write '" + opt.json + "'");
@@ -149,6 +149,13 @@ Runner setup(CLI::App& app) {
   app.add_option("--weight", opt->weight, "weight w >= 1 of weighted A* (default 2)");
   app.add_option("--semantics", opt->semantics, "cosafe (default) or ltlf")->check(CLI::IsMember({"cosafe", "ltlf"}));
   app.add_option("--time-limit", opt->time_limit, "give up after SECONDS (status timeout, exit 1)");
+  app.add_option("--max-memory", opt->max_memory,
+                 "memory budget of the search, e.g. 2G or 512M (default: half of the physical memory; "
+                 "status stopped, exit 1)");
+  app.add_option("--symmetry", opt->symmetry,
+                 "on (default): search one state per orbit of the task's symmetries (interchangeable objects "
+                 "and locations; exact); off: the plain product")
+      ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--json", opt->json, "write the plan JSON (docs/plan-format.md) to FILE");
   app.add_flag("--product-size", opt->product_size,
                "also explore the whole reachable product and report its size (the thesis' |P|)");
@@ -160,8 +167,13 @@ Runner setup(CLI::App& app) {
     const scene::Scenario& s = *loaded.scenario;
     const auto sem = opt->semantics == "ltlf" ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe;
     const TaskInput task = read_task(s, opt->scenario, opt->task, opt->formula, sem);
-    if (opt->abstraction == "naive") return run_with<abstraction::Naive>(*opt, s, task.dfa, task.formula);
-    return run_with<abstraction::Manipulation>(*opt, s, task.dfa, task.formula);
+    try {
+      return product::with_abstraction(opt->abstraction, s, task.dfa, [&]<class A>() {
+        return run_with<A>(*opt, s, task.dfa, task.formula);
+      });
+    } catch (const std::length_error& e) {
+      throw BadInput(std::string(e.what()));
+    }
   };
 }
 

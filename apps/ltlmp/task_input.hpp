@@ -2,6 +2,7 @@
 // What `task-plan` and `plan` both read from their arguments: the task (a
 // scenario's --task or a --formula), checked against the scenario and
 // translated, and the --search strategy. Bad input throws cli::BadInput.
+#include <cstdint>
 #include <string>
 
 #include <ltlmp/automaton/dfa.hpp>
@@ -22,5 +23,17 @@ TaskInput read_task(const scene::Scenario& s, const std::string& scenario_path, 
 
 // dijkstra, astar, wastar, greedy, anytime (the CLI checks membership).
 product::Strategy parse_strategy(const std::string& name);
+
+// --max-memory: "SIZE" with a unit K, M, G or T (binary; "KiB", "MB" and the
+// like are read the same), or a plain number of MiB. Throws BadInput.
+std::uint64_t parse_memory(const std::string& text);
+// The default memory budget of a search: half of this machine's physical
+// memory (4 GiB when it cannot be read), so that the machine stays usable.
+std::uint64_t default_memory_budget();
+std::string format_bytes(std::uint64_t bytes);
+
+// Progress lines on stderr ("NAME: N nodes expanded, cost so far G, T s"),
+// at most one a second, from the first second on; nothing when quiet.
+search::ProgressFn progress_printer(const std::string& name, bool quiet);
 
 }  // namespace ltlmp::cli

@@ -18,6 +18,7 @@
 #include <ltlmp/abstraction/naive.hpp>
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/product/guide.hpp>
+#include <ltlmp/search/best_first.hpp>
 #include <ltlmp/scene/load.hpp>
 
 using namespace ltlmp;

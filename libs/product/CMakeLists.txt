@@ -1,2 +1,9 @@
-# Header-only: the product is a template over the abstraction.
-ltlmp_add_library(product PUBLIC_DEPS ltlmp::abstraction ltlmp::automaton ltlmp::search)
+# Mostly templates over the abstraction. find_guide() is compiled here for
+# both abstractions at every node width (one file each: they build in
+# parallel), so that the CLI and the planner do not instantiate the searches.
+ltlmp_add_library(product
+  SOURCES src/dispatch.cpp
+          src/guide_manipulation_w1.cpp src/guide_manipulation_w2.cpp
+          src/guide_manipulation_w3.cpp src/guide_manipulation_w4.cpp
+          src/guide_naive_w1.cpp src/guide_naive_w2.cpp src/guide_naive_w3.cpp src/guide_naive_w4.cpp
+  PUBLIC_DEPS ltlmp::abstraction ltlmp::automaton ltlmp::search)

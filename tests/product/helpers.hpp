@@ -9,6 +9,8 @@
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/ltl/parse.hpp>
 #include <ltlmp/product/guide.hpp>
+#include <ltlmp/product/heuristic.hpp>
+#include <ltlmp/search/best_first.hpp>
 #include <ltlmp/scene/load.hpp>
 
 #include "cosafe_eval.hpp"

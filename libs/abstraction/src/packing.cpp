@@ -21,22 +21,56 @@ std::string_view to_string(Rule r) noexcept {
 }
 
 namespace {
-unsigned width(std::uint32_t values) { return values <= 1 ? 1 : static_cast<unsigned>(std::bit_width(values - 1)); }
+// Hands out fields word by word; a field that does not fit in what is left
+// of the current word starts the next one.
+struct Bump {
+  unsigned word = 0, shift = 0, bits = 0;
+  Field take(unsigned b) {
+    if (shift + b > 64) { ++word; shift = 0; }
+    Field f{word, shift, b};
+    shift += b;
+    bits += b;
+    return f;
+  }
+};
 }  // namespace
 
-Packing::Packing(std::uint32_t objects, std::uint32_t positions, std::uint32_t ee_values, unsigned action_bits)
-    : num_objects(objects), pos_bits(width(positions)) {
-  unsigned at = objects * pos_bits;
-  ee = Field{at, width(ee_values)};
-  at += ee.bits;
-  held = Field{at, width(objects + 1)};
-  at += held.bits;
-  action = Field{at, action_bits == 0 ? 1 : action_bits};
-  at += action.bits;
-  total_bits = at;
-  if (total_bits > 64)
-    throw std::length_error("the abstraction node needs " + std::to_string(total_bits) +
-                            " bits (more than one 64-bit word): too many objects or locations");
+Packing::Packing(std::uint32_t objects, std::uint32_t positions, std::uint32_t ee_values, unsigned action_bits,
+                 unsigned max_words)
+    : num_objects(objects), pos_bits(bits_for(positions)) {
+  per_word = 64 / pos_bits;
+  Bump b;
+  for (std::uint32_t i = 0; i < objects; ++i) pos_fields.push_back(b.take(pos_bits));
+  ee = b.take(bits_for(ee_values));
+  held = b.take(bits_for(objects + 1));
+  action = b.take(action_bits == 0 ? 1 : action_bits);
+  words = b.word + 1;
+  total_bits = b.bits;
+  next_word = b.word;
+  next_shift = b.shift;
+  if (words > max_words)
+    throw std::length_error("the abstraction node needs " + std::to_string(total_bits) + " bits (" +
+                            std::to_string(words) + " words of 64 bits, more than " + std::to_string(max_words) +
+                            "): too many objects or locations");
+}
+
+unsigned Packing::words_needed(std::uint32_t objects, std::uint32_t positions, std::uint32_t ee_values,
+                               unsigned action_bits, unsigned extra_bits) {
+  Bump b;
+  const unsigned pb = bits_for(positions);
+  for (std::uint32_t i = 0; i < objects; ++i) b.take(pb);
+  b.take(bits_for(ee_values));
+  b.take(bits_for(objects + 1));
+  b.take(action_bits == 0 ? 1 : action_bits);
+  if (extra_bits > 0) b.take(extra_bits);
+  return b.word + 1;
+}
+
+std::optional<Field> Packing::extra(unsigned bits, unsigned max_words) const noexcept {
+  Bump b{next_word, next_shift, 0};
+  const Field f = b.take(bits);
+  if (f.word >= max_words) return std::nullopt;
+  return f;
 }
 
 }  // namespace ltlmp::abstraction

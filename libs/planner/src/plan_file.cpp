@@ -67,8 +67,8 @@ PlanFile read(const json& j) {
   PlanFile p;
   if (!j.is_object()) throw Bad("expected a JSON object at the top level");
   p.status = r.str(j, "status", "");
-  if (p.status != "solved" && p.status != "infeasible" && p.status != "timeout")
-    throw Bad("status: '" + p.status + "' is not one of solved, infeasible, timeout");
+  if (p.status != "solved" && p.status != "infeasible" && p.status != "timeout" && p.status != "stopped")
+    throw Bad("status: '" + p.status + "' is not one of solved, infeasible, timeout, stopped");
   p.formula = r.str(j, "formula", "");
   p.semantics = r.str(j, "semantics", "");
   p.abstraction = r.str(j, "abstraction", "");

@@ -13,6 +13,8 @@
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/ltl/parse.hpp>
 #include <ltlmp/planner/steps.hpp>
+#include <ltlmp/product/dispatch.hpp>
+#include <ltlmp/product/guide.hpp>
 #include <ltlmp/product/product.hpp>
 
 namespace ltlmp::planner {
@@ -115,12 +117,21 @@ class Loop {
       const double left = opt_.time_limit_s - since(t0);
       if (left <= 0 || (opt_.max_iterations != 0 && pf.stats.iterations >= opt_.max_iterations)) break;
       ++pf.stats.iterations;
-      auto g = product::find_guide(prod_, opt_.search, opt_.weight, search::StopCondition::time(left));
+      product::GuideOptions go;
+      go.strategy = opt_.search;
+      go.weight = opt_.weight;
+      go.stop.time_limit_s = left;
+      go.stop.max_memory_bytes = opt_.max_memory_bytes;
+      go.symmetry = opt_.symmetry;
+      auto g = product::find_guide(prod_, go);
       pf.stats.task_time_s += g.stats.time_s;
       pf.stats.expanded += g.stats.expanded;
       pf.stats.product_nodes = std::max<std::size_t>(pf.stats.product_nodes, g.stats.stored);
       if (g.status == search::Status::Infeasible) { pf.status = "infeasible"; r.guide.clear(); break; }
-      if (!g) break;  // stopped: timeout
+      if (!g) {  // stopped: out of time, or another budget
+        pf.status = search::to_string(g.status, g.stats.stop_reason);
+        break;
+      }
       r.guide = readable_guide(s_, g.steps);
       std::vector<PlanMotion> motions;
       const bool ok = realize(g, motions, r, pf.stats.motion_time_s, t0);
@@ -147,7 +158,7 @@ class Loop {
   // abstraction; a naive move may become several).
   std::vector<std::size_t> cover(const std::vector<S>& states, std::size_t num_steps) const {
     std::vector<std::size_t> c(states.size());
-    if constexpr (std::is_same_v<A, abstraction::Manipulation>) {
+    if constexpr (abstraction::is_manipulation_v<A>) {
       for (std::size_t k = 0; k < states.size(); ++k) c[k] = k;
     } else {
       std::vector<typename A::node_type> nodes;
@@ -272,11 +283,9 @@ class Loop {
 SynergisticResult plan(const scene::Scenario& scenario, const automaton::Dfa& dfa, const std::string& formula,
                        const Geometry& geometry, motion::MotionBackend& backend, const SynergisticOptions& options) {
   if (!(options.query_time_s > 0)) throw std::invalid_argument("query time must be positive");
-  if (options.abstraction == "manipulation")
-    return Loop<abstraction::Manipulation>(scenario, dfa, geometry, backend, options).run(formula);
-  if (options.abstraction == "naive")
-    return Loop<abstraction::Naive>(scenario, dfa, geometry, backend, options).run(formula);
-  throw std::invalid_argument("unknown abstraction '" + options.abstraction + "' (manipulation or naive)");
+  return product::with_abstraction(options.abstraction, scenario, dfa, [&]<class A>() {
+    return Loop<A>(scenario, dfa, geometry, backend, options).run(formula);
+  });
 }
 
 SynergisticResult plan(const scene::Scenario& scenario, const std::string& formula, const Geometry& geometry,

@@ -416,7 +416,8 @@ void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationRep
 
   // Edges, and the manipulation abstraction's successor function as a second
   // opinion: a disagreement with the rule check is an internal error.
-  std::optional<abstraction::Manipulation> abs;
+  using Wide = abstraction::BasicManipulation<abstraction::NodeWords<abstraction::kMaxWords>>;
+  std::optional<Wide> abs;
   try {
     abs.emplace(s);
   } catch (const std::length_error&) {
@@ -441,7 +442,7 @@ void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationRep
     if (abs) {
       const auto from = abs->encode(to_step(a)), to = abs->encode(to_step(b));
       bool edge = false;
-      abs->for_each_successor(from, [&](abstraction::Manipulation::node_type n, abstraction::Rule) { edge |= n == to; });
+      abs->for_each_successor(from, [&](const Wide::node_type& n, abstraction::Rule) { edge |= n == to; });
       if (edge != rules_ok)
         c.internal(fmt::format("step {} -> {}: the rule check says {} but the manipulation abstraction {}", i - 1, i,
                                rules_ok ? "edge" : "no edge", edge ? "has the edge" : "has no such edge"));

@@ -8,7 +8,10 @@
 #include <cstdint>
 #include <optional>
 #include <string_view>
+#include <utility>
 #include <vector>
+
+#include <ltlmp/search/packed_state.hpp>
 
 namespace ltlmp::abstraction {
 
@@ -68,7 +71,7 @@ struct CarryEdge {
 
 template <class A>
 concept Abstraction = requires(const A& a, typename A::node_type n, std::uint32_t i) {
-  typename A::node_type;
+  requires search::PackedState<typename A::node_type>;
   { a.initial() } -> std::same_as<typename A::node_type>;
   { a.node_bits() } -> std::convertible_to<unsigned>;
   { a.num_objects() } -> std::convertible_to<std::size_t>;
@@ -77,9 +80,12 @@ concept Abstraction = requires(const A& a, typename A::node_type n, std::uint32_
   { a.ee(n) } -> std::same_as<std::uint32_t>;
   { a.holding(n) } -> std::same_as<std::optional<std::uint32_t>>;
   // f(next, rule) for every successor, in a fixed order; no allocation.
-  a.for_each_successor(n, [](typename A::node_type, Rule) {});
+  a.for_each_successor(n, [](const typename A::node_type&, Rule) {});
   { a.carried(n, n) } -> std::same_as<std::optional<Carry>>;
   { a.carry_edges() } -> std::same_as<std::vector<CarryEdge>>;
+  // The end effector moving with an empty gripper, and that graph's edges.
+  { a.moved(n, n) } -> std::same_as<std::optional<std::pair<std::uint32_t, std::uint32_t>>>;
+  { a.move_edges() } -> std::same_as<std::vector<CarryEdge>>;
   // The explicit action steps of a path of nodes (one node may become several).
   { a.explain(std::vector<typename A::node_type>{}) } -> std::same_as<std::vector<Step>>;
   { a.name() } -> std::convertible_to<std::string_view>;

@@ -1,44 +1,95 @@
 #pragma once
-// Bit layout of an abstraction node in one 64-bit word (as Fast Downward's
-// int packer): one field per object's position, then the end effector, the
-// held object (0 = none, i+1 = object i) and the action.
+// Bit layout of an abstraction node (as Fast Downward's int packer): one
+// field per object's position, then the end effector, the held object
+// (0 = none, i+1 = object i) and the action, packed into as few 64-bit words
+// as they need. A field never straddles two words: the layout fills word 0,
+// moves to word 1 when the next field does not fit, and so on. Whatever a
+// layout leaves free at its end is where the product puts the DFA state
+// (extra()). One word (std::uint64_t) when everything fits, the common case,
+// is the same layout as a plain bit string.
 
 #include <bit>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <vector>
+
+#include <ltlmp/search/packed_state.hpp>
 
 namespace ltlmp::abstraction {
 
+// Node types the library is built for: one to four words (256 bits).
+inline constexpr unsigned kMaxWords = 4;
+template <unsigned N>
+using NodeWords = std::conditional_t<N == 1, std::uint64_t, search::Words<N>>;
+
 struct Field {
-  unsigned shift = 0, bits = 0;
-  std::uint64_t mask() const noexcept { return ((std::uint64_t{1} << bits) - 1) << shift; }
-  std::uint32_t get(std::uint64_t w) const noexcept {
-    return static_cast<std::uint32_t>((w >> shift) & ((std::uint64_t{1} << bits) - 1));
+  unsigned word = 0, shift = 0, bits = 0;
+  std::uint64_t low_mask() const noexcept { return bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1; }
+  template <class Node>
+  std::uint32_t get(const Node& n) const noexcept {
+    return static_cast<std::uint32_t>((search::word(n, word) >> shift) & low_mask());
   }
-  std::uint64_t set(std::uint64_t w, std::uint64_t v) const noexcept {
-    return (w & ~mask()) | (v << shift);
+  template <class Node>
+  Node set(Node n, std::uint64_t v) const noexcept {
+    const std::uint64_t w = search::word(n, word);
+    search::set_word(n, word, (w & ~(low_mask() << shift)) | (v << shift));
+    return n;
   }
 };
 
+// Bits needed for `values` distinct values (at least 1).
+constexpr unsigned bits_for(std::uint64_t values) noexcept {
+  return values <= 1 ? 1 : static_cast<unsigned>(std::bit_width(values - 1));
+}
+
 // Layout for `objects` objects whose positions take `positions` values,
-// `ee_values` end-effector values and `action_bits` bits of action. Throws
-// std::length_error when it does not fit in 64 bits.
+// `ee_values` end-effector values and `action_bits` bits of action, in at
+// most `max_words` words. Throws std::length_error when it does not fit.
 struct Packing {
   std::uint32_t num_objects = 0;
   unsigned pos_bits = 0;
+  unsigned per_word = 0;        // object fields per word
   Field ee, held, action;
-  unsigned total_bits = 0;
+  unsigned words = 1;           // words the layout uses
+  unsigned total_bits = 0;      // bits in fields (gaps at word ends not counted)
+  unsigned next_word = 0, next_shift = 0;   // where the layout ends
 
   Packing() = default;
-  Packing(std::uint32_t objects, std::uint32_t positions, std::uint32_t ee_values, unsigned action_bits);
-  std::uint32_t pos(std::uint64_t w, std::uint32_t i) const noexcept {
-    return static_cast<std::uint32_t>((w >> (i * pos_bits)) & ((std::uint64_t{1} << pos_bits) - 1));
+  Packing(std::uint32_t objects, std::uint32_t positions, std::uint32_t ee_values, unsigned action_bits,
+          unsigned max_words = 1);
+
+  // Words a layout with `extra_bits` more bits after it would need (any
+  // number: the caller compares with what it supports).
+  static unsigned words_needed(std::uint32_t objects, std::uint32_t positions, std::uint32_t ee_values,
+                               unsigned action_bits, unsigned extra_bits);
+
+  // A field of `bits` bits after the layout, within `max_words` words.
+  std::optional<Field> extra(unsigned bits, unsigned max_words) const noexcept;
+
+  // Object i's position field. One word: i * pos_bits.
+  template <class Node>
+  std::uint32_t pos(const Node& n, std::uint32_t i) const noexcept {
+    if constexpr (std::is_same_v<Node, std::uint64_t>) {
+      return static_cast<std::uint32_t>((n >> (i * pos_bits)) & ((std::uint64_t{1} << pos_bits) - 1));
+    } else {
+      return pos_field(i).get(n);
+    }
   }
-  std::uint64_t set_pos(std::uint64_t w, std::uint32_t i, std::uint64_t v) const noexcept {
-    const std::uint64_t m = ((std::uint64_t{1} << pos_bits) - 1) << (i * pos_bits);
-    return (w & ~m) | (v << (i * pos_bits));
+  template <class Node>
+  Node set_pos(Node n, std::uint32_t i, std::uint64_t v) const noexcept {
+    if constexpr (std::is_same_v<Node, std::uint64_t>) {
+      const std::uint64_t m = ((std::uint64_t{1} << pos_bits) - 1) << (i * pos_bits);
+      return (n & ~m) | (v << (i * pos_bits));
+    } else {
+      return pos_field(i).set(n, v);
+    }
   }
+  const Field& pos_field(std::uint32_t i) const noexcept { return pos_fields[i]; }
+
+  std::vector<Field> pos_fields;   // by object
 };
 
 }  // namespace ltlmp::abstraction

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -76,12 +77,16 @@ struct SynergisticOptions {
   // the motion planner spent on that call).
   double weight_increase = 10.0;
   std::size_t max_iterations = 0;  // 0: no limit
+  // Budget of each guide search (stop.hpp); reaching it ends the run with
+  // status "stopped".
+  std::uint64_t max_memory_bytes = std::numeric_limits<std::uint64_t>::max();
+  bool symmetry = true;            // guide searches on the product's quotient (exact)
   // Called after every iteration with a one-line summary (progress reports).
   std::function<void(std::string_view)> progress;
 };
 
 struct SynergisticResult {
-  PlanFile plan;                   // contracts §5; status solved, infeasible or timeout
+  PlanFile plan;                   // contracts §5; status solved, infeasible, timeout or stopped
   std::vector<std::string> guide;  // readable actions of the last guide searched
   std::size_t queries = 0;            // motion planner calls
   std::size_t segments_solved = 0;    // queries that found a path
@@ -92,7 +97,8 @@ struct SynergisticResult {
 };
 
 // Throws std::invalid_argument for an unknown abstraction name and
-// std::length_error when a product state does not fit in one word.
+// std::length_error when a product state does not fit in the widest node type
+// (product/dispatch.hpp).
 SynergisticResult plan(const scene::Scenario& scenario, const automaton::Dfa& dfa, const std::string& formula,
                        const Geometry& geometry, motion::MotionBackend& backend,
                        const SynergisticOptions& options = {});

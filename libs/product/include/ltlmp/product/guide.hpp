@@ -1,25 +1,40 @@
 #pragma once
 // Task planning on the product: search for a guide (thesis Sec. 3.3.3) with a
 // chosen strategy, and turn it into explicit manipulation steps annotated
-// with DFA states (contracts §5).
+// with DFA states (contracts §5). find_guide() is compiled into the library
+// for both abstractions at every node width (guide_search.hpp has the
+// template, for other abstractions).
 
-#include <chrono>
 #include <cstdint>
 #include <string_view>
 #include <vector>
 
 #include <ltlmp/abstraction/abstraction.hpp>
-#include <ltlmp/product/heuristic.hpp>
+#include <ltlmp/abstraction/manipulation.hpp>
+#include <ltlmp/abstraction/naive.hpp>
 #include <ltlmp/product/product.hpp>
-#include <ltlmp/search/best_first.hpp>
+#include <ltlmp/search/progress.hpp>
+#include <ltlmp/search/stop.hpp>
 
 namespace ltlmp::product {
 
-// Anytime: restarting weighted A* (w = 5, 3, 2, 1.5, then 1, as Fast
-// Downward's LAMA configuration does), keeping the best guide; its last round
-// is A*, so when it finishes the guide is optimal.
+// Dijkstra (the thesis' choice) and A* are optimal; weighted A* returns at
+// most w times the optimum; greedy is fast with no bound; anytime returns
+// greedy's guide first and improves it with restarting weighted A* (w = 5,
+// 3, 2, 1.5, as Fast Downward's LAMA configuration does), ending with A*, so
+// that when it finishes its guide is optimal (docs/search.md).
 enum class Strategy : std::uint8_t { Dijkstra, AStar, WeightedAStar, Greedy, Anytime };
 std::string_view to_string(Strategy s) noexcept;
+
+struct GuideOptions {
+  Strategy strategy = Strategy::Dijkstra;
+  double weight = 2.0;                 // of weighted A*
+  search::StopCondition stop;
+  // Search the product's quotient by the task's symmetries (symmetry.hpp):
+  // exact, usually far fewer states.
+  bool symmetry = true;
+  search::ProgressFn progress;         // called every 65,536 expansions
+};
 
 struct GuideStep {
   abstraction::Step step;
@@ -33,6 +48,7 @@ struct Guide {
   std::vector<GuideStep> steps;     // explicit manipulation steps
   double cost = 0;                  // under the weights in force
   double initial_cost = 0;          // under the thesis' initial weights, of the explicit steps
+  bool optimal = false;             // proven optimal under the weights in force
   search::Stats stats;
   explicit operator bool() const noexcept { return status == search::Status::Solved; }
 };
@@ -53,7 +69,7 @@ inline double initial_cost(const std::vector<GuideStep>& steps) {
 template <abstraction::Abstraction A>
 std::vector<GuideStep> explain(const Product<A>& p, const std::vector<typename Product<A>::state_type>& path) {
   std::vector<typename A::node_type> nodes;
-  for (auto s : path) nodes.push_back(p.node(s));
+  for (const auto& s : path) nodes.push_back(p.node(s));
   std::vector<GuideStep> out;
   const auto& dfa = p.dfa();
   const auto L = p.abstraction().num_locations();
@@ -74,62 +90,17 @@ std::vector<GuideStep> explain(const Product<A>& p, const std::vector<typename P
   return out;
 }
 
-// `visitor` receives the search's hooks (search::NullVisitor by default),
-// e.g. for progress reports.
-template <abstraction::Abstraction A, class Visitor = search::NullVisitor>
+template <abstraction::Abstraction A>
+Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const GuideOptions& options);
+
+template <abstraction::Abstraction A>
 Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, Strategy strategy, double weight = 2.0,
-                                                  const search::StopCondition& stop = {}, Visitor&& visitor = {}) {
-  using S = typename Product<A>::state_type;
-  search::Result<S> r;
-  switch (strategy) {
-    case Strategy::Dijkstra:
-      r = search::best_first(p, search::ZeroHeuristic{}, search::Dijkstra{}, stop, visitor);
-      break;
-    case Strategy::AStar:
-      r = search::best_first(p, CarryHeuristic<A>(p), search::AStar{}, stop, visitor);
-      break;
-    case Strategy::WeightedAStar:
-      r = search::best_first(p, CarryHeuristic<A>(p, true), search::WeightedAStar{weight}, stop, visitor);
-      break;
-    case Strategy::Greedy:
-      r = search::best_first(p, CarryHeuristic<A>(p, true), search::Greedy{}, stop, visitor);
-      break;
-    case Strategy::Anytime: {
-      const auto t0 = std::chrono::steady_clock::now();
-      search::Stats total;
-      bool stopped = false;
-      for (double w : {5.0, 3.0, 2.0, 1.5, 1.0}) {
-        search::StopCondition left = stop;
-        left.time_limit_s -= std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        auto ri = w == 1.0 ? search::best_first(p, CarryHeuristic<A>(p), search::AStar{}, left, visitor)
-                           : search::best_first(p, CarryHeuristic<A>(p, true), search::WeightedAStar{w}, left, visitor);
-        total.expanded += ri.stats.expanded;
-        total.generated += ri.stats.generated;
-        total.reopened += ri.stats.reopened;
-        if (ri.stats.stored >= total.stored) {
-          total.stored = ri.stats.stored;
-          total.bytes_per_node = ri.stats.bytes_per_node;
-        }
-        if (ri.status == search::Status::Stopped) { stopped = true; break; }
-        if (ri.status == search::Status::Infeasible) { r = std::move(ri); break; }
-        if (!r || ri.cost < r.cost) r = std::move(ri);
-      }
-      if (stopped && !r) r.status = search::Status::Stopped;
-      total.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      r.stats = total;
-      break;
-    }
-  }
-  Guide<S> g;
-  g.status = r.status;
-  g.stats = r.stats;
-  if (r) {
-    g.cost = r.cost;
-    g.states = std::move(r.path);
-    g.steps = explain(p, g.states);
-    g.initial_cost = initial_cost(g.steps);
-  }
-  return g;
+                                                  const search::StopCondition& stop = {}) {
+  GuideOptions o;
+  o.strategy = strategy;
+  o.weight = weight;
+  o.stop = stop;
+  return find_guide(p, o);
 }
 
 inline std::string_view to_string(Strategy s) noexcept {
@@ -142,5 +113,18 @@ inline std::string_view to_string(Strategy s) noexcept {
   }
   return "?";
 }
+
+#define LTLMP_GUIDE_EXTERN(ABS, W)                                                        \
+  extern template Guide<typename Product<abstraction::ABS<abstraction::NodeWords<W>>>::state_type> \
+  find_guide(const Product<abstraction::ABS<abstraction::NodeWords<W>>>&, const GuideOptions&);
+LTLMP_GUIDE_EXTERN(BasicManipulation, 1)
+LTLMP_GUIDE_EXTERN(BasicManipulation, 2)
+LTLMP_GUIDE_EXTERN(BasicManipulation, 3)
+LTLMP_GUIDE_EXTERN(BasicManipulation, 4)
+LTLMP_GUIDE_EXTERN(BasicNaive, 1)
+LTLMP_GUIDE_EXTERN(BasicNaive, 2)
+LTLMP_GUIDE_EXTERN(BasicNaive, 3)
+LTLMP_GUIDE_EXTERN(BasicNaive, 4)
+#undef LTLMP_GUIDE_EXTERN
 
 }  // namespace ltlmp::product

@@ -47,7 +47,7 @@ class CarryHeuristic {
   // Integral weights give integral values (sums and minima of weights).
   bool integral() const noexcept { return integral_; }
 
-  double operator()(typename Product<A>::state_type s) const {
+  double operator()(const typename Product<A>::state_type& s) const {
     const auto q = p_->dfa_state(s);
     if (exits_begin_[q] == exits_begin_[q + 1]) return base_[q];   // accepting (0) or dead (inf)
     const auto v = p_->node(s);
@@ -88,7 +88,7 @@ class CarryHeuristic {
 
   // Regions every location of which is occupied by an object no cube needs:
   // the resting object, or else the held one at the end effector's node.
-  std::uint64_t blocked_regions(typename A::node_type v) const noexcept {
+  std::uint64_t blocked_regions(const typename A::node_type& v) const noexcept {
     const A& abs = p_->abstraction();
     std::uint64_t rest = 0, irr = 0;
     for (std::uint32_t o = 0; o < num_objects_; ++o) {
@@ -126,7 +126,7 @@ class CarryHeuristic {
     return avoid_cache_.back().second.data();
   }
 
-  std::uint32_t pos(typename A::node_type v, std::uint32_t o) const noexcept {
+  std::uint32_t pos(const typename A::node_type& v, std::uint32_t o) const noexcept {
     const std::uint32_t l = p_->abstraction().object_location(v, o);
     return l == abstraction::kGripper ? p_->abstraction().ee(v) : l;
   }
@@ -214,8 +214,8 @@ void CarryHeuristic<A>::refresh() {
     for (const auto& e : abs.carry_edges())
       d[o][e.from * N + e.to] = std::min(d[o][e.from * N + e.to], e.weight);
   }
-  p_->weights().for_each_changed([&](std::uint64_t from, std::uint64_t to, double w) {
-    if (auto c = abs.carried(static_cast<typename A::node_type>(from), static_cast<typename A::node_type>(to)))
+  p_->weights().for_each_changed([&](const auto& from, const auto& to, double w) {
+    if (auto c = abs.carried(from, to))
       d[c->object][c->from * N + c->to] = std::min(d[c->object][c->from * N + c->to], w);
   });
   for (auto& m : d)

@@ -1,7 +1,8 @@
 #pragma once
 // The on-the-fly product of an abstraction with the task's DFA (thesis
-// Sec. 3.3.3). A product state packs (abstraction node, DFA state) in one
-// word. An edge reads a new letter only when the labelling changes
+// Sec. 3.3.3). A product state is the abstraction's packed node with the DFA
+// state in a field after the node's own (packing.hpp: the bits above the
+// node in a single word; the state type is the node type). An edge reads a new letter only when the labelling changes
 // (contracts §2): the letter of a node is the OR of one precomputed mask per
 // resting object, and it is compared with the parent's. Successors whose DFA
 // state is the rejecting sink are pruned. Edge costs are the abstraction
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include <ltlmp/abstraction/abstraction.hpp>
+#include <ltlmp/abstraction/packing.hpp>
 #include <ltlmp/automaton/dfa.hpp>
 #include <ltlmp/product/weights.hpp>
 #include <ltlmp/scene/scenario.hpp>
@@ -23,43 +25,49 @@ namespace ltlmp::product {
 
 using automaton::Letter;
 
+// Bits of the DFA-state field for `dfa`.
+inline unsigned dfa_state_bits(const automaton::Dfa& dfa) noexcept {
+  return abstraction::bits_for(dfa.num_states());
+}
+
 template <abstraction::Abstraction A>
 class Product {
  public:
-  using state_type = std::uint64_t;
+  using state_type = typename A::node_type;
   using node_type = typename A::node_type;
+  using weights_type = Weights<node_type>;
 
-  // Throws std::length_error when a product state does not fit in 64 bits,
-  // std::invalid_argument when a DFA proposition is not one of the scenario's.
+  // Throws std::length_error when a product state does not fit in the
+  // abstraction's node type, std::invalid_argument when a DFA proposition is
+  // not one of the scenario's.
   Product(const A& abs, const automaton::Dfa& dfa, const scene::Scenario& scene)
       : abs_(&abs), dfa_(&dfa), masks_(scene.letter_masks(dfa.aps())),
         num_locations_(static_cast<std::uint32_t>(scene.num_locations())),
-        num_objects_(static_cast<std::uint32_t>(scene.num_objects())),
-        node_bits_(abs.node_bits()) {
-    const unsigned qbits = dfa.num_states() <= 1 ? 1 : static_cast<unsigned>(std::bit_width(dfa.num_states() - 1));
-    if (node_bits_ + qbits > 64)
-      throw std::length_error("a product state needs " + std::to_string(node_bits_ + qbits) +
-                              " bits (more than one 64-bit word)");
-    node_mask_ = node_bits_ == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << node_bits_) - 1;
+        num_objects_(static_cast<std::uint32_t>(scene.num_objects())) {
+    const unsigned qbits = dfa_state_bits(dfa);
+    constexpr unsigned words = static_cast<unsigned>(search::word_count_v<node_type>);
+    auto f = abs.packing().extra(qbits, words);
+    if (!f)
+      throw std::length_error("a product state needs " + std::to_string(abs.node_bits() + qbits) + " bits (" +
+                              std::to_string(abs.node_bits()) + " for the abstraction node, " +
+                              std::to_string(qbits) + " for the DFA state): more than " +
+                              (words == 1 ? std::string("one 64-bit word") : std::to_string(words) + " words"));
+    q_field_ = *f;
     const node_type v0 = abs.initial();
     initial_ = pack(v0, dfa.step(dfa.initial(), letter(v0)));   // the word starts with the initial letter
   }
 
   const A& abstraction() const noexcept { return *abs_; }
   const automaton::Dfa& dfa() const noexcept { return *dfa_; }
-  Weights& weights() noexcept { return weights_; }
-  const Weights& weights() const noexcept { return weights_; }
+  weights_type& weights() noexcept { return weights_; }
+  const weights_type& weights() const noexcept { return weights_; }
 
-  state_type pack(node_type v, automaton::State q) const noexcept {
-    return static_cast<state_type>(v) | (static_cast<state_type>(q) << node_bits_);
-  }
-  node_type node(state_type s) const noexcept { return static_cast<node_type>(s & node_mask_); }
-  automaton::State dfa_state(state_type s) const noexcept {
-    return static_cast<automaton::State>(node_bits_ == 64 ? 0 : s >> node_bits_);
-  }
+  state_type pack(const node_type& v, automaton::State q) const noexcept { return q_field_.set(v, q); }
+  node_type node(const state_type& s) const noexcept { return q_field_.set(s, 0); }
+  automaton::State dfa_state(const state_type& s) const noexcept { return q_field_.get(s); }
 
   // The labelling function: propositions true at node v.
-  Letter letter(node_type v) const noexcept {
+  Letter letter(const node_type& v) const noexcept {
     Letter l = 0;
     for (std::uint32_t i = 0; i < num_objects_; ++i) {
       const std::uint32_t p = abs_->object_location(v, i);
@@ -73,16 +81,16 @@ class Product {
   state_type initial() const noexcept { return initial_; }
   // All edge costs are integers (the initial weights are 0/1).
   bool integral_costs() const noexcept { return weights_.integral(); }
-  bool is_goal(state_type s) const noexcept { return dfa_->accepting(dfa_state(s)); }
+  bool is_goal(const state_type& s) const noexcept { return dfa_->accepting(dfa_state(s)); }
 
   template <class F>
-  void for_each_successor(state_type s, F&& f) const {
+  void for_each_successor(const state_type& s, F&& f) const {
     const node_type v = node(s);
     const automaton::State q = dfa_state(s);
     if (dfa_->is_sink(q)) [[unlikely]] return;   // only the initial state can be there
     Letter lv = 0;
     bool have_lv = false;
-    abs_->for_each_successor(v, [&](node_type w, abstraction::Rule r) {
+    abs_->for_each_successor(v, [&](const node_type& w, abstraction::Rule r) {
       automaton::State q2 = q;
       if (abstraction::relabels(r)) {
         if (!have_lv) { lv = letter(v); have_lv = true; }
@@ -97,21 +105,21 @@ class Product {
   }
 
   // The rule of abstraction transition from -> to, if it is one.
-  std::optional<abstraction::Rule> rule(node_type from, node_type to) const {
+  std::optional<abstraction::Rule> rule(const node_type& from, const node_type& to) const {
     std::optional<abstraction::Rule> out;
-    abs_->for_each_successor(from, [&](node_type w, abstraction::Rule r) {
+    abs_->for_each_successor(from, [&](const node_type& w, abstraction::Rule r) {
       if (w == to) out = r;
     });
     return out;
   }
   // Weight changes of the synergistic layer; throw std::invalid_argument for
   // a pair that is not a transition of the abstraction.
-  void raise_weight(node_type from, node_type to, double amount) {
+  void raise_weight(const node_type& from, const node_type& to, double amount) {
     auto r = rule(from, to);
     if (!r) throw std::invalid_argument("not an abstraction transition");
     weights_.raise(from, to, *r, amount);
   }
-  void zero_weight(node_type from, node_type to) {
+  void zero_weight(const node_type& from, const node_type& to) {
     if (!rule(from, to)) throw std::invalid_argument("not an abstraction transition");
     weights_.set_zero(from, to);
   }
@@ -121,10 +129,9 @@ class Product {
   const automaton::Dfa* dfa_;
   std::vector<Letter> masks_;
   std::uint32_t num_locations_, num_objects_;
-  unsigned node_bits_;
-  std::uint64_t node_mask_ = 0;
-  state_type initial_ = 0;
-  Weights weights_;
+  abstraction::Field q_field_;
+  state_type initial_{};
+  weights_type weights_;
 };
 
 }  // namespace ltlmp::product

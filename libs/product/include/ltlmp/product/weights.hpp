@@ -3,35 +3,37 @@
 // starts at its rule's initial weight (GRASP/PLACE edges 0, others 1); the
 // synergistic layer raises the weights of failed segments and sets those of
 // solved segments to zero. Only changed transitions are stored, so the common
-// case (nothing changed) costs one branch per edge.
+// case (nothing changed) costs one branch per edge. Node is the
+// abstraction's packed node type.
 
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <unordered_map>
 #include <utility>
 
 #include <ltlmp/abstraction/abstraction.hpp>
+#include <ltlmp/search/packed_state.hpp>
 
 namespace ltlmp::product {
 
+template <class Node = std::uint64_t>
 class Weights {
  public:
-  using Key = std::pair<std::uint64_t, std::uint64_t>;   // (from node, to node)
+  using Key = std::pair<Node, Node>;   // (from node, to node)
 
-  double get(std::uint64_t from, std::uint64_t to, abstraction::Rule r) const {
+  double get(const Node& from, const Node& to, abstraction::Rule r) const {
     if (changed_.empty()) [[likely]] return abstraction::initial_weight(r);
     auto it = changed_.find({from, to});
     return it == changed_.end() ? abstraction::initial_weight(r) : it->second;
   }
   // Adds `amount` (>= 0) to the transition's current weight.
-  void raise(std::uint64_t from, std::uint64_t to, abstraction::Rule r, double amount) {
+  void raise(const Node& from, const Node& to, abstraction::Rule r, double amount) {
     const double w = get(from, to, r) + amount;
     changed_[{from, to}] = w;
     integral_ = integral_ && w == std::floor(w);
     ++version_;
   }
-  void set_zero(std::uint64_t from, std::uint64_t to) {
+  void set_zero(const Node& from, const Node& to) {
     changed_[{from, to}] = 0.0;
     ++version_;
   }
@@ -51,7 +53,7 @@ class Weights {
  private:
   struct KeyHash {
     std::size_t operator()(const Key& k) const noexcept {
-      return std::hash<std::uint64_t>{}(k.first * 0x9e3779b97f4a7c15ull ^ k.second);
+      return static_cast<std::size_t>(search::state_hash(k.first) * 0x9e3779b97f4a7c15ull ^ search::state_hash(k.second));
     }
   };
   std::unordered_map<Key, double, KeyHash> changed_;

@@ -11,6 +11,7 @@
 // reopening (the usual bound holds for consistent h).
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -23,7 +24,7 @@
 #include <boost/heap/d_ary_heap.hpp>
 
 #include <ltlmp/search/graph.hpp>
-#include <ltlmp/search/state_registry.hpp>
+#include <ltlmp/search/search_space.hpp>
 #include <ltlmp/search/stop.hpp>
 
 namespace ltlmp::search {
@@ -63,8 +64,8 @@ struct Greedy {
 
 // --- visitor hooks (Boost.Graph's events) -----------------------------------
 struct NullVisitor {
-  template <class S> void examine(S, double) noexcept {}          // about to expand
-  template <class S> void generate(S, S, double) noexcept {}      // edge from, to, cost
+  template <class S> void examine(const S&, double) noexcept {}              // about to expand
+  template <class S> void generate(const S&, const S&, double) noexcept {}   // edge from, to, cost
 };
 
 template <class S>
@@ -101,6 +102,8 @@ class HeapOpen {
     heap_.pop();
     return e;
   }
+  // The heap's vector grows by doubling: count the slack too.
+  std::size_t bytes() const noexcept { return std::bit_ceil(heap_.size() + 1) * sizeof(OpenEntry); }
 
  private:
   boost::heap::d_ary_heap<OpenEntry, boost::heap::arity<4>, boost::heap::compare<OpenLater<PreferDeep>>,
@@ -131,6 +134,11 @@ class BucketOpen {
     --size_;
     return {static_cast<double>(cur_), -1.0, id};   // g < 0: read it from the state
   }
+  std::size_t bytes() const noexcept {
+    std::size_t b = buckets_.capacity() * sizeof(std::vector<StateId>);
+    for (const auto& v : buckets_) b += v.capacity() * sizeof(StateId);
+    return b;
+  }
 
  private:
   std::vector<std::vector<StateId>> buckets_;
@@ -143,85 +151,75 @@ template <class Open, ImplicitGraph G, class Heuristic, class Priority, class Vi
 Result<typename G::state_type> best_first_with(const G& graph, Heuristic& h, Priority priority,
                                                const StopCondition& stop, Visitor& visitor) {
   using S = typename G::state_type;
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
   Result<S> result;
-  StateRegistry<S> registry;
-  ChunkedArray<double> g;
-  ChunkedArray<StateId> parent;   // top bit: closed
-  constexpr StateId kClosed = 0x80000000u;
-  constexpr StateId kNoParent = 0x7fffffffu;
+  Budget budget(stop);
+  SearchSpace<S> space;
   Open open;
 
-  auto heuristic = [&](S s) -> double {
-    if constexpr (Priority::uses_heuristic) return h(s);
-    else return 0.0;
-  };
-  auto finish = [&](Status st, std::optional<StateId> goal) {
-    result.status = st;
-    if (goal) {
-      result.cost = g[*goal];
-      for (StateId id = *goal; id != kNoState;) {
-        result.path.push_back(registry[id]);
-        const StateId p = parent[id] & ~kClosed;
-        id = p == kNoParent ? kNoState : p;
-      }
-      std::reverse(result.path.begin(), result.path.end());
+  auto heuristic = [&](const S& s) -> double {
+    if constexpr (Priority::uses_heuristic) {
+      ++result.stats.evaluated;
+      return h(s);
+    } else {
+      return 0.0;
     }
-    result.stats.stored = registry.size();
+  };
+  auto extra_bytes = [&] { return open.bytes() + heuristic_bytes(h); };
+  auto finish = [&](Status st, std::optional<StateId> goal, StopReason why = StopReason::None) {
+    result.status = st;
+    result.stats.stop_reason = why;
+    if (goal) {
+      result.cost = space.g(*goal);
+      result.path = space.path_to(*goal);
+    }
+    result.stats.stored = space.size();
     result.stats.bytes_per_node =
-        registry.size() == 0 ? 0.0
-                             : static_cast<double>(registry.bytes() + g.bytes() + parent.bytes()) /
-                                   static_cast<double>(registry.size());
-    result.stats.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+        space.size() == 0 ? 0.0 : static_cast<double>(space.bytes()) / static_cast<double>(space.size());
+    budget.note_bytes(space.bytes() + extra_bytes());
+    result.stats.peak_bytes = budget.peak_bytes();
+    result.stats.time_s = budget.elapsed();
     return std::move(result);
   };
 
   const S init = graph.initial();
-  registry.insert(init);
-  g.push_back(0.0);
-  parent.push_back(kNoParent);
+  space.insert(init, 0.0, SearchSpace<S>::kNoParent);
   if (graph.is_goal(init)) return finish(Status::Solved, StateId{0});
   const double h0 = heuristic(init);
   if (h0 == kInfinity) return finish(Status::Infeasible, std::nullopt);
   open.push(priority(0.0, h0), 0.0, 0);
 
   std::optional<StateId> goal_found;
+  bool full = false;
   while (!open.empty()) {
     detail::OpenEntry e = open.pop();
-    if ((parent[e.id] & kClosed) || e.g > g[e.id]) continue;   // lazy deletion
-    if (e.g < 0) e.g = g[e.id];
-    parent[e.id] |= kClosed;
-    const S s = registry[e.id];
+    if (space.closed(e.id) || e.g > space.g(e.id)) continue;   // lazy deletion
+    if (e.g < 0) e.g = space.g(e.id);
+    space.close(e.id);
+    const S s = space.state(e.id);
     if (!Priority::goal_on_generation && graph.is_goal(s)) return finish(Status::Solved, e.id);
-    if ((++result.stats.expanded & 1023) == 0) {
-      if (std::chrono::duration<double>(Clock::now() - t0).count() > stop.time_limit_s)
-        return finish(Status::Stopped, std::nullopt);
-    }
-    if (result.stats.expanded > stop.max_expanded || registry.size() > stop.max_stored)
-      return finish(Status::Stopped, std::nullopt);
+    ++result.stats.expanded;
+    if (auto why = budget.check(result.stats, space, extra_bytes)) return finish(Status::Stopped, std::nullopt, *why);
     visitor.examine(s, e.g);
-    graph.for_each_successor(s, [&](S t, double cost) {
+    graph.for_each_successor(s, [&](const S& t, double cost) {
       ++result.stats.generated;
       visitor.generate(s, t, cost);
-      if (goal_found) return;
+      if (goal_found || full) return;
       const double ng = e.g + cost;
-      auto [id, fresh] = registry.insert(t);
+      auto [id, fresh] = space.insert(t, ng, e.id);
+      if (id == kNoState) { full = true; return; }
       if (fresh) {
-        g.push_back(ng);
-        parent.push_back(e.id);
         if (Priority::goal_on_generation && graph.is_goal(t)) { goal_found = id; return; }
         const double ht = heuristic(t);
-        if (ht == kInfinity) { parent[id] |= kClosed; return; }   // dead end
+        if (ht == kInfinity) { space.close(id); return; }   // dead end
         open.push(priority(ng, ht), ng, id);
-      } else if (!(parent[id] & kClosed) && ng < g[id]) {
-        g[id] = ng;
-        parent[id] = e.id;
+      } else if (!space.closed(id) && ng < space.g(id)) {
+        space.relax(id, ng, e.id);
         ++result.stats.reopened;
         open.push(priority(ng, heuristic(t)), ng, id);
       }
     });
     if (goal_found) return finish(Status::Solved, *goal_found);
+    if (full) return finish(Status::Stopped, std::nullopt, StopReason::Registry);
   }
   return finish(Status::Infeasible, std::nullopt);
 }
@@ -245,25 +243,36 @@ Result<typename G::state_type> best_first(const G& graph, Heuristic&& h = {}, Pr
 
 // Every state reachable from the initial one, goals included and expanded
 // (the size of the whole reachable graph). Breadth-first: ids are handed out
-// in visiting order, so the queue is implicit.
+// in visiting order, so the queue is implicit. A budget that is reached ends
+// the count early (stats.stop_reason says which).
 template <ImplicitGraph G>
 Stats explore_all(const G& graph, const StopCondition& stop = {}) {
   using S = typename G::state_type;
-  const auto t0 = std::chrono::steady_clock::now();
   Stats st;
+  Budget budget(stop);
   StateRegistry<S> registry;
   registry.insert(graph.initial());
-  for (StateId next = 0; next < registry.size(); ++next) {
+  struct Sized {
+    const StateRegistry<S>& r;
+    std::size_t size() const noexcept { return r.size(); }
+    std::size_t bytes() const noexcept { return r.bytes(); }
+    std::size_t growth_bytes() const noexcept { return r.table_bytes(); }
+  } sized{registry};
+  bool full = false;
+  for (StateId next = 0; next < registry.size() && !full; ++next) {
     ++st.expanded;
-    if (registry.size() > stop.max_stored) break;
-    graph.for_each_successor(registry[next], [&](S t, double) {
+    if (auto why = budget.check(st, sized, [] { return 0; })) { st.stop_reason = *why; break; }
+    graph.for_each_successor(registry[next], [&](const S& t, double) {
       ++st.generated;
-      registry.insert(t);
+      if (!full && registry.insert(t).first == kNoState) full = true;
     });
   }
+  if (full) st.stop_reason = StopReason::Registry;
   st.stored = registry.size();
   st.bytes_per_node = static_cast<double>(registry.bytes()) / static_cast<double>(registry.size());
-  st.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  budget.note_bytes(registry.bytes());
+  st.peak_bytes = budget.peak_bytes();
+  st.time_s = budget.elapsed();
   return st;
 }
 

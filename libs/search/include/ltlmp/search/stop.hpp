@@ -1,10 +1,13 @@
 #pragma once
-// When a search gives up: a time limit, a budget of expanded nodes, a budget
-// of stored nodes. Checked cheaply (the clock every 1024 expansions).
+// When a search gives up: a time limit, a budget of expanded nodes, of stored
+// nodes, or of memory. Checked cheaply (clock and memory every 1024
+// expansions). A search that gives up says which budget it reached
+// (StopReason); reaching one is never an error.
 
 #include <chrono>
 #include <cstdint>
 #include <limits>
+#include <string>
 
 namespace ltlmp::search {
 
@@ -12,16 +15,55 @@ struct StopCondition {
   double time_limit_s = std::numeric_limits<double>::infinity();
   std::uint64_t max_expanded = std::numeric_limits<std::uint64_t>::max();
   std::uint64_t max_stored = std::numeric_limits<std::uint64_t>::max();
+  // Bytes the search's own tables may take (states, per-state data, open
+  // list, heuristic tables), including room for the hash table's next
+  // doubling.
+  std::uint64_t max_memory_bytes = std::numeric_limits<std::uint64_t>::max();
 
   static StopCondition none() { return {}; }
   static StopCondition time(double s) { StopCondition c; c.time_limit_s = s; return c; }
   static StopCondition nodes(std::uint64_t n) { StopCondition c; c.max_stored = n; return c; }
+  static StopCondition memory(std::uint64_t bytes) { StopCondition c; c.max_memory_bytes = bytes; return c; }
 };
 
 enum class Status : std::uint8_t { Solved, Infeasible, Stopped };
 
-constexpr const char* to_string(Status s) noexcept {
-  return s == Status::Solved ? "solved" : s == Status::Infeasible ? "infeasible" : "timeout";
+// Which budget a stopped search reached.
+enum class StopReason : std::uint8_t {
+  None,       // not stopped
+  Time,       // time limit
+  Expanded,   // budget of expanded nodes
+  Stored,     // budget of stored nodes
+  Memory,     // memory budget
+  Registry,   // the state registry's id space (2^31 - 2 states)
+};
+
+// The plan-file status (contracts §5): "solved", "infeasible", "timeout" for
+// the time limit, "stopped" for every other budget.
+constexpr const char* to_string(Status s, StopReason why = StopReason::Time) noexcept {
+  if (s == Status::Solved) return "solved";
+  if (s == Status::Infeasible) return "infeasible";
+  return why == StopReason::Time ? "timeout" : "stopped";
+}
+
+// Names the budget, e.g. "the memory budget (4.0 GiB, --max-memory)".
+inline std::string describe(StopReason why, const StopCondition& stop) {
+  auto num = [](double v, int prec) {
+    std::string s = std::to_string(v);
+    const auto dot = s.find('.');
+    return dot == std::string::npos ? s : s.substr(0, prec == 0 ? dot : dot + 1 + prec);
+  };
+  switch (why) {
+    case StopReason::None: return "no budget";
+    case StopReason::Time: return "the time limit (" + num(stop.time_limit_s, 1) + " s)";
+    case StopReason::Expanded: return "the budget of " + std::to_string(stop.max_expanded) + " expanded nodes";
+    case StopReason::Stored: return "the budget of " + std::to_string(stop.max_stored) + " stored nodes";
+    case StopReason::Memory:
+      return "the memory budget (" + num(static_cast<double>(stop.max_memory_bytes) / (1024.0 * 1024 * 1024), 2) +
+             " GiB, --max-memory)";
+    case StopReason::Registry: return "the state registry's limit of 2^31 - 2 states";
+  }
+  return "?";
 }
 
 struct Stats {
@@ -29,8 +71,11 @@ struct Stats {
   std::uint64_t generated = 0;   // successor edges produced (duplicates included)
   std::uint64_t stored = 0;      // distinct states registered (peak: nothing is freed)
   std::uint64_t reopened = 0;    // improved after being generated
+  std::uint64_t evaluated = 0;   // heuristic evaluations (0 when the strategy uses none)
   double bytes_per_node = 0.0;   // registry + per-state data, per stored state
+  std::uint64_t peak_bytes = 0;  // the search's tables at their largest
   double time_s = 0.0;
+  StopReason stop_reason = StopReason::None;
 };
 
 }  // namespace ltlmp::search

@@ -1,0 +1,155 @@
+#pragma once
+// Symmetry reduction of the product (docs/search.md, "Symmetry"). At task
+// level two kinds of things are interchangeable:
+//
+//  - objects that no proposition of the formula mentions (all-zero rows of
+//    the labelling masks): which of them stands where never changes a letter;
+//  - locations of interest with the same labelling masks for every object and
+//    the same neighbours in the location graph (twins): swapping them is an
+//    automorphism of the abstraction that preserves every letter.
+//
+// A state is replaced by a canonical member of its orbit under the group
+// these permutations generate, so the search visits one state per orbit.
+// The group preserves the initial weights (they depend on the rule only). A
+// weight the synergistic layer changed belongs to one concrete transition,
+// so with changed weights the group is cut down to permutations that fix
+// every changed transition: no object permutation, and only locations that
+// are free and not under the end effector in every changed node stay
+// interchangeable. Then every weight in force is invariant too, and the
+// reduced search stays exact. ReducedProduct::concretize() turns a path of
+// canonical states back into a path of the product itself.
+//
+// Not thread-safe: canonical() uses scratch buffers of the object.
+
+#include <algorithm>
+#include <cstdint>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include <ltlmp/abstraction/abstraction.hpp>
+#include <ltlmp/product/product.hpp>
+
+namespace ltlmp::product {
+
+template <abstraction::Abstraction A>
+class Symmetry {
+ public:
+  using node_type = typename A::node_type;
+
+  // Reads the product's masks, location graph and weights in force; build a
+  // new one after changing weights. `enabled = false` gives the identity.
+  explicit Symmetry(const Product<A>& p, bool enabled = true);
+
+  // Whether any two objects or locations are interchangeable.
+  bool active() const noexcept { return !classes_.empty() || interchangeable_.size() > 1; }
+  // Objects that may be permuted (the formula mentions none of them).
+  const std::vector<std::uint32_t>& interchangeable_objects() const noexcept { return interchangeable_; }
+  // Classes of interchangeable locations (each sorted, at least two).
+  const std::vector<std::vector<std::uint32_t>>& location_classes() const noexcept { return classes_; }
+
+  // The canonical member of v's orbit (v itself when nothing is active).
+  node_type canonical(const node_type& v) const;
+
+ private:
+  const A* abs_;
+  std::uint32_t L_ = 0, O_ = 0;
+  std::vector<std::uint32_t> interchangeable_;     // sorted object indices
+  std::vector<bool> is_interchangeable_;
+  std::vector<std::vector<std::uint32_t>> classes_;
+  mutable std::vector<std::uint32_t> content_;     // by location, see canonical()
+  mutable std::vector<std::uint32_t> keys_;
+};
+
+template <abstraction::Abstraction A>
+Symmetry<A>::Symmetry(const Product<A>& p, bool enabled) : abs_(&p.abstraction()) {
+  const A& abs = p.abstraction();
+  const auto& scene = abs.scenario();
+  L_ = static_cast<std::uint32_t>(scene.num_locations());
+  O_ = static_cast<std::uint32_t>(abs.num_objects());
+  content_.assign(L_, 0);
+  is_interchangeable_.assign(O_, false);
+  if (!enabled) return;
+
+  // What changed transitions pin down: their nodes' occupied locations and
+  // end-effector locations; and every object.
+  std::vector<bool> pinned(L_, false);
+  const bool weights_changed = !p.weights().all_initial();
+  p.weights().for_each_changed([&](const node_type& from, const node_type& to, double) {
+    for (const node_type* n : {&from, &to}) {
+      for (std::uint32_t o = 0; o < O_; ++o) {
+        const std::uint32_t l = abs.object_location(*n, o);
+        if (l < L_) pinned[l] = true;
+      }
+      if (abs.ee(*n) < L_) pinned[abs.ee(*n)] = true;
+    }
+  });
+
+  if (!weights_changed) {
+    for (std::uint32_t o = 0; o < O_; ++o) {
+      bool mentioned = false;
+      for (std::uint32_t l = 0; l < L_ && !mentioned; ++l) mentioned = p.mask(o, l) != 0;
+      if (!mentioned) interchangeable_.push_back(o);
+    }
+    if (interchangeable_.size() < 2) interchangeable_.clear();
+    for (std::uint32_t o : interchangeable_) is_interchangeable_[o] = true;
+  }
+
+  // Twins: same mask for every object, same neighbour set (which excludes
+  // adjacent pairs, whose neighbour sets differ by each other).
+  std::map<std::pair<std::vector<Letter>, std::vector<std::uint32_t>>, std::vector<std::uint32_t>> groups;
+  for (std::uint32_t l = 0; l < L_; ++l) {
+    if (pinned[l]) continue;
+    std::vector<Letter> col(O_);
+    for (std::uint32_t o = 0; o < O_; ++o) col[o] = p.mask(o, l);
+    groups[{std::move(col), scene.adjacency()[l]}].push_back(l);
+  }
+  for (auto& [sig, locs] : groups)
+    if (locs.size() >= 2) classes_.push_back(std::move(locs));
+  std::sort(classes_.begin(), classes_.end());
+  keys_.reserve(L_);
+}
+
+template <abstraction::Abstraction A>
+typename Symmetry<A>::node_type Symmetry<A>::canonical(const node_type& v) const {
+  if (!active()) return v;
+  const A& abs = *abs_;
+  // Content of each location: 0 free, 1 an interchangeable object, o + 2
+  // object o (which the formula mentions, or any object once weights
+  // changed).
+  for (std::uint32_t l = 0; l < L_; ++l) content_[l] = 0;
+  for (std::uint32_t o = 0; o < O_; ++o) {
+    const std::uint32_t l = abs.object_location(v, o);
+    if (l < L_) content_[l] = is_interchangeable_[o] ? 1 : o + 2;
+  }
+  std::uint32_t ee = abs.ee(v);
+  // Within a class only the multiset of (content, end effector here)
+  // matters: sort it and lay it out in location order.
+  for (const auto& cls : classes_) {
+    keys_.clear();
+    for (std::uint32_t l : cls) keys_.push_back(content_[l] * 2 + (ee == l ? 1 : 0));
+    std::sort(keys_.begin(), keys_.end());
+    const bool ee_here = std::find(cls.begin(), cls.end(), ee) != cls.end();
+    for (std::size_t i = 0; i < cls.size(); ++i) {
+      content_[cls[i]] = keys_[i] >> 1;
+      if (ee_here && (keys_[i] & 1)) ee = cls[i];
+    }
+  }
+  node_type out = abs.with_ee(v, ee);
+  std::size_t k = 0;
+  if (auto held = abs.holding(v); held && is_interchangeable_[*held]) {
+    // The held interchangeable object becomes the first of them; the resting
+    // ones follow in location order.
+    out = abs.with_object_location(out, interchangeable_[0], abstraction::kGripper);
+    out = abs.with_holding(out, interchangeable_[0]);
+    k = 1;
+  }
+  for (std::uint32_t l = 0; l < L_; ++l) {
+    const std::uint32_t c = content_[l];
+    if (c == 1) out = abs.with_object_location(out, interchangeable_[k++], l);
+    else if (c >= 2) out = abs.with_object_location(out, c - 2, l);
+  }
+  return out;
+}
+
+}  // namespace ltlmp::product
