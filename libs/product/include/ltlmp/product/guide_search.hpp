@@ -11,10 +11,77 @@
 #include <ltlmp/product/guide.hpp>
 #include <ltlmp/product/heuristic.hpp>
 #include <ltlmp/product/reduced.hpp>
+#include <ltlmp/product/rollout_heuristic.hpp>
 #include <ltlmp/product/symmetry.hpp>
 #include <ltlmp/search/best_first.hpp>
+#include <ltlmp/search/greedy_search.hpp>
 
 namespace ltlmp::product {
+
+namespace detail {
+inline void add_stats(search::Stats& total, const search::Stats& r) {
+  total.expanded += r.expanded;
+  total.generated += r.generated;
+  total.reopened += r.reopened;
+  total.evaluated += r.evaluated;
+  total.peak_bytes = std::max(total.peak_bytes, r.peak_bytes);
+  if (r.stored >= total.stored) {
+    total.stored = r.stored;
+    total.bytes_per_node = r.bytes_per_node;
+  }
+}
+}  // namespace detail
+
+// Anytime search (LAMA's schedule): greedy search with the rollout
+// heuristic for a first guide, then restarting weighted A* rounds (w = 5, 3,
+// 2, 1.5) with the admissible carry heuristic, each pruned to states from
+// which that heuristic still allows a cheaper guide, and last A* within the
+// same bound, whose end proves the best guide optimal. A weighted round that
+// runs dry goes straight to A*. The rounds use the cheap admissible
+// heuristic rather than the rollout: a round that finds nothing explores
+// everything under the bound, and that is where the cost of each evaluation
+// tells. Under a budget it returns the best guide found so far.
+template <abstraction::Abstraction A, class Graph, class Visitor>
+search::Result<typename Product<A>::state_type> anytime(const Graph& graph, const Product<A>& p,
+                                                        const GuideOptions& o, Visitor& visitor, bool& optimal) {
+  using S = typename Product<A>::state_type;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto left = [&] {
+    search::StopCondition s = o.stop;
+    s.time_limit_s -= std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return s;
+  };
+  RolloutHeuristic<A> rollout(p);
+  search::Result<S> r = search::greedy_search(graph, rollout, o.stop, visitor);
+  if (!r) return r;
+  search::Stats total = r.stats;
+  const CarryHeuristic<A> bound(p, true);
+  auto cheaper = [&](const S& t, double g) { return g + bound(t) >= r.cost - 1e-9; };
+  bool stopped = false;
+  for (double w : {5.0, 3.0, 2.0, 1.5}) {
+    auto ri = search::best_first(graph, bound, search::WeightedAStar{w}, left(), visitor, cheaper);
+    detail::add_stats(total, ri.stats);
+    if (ri.status == search::Status::Stopped) { stopped = true; total.stop_reason = ri.stats.stop_reason; break; }
+    // A round that runs dry found no cheaper guide where it looked: A*
+    // decides whether one exists.
+    if (!ri) break;
+    if (ri.cost < r.cost) r = std::move(ri);
+  }
+  if (!stopped) {
+    auto ri = search::best_first(graph, bound, search::AStar{}, left(), visitor, cheaper);
+    detail::add_stats(total, ri.stats);
+    if (ri.status == search::Status::Stopped) {
+      total.stop_reason = ri.stats.stop_reason;
+    } else {
+      optimal = true;   // A* within the bound: a cheaper guide, or none exists
+      if (ri && ri.cost < r.cost) r = std::move(ri);
+    }
+  }
+  total.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.status = search::Status::Solved;
+  r.stats = total;
+  return r;
+}
 
 template <abstraction::Abstraction A>
 Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const GuideOptions& o) {
@@ -30,44 +97,18 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
       optimal = true;
       break;
     case Strategy::AStar:
-      r = search::best_first(graph, CarryHeuristic<A>(p), search::AStar{}, o.stop, visitor);
+      r = search::best_first(graph, CarryHeuristic<A>(p, true), search::AStar{}, o.stop, visitor);
       optimal = true;
       break;
     case Strategy::WeightedAStar:
       r = search::best_first(graph, CarryHeuristic<A>(p, true), search::WeightedAStar{o.weight}, o.stop, visitor);
       break;
     case Strategy::Greedy:
-      r = search::best_first(graph, CarryHeuristic<A>(p, true), search::Greedy{}, o.stop, visitor);
+      r = search::greedy_search(graph, RolloutHeuristic<A>(p), o.stop, visitor);
       break;
-    case Strategy::Anytime: {
-      const auto t0 = std::chrono::steady_clock::now();
-      search::Stats total;
-      bool stopped = false;
-      for (double w : {5.0, 3.0, 2.0, 1.5, 1.0}) {
-        search::StopCondition left = o.stop;
-        left.time_limit_s -= std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        auto ri = w == 1.0 ? search::best_first(graph, CarryHeuristic<A>(p), search::AStar{}, left, visitor)
-                           : search::best_first(graph, CarryHeuristic<A>(p, true), search::WeightedAStar{w}, left,
-                                                visitor);
-        total.expanded += ri.stats.expanded;
-        total.generated += ri.stats.generated;
-        total.reopened += ri.stats.reopened;
-        total.evaluated += ri.stats.evaluated;
-        total.peak_bytes = std::max(total.peak_bytes, ri.stats.peak_bytes);
-        if (ri.stats.stored >= total.stored) {
-          total.stored = ri.stats.stored;
-          total.bytes_per_node = ri.stats.bytes_per_node;
-        }
-        if (ri.status == search::Status::Stopped) { stopped = true; total.stop_reason = ri.stats.stop_reason; break; }
-        if (ri.status == search::Status::Infeasible) { r = std::move(ri); break; }
-        if (w == 1.0) optimal = true;
-        if (!r || ri.cost < r.cost) r = std::move(ri);
-      }
-      if (stopped && !r) r.status = search::Status::Stopped;
-      total.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      r.stats = total;
+    case Strategy::Anytime:
+      r = anytime(graph, p, o, visitor, optimal);
       break;
-    }
   }
   Guide<S> g;
   g.status = r.status;

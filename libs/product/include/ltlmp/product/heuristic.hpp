@@ -16,9 +16,17 @@
 //
 //   h(v, q) = 0                                       if q accepts
 //           = min over cubes c: q -> t != q of  sum_o need(c, o, pos_o(v)) + H(t)
+//             + A(v, q)
 //
 // pos_o(v) is the object's location, or the end effector's node when held.
-// Values are memoised per (q, positions of the objects the DFA mentions).
+// A(v, q) (the approach term, docs/search.md) counts the empty moves to the
+// objects that must be grasped: an object resting at l must be grasped when
+// no DFA path from q to acceptance is consistent with it staying at l; each
+// such object needs its own empty trip to l from another location of
+// interest (where the last object was put down), of weight at least d_in(l),
+// except that the first trip may start from the end effector's node instead.
+// Values are memoised per (q, positions of the objects the DFA mentions, end
+// effector, held object).
 
 #include <algorithm>
 #include <cmath>
@@ -40,7 +48,11 @@ class CarryHeuristic {
   // Reads the product's weights in force now; build a new one (or refresh())
   // after changing weights. `blocking` adds the blocking penalty (consistent
   // too, docs/search.md; guide.hpp uses it for weighted A* and greedy).
-  explicit CarryHeuristic(const Product<A>& p, bool blocking = false) : p_(&p), blocking_(blocking) { refresh(); }
+  // `approach` adds the approach term (consistent too, docs/search.md).
+  explicit CarryHeuristic(const Product<A>& p, bool blocking = false, bool approach = true)
+      : p_(&p), blocking_(blocking), approach_(approach) {
+    refresh();
+  }
 
   void refresh();
   std::uint64_t weights_version() const noexcept { return version_; }
@@ -51,10 +63,14 @@ class CarryHeuristic {
     const auto q = p_->dfa_state(s);
     if (exits_begin_[q] == exits_begin_[q + 1]) return base_[q];   // accepting (0) or dead (inf)
     const auto v = p_->node(s);
+    const A& abs = p_->abstraction();
     const std::uint64_t blocked = block_ ? blocked_regions(v) : 0;
+    const std::uint32_t ee = abs.ee(v);
+    const auto held = abs.holding(v);
     std::uint64_t key = q;
     if (memoise_) {
       for (std::uint32_t o : relevant_) key = key * num_nodes_ + pos(v, o);
+      key = (key * num_nodes_ + ee) * (num_objects_ + 1) + (held ? *held + 1 : 0);
       if (block_) key = (key << regions_.size()) | blocked;
       if (double* hit = memo_find(key)) return *hit;
     }
@@ -67,6 +83,16 @@ class CarryHeuristic {
       for (std::uint32_t j = e.need_begin; j < e.need_end && sum < best; ++j)
         sum += need_[j].dist[pos(v, need_[j].object)];
       best = std::min(best, sum);
+    }
+    if (approach_ && best < kInf) {
+      double sum = 0, first = 0;
+      for (std::uint32_t o : constrained_) {
+        const std::uint32_t l = abs.object_location(v, o);
+        if (l >= num_locations_ || !must_grasp(o, l, q)) continue;
+        sum += d_in_[l];
+        if (!held) first = std::max(first, d_in_[l] - dmove_[ee * num_nodes_ + l]);
+      }
+      best += sum - first;
     }
     if (memoise_) memo_insert(key, best);
     return best;
@@ -164,6 +190,7 @@ class CarryHeuristic {
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
   const Product<A>* p_;
   bool blocking_ = false;
+  bool approach_ = true;
   std::uint64_t version_ = 0;
   std::uint32_t num_nodes_ = 0;
   bool integral_ = true;
@@ -188,6 +215,19 @@ class CarryHeuristic {
   std::vector<std::uint32_t> exits_begin_;
   std::vector<Exit> exits_;
   std::vector<Need> need_;
+  // The approach term: objects some cube constrains; for each of them and
+  // each location, a bitset over DFA states (bit q: no DFA path from q to
+  // acceptance keeps the object resting there); empty-move distances.
+  std::vector<std::uint32_t> constrained_;
+  std::vector<std::uint32_t> must_index_;   // by object: row block in must_, or ~0
+  std::vector<std::uint64_t> must_;
+  std::size_t must_words_ = 0;
+  std::vector<double> dmove_;               // all pairs of nodes, least empty-move weight
+  std::vector<double> d_in_;                // by location: least dmove_ from another location of interest
+  bool must_grasp(std::uint32_t o, std::uint32_t l, automaton::State q) const noexcept {
+    const std::uint64_t* row = &must_[(std::size_t{must_index_[o]} * num_locations_ + l) * must_words_];
+    return (row[q >> 6] >> (q & 63)) & 1;
+  }
   mutable std::vector<std::uint64_t> memo_keys_;
   mutable std::vector<double> memo_vals_;
   mutable std::size_t memo_size_ = 0;
@@ -218,6 +258,26 @@ void CarryHeuristic<A>::refresh() {
     if (auto c = abs.carried(from, to))
       d[c->object][c->from * N + c->to] = std::min(d[c->object][c->from * N + c->to], w);
   });
+  // Empty moves: all-pairs least weight in force (Floyd-Warshall below),
+  // and per location the least weight of coming from another location.
+  dmove_.assign(std::size_t{N} * N, kInf);
+  for (std::uint32_t a = 0; a < N; ++a) dmove_[a * N + a] = 0;
+  for (const auto& e : abs.move_edges()) dmove_[e.from * N + e.to] = std::min(dmove_[e.from * N + e.to], e.weight);
+  p_->weights().for_each_changed([&](const auto& from, const auto& to, double w) {
+    if (auto m = abs.moved(from, to)) dmove_[m->first * N + m->second] = std::min(dmove_[m->first * N + m->second], w);
+  });
+  for (std::uint32_t k = 0; k < N; ++k)
+    for (std::uint32_t i = 0; i < N; ++i)
+      for (std::uint32_t j = 0; j < N; ++j)
+        dmove_[i * N + j] = std::min(dmove_[i * N + j], dmove_[i * N + k] + dmove_[k * N + j]);
+  d_in_.assign(L, 0);
+  for (std::uint32_t l = 0; l < L; ++l) {
+    double m = kInf;
+    for (std::uint32_t a = 0; a < L; ++a)
+      if (a != l) m = std::min(m, dmove_[a * N + l]);
+    d_in_[l] = m == kInf ? 0 : m;   // no other location: no trip to count
+  }
+
   for (auto& m : d)
     for (std::uint32_t k = 0; k < N; ++k)
       for (std::uint32_t i = 0; i < N; ++i)
@@ -299,6 +359,7 @@ void CarryHeuristic<A>::refresh() {
         }
         if (!possible) { need_.resize(x.need_begin); continue; }
         x.need_end = static_cast<std::uint32_t>(need_.size());
+
         exits_.push_back(x);
         dfa_edges[q].emplace_back(e.target, bound);
         dfa_edges_.push_back({q, e.target, bound, x.touch});
@@ -308,6 +369,52 @@ void CarryHeuristic<A>::refresh() {
   for (std::uint32_t o = 0; o < O; ++o)
     if (is_relevant[o]) relevant_.push_back(o);
   is_relevant_ = is_relevant;
+
+  // Must-grasp tables: for object o resting at l, the DFA states from which
+  // acceptance is reachable along edges whose cubes agree with o at l
+  // (backward search); the others are where o must be grasped.
+  constrained_.clear();
+  must_index_.assign(O, ~std::uint32_t{0});
+  must_.clear();
+  must_words_ = (Q + 63) / 64;
+  if (approach_) {
+    std::vector<std::vector<std::pair<automaton::State, const automaton::Cube*>>> into(Q);
+    for (automaton::State q = 0; q < Q; ++q)
+      if (!dfa.is_sink(q))
+        for (const auto& e : dfa.edges(q))
+          if (e.target != q && !dfa.is_sink(e.target)) into[e.target].emplace_back(q, &e.cube);
+    std::vector<automaton::State> stack;
+    std::vector<bool> ok(Q);
+    for (std::uint32_t o = 0; o < O; ++o) {
+      bool constrained = false;
+      for (automaton::State q = 0; q < Q && !constrained; ++q)
+        for (const auto& e : dfa.edges(q))
+          if (e.cube.care & obits[o]) { constrained = true; break; }
+      if (!constrained) continue;
+      must_index_[o] = static_cast<std::uint32_t>(constrained_.size());
+      constrained_.push_back(o);
+      is_relevant_[o] = true;
+      for (std::uint32_t l = 0; l < L; ++l) {
+        std::fill(ok.begin(), ok.end(), false);
+        stack.clear();
+        for (automaton::State q = 0; q < Q; ++q)
+          if (dfa.accepting(q)) { ok[q] = true; stack.push_back(q); }
+        while (!stack.empty()) {
+          const automaton::State t = stack.back();
+          stack.pop_back();
+          for (const auto& [q, cube] : into[t])
+            if (!ok[q] && allowed(o, *cube, l)) { ok[q] = true; stack.push_back(q); }
+        }
+        const std::size_t base = must_.size();
+        must_.resize(base + must_words_, 0);
+        for (automaton::State q = 0; q < Q; ++q)
+          if (!ok[q]) must_[base + (q >> 6)] |= std::uint64_t{1} << (q & 63);
+      }
+    }
+    relevant_.clear();
+    for (std::uint32_t o = 0; o < O; ++o)
+      if (is_relevant_[o]) relevant_.push_back(o);
+  }
   // kappa: the least weight of carrying an object no cube needs one step out
   // of a location of some region (docs/search.md, "Blocking").
   std::uint64_t all_regions = 0;
@@ -322,7 +429,7 @@ void CarryHeuristic<A>::refresh() {
   }
   block_ = blocking_ && regions_fit && !regions_.empty() && kappa_ > 0 && kappa_ < kInf;
   if (!block_) kappa_ = 0;
-  double key_space = static_cast<double>(Q);
+  double key_space = static_cast<double>(Q) * N * (O + 1);
   for (std::size_t i = 0; i < relevant_.size(); ++i) key_space *= N;
   if (block_) key_space *= std::ldexp(1.0, static_cast<int>(regions_.size()));
   memoise_ = key_space < 1e18;

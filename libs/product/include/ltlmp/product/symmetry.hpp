@@ -128,7 +128,14 @@ typename Symmetry<A>::node_type Symmetry<A>::canonical(const node_type& v) const
   for (const auto& cls : classes_) {
     keys_.clear();
     for (std::uint32_t l : cls) keys_.push_back(content_[l] * 2 + (ee == l ? 1 : 0));
-    std::sort(keys_.begin(), keys_.end());
+    // Insertion sort: a successor's contents differ from its (canonical)
+    // parent's in one or two places, so they are nearly sorted.
+    for (std::size_t i = 1; i < keys_.size(); ++i) {
+      const std::uint32_t k = keys_[i];
+      std::size_t j = i;
+      for (; j > 0 && keys_[j - 1] > k; --j) keys_[j] = keys_[j - 1];
+      keys_[j] = k;
+    }
     const bool ee_here = std::find(cls.begin(), cls.end(), ee) != cls.end();
     for (std::size_t i = 0; i < cls.size(); ++i) {
       content_[cls[i]] = keys_[i] >> 1;

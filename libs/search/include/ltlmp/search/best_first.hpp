@@ -62,6 +62,14 @@ struct Greedy {
   double operator()(double, double h) const noexcept { return h; }
 };
 
+// --- pruning ----------------------------------------------------------------
+// prune(state, g) == true drops a generated state (anytime search: states
+// that cannot lead to a plan cheaper than the best one found).
+struct NoPruning {
+  template <class S>
+  constexpr bool operator()(const S&, double) const noexcept { return false; }
+};
+
 // --- visitor hooks (Boost.Graph's events) -----------------------------------
 struct NullVisitor {
   template <class S> void examine(const S&, double) noexcept {}              // about to expand
@@ -147,9 +155,9 @@ class BucketOpen {
 }  // namespace detail
 
 namespace detail {
-template <class Open, ImplicitGraph G, class Heuristic, class Priority, class Visitor>
+template <class Open, ImplicitGraph G, class Heuristic, class Priority, class Visitor, class Prune>
 Result<typename G::state_type> best_first_with(const G& graph, Heuristic& h, Priority priority,
-                                               const StopCondition& stop, Visitor& visitor) {
+                                               const StopCondition& stop, Visitor& visitor, Prune& prune) {
   using S = typename G::state_type;
   Result<S> result;
   Budget budget(stop);
@@ -205,6 +213,7 @@ Result<typename G::state_type> best_first_with(const G& graph, Heuristic& h, Pri
       visitor.generate(s, t, cost);
       if (goal_found || full) return;
       const double ng = e.g + cost;
+      if (prune(t, ng)) return;
       auto [id, fresh] = space.insert(t, ng, e.id);
       if (id == kNoState) { full = true; return; }
       if (fresh) {
@@ -229,16 +238,17 @@ Result<typename G::state_type> best_first_with(const G& graph, Heuristic& h, Pri
 // and heuristics that all their values are (`integral()`); then Dijkstra and
 // A* run on a bucket queue instead of the heap.
 template <ImplicitGraph G, class Heuristic = ZeroHeuristic, class Priority = Dijkstra,
-          class Visitor = NullVisitor>
+          class Visitor = NullVisitor, class Prune = NoPruning>
 Result<typename G::state_type> best_first(const G& graph, Heuristic&& h = {}, Priority priority = {},
-                                          const StopCondition& stop = {}, Visitor&& visitor = {}) {
+                                          const StopCondition& stop = {}, Visitor&& visitor = {},
+                                          Prune&& prune = {}) {
   if constexpr (Priority::bucketable && requires { graph.integral_costs(); }) {
     bool integral_h = !Priority::uses_heuristic;
     if constexpr (requires { h.integral(); }) integral_h = integral_h || h.integral();
     if (graph.integral_costs() && integral_h)
-      return detail::best_first_with<detail::BucketOpen>(graph, h, priority, stop, visitor);
+      return detail::best_first_with<detail::BucketOpen>(graph, h, priority, stop, visitor, prune);
   }
-  return detail::best_first_with<detail::HeapOpen<Priority::prefer_deep>>(graph, h, priority, stop, visitor);
+  return detail::best_first_with<detail::HeapOpen<Priority::prefer_deep>>(graph, h, priority, stop, visitor, prune);
 }
 
 // Every state reachable from the initial one, goals included and expanded
