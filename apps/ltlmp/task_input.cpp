@@ -80,13 +80,6 @@ std::uint64_t default_memory_budget() {
   return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page) / 2;
 }
 
-std::string format_bytes(std::uint64_t b) {
-  const double x = static_cast<double>(b);
-  if (x >= 1024.0 * 1024 * 1024) return fmt::format("{:.2f} GiB", x / (1024.0 * 1024 * 1024));
-  if (x >= 1024.0 * 1024) return fmt::format("{:.1f} MiB", x / (1024.0 * 1024));
-  return fmt::format("{:.0f} KiB", x / 1024.0);
-}
-
 search::ProgressFn progress_printer(const std::string& name, bool quiet) {
   if (quiet) return {};
   using Clock = std::chrono::steady_clock;

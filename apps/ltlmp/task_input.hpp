@@ -30,7 +30,7 @@ std::uint64_t parse_memory(const std::string& text);
 // The default memory budget of a search: half of this machine's physical
 // memory (4 GiB when it cannot be read), so that the machine stays usable.
 std::uint64_t default_memory_budget();
-std::string format_bytes(std::uint64_t bytes);
+using search::format_bytes;
 
 // Progress lines on stderr ("NAME: N nodes expanded, cost so far G, T s"),
 // at most one a second, from the first second on; nothing when quiet.

@@ -92,3 +92,66 @@ TEST_CASE("task-plan: bad input exits 2 with a one-line error", "[cli]") {
     CHECK(r.out.find("terminate") == std::string::npos);
   }
 }
+
+TEST_CASE("task-plan on scenes of realistic size: greedy plans, A* says it is optimal", "[cli]") {
+  auto g = run(data("generated/scale_n24_m48.yaml") + " --task deliver --search greedy");
+  INFO(g.out);
+  CHECK(g.rc == 0);
+  CHECK(g.out.find("solved (manipulation abstraction, greedy search)") != std::string::npos);
+  const std::string json = tmp("task_plan_scale.json");
+  auto a = run(data("generated/scale_n8_m16.yaml") + " --task deliver --search astar --json " + json);
+  INFO(a.out);
+  CHECK(a.rc == 0);
+  CHECK(a.out.find("(optimal)") != std::string::npos);
+  std::ifstream in(json);
+  auto j = nlohmann::json::parse(in);
+  CHECK(j["stats"]["optimal"] == true);
+  CHECK(j["stats"]["symmetry"] == true);
+  CHECK(j["stats"]["peak_bytes"].get<double>() > 0);
+  // the same optimum without symmetry reduction
+  auto off = run(data("generated/scale_n8_m16.yaml") + " --task deliver --search astar --symmetry off --json " + json);
+  CHECK(off.rc == 0);
+  std::ifstream in2(json);
+  auto j2 = nlohmann::json::parse(in2);
+  CHECK(j2["cost"] == j["cost"]);
+  CHECK(j2["stats"]["product_nodes"].get<double>() > j["stats"]["product_nodes"].get<double>());
+}
+
+TEST_CASE("task-plan: a search that reaches its memory budget stops, exit 1, and names the budget", "[cli]") {
+  const std::string json = tmp("task_plan_stopped.json");
+  auto r = run(data("generated/scale_n16_m32.yaml") + " --task deliver --search dijkstra --max-memory 8M --json " + json);
+  INFO(r.out);
+  CHECK(r.rc == 1);
+  CHECK(r.out.find("stopped") != std::string::npos);
+  CHECK(r.out.find("memory budget (8.0 MiB, --max-memory)") != std::string::npos);
+  CHECK(r.out.find("internal error") == std::string::npos);
+  std::ifstream in(json);
+  auto j = nlohmann::json::parse(in);
+  CHECK(j["status"] == "stopped");
+  CHECK(j["cost"].is_null());
+  CHECK(j["stats"]["stopped_at"].get<std::string>().find("--max-memory") != std::string::npos);
+  auto t = run(data("generated/scale_n16_m32.yaml") + " --task deliver --search dijkstra --time-limit 0.2");
+  CHECK(t.rc == 1);
+  CHECK(t.out.find("timeout") != std::string::npos);
+}
+
+TEST_CASE("task-plan: sizes and scenes it cannot take are bad input", "[cli]") {
+  for (const char* m : {"abc", "-1G", "4X", "0"}) {
+    auto r = run(data("baxter.yaml") + " --task phi4 --max-memory " + m);
+    INFO(m << "\n" << r.out);
+    CHECK(r.rc == 2);
+    CHECK(r.out.find("--max-memory") != std::string::npos);
+  }
+  for (const char* m : {"512M", "1.5G", "2GiB", "300"}) CHECK(run(data("baxter.yaml") + " --task phi4 -q --max-memory " + m).rc == 0);
+  // 40 objects in 120 locations do not pack into 256 bits
+  std::string y = "locations:\n";
+  for (int i = 0; i < 120; ++i) y += "  - {name: L" + std::to_string(i) + "}\n";
+  y += "objects:\n";
+  for (int i = 0; i < 40; ++i) y += "  - {name: o" + std::to_string(i) + ", at: L" + std::to_string(i) + "}\n";
+  const std::string file = tmp("too_wide.yaml");
+  std::ofstream(file) << y;
+  auto r = run(file + " --formula \"F(o0@L100)\"");
+  INFO(r.out);
+  CHECK(r.rc == 2);
+  CHECK(r.out.find("at most 4 words (256 bits") != std::string::npos);
+}

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <ltlmp/search/best_first.hpp>
+#include <ltlmp/search/greedy_search.hpp>
 
 using namespace ltlmp::search;
 
@@ -140,4 +141,63 @@ TEST_CASE("state registry: ids are dense and stable", "[search]") {
     REQUIRE_FALSE(fresh);
   }
   CHECK(reg.size() == 100000);
+}
+
+TEST_CASE("state registry: ids outgrow their first width, a full registry says so", "[search]") {
+  StateRegistry<std::uint64_t> reg(10);   // 10-bit ids at first: widened past 1023 states
+  for (std::uint64_t i = 0; i < 5000; ++i) REQUIRE(reg.insert(i * 104729 + 3).first == i);
+  for (std::uint64_t i = 0; i < 5000; ++i) REQUIRE(reg.insert(i * 104729 + 3) == std::pair<StateId, bool>{StateId(i), false});
+  StateRegistry<Words<3>> small(27, 100);
+  for (std::uint64_t i = 0; i < 100; ++i) REQUIRE(small.insert(Words<3>{{i, ~i, i * i}}).second);
+  CHECK(small.insert(Words<3>{{1000, 0, 0}}).first == kNoState);
+  CHECK(small.insert(Words<3>{{7, ~std::uint64_t{7}, 49}}).first == 7);   // known states still found
+}
+
+TEST_CASE("stop conditions: memory budget, with its reason and the peak", "[search]") {
+  Chain chain;
+  auto r = best_first(chain, ZeroHeuristic{}, Dijkstra{}, StopCondition::memory(4u << 20));
+  CHECK(r.status == Status::Stopped);
+  CHECK(r.stats.stop_reason == StopReason::Memory);
+  CHECK(r.stats.peak_bytes > 0);
+  CHECK(r.stats.peak_bytes <= (4u << 20) + (1u << 20));
+  CHECK(std::string(to_string(r.status, r.stats.stop_reason)) == "stopped");
+  CHECK(describe(StopReason::Memory, StopCondition::memory(4u << 20)).find("--max-memory") != std::string::npos);
+  auto t = best_first(chain, ZeroHeuristic{}, Dijkstra{}, StopCondition::time(0.02));
+  CHECK(t.stats.stop_reason == StopReason::Time);
+  CHECK(std::string(to_string(t.status, t.stats.stop_reason)) == "timeout");
+}
+
+TEST_CASE("greedy search: finds a goal, prefers the heuristic's plan, stops on budgets", "[search]") {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 100; ++trial) {
+    RandomGraph g = make(rng, 40);
+    std::vector<double> h(g.adj.size(), kInfinity);
+    h[g.goal] = 0;
+    for (std::size_t it = 0; it < g.adj.size(); ++it)
+      for (std::size_t u = 0; u < g.adj.size(); ++u)
+        for (auto [t, c] : g.adj[u]) h[u] = std::min(h[u], c + h[t]);
+    auto H = [&](std::uint64_t s) { return h[s]; };
+    auto d = best_first(g);
+    auto gr = greedy_search(g, H);
+    REQUIRE(d.status == gr.status);
+    if (!d) continue;
+    REQUIRE(gr.path.front() == 0);
+    REQUIRE(gr.path.back() == g.goal);
+    // a path of the graph, and what it costs (least parallel edge)
+    double c = 0;
+    for (std::size_t i = 1; i < gr.path.size(); ++i) {
+      double best = kInfinity;
+      for (auto [t, w] : g.adj[gr.path[i - 1]]) if (t == gr.path[i]) best = std::min(best, w);
+      REQUIRE(best < kInfinity);
+      c += best;
+    }
+    CHECK(c <= gr.cost);
+    CHECK(gr.cost >= d.cost);
+    // with the exact distance it expands little: the preferred list follows the plan
+    CHECK(gr.stats.expanded <= d.stats.expanded);
+  }
+  Chain chain;
+  auto r = greedy_search(chain, [](std::uint64_t s) { return 1e9 - static_cast<double>(s); }, StopCondition::nodes(500));
+  CHECK(r.status == Status::Stopped);
+  CHECK(r.stats.stop_reason == StopReason::Stored);
 }

@@ -46,21 +46,32 @@ constexpr const char* to_string(Status s, StopReason why = StopReason::Time) noe
   return why == StopReason::Time ? "timeout" : "stopped";
 }
 
-// Names the budget, e.g. "the memory budget (4.0 GiB, --max-memory)".
+namespace detail {
+inline std::string fixed(double v, int prec) {
+  std::string s = std::to_string(v);
+  const auto dot = s.find('.');
+  return dot == std::string::npos ? s : s.substr(0, prec == 0 ? dot : dot + 1 + prec);
+}
+}  // namespace detail
+
+// "512.0 MiB", "1.50 GiB", "12 KiB".
+inline std::string format_bytes(std::uint64_t b) {
+  const double x = static_cast<double>(b);
+  if (x >= 1024.0 * 1024 * 1024) return detail::fixed(x / (1024.0 * 1024 * 1024), 2) + " GiB";
+  if (x >= 1024.0 * 1024) return detail::fixed(x / (1024.0 * 1024), 1) + " MiB";
+  return detail::fixed(x / 1024.0, 0) + " KiB";
+}
+
+// Names the budget, e.g. "the memory budget (4.00 GiB, --max-memory)".
 inline std::string describe(StopReason why, const StopCondition& stop) {
-  auto num = [](double v, int prec) {
-    std::string s = std::to_string(v);
-    const auto dot = s.find('.');
-    return dot == std::string::npos ? s : s.substr(0, prec == 0 ? dot : dot + 1 + prec);
-  };
+  auto num = detail::fixed;
   switch (why) {
     case StopReason::None: return "no budget";
     case StopReason::Time: return "the time limit (" + num(stop.time_limit_s, 1) + " s)";
     case StopReason::Expanded: return "the budget of " + std::to_string(stop.max_expanded) + " expanded nodes";
     case StopReason::Stored: return "the budget of " + std::to_string(stop.max_stored) + " stored nodes";
     case StopReason::Memory:
-      return "the memory budget (" + num(static_cast<double>(stop.max_memory_bytes) / (1024.0 * 1024 * 1024), 2) +
-             " GiB, --max-memory)";
+      return "the memory budget (" + format_bytes(stop.max_memory_bytes) + ", --max-memory)";
     case StopReason::Registry: return "the state registry's limit of 2^31 - 2 states";
   }
   return "?";
