@@ -1,11 +1,18 @@
 // Task planning benchmarks: thesis Table 5.1 (PR2-1, PR2-2 phi3 k = 2..8,
 // Baxter) and Table 5.2 (Baxter task, 3 objects in 6..12 locations, 4 and 5
 // objects in 6), for both abstractions and every search strategy, plus the
-// whole reachable product |P|. Counters: generated / expanded / stored nodes,
-// bytes per stored node, generated nodes per second, guide cost.
+// whole reachable product |P|; and the scale family (docs/scenarios.md: 6 to
+// 24 objects in 12 to 48 locations) for every strategy, in the node width the
+// scene needs. Counters: generated / expanded / stored nodes, bytes per
+// stored node, peak bytes of the search's tables, generated nodes per
+// second, guide cost, whether it is proven optimal, solved.
 //
 //   bench_task_planning --benchmark_filter='pr2_2_k5/'     one instance
+//   bench_task_planning --benchmark_filter='^scale/'       the scale family (~5 min)
 //   LTLMP_BENCH_BIG=1 bench_task_planning                  adds Dijkstra at k = 7, 8
+//
+// Scale rows give each search 60 s (anytime: 10 s, the improvement window
+// the issue asks about); a row that runs out says solved = 0.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -17,6 +24,7 @@
 #include <ltlmp/abstraction/manipulation.hpp>
 #include <ltlmp/abstraction/naive.hpp>
 #include <ltlmp/automaton/translate.hpp>
+#include <ltlmp/product/dispatch.hpp>
 #include <ltlmp/product/guide.hpp>
 #include <ltlmp/search/best_first.hpp>
 #include <ltlmp/scene/load.hpp>
@@ -54,7 +62,35 @@ void plan(benchmark::State& state, Instance in, product::Strategy strat) {
   state.counters["bytes_per_node"] = g.stats.bytes_per_node;
   state.counters["gen_per_s"] = benchmark::Counter(static_cast<double>(g.stats.generated), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["cost"] = g.initial_cost;
+  state.counters["peak_bytes"] = static_cast<double>(g.stats.peak_bytes);
   state.counters["dfa_states"] = static_cast<double>(in.dfa->num_states());
+}
+
+// A scale-family row: the width the scene needs, a time limit, one or a few
+// iterations (rows take up to a minute).
+void scale_plan(benchmark::State& state, Instance in, product::Strategy strat, double limit) {
+  product::with_abstraction("manipulation", *in.scene, *in.dfa, [&]<class A>() {
+    A abs(*in.scene);
+    product::Product<A> p(abs, *in.dfa, *in.scene);
+    product::GuideOptions o;
+    o.strategy = strat;
+    o.stop.time_limit_s = limit;
+    product::Guide<typename product::Product<A>::state_type> g;
+    for (auto _ : state) {
+      g = product::find_guide(p, o);
+      benchmark::DoNotOptimize(g.cost);
+    }
+    state.counters["objects"] = static_cast<double>(in.scene->num_objects());
+    state.counters["locations"] = static_cast<double>(in.scene->num_locations());
+    state.counters["words"] = static_cast<double>(A::kWords);
+    state.counters["solved"] = g ? 1 : 0;
+    state.counters["cost"] = g ? g.initial_cost : -1;
+    state.counters["optimal"] = g.optimal ? 1 : 0;
+    state.counters["expanded"] = static_cast<double>(g.stats.expanded);
+    state.counters["stored"] = static_cast<double>(g.stats.stored);
+    state.counters["peak_bytes"] = static_cast<double>(g.stats.peak_bytes);
+    state.counters["search_s"] = g.stats.time_s;
+  });
 }
 
 // After synergistic weight changes: the first guide's transitions zeroed
@@ -132,6 +168,23 @@ int register_all() {
       benchmark::RegisterBenchmark((in.name + "/manipulation/" + strat_name(s)).c_str(),
                                    replan<abstraction::Manipulation>, in, s)
           ->Unit(benchmark::kMillisecond)->MinTime(0.2);
+  }
+  // The scale family: every strategy; Dijkstra where it finishes.
+  for (const char* name : {"scale_n6_m12", "scale_n8_m16", "aisle_n8_m16", "scale_n9_m16", "scale_n10_m20",
+                           "scale_n12_m24", "aisle_n12_m24", "scale_n14_m28", "scale_n16_m32", "aisle_n16_m32",
+                           "scale_n20_m40", "scale_n24_m48", "aisle_n24_m48"}) {
+    auto in = load(std::string("generated/") + name + ".yaml", "deliver", std::string("scale/") + name);
+    for (auto s : {product::Strategy::Dijkstra, product::Strategy::AStar, product::Strategy::WeightedAStar,
+                   product::Strategy::Greedy, product::Strategy::Anytime}) {
+      if (s == product::Strategy::Dijkstra && in.scene->num_objects() > 10) continue;
+      const bool slow = s == product::Strategy::Dijkstra || s == product::Strategy::AStar ||
+                        s == product::Strategy::Anytime;
+      auto* b = benchmark::RegisterBenchmark((in.name + "/" + strat_name(s)).c_str(), scale_plan, in, s,
+                                             s == product::Strategy::Anytime ? 10.0 : 60.0)
+                    ->Unit(benchmark::kMillisecond);
+      if (slow) b->Iterations(1);
+      else b->MinTime(0.2);
+    }
   }
   // Whole reachable product (the anchor of Table 5.1's |P|)
   for (int k = 2; k <= 4; ++k) {

@@ -15,14 +15,18 @@
 // "Make c true" on the simulated placements, with the weights in force
 // (least weights of empty moves and of carries, as in heuristic.hpp):
 //  - an object in the gripper that c does not need is put down first, on
-//    the nearest free location where it does not stand in the way (not a
-//    spot some need of c could use, and allowed by c's literals on it);
+//    the nearest free location where it stands least in the way (see
+//    drop_spot: allowed by c's literals on it, and preferably no spot of a
+//    need of c or of any later cube);
 //  - then, repeatedly, the cheapest pending need: an object c wants on a
 //    location of S(c, o) and that is not there; its cost is the empty move
 //    to the object, the carry to the spot, and -- when every usable spot is
 //    taken by objects c does not need there -- clearing the cheapest spot
 //    first (empty move to it, carry its occupant out of the way, empty move
-//    back to the object). The spot is then kept for the rest of c;
+//    back to the object). The spot is then kept for the rest of c. With two
+//    or three pending needs every choice of the first is tried (the
+//    cheapest first is not always the cheapest order: clearing a spot can
+//    make room that a cheaper need then takes);
 //  - last, objects resting where c's negative literals forbid are carried
 //    to the nearest allowed free location.
 // H~(u) is a static estimate of the rest (per DFA edge: empty move plus the
@@ -37,6 +41,7 @@
 // Not thread-safe: evaluation uses scratch buffers of the object.
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -110,6 +115,9 @@ class RolloutHeuristic {
     return carry_[carry_of_[o] + std::size_t{a} * N_ + b];
   }
   void build_exits(State q) const;
+  // Make e's pending needs true on m; `first` (a constraint index or kNone)
+  // is taken first. Returns the cost, kInf when some need has no spot.
+  double place_needs(Sim& m, const Exit& e, std::uint32_t first) const;
   // Cost of making exit e's cube true on m (applied to m); kStuck if the
   // policy cannot.
   double make_true(Sim& m, const Exit& e) const;
@@ -139,6 +147,9 @@ class RolloutHeuristic {
   std::vector<double> carry_;                 // shared table first, then per object when weights differ
   std::vector<std::size_t> carry_of_;         // by object: offset of its table in carry_
   std::vector<std::uint32_t> order_;          // by node: locations by increasing shared carry distance
+  // Locations some cube on a DFA path from a state needs an object on
+  // (positive literals; a superset is fine, it only ranks drop spots).
+  std::vector<std::uint64_t> future_;         // by DFA state, words_ each
   std::vector<double> H_;                     // H~ by DFA state
   mutable std::vector<std::int64_t> exits_begin_;   // by DFA state: -1 until built
   mutable std::vector<std::uint32_t> exits_end_;
@@ -147,6 +158,7 @@ class RolloutHeuristic {
   mutable std::vector<std::uint64_t> allowed_;
   mutable std::vector<std::uint32_t> spots_;
   mutable Sim sim_, trial_, try_, best_;   // the state, a first exit, the tail's trial and best
+  mutable Sim order_try_, order_best_;      // make_true's choice of the first need
   mutable std::vector<std::uint8_t> visited_;  // DFA states on the current rollout
   mutable std::vector<State> path_;
   mutable std::vector<typename Product<A>::state_type> chain_;
@@ -246,6 +258,31 @@ void RolloutHeuristic<A>::refresh() {
       if (est < kInf) into[e.target].emplace_back(q, est);
     }
   }
+  // Future areas: per AP the locations where it can hold; a state's area
+  // is the union over the edges it can still take (fixpoint).
+  std::vector<std::vector<std::uint64_t>> ap_locs(dfa.aps().size(), std::vector<std::uint64_t>(words_, 0));
+  for (std::uint32_t o = 0; o < O_; ++o)
+    for (std::uint32_t l = 0; l < L_; ++l)
+      for (Letter m = p_->mask(o, l); m != 0; m &= m - 1)
+        ap_locs[static_cast<std::size_t>(std::countr_zero(m))][l >> 6] |= std::uint64_t{1} << (l & 63);
+  future_.assign(Q * words_, 0);
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (State q = 0; q < Q; ++q) {
+      if (dfa.is_sink(q) || dfa.accepting(q)) continue;
+      std::uint64_t* f = &future_[q * words_];
+      for (const auto& e : dfa.edges(q)) {
+        if (e.target == q || dfa.is_sink(e.target)) continue;
+        const std::uint64_t* g = &future_[std::size_t{e.target} * words_];
+        for (std::uint32_t w = 0; w < words_; ++w) {
+          std::uint64_t add = g[w];
+          for (Letter m = e.cube.value; m != 0; m &= m - 1) add |= ap_locs[static_cast<std::size_t>(std::countr_zero(m))][w];
+          if ((f[w] | add) != f[w]) { f[w] |= add; grew = true; }
+        }
+      }
+    }
+  }
+
   H_.assign(Q, kInf);
   using Item = std::pair<double, State>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> pq;
@@ -268,7 +305,7 @@ void RolloutHeuristic<A>::refresh() {
   visited_.assign(Q, 0);
   memo_ = std::make_unique<search::StateRegistry<typename Product<A>::state_type>>();
   memo_vals_.clear();
-  for (Sim* m : {&sim_, &trial_, &try_, &best_}) {
+  for (Sim* m : {&sim_, &trial_, &try_, &best_, &order_try_, &order_best_}) {
     m->pos.assign(O_, 0);
     m->occ.assign(L_, 0);
     m->keep.assign(L_, 0);
@@ -327,33 +364,108 @@ std::uint32_t RolloutHeuristic<A>::drop_spot(const Sim& m, const Exit& e, std::u
   std::uint32_t must = kNone;
   for (std::uint32_t k = e.cons_begin; k < e.cons_end; ++k)
     if (cons_[k].object == o) must = cons_[k].allowed;
-  auto usable = [&](std::uint32_t l) { return m.occ[l] == 0 && !m.keep[l] && (must == kNone || bit(must, l)); };
-  if (carry_of_[o] == 0) {
-    // Locations by increasing carry distance from `from` (shared table):
-    // the first usable one outside e's spots, else the first usable one.
-    const std::uint32_t* order = &order_[std::size_t{from} * L_];
-    std::uint32_t fallback = kNone;
-    for (std::uint32_t i = 0; i < L_; ++i) {
-      const std::uint32_t l = order[i];
-      if (!usable(l)) continue;
-      if (!bit(e.area, l)) return l;
-      if (fallback == kNone) fallback = l;
+  const std::uint64_t* later = &future_[std::size_t{e.target} * words_];
+  auto in_later = [&](std::uint32_t l) { return (later[l >> 6] >> (l & 63)) & 1; };
+  // A spot of a pending need of e is fine while that need keeps another
+  // spot that is free or about to be (its object is pending too).
+  auto spare = [&](std::uint32_t l) {
+    for (std::uint32_t k = e.cons_begin; k < e.cons_end; ++k) {
+      const Constraint& c = cons_[k];
+      if (!c.positive || !bit(c.allowed, l)) continue;
+      const std::uint32_t p = m.pos[c.object];
+      if (p < L_ && bit(c.allowed, p)) continue;   // met already
+      bool other = false;
+      for (std::uint32_t i = c.spots_begin; i < c.spots_end && !other; ++i) {
+        const std::uint32_t x = spots_[i];
+        if (x == l || m.keep[x]) continue;
+        const std::uint32_t y = m.occ[x];
+        if (y == 0) { other = true; continue; }
+        for (std::uint32_t j = e.cons_begin; j < e.cons_end && !other; ++j) {
+          const Constraint& d = cons_[j];
+          other = d.positive && d.object == y - 1 && !bit(d.allowed, x);
+        }
+      }
+      if (!other) return false;
     }
-    return fallback;
-  }
-  std::uint32_t best = kNone, fallback = kNone;
-  double bd = kInf, fd = kInf;
-  for (std::uint32_t l = 0; l < L_; ++l) {
-    if (!usable(l)) continue;
+    return true;
+  };
+  // Ranks: 0 in no need's way, 1 a spare spot of e (no later cube needs
+  // it), 2 a spot later cubes need, 3 anything free.
+  auto rank = [&](std::uint32_t l) -> int {
+    const bool now = bit(e.area, l), then = in_later(l);
+    if (!now && !then) return 0;
+    if (now && !then && spare(l)) return 1;
+    if (!now) return 2;
+    return 3;
+  };
+  std::uint32_t best = kNone;
+  int best_rank = 4;
+  double bd = kInf;
+  const bool shared = carry_of_[o] == 0;
+  for (std::uint32_t i = 0; i < L_; ++i) {
+    // By increasing distance when the shared carry table applies.
+    const std::uint32_t l = shared ? order_[std::size_t{from} * L_ + i] : i;
+    if (m.occ[l] != 0 || m.keep[l] || (must != kNone && !bit(must, l))) continue;
+    const int r = rank(l);
     const double d = carry(o, from, l);
-    if (!bit(e.area, l)) {
-      if (d < bd) { bd = d; best = l; }
-    } else if (d < fd) {
-      fd = d;
-      fallback = l;
+    if (r < best_rank || (r == best_rank && d < bd)) {
+      best = l;
+      best_rank = r;
+      bd = d;
+      if (r == 0 && shared) break;   // nearest of the best rank
     }
   }
-  return best != kNone ? best : fallback;
+  return best;
+}
+
+template <abstraction::Abstraction A>
+double RolloutHeuristic<A>::place_needs(Sim& m, const Exit& e, std::uint32_t first) const {
+  auto pending = [&](const Constraint& c) {
+    const std::uint32_t l = m.pos[c.object];
+    return c.positive && !(l < L_ && bit(c.allowed, l));
+  };
+  double cost = 0;
+  for (;;) {
+    double best = kInf;
+    std::uint32_t bk = kNone, bspot = kNone, bdrop = kNone;
+    for (std::uint32_t k = e.cons_begin; k < e.cons_end; ++k) {
+      const Constraint& c = cons_[k];
+      if (!pending(c) || (first != kNone && k != first)) continue;
+      const std::uint32_t o = c.object;
+      const bool in_hand = m.held == o;
+      if (m.held != kNone && !in_hand) continue;   // the object in the gripper goes first
+      const std::uint32_t src = in_hand ? m.ee : m.pos[o];
+      const double approach = in_hand ? 0 : move(m.ee, src);
+      for (std::uint32_t i = c.spots_begin; i < c.spots_end; ++i) {
+        const std::uint32_t l = spots_[i];
+        if (m.keep[l]) continue;
+        const std::uint32_t y = m.occ[l];
+        if (y == 0) {
+          const double d = approach + carry(o, src, l);
+          if (d < best) { best = d; bk = k; bspot = l; bdrop = kNone; }
+          continue;
+        }
+        // Occupied by an object that will not move on its own: clear it.
+        bool moves = false;
+        for (std::uint32_t j = e.cons_begin; j < e.cons_end && !moves; ++j)
+          moves = cons_[j].object == y - 1 && pending(cons_[j]);
+        if (moves || in_hand) continue;
+        const std::uint32_t b = drop_spot(m, e, y - 1, l);
+        if (b == kNone) continue;
+        const double d = move(m.ee, l) + carry(y - 1, l, b) + move(b, src) + carry(o, src, l);
+        if (d < best) { best = d; bk = k; bspot = l; bdrop = b; }
+      }
+    }
+    first = kNone;
+    if (bk == kNone) return cost;   // none left, or none placeable (make_true sees which)
+    if (best == kInf) return kInf;
+    const std::uint32_t o = cons_[bk].object;
+    if (bdrop != kNone) put(m, m.occ[bspot] - 1, bdrop);
+    cost += best;
+    put(m, o, bspot);
+    m.ee = bspot;
+    m.keep[bspot] = 1;
+  }
 }
 
 template <abstraction::Abstraction A>
@@ -383,46 +495,28 @@ double RolloutHeuristic<A>::make_true(Sim& m, const Exit& e) const {
       m.ee = b;
     }
   }
-  // Pending needs, cheapest first.
-  for (;;) {
+  // Pending needs: every choice of the first when there are two or three,
+  // the cheapest first after that.
+  std::uint32_t npending = 0;
+  for (std::uint32_t k = e.cons_begin; k < e.cons_end; ++k) npending += pending(cons_[k]) ? 1 : 0;
+  if (npending >= 2 && npending <= 3 && m.held == kNone) {
     double best = kInf;
-    std::uint32_t bk = kNone, bspot = kNone, bdrop = kNone;
     for (std::uint32_t k = e.cons_begin; k < e.cons_end; ++k) {
-      const Constraint& c = cons_[k];
-      if (!pending(c)) continue;
-      const std::uint32_t o = c.object;
-      const bool in_hand = m.held == o;
-      if (m.held != kNone && !in_hand) continue;   // the object in the gripper goes first
-      const std::uint32_t src = in_hand ? m.ee : m.pos[o];
-      const double approach = in_hand ? 0 : move(m.ee, src);
-      for (std::uint32_t i = c.spots_begin; i < c.spots_end; ++i) {
-        const std::uint32_t l = spots_[i];
-        if (m.keep[l]) continue;
-        const std::uint32_t y = m.occ[l];
-        if (y == 0) {
-          const double d = approach + carry(o, src, l);
-          if (d < best) { best = d; bk = k; bspot = l; bdrop = kNone; }
-          continue;
-        }
-        // Occupied by an object that will not move on its own: clear it.
-        bool moves = false;
-        for (std::uint32_t j = e.cons_begin; j < e.cons_end && !moves; ++j)
-          moves = cons_[j].object == y - 1 && pending(cons_[j]);
-        if (moves || in_hand) continue;
-        const std::uint32_t b = drop_spot(m, e, y - 1, l);
-        if (b == kNone) continue;
-        const double d = move(m.ee, l) + carry(y - 1, l, b) + move(b, src) + carry(o, src, l);
-        if (d < best) { best = d; bk = k; bspot = l; bdrop = b; }
+      if (!pending(cons_[k])) continue;
+      order_try_.assign(m);
+      const double c = place_needs(order_try_, e, k);
+      if (c < best) {
+        best = c;
+        std::swap(order_try_, order_best_);
       }
     }
-    if (bk == kNone) break;
     if (best == kInf) return kStuck;
-    const std::uint32_t o = cons_[bk].object;
-    if (bdrop != kNone) put(m, m.occ[bspot] - 1, bdrop);
     cost += best;
-    put(m, o, bspot);
-    m.ee = bspot;
-    m.keep[bspot] = 1;
+    m.assign(order_best_);
+  } else {
+    const double c = place_needs(m, e, kNone);
+    if (c == kInf) return kStuck;
+    cost += c;
   }
   // Still pending (e.g. the object in the gripper has no free spot): stuck.
   for (std::uint32_t k = e.cons_begin; k < e.cons_end; ++k)
