@@ -12,8 +12,10 @@
 //   (placements, DFA state), so successors that lead to the same simulated
 //   placements share it.
 //
-// "Make c true" on the simulated placements, with the weights in force
-// (least weights of empty moves and of carries, as in heuristic.hpp):
+// "Make c true" on the simulated placements, with the weights in force per
+// location-graph edge of empty moves and of carries (the least changed
+// weight where a transition was lowered, else the largest where one was
+// raised):
 //  - an object in the gripper that c does not need is put down first, on
 //    the nearest free location where it stands least in the way (see
 //    drop_spot: allowed by c's literals on it, and preferably no spot of a
@@ -47,6 +49,7 @@
 #include <memory>
 #include <optional>
 #include <queue>
+#include <unordered_map>
 #include <vector>
 
 #include <ltlmp/abstraction/abstraction.hpp>
@@ -114,6 +117,14 @@ class RolloutHeuristic {
   double carry(std::uint32_t o, std::uint32_t a, std::uint32_t b) const noexcept {
     return carry_[carry_of_[o] + std::size_t{a} * N_ + b];
   }
+  // Grasping / putting down object o at location l: 0 under the initial
+  // weights; the changed weights of those transitions otherwise.
+  double grasp(std::uint32_t o, std::uint32_t l) const noexcept {
+    return grasp_.empty() ? 0.0 : grasp_[std::size_t{o} * L_ + l];
+  }
+  double place(std::uint32_t o, std::uint32_t l) const noexcept {
+    return place_.empty() ? 0.0 : place_[std::size_t{o} * L_ + l];
+  }
   void build_exits(State q) const;
   // Make e's pending needs true on m; `first` (a constraint index or kNone)
   // is taken first. Returns the cost, kInf when some need has no spot.
@@ -146,6 +157,7 @@ class RolloutHeuristic {
   std::vector<double> dmove_;                 // all pairs of nodes
   std::vector<double> carry_;                 // shared table first, then per object when weights differ
   std::vector<std::size_t> carry_of_;         // by object: offset of its table in carry_
+  std::vector<double> grasp_, place_;         // by (object, location); empty while no such weight changed
   std::vector<std::uint32_t> order_;          // by node: locations by increasing shared carry distance
   // Locations some cube on a DFA path from a state needs an object on
   // (positive literals; a superset is fine, it only ranks drop spots).
@@ -191,17 +203,36 @@ void RolloutHeuristic<A>::refresh() {
     for (std::uint32_t a = 0; a < N_; ++a) d[a * N_ + a] = 0;
     for (const auto& e : edges) d[e.from * N_ + e.to] = std::min(d[e.from * N_ + e.to], e.weight);
   };
+  // Changed weights, per edge of the location graph: a zeroed (or lowered)
+  // transition makes the edge cheap, as solved segments should; a raised
+  // one makes it dear when nothing lowered it, so that the policy steers
+  // around the segments motion planning failed on. (The carry heuristic,
+  // a bound, may only take the least.)
+  struct Range {
+    double lo = kInf, hi = -kInf;
+  };
+  auto settle = [](double initial, const Range& r) { return r.lo < initial ? r.lo : std::max(initial, r.hi); };
+  std::unordered_map<std::size_t, Range> moved;
+  p_->weights().for_each_changed([&](const auto& from, const auto& to, double w) {
+    if (auto m = abs.moved(from, to)) {
+      Range& r = moved[std::size_t{m->first} * N_ + m->second];
+      r.lo = std::min(r.lo, w);
+      r.hi = std::max(r.hi, w);
+    }
+  });
   dmove_.assign(NN, kInf);
   base(abs.move_edges(), dmove_.data());
-  p_->weights().for_each_changed([&](const auto& from, const auto& to, double w) {
-    if (auto m = abs.moved(from, to)) dmove_[m->first * N_ + m->second] = std::min(dmove_[m->first * N_ + m->second], w);
-  });
+  for (const auto& [k, r] : moved) dmove_[k] = settle(dmove_[k], r);
   floyd(dmove_.data());
   // Carries: one table for every object unless a changed weight concerns it.
   const auto carry_edges = abs.carry_edges();
-  std::vector<std::vector<std::pair<std::size_t, double>>> changed(O_);
+  std::vector<std::unordered_map<std::size_t, Range>> changed(O_);
   p_->weights().for_each_changed([&](const auto& from, const auto& to, double w) {
-    if (auto c = abs.carried(from, to)) changed[c->object].emplace_back(std::size_t{c->from} * N_ + c->to, w);
+    if (auto c = abs.carried(from, to)) {
+      Range& r = changed[c->object][std::size_t{c->from} * N_ + c->to];
+      r.lo = std::min(r.lo, w);
+      r.hi = std::max(r.hi, w);
+    }
   });
   carry_.assign(NN, kInf);
   base(carry_edges, carry_.data());
@@ -212,10 +243,43 @@ void RolloutHeuristic<A>::refresh() {
     const std::size_t off = carry_.size();
     carry_.resize(off + NN);
     base(carry_edges, carry_.data() + off);
-    for (const auto& [k, w] : changed[o]) carry_[off + k] = std::min(carry_[off + k], w);
+    for (const auto& [k, r] : changed[o]) carry_[off + k] = settle(carry_[off + k], r);
     floyd(carry_.data() + off);
     carry_of_[o] = off;
   }
+
+  // Grasps and places: the two transitions of each, by (object, location).
+  std::unordered_map<std::size_t, Range> grasps[2], places[2];
+  p_->weights().for_each_changed([&](const auto& from, const auto& to, double w) {
+    const auto r = p_->rule(from, to);
+    if (!r) return;
+    const std::uint32_t e = abs.ee(from);
+    if (e >= L_) return;
+    std::unordered_map<std::size_t, Range>* table = nullptr;
+    std::optional<std::uint32_t> o;
+    switch (*r) {
+      case abstraction::Rule::MoveGrasp: table = &grasps[0]; o = abs.object_at(from, e); break;
+      case abstraction::Rule::GraspHold:
+      case abstraction::Rule::NaiveGrasp: table = &grasps[1]; o = abs.holding(to); break;
+      case abstraction::Rule::HoldPlace: table = &places[0]; o = abs.holding(from); break;
+      case abstraction::Rule::PlaceMove:
+      case abstraction::Rule::NaivePlace: table = &places[1]; o = abs.holding(from); break;
+      default: return;
+    }
+    if (!o) return;
+    Range& x = (*table)[std::size_t{*o} * L_ + e];
+    x.lo = std::min(x.lo, w);
+    x.hi = std::max(x.hi, w);
+  });
+  auto fill = [&](std::vector<double>& out, std::unordered_map<std::size_t, Range>* parts) {
+    out.clear();
+    if (parts[0].empty() && parts[1].empty()) return;
+    out.assign(std::size_t{O_} * L_, 0.0);
+    for (int i = 0; i < 2; ++i)
+      for (const auto& [k, r] : parts[i]) out[k] += settle(0.0, r);
+  };
+  fill(grasp_, grasps);
+  fill(place_, places);
 
   order_.resize(std::size_t{N_} * L_);
   for (std::uint32_t a = 0; a < N_; ++a) {
@@ -441,7 +505,7 @@ double RolloutHeuristic<A>::place_needs(Sim& m, const Exit& e, std::uint32_t fir
         if (m.keep[l]) continue;
         const std::uint32_t y = m.occ[l];
         if (y == 0) {
-          const double d = approach + carry(o, src, l);
+          const double d = approach + carry(o, src, l) + (in_hand ? 0 : grasp(o, src)) + place(o, l);
           if (d < best) { best = d; bk = k; bspot = l; bdrop = kNone; }
           continue;
         }
@@ -452,7 +516,8 @@ double RolloutHeuristic<A>::place_needs(Sim& m, const Exit& e, std::uint32_t fir
         if (moves || in_hand) continue;
         const std::uint32_t b = drop_spot(m, e, y - 1, l);
         if (b == kNone) continue;
-        const double d = move(m.ee, l) + carry(y - 1, l, b) + move(b, src) + carry(o, src, l);
+        const double d = move(m.ee, l) + grasp(y - 1, l) + carry(y - 1, l, b) + place(y - 1, b) + move(b, src) +
+                         (in_hand ? 0 : grasp(o, src)) + carry(o, src, l) + place(o, l);
         if (d < best) { best = d; bk = k; bspot = l; bdrop = b; }
       }
     }
@@ -490,7 +555,7 @@ double RolloutHeuristic<A>::make_true(Sim& m, const Exit& e) const {
     if (!wanted) {
       const std::uint32_t b = drop_spot(m, e, m.held, m.ee);
       if (b == kNone) return kStuck;
-      cost += carry(m.held, m.ee, b);
+      cost += carry(m.held, m.ee, b) + place(m.held, b);
       put(m, m.held, b);
       m.ee = b;
     }
@@ -526,7 +591,7 @@ double RolloutHeuristic<A>::make_true(Sim& m, const Exit& e) const {
       // In the gripper with every spot taken: put it down nearby, then clear.
       const std::uint32_t b = drop_spot(m, e, o, m.ee);
       if (b == kNone) return kStuck;
-      cost += carry(o, m.ee, b);
+      cost += carry(o, m.ee, b) + place(o, b);
       put(m, o, b);
       m.ee = b;
       return cost + make_true(m, e);
@@ -538,7 +603,7 @@ double RolloutHeuristic<A>::make_true(Sim& m, const Exit& e) const {
     if (c.positive || l >= L_ || bit(c.allowed, l)) continue;
     const std::uint32_t b = drop_spot(m, e, c.object, l);
     if (b == kNone) return kStuck;
-    cost += move(m.ee, l) + carry(c.object, l, b);
+    cost += move(m.ee, l) + grasp(c.object, l) + carry(c.object, l, b) + place(c.object, b);
     put(m, c.object, b);
     m.ee = b;
   }
