@@ -35,6 +35,16 @@ RandomGraph make(std::mt19937& rng, std::size_t n) {
   return g;
 }
 
+// Exact distances to the goal (reverse Bellman-Ford).
+std::vector<double> distances_to_goal(const RandomGraph& g) {
+  std::vector<double> h(g.adj.size(), kInfinity);
+  h[g.goal] = 0;
+  for (std::size_t it = 0; it < g.adj.size(); ++it)
+    for (std::size_t u = 0; u < g.adj.size(); ++u)
+      for (auto [t, c] : g.adj[u]) h[u] = std::min(h[u], c + h[t]);
+  return h;
+}
+
 double bellman_ford(const RandomGraph& g) {
   std::vector<double> d{0.0};
   d.resize(g.adj.size(), kInfinity);
@@ -88,12 +98,8 @@ TEST_CASE("A* with an exact heuristic, weighted A* bound, greedy", "[search]") {
   std::mt19937 rng(11);
   for (int trial = 0; trial < 100; ++trial) {
     RandomGraph g = make(rng, 30);
-    // exact distances to the goal (reverse Bellman-Ford) are consistent
-    std::vector<double> h(g.adj.size(), kInfinity);
-    h[g.goal] = 0;
-    for (std::size_t it = 0; it < g.adj.size(); ++it)
-      for (std::size_t u = 0; u < g.adj.size(); ++u)
-        for (auto [t, c] : g.adj[u]) h[u] = std::min(h[u], c + h[t]);
+    // exact distances to the goal are consistent
+    const std::vector<double> h = distances_to_goal(g);
     auto H = [&](std::uint64_t s) { return h[s]; };
     auto d = best_first(g);
     auto a = best_first(g, H, AStar{});
@@ -171,11 +177,7 @@ TEST_CASE("greedy search: finds a goal, prefers the heuristic's plan, stops on b
   std::mt19937 rng(5);
   for (int trial = 0; trial < 100; ++trial) {
     RandomGraph g = make(rng, 40);
-    std::vector<double> h(g.adj.size(), kInfinity);
-    h[g.goal] = 0;
-    for (std::size_t it = 0; it < g.adj.size(); ++it)
-      for (std::size_t u = 0; u < g.adj.size(); ++u)
-        for (auto [t, c] : g.adj[u]) h[u] = std::min(h[u], c + h[t]);
+    const std::vector<double> h = distances_to_goal(g);
     auto H = [&](std::uint64_t s) { return h[s]; };
     auto d = best_first(g);
     auto gr = greedy_search(g, H);

@@ -86,6 +86,29 @@ struct Result {
 };
 
 namespace detail {
+// How every engine ends: the status and why, the path to the goal (if any),
+// the space's statistics and the peak memory (`bytes` counts the engine's
+// open lists and its heuristic).
+template <class S>
+Result<S> conclude(Result<S>& result, const SearchSpace<S>& space, Budget& budget, std::size_t bytes, Status st,
+                   std::optional<StateId> goal, StopReason why) {
+  result.status = st;
+  result.stats.stop_reason = why;
+  if (goal) {
+    result.cost = space.g(*goal);
+    result.path = space.path_to(*goal);
+  }
+  result.stats.stored = space.size();
+  result.stats.bytes_per_node =
+      space.size() == 0 ? 0.0 : static_cast<double>(space.bytes()) / static_cast<double>(space.size());
+  budget.note_bytes(space.bytes() + bytes);
+  result.stats.peak_bytes = budget.peak_bytes();
+  result.stats.time_s = budget.elapsed();
+  return std::move(result);
+}
+}  // namespace detail
+
+namespace detail {
 struct OpenEntry {
   double f, g;
   StateId id;
@@ -174,19 +197,7 @@ Result<typename G::state_type> best_first_with(const G& graph, Heuristic& h, Pri
   };
   auto extra_bytes = [&] { return open.bytes() + heuristic_bytes(h); };
   auto finish = [&](Status st, std::optional<StateId> goal, StopReason why = StopReason::None) {
-    result.status = st;
-    result.stats.stop_reason = why;
-    if (goal) {
-      result.cost = space.g(*goal);
-      result.path = space.path_to(*goal);
-    }
-    result.stats.stored = space.size();
-    result.stats.bytes_per_node =
-        space.size() == 0 ? 0.0 : static_cast<double>(space.bytes()) / static_cast<double>(space.size());
-    budget.note_bytes(space.bytes() + extra_bytes());
-    result.stats.peak_bytes = budget.peak_bytes();
-    result.stats.time_s = budget.elapsed();
-    return std::move(result);
+    return conclude(result, space, budget, extra_bytes(), st, goal, why);
   };
 
   const S init = graph.initial();

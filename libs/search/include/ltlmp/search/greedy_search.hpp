@@ -63,19 +63,7 @@ Result<typename G::state_type> greedy_search(const G& graph, Heuristic&& h, cons
                               sizeof(detail::GreedyEntry) + heuristic_bytes(h);
   };
   auto finish = [&](Status st, std::optional<StateId> goal, StopReason why = StopReason::None) {
-    result.status = st;
-    result.stats.stop_reason = why;
-    if (goal) {
-      result.cost = space.g(*goal);
-      result.path = space.path_to(*goal);
-    }
-    result.stats.stored = space.size();
-    result.stats.bytes_per_node =
-        space.size() == 0 ? 0.0 : static_cast<double>(space.bytes()) / static_cast<double>(space.size());
-    budget.note_bytes(space.bytes() + extra_bytes());
-    result.stats.peak_bytes = budget.peak_bytes();
-    result.stats.time_s = budget.elapsed();
-    return std::move(result);
+    return detail::conclude(result, space, budget, extra_bytes(), st, goal, why);
   };
   auto evaluate = [&](const S& s) {
     ++result.stats.evaluated;
