@@ -91,6 +91,10 @@ int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa&
       fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", abs->name());
     } else {
       fmt::print("no guide: the search stopped at {}\n", search::describe(g.stats.stop_reason, go.stop));
+      if (strat == product::Strategy::Dijkstra || strat == product::Strategy::AStar ||
+          strat == product::Strategy::WeightedAStar)
+        fmt::print("(for a scene this large, --search greedy finds a guide fast, and --search anytime with a "
+                   "--time-limit improves it)\n");
     }
     fmt::print("search: {} expanded, {} generated, {} stored ({:.1f} bytes/node, peak {}), {:.3f} s\n",
                g.stats.expanded, g.stats.generated, g.stats.stored, g.stats.bytes_per_node,

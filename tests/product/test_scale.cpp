@@ -139,38 +139,48 @@ TEST_CASE("symmetry reduction is exact: same costs as the plain product, under w
     for (int i = 0; i < L; ++i) at[i] = i;
     std::shuffle(at.begin(), at.end(), rng);
     for (int o = 0; o < O; ++o) y += "  - {name: o" + std::to_string(o) + ", at: L" + std::to_string(at[o]) + "}\n";
-    auto s = testing::from_yaml(y);
-    const std::string f = coin(rng) ? "F(o0@a & F(o1@a))" : "F(o0@a) & F(o1@a)";
-    auto dfa = testing::dfa_of(f);
-    abstraction::Manipulation abs(s);
-    Product<abstraction::Manipulation> p(abs, dfa, s);
-    std::uniform_real_distribution<double> amount(0.5, 3.0);
-    for (int round = 0; round < 3; ++round) {
-      GuideOptions plain;
-      plain.strategy = Strategy::Dijkstra;
-      plain.symmetry = false;
-      auto d = find_guide(p, plain);
-      auto dr = find_guide(p, Strategy::Dijkstra);
-      auto ar = find_guide(p, Strategy::AStar);
-      INFO(y << f << " / round " << round);
-      REQUIRE(d.status == dr.status);
-      REQUIRE(d.status == ar.status);
-      if (!d) break;
-      ++cases;
-      CHECK(dr.cost == Approx(d.cost).margin(1e-9));
-      CHECK(ar.cost == Approx(d.cost).margin(1e-9));
-      if (dr.stats.stored < d.stats.stored) ++reduced_smaller;
-      check_replay(s, f, dr);
-      // the synergistic layer's changes, along the guide
-      for (std::size_t i = 1; i < d.states.size(); ++i) {
-        const auto a = p.node(d.states[i - 1]), b = p.node(d.states[i]);
-        if (coin(rng)) p.raise_weight(a, b, amount(rng));
-        else p.zero_weight(a, b);
-      }
+    if (trial % 3 == 2) {   // two intermediate areas: fewer twins
+      y += "location_graph:\n  intermediate: [M, N]\n  edges: [[M, N]";
+      for (int i = 0; i < L; ++i) y += std::string(", [L") + std::to_string(i) + (i % 2 ? ", M]" : ", N]");
+      y += "]\n";
     }
+    auto s = testing::from_yaml(y);
+    const char* tasks[] = {"F(o0@a & F(o1@a))", "F(o0@a) & F(o1@a)", "!o1@a U (o0@a & F(o1@a))", "F(o0@a & o1@a)"};
+    const std::string f = tasks[std::uniform_int_distribution<int>(0, 3)(rng)];
+    auto dfa = testing::dfa_of(f);
+    auto run = [&](auto abs) {
+      using A = decltype(abs);
+      Product<A> p(abs, dfa, s);
+      std::uniform_real_distribution<double> amount(0.5, 3.0);
+      for (int round = 0; round < 3; ++round) {
+        GuideOptions plain;
+        plain.strategy = Strategy::Dijkstra;
+        plain.symmetry = false;
+        auto d = find_guide(p, plain);
+        auto dr = find_guide(p, Strategy::Dijkstra);
+        auto ar = find_guide(p, Strategy::AStar);
+        INFO(y << f << " / " << abs.name() << " / round " << round);
+        REQUIRE(d.status == dr.status);
+        REQUIRE(d.status == ar.status);
+        if (!d) break;
+        ++cases;
+        CHECK(dr.cost == Approx(d.cost).margin(1e-9));
+        CHECK(ar.cost == Approx(d.cost).margin(1e-9));
+        if (dr.stats.stored < d.stats.stored) ++reduced_smaller;
+        check_replay(s, f, dr);
+        // the synergistic layer's changes, along the guide
+        for (std::size_t i = 1; i < d.states.size(); ++i) {
+          const auto a = p.node(d.states[i - 1]), b = p.node(d.states[i]);
+          if (coin(rng)) p.raise_weight(a, b, amount(rng));
+          else p.zero_weight(a, b);
+        }
+      }
+    };
+    run(abstraction::Manipulation(s));
+    run(abstraction::Naive(s));
   }
-  CHECK(cases > 100);
-  CHECK(reduced_smaller > 40);
+  CHECK(cases > 200);
+  CHECK(reduced_smaller > 80);
 }
 
 TEST_CASE("scale family: greedy plans every instance, anytime and A* agree on the optimum", "[product][scale]") {
