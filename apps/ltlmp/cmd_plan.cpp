@@ -34,6 +34,7 @@ struct Options {
   std::uint32_t seed = 42;
   double resolution = 0.0005;
   std::string max_memory;
+  std::uint64_t max_nodes = 0;
   std::string symmetry = "on";
   bool quiet = false;
 };
@@ -78,6 +79,7 @@ int run(const Options& opt) {
   so.query_time_s = opt.query_time;
   so.weight_increase = opt.weight_increase;
   so.max_memory_bytes = opt.max_memory.empty() ? default_memory_budget() : parse_memory(opt.max_memory);
+  if (opt.max_nodes > 0) so.max_stored = opt.max_nodes;
   so.symmetry = opt.symmetry == "on";
   // Progress on stderr about once a second, from the first second on.
   auto last = std::chrono::steady_clock::now();
@@ -115,8 +117,8 @@ int run(const Options& opt) {
     else if (pf.status == "timeout")
       fmt::print("no plan within the time limit ({} s)\n", opt.time_limit);
     else if (pf.status == "stopped")
-      fmt::print("no plan: a guide search reached the memory budget ({}, --max-memory)\n",
-                 format_bytes(so.max_memory_bytes));
+      fmt::print("no plan: a guide search reached its budget (--max-memory {}{})\n", format_bytes(so.max_memory_bytes),
+                 opt.max_nodes > 0 ? fmt::format(", --max-nodes {}", opt.max_nodes) : std::string());
   }
   if (!opt.json.empty()) {
     std::ofstream out(opt.json);
@@ -149,6 +151,7 @@ Runner setup(CLI::App& app) {
   app.add_option("--max-memory", opt->max_memory,
                  "memory budget of each guide search, e.g. 2G (default: half of the physical memory; status "
                  "stopped, exit 1)");
+  app.add_option("--max-nodes", opt->max_nodes, "budget of stored product nodes of each guide search (default: none)");
   app.add_option("--symmetry", opt->symmetry, "on (default) or off: guide searches on the task's symmetry quotient")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--json", opt->json, "write the plan JSON (docs/plan-format.md) to FILE");

@@ -33,6 +33,7 @@ struct Options {
   double weight = 2.0;
   double time_limit = 0;
   std::string max_memory;
+  std::uint64_t max_nodes = 0;
   std::string symmetry = "on";
   bool product_size = false;
   bool quiet = false;
@@ -66,6 +67,7 @@ int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa&
   go.weight = opt.weight;
   if (opt.time_limit > 0) go.stop.time_limit_s = opt.time_limit;
   go.stop.max_memory_bytes = opt.max_memory.empty() ? default_memory_budget() : parse_memory(opt.max_memory);
+  if (opt.max_nodes > 0) go.stop.max_stored = opt.max_nodes;
   go.symmetry = opt.symmetry == "on";
   go.progress = progress_printer("task-plan", opt.quiet);
   auto g = product::find_guide(*prod, go);
@@ -156,6 +158,9 @@ Runner setup(CLI::App& app) {
   app.add_option("--max-memory", opt->max_memory,
                  "memory budget of the search, e.g. 2G or 512M (default: half of the physical memory; "
                  "status stopped, exit 1)");
+  app.add_option("--max-nodes", opt->max_nodes,
+                 "budget of stored product nodes (default: none; status stopped, exit 1; unlike memory, the same "
+                 "on every machine)");
   app.add_option("--symmetry", opt->symmetry,
                  "on (default): search one state per orbit of the task's symmetries (interchangeable objects "
                  "and locations; exact); off: the plain product")

@@ -122,6 +122,7 @@ class Loop {
       go.weight = opt_.weight;
       go.stop.time_limit_s = left;
       go.stop.max_memory_bytes = opt_.max_memory_bytes;
+      go.stop.max_stored = opt_.max_stored;
       go.symmetry = opt_.symmetry;
       auto g = product::find_guide(prod_, go);
       pf.stats.task_time_s += g.stats.time_s;

@@ -80,6 +80,7 @@ struct SynergisticOptions {
   // Budget of each guide search (stop.hpp); reaching it ends the run with
   // status "stopped".
   std::uint64_t max_memory_bytes = std::numeric_limits<std::uint64_t>::max();
+  std::uint64_t max_stored = std::numeric_limits<std::uint64_t>::max();   // stored product nodes
   bool symmetry = true;            // guide searches on the product's quotient (exact)
   // Called after every iteration with a one-line summary (progress reports).
   std::function<void(std::string_view)> progress;

@@ -69,7 +69,7 @@ inline std::string describe(StopReason why, const StopCondition& stop) {
     case StopReason::None: return "no budget";
     case StopReason::Time: return "the time limit (" + num(stop.time_limit_s, 1) + " s)";
     case StopReason::Expanded: return "the budget of " + std::to_string(stop.max_expanded) + " expanded nodes";
-    case StopReason::Stored: return "the budget of " + std::to_string(stop.max_stored) + " stored nodes";
+    case StopReason::Stored: return "the budget of " + std::to_string(stop.max_stored) + " stored nodes (--max-nodes)";
     case StopReason::Memory:
       return "the memory budget (" + format_bytes(stop.max_memory_bytes) + ", --max-memory)";
     case StopReason::Registry: return "the state registry's limit of 2^31 - 2 states";
