@@ -40,7 +40,7 @@ find_package(Boost 1.74 REQUIRED)
 
 # Libraries, bottom up (no arrow points up): each directory defines one
 # target ltlmp::NAME. A library directory that does not exist yet is skipped.
-set(LTLMP_LIBRARIES ltl automaton search scene abstraction product motion planner)
+set(LTLMP_LIBRARIES ltl automaton search bgl scene abstraction product motion planner)
 # For working on a few modules alone: -DLTLMP_ONLY="ltl;automaton".
 set(LTLMP_ONLY "" CACHE STRING "Build only these libraries (default: all)")
 if(LTLMP_ONLY)

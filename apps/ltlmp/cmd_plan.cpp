@@ -145,8 +145,8 @@ Runner setup(CLI::App& app) {
                  "OMPL's usual 0.01 so that `ltlmp validate`'s 0.01 rad edge check agrees)");
   app.add_option("--abstraction", opt->abstraction, "manipulation (default) or naive")
       ->check(CLI::IsMember({"manipulation", "naive"}));
-  app.add_option("--search", opt->search, "dijkstra (default), astar, wastar, greedy or anytime")
-      ->check(CLI::IsMember({"dijkstra", "astar", "wastar", "greedy", "anytime"}));
+  app.add_option("--search", opt->search, "dijkstra (default), astar, wastar, greedy, anytime, bgl-dijkstra or bgl-astar")
+      ->check(CLI::IsMember({"dijkstra", "astar", "wastar", "greedy", "anytime", "bgl-dijkstra", "bgl-astar"}));
   app.add_option("--weight", opt->weight, "weight w >= 1 of weighted A* (default 2)");
   app.add_option("--max-memory", opt->max_memory,
                  "memory budget of each guide search, e.g. 2G (default: half of the physical memory; status "

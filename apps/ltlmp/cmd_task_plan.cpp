@@ -150,8 +150,9 @@ Runner setup(CLI::App& app) {
   app.add_option("--abstraction", opt->abstraction, "manipulation (thesis Sec. 4.1, default) or naive (Sec. 5.5)")
       ->check(CLI::IsMember({"manipulation", "naive"}));
   app.add_option("--search", opt->search,
-                 "dijkstra (default), astar, wastar (weighted A*), greedy, or anytime (restarting weighted A*)")
-      ->check(CLI::IsMember({"dijkstra", "astar", "wastar", "greedy", "anytime"}));
+                 "dijkstra (default), astar, wastar (weighted A*), greedy, anytime (greedy, then improved until optimal), "
+                 "or bgl-dijkstra / bgl-astar (Boost.Graph's, for comparison)")
+      ->check(CLI::IsMember({"dijkstra", "astar", "wastar", "greedy", "anytime", "bgl-dijkstra", "bgl-astar"}));
   app.add_option("--weight", opt->weight, "weight w >= 1 of weighted A* (default 2)");
   app.add_option("--semantics", opt->semantics, "cosafe (default) or ltlf")->check(CLI::IsMember({"cosafe", "ltlf"}));
   app.add_option("--time-limit", opt->time_limit, "give up after SECONDS (status timeout, exit 1)");

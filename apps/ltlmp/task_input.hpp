@@ -21,7 +21,8 @@ struct TaskInput {
 TaskInput read_task(const scene::Scenario& s, const std::string& scenario_path, const std::string& task,
                     const std::string& formula, automaton::Semantics semantics);
 
-// dijkstra, astar, wastar, greedy, anytime (the CLI checks membership).
+// dijkstra, astar, wastar, greedy, anytime, bgl-dijkstra, bgl-astar (the CLI
+// checks membership).
 product::Strategy parse_strategy(const std::string& name);
 
 // --max-memory: "SIZE" with a unit K, M, G or T (binary; "KiB", "MB" and the

@@ -132,6 +132,8 @@ const char* strat_name(product::Strategy s) {
     case product::Strategy::WeightedAStar: return "wastar2";
     case product::Strategy::Greedy: return "greedy";
     case product::Strategy::Anytime: return "anytime";
+    case product::Strategy::BglDijkstra: return "bgl_dijkstra";
+    case product::Strategy::BglAStar: return "bgl_astar";
   }
   return "?";
 }

@@ -6,4 +6,4 @@ ltlmp_add_library(product
           src/guide_manipulation_w1.cpp src/guide_manipulation_w2.cpp
           src/guide_manipulation_w3.cpp src/guide_manipulation_w4.cpp
           src/guide_naive_w1.cpp src/guide_naive_w2.cpp src/guide_naive_w3.cpp src/guide_naive_w4.cpp
-  PUBLIC_DEPS ltlmp::abstraction ltlmp::automaton ltlmp::search)
+  PUBLIC_DEPS ltlmp::abstraction ltlmp::automaton ltlmp::search ltlmp::bgl)

@@ -8,42 +8,15 @@
 #include <ltlmp/search/best_first.hpp>
 #include <ltlmp/search/greedy_search.hpp>
 
+#include "random_graph.hpp"
+
 using namespace ltlmp::search;
 
 namespace {
-// A random weighted digraph with small integer costs (zeros included).
-struct RandomGraph {
-  using state_type = std::uint64_t;
-  std::vector<std::vector<std::pair<std::uint64_t, double>>> adj;
-  std::uint64_t goal;
-  state_type initial() const { return 0; }
-  bool is_goal(state_type s) const { return s == goal; }
-  template <class F>
-  void for_each_successor(state_type s, F&& f) const {
-    for (auto [t, c] : adj[s]) f(t, c);
-  }
-};
+using ltlmp::test::RandomGraph;
+using ltlmp::test::make;
+using ltlmp::test::distances_to_goal;
 static_assert(ImplicitGraph<RandomGraph>);
-
-RandomGraph make(std::mt19937& rng, std::size_t n) {
-  RandomGraph g;
-  g.adj.resize(n);
-  std::uniform_int_distribution<std::size_t> node(0, n - 1);
-  std::uniform_int_distribution<int> cost(0, 3);
-  for (std::size_t e = 0; e < 3 * n; ++e) g.adj[node(rng)].push_back({node(rng), cost(rng)});
-  g.goal = node(rng);
-  return g;
-}
-
-// Exact distances to the goal (reverse Bellman-Ford).
-std::vector<double> distances_to_goal(const RandomGraph& g) {
-  std::vector<double> h(g.adj.size(), kInfinity);
-  h[g.goal] = 0;
-  for (std::size_t it = 0; it < g.adj.size(); ++it)
-    for (std::size_t u = 0; u < g.adj.size(); ++u)
-      for (auto [t, c] : g.adj[u]) h[u] = std::min(h[u], c + h[t]);
-  return h;
-}
 
 double bellman_ford(const RandomGraph& g) {
   std::vector<double> d{0.0};

@@ -1,8 +1,10 @@
 #include <ltlmp/scene/scenario.hpp>
 
 #include <algorithm>
-#include <deque>
 #include <stdexcept>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/breadth_first_search.hpp>
 
 namespace ltlmp::scene {
 
@@ -47,20 +49,19 @@ void Scenario::finish() {
     std::sort(adj.begin(), adj.end());
     adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
   }
+  // Fewest hops between all pairs: a breadth-first search from every node
+  // of the location graph (Boost.Graph), recording tree-edge distances.
   const std::size_t n = num_nodes();
+  boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS> g(n);
+  for (std::uint32_t u = 0; u < n; ++u)
+    for (std::uint32_t v : adjacency_[u])
+      if (u < v) boost::add_edge(u, v, g);
   hops_.assign(n * n, kNoPath);
   for (std::uint32_t s = 0; s < n; ++s) {
-    std::deque<std::uint32_t> q{s};
-    hops_[s * n + s] = 0;
-    while (!q.empty()) {
-      std::uint32_t u = q.front();
-      q.pop_front();
-      for (std::uint32_t v : adjacency_[u])
-        if (hops_[s * n + v] == kNoPath) {
-          hops_[s * n + v] = hops_[s * n + u] + 1;
-          q.push_back(v);
-        }
-    }
+    std::uint32_t* d = &hops_[s * n];
+    d[s] = 0;
+    boost::breadth_first_search(
+        g, s, boost::visitor(boost::make_bfs_visitor(boost::record_distances(d, boost::on_tree_edge()))));
   }
 }
 

@@ -22,8 +22,10 @@ namespace ltlmp::product {
 // most w times the optimum; greedy is fast with no bound; anytime returns
 // greedy's guide first and improves it with restarting weighted A* (w = 5,
 // 3, 2, 1.5, as Fast Downward's LAMA configuration does), ending with A*, so
-// that when it finishes its guide is optimal (docs/search.md).
-enum class Strategy : std::uint8_t { Dijkstra, AStar, WeightedAStar, Greedy, Anytime };
+// that when it finishes its guide is optimal (docs/search.md). BglDijkstra
+// and BglAStar run Boost.Graph's algorithms on the same graph with the same
+// heuristic (ltlmp::bgl), for comparison.
+enum class Strategy : std::uint8_t { Dijkstra, AStar, WeightedAStar, Greedy, Anytime, BglDijkstra, BglAStar };
 std::string_view to_string(Strategy s) noexcept;
 
 struct GuideOptions {
@@ -110,6 +112,8 @@ inline std::string_view to_string(Strategy s) noexcept {
     case Strategy::WeightedAStar: return "wastar";
     case Strategy::Greedy: return "greedy";
     case Strategy::Anytime: return "anytime";
+    case Strategy::BglDijkstra: return "bgl-dijkstra";
+    case Strategy::BglAStar: return "bgl-astar";
   }
   return "?";
 }

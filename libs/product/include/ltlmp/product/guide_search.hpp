@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include <ltlmp/bgl/search.hpp>
 #include <ltlmp/product/guide.hpp>
 #include <ltlmp/product/heuristic.hpp>
 #include <ltlmp/product/reduced.hpp>
@@ -108,6 +109,14 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
       break;
     case Strategy::Anytime:
       r = anytime(graph, p, o, visitor, optimal);
+      break;
+    case Strategy::BglDijkstra:
+      r = bgl::dijkstra(graph, o.stop, visitor);
+      optimal = true;
+      break;
+    case Strategy::BglAStar:
+      r = bgl::astar(graph, CarryHeuristic<A>(p, true), o.stop, visitor);
+      optimal = true;
       break;
   }
   Guide<S> g;
