@@ -8,7 +8,8 @@
 // second, guide cost, whether it is proven optimal, solved.
 //
 //   bench_task_planning --benchmark_filter='pr2_2_k5/'     one instance
-//   bench_task_planning --benchmark_filter='^scale/'       the scale family (~5 min)
+//   bench_task_planning --benchmark_filter='^scale/'       the scale family (~15 min)
+//   bench_task_planning --benchmark_filter='^engines/'     ours vs Boost.Graph's A*/Dijkstra
 //   LTLMP_BENCH_BIG=1 bench_task_planning                  adds Dijkstra at k = 7, 8
 //
 // Scale rows give each search 60 s (anytime: 10 s, the improvement window
@@ -64,6 +65,29 @@ void plan(benchmark::State& state, Instance in, product::Strategy strat) {
   state.counters["cost"] = g.initial_cost;
   state.counters["peak_bytes"] = static_cast<double>(g.stats.peak_bytes);
   state.counters["dfa_states"] = static_cast<double>(in.dfa->num_states());
+}
+
+// Our engine against Boost.Graph's on the same graph (the plain product, no
+// symmetry reduction, so that both search the thesis' graph).
+void engines(benchmark::State& state, Instance in, product::Strategy strat) {
+  abstraction::Manipulation abs(*in.scene);
+  product::Product<abstraction::Manipulation> p(abs, *in.dfa, *in.scene);
+  product::GuideOptions o;
+  o.strategy = strat;
+  o.symmetry = false;
+  product::Guide<std::uint64_t> g;
+  for (auto _ : state) {
+    g = product::find_guide(p, o);
+    benchmark::DoNotOptimize(g.cost);
+  }
+  state.counters["cost"] = g.initial_cost;
+  state.counters["expanded"] = static_cast<double>(g.stats.expanded);
+  state.counters["generated"] = static_cast<double>(g.stats.generated);
+  state.counters["stored"] = static_cast<double>(g.stats.stored);
+  state.counters["bytes_per_node"] = g.stats.bytes_per_node;
+  state.counters["peak_bytes"] = static_cast<double>(g.stats.peak_bytes);
+  state.counters["gen_per_s"] =
+      benchmark::Counter(static_cast<double>(g.stats.generated), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // A scale-family row: the width the scene needs, a time limit, one or a few
@@ -170,6 +194,15 @@ int register_all() {
       benchmark::RegisterBenchmark((in.name + "/manipulation/" + strat_name(s)).c_str(),
                                    replan<abstraction::Manipulation>, in, s)
           ->Unit(benchmark::kMillisecond)->MinTime(0.2);
+  }
+  // Our engine vs Boost.Graph's (docs/results.md, "Boost.Graph").
+  for (int k = 3; k <= 6; ++k) {
+    auto in = load("generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi3", "engines/pr2_2_k" + std::to_string(k));
+    for (auto s : {product::Strategy::Dijkstra, product::Strategy::BglDijkstra, product::Strategy::AStar,
+                   product::Strategy::BglAStar})
+      benchmark::RegisterBenchmark((in.name + "/" + strat_name(s)).c_str(), engines, in, s)
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(0.2);
   }
   // The scale family: every strategy; Dijkstra where it finishes.
   for (const char* name : {"scale_n6_m12", "scale_n8_m16", "aisle_n8_m16", "scale_n9_m16", "scale_n10_m20",

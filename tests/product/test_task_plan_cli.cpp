@@ -160,3 +160,13 @@ TEST_CASE("task-plan: sizes and scenes it cannot take are bad input", "[cli]") {
   CHECK(r.rc == 2);
   CHECK(r.out.find("at most 4 words (256 bits") != std::string::npos);
 }
+
+TEST_CASE("task-plan with Boost.Graph's searches: the same optimal cost as ours", "[cli]") {
+  for (const char* s : {"astar", "dijkstra", "bgl-astar", "bgl-dijkstra"}) {
+    auto r = run(data("generated/pr2_2_k4.yaml") + " --task phi3 --search " + s);
+    INFO(s << "\n" << r.out);
+    CHECK(r.rc == 0);
+    CHECK(r.out.find(std::string(s) + " search") != std::string::npos);
+    CHECK(r.out.find("guide: cost 13 under the initial weights (optimal)") != std::string::npos);
+  }
+}

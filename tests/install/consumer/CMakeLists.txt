@@ -6,5 +6,5 @@ add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE ltlmp::automaton)
 # Every other module, so that each installed target links.
 add_executable(consumer_all all_modules.cpp)
-target_link_libraries(consumer_all PRIVATE ltlmp::scene ltlmp::abstraction ltlmp::product
+target_link_libraries(consumer_all PRIVATE ltlmp::scene ltlmp::abstraction ltlmp::product ltlmp::bgl
                       ltlmp::search ltlmp::motion ltlmp::planner)

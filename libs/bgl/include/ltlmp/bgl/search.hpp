@@ -133,6 +133,19 @@ struct Run {
     user.examine(u, get(dist, u));
   }
 
+  // Runs a BGL algorithm; the visitor's exceptions say how it ended.
+  template <class F>
+  search::Result<S> guarded(const S& start, F&& algorithm) {
+    try {
+      algorithm();
+    } catch (const Found&) {
+      return finish(start, search::Status::Solved);
+    } catch (const Stopped& e) {
+      return finish(start, search::Status::Stopped, e.why);
+    }
+    return finish(start, search::Status::Infeasible);
+  }
+
   search::Result<S> finish(const S& start, search::Status st, search::StopReason why = search::StopReason::None) {
     search::Result<S> r;
     r.status = st;
@@ -156,17 +169,10 @@ struct Run {
   }
 };
 
-template <class G, class Visitor>
-struct AStarVisitor : boost::default_astar_visitor {
-  Run<G>* run;
-  Visitor* user;
-  template <class Graph>
-  void examine_vertex(const typename Run<G>::S& u, const Graph&) {
-    run->examine(u, *user);
-  }
-};
-template <class G, class Visitor>
-struct DijkstraVisitor : boost::default_dijkstra_visitor {
+// BGL's visitor (default_astar_visitor, default_dijkstra_visitor) with the
+// goal test and the budgets on every examined vertex.
+template <class Base, class G, class Visitor>
+struct StopVisitor : Base {
   Run<G>* run;
   Visitor* user;
   template <class Graph>
@@ -197,22 +203,17 @@ search::Result<typename G::state_type> astar(const G& g, H&& h, const search::St
   const S s = g.initial();
   put(run.dist, s, 0.0);
   put(run.cost, s, h(s));
-  detail::AStarVisitor<G, std::remove_reference_t<Visitor>> vis;
+  detail::StopVisitor<boost::default_astar_visitor, G, std::remove_reference_t<Visitor>> vis;
   vis.run = &run;
   vis.user = &visitor;
   detail::Heuristic<G, std::remove_reference_t<H>> heur;
   heur.h = &h;
   heur.evaluated = &run.stats.evaluated;
-  try {
+  return run.guarded(s, [&] {
     boost::astar_search_no_init(run.view, s, heur, vis, run.pred, run.cost, run.dist,
                                 EdgeWeightMap<typename View::Edge>{}, run.color, run.index, std::less<double>(),
                                 boost::closed_plus<double>(detail::Run<G>::kInf), detail::Run<G>::kInf, 0.0);
-  } catch (const detail::Found&) {
-    return run.finish(s, search::Status::Solved);
-  } catch (const detail::Stopped& e) {
-    return run.finish(s, search::Status::Stopped, e.why);
-  }
-  return run.finish(s, search::Status::Infeasible);
+  });
 }
 
 // boost::dijkstra_shortest_paths_no_init on g.
@@ -224,19 +225,14 @@ search::Result<typename G::state_type> dijkstra(const G& g, const search::StopCo
   detail::Run<G> run(g, stop);
   const S s = g.initial();
   put(run.dist, s, 0.0);
-  detail::DijkstraVisitor<G, std::remove_reference_t<Visitor>> vis;
+  detail::StopVisitor<boost::default_dijkstra_visitor, G, std::remove_reference_t<Visitor>> vis;
   vis.run = &run;
   vis.user = &visitor;
-  try {
+  return run.guarded(s, [&] {
     boost::dijkstra_shortest_paths_no_init(run.view, s, run.pred, run.dist, EdgeWeightMap<typename View::Edge>{},
                                            run.index, std::less<double>(),
                                            boost::closed_plus<double>(detail::Run<G>::kInf), 0.0, vis, run.color);
-  } catch (const detail::Found&) {
-    return run.finish(s, search::Status::Solved);
-  } catch (const detail::Stopped& e) {
-    return run.finish(s, search::Status::Stopped, e.why);
-  }
-  return run.finish(s, search::Status::Infeasible);
+  });
 }
 
 }  // namespace ltlmp::bgl
