@@ -36,6 +36,7 @@ struct Options {
   std::string max_memory;
   std::uint64_t max_nodes = 0;
   std::string symmetry = "on";
+  std::string automaton = "auto";
   bool quiet = false;
 };
 
@@ -47,7 +48,8 @@ int run(const Options& opt) {
   auto loaded = scene::load_scenario_file(opt.scenario);
   if (!loaded) throw BadInput(loaded.error);
   const scene::Scenario& s = *loaded.scenario;
-  const TaskInput task = read_task(s, opt.scenario, opt.task, opt.formula, automaton::Semantics::CoSafe);
+  const TaskInput task = read_task(s, opt.scenario, opt.task, opt.formula, automaton::Semantics::CoSafe,
+                                   *automaton::parse_tier(opt.automaton));
   const std::string& formula = task.formula;
   if (!s.has_geometry())
     throw BadInput(fmt::format("{}: the scenario has no `geometry:` key, so there is nothing to plan motions in "
@@ -152,6 +154,10 @@ Runner setup(CLI::App& app) {
                  "memory budget of each guide search, e.g. 2G (default: half of the physical memory; status "
                  "stopped, exit 1)");
   app.add_option("--max-nodes", opt->max_nodes, "budget of stored product nodes of each guide search (default: none)");
+  app.add_option("--automaton", opt->automaton,
+                 "explicit (the whole minimal DFA), lazy (DFA states built as the search reaches them) or auto "
+                 "(default: explicit when small)")
+      ->check(CLI::IsMember({"explicit", "lazy", "auto"}));
   app.add_option("--symmetry", opt->symmetry, "on (default) or off: guide searches on the task's symmetry quotient")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--json", opt->json, "write the plan JSON (docs/plan-format.md) to FILE");

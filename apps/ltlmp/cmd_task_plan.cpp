@@ -30,6 +30,7 @@ struct Options {
   std::string abstraction = "manipulation";
   std::string search = "dijkstra";
   std::string semantics = "cosafe";
+  std::string automaton = "auto";
   double weight = 2.0;
   double time_limit = 0;
   std::string max_memory;
@@ -77,9 +78,8 @@ int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa&
 
   const char* status = search::to_string(g.status, g.stats.stop_reason);
   if (!opt.quiet) {
-    fmt::print("task-plan {}: {} ({} abstraction, {} search{}), DFA {} states\n", s.name(), status, abs->name(),
-               opt.search, strat == product::Strategy::WeightedAStar ? fmt::format(" w={}", opt.weight) : "",
-               dfa.num_states());
+    fmt::print("task-plan {}: {} ({} abstraction, {} search{}), {}\n", s.name(), status, abs->name(), opt.search,
+               strat == product::Strategy::WeightedAStar ? fmt::format(" w={}", opt.weight) : "", describe_dfa(dfa));
     if (g) {
       std::string optimal;
       if (g.optimal)
@@ -122,6 +122,7 @@ int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa&
     for (const auto& st : g.steps) steps.push_back(step_json(s, st));
     j["steps"] = steps;
     nlohmann::json stats = {{"dfa_states", dfa.num_states()},
+                            {"automaton", dfa.on_the_fly() ? "lazy" : "explicit"},
                             {"product_nodes", g.stats.stored},
                             {"expanded", g.stats.expanded},
                             {"generated", g.stats.generated},
@@ -155,6 +156,10 @@ Runner setup(CLI::App& app) {
       ->check(CLI::IsMember({"dijkstra", "astar", "wastar", "greedy", "anytime", "bgl-dijkstra", "bgl-astar"}));
   app.add_option("--weight", opt->weight, "weight w >= 1 of weighted A* (default 2)");
   app.add_option("--semantics", opt->semantics, "cosafe (default) or ltlf")->check(CLI::IsMember({"cosafe", "ltlf"}));
+  app.add_option("--automaton", opt->automaton,
+                 "explicit (the whole minimal DFA), lazy (DFA states built as the search reaches them) or auto "
+                 "(default: explicit when small)")
+      ->check(CLI::IsMember({"explicit", "lazy", "auto"}));
   app.add_option("--time-limit", opt->time_limit, "give up after SECONDS (status timeout, exit 1)");
   app.add_option("--max-memory", opt->max_memory,
                  "memory budget of the search, e.g. 2G or 512M (default: half of the physical memory; "
@@ -176,7 +181,7 @@ Runner setup(CLI::App& app) {
     if (!loaded) throw BadInput(loaded.error);
     const scene::Scenario& s = *loaded.scenario;
     const auto sem = opt->semantics == "ltlf" ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe;
-    const TaskInput task = read_task(s, opt->scenario, opt->task, opt->formula, sem);
+    const TaskInput task = read_task(s, opt->scenario, opt->task, opt->formula, sem, *automaton::parse_tier(opt->automaton));
     try {
       return product::with_abstraction(opt->abstraction, s, task.dfa, [&]<class A>() {
         return run_with<A>(*opt, s, task.dfa, task.formula);

@@ -20,7 +20,25 @@ struct Options {
   std::string file;
   std::string semantics = "cosafe";
   std::string format = "text";
+  std::string automaton = "explicit";
 };
+
+// The on-the-fly tier has no whole automaton to print: what is known of the
+// initial state (docs/automata.md, "Two tiers").
+void print_lazy_text(const automaton::Dfa& dfa, const std::string& formula) {
+  fmt::print("formula: {}\n", formula);
+  fmt::print("automaton: on the fly (states are built when a search steps into them)\n");
+  fmt::print("states built: {}\n", dfa.num_states());
+  std::string aps;
+  for (std::size_t i = 0; i < dfa.aps().size(); ++i) aps += fmt::format("{}{}={}", i ? " " : "", i, dfa.aps()[i]);
+  fmt::print("propositions: {}\n", aps.empty() ? "(none)" : aps);
+  const automaton::State q = dfa.initial();
+  std::string must;
+  for (unsigned i = 0; i < dfa.aps().size(); ++i)
+    if (dfa.mandatory(q) >> i & 1) must += fmt::format("{}{}", must.empty() ? "" : " ", dfa.aps()[i]);
+  fmt::print("initial: {}{}{}\n", q, dfa.accepting(q) ? " accepting" : "", dfa.is_sink(q) ? " sink" : "");
+  fmt::print("mandatory from the initial state: {}\n", must.empty() ? "(none)" : must);
+}
 
 void print_text(const automaton::Dfa& dfa, const std::string& formula) {
   fmt::print("formula: {}\n", formula);
@@ -54,6 +72,10 @@ Runner setup(CLI::App& app) {
       ->check(CLI::IsMember({"cosafe", "ltlf"}));
   app.add_option("--format", opt->format, "text, json, hoa or dot")
       ->check(CLI::IsMember({"text", "json", "hoa", "dot"}));
+  app.add_option("--automaton", opt->automaton,
+                 "explicit (default: the whole minimal DFA), lazy (the on-the-fly tier: nothing is explored "
+                 "beyond the initial state) or auto (explicit when small)")
+      ->check(CLI::IsMember({"explicit", "lazy", "auto"}));
   return [opt, formula, file]() -> int {
     const bool given = formula->count() > 0, from_file = file->count() > 0;
     if (given == from_file)
@@ -68,7 +90,14 @@ Runner setup(CLI::App& app) {
     ltl::ParseResult parsed = ltl::parse(text);
     if (!parsed) throw BadInput(parsed.error_report());
     const auto t0 = std::chrono::steady_clock::now();
-    automaton::TranslateResult r = automaton::translate(*parsed.formula, sem);
+    automaton::Tier tier = *automaton::parse_tier(opt->automaton);
+    const bool whole = opt->format == "hoa" || opt->format == "dot";
+    if (whole && tier == automaton::Tier::Lazy)
+      throw BadInput(fmt::format("--format {} prints the whole automaton: use --automaton explicit or auto "
+                                 "(lazy builds states only as a search reaches them)",
+                                 opt->format));
+    if (whole) tier = automaton::Tier::Explicit;
+    automaton::TranslateResult r = automaton::translate(*parsed.formula, sem, tier);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (!r) throw BadInput(r.error);
     const automaton::Dfa& dfa = *r.dfa;
@@ -81,12 +110,27 @@ Runner setup(CLI::App& app) {
                           {"accepting", dfa.num_accepting()},
                           {"sink", dfa.sink().has_value()},
                           {"edges", dfa.num_edges()},
-                          {"time_ms", ms}};
+                          {"time_ms", ms},
+                          {"automaton", dfa.on_the_fly() ? "lazy" : "explicit"}};
+      if (dfa.on_the_fly()) {
+        // States built: the initial one (and what deciding its acceptance
+        // needed); its mandatory propositions.
+        nlohmann::json must = nlohmann::json::array();
+        for (unsigned i = 0; i < dfa.aps().size(); ++i)
+          if (dfa.mandatory(dfa.initial()) >> i & 1) must.push_back(dfa.aps()[i]);
+        j["initial_accepting"] = dfa.accepting(dfa.initial());
+        j["mandatory"] = must;
+        j["states"] = dfa.num_states();
+        j["accepting"] = dfa.num_accepting();
+        j["edges"] = dfa.num_edges();
+      }
       fmt::print("{}\n", j.dump());
     } else if (opt->format == "hoa") {
       fmt::print("{}", automaton::to_hoa(dfa, printed));
     } else if (opt->format == "dot") {
       fmt::print("{}", automaton::to_dot(dfa, printed));
+    } else if (dfa.on_the_fly()) {
+      print_lazy_text(dfa, printed);
     } else {
       print_text(dfa, printed);
     }

@@ -14,7 +14,7 @@
 namespace ltlmp::cli {
 
 TaskInput read_task(const scene::Scenario& s, const std::string& scenario_path, const std::string& task,
-                    const std::string& formula, automaton::Semantics semantics) {
+                    const std::string& formula, automaton::Semantics semantics, automaton::Tier tier) {
   if (task.empty() == formula.empty())
     throw BadInput(task.empty() ? "give --task NAME or --formula F" : "give --task or --formula, not both");
   std::string text = formula;
@@ -32,9 +32,14 @@ TaskInput read_task(const scene::Scenario& s, const std::string& scenario_path, 
   if (!parsed) throw BadInput(fmt::format("formula '{}': {}", text, parsed.error_line()));
   if (std::string err = s.check_formula(*parsed.formula); !err.empty())
     throw BadInput(fmt::format("formula '{}': {}", text, err));
-  auto t = automaton::translate(*parsed.formula, semantics);
+  auto t = automaton::translate(*parsed.formula, semantics, tier);
   if (!t) throw BadInput(fmt::format("formula '{}': {}", text, t.error));
   return {std::move(text), *std::move(t.dfa)};
+}
+
+std::string describe_dfa(const automaton::Dfa& dfa) {
+  if (dfa.on_the_fly()) return fmt::format("DFA on the fly, {} states built", dfa.num_states());
+  return fmt::format("DFA {} states", dfa.num_states());
 }
 
 product::Strategy parse_strategy(const std::string& name) {

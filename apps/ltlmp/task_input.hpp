@@ -6,6 +6,7 @@
 #include <string>
 
 #include <ltlmp/automaton/dfa.hpp>
+#include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/product/guide.hpp>
 #include <ltlmp/scene/scenario.hpp>
 
@@ -19,7 +20,11 @@ struct TaskInput {
 // Exactly one of `task` and `formula` must be non-empty. `scenario_path`
 // only names the file in messages.
 TaskInput read_task(const scene::Scenario& s, const std::string& scenario_path, const std::string& task,
-                    const std::string& formula, automaton::Semantics semantics);
+                    const std::string& formula, automaton::Semantics semantics,
+                    automaton::Tier tier = automaton::Tier::Auto);
+
+// "DFA 16 states" or "DFA on the fly, 24 states built".
+std::string describe_dfa(const automaton::Dfa& dfa);
 
 // dijkstra, astar, wastar, greedy, anytime, bgl-dijkstra, bgl-astar (the CLI
 // checks membership).

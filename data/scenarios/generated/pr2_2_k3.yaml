@@ -16,3 +16,5 @@ objects:
   - {name: tipjar, at: C1B}
 tasks:
   phi3: "F(snack@cus1) & F(snack@cus2) & F(snack@cus3)"
+  phi2: "F(drink1@cus2 & drink2@prep & F(snack@cus1 & F(tipjar@cus1)) & F(snack@cus2 & F(tipjar@cus2)) & F(snack@cus3 & F(tipjar@cus3)))"
+  mix: "F(drink2@prep & F(drink1@cus1)) & F(snack@cus2 | tipjar@cus2) & F(snack@cus3 | tipjar@cus3)"

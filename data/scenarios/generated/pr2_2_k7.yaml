@@ -24,3 +24,5 @@ objects:
   - {name: tipjar, at: C1B}
 tasks:
   phi3: "F(snack@cus1) & F(snack@cus2) & F(snack@cus3) & F(snack@cus4) & F(snack@cus5) & F(snack@cus6) & F(snack@cus7)"
+  phi2: "F(drink1@cus2 & drink2@prep & F(snack@cus1 & F(tipjar@cus1)) & F(snack@cus2 & F(tipjar@cus2)) & F(snack@cus3 & F(tipjar@cus3)) & F(snack@cus4 & F(tipjar@cus4)) & F(snack@cus5 & F(tipjar@cus5)) & F(snack@cus6 & F(tipjar@cus6)) & F(snack@cus7 & F(tipjar@cus7)))"
+  mix: "F(drink2@prep & F(drink1@cus1)) & F(snack@cus2 | tipjar@cus2) & F(snack@cus3 | tipjar@cus3) & F(snack@cus4 | tipjar@cus4) & F(snack@cus5 | tipjar@cus5) & F(snack@cus6 | tipjar@cus6) & F(snack@cus7 | tipjar@cus7)"

@@ -17,6 +17,7 @@ Ref Diagram::mk(std::uint32_t v, Ref lo, Ref hi) {
   for (std::size_t i = hash(v, lo, hi) & mask;; i = (i + 1) & mask) {
     const Ref b = buckets_[i];
     if (b == kFalse) {
+      if (nodes_.size() >= limit_) throw TooLarge{};
       const Ref r = static_cast<Ref>(nodes_.size());
       nodes_.push_back({v, lo, hi});
       buckets_[i] = r;
@@ -42,6 +43,13 @@ void Diagram::grow() {
 Ref Diagram::bdd_and(Ref a, Ref b) { return apply(kAnd, a, b); }
 Ref Diagram::bdd_or(Ref a, Ref b) { return apply(kOr, a, b); }
 Ref Diagram::bdd_not(Ref a) { return apply(kNot, a, a); }
+
+Ref Diagram::restrict(Ref r, std::uint32_t v, bool value) {
+  if (is_leaf(r) || var(r) > v) return r;
+  if (var(r) == v) return value ? hi(r) : lo(r);
+  const Ref a = restrict(lo(r), v, value), b = restrict(hi(r), v, value);
+  return mk(var(r), a, b);
+}
 
 Ref Diagram::apply(std::uint32_t op, Ref a, Ref b) {
   switch (op) {

@@ -23,6 +23,9 @@ inline constexpr Ref kFalse = leaf(0);
 inline constexpr Ref kTrue = leaf(1);
 inline constexpr std::uint32_t kLeafVar = 0xFFFFFFFFu;
 
+// Thrown by a diagram past its limit (set_limit), caught by translate().
+struct TooLarge {};
+
 class Diagram {
  public:
   Diagram();
@@ -32,6 +35,11 @@ class Diagram {
   Ref lo(Ref r) const { return nodes_[r].lo; }
   Ref hi(Ref r) const { return nodes_[r].hi; }
   std::size_t size() const { return nodes_.size(); }
+  std::size_t bytes() const {
+    return nodes_.capacity() * sizeof(Node) + buckets_.capacity() * sizeof(Ref) + cache_.capacity() * sizeof(CacheEntry);
+  }
+  // mk() throws TooLarge once `n` nodes exist.
+  void set_limit(std::size_t n) { limit_ = n; }
 
   // BDD operations (leaves kFalse / kTrue only).
   Ref bdd_var(std::uint32_t v) { return mk(v, kFalse, kTrue); }
@@ -39,6 +47,8 @@ class Diagram {
   Ref bdd_and(Ref a, Ref b);
   Ref bdd_or(Ref a, Ref b);
   Ref bdd_not(Ref a);
+  // r with variable v fixed to `value`.
+  Ref restrict(Ref r, std::uint32_t v, bool value);
 
  private:
   struct Node {
@@ -60,6 +70,7 @@ class Diagram {
   std::vector<Node> nodes_;
   std::vector<Ref> buckets_;  // open addressing over node indices; kFalse = empty
   std::vector<CacheEntry> cache_;
+  std::size_t limit_ = ~std::size_t{0};
 };
 
 }  // namespace ltlmp::automaton::detail

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "progression.hpp"
+
 namespace ltlmp::automaton {
 namespace {
 
@@ -73,6 +75,7 @@ std::optional<unsigned> Dfa::ap_index(std::string_view name) const noexcept {
 }
 
 std::size_t Dfa::num_accepting() const noexcept {
+  if (lz_) return lz_->num_known_accepting();
   return static_cast<std::size_t>(std::count(accepting_.begin(), accepting_.end(), std::uint8_t{1}));
 }
 
@@ -145,5 +148,82 @@ void Dfa::compute_distances() {
       if (distance_[p] == kUnreachable) distance_[p] = distance_[t] + 1, queue.push_back(p);
   }
 }
+
+std::optional<State> Dfa::sink() const noexcept {
+  if (lz_) return lz_->false_state();
+  return sink_;
+}
+
+std::uint32_t Dfa::distance(State s) const {
+  if (!lz_) return distance_[s];
+  if (lz_->is_false(s)) return kUnreachable;
+  return accepting(s) ? 0 : 1;
+}
+
+Letter Dfa::support(State s) const {
+  if (lz_) return lz_->support(s);
+  return steppers_[s].support;
+}
+
+std::size_t Dfa::bytes() const noexcept {
+  if (lz_) return lz_->bytes();
+  return accepting_.capacity() + edge_begin_.capacity() * sizeof(std::uint32_t) + edge_list_.capacity() * sizeof(Edge) +
+         distance_.capacity() * sizeof(std::uint32_t) + steppers_.capacity() * sizeof(Stepper) +
+         table_.capacity() * sizeof(State) + mandatory_.capacity() * sizeof(Letter);
+}
+
+// Explicit: p is mandatory at q when no path from q to acceptance reads
+// only letters with p false (backward search per proposition over the
+// edges whose cube admits p = 0).
+Letter Dfa::mandatory(State s) const {
+  if (lz_) {
+    const Letter all = aps_.size() == 64 ? ~Letter{0} : ((Letter{1} << aps_.size()) - 1);
+    return accepting(s) ? 0 : lz_->mandatory(s) & all;
+  }
+  if (mandatory_.empty()) {
+    const std::size_t n = num_states();
+    std::vector<std::vector<std::pair<State, Cube>>> into(n);
+    for (State q = 0; q < n; ++q)
+      for (const Edge& e : edges(q)) into[e.target].emplace_back(q, e.cube);
+    mandatory_.assign(n, 0);
+    std::vector<std::uint8_t> ok(n);
+    std::vector<State> stack;
+    for (unsigned p = 0; p < aps_.size(); ++p) {
+      const Letter bit = Letter{1} << p;
+      std::fill(ok.begin(), ok.end(), 0);
+      stack.clear();
+      for (State q = 0; q < n; ++q)
+        if (accepting(q)) ok[q] = 1, stack.push_back(q);
+      while (!stack.empty()) {
+        const State t = stack.back();
+        stack.pop_back();
+        for (const auto& [q, c] : into[t])
+          if (!ok[q] && !(c.care & c.value & bit)) ok[q] = 1, stack.push_back(q);
+      }
+      for (State q = 0; q < n; ++q)
+        if (!ok[q]) mandatory_[q] |= bit;
+    }
+  }
+  return mandatory_[s];
+}
+
+Dfa make_on_the_fly(std::shared_ptr<detail::Progression> p) {
+  Dfa d;
+  d.aps_ = p->aps();
+  d.initial_ = 0;
+  d.lz_ = p.get();
+  d.lazy_ = std::move(p);
+  return d;
+}
+
+std::size_t Dfa::lazy_num_states() const noexcept { return lz_->num_states(); }
+std::size_t Dfa::lazy_num_edges() const noexcept { return lz_->num_expanded_edges(); }
+bool Dfa::lazy_accepting(State s) const { return lz_->accepting_on_the_fly(s); }
+bool Dfa::lazy_is_sink(State s) const noexcept { return lz_->is_false(s); }
+std::span<const Edge> Dfa::lazy_edges(State s) const {
+  const std::vector<Edge>& es = lz_->edges(s);
+  return {es.data(), es.size()};
+}
+State Dfa::lazy_step(State s, Letter l) const { return lz_->step(s, l); }
 
 }  // namespace ltlmp::automaton

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -40,6 +41,10 @@ struct Edge {
   State target = 0;
 };
 
+namespace detail {
+class Progression;
+}
+
 class Dfa {
  public:
   // Builds a DFA from explicit parts. `edges[s]` must be disjoint cubes that
@@ -51,34 +56,58 @@ class Dfa {
   const std::vector<std::string>& aps() const noexcept { return aps_; }
   std::optional<unsigned> ap_index(std::string_view name) const noexcept;
 
+  // Built on the fly (Tier::Lazy) rather than explicitly.
+  bool on_the_fly() const noexcept { return lz_ != nullptr; }
+
   State initial() const noexcept { return initial_; }
-  std::size_t num_states() const noexcept { return accepting_.size(); }
-  std::size_t num_edges() const noexcept { return edge_list_.size(); }
+  // On the fly: the states built so far.
+  std::size_t num_states() const noexcept { return lz_ ? lazy_num_states() : accepting_.size(); }
+  // On the fly: the edges of the states whose edges were asked for.
+  std::size_t num_edges() const noexcept { return lz_ ? lazy_num_edges() : edge_list_.size(); }
+  // On the fly: among the states built, those known to accept.
   std::size_t num_accepting() const noexcept;
-  bool accepting(State s) const noexcept { return accepting_[s] != 0; }
+  bool accepting(State s) const {
+    if (lz_) [[unlikely]] return lazy_accepting(s);
+    return accepting_[s] != 0;
+  }
 
   // A rejecting state that every letter maps to itself (at most one in a
-  // minimal DFA).
-  std::optional<State> sink() const noexcept { return sink_; }
-  bool is_sink(State s) const noexcept { return sink_ && *sink_ == s; }
+  // minimal DFA). On the fly: the obligation `false`, once built.
+  std::optional<State> sink() const noexcept;
+  bool is_sink(State s) const noexcept {
+    if (lz_) [[unlikely]] return lazy_is_sink(s);
+    return sink_ && *sink_ == s;
+  }
 
   // Fewest letters that lead from `s` to an accepting state (0 when `s`
-  // accepts; kUnreachable when none does).
-  std::uint32_t distance(State s) const noexcept { return distance_[s]; }
+  // accepts; kUnreachable when none does). On the fly this is only a lower
+  // bound (0 or 1): the exact value would need the states beyond s.
+  std::uint32_t distance(State s) const;
 
   // The propositions state `s` reads: letters that agree on them step alike.
-  Letter support(State s) const noexcept { return steppers_[s].support; }
+  Letter support(State s) const;
 
-  std::span<const Edge> edges(State s) const noexcept {
+  // Propositions that every word accepted from s (the letters after the one
+  // that led to s) makes true at some position: exact on an explicit DFA
+  // (computed for every state at the first call), a sound subset read off
+  // the progressed obligation on the fly. 0 for accepting states.
+  Letter mandatory(State s) const;
+
+  std::span<const Edge> edges(State s) const {
+    if (lz_) [[unlikely]] return lazy_edges(s);
     return {edge_list_.data() + edge_begin_[s], edge_list_.data() + edge_begin_[s + 1]};
   }
 
-  State step(State s, Letter l) const noexcept {
+  State step(State s, Letter l) const {
+    if (lz_) [[unlikely]] return lazy_step(s, l);
     const Stepper& st = steppers_[s];
     if (st.table_offset != kNoTable) [[likely]]
       return table_[st.table_offset + compress(l, st.support)];
     return step_slow(s, l);
   }
+
+  // Bytes of the automaton's tables (on the fly: of the states built so far).
+  std::size_t bytes() const noexcept;
 
  private:
   static constexpr std::uint32_t kNoTable = std::numeric_limits<std::uint32_t>::max();
@@ -99,6 +128,14 @@ class Dfa {
 #endif
   }
   State step_slow(State s, Letter l) const noexcept;
+  friend Dfa make_on_the_fly(std::shared_ptr<detail::Progression>);
+  Dfa() = default;
+  std::size_t lazy_num_states() const noexcept;
+  std::size_t lazy_num_edges() const noexcept;
+  bool lazy_accepting(State s) const;
+  bool lazy_is_sink(State s) const noexcept;
+  std::span<const Edge> lazy_edges(State s) const;
+  State lazy_step(State s, Letter l) const;
   void build_steppers();
   void compute_distances();
   void find_sink();
@@ -112,6 +149,12 @@ class Dfa {
   std::optional<State> sink_;
   std::vector<Stepper> steppers_;
   std::vector<State> table_;
+  mutable std::vector<Letter> mandatory_;   // explicit: filled at the first mandatory()
+  std::shared_ptr<detail::Progression> lazy_;
+  detail::Progression* lz_ = nullptr;       // lazy_.get(), tested on the hot path
 };
+
+// An on-the-fly Dfa over a progression (translate.cpp).
+Dfa make_on_the_fly(std::shared_ptr<detail::Progression> p);
 
 }  // namespace ltlmp::automaton

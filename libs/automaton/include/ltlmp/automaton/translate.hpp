@@ -7,8 +7,10 @@
 // Construction: symbolic formula progression with states as BDDs over the
 // formula's temporal obligations, then partition-refinement minimisation.
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <ltlmp/automaton/dfa.hpp>
 #include <ltlmp/ltl/formula.hpp>
@@ -28,5 +30,22 @@ TranslateResult translate(ltl::Formula f, Semantics semantics = Semantics::CoSaf
 
 // Parses then translates: the error carries the parser's report.
 TranslateResult translate(std::string_view formula, Semantics semantics = Semantics::CoSafe);
+
+// Which tier of automaton to build (dfa.hpp). Explicit: the minimal DFA,
+// whole. Lazy: the on-the-fly progression, states built when a search steps
+// into them (same language, not minimised). Auto: explicit when the
+// translation stays small (at most kAutoMaxStates states before
+// minimisation, kAutoMaxEdges edges, kAutoMaxDiagram BDD nodes), else lazy;
+// the explicit attempt is abandoned as soon as it passes a limit.
+enum class Tier : std::uint8_t { Explicit, Lazy, Auto };
+inline constexpr std::size_t kAutoMaxStates = std::size_t{1} << 13;
+inline constexpr std::size_t kAutoMaxEdges = std::size_t{1} << 21;
+inline constexpr std::size_t kAutoMaxDiagram = std::size_t{1} << 21;
+std::string_view to_string(Tier t) noexcept;
+// "explicit", "lazy", "auto"; std::nullopt for anything else.
+std::optional<Tier> parse_tier(std::string_view name) noexcept;
+
+TranslateResult translate(ltl::Formula f, Semantics semantics, Tier tier);
+TranslateResult translate(std::string_view formula, Semantics semantics, Tier tier);
 
 }  // namespace ltlmp::automaton

@@ -11,6 +11,7 @@
 #include <ltlmp/bgl/search.hpp>
 #include <ltlmp/product/guide.hpp>
 #include <ltlmp/product/heuristic.hpp>
+#include <ltlmp/product/mandatory_heuristic.hpp>
 #include <ltlmp/product/reduced.hpp>
 #include <ltlmp/product/rollout_heuristic.hpp>
 #include <ltlmp/product/symmetry.hpp>
@@ -41,22 +42,21 @@ inline void add_stats(search::Stats& total, const search::Stats& r) {
 // runs dry goes straight to A*. The rounds use the cheap admissible
 // heuristic rather than the rollout: a round that finds nothing explores
 // everything under the bound, and that is where the cost of each evaluation
-// tells. Under a budget it returns the best guide found so far.
-template <abstraction::Abstraction A, class Graph, class Visitor>
-search::Result<typename Product<A>::state_type> anytime(const Graph& graph, const Product<A>& p,
-                                                        const GuideOptions& o, Visitor& visitor, bool& optimal) {
-  using S = typename Product<A>::state_type;
+// tells. Under a budget it returns the best guide found so far. On an
+// on-the-fly automaton both heuristics are the mandatory-proposition bound
+// and the last round reopens closed states (mandatory_heuristic.hpp).
+template <class S, class Graph, class First, class Bound, class Final, class Visitor>
+search::Result<S> anytime(const Graph& graph, First&& first, const Bound& bound, Final final_priority,
+                          const GuideOptions& o, Visitor& visitor, bool& optimal) {
   const auto t0 = std::chrono::steady_clock::now();
   auto left = [&] {
     search::StopCondition s = o.stop;
     s.time_limit_s -= std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return s;
   };
-  RolloutHeuristic<A> rollout(p);
-  search::Result<S> r = search::greedy_search(graph, rollout, o.stop, visitor);
+  search::Result<S> r = search::greedy_search(graph, first, o.stop, visitor);
   if (!r) return r;
   search::Stats total = r.stats;
-  const CarryHeuristic<A> bound(p, true);
   auto cheaper = [&](const S& t, double g) { return g + bound(t) >= r.cost - 1e-9; };
   bool stopped = false;
   for (double w : {5.0, 3.0, 2.0, 1.5}) {
@@ -69,7 +69,7 @@ search::Result<typename Product<A>::state_type> anytime(const Graph& graph, cons
     if (ri.cost < r.cost) r = std::move(ri);
   }
   if (!stopped) {
-    auto ri = search::best_first(graph, bound, search::AStar{}, left(), visitor, cheaper);
+    auto ri = search::best_first(graph, bound, final_priority, left(), visitor, cheaper);
     detail::add_stats(total, ri.stats);
     if (ri.status == search::Status::Stopped) {
       total.stop_reason = ri.stats.stop_reason;
@@ -92,32 +92,55 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
   search::ProgressVisitor visitor{&o.progress};
   search::Result<S> r;
   bool optimal = false;
+  // An on-the-fly automaton has no whole DFA for the carry and rollout
+  // heuristics to chain over: every informed strategy uses the
+  // mandatory-proposition bound, and A* reopens closed states.
+  const bool lazy = p.dfa().on_the_fly();
+  p.clear_automaton_full();
   switch (o.strategy) {
     case Strategy::Dijkstra:
       r = search::best_first(graph, search::ZeroHeuristic{}, search::Dijkstra{}, o.stop, visitor);
       optimal = true;
       break;
     case Strategy::AStar:
-      r = search::best_first(graph, CarryHeuristic<A>(p, true), search::AStar{}, o.stop, visitor);
+      r = lazy ? search::best_first(graph, MandatoryHeuristic<A>(p), search::AStarReopening{}, o.stop, visitor)
+               : search::best_first(graph, CarryHeuristic<A>(p, true), search::AStar{}, o.stop, visitor);
       optimal = true;
       break;
     case Strategy::WeightedAStar:
-      r = search::best_first(graph, CarryHeuristic<A>(p, true), search::WeightedAStar{o.weight}, o.stop, visitor);
+      r = lazy ? search::best_first(graph, MandatoryHeuristic<A>(p), search::WeightedAStar{o.weight}, o.stop, visitor)
+               : search::best_first(graph, CarryHeuristic<A>(p, true), search::WeightedAStar{o.weight}, o.stop, visitor);
       break;
     case Strategy::Greedy:
-      r = search::greedy_search(graph, RolloutHeuristic<A>(p), o.stop, visitor);
+      r = lazy ? search::greedy_search(graph, MandatoryHeuristic<A>(p), o.stop, visitor)
+               : search::greedy_search(graph, RolloutHeuristic<A>(p), o.stop, visitor);
       break;
     case Strategy::Anytime:
-      r = anytime(graph, p, o, visitor, optimal);
+      if (lazy) {
+        const MandatoryHeuristic<A> h(p);
+        r = anytime<S>(graph, h, h, search::AStarReopening{}, o, visitor, optimal);
+      } else {
+        r = anytime<S>(graph, RolloutHeuristic<A>(p), CarryHeuristic<A>(p, true), search::AStar{}, o, visitor, optimal);
+      }
       break;
     case Strategy::BglDijkstra:
       r = bgl::dijkstra(graph, o.stop, visitor);
       optimal = true;
       break;
     case Strategy::BglAStar:
-      r = bgl::astar(graph, CarryHeuristic<A>(p, true), o.stop, visitor);
+      r = lazy ? bgl::astar(graph, MandatoryHeuristic<A>(p), o.stop, visitor)
+               : bgl::astar(graph, CarryHeuristic<A>(p, true), o.stop, visitor);
       optimal = true;
       break;
+  }
+  // Successors dropped for want of room in the DFA-state field: what was
+  // found may not be the best, and "no guide" is not a proof.
+  if (p.automaton_full()) {
+    optimal = false;
+    if (r.status != search::Status::Solved) {
+      r.status = search::Status::Stopped;
+      r.stats.stop_reason = search::StopReason::Automaton;
+    }
   }
   Guide<S> g;
   g.status = r.status;

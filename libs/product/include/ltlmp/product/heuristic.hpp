@@ -35,6 +35,7 @@
 #include <vector>
 
 #include <ltlmp/abstraction/abstraction.hpp>
+#include <ltlmp/product/distances.hpp>
 #include <ltlmp/product/product.hpp>
 #include <ltlmp/search/state_registry.hpp>
 
@@ -247,42 +248,11 @@ void CarryHeuristic<A>::refresh() {
   num_locations_ = L;
   num_objects_ = O;
 
-  // Carry graphs: per object, all-pairs least carry cost (Floyd-Warshall).
-  std::vector<std::vector<double>> d(O, std::vector<double>(std::size_t{N} * N, kInf));
-  for (std::uint32_t o = 0; o < O; ++o) {
-    for (std::uint32_t a = 0; a < N; ++a) d[o][a * N + a] = 0;
-    for (const auto& e : abs.carry_edges())
-      d[o][e.from * N + e.to] = std::min(d[o][e.from * N + e.to], e.weight);
-  }
-  p_->weights().for_each_changed([&](const auto& from, const auto& to, double w) {
-    if (auto c = abs.carried(from, to))
-      d[c->object][c->from * N + c->to] = std::min(d[c->object][c->from * N + c->to], w);
-  });
-  // Empty moves: all-pairs least weight in force (Floyd-Warshall below),
-  // and per location the least weight of coming from another location.
-  dmove_.assign(std::size_t{N} * N, kInf);
-  for (std::uint32_t a = 0; a < N; ++a) dmove_[a * N + a] = 0;
-  for (const auto& e : abs.move_edges()) dmove_[e.from * N + e.to] = std::min(dmove_[e.from * N + e.to], e.weight);
-  p_->weights().for_each_changed([&](const auto& from, const auto& to, double w) {
-    if (auto m = abs.moved(from, to)) dmove_[m->first * N + m->second] = std::min(dmove_[m->first * N + m->second], w);
-  });
-  for (std::uint32_t k = 0; k < N; ++k)
-    for (std::uint32_t i = 0; i < N; ++i)
-      for (std::uint32_t j = 0; j < N; ++j)
-        dmove_[i * N + j] = std::min(dmove_[i * N + j], dmove_[i * N + k] + dmove_[k * N + j]);
-  d_in_.assign(L, 0);
-  for (std::uint32_t l = 0; l < L; ++l) {
-    double m = kInf;
-    for (std::uint32_t a = 0; a < L; ++a)
-      if (a != l) m = std::min(m, dmove_[a * N + l]);
-    d_in_[l] = m == kInf ? 0 : m;   // no other location: no trip to count
-  }
-
-  for (auto& m : d)
-    for (std::uint32_t k = 0; k < N; ++k)
-      for (std::uint32_t i = 0; i < N; ++i)
-        for (std::uint32_t j = 0; j < N; ++j)
-          m[i * N + j] = std::min(m[i * N + j], m[i * N + k] + m[k * N + j]);
+  // Carry graphs, empty moves and d_in (distances.hpp).
+  MoveTables tables = move_tables(*p_);
+  std::vector<std::vector<double>>& d = tables.carry;
+  dmove_ = std::move(tables.move);
+  d_in_ = std::move(tables.d_in);
 
   // Object o's part of a cube: care/value restricted to o's propositions.
   auto obj_bits = [&](std::uint32_t o) {

@@ -25,9 +25,15 @@ namespace ltlmp::product {
 
 using automaton::Letter;
 
-// Bits of the DFA-state field for `dfa`.
+// An on-the-fly DFA has no known size: its field gets at least this many
+// bits, and the Product widens it to every bit left free in the state's
+// words (at most 31), so that it rarely fills (StopReason::Automaton).
+inline constexpr unsigned kOnTheFlyStateBits = 20;
+inline constexpr unsigned kMaxStateBits = 31;
+
+// Bits of the DFA-state field for `dfa` (the least, on the fly).
 inline unsigned dfa_state_bits(const automaton::Dfa& dfa) noexcept {
-  return abstraction::bits_for(dfa.num_states());
+  return dfa.on_the_fly() ? kOnTheFlyStateBits : abstraction::bits_for(dfa.num_states());
 }
 
 template <abstraction::Abstraction A>
@@ -44,7 +50,7 @@ class Product {
       : abs_(&abs), dfa_(&dfa), masks_(scene.letter_masks(dfa.aps())),
         num_locations_(static_cast<std::uint32_t>(scene.num_locations())),
         num_objects_(static_cast<std::uint32_t>(scene.num_objects())) {
-    const unsigned qbits = dfa_state_bits(dfa);
+    unsigned qbits = dfa_state_bits(dfa);
     constexpr unsigned words = static_cast<unsigned>(search::word_count_v<node_type>);
     auto f = abs.packing().extra(qbits, words);
     if (!f)
@@ -53,6 +59,14 @@ class Product {
                               std::to_string(qbits) + " for the DFA state): more than " +
                               (words == 1 ? std::string("one 64-bit word") : std::to_string(words) + " words"));
     q_field_ = *f;
+    if (dfa.on_the_fly())
+      for (unsigned b = kMaxStateBits; b > qbits; --b)
+        if (auto g = abs.packing().extra(b, words)) {
+          q_field_ = *g;
+          qbits = b;
+          break;
+        }
+    q_limit_ = dfa.on_the_fly() ? (std::uint64_t{1} << qbits) : ~std::uint64_t{0};
     const node_type v0 = abs.initial();
     initial_ = pack(v0, dfa.step(dfa.initial(), letter(v0)));   // the word starts with the initial letter
   }
@@ -81,7 +95,16 @@ class Product {
   state_type initial() const noexcept { return initial_; }
   // All edge costs are integers (the initial weights are 0/1).
   bool integral_costs() const noexcept { return weights_.integral(); }
-  bool is_goal(const state_type& s) const noexcept { return dfa_->accepting(dfa_state(s)); }
+  bool is_goal(const state_type& s) const { return dfa_->accepting(dfa_state(s)); }
+
+  // On the fly: whether a successor was dropped because its DFA state's
+  // number did not fit the field (a search that saw it is not exhaustive).
+  bool automaton_full() const noexcept { return automaton_full_; }
+  void clear_automaton_full() const noexcept { automaton_full_ = false; }
+  // States an on-the-fly DFA may number (2^field bits; explicit: no limit).
+  std::uint64_t automaton_limit() const noexcept { return q_limit_; }
+  // The on-the-fly DFA's tables, counted in a search's memory budget.
+  std::size_t bytes() const noexcept { return dfa_->on_the_fly() ? dfa_->bytes() : 0; }
 
   template <class F>
   void for_each_successor(const state_type& s, F&& f) const {
@@ -98,6 +121,10 @@ class Product {
         if (lw != lv) {
           q2 = dfa_->step(q, lw);
           if (dfa_->is_sink(q2)) return;
+          if (q2 >= q_limit_) [[unlikely]] {   // on the fly: no room for the state's number
+            automaton_full_ = true;
+            return;
+          }
         }
       }
       f(pack(w, q2), weights_.get(v, w, r));
@@ -130,6 +157,8 @@ class Product {
   std::vector<Letter> masks_;
   std::uint32_t num_locations_, num_objects_;
   abstraction::Field q_field_;
+  std::uint64_t q_limit_ = ~std::uint64_t{0};
+  mutable bool automaton_full_ = false;
   state_type initial_{};
   weights_type weights_;
 };

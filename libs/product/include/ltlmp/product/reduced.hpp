@@ -27,7 +27,8 @@ class ReducedProduct {
   state_type canonical(const state_type& s) const { return p_->pack(sym_->canonical(p_->node(s)), p_->dfa_state(s)); }
 
   state_type initial() const { return canonical(p_->initial()); }
-  bool is_goal(const state_type& s) const noexcept { return p_->is_goal(s); }
+  bool is_goal(const state_type& s) const { return p_->is_goal(s); }
+  std::size_t bytes() const noexcept { return p_->bytes(); }
   bool integral_costs() const noexcept { return p_->integral_costs(); }
 
   template <class F>

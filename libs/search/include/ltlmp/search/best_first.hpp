@@ -32,6 +32,15 @@ namespace ltlmp::search {
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // --- priority policies ------------------------------------------------------
+// A policy with `reopen_closed = true` puts a closed state back on the open
+// list when a cheaper path reaches it (A* with an admissible heuristic that
+// may be inconsistent); without the member, closed states stay closed.
+template <class P>
+inline constexpr bool reopens_closed = [] {
+  if constexpr (requires { P::reopen_closed; }) return static_cast<bool>(P::reopen_closed);
+  else return false;
+}();
+
 struct Dijkstra {
   static constexpr bool bucketable = true;       // f is integral when costs are
   static constexpr bool prefer_deep = true;      // ties on f: larger g first
@@ -42,6 +51,18 @@ struct Dijkstra {
 struct AStar {
   static constexpr bool bucketable = true;       // ... and h is
   static constexpr bool prefer_deep = true;      // ties on f: larger g first
+  static constexpr bool uses_heuristic = true;
+  static constexpr bool goal_on_generation = false;
+  double operator()(double g, double h) const noexcept { return g + h; }
+};
+// A* for an admissible heuristic that need not be consistent (the
+// on-the-fly automaton's mandatory-proposition bound): closed states are
+// reopened when a cheaper path reaches them, so the first goal popped is
+// still optimal.
+struct AStarReopening {
+  static constexpr bool reopen_closed = true;
+  static constexpr bool bucketable = true;
+  static constexpr bool prefer_deep = true;
   static constexpr bool uses_heuristic = true;
   static constexpr bool goal_on_generation = false;
   double operator()(double g, double h) const noexcept { return g + h; }
@@ -195,7 +216,7 @@ Result<typename G::state_type> best_first_with(const G& graph, Heuristic& h, Pri
       return 0.0;
     }
   };
-  auto extra_bytes = [&] { return open.bytes() + heuristic_bytes(h); };
+  auto extra_bytes = [&] { return open.bytes() + heuristic_bytes(h) + graph_bytes(graph); };
   auto finish = [&](Status st, std::optional<StateId> goal, StopReason why = StopReason::None) {
     return conclude(result, space, budget, extra_bytes(), st, goal, why);
   };
@@ -232,7 +253,8 @@ Result<typename G::state_type> best_first_with(const G& graph, Heuristic& h, Pri
         const double ht = heuristic(t);
         if (ht == kInfinity) { space.close(id); return; }   // dead end
         open.push(priority(ng, ht), ng, id);
-      } else if (!space.closed(id) && ng < space.g(id)) {
+      } else if (ng < space.g(id) && (reopens_closed<Priority> || !space.closed(id))) {
+        if constexpr (reopens_closed<Priority>) space.reopen(id);
         space.relax(id, ng, e.id);
         ++result.stats.reopened;
         open.push(priority(ng, heuristic(t)), ng, id);

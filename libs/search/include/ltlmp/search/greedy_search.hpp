@@ -60,7 +60,7 @@ Result<typename G::state_type> greedy_search(const G& graph, Heuristic&& h, cons
   detail::GreedyHeap open[2];  // 0: all states, 1: preferred ones
   auto extra_bytes = [&] {
     return hval.bytes() + (std::bit_ceil(open[0].size() + 1) + std::bit_ceil(open[1].size() + 1)) *
-                              sizeof(detail::GreedyEntry) + heuristic_bytes(h);
+                              sizeof(detail::GreedyEntry) + heuristic_bytes(h) + graph_bytes(graph);
   };
   auto finish = [&](Status st, std::optional<StateId> goal, StopReason why = StopReason::None) {
     return detail::conclude(result, space, budget, extra_bytes(), st, goal, why);

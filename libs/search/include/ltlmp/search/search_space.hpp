@@ -39,6 +39,7 @@ class SearchSpace {
   double g(StateId id) const noexcept { return g_[id]; }
   bool closed(StateId id) const noexcept { return (parent_[id] & kClosed) != 0; }
   void close(StateId id) noexcept { parent_[id] |= kClosed; }
+  void reopen(StateId id) noexcept { parent_[id] &= ~kClosed; }
   // A cheaper path to an open state.
   void relax(StateId id, double g, StateId parent) noexcept {
     g_[id] = g;
@@ -64,6 +65,14 @@ class SearchSpace {
   ChunkedArray<double> g_;
   ChunkedArray<StateId> parent_;
 };
+
+// Bytes a graph's own tables take (an on-the-fly automaton's states), when
+// it says (`bytes()`); 0 otherwise.
+template <class G>
+std::size_t graph_bytes(const G& g) {
+  if constexpr (requires { g.bytes(); }) return static_cast<std::size_t>(g.bytes());
+  else return 0;
+}
 
 // Bytes a heuristic's tables take, when it says (`bytes()`); 0 otherwise.
 template <class H>

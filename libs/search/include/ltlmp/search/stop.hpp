@@ -36,6 +36,7 @@ enum class StopReason : std::uint8_t {
   Stored,     // budget of stored nodes
   Memory,     // memory budget
   Registry,   // the state registry's id space (2^31 - 2 states)
+  Automaton,  // the on-the-fly automaton's states outgrew the product state's field for them
 };
 
 // The plan-file status (contracts §5): "solved", "infeasible", "timeout" for
@@ -73,6 +74,8 @@ inline std::string describe(StopReason why, const StopCondition& stop) {
     case StopReason::Memory:
       return "the memory budget (" + format_bytes(stop.max_memory_bytes) + ", --max-memory)";
     case StopReason::Registry: return "the state registry's limit of 2^31 - 2 states";
+    case StopReason::Automaton:
+      return "the on-the-fly automaton's state limit (the DFA-state field of a packed product state is full)";
   }
   return "?";
 }

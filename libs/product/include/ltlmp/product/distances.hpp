@@ -1,0 +1,72 @@
+#pragma once
+// Least weights in force between abstraction nodes, shared by the
+// admissible heuristics (heuristic.hpp, mandatory_heuristic.hpp): for each
+// object its carry graph's all-pairs distances (an edge a -> b weighs the
+// least weight in force of any transition carrying the object from a to
+// b), the empty moves' all-pairs distances, and per location the least
+// empty move into it from another location (d_in, docs/search.md).
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <ltlmp/abstraction/abstraction.hpp>
+#include <ltlmp/product/product.hpp>
+
+namespace ltlmp::product {
+
+struct MoveTables {
+  std::uint32_t nodes = 0;                  // N: every node of the location graph
+  std::vector<std::vector<double>> carry;   // by object, N * N
+  std::vector<double> move;                 // N * N
+  std::vector<double> d_in;                 // by location
+};
+
+namespace detail {
+inline void floyd_warshall(std::vector<double>& m, std::uint32_t n) {
+  for (std::uint32_t k = 0; k < n; ++k)
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t j = 0; j < n; ++j) m[i * n + j] = std::min(m[i * n + j], m[i * n + k] + m[k * n + j]);
+}
+}  // namespace detail
+
+template <abstraction::Abstraction A>
+MoveTables move_tables(const Product<A>& p) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const A& abs = p.abstraction();
+  const auto& scene = abs.scenario();
+  const auto N = static_cast<std::uint32_t>(scene.num_nodes());
+  const auto L = static_cast<std::uint32_t>(scene.num_locations());
+  const auto O = static_cast<std::uint32_t>(abs.num_objects());
+  MoveTables t;
+  t.nodes = N;
+  t.carry.assign(O, std::vector<double>(std::size_t{N} * N, kInf));
+  for (std::uint32_t o = 0; o < O; ++o) {
+    for (std::uint32_t a = 0; a < N; ++a) t.carry[o][a * N + a] = 0;
+    for (const auto& e : abs.carry_edges())
+      t.carry[o][e.from * N + e.to] = std::min(t.carry[o][e.from * N + e.to], e.weight);
+  }
+  p.weights().for_each_changed([&](const auto& from, const auto& to, double w) {
+    if (auto c = abs.carried(from, to))
+      t.carry[c->object][c->from * N + c->to] = std::min(t.carry[c->object][c->from * N + c->to], w);
+  });
+  t.move.assign(std::size_t{N} * N, kInf);
+  for (std::uint32_t a = 0; a < N; ++a) t.move[a * N + a] = 0;
+  for (const auto& e : abs.move_edges()) t.move[e.from * N + e.to] = std::min(t.move[e.from * N + e.to], e.weight);
+  p.weights().for_each_changed([&](const auto& from, const auto& to, double w) {
+    if (auto m = abs.moved(from, to)) t.move[m->first * N + m->second] = std::min(t.move[m->first * N + m->second], w);
+  });
+  detail::floyd_warshall(t.move, N);
+  t.d_in.assign(L, 0);
+  for (std::uint32_t l = 0; l < L; ++l) {
+    double m = kInf;
+    for (std::uint32_t a = 0; a < L; ++a)
+      if (a != l) m = std::min(m, t.move[a * N + l]);
+    t.d_in[l] = m == kInf ? 0 : m;   // no other location: no trip to count
+  }
+  for (auto& m : t.carry) detail::floyd_warshall(m, N);
+  return t;
+}
+
+}  // namespace ltlmp::product
