@@ -110,9 +110,9 @@ Runner setup(CLI::App& app) {
                           {"accepting", dfa.num_accepting()},
                           {"sink", dfa.sink().has_value()},
                           {"edges", dfa.num_edges()},
-                          {"time_ms", ms},
-                          {"automaton", dfa.on_the_fly() ? "lazy" : "explicit"}};
+                          {"time_ms", ms}};
       if (dfa.on_the_fly()) {
+        j["automaton"] = "lazy";
         // States built: the initial one (and what deciding its acceptance
         // needed); its mandatory propositions.
         nlohmann::json must = nlohmann::json::array();

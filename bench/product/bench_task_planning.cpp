@@ -10,6 +10,7 @@
 //   bench_task_planning --benchmark_filter='pr2_2_k5/'     one instance
 //   bench_task_planning --benchmark_filter='^scale/'       the scale family (~15 min)
 //   bench_task_planning --benchmark_filter='^engines/'     ours vs Boost.Graph's A*/Dijkstra
+//   bench_task_planning --benchmark_filter='^lazy/'        explicit vs on-the-fly automata (~2 min)
 //   LTLMP_BENCH_BIG=1 bench_task_planning                  adds Dijkstra at k = 7, 8
 //
 // Scale rows give each search 60 s (anytime: 10 s, the improvement window
@@ -117,6 +118,52 @@ void scale_plan(benchmark::State& state, Instance in, product::Strategy strat, d
   });
 }
 
+// A row of the automaton-tier comparison (docs/results.md, "Tasks too large
+// for an explicit DFA"): each iteration translates the task in the given
+// tier and plans, so that the explicit tier pays for its whole DFA.
+void tier_plan(benchmark::State& state, std::string file, std::string task, automaton::Tier tier,
+               product::Strategy strat, double limit) {
+  auto r = scene::load_scenario_file(std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + file);
+  if (!r) throw std::runtime_error(r.error);
+  const scene::Scenario& sc = *r.scenario;
+  const std::string f = *sc.task(task);
+  double cost = -1, optimal = 0, solved = 0, expanded = 0, stored = 0, peak = 0, dfa_states = 0, dfa_bytes = 0;
+  double search_s = 0;
+  for (auto _ : state) {
+    auto t = automaton::translate(f, automaton::Semantics::CoSafe, tier);
+    if (!t) throw std::runtime_error(t.error);
+    const automaton::Dfa& dfa = *t.dfa;
+    product::with_abstraction("manipulation", sc, dfa, [&]<class A>() {
+      A abs(sc);
+      product::Product<A> p(abs, dfa, sc);
+      product::GuideOptions o;
+      o.strategy = strat;
+      o.stop.time_limit_s = limit;
+      auto g = product::find_guide(p, o);
+      benchmark::DoNotOptimize(g.cost);
+      solved = g ? 1 : 0;
+      cost = g ? g.initial_cost : -1;
+      optimal = g.optimal ? 1 : 0;
+      expanded = static_cast<double>(g.stats.expanded);
+      stored = static_cast<double>(g.stats.stored);
+      peak = static_cast<double>(g.stats.peak_bytes);
+      search_s = g.stats.time_s;
+    });
+    dfa_states = static_cast<double>(dfa.num_states());
+    dfa_bytes = static_cast<double>(dfa.bytes());
+  }
+  state.counters["lazy"] = tier == automaton::Tier::Lazy ? 1 : 0;
+  state.counters["dfa_states"] = dfa_states;
+  state.counters["dfa_bytes"] = dfa_bytes;
+  state.counters["solved"] = solved;
+  state.counters["cost"] = cost;
+  state.counters["optimal"] = optimal;
+  state.counters["expanded"] = expanded;
+  state.counters["stored"] = stored;
+  state.counters["peak_bytes"] = peak;
+  state.counters["search_s"] = search_s;
+}
+
 // After synergistic weight changes: the first guide's transitions zeroed
 // except its first segment, which is raised by 3.5 (a "failed" segment).
 template <class A>
@@ -221,6 +268,42 @@ int register_all() {
       else b->MinTime(0.2);
     }
   }
+  // Explicit vs on-the-fly automata: where both work (PR2-2 k <= 10, Table
+  // 5.2, Baxter phi4), then the families beyond any explicit DFA.
+  auto tiers = [](const std::string& file, const std::string& task, const std::string& name, bool expl,
+                  std::initializer_list<product::Strategy> strats, double limit = 60.0) {
+    for (auto tier : {automaton::Tier::Explicit, automaton::Tier::Lazy}) {
+      if (tier == automaton::Tier::Explicit && !expl) continue;
+      for (auto s : strats) {
+        const std::string row =
+            "lazy/" + name + "/" + (tier == automaton::Tier::Lazy ? "lazy" : "explicit") + "/" + strat_name(s);
+        auto* b = benchmark::RegisterBenchmark(row.c_str(), tier_plan, file, task, tier, s, limit)
+                      ->Unit(benchmark::kMillisecond);
+        if (limit > 5) b->MinTime(0.2);
+        else b->Iterations(1);
+      }
+    }
+  };
+  using product::Strategy;
+  for (int k : {4, 6, 8, 10, 12})
+    tiers("generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi3", "phi3_k" + std::to_string(k), true,
+          {Strategy::AStar, Strategy::Greedy});
+  for (int k : {4, 5, 6})
+    tiers("generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi3", "phi3_k" + std::to_string(k), true,
+          {Strategy::Dijkstra});
+  for (int k : {14, 16, 20, 24})
+    tiers("generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi3", "phi3_k" + std::to_string(k), false,
+          {Strategy::AStar, Strategy::Greedy, Strategy::Anytime});
+  tiers("baxter.yaml", "phi4", "baxter_phi4", true, {Strategy::Dijkstra, Strategy::AStar, Strategy::Greedy});
+  for (const char* v : {"o3_l6", "o3_l8", "o3_l10", "o3_l12", "o4_l6", "o5_l6"})
+    tiers(std::string("generated/table52_") + v + ".yaml", "phi4", std::string("table52_") + v, true,
+          {Strategy::Dijkstra, Strategy::AStar, Strategy::Greedy});
+  for (int k : {3, 4, 6, 8, 12, 16, 20, 24})
+    tiers("generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi2", "phi2_k" + std::to_string(k), k <= 4,
+          {Strategy::AStar, Strategy::Greedy});
+  for (int k : {4, 6, 8, 12, 16, 24})
+    tiers("generated/pr2_2_k" + std::to_string(k) + ".yaml", "mix", "mix_k" + std::to_string(k), k <= 6,
+          {Strategy::AStar, Strategy::Greedy}, k <= 6 ? 60.0 : 5.0);
   // Whole reachable product (the anchor of Table 5.1's |P|)
   for (int k = 2; k <= 4; ++k) {
     auto in = load("generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi3", "reachable/pr2_2_k" + std::to_string(k));

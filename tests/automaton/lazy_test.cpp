@@ -150,13 +150,13 @@ TEST_CASE("the lazy tier finds the rejecting sink and refutes non-good states") 
 }
 
 TEST_CASE("auto picks the explicit tier for small tasks and the lazy one beyond its limits") {
-  for (unsigned k : {2u, 8u, 12u}) {
+  for (unsigned k : {2u, 5u, 8u}) {
     auto r = automaton::translate(phi3(k), Semantics::CoSafe, Tier::Auto);
     REQUIRE(r.dfa);
     CHECK_FALSE(r.dfa->on_the_fly());
     CHECK(r.dfa->num_states() == (std::size_t{1} << k));
   }
-  for (unsigned k : {14u, 24u}) {
+  for (unsigned k : {9u, 14u, 24u}) {
     auto r = automaton::translate(phi3(k), Semantics::CoSafe, Tier::Auto);
     REQUIRE(r.dfa);
     CHECK(r.dfa->on_the_fly());

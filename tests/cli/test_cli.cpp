@@ -196,6 +196,28 @@ TEST_CASE("translate --format json has the keys of contracts §3", "[cli]") {
   CHECK(json_of("F a & F b & F c")["aps"] == nlohmann::json::array({"a", "b", "c"}));
 }
 
+TEST_CASE("translate --automaton lazy reports the states built; HOA needs the explicit tier", "[cli]") {
+  std::string f;
+  for (int i = 1; i <= 20; ++i) f += (i > 1 ? " & " : "") + std::string("F(p") + std::to_string(i) + ")";
+  const nlohmann::json j = json_of(f, {"--automaton", "lazy"});
+  REQUIRE(j.is_object());
+  CHECK(j["automaton"] == "lazy");
+  CHECK(j["states"].get<int>() <= 3);   // the initial state, and what deciding its acceptance built
+  CHECK(j["mandatory"].size() == 20);
+  CHECK(j["initial_accepting"] == false);
+  const nlohmann::json a = json_of(f, {"--automaton", "auto"});
+  CHECK(a["automaton"] == "lazy");
+  CHECK(!json_of("F a & F b", {"--automaton", "auto"}).contains("automaton"));   // explicit: contracts §3
+  const Run text = translate("F a & F b", {"--automaton", "lazy"});
+  CHECK(text.status == 0);
+  CHECK(contains(text.out, "on the fly"));
+  CHECK(contains(text.out, "mandatory from the initial state: a b"));
+  const Run hoa = translate("F a", {"--automaton", "lazy", "--format", "hoa"});
+  CHECK(hoa.status == 2);
+  CHECK(contains(hoa.err, "--automaton explicit"));
+  CHECK(translate("F a", {"--automaton", "auto", "--format", "hoa"}).status == 0);
+}
+
 TEST_CASE("translate --format hoa", "[cli]") {
   const Run r = translate("a U b", {"--format", "hoa"});
   INFO(r.out << r.err);

@@ -5,55 +5,12 @@
 #include <random>
 
 #include "helpers.hpp"
+#include "random_tasks.hpp"
 
 using namespace ltlmp;
 using namespace ltlmp::product;
 
 namespace {
-
-std::string random_scenario(std::mt19937& rng) {
-  std::uniform_int_distribution<int> nl(3, 5), no(1, 3), coin(0, 1), lab(0, 2);
-  const int L = nl(rng), O = std::min(no(rng), L - 1);
-  std::string y = "locations:\n";
-  const char* labels[] = {"a", "b", "c"};
-  for (int i = 0; i < L; ++i) {
-    y += "  - {name: L" + std::to_string(i) + ", labels: [";
-    const int which = lab(rng);
-    if (coin(rng)) y += labels[which];
-    y += "]}\n";
-  }
-  std::vector<int> locs(L);
-  for (int i = 0; i < L; ++i) locs[i] = i;
-  std::shuffle(locs.begin(), locs.end(), rng);
-  y += "objects:\n";
-  for (int o = 0; o < O; ++o) y += "  - {name: o" + std::to_string(o) + ", at: L" + std::to_string(locs[o]) + "}\n";
-  if (coin(rng)) {   // a chain-ish location graph with two intermediate areas
-    y += "location_graph:\n  intermediate: [M, N]\n  edges: [[M, N]";
-    for (int i = 0; i < L; ++i) y += std::string(", [L") + std::to_string(i) + (i % 2 ? ", M]" : ", N]");
-    y += "]\n";
-  }
-  return y;
-}
-
-std::string random_formula(std::mt19937& rng, const scene::Scenario& s) {
-  std::vector<std::string> props;
-  for (const auto& o : s.objects())
-    for (const auto& l : s.labels()) props.push_back(o.name + "@" + l);
-  std::uniform_int_distribution<std::size_t> pick(0, props.size() - 1);
-  auto p = [&] { return props[pick(rng)]; };
-  std::uniform_int_distribution<int> t(0, 8);
-  switch (t(rng)) {
-    case 0: return "F(" + p() + ")";
-    case 1: return "F(" + p() + " & F(" + p() + "))";
-    case 2: return "F(" + p() + ") & F(" + p() + ")";
-    case 3: return "!" + p() + " U " + p();
-    case 4: return "F(" + p() + " & " + p() + ")";
-    case 5: return "F(" + p() + ") | (F(" + p() + ") & F(" + p() + "))";
-    case 6: return p() + " U (" + p() + " & F(" + p() + "))";
-    case 7: return "F(" + p() + " & X(" + p() + "))";
-    default: return "F(" + p() + " & F(" + p() + " & F(" + p() + ")))";
-  }
-}
 
 int blocking_active = 0;   // cases where the blocking penalty raised h at the initial state
 
@@ -116,11 +73,11 @@ TEST_CASE("A* cost equals Dijkstra cost on random scenarios under random weight 
   std::mt19937 rng(20150526);
   int scenarios = 0, solved_cases = 0;
   while (scenarios < 250) {
-    auto yaml = random_scenario(rng);
+    auto yaml = testing::random_scenario(rng);
     auto r = scene::load_scenario_string(yaml);
     REQUIRE(r);
     const auto& s = *r.scenario;
-    const std::string f = random_formula(rng, s);
+    const std::string f = testing::random_formula(rng, s);
     auto t = automaton::translate(f);
     if (!t) continue;
     ++scenarios;

@@ -170,3 +170,25 @@ TEST_CASE("task-plan with Boost.Graph's searches: the same optimal cost as ours"
     CHECK(r.out.find("guide: cost 13 under the initial weights (optimal)") != std::string::npos);
   }
 }
+
+TEST_CASE("task-plan --automaton: lazy and explicit plan alike, auto goes lazy beyond an explicit DFA", "[cli]") {
+  for (const char* a : {"explicit", "lazy", "auto"}) {
+    auto r = run(data("generated/pr2_2_k4.yaml") + " --task phi3 --search astar --automaton " + a);
+    INFO(a << "\n" << r.out);
+    CHECK(r.rc == 0);
+    CHECK(r.out.find("guide: cost 13 under the initial weights (optimal)") != std::string::npos);
+    CHECK(r.out.find(std::string(a) == "lazy" ? "DFA on the fly" : "DFA 16 states") != std::string::npos);
+  }
+  const std::string json = tmp("task_plan_lazy.json");
+  auto r = run(data("generated/pr2_2_k24.yaml") + " --task phi3 --search astar --json " + json);
+  INFO(r.out);
+  REQUIRE(r.rc == 0);
+  CHECK(r.out.find("DFA on the fly") != std::string::npos);
+  CHECK(r.out.find("guide: cost 53 under the initial weights (optimal)") != std::string::npos);
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  CHECK(j["stats"]["automaton"] == "lazy");
+  CHECK(j["stats"]["dfa_states"].get<int>() < 1000);
+  auto bad = run(data("generated/pr2_2_k4.yaml") + " --task phi3 --automaton eager");
+  CHECK(bad.rc == 2);
+}

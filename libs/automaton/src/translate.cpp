@@ -139,7 +139,7 @@ TranslateResult translate(ltl::Formula f, Semantics semantics, Tier tier) {
     try {
       detail::Progression prog(f, semantics);
       prog.limit_diagram(kAutoMaxDiagram);
-      if (auto raw = explore(prog, kAutoMaxStates, kAutoMaxEdges)) {
+      if (auto raw = explore(prog, kAutoMaxRawStates, kAutoMaxEdges)) {
         r.dfa = detail::minimize_raw(*raw);
         return r;
       }

@@ -34,11 +34,14 @@ TranslateResult translate(std::string_view formula, Semantics semantics = Semant
 // Which tier of automaton to build (dfa.hpp). Explicit: the minimal DFA,
 // whole. Lazy: the on-the-fly progression, states built when a search steps
 // into them (same language, not minimised). Auto: explicit when the
-// translation stays small (at most kAutoMaxStates states before
-// minimisation, kAutoMaxEdges edges, kAutoMaxDiagram BDD nodes), else lazy;
-// the explicit attempt is abandoned as soon as it passes a limit.
+// translation stays small, else lazy: a formula whose structure promises
+// more than kAutoMaxStates states (a conjunction multiplies its operands'
+// counts) goes to the lazy tier at once, and an explicit attempt is
+// abandoned as soon as it passes kAutoMaxRawStates states before
+// minimisation, kAutoMaxEdges edges or kAutoMaxDiagram BDD nodes.
 enum class Tier : std::uint8_t { Explicit, Lazy, Auto };
-inline constexpr std::size_t kAutoMaxStates = std::size_t{1} << 13;
+inline constexpr std::size_t kAutoMaxStates = std::size_t{1} << 8;
+inline constexpr std::size_t kAutoMaxRawStates = std::size_t{1} << 10;
 inline constexpr std::size_t kAutoMaxEdges = std::size_t{1} << 21;
 inline constexpr std::size_t kAutoMaxDiagram = std::size_t{1} << 21;
 std::string_view to_string(Tier t) noexcept;
