@@ -170,3 +170,49 @@ TEST_CASE("auto picks the explicit tier for small tasks and the lazy one beyond 
   CHECK_FALSE(bad.dfa);
   CHECK(bad.error.find("co-safe") != std::string::npos);
 }
+
+TEST_CASE("lazy landmark clauses: every accepted continuation makes one of each clause's propositions true") {
+  for (Semantics sem : {Semantics::CoSafe, Semantics::Ltlf}) {
+    std::mt19937 rng(sem == Semantics::CoSafe ? 21 : 22);
+    std::size_t checked = 0, multi = 0;
+    for (int n = 0; n < 800; ++n) {
+      const unsigned props = 2 + static_cast<unsigned>(rng() % 3);
+      const ltl::Formula f = test::random_formula(rng, props, 4, sem == Semantics::CoSafe);
+      auto ex = automaton::translate(f, sem, Tier::Explicit);
+      auto lz = automaton::translate(f, sem, Tier::Lazy);
+      REQUIRE(ex.dfa);
+      REQUIRE(lz.dfa);
+      for (int i = 0; i < 8; ++i) {
+        const test::Word u = random_word(rng, props, rng() % 4);
+        const automaton::State sl = run(*lz.dfa, u), se = run(*ex.dfa, u);
+        const std::vector<Letter> cs = lz.dfa->clauses(sl);
+        for (Letter c : cs) multi += std::popcount(c) > 1;
+        INFO(to_string(sem) << " formula " << f.to_string());
+        // Units include the mandatory propositions, unless the extraction
+        // found the state dead (the empty clause).
+        Letter units = 0;
+        bool dead = false;
+        for (Letter c : cs) {
+          if (std::popcount(c) == 1) units |= c;
+          dead = dead || c == 0;
+        }
+        if (!dead) CHECK((lz.dfa->mandatory(sl) & ~units) == 0);
+        for (int k = 0; k < 30; ++k) {
+          const test::Word v = random_word(rng, props, 1 + rng() % 5);
+          automaton::State t = se;
+          Letter seen = 0;
+          for (std::uint64_t l : v) {
+            const Letter dl = test::to_dfa_letter(*ex.dfa, l);
+            seen |= dl;
+            t = ex.dfa->step(t, dl);
+          }
+          if (!ex.dfa->accepting(t)) continue;
+          ++checked;
+          for (Letter c : cs) REQUIRE((c & seen) != 0);
+        }
+      }
+    }
+    CHECK(checked > 1000);
+    CHECK(multi > 100);   // disjunctive clauses do occur
+  }
+}

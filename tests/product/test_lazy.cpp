@@ -120,7 +120,6 @@ TEST_CASE("lazy automata on the PR2-2 family: the thesis' costs where explicit w
   for (int k : {2, 4, 6, 8}) {
     auto s = testing::load("generated/pr2_2_k" + std::to_string(k) + ".yaml");
     for (const char* task : {"phi3", "phi2", "mix"}) {
-      if (std::string(task) == "mix" && k > 6) continue;   // choices: A* needs seconds from k = 8
       const std::string f = *s.task(task);
       const automaton::Dfa lz = tier_of(f, Semantics::CoSafe, Tier::Lazy);
       abstraction::Manipulation abs(s);
@@ -130,8 +129,8 @@ TEST_CASE("lazy automata on the PR2-2 family: the thesis' costs where explicit w
       REQUIRE(a.optimal);
       if (std::string(task) == "phi3") CHECK(a.initial_cost == 2 * k + 5);   // thesis Table 5.1
       // The explicit tier (the carry heuristic's A*) where it is quick: phi2
-      // has 6,562 states at k = 8.
-      if (std::string(task) == "phi2" && k > 4) continue;
+      // has 6,562 states at k = 8, and A* on mix needs seconds there.
+      if ((std::string(task) == "phi2" && k > 4) || (std::string(task) == "mix" && k > 6)) continue;
       const automaton::Dfa ex = tier_of(f, Semantics::CoSafe, Tier::Explicit);
       Product<abstraction::Manipulation> pe(abs, ex, s);
       auto e = find_guide(pe, Strategy::AStar);
@@ -141,7 +140,7 @@ TEST_CASE("lazy automata on the PR2-2 family: the thesis' costs where explicit w
   }
   // Beyond any explicit DFA: 2^24 states for phi3, about 3^24 for phi2.
   auto s = testing::load("generated/pr2_2_k24.yaml");
-  for (const char* task : {"phi3", "phi2"}) {
+  for (const char* task : {"phi3", "phi2", "mix"}) {
     const std::string f = *s.task(task);
     const automaton::Dfa d = tier_of(f, Semantics::CoSafe, Tier::Auto);
     REQUIRE(d.on_the_fly());

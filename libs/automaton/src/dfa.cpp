@@ -207,6 +207,18 @@ Letter Dfa::mandatory(State s) const {
   return mandatory_[s];
 }
 
+std::vector<Letter> Dfa::clauses(State s) const {
+  std::vector<Letter> out;
+  if (accepting(s)) return out;
+  if (lz_) {
+    const Letter all = aps_.size() == 64 ? ~Letter{0} : ((Letter{1} << aps_.size()) - 1);
+    for (Letter c : lz_->clauses(s)) out.push_back(c & all);
+    return out;
+  }
+  for (Letter m = mandatory(s); m != 0; m &= m - 1) out.push_back(m & (~m + 1));
+  return out;
+}
+
 Dfa make_on_the_fly(std::shared_ptr<detail::Progression> p) {
   Dfa d;
   d.aps_ = p->aps();

@@ -1,6 +1,7 @@
 #include "progression.hpp"
 
 #include <algorithm>
+#include <bit>
 
 namespace ltlmp::automaton::detail {
 
@@ -236,6 +237,99 @@ Letter Progression::mandatory(State s) {
   };
   return rec(rec, states_[s]);
 }
+
+namespace {
+// Clause sets: a conjunction of disjunctions of propositions (bitsets).
+// Supersets of another clause are dropped (they follow from it); past the
+// cap the shortest clauses are kept (any subset is still sound).
+std::vector<Letter> reduce(const std::vector<Letter>& cs, std::size_t cap) {
+  // Unit clauses first (a bitset: most clauses are units), then the longer
+  // ones no unit or shorter clause subsumes.
+  Letter units = 0;
+  std::vector<std::pair<int, Letter>> rest;
+  for (Letter c : cs) {
+    if (c == 0) return {0};   // the empty clause: nothing is accepted
+    if ((c & (c - 1)) == 0) units |= c;
+    else rest.emplace_back(std::popcount(c), c);
+  }
+  std::vector<Letter> out;
+  for (Letter u = units; u != 0 && out.size() < cap; u &= u - 1) out.push_back(u & (~u + 1));
+  const std::size_t first_long = out.size();
+  std::sort(rest.begin(), rest.end());
+  for (std::size_t i = 0; i < rest.size() && out.size() < cap; ++i) {
+    const Letter c = rest[i].second;
+    if ((c & units) != 0 || (i > 0 && rest[i - 1].second == c)) continue;
+    bool subsumed = false;
+    for (std::size_t k = first_long; k < out.size() && !subsumed; ++k) subsumed = (out[k] & ~c) == 0;
+    if (!subsumed) out.push_back(c);
+  }
+  return out;
+}
+// a | b: every clause of a or'ed with every clause of b.
+std::vector<Letter> cross(const std::vector<Letter>& a, const std::vector<Letter>& b, std::size_t cap) {
+  if (a.empty() || b.empty()) return {};                // true | x
+  if (a.size() == 1 && a[0] == 0) return b;             // false | x
+  if (b.size() == 1 && b[0] == 0) return a;
+  // A clause of both is in the result, and subsumes every union with it:
+  // only the unions of the others are formed (at most 4 * cap of them; fewer
+  // clauses are still sound).
+  std::vector<Letter> out, xs, ys;
+  for (Letter x : a) (std::find(b.begin(), b.end(), x) != b.end() ? out : xs).push_back(x);
+  for (Letter y : b)
+    if (std::find(a.begin(), a.end(), y) == a.end()) ys.push_back(y);
+  for (std::size_t i = 0; i < xs.size() && out.size() < 4 * cap; ++i)
+    for (std::size_t k = 0; k < ys.size() && out.size() < 4 * cap; ++k) out.push_back(xs[i] | ys[k]);
+  return reduce(out, cap);
+}
+std::vector<Letter> join(std::vector<Letter> a, const std::vector<Letter>& b, std::size_t cap) {
+  if (b.empty()) return a;
+  if (a.empty()) return b;
+  a.insert(a.end(), b.begin(), b.end());
+  return reduce(a, cap);
+}
+}  // namespace
+
+// The same rules as mandatory_of, with a disjunction giving the pairwise
+// unions of its operands' clauses instead of their common propositions.
+const std::vector<Letter>& Progression::clauses_of(ltl::Formula f) {
+  if (auto it = formula_clauses_.find(f.id()); it != formula_clauses_.end()) return it->second;
+  const bool ltlf = sem_ == Semantics::Ltlf;
+  std::vector<Letter> c;
+  switch (f.op()) {
+    case ltl::Op::True: case ltl::Op::Not: break;
+    case ltl::Op::False: c = {0}; break;
+    case ltl::Op::Ap: c = {Letter{1} << ap_var_.at(f.id())}; break;
+    case ltl::Op::And:
+      for (ltl::Formula g : f.operands()) c = join(std::move(c), clauses_of(g), kMaxClauses);
+      break;
+    case ltl::Op::Or: {
+      c = {0};
+      for (ltl::Formula g : f.operands()) c = cross(c, clauses_of(g), kMaxClauses);
+      break;
+    }
+    case ltl::Op::X: if (!ltlf) c = clauses_of(f[0]); break;
+    case ltl::Op::StrongX: case ltl::Op::F: case ltl::Op::G: c = clauses_of(f[0]); break;
+    case ltl::Op::U: case ltl::Op::R: c = clauses_of(f[1]); break;
+    case ltl::Op::M: c = join(clauses_of(f[0]), clauses_of(f[1]), kMaxClauses); break;
+    case ltl::Op::W: c = cross(clauses_of(f[0]), clauses_of(f[1]), kMaxClauses); break;
+    case ltl::Op::Implies: case ltl::Op::Equiv: break;   // removed by NNF
+  }
+  return formula_clauses_.emplace(f.id(), std::move(c)).first->second;
+}
+
+const std::vector<Letter>& Progression::clauses_of(Ref r) {
+  static const std::vector<Letter> none, dead{0};
+  if (r == kTrue) return none;
+  if (r == kFalse) return dead;
+  if (auto it = ref_clauses_.find(r); it != ref_clauses_.end()) return it->second;
+  const Obligation& ob = obligations_[dd_.var(r) - n_];
+  std::vector<Letter> here = ob.weak && sem_ == Semantics::Ltlf ? std::vector<Letter>{} : clauses_of(ob.formula);
+  std::vector<Letter> c = cross(clauses_of(dd_.lo(r)), join(std::move(here), clauses_of(dd_.hi(r)), kMaxClauses),
+                                kMaxClauses);
+  return ref_clauses_.emplace(r, std::move(c)).first->second;
+}
+
+const std::vector<Letter>& Progression::clauses(State s) { return clauses_of(states_[s]); }
 
 Letter Progression::possible(State s) {
   auto rec = [&](auto& self, Ref r) -> Letter {

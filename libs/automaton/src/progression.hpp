@@ -63,6 +63,12 @@ class Progression {
   // Propositions that occur positively in s's obligations: the only ones
   // whose becoming true can matter from s on.
   Letter possible(State s);
+  // Disjunctive landmarks: sets of propositions at least one of which every
+  // accepted word from s makes true at some later position (sound; the
+  // empty set when s is unsatisfiable for the extraction; at most
+  // kMaxClauses, none a superset of another; unit clauses are mandatory()).
+  const std::vector<Letter>& clauses(State s);
+  static constexpr std::size_t kMaxClauses = 64;
   // BDD nodes built so far (the engine's memory).
   std::size_t diagram_nodes() const noexcept { return dd_.size(); }
   // Refuse (throw TooLarge) once the diagram holds `n` nodes: how the
@@ -100,6 +106,8 @@ class Progression {
   Letter mandatory_of(ltl::Formula f);
   Letter positive_of(ltl::Formula f);
   Letter aps_of(ltl::Formula f);
+  const std::vector<Letter>& clauses_of(ltl::Formula f);
+  const std::vector<Letter>& clauses_of(Ref r);
   Ref unfold_at(ltl::Formula f, Letter l);
   Ref or_absorbing(Ref u, Ref x);
   bool implies(ltl::Formula f, ltl::Formula g);
@@ -125,6 +133,8 @@ class Progression {
   std::unordered_map<Ref, Letter> mandatory_memo_, possible_memo_;
   std::unordered_map<std::uint32_t, Letter> formula_mandatory_, formula_positive_, formula_aps_;
   std::vector<std::uint8_t> on_stack_;      // good()'s depth-first search
+  std::unordered_map<std::uint32_t, std::vector<Letter>> formula_clauses_;
+  std::unordered_map<Ref, std::vector<Letter>> ref_clauses_;
   // On-the-fly tier: per-letter memos (cleared for every new letter), the
   // support of each state (~0: not computed), and the step cache.
   std::unordered_map<std::uint32_t, Ref> unfold_at_memo_;

@@ -92,6 +92,13 @@ class Dfa {
   // (computed for every state at the first call), a sound subset read off
   // the progressed obligation on the fly. 0 for accepting states.
   Letter mandatory(State s) const;
+  // Disjunctive landmarks: sets of propositions at least one of which every
+  // word accepted from s makes true at some position (at most 64, none a
+  // superset of another). On the fly: read off the obligation (a
+  // disjunction gives the unions of its operands' clauses); explicit: the
+  // unit clauses of mandatory(s). An empty set (0) means s accepts nothing.
+  // Empty for accepting states.
+  std::vector<Letter> clauses(State s) const;
 
   std::span<const Edge> edges(State s) const {
     if (lz_) [[unlikely]] return lazy_edges(s);

@@ -25,6 +25,19 @@
 // product state: an evaluation costs one table read per mandatory
 // proposition.
 //
+// Arrivals: every landmark clause (Dfa::clauses: "one of these propositions
+// becomes true", units included) not satisfied now needs some object to
+// come to rest at one of the clause's (object, location) pairs, carried
+// there from its current position or from another location; clauses with
+// disjoint pairs need distinct arrivals. A_rr = the sum, over a greedy
+// family of pairwise disjoint unsatisfied clauses, of their cheapest
+// arrival. Arrivals and the per-object terms count the same carries, so
+// the two are combined by max:
+//
+//   h = max(sum_o h_o + blocking, A_rr) + approach
+//
+// This is what sees choices between objects (snack@cus2 | tipjar@cus2).
+//
 // Admissible under every weight assignment (the distances are least weights
 // in force); consistent as long as M shrinks only by the propositions a
 // letter makes true, which the exact (explicit) sets do but the sound
@@ -55,7 +68,9 @@ class MandatoryHeuristic {
   std::size_t bytes() const noexcept {
     return dist_.capacity() * sizeof(double) + region_gap_.capacity() * sizeof(double) +
            inside_.capacity() / 8 + plan_of_.capacity() * sizeof(std::uint32_t) +
-           groups_.capacity() * sizeof(Group) + group_aps_.capacity() * sizeof(std::uint32_t);
+           groups_.capacity() * sizeof(Group) + group_aps_.capacity() * sizeof(std::uint32_t) +
+           into_.capacity() * sizeof(double) + carry_.size() * std::size_t{N_} * N_ * sizeof(double) +
+           clauses_.capacity() * sizeof(Clause) + pairs_.capacity() * 2 * sizeof(std::uint32_t);
   }
 
   double operator()(const typename Product<A>::state_type& s) const {
@@ -75,6 +90,30 @@ class MandatoryHeuristic {
       for (std::uint32_t o = 0; o < O_; ++o)
         if (const std::uint32_t l = abs.object_location(v, o); l < L_) resting_[l] = o;
       for (std::uint32_t g = pl.group_begin; g < pl.group_end; ++g) movers |= std::uint64_t{1} << groups_[g].object;
+    }
+    if (!block_ && pl.clause_begin != pl.clause_end) {
+      for (std::uint32_t l = 0; l < L_; ++l) resting_[l] = kNobody;
+      for (std::uint32_t o = 0; o < O_; ++o)
+        if (const std::uint32_t l = abs.object_location(v, o); l < L_) resting_[l] = o;
+    }
+    double arrivals = 0;
+    std::uint64_t chosen = 0;
+    for (std::uint32_t c = pl.clause_begin; c < pl.clause_end; ++c) {
+      const Clause& cl = clauses_[c];
+      if (cl.conflicts & chosen) continue;
+      double best = kInf;
+      bool satisfied = false;
+      for (std::uint32_t k = cl.begin; k < cl.end && !satisfied; ++k) {
+        const auto [o, l] = pairs_[k];
+        if (resting_[l] == o) { satisfied = true; break; }
+        const std::uint32_t lo = abs.object_location(v, o);
+        const std::uint32_t at = lo == abstraction::kGripper ? ee : lo;
+        best = std::min(best, std::min(carry_[o][std::size_t{at} * N_ + l], into_[std::size_t{o} * L_ + l]));
+      }
+      if (satisfied) continue;
+      if (best == kInf) return kInf;
+      arrivals += best;
+      chosen |= std::uint64_t{1} << (c - pl.clause_begin);
     }
     std::uint64_t used = 0;
     for (std::uint32_t g = pl.group_begin; g < pl.group_end; ++g) {
@@ -124,7 +163,7 @@ class MandatoryHeuristic {
         if (!held) first = std::max(first, d_in_[l] - dmove_[std::size_t{ee} * N_ + l]);
       }
     }
-    return sum + approach - first;
+    return std::max(sum, arrivals) + approach - first;
   }
 
  private:
@@ -135,6 +174,11 @@ class MandatoryHeuristic {
   struct Plan {
     bool dead = false;
     std::uint32_t group_begin = 0, group_end = 0;
+    std::uint32_t clause_begin = 0, clause_end = 0;   // at most 64
+  };
+  struct Clause {
+    std::uint32_t begin, end;    // its (object, location) pairs: pairs_[begin, end)
+    std::uint64_t conflicts;     // bit j: shares a pair with the plan's clause j
   };
   static constexpr std::uint32_t kNoPlan = ~std::uint32_t{0};
   static constexpr std::uint32_t kNobody = ~std::uint32_t{0}, kSeveral = kNobody - 1;
@@ -167,6 +211,10 @@ class MandatoryHeuristic {
   mutable std::vector<Plan> plans_;
   mutable std::vector<Group> groups_;
   mutable std::vector<std::uint32_t> group_aps_;
+  std::vector<std::vector<double>> carry_;   // by object: all pairs (distances.hpp)
+  std::vector<double> into_;                 // by (object, location): least carry from another location
+  mutable std::vector<Clause> clauses_;
+  mutable std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;
 };
 
 template <abstraction::Abstraction A>
@@ -221,6 +269,14 @@ void MandatoryHeuristic<A>::refresh() {
       for (std::uint32_t x = 0; x < L_; ++x)
         if (x != l) kappa_[std::size_t{o} * L_ + l] = std::min(kappa_[std::size_t{o} * L_ + l], t.carry[o][l * N_ + x]);
   resting_.assign(L_, kNobody);
+  into_.assign(std::size_t{O_} * L_, kInf);
+  for (std::uint32_t o = 0; o < O_; ++o)
+    for (std::uint32_t l = 0; l < L_; ++l)
+      for (std::uint32_t a = 0; a < L_; ++a)
+        if (a != l) into_[std::size_t{o} * L_ + l] = std::min(into_[std::size_t{o} * L_ + l], t.carry[o][a * N_ + l]);
+  carry_ = std::move(t.carry);
+  clauses_.clear();
+  pairs_.clear();
   plan_of_.clear();
   plans_.clear();
   groups_.clear();
@@ -251,6 +307,34 @@ std::uint32_t MandatoryHeuristic<A>::make_plan(automaton::State q) const {
     groups_.push_back(g);
   }
   plan.group_end = static_cast<std::uint32_t>(groups_.size());
+  // Arrival clauses: the mandatory propositions, then the other landmark
+  // clauses that none of them already implies.
+  std::vector<Letter> cls;
+  for (Letter b = m; b != 0; b &= b - 1) cls.push_back(b & (~b + 1));
+  for (Letter c : p_->dfa().clauses(q)) {
+    if (c == 0) plan.dead = true;
+    else if (std::popcount(c) > 1 && (c & m) == 0) cls.push_back(c);
+  }
+  if (cls.size() > 64) cls.resize(64);
+  plan.clause_begin = static_cast<std::uint32_t>(clauses_.size());
+  for (Letter c : cls) {
+    Clause cl{static_cast<std::uint32_t>(pairs_.size()), 0, 0};
+    for (std::uint32_t o = 0; o < O_; ++o)
+      for (std::uint32_t l = 0; l < L_; ++l)
+        if (p_->mask(o, l) & c) pairs_.emplace_back(o, l);
+    cl.end = static_cast<std::uint32_t>(pairs_.size());
+    if (cl.begin == cl.end) plan.dead = true;   // nothing can make the clause true
+    clauses_.push_back(cl);
+  }
+  plan.clause_end = static_cast<std::uint32_t>(clauses_.size());
+  for (std::uint32_t i = plan.clause_begin; i < plan.clause_end; ++i)
+    for (std::uint32_t j = plan.clause_begin; j < plan.clause_end; ++j) {
+      if (i == j) continue;
+      bool shared = false;
+      for (std::uint32_t a = clauses_[i].begin; a < clauses_[i].end && !shared; ++a)
+        for (std::uint32_t b = clauses_[j].begin; b < clauses_[j].end && !shared; ++b) shared = pairs_[a] == pairs_[b];
+      if (shared) clauses_[i].conflicts |= std::uint64_t{1} << (j - plan.clause_begin);
+    }
   plans_.push_back(plan);
   return static_cast<std::uint32_t>(plans_.size() - 1);
 }
