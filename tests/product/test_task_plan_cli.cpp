@@ -189,6 +189,21 @@ TEST_CASE("task-plan --automaton: lazy and explicit plan alike, auto goes lazy b
   const auto j = nlohmann::json::parse(in);
   CHECK(j["stats"]["automaton"] == "lazy");
   CHECK(j["stats"]["dfa_states"].get<int>() < 1000);
-  auto bad = run(data("generated/pr2_2_k4.yaml") + " --task phi3 --automaton eager");
-  CHECK(bad.rc == 2);
+  // validate replays the on-the-fly automaton and checks the plan's state
+  // numbers up to a renaming; one number given to two states is an error.
+  auto v = ltlmp::test::run_ltlmp("validate " + data("generated/pr2_2_k24.yaml") + " " + json);
+  INFO(v.out);
+  CHECK(v.rc == 0);
+  auto bad = j;
+  const auto first = bad["steps"][0]["dfa_state"];
+  for (auto& st : bad["steps"])
+    if (st["dfa_state"] != first) { st["dfa_state"] = first; break; }
+  const std::string bad_json = tmp("task_plan_lazy_bad.json");
+  std::ofstream(bad_json) << bad.dump();
+  auto vb = ltlmp::test::run_ltlmp("validate " + data("generated/pr2_2_k24.yaml") + " " + bad_json);
+  INFO(vb.out);
+  CHECK(vb.rc == 1);
+  CHECK(vb.out.find("on-the-fly automaton") != std::string::npos);
+  auto eager = run(data("generated/pr2_2_k4.yaml") + " --task phi3 --automaton eager");
+  CHECK(eager.rc == 2);
 }

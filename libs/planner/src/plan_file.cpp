@@ -105,6 +105,11 @@ PlanFile read(const json& j) {
       }
     };
     get("dfa_states", p.stats.dfa_states);
+    if (st.contains("automaton")) {
+      if (!st["automaton"].is_string() || (st["automaton"] != "explicit" && st["automaton"] != "lazy"))
+        throw Bad("stats.automaton: expected \"explicit\" or \"lazy\"");
+      p.stats.automaton = st["automaton"].get<std::string>();
+    }
     get("product_nodes", p.stats.product_nodes);
     get("expanded", p.stats.expanded);
     get("task_time_s", p.stats.task_time_s);
@@ -160,6 +165,7 @@ std::string to_json(const PlanFile& p) {
   j["stats"] = {{"dfa_states", p.stats.dfa_states},     {"product_nodes", p.stats.product_nodes},
                 {"expanded", p.stats.expanded},         {"task_time_s", p.stats.task_time_s},
                 {"motion_time_s", p.stats.motion_time_s}, {"iterations", p.stats.iterations}};
+  if (p.stats.automaton != "explicit") j["stats"]["automaton"] = p.stats.automaton;
   if (!p.joints.empty() || !p.motions.empty()) {
     j["joints"] = p.joints;
     json motions = json::array();

@@ -111,6 +111,7 @@ class Loop {
     pf.formula = formula;
     pf.abstraction = std::string(abs_.name());
     pf.stats.dfa_states = prod_.dfa().num_states();
+    pf.stats.automaton = prod_.dfa().on_the_fly() ? "lazy" : "explicit";
     pf.joints = geo_.joint_names();
     pf.status = "timeout";
     while (true) {

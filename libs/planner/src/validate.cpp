@@ -493,7 +493,12 @@ void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationRep
   }
 
   // Cross-check with the DFA; dfa_state fields are errors when they differ.
-  auto t = automaton::translate(*formula, ltlf ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe);
+  // A plan made on the fly numbers its DFA states in the order its search
+  // built them: they are checked against the on-the-fly automaton up to a
+  // renaming (one number per state, one state per number).
+  const bool lazy = plan.stats.automaton == "lazy";
+  auto t = automaton::translate(*formula, ltlf ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe,
+                                lazy ? automaton::Tier::Lazy : automaton::Tier::Explicit);
   if (!t) {
     c.plan(fmt::format("formula '{}': {}", plan.formula, t.error));
     return;
@@ -502,6 +507,7 @@ void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationRep
   automaton::State q = dfa.initial();
   std::optional<automaton::Letter> last;
   bool dfa_reported = false;
+  std::map<automaton::State, automaton::State> lazy_of_named, named_of_lazy;
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     automaton::Letter l = 0;
     const auto names = letter_of(nodes[i], dfa.aps());
@@ -509,10 +515,20 @@ void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationRep
       if (names.count(dfa.aps()[k])) l |= automaton::Letter{1} << k;
     if (!last || *last != l) q = dfa.step(q, l);
     last = l;
-    if (plan.steps[i].dfa_state != q && !dfa_reported) {
-      c.step(i, fmt::format("dfa_state {} but the DFA of the formula is in state {} after this step",
-                            plan.steps[i].dfa_state, q));
-      dfa_reported = true;   // later states follow from this one; one report is enough
+    if (dfa_reported) continue;   // later states follow from this one; one report is enough
+    const automaton::State named = plan.steps[i].dfa_state;
+    if (lazy) {
+      auto [a, fresh_a] = lazy_of_named.emplace(named, q);
+      auto [b, fresh_b] = named_of_lazy.emplace(q, named);
+      if (a->second != q || b->second != named) {
+        c.step(i, fmt::format("dfa_state {} is not the on-the-fly automaton's state after this step (the plan "
+                              "gives one number to two of its states, or two numbers to one)",
+                              named));
+        dfa_reported = true;
+      }
+    } else if (named != q) {
+      c.step(i, fmt::format("dfa_state {} but the DFA of the formula is in state {} after this step", named, q));
+      dfa_reported = true;
     }
   }
   if (dfa.accepting(q) != holds)

@@ -34,6 +34,9 @@ struct PlanMotion {
 
 struct PlanStats {
   std::size_t dfa_states = 0;
+  // "explicit" (dfa_state numbers are the minimal DFA's) or "lazy" (the
+  // on-the-fly automaton's, in the order the search built its states).
+  std::string automaton = "explicit";
   std::size_t product_nodes = 0;
   std::size_t expanded = 0;
   double task_time_s = 0;
