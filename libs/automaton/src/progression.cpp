@@ -271,14 +271,14 @@ std::vector<Letter> cross(const std::vector<Letter>& a, const std::vector<Letter
   if (a.size() == 1 && a[0] == 0) return b;             // false | x
   if (b.size() == 1 && b[0] == 0) return a;
   // A clause of both is in the result, and subsumes every union with it:
-  // only the unions of the others are formed (at most 4 * cap of them; fewer
+  // only the unions of the others are formed (at most cap of them; fewer
   // clauses are still sound).
   std::vector<Letter> out, xs, ys;
   for (Letter x : a) (std::find(b.begin(), b.end(), x) != b.end() ? out : xs).push_back(x);
   for (Letter y : b)
     if (std::find(a.begin(), a.end(), y) == a.end()) ys.push_back(y);
-  for (std::size_t i = 0; i < xs.size() && out.size() < 4 * cap; ++i)
-    for (std::size_t k = 0; k < ys.size() && out.size() < 4 * cap; ++k) out.push_back(xs[i] | ys[k]);
+  for (std::size_t i = 0; i < xs.size() && out.size() < cap; ++i)
+    for (std::size_t k = 0; k < ys.size() && out.size() < cap; ++k) out.push_back(xs[i] | ys[k]);
   return reduce(out, cap);
 }
 std::vector<Letter> join(std::vector<Letter> a, const std::vector<Letter>& b, std::size_t cap) {
