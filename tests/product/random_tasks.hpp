@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <ltlmp/scene/scenario.hpp>
@@ -52,6 +53,27 @@ inline std::string random_formula(std::mt19937& rng, const ltlmp::scene::Scenari
     case 7: return "F(" + p() + " & X(" + p() + "))";
     default: return "F(" + p() + " & F(" + p() + " & F(" + p() + ")))";
   }
+}
+
+// The abstraction edges a synergistic round might re-weight: those of a
+// guide (product states) and of a random walk of `steps` from the initial
+// node.
+template <class Product, class Abs>
+std::vector<std::pair<typename Abs::node_type, typename Abs::node_type>> reweighted_edges(
+    std::mt19937& rng, const Product& p, const Abs& abs, const std::vector<typename Product::state_type>& guide,
+    int steps) {
+  std::vector<std::pair<typename Abs::node_type, typename Abs::node_type>> edges;
+  for (std::size_t i = 1; i < guide.size(); ++i) edges.push_back({p.node(guide[i - 1]), p.node(guide[i])});
+  auto v = abs.initial();
+  for (int k = 0; k < steps; ++k) {
+    std::vector<typename Abs::node_type> next;
+    abs.for_each_successor(v, [&](typename Abs::node_type u, auto) { next.push_back(u); });
+    if (next.empty()) break;
+    auto u = next[std::uniform_int_distribution<std::size_t>(0, next.size() - 1)(rng)];
+    edges.push_back({v, u});
+    v = u;
+  }
+  return edges;
 }
 
 }  // namespace testing

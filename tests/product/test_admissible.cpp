@@ -44,18 +44,7 @@ void compare(std::mt19937& rng, const scene::Scenario& s, const automaton::Dfa& 
     CHECK(w.cost <= 1.5 * d.cost + 1e-9);
     // Weight changes along the guide (segments = random runs of transitions)
     // and along a random walk of the abstraction.
-    std::vector<std::pair<std::uint64_t, std::uint64_t>> edges;
-    for (std::size_t i = 1; i < d.states.size(); ++i) edges.push_back({p.node(d.states[i - 1]), p.node(d.states[i])});
-    auto v = abs.initial();
-    for (int k = 0; k < 12; ++k) {
-      std::vector<typename A::node_type> next;
-      abs.for_each_successor(v, [&](typename A::node_type u, abstraction::Rule) { next.push_back(u); });
-      if (next.empty()) break;
-      auto u = next[std::uniform_int_distribution<std::size_t>(0, next.size() - 1)(rng)];
-      edges.push_back({v, u});
-      v = u;
-    }
-    for (const auto& [x, y] : edges) {
+    for (const auto& [x, y] : testing::reweighted_edges(rng, p, abs, d.states, 12)) {
       switch (coin(rng)) {
         case 0:   // integral raises keep the bucket queue in use, fractional ones switch to the heap
           p.raise_weight(x, y, s.num_locations() % 2 ? std::floor(amount(rng)) + 1 : amount(rng));

@@ -73,18 +73,7 @@ void compare(std::mt19937& rng, const scene::Scenario& s, const std::string& f, 
     }
     CHECK(ex.accepting(q));
     // Weight changes along the guide and along a random walk.
-    std::vector<std::pair<typename A::node_type, typename A::node_type>> edges;
-    for (std::size_t i = 1; i < d.states.size(); ++i) edges.push_back({pe.node(d.states[i - 1]), pe.node(d.states[i])});
-    auto v = abs.initial();
-    for (int k = 0; k < 10; ++k) {
-      std::vector<typename A::node_type> next;
-      abs.for_each_successor(v, [&](typename A::node_type u, abstraction::Rule) { next.push_back(u); });
-      if (next.empty()) break;
-      auto u = next[std::uniform_int_distribution<std::size_t>(0, next.size() - 1)(rng)];
-      edges.push_back({v, u});
-      v = u;
-    }
-    for (const auto& [x, y] : edges) {
+    for (const auto& [x, y] : testing::reweighted_edges(rng, pe, abs, d.states, 10)) {
       const int c = coin(rng);
       const double a = s.num_locations() % 2 ? std::floor(amount(rng)) + 1 : amount(rng);
       if (c == 0) pe.raise_weight(x, y, a), pl.raise_weight(x, y, a);
@@ -163,13 +152,34 @@ TEST_CASE("lazy automata on the PR2-2 family: the thesis' costs where explicit w
 }
 
 TEST_CASE("lazy automata: a full DFA-state field stops the search and says so", "[product][lazy]") {
-  // 22 bits of nodes leave the field 42 bits: never full in practice, so the
-  // limit is checked where it is computed.
   auto s = testing::load("generated/pr2_2_k4.yaml");
   const automaton::Dfa d = tier_of(*s.task("phi3"), Semantics::CoSafe, Tier::Lazy);
   abstraction::Manipulation abs(s);
+  // PR2-2 leaves the field every free bit of the word, up to 31.
   Product<abstraction::Manipulation> p(abs, d, s);
   CHECK(p.automaton_limit() == (std::uint64_t{1} << kMaxStateBits));
+  auto ok = find_guide(p, Strategy::Dijkstra);
+  CHECK(ok.optimal);
   CHECK_FALSE(p.automaton_full());
+  // Three bits hold 8 of the 17 states Dijkstra meets: the search stops,
+  // names the automaton, and claims nothing.
+  const automaton::Dfa d2 = tier_of(*s.task("phi3"), Semantics::CoSafe, Tier::Lazy);
+  Product<abstraction::Manipulation> small(abs, d2, s, 3);
+  CHECK(small.automaton_limit() == 8);
+  for (Strategy st : {Strategy::Dijkstra, Strategy::AStar, Strategy::Greedy}) {
+    auto g = find_guide(small, st);
+    INFO(to_string(st));
+    if (st == Strategy::Dijkstra) REQUIRE(small.automaton_full());
+    if (!small.automaton_full()) {   // A* and greedy may stay within the 8 numbers
+      REQUIRE(g);
+      CHECK(g.cost >= ok.cost);
+    } else if (g) {
+      CHECK_FALSE(g.optimal);
+      CHECK(g.cost >= ok.cost);
+    } else {
+      CHECK(g.status == Status::Stopped);
+      CHECK(g.stats.stop_reason == search::StopReason::Automaton);
+    }
+  }
   CHECK(search::describe(search::StopReason::Automaton, {}).find("automaton") != std::string::npos);
 }

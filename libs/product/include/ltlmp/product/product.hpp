@@ -8,6 +8,7 @@
 // state is the rejecting sink are pruned. Edge costs are the abstraction
 // transitions' weights in force (weights.hpp).
 
+#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <optional>
@@ -46,11 +47,15 @@ class Product {
   // Throws std::length_error when a product state does not fit in the
   // abstraction's node type, std::invalid_argument when a DFA proposition is
   // not one of the scenario's.
-  Product(const A& abs, const automaton::Dfa& dfa, const scene::Scenario& scene)
+  // `max_state_bits` caps the field of an on-the-fly DFA (tests use a small
+  // one to see the search stop when it is full).
+  Product(const A& abs, const automaton::Dfa& dfa, const scene::Scenario& scene,
+          unsigned max_state_bits = kMaxStateBits)
       : abs_(&abs), dfa_(&dfa), masks_(scene.letter_masks(dfa.aps())),
         num_locations_(static_cast<std::uint32_t>(scene.num_locations())),
         num_objects_(static_cast<std::uint32_t>(scene.num_objects())) {
-    unsigned qbits = dfa_state_bits(dfa);
+    max_state_bits = std::clamp(max_state_bits, 1u, kMaxStateBits);
+    unsigned qbits = dfa.on_the_fly() ? std::min(dfa_state_bits(dfa), max_state_bits) : dfa_state_bits(dfa);
     constexpr unsigned words = static_cast<unsigned>(search::word_count_v<node_type>);
     auto f = abs.packing().extra(qbits, words);
     if (!f)
@@ -60,7 +65,7 @@ class Product {
                               (words == 1 ? std::string("one 64-bit word") : std::to_string(words) + " words"));
     q_field_ = *f;
     if (dfa.on_the_fly())
-      for (unsigned b = kMaxStateBits; b > qbits; --b)
+      for (unsigned b = max_state_bits; b > qbits; --b)
         if (auto g = abs.packing().extra(b, words)) {
           q_field_ = *g;
           qbits = b;
