@@ -12,6 +12,7 @@ PACKAGES=(
   liburdfdom-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   catch2 libbenchmark-dev
+  graphviz                                     # dot: renders `task-plan --dot` (checked by the tests)
 )
 
 missing=()

@@ -13,6 +13,7 @@
 #include <ltlmp/abstraction/naive.hpp>
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/ltl/parse.hpp>
+#include <ltlmp/planner/guide_dot.hpp>
 #include <ltlmp/planner/steps.hpp>
 #include <ltlmp/product/dispatch.hpp>
 #include <ltlmp/product/guide.hpp>
@@ -26,7 +27,7 @@ namespace ltlmp::cli {
 namespace {
 
 struct Options {
-  std::string scenario, task, formula, json;
+  std::string scenario, task, formula, json, dot;
   std::string abstraction = "manipulation";
   std::string search = "dijkstra";
   std::string semantics = "cosafe";
@@ -110,6 +111,14 @@ int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa&
     }
   }
 
+  if (!opt.dot.empty()) {
+    std::vector<planner::PlanStep> steps;
+    for (const auto& st : g.steps) steps.push_back(planner::to_plan_step(s, st));
+    std::ofstream out(opt.dot);
+    if (!out) throw BadInput("cannot write '" + opt.dot + "'");
+    out << planner::guide_dot(steps, formula, bool(g));
+  }
+
   if (!opt.json.empty()) {
     nlohmann::json j;
     j["status"] = status;
@@ -172,6 +181,7 @@ Runner setup(CLI::App& app) {
                  "and locations; exact); off: the plain product")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--json", opt->json, "write the plan JSON (docs/plan-format.md) to FILE");
+  app.add_option("--dot", opt->dot, "write the guide through the product as Graphviz DOT to FILE (dot -Tsvg renders it)");
   app.add_flag("--product-size", opt->product_size,
                "also explore the whole reachable product and report its size (the thesis' |P|)");
   app.add_flag("-q,--quiet", opt->quiet, "print nothing on stdout");

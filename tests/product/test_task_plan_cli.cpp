@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -12,6 +14,12 @@ using Run = ltlmp::test::CliRun;
 Run run(const std::string& args) { return ltlmp::test::run_ltlmp("task-plan " + args); }
 std::string data(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
 std::string tmp(const std::string& f) { return std::string(LTLMP_BINARY_DIR) + "/" + f; }
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 }  // namespace
 
 TEST_CASE("task-plan solves a case study: readable guide and plan JSON", "[cli]") {
@@ -206,4 +214,49 @@ TEST_CASE("task-plan --automaton: lazy and explicit plan alike, auto goes lazy b
   CHECK(vb.out.find("on-the-fly automaton") != std::string::npos);
   auto eager = run(data("generated/pr2_2_k4.yaml") + " --task phi3 --automaton eager");
   CHECK(eager.rc == 2);
+}
+
+TEST_CASE("task-plan --dot draws the guide through the product, DFA state changes marked", "[cli]") {
+  const std::string dot = tmp("guide_phi4.dot"), json = tmp("guide_phi4.json");
+  auto r = run(data("baxter.yaml") + " --task phi4 --search astar -q --dot " + dot + " --json " + json);
+  REQUIRE(r.rc == 0);
+  const std::string text = slurp(dot);
+  std::ifstream jin(json);
+  const auto j = nlohmann::json::parse(jin);
+  const auto& steps = j["steps"];
+  REQUIRE(steps.size() > 2);
+  CHECK(text.rfind("digraph guide {", 0) == 0);
+  std::size_t changes = 0;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    CHECK(text.find("  n" + std::to_string(i) + " [label=\"" + std::to_string(i) + "  " +
+                    steps[i]["action"].get<std::string>()) != std::string::npos);
+    if (i > 0) {
+      const int a = steps[i - 1]["dfa_state"], b = steps[i]["dfa_state"];
+      const std::string edge = "  n" + std::to_string(i - 1) + " -> n" + std::to_string(i) + " [";
+      const auto at = text.find(edge);
+      REQUIRE(at != std::string::npos);
+      const std::string line = text.substr(at, text.find('\n', at) - at);
+      CHECK((line.find("color=red") != std::string::npos) == (a != b));
+      if (a != b) {
+        ++changes;
+        CHECK(line.find("q " + std::to_string(a) + " -> " + std::to_string(b)) != std::string::npos);
+      }
+    }
+  }
+  CHECK(changes >= 4);   // phi4: can, then snack and tip jar at two customers
+  CHECK(text.find("n" + std::to_string(steps.size() - 1) + " [label=") != std::string::npos);
+  CHECK(text.find("peripheries=2") != std::string::npos);   // the accepting end
+  CHECK(text.find("grasp can at") != std::string::npos);
+  // Graphviz renders it (setup-debian.sh installs graphviz).
+  if (std::system("command -v dot > /dev/null 2>&1") == 0) {
+    const std::string svg = tmp("guide_phi4.svg");
+    CHECK(std::system(("dot -Tsvg " + dot + " -o " + svg).c_str()) == 0);
+    CHECK(slurp(svg).find("<svg") != std::string::npos);
+  } else {
+    WARN("dot not found: the rendering is not checked");
+  }
+  // No guide: a graph that says so.
+  auto inf = run(data("baxter.yaml") + " --formula \"F(can@trash & !can@trash)\" -q --dot " + dot);
+  CHECK(inf.rc == 1);
+  CHECK(slurp(dot).find("no guide") != std::string::npos);
 }
