@@ -13,6 +13,7 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   catch2 libbenchmark-dev
   graphviz                                     # dot: renders `task-plan --dot` (checked by the tests)
+  gnuplot-nox python3                          # bench/plot/plots.sh (docs/results.md's plots)
 )
 
 missing=()
