@@ -346,7 +346,7 @@ Letter Progression::possible(State s) {
 
 // unfold() with the propositions fixed by l: a BDD over obligations only.
 Ref Progression::unfold_at(ltl::Formula f, Letter l) {
-  if (auto it = unfold_at_memo_.find(f.id()); it != unfold_at_memo_.end()) return it->second;
+  if (const Ref* hit = unfold_at_memo_.find(f.id(), step_stamp_)) return *hit;
   Ref r = kFalse;
   switch (f.op()) {
     case ltl::Op::True: r = kTrue; break;
@@ -386,7 +386,7 @@ Ref Progression::unfold_at(ltl::Formula f, Letter l) {
       break;
     case ltl::Op::Implies: case ltl::Op::Equiv: break;  // removed by NNF
   }
-  unfold_at_memo_.emplace(f.id(), r);
+  unfold_at_memo_.put(f.id(), r, step_stamp_);
   return r;
 }
 
@@ -446,17 +446,20 @@ bool Progression::implies(ltl::Formula f, ltl::Formula g) {
 
 Ref Progression::compose_at(Ref r, Letter l) {
   if (is_leaf(r)) return r;
-  if (auto it = compose_at_memo_.find(r); it != compose_at_memo_.end()) return it->second;
+  if (const Ref* hit = compose_at_memo_.find(r, step_stamp_)) return *hit;
   const Ref u = unfold_at(obligations_[dd_.var(r) - n_].formula, l);
   const Ref lo = compose_at(dd_.lo(r), l);
   const Ref out = lo == kTrue ? kTrue : dd_.bdd_or(lo, dd_.bdd_and(u, compose_at(dd_.hi(r), l)));
-  compose_at_memo_.emplace(r, out);
+  compose_at_memo_.put(r, out, step_stamp_);
   return out;
 }
 
 State Progression::step_uncached(State s, Letter l) {
-  unfold_at_memo_.clear();
-  compose_at_memo_.clear();
+  if (++step_stamp_ == 0) {   // wrapped: forget every stamp
+    std::fill(unfold_at_memo_.stamp.begin(), unfold_at_memo_.stamp.end(), 0);
+    std::fill(compose_at_memo_.stamp.begin(), compose_at_memo_.stamp.end(), 0);
+    step_stamp_ = 1;
+  }
   return state_of(compose_at(states_[s], l));
 }
 

@@ -137,9 +137,28 @@ class Progression {
   std::unordered_map<Ref, std::vector<Letter>> ref_clauses_;
   // On-the-fly tier: per-letter memos (cleared for every new letter), the
   // support of each state (~0: not computed), and the step cache.
-  std::unordered_map<std::uint32_t, Ref> unfold_at_memo_;
+  // Per-letter memos as flat arrays stamped with the step they belong to
+  // (formula ids and diagram nodes are small dense integers): a step clears
+  // nothing and allocates only when the arrays grow.
+  struct Memo {
+    std::vector<Ref> value;
+    std::vector<std::uint32_t> stamp;
+    const Ref* find(std::uint32_t key, std::uint32_t now) const {
+      return key < stamp.size() && stamp[key] == now ? &value[key] : nullptr;
+    }
+    void put(std::uint32_t key, Ref r, std::uint32_t now) {
+      if (key >= stamp.size()) {
+        const std::size_t n = std::max<std::size_t>(key + 1, stamp.size() * 2);
+        stamp.resize(n, 0);
+        value.resize(n, 0);
+      }
+      stamp[key] = now;
+      value[key] = r;
+    }
+  };
+  Memo unfold_at_memo_, compose_at_memo_;
+  std::uint32_t step_stamp_ = 0;
   std::unordered_map<std::uint64_t, bool> implies_memo_;
-  std::unordered_map<Ref, Ref> compose_at_memo_;
   std::vector<Letter> support_;
   struct StepSlot {
     Letter letter = 0;
