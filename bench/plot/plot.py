@@ -71,6 +71,14 @@ def per_k_plot(b, out, counter, ylabel, title):
     return True
 
 
+def histogram(out, title, lines, ylabel, first, second, extra=""):
+    """Two clustered bars per row of `lines` ('"label" a b'), log scale."""
+    gnuplot(HEADER.format(out=out, title=title) +
+            "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
+            f"set logscale y\nset ylabel '{ylabel}'\n{extra}"
+            f"plot '@h@' using 2:xtic(1) title '{first}', '' using 3 title '{second}'\n", {"h": lines})
+
+
 def table52_plot(b, out):
     variants = ["o3_l6", "o3_l8", "o3_l10", "o3_l12", "o4_l6", "o5_l6"]
     lines = []
@@ -81,10 +89,8 @@ def table52_plot(b, out):
             lines.append(f'"{label}" {m["stored"]} {n["stored"]}')
     if not lines:
         return False
-    gnuplot(HEADER.format(out=out, title="Table 5.2: product nodes Dijkstra stores, manipulation vs naive abstraction") +
-            "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
-            "set logscale y\nset format y '10^{%L}'\nset ylabel 'stored product nodes'\nset xtics rotate by -20\n"
-            "plot '@t52@' using 2:xtic(1) title 'manipulation', '' using 3 title 'naive'\n", {"t52": lines})
+    histogram(out, "Table 5.2: product nodes Dijkstra stores, manipulation vs naive abstraction", lines,
+              "stored product nodes", "manipulation", "naive", "set format y '10^{%L}'\nset xtics rotate by -20\n")
     return True
 
 
@@ -117,10 +123,8 @@ def motion_plot(b, out):
             lines.append(f'"{m.group(1)} {m.group(2)}" {r["median_ms"]} {r["max_ms"]}')
     if not lines:
         return False
-    gnuplot(HEADER.format(out=out, title="One segment query per OMPL planner (median and worst over seeds and segments)") +
-            "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
-            "set logscale y\nset ylabel 'ms'\nset xtics rotate by -30\nset key top right\n"
-            "plot '@mo@' using 2:xtic(1) title 'median', '' using 3 title 'worst'\n", {"mo": lines})
+    histogram(out, "One segment query per OMPL planner (median and worst over seeds and segments)", lines, "ms",
+              "median", "worst", "set xtics rotate by -30\nset key top right\n")
     return True
 
 

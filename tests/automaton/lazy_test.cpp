@@ -28,6 +28,15 @@ automaton::State run(const automaton::Dfa& d, const test::Word& w) {
   return s;
 }
 
+// The explicit and the on-the-fly DFA of f.
+std::pair<automaton::Dfa, automaton::Dfa> both_tiers(const ltl::Formula& f, Semantics sem) {
+  auto ex = automaton::translate(f, sem, Tier::Explicit);
+  auto lz = automaton::translate(f, sem, Tier::Lazy);
+  REQUIRE(ex.dfa);
+  REQUIRE(lz.dfa);
+  return {*std::move(ex.dfa), *std::move(lz.dfa)};
+}
+
 std::string phi3(unsigned k) {
   std::string f;
   for (unsigned i = 1; i <= k; ++i) f += (f.empty() ? "" : " & ") + ("F(snack@cus" + std::to_string(i) + ")");
@@ -43,26 +52,23 @@ TEST_CASE("lazy and explicit DFAs agree on acceptance, sink and mandatory propos
     for (int n = 0; n < 1500; ++n) {
       const unsigned props = 1 + static_cast<unsigned>(rng() % 5);
       const ltl::Formula f = test::random_formula(rng, props, 4, sem == Semantics::CoSafe);
-      auto ex = automaton::translate(f, sem, Tier::Explicit);
-      auto lz = automaton::translate(f, sem, Tier::Lazy);
-      REQUIRE(ex.dfa);
-      REQUIRE(lz.dfa);
-      REQUIRE_FALSE(ex.dfa->on_the_fly());
-      REQUIRE(lz.dfa->on_the_fly());
-      REQUIRE(lz.dfa->aps() == ex.dfa->aps());
+      const auto [ex, lz] = both_tiers(f, sem);
+      REQUIRE_FALSE(ex.on_the_fly());
+      REQUIRE(lz.on_the_fly());
+      REQUIRE(lz.aps() == ex.aps());
       for (int i = 0; i < 20; ++i, ++words) {
         const test::Word w = random_word(rng, props, rng() % 7);
-        const automaton::State se = run(*ex.dfa, w), sl = run(*lz.dfa, w);
-        const bool acc = ex.dfa->accepting(se);
+        const automaton::State se = run(ex, w), sl = run(lz, w);
+        const bool acc = ex.accepting(se);
         accepted += acc;
         INFO(to_string(sem) << " formula " << f.to_string() << ", word length " << w.size());
-        REQUIRE(lz.dfa->accepting(sl) == acc);
+        REQUIRE(lz.accepting(sl) == acc);
         // The lazy sink is the obligation `false`: a state the explicit DFA
         // maps to its sink may still be unsatisfiable without being `false`,
         // but `false` is always the explicit sink.
-        if (lz.dfa->is_sink(sl)) REQUIRE(ex.dfa->is_sink(se));
+        if (lz.is_sink(sl)) REQUIRE(ex.is_sink(se));
         // Sound: the lazy mandatory set is within the exact one.
-        const Letter ml = lz.dfa->mandatory(sl), me = ex.dfa->mandatory(se);
+        const Letter ml = lz.mandatory(sl), me = ex.mandatory(se);
         REQUIRE((ml & ~me) == 0);
         mandatory_bits += static_cast<std::size_t>(std::popcount(ml));
       }
@@ -178,14 +184,11 @@ TEST_CASE("lazy landmark clauses: every accepted continuation makes one of each 
     for (int n = 0; n < 800; ++n) {
       const unsigned props = 2 + static_cast<unsigned>(rng() % 3);
       const ltl::Formula f = test::random_formula(rng, props, 4, sem == Semantics::CoSafe);
-      auto ex = automaton::translate(f, sem, Tier::Explicit);
-      auto lz = automaton::translate(f, sem, Tier::Lazy);
-      REQUIRE(ex.dfa);
-      REQUIRE(lz.dfa);
+      const auto [ex, lz] = both_tiers(f, sem);
       for (int i = 0; i < 8; ++i) {
         const test::Word u = random_word(rng, props, rng() % 4);
-        const automaton::State sl = run(*lz.dfa, u), se = run(*ex.dfa, u);
-        const std::vector<Letter> cs = lz.dfa->clauses(sl);
+        const automaton::State sl = run(lz, u), se = run(ex, u);
+        const std::vector<Letter> cs = lz.clauses(sl);
         for (Letter c : cs) multi += std::popcount(c) > 1;
         INFO(to_string(sem) << " formula " << f.to_string());
         // Units include the mandatory propositions, unless the extraction
@@ -196,17 +199,17 @@ TEST_CASE("lazy landmark clauses: every accepted continuation makes one of each 
           if (std::popcount(c) == 1) units |= c;
           dead = dead || c == 0;
         }
-        if (!dead) CHECK((lz.dfa->mandatory(sl) & ~units) == 0);
+        if (!dead) CHECK((lz.mandatory(sl) & ~units) == 0);
         for (int k = 0; k < 30; ++k) {
           const test::Word v = random_word(rng, props, 1 + rng() % 5);
           automaton::State t = se;
           Letter seen = 0;
           for (std::uint64_t l : v) {
-            const Letter dl = test::to_dfa_letter(*ex.dfa, l);
+            const Letter dl = test::to_dfa_letter(ex, l);
             seen |= dl;
-            t = ex.dfa->step(t, dl);
+            t = ex.step(t, dl);
           }
-          if (!ex.dfa->accepting(t)) continue;
+          if (!ex.accepting(t)) continue;
           ++checked;
           for (Letter c : cs) REQUIRE((c & seen) != 0);
         }

@@ -7,6 +7,9 @@
 #include <utility>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
+#include <ltlmp/scene/load.hpp>
 #include <ltlmp/scene/scenario.hpp>
 
 namespace testing {
@@ -53,6 +56,21 @@ inline std::string random_formula(std::mt19937& rng, const ltlmp::scene::Scenari
     case 7: return "F(" + p() + " & X(" + p() + "))";
     default: return "F(" + p() + " & F(" + p() + " & F(" + p() + ")))";
   }
+}
+
+// A random scene and a task over its propositions.
+struct RandomTask {
+  std::string yaml;
+  ltlmp::scene::Scenario scene;
+  std::string formula;
+};
+inline RandomTask random_task(std::mt19937& rng) {
+  std::string yaml = random_scenario(rng);
+  auto r = ltlmp::scene::load_scenario_string(yaml);
+  INFO(yaml << r.error);
+  REQUIRE(r);
+  std::string f = random_formula(rng, *r.scenario);
+  return {std::move(yaml), std::move(*r.scenario), std::move(f)};
 }
 
 // The abstraction edges a synergistic round might re-weight: those of a

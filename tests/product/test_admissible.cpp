@@ -62,11 +62,10 @@ TEST_CASE("A* cost equals Dijkstra cost on random scenarios under random weight 
   std::mt19937 rng(20150526);
   int scenarios = 0, solved_cases = 0;
   while (scenarios < 250) {
-    auto yaml = testing::random_scenario(rng);
-    auto r = scene::load_scenario_string(yaml);
-    REQUIRE(r);
-    const auto& s = *r.scenario;
-    const std::string f = testing::random_formula(rng, s);
+    const testing::RandomTask task = testing::random_task(rng);
+    const auto& s = task.scene;
+    const std::string& f = task.formula;
+    const std::string& yaml = task.yaml;
     auto t = automaton::translate(f);
     if (!t) continue;
     ++scenarios;

@@ -89,11 +89,10 @@ TEST_CASE("lazy automata: every strategy gives the explicit tier's cost, A* = Di
   std::mt19937 rng(20261215);
   int scenarios = 0, solved = 0;
   while (scenarios < 160) {
-    auto yaml = testing::random_scenario(rng);
-    auto r = scene::load_scenario_string(yaml);
-    REQUIRE(r);
-    const auto& s = *r.scenario;
-    const std::string f = testing::random_formula(rng, s);
+    const testing::RandomTask task = testing::random_task(rng);
+    const auto& s = task.scene;
+    const std::string& f = task.formula;
+    const std::string& yaml = task.yaml;
     const Semantics sem = scenarios % 4 == 3 ? Semantics::Ltlf : Semantics::CoSafe;
     if (!automaton::translate(f, sem)) continue;
     ++scenarios;
