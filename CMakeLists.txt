@@ -14,6 +14,7 @@ option(LTLMP_BUILD_TESTS "Build ltlmp's Catch2 tests" ${LTLMP_TOP_LEVEL})
 option(LTLMP_BUILD_BENCH "Build ltlmp's google-benchmark suites" ${LTLMP_TOP_LEVEL})
 option(LTLMP_BUILD_APPS "Build the ltlmp command-line tool" ${LTLMP_TOP_LEVEL})
 option(LTLMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LTLMP_BUILD_VIEWER "Build ltlmp::viewer (needs three.js: Debian's libjs-three)" ON)
 option(LTLMP_WERROR "Treat warnings in ltlmp's own code as errors" ON)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -41,6 +42,9 @@ find_package(Boost 1.74 REQUIRED)
 # Libraries, bottom up (no arrow points up): each directory defines one
 # target ltlmp::NAME. A library directory that does not exist yet is skipped.
 set(LTLMP_LIBRARIES ltl automaton search bgl scene abstraction product motion planner)
+if(LTLMP_BUILD_VIEWER)
+  list(APPEND LTLMP_LIBRARIES viewer)
+endif()
 # For working on a few modules alone: -DLTLMP_ONLY="ltl;automaton".
 set(LTLMP_ONLY "" CACHE STRING "Build only these libraries (default: all)")
 if(LTLMP_ONLY)

@@ -3,7 +3,16 @@
 # file.
 file(GLOB LTLMP_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ltlmp/cmd_*.cpp)
 find_package(CLI11 REQUIRED)
-add_executable(ltlmp ltlmp/main.cpp ltlmp/command.cpp ltlmp/task_input.cpp ${LTLMP_COMMAND_SOURCES})
+# `view` and `--html` need ltlmp::viewer (LTLMP_BUILD_VIEWER).
+set(have_viewer 0)
+if(TARGET ltlmp::viewer)
+  set(have_viewer 1)
+else()
+  list(FILTER LTLMP_COMMAND_SOURCES EXCLUDE REGEX "cmd_view\\.cpp$")
+endif()
+add_executable(ltlmp ltlmp/main.cpp ltlmp/command.cpp ltlmp/task_input.cpp ltlmp/html_output.cpp
+               ${LTLMP_COMMAND_SOURCES})
+target_compile_definitions(ltlmp PRIVATE LTLMP_HAVE_VIEWER=${have_viewer})
 target_link_libraries(ltlmp PRIVATE ltlmp_warnings ltlmp_sanitizers CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json)
 foreach(lib IN LISTS LTLMP_LIBRARIES)

@@ -14,6 +14,8 @@ PACKAGES=(
   catch2 libbenchmark-dev
   graphviz                                     # dot: renders `task-plan --dot` (checked by the tests)
   gnuplot-nox python3                          # bench/plot/plots.sh (docs/results.md's plots)
+  libjs-three                                  # three.js, embedded into `ltlmp view` pages at build time
+  chromium                                     # headless browser of the viewer tests (ctest -L browser)
 )
 
 missing=()

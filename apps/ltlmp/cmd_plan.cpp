@@ -17,13 +17,14 @@
 #include <ltlmp/scene/load.hpp>
 
 #include "command.hpp"
+#include "html_output.hpp"
 #include "task_input.hpp"
 
 namespace ltlmp::cli {
 namespace {
 
 struct Options {
-  std::string scenario, task, formula, json;
+  std::string scenario, task, formula, json, html;
   std::string planner = "RRTConnect";
   std::string abstraction = "manipulation";
   std::string search = "dijkstra";
@@ -127,6 +128,7 @@ int run(const Options& opt) {
     if (!out) throw BadInput("cannot write '" + opt.json + "'");
     out << planner::to_json(pf);
   }
+  if (!opt.html.empty()) write_html(opt.html, s, pf, world.get());
   return r.solved() ? kExitOk : kExitNoPlan;
 }
 
@@ -161,6 +163,7 @@ Runner setup(CLI::App& app) {
   app.add_option("--symmetry", opt->symmetry, "on (default) or off: guide searches on the task's symmetry quotient")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--json", opt->json, "write the plan JSON (docs/plan-format.md) to FILE");
+  app.add_option("--html", opt->html, "write the plan as a self-contained HTML replay to FILE (docs/viewer.md)");
   app.add_flag("-q,--quiet", opt->quiet, "print nothing on stdout");
   return [opt]() -> int { return run(*opt); };
 }

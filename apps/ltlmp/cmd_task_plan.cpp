@@ -21,13 +21,14 @@
 #include <ltlmp/scene/load.hpp>
 
 #include "command.hpp"
+#include "html_output.hpp"
 #include "task_input.hpp"
 
 namespace ltlmp::cli {
 namespace {
 
 struct Options {
-  std::string scenario, task, formula, json, dot;
+  std::string scenario, task, formula, json, dot, html;
   std::string abstraction = "manipulation";
   std::string search = "dijkstra";
   std::string semantics = "cosafe";
@@ -119,7 +120,7 @@ int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa&
     out << planner::guide_dot(steps, formula, bool(g));
   }
 
-  if (!opt.json.empty()) {
+  if (!opt.json.empty() || !opt.html.empty()) {
     nlohmann::json j;
     j["status"] = status;
     j["formula"] = formula;
@@ -145,9 +146,16 @@ int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa&
     if (g.status == search::Status::Stopped) stats["stopped_at"] = search::describe(g.stats.stop_reason, go.stop);
     if (whole && whole->stop_reason == search::StopReason::None) stats["reachable_product_nodes"] = whole->stored;
     j["stats"] = stats;
-    std::ofstream out(opt.json);
-    if (!out) throw BadInput("cannot write '" + opt.json + "'");
-    out << j.dump(2) << "\n";
+    if (!opt.json.empty()) {
+      std::ofstream out(opt.json);
+      if (!out) throw BadInput("cannot write '" + opt.json + "'");
+      out << j.dump(2) << "\n";
+    }
+    if (!opt.html.empty()) {
+      const auto plan = planner::parse_plan(j.dump(), "the guide");
+      if (!plan) throw std::logic_error("task-plan --html: " + plan.error);  // our own JSON: a bug
+      write_html(opt.html, s, *plan.plan, nullptr);
+    }
   }
   return g ? kExitOk : kExitNoPlan;
 }
@@ -181,6 +189,7 @@ Runner setup(CLI::App& app) {
                  "and locations; exact); off: the plain product")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--json", opt->json, "write the plan JSON (docs/plan-format.md) to FILE");
+  app.add_option("--html", opt->html, "write the guide as a self-contained HTML replay to FILE (docs/viewer.md)");
   app.add_option("--dot", opt->dot, "write the guide through the product as Graphviz DOT to FILE (dot -Tsvg renders it)");
   app.add_flag("--product-size", opt->product_size,
                "also explore the whole reachable product and report its size (the thesis' |P|)");

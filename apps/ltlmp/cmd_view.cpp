@@ -1,0 +1,72 @@
+// ltlmp view: a plan file as one self-contained HTML page (docs/viewer.md):
+// a 3D replay when the plan has motions, a 2D schematic of the location
+// graph for task-level plans. Exit 0 written, 2 bad input (unreadable files,
+// a plan that does not belong to the scenario).
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <memory>
+
+#include <ltlmp/motion/errors.hpp>
+#include <ltlmp/motion/world.hpp>
+#include <ltlmp/planner/plan_file.hpp>
+#include <ltlmp/scene/load.hpp>
+
+#include "command.hpp"
+#include "html_output.hpp"
+
+namespace ltlmp::cli {
+namespace {
+
+struct Options {
+  std::string scenario, plan, output, title;
+  bool schematic = false, quiet = false;
+  double speed = 1.0;
+};
+
+Runner setup(CLI::App& app) {
+  auto opt = std::make_shared<Options>();
+  app.add_option("scenario", opt->scenario, "scenario file (YAML, docs/scenarios.md)")->required();
+  app.add_option("plan", opt->plan, "plan file (JSON, docs/plan-format.md) from task-plan or plan")->required();
+  app.add_option("-o,--output", opt->output, "HTML file to write")->required();
+  app.add_option("--title", opt->title, "page title (default: scenario and formula)");
+  app.add_flag("--schematic", opt->schematic, "draw the 2D schematic even for a plan with motions");
+  app.add_option("--speed", opt->speed, "joint speed of the replay at 1x, rad/s (default 1)");
+  app.add_flag("-q,--quiet", opt->quiet, "print nothing on stdout");
+  return [opt]() -> int {
+    if (!(opt->speed > 0)) throw BadInput(fmt::format("--speed {}: must be positive", opt->speed));
+    auto loaded = scene::load_scenario_file(opt->scenario);
+    if (!loaded) throw BadInput(loaded.error);
+    const scene::Scenario& s = *loaded.scenario;
+    auto read = planner::read_plan_file(opt->plan);
+    if (!read) throw BadInput(read.error);
+    const planner::PlanFile& plan = *read.plan;
+    std::shared_ptr<const motion::World> world;
+    const bool motions = !plan.motions.empty() || !plan.joints.empty();
+    if (motions && !opt->schematic) {
+      if (!s.has_geometry())
+        throw BadInput(fmt::format("{}: the plan has motions but the scenario has no geometry: key to show them in "
+                                   "(--schematic draws the task level only)",
+                                   opt->scenario));
+      try {
+        world = motion::load_world(opt->scenario);
+      } catch (const motion::GeometryError& e) {
+        throw BadInput(e.what());
+      }
+    }
+    HtmlOptions ho;
+    ho.title = opt->title;
+    ho.schematic = opt->schematic;
+    ho.speed = opt->speed;
+    const std::size_t bytes = write_html(opt->output, s, plan, world.get(), ho);
+    if (!opt->quiet)
+      fmt::print("view: wrote {} ({} replay, {} steps, {} motions, {:.1f} KiB)\n", opt->output,
+                 world ? "3D" : "schematic", plan.steps.size(), plan.motions.size(), static_cast<double>(bytes) / 1024);
+    return kExitOk;
+  };
+}
+
+const Registration reg{"view", "write a plan as a self-contained HTML replay (3D, or a schematic for task-level plans)",
+                       setup};
+
+}  // namespace
+}  // namespace ltlmp::cli

@@ -1,0 +1,40 @@
+#include "html_output.hpp"
+
+#include <fmt/core.h>
+#include <fstream>
+
+#include "command.hpp"
+
+#if LTLMP_HAVE_VIEWER
+#include <ltlmp/viewer/page.hpp>
+#endif
+
+namespace ltlmp::cli {
+
+std::size_t write_html(const std::string& file, const scene::Scenario& scenario, const planner::PlanFile& plan,
+                       const motion::World* world, const HtmlOptions& options) {
+#if LTLMP_HAVE_VIEWER
+  viewer::PageOptions po;
+  po.title = options.title;
+  po.schematic = options.schematic;
+  po.joint_speed = options.speed;
+  std::string page;
+  try {
+    page = viewer::page_html(scenario, plan, world, po);
+  } catch (const viewer::PlanMismatch& e) {
+    throw BadInput(e.what());
+  }
+  std::ofstream out(file, std::ios::binary);
+  out << page;
+  out.close();
+  if (!out) throw BadInput(fmt::format("cannot write '{}'", file));
+  return page.size();
+#else
+  (void)scenario, (void)plan, (void)world, (void)options;
+  throw BadInput(fmt::format("cannot write '{}': this ltlmp was built without the plan viewer "
+                             "(-DLTLMP_BUILD_VIEWER=OFF; docs/viewer.md)",
+                             file));
+#endif
+}
+
+}  // namespace ltlmp::cli

@@ -1,0 +1,254 @@
+// The 3D replay: the world's static parts once, then the animation as
+// samples of the robot's configuration, each written as the world pose of
+// every chain frame (and the tool) from ltlmp::motion's forward kinematics.
+//
+// Timing: a path edge takes max|dq| / joint_speed seconds and is cut into
+// pieces of at most max_sample_step rad; the page interpolates poses between
+// neighbouring samples (exact at every sample). A motion's time is shared
+// evenly by the guide steps it covers. GRASP and PLACE are drawn as the
+// controller would run them (thesis Sec. 4.2.1): from the pre-image to the
+// contact pose (IK from the pre-image: the tool pregrasp_distance forward for
+// GRASP, lift down for PLACE), the object attached or released there, then
+// on to the post-image. These two short pieces are only drawn, not planned
+// or checked; if the IK does not converge the contact is the joint-space
+// midpoint.
+#include <algorithm>
+#include <cmath>
+#include <fmt/core.h>
+
+#include <ltlmp/motion/ik.hpp>
+
+#include "parts.hpp"
+
+namespace ltlmp::viewer::detail {
+
+void append_number(std::string& out, double x) {
+  double r = std::round(x * 1e6) / 1e6;
+  if (r == 0) r = 0;  // no "-0"
+  auto s = fmt::format("{:.6f}", r);
+  while (!s.empty() && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  out += s;
+}
+
+namespace {
+
+using Configuration = motion::Configuration;
+
+nlohmann::json pose_json(const Eigen::Isometry3d& p) {
+  const Eigen::Quaterniond q(p.rotation());
+  auto r = [](double v) { return std::round(v * 1e6) / 1e6; };
+  return {r(p.translation().x()), r(p.translation().y()), r(p.translation().z()),
+          r(q.x()), r(q.y()), r(q.z()), r(q.w())};
+}
+
+nlohmann::json shape_json(const motion::Shape& sh, const Eigen::Isometry3d& frame) {
+  return {{"kind", motion::to_string(sh.kind)},
+          {"size", {sh.size.x(), sh.size.y(), sh.size.z()}},
+          {"pose", pose_json(frame * sh.pose)}};
+}
+
+double joint_distance(const Configuration& a, const Configuration& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
+
+struct Sampler {
+  const motion::World& w;
+  const PageOptions& opt;
+  std::vector<double> t;
+  std::vector<int> step, held;
+  std::vector<Configuration> q;
+
+  void emit(const Configuration& c, double dt, int st, int h) {
+    t.push_back(t.empty() ? 0.0 : t.back() + dt);
+    q.push_back(c);
+    step.push_back(st);
+    held.push_back(h);
+  }
+  // From the last sample to `to`, in pieces of at most max_sample_step.
+  void go(const Configuration& to, int st, int h) {
+    if (q.empty()) {
+      emit(to, 0, st, h);
+      return;
+    }
+    const Configuration from = q.back();
+    const double d = joint_distance(from, to);
+    const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(d / opt.max_sample_step)));
+    const double dt = d / opt.joint_speed / static_cast<double>(pieces);
+    for (std::size_t k = 1; k <= pieces; ++k) {
+      Configuration c(from.size());
+      const double a = static_cast<double>(k) / static_cast<double>(pieces);
+      for (std::size_t j = 0; j < c.size(); ++j) c[j] = from[j] + a * (to[j] - from[j]);
+      if (k == pieces) c = to;  // exact endpoint
+      emit(c, dt, st, h);
+    }
+  }
+  void pause(double seconds, int st, int h) { emit(q.back(), seconds, st, h); }
+};
+
+// The configuration with the tool at the contact pose of a GRASP (forward
+// along the approach axis) or a PLACE (down by lift), from `pre`.
+Configuration contact(const motion::World& w, bool grasp, const Configuration& pre, const Configuration& post) {
+  const Eigen::Isometry3d tool = w.base_pose * w.robot.tool_pose(pre);
+  Eigen::Isometry3d target;
+  if (grasp)
+    target = tool * Eigen::Translation3d(Eigen::Vector3d::Unit(w.grasp.approach_axis) * w.grasp.pregrasp_distance);
+  else
+    target = Eigen::Translation3d(0, 0, -w.grasp.lift) * tool;
+  motion::IkOptions o;
+  o.restarts = 0;
+  if (auto c = motion::ik_descend(w.robot, w.to_base(target), pre, o)) return *c;
+  Configuration mid(pre.size());
+  for (std::size_t j = 0; j < mid.size(); ++j) mid[j] = 0.5 * (pre[j] + post[j]);
+  return mid;
+}
+
+}  // namespace
+
+Timeline motion_timeline(const motion::World& w, const planner::PlanFile& plan, const PageOptions& opt) {
+  Timeline out;
+  const std::size_t n = plan.steps.size();
+  out.step_t0.assign(n, 0);
+  out.step_t1.assign(n, 0);
+
+  // Static scene.
+  auto& sc = out.scene;
+  auto& robot = sc["robot"];
+  robot["name"] = w.robot.name();
+  robot["frames"] = w.robot.dof() + 2;  // chain frames 0..dof, then the tool
+  auto& bodies = robot["bodies"] = nlohmann::json::array();
+  for (std::size_t b = 0; b < w.robot.bodies().size(); ++b) {
+    const auto& body = w.robot.bodies()[b];
+    nlohmann::json jb{{"link", body.link}, {"frame", body.frame},
+                      {"gripper", b < w.gripper_body.size() && w.gripper_body[b]}};
+    auto& shapes = jb["shapes"] = nlohmann::json::array();
+    for (const auto& sh : body.shapes) {
+      auto js = shape_json(sh, Eigen::Isometry3d::Identity());
+      if (w.capsules && sh.kind == motion::Shape::Kind::cylinder) js["kind"] = "capsule";
+      shapes.push_back(std::move(js));
+    }
+    bodies.push_back(std::move(jb));
+  }
+  auto& obstacles = sc["obstacles"] = nlohmann::json::array();
+  for (const auto& ob : w.obstacles) {
+    auto j = shape_json(ob.shape, Eigen::Isometry3d::Identity());
+    j["name"] = ob.name;
+    obstacles.push_back(std::move(j));
+  }
+  auto& locs = sc["locations"] = nlohmann::json::array();
+  for (const auto& l : w.locations) locs.push_back({{"name", l.name}, {"pose", pose_json(l.pose)}});
+  auto& objs = sc["objects"] = nlohmann::json::array();
+  for (std::size_t o = 0; o < w.objects.size(); ++o) {
+    nlohmann::json jo{{"name", w.objects[o].name}, {"held", pose_json(w.held_offset(o))}};
+    auto js = shape_json(w.objects[o].shape, Eigen::Isometry3d::Identity());
+    jo["kind"] = js["kind"];
+    jo["size"] = js["size"];
+    auto& rest = jo["rest"] = nlohmann::json::array();
+    for (std::size_t l = 0; l < w.locations.size(); ++l) rest.push_back(pose_json(w.resting_pose(l, o)));
+    objs.push_back(std::move(jo));
+  }
+
+  // Motions by first step.
+  std::vector<const planner::PlanMotion*> motion_at(n, nullptr);
+  for (const auto& m : plan.motions) motion_at[m.first_step] = &m;
+  auto object_of = [&](const std::string& name) { return static_cast<int>(*w.object_index(name)); };
+  auto location_of = [&](const std::string& name) { return *w.location_index(name); };
+
+  Sampler s{w, opt, {}, {}, {}, {}};
+  s.emit(w.home, 0, 0, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& st = plan.steps[i];
+    const int holding = st.holding ? object_of(*st.holding) : -1;
+    out.step_t0[i] = s.t.back();
+    if (st.action == "MOVE" || st.action == "HOLD") {
+      if (const auto* m = motion_at[i]) {
+        const std::size_t first_sample = s.t.size();
+        const double t0 = s.t.back();
+        for (const auto& c : m->path) s.go(c, static_cast<int>(i), holding);
+        if (s.t.back() - t0 < 0.2) s.pause(0.2 - (s.t.back() - t0), static_cast<int>(i), holding);
+        const double t1 = s.t.back();
+        const std::size_t count = m->last_step - m->first_step + 1;
+        for (std::size_t k = 0; k < count; ++k) {
+          out.step_t0[i + k] = t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(count);
+          out.step_t1[i + k] = t0 + (t1 - t0) * static_cast<double>(k + 1) / static_cast<double>(count);
+        }
+        for (std::size_t k = first_sample; k < s.t.size(); ++k) {
+          const double a = (s.t[k] - t0) / std::max(t1 - t0, 1e-9);
+          s.step[k] = static_cast<int>(i + std::min(count - 1, static_cast<std::size_t>(a * static_cast<double>(count))));
+        }
+        i = m->last_step;
+        continue;
+      }
+      s.pause(0.3, static_cast<int>(i), holding);  // a step no motion covers
+    } else {
+      const bool grasp = st.action == "GRASP";
+      const std::size_t loc = location_of(st.ee);
+      int obj = holding;
+      if (grasp) {  // the object resting where the gripper is
+        for (const auto& [name, at] : st.objects)
+          if (at == st.ee) obj = object_of(name);
+      }
+      const Configuration pre = s.q.back();
+      Configuration post = pre;
+      if (i + 1 < n && motion_at[i + 1] && !motion_at[i + 1]->path.empty()) {
+        post = motion_at[i + 1]->path.front();
+      } else if (obj >= 0) {
+        const auto a = grasp ? motion::Action::grasp : motion::Action::place;
+        const auto& pres = w.pre_images(a, loc, static_cast<std::size_t>(obj));
+        const auto& posts = w.post_images(a, loc, static_cast<std::size_t>(obj));
+        std::size_t best = 0;
+        for (std::size_t k = 1; k < pres.size(); ++k)
+          if (joint_distance(pres[k], pre) < joint_distance(pres[best], pre)) best = k;
+        if (best < posts.size()) post = posts[best];
+      }
+      const Configuration mid = contact(w, grasp, pre, post);
+      s.go(mid, static_cast<int>(i), grasp ? -1 : obj);
+      s.pause(0.15, static_cast<int>(i), grasp ? obj : -1);
+      s.go(post, static_cast<int>(i), grasp ? obj : -1);
+    }
+    out.step_t1[i] = s.t.back();
+  }
+  out.duration = s.t.back();
+
+  // Samples, written by hand: fixed 6 decimals keep the page small.
+  const std::size_t dof = w.robot.dof();
+  std::vector<Eigen::Isometry3d> frames(dof + 1);
+  std::string& js = out.samples;
+  js.reserve(s.t.size() * (dof + 2) * 7 * 10);
+  auto list = [&](const char* key, const auto& v, bool number) {
+    js += fmt::format("\"{}\":[", key);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (k) js += ',';
+      if (number)
+        append_number(js, static_cast<double>(v[k]));
+      else
+        js += std::to_string(v[k]);
+    }
+    js += "],";
+  };
+  js += '{';
+  list("t", s.t, true);
+  list("step", s.step, false);
+  list("held", s.held, false);
+  js += "\"poses\":[";
+  auto put = [&](const Eigen::Isometry3d& p, bool& first) {
+    const Eigen::Quaterniond q(p.rotation());
+    for (double v : {p.translation().x(), p.translation().y(), p.translation().z(), q.x(), q.y(), q.z(), q.w()}) {
+      if (!first) js += ',';
+      first = false;
+      append_number(js, v);
+    }
+  };
+  bool first = true;
+  for (const auto& c : s.q) {
+    w.robot.forward(c, frames);
+    for (const auto& f : frames) put(w.base_pose * f, first);
+    put(w.base_pose * frames[dof] * w.robot.tool_offset(), first);
+  }
+  js += "]}";
+  return out;
+}
+
+}  // namespace ltlmp::viewer::detail

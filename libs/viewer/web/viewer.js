@@ -1,0 +1,526 @@
+// ltlmp plan viewer (docs/viewer.md). Reads the replay data ltlmp wrote into
+// the page and draws it: a 3D replay with three.js for plans with motions,
+// a 2D schematic of the location graph otherwise. Every pose comes from the
+// data (ltlmp's forward kinematics); this script only interpolates between
+// neighbouring samples and places meshes.
+(function () {
+  'use strict';
+
+  var data = JSON.parse(document.getElementById('ltlmp-data').textContent);
+  var $ = function (id) { return document.getElementById(id); };
+  var steps = data.steps;
+  var duration = Math.max(data.duration, 1e-6);
+  var palette = ['#e6194b', '#3cb44b', '#4363d8', '#f58231', '#911eb4', '#42d4f4', '#f032e6',
+                 '#bfef45', '#469990', '#9a6324', '#800000', '#808000', '#000075', '#a9a9a9'];
+  var objectColour = function (o) { return palette[o % palette.length]; };
+
+  var now = { time: 0, playing: false, speed: 1, step: -1, frames: 0, firstFrameMs: null, dirty: true };
+
+  // --- guide steps ---------------------------------------------------------
+  function stepAt(t) {
+    if (steps.length === 0) return -1;
+    var lo = 0, hi = steps.length - 1;
+    while (lo < hi) {  // last step with t0 <= t
+      var mid = (lo + hi + 1) >> 1;
+      if (steps[mid].t0 <= t + 1e-9) lo = mid; else hi = mid - 1;
+    }
+    return lo;
+  }
+  function graspedObject(st) {  // the object resting where the gripper is
+    for (var o = 0; o < st.at.length; ++o) if (st.at[o] === st.ee) return o;
+    return -1;
+  }
+  function stepText(st) {
+    var ee = data.nodes[st.ee];
+    var held = st.holding >= 0 ? data.objects[st.holding] : null;
+    switch (st.action) {
+      case 'MOVE': return 'move, gripper at ' + ee;
+      case 'HOLD': return 'carry ' + held + ', at ' + ee;
+      case 'GRASP': {
+        var g = graspedObject(st);
+        return 'grasp ' + (g >= 0 ? data.objects[g] : '?') + ' at ' + ee;
+      }
+      case 'PLACE': return 'place ' + held + ' at ' + ee;
+      default: return st.action + ' at ' + ee;
+    }
+  }
+
+  // --- side panel ----------------------------------------------------------
+  var guideItems = [], conjunctItems = [];
+  function buildPanel() {
+    $('title').textContent = data.scenario;
+    var cost = data.cost === null ? 'no cost' : 'cost ' + data.cost;
+    $('summary').textContent = data.status + ', ' + data.abstraction + ' abstraction, ' + cost + ', ' +
+      steps.length + ' steps' + (data.mode === '3d' ? ', ' + (data.stats.iterations || 0) + ' iteration(s)' : ' (task level)');
+    $('formula').textContent = data.formula + (data.semantics === 'ltlf' ? '   [LTLf]' : '');
+    var ul = $('conjuncts');
+    data.conjuncts.forEach(function (c) {
+      var li = document.createElement('li');
+      li.textContent = c;
+      ul.appendChild(li);
+      conjunctItems.push(li);
+    });
+    var ol = $('guide');
+    steps.forEach(function (st, i) {
+      var li = document.createElement('li');
+      li.appendChild(document.createTextNode(stepText(st)));
+      var d = document.createElement('span');
+      d.className = 'dfa';
+      d.textContent = 'q' + st.dfa;
+      li.appendChild(d);
+      if (i > 0 && steps[i - 1].dfa !== st.dfa) li.classList.add('changes');
+      li.addEventListener('click', function () { pause(); seek(st.t0); });
+      ol.appendChild(li);
+      guideItems.push(li);
+    });
+    if (steps.length === 0) $('guide').textContent = 'no guide (' + data.status + ')';
+  }
+  function updatePanel(i) {
+    if (i === now.step) return;
+    if (now.step >= 0 && guideItems[now.step]) guideItems[now.step].classList.remove('current');
+    now.step = i;
+    if (i < 0) return;
+    var li = guideItems[i];
+    li.classList.add('current');
+    var box = $('panel').getBoundingClientRect(), r = li.getBoundingClientRect();
+    if (r.top < box.top || r.bottom > box.bottom) li.scrollIntoView({ block: 'nearest' });
+    var st = steps[i];
+    conjunctItems.forEach(function (item, k) { item.className = st.conjuncts[k] || 'open'; });
+    var dfa = $('dfa');
+    dfa.textContent = 'step ' + i + ': DFA state ' + st.dfa + (st.accepting ? ' (accepting: the task holds)' : '');
+    dfa.className = st.accepting ? 'accepting' : '';
+  }
+
+  // --- 3D replay -----------------------------------------------------------
+  function View3D(stage) {
+    var scn = data.scene, smp = data.samples, F = scn.robot.frames;
+    var renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    renderer.setPixelRatio(window.devicePixelRatio || 1);
+    stage.appendChild(renderer.domElement);
+    var scene = new THREE.Scene();
+    scene.background = new THREE.Color(0xf4f5f7);
+    var camera = new THREE.PerspectiveCamera(45, 1, 0.01, 100);
+    camera.up.set(0, 0, 1);
+    scene.add(new THREE.HemisphereLight(0xffffff, 0x8090a0, 0.85));
+    var sun = new THREE.DirectionalLight(0xffffff, 0.55);
+    sun.position.set(2, -1.5, 4);
+    scene.add(sun);
+
+    function setPose(o3, p) { o3.position.set(p[0], p[1], p[2]); o3.quaternion.set(p[3], p[4], p[5], p[6]); }
+    function shapeMesh(kind, size, material) {
+      var g;
+      if (kind === 'box') g = new THREE.BoxBufferGeometry(size[0], size[1], size[2]);
+      else if (kind === 'sphere') g = new THREE.SphereBufferGeometry(size[0], 24, 16);
+      else {  // cylinder or capsule: three's axis is y, ours z
+        g = new THREE.CylinderBufferGeometry(size[0], size[0], size[1], 24);
+        g.rotateX(Math.PI / 2);
+      }
+      var m = new THREE.Mesh(g, material);
+      if (kind !== 'capsule') return m;
+      var grp = new THREE.Group();
+      grp.add(m);
+      [-1, 1].forEach(function (s) {
+        var cap = new THREE.Mesh(new THREE.SphereBufferGeometry(size[0], 16, 12), material);
+        cap.position.z = s * size[1] / 2;
+        grp.add(cap);
+      });
+      return grp;
+    }
+    function label(text, colour) {
+      var c = document.createElement('canvas'), ctx = c.getContext('2d');
+      ctx.font = '600 28px system-ui, sans-serif';
+      c.width = Math.ceil(ctx.measureText(text).width) + 16;
+      c.height = 40;
+      ctx.font = '600 28px system-ui, sans-serif';
+      ctx.fillStyle = 'rgba(255,255,255,0.85)';
+      ctx.fillRect(0, 0, c.width, c.height);
+      ctx.fillStyle = colour || '#222';
+      ctx.textBaseline = 'middle';
+      ctx.fillText(text, 8, 21);
+      var tex = new THREE.CanvasTexture(c);
+      tex.minFilter = THREE.LinearFilter;
+      var s = new THREE.Sprite(new THREE.SpriteMaterial({ map: tex, depthTest: false }));
+      var h = 0.035;
+      s.scale.set(h * c.width / c.height, h, 1);
+      s.renderOrder = 10;
+      sprites.push(s);
+      return s;
+    }
+
+    // The camera frames the locations and the robot; obstacles (a floor, a
+    // wall) only lower the grid.
+    var bounds = new THREE.Box3(), floor = Infinity, sprites = [];
+    // Robot: one group per chain frame (the last is the tool).
+    var frames = [];
+    for (var f = 0; f < F; ++f) { frames.push(new THREE.Group()); scene.add(frames[f]); }
+    var linkMat = new THREE.MeshStandardMaterial({ color: 0xb8c4d0, roughness: 0.6, metalness: 0.2 });
+    var gripMat = new THREE.MeshStandardMaterial({ color: 0x56606a, roughness: 0.5, metalness: 0.3 });
+    scn.robot.bodies.forEach(function (b) {
+      b.shapes.forEach(function (sh) {
+        var m = shapeMesh(sh.kind, sh.size, b.gripper ? gripMat : linkMat);
+        setPose(m, sh.pose);
+        frames[b.frame].add(m);
+      });
+    });
+    var obstacleMat = new THREE.MeshStandardMaterial({ color: 0xd8ccb6, roughness: 0.9 });
+    scn.obstacles.forEach(function (ob) {
+      var m = shapeMesh(ob.kind, ob.size, obstacleMat);
+      setPose(m, ob.pose);
+      scene.add(m);
+      m.updateMatrixWorld(true);
+      floor = Math.min(floor, new THREE.Box3().setFromObject(m).min.z);
+    });
+    var locMat = new THREE.MeshBasicMaterial({ color: 0x3a6ea5, transparent: true, opacity: 0.35 });
+    scn.locations.forEach(function (l, i) {
+      var disc = new THREE.Mesh(new THREE.CircleBufferGeometry(0.045, 32), locMat);
+      setPose(disc, l.pose);
+      disc.position.z += 0.001;
+      scene.add(disc);
+      var labels = data.locations[i].labels;
+      var s = label(l.name + (labels.length ? ' (' + labels.join(', ') + ')' : ''), '#1d4f80');
+      s.position.set(l.pose[0], l.pose[1], l.pose[2] + 0.012);
+      s.center.set(0.5, 1.3);
+      scene.add(s);
+      bounds.expandByPoint(new THREE.Vector3(l.pose[0], l.pose[1], l.pose[2]));
+    });
+    var objects = scn.objects.map(function (o, i) {
+      var m = shapeMesh(o.kind, o.size, new THREE.MeshStandardMaterial({ color: objectColour(i), roughness: 0.5 }));
+      scene.add(m);
+      var hm = new THREE.Matrix4().compose(new THREE.Vector3(o.held[0], o.held[1], o.held[2]),
+        new THREE.Quaternion(o.held[3], o.held[4], o.held[5], o.held[6]), new THREE.Vector3(1, 1, 1));
+      return { mesh: m, held: hm, rest: o.rest };
+    });
+
+    // Ground grid under everything, sized to the scene at the start.
+    var pose0 = function (f) { return smp.poses.slice(f * 7, f * 7 + 7); };
+    for (var f0 = 0; f0 < F; ++f0) { var p0 = pose0(f0); bounds.expandByPoint(new THREE.Vector3(p0[0], p0[1], p0[2])); }
+    var centre = bounds.getCenter(new THREE.Vector3()), size = bounds.getSize(new THREE.Vector3());
+    var extent = Math.max(size.x, size.y, size.z, 0.4);
+    // Labels stay readable from the default camera of a large scene.
+    sprites.forEach(function (sp) { sp.scale.multiplyScalar(Math.max(1, extent / 0.9)); });
+    var grid = new THREE.GridHelper(Math.ceil(extent * 2), Math.ceil(extent * 2) * 10, 0xb0b4ba, 0xd8dbe0);
+    grid.rotation.x = Math.PI / 2;
+    grid.position.set(centre.x, centre.y, Math.min(bounds.min.z, floor) - 0.001);
+    scene.add(grid);
+
+    var controls = new THREE.OrbitControls(camera, renderer.domElement);
+    controls.addEventListener('change', function () { now.dirty = true; });
+    this.resetView = function () {
+      // From the front right, above; a small scene from a little further
+      // (relatively) than a large one.
+      var dir = new THREE.Vector3(0.72, -0.6, 0.5).normalize().multiplyScalar(1.4 * extent + 0.8);
+      camera.position.copy(centre).add(dir);
+      controls.target.copy(centre);
+      controls.update();
+      now.dirty = true;
+    };
+    this.resetView();
+
+    function resize() {
+      var w = stage.clientWidth || 640, h = stage.clientHeight || 480;
+      renderer.setSize(w, h, false);
+      camera.aspect = w / h;
+      camera.updateProjectionMatrix();
+      now.dirty = true;
+    }
+    window.addEventListener('resize', resize);
+    resize();
+
+    // Pose of chain frame f at time t: between samples k and k + 1.
+    var T = smp.t, qa = new THREE.Quaternion(), qb = new THREE.Quaternion();
+    function sampleAt(t) {
+      var lo = 0, hi = T.length - 1;
+      while (lo < hi) { var mid = (lo + hi + 1) >> 1; if (T[mid] <= t) lo = mid; else hi = mid - 1; }
+      return lo;
+    }
+    var toolMatrix = new THREE.Matrix4(), m4 = new THREE.Matrix4();
+    var shown = [];
+    this.draw = function (t) {
+      var k = sampleAt(t), k1 = Math.min(k + 1, T.length - 1);
+      var a = k1 > k ? Math.min(1, Math.max(0, (t - T[k]) / (T[k1] - T[k]))) : 0;
+      var P = smp.poses;
+      for (var f = 0; f < F; ++f) {
+        var i = (k * F + f) * 7, j = (k1 * F + f) * 7, g = frames[f];
+        g.position.set(P[i] + a * (P[j] - P[i]), P[i + 1] + a * (P[j + 1] - P[i + 1]), P[i + 2] + a * (P[j + 2] - P[i + 2]));
+        qa.set(P[i + 3], P[i + 4], P[i + 5], P[i + 6]);
+        qb.set(P[j + 3], P[j + 4], P[j + 5], P[j + 6]);
+        THREE.Quaternion.slerp(qa, qb, g.quaternion, a);
+        g.updateMatrixWorld(true);
+      }
+      toolMatrix.copy(frames[F - 1].matrixWorld);
+      var held = smp.held[k], st = steps[smp.step[k]] || null;
+      shown = objects.map(function (o, n) {
+        if (held === n) {
+          m4.multiplyMatrices(toolMatrix, o.held);
+          m4.decompose(o.mesh.position, o.mesh.quaternion, o.mesh.scale);
+          return 'gripper';
+        }
+        var loc = st ? st.at[n] : data.initial[n];
+        if (loc < 0 && st) loc = st.ee;  // just put down (PLACE) or about to be lifted
+        setPose(o.mesh, o.rest[loc]);
+        return data.nodes[loc];
+      });
+      renderer.render(scene, camera);
+    };
+    this.objects = function () {
+      var out = {};
+      objects.forEach(function (o, n) {
+        o.mesh.updateMatrixWorld(true);
+        var p = new THREE.Vector3().setFromMatrixPosition(o.mesh.matrixWorld);
+        out[data.objects[n]] = { at: shown[n], position: [p.x, p.y, p.z] };
+      });
+      return out;
+    };
+    this.frames = function () {  // world poses of the chain frames as drawn
+      return frames.map(function (g) {
+        return [g.position.x, g.position.y, g.position.z, g.quaternion.x, g.quaternion.y, g.quaternion.z, g.quaternion.w];
+      });
+    };
+    this.canvas = renderer.domElement;
+    this.readPixels = function () {
+      var gl = renderer.getContext(), w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+      var px = new Uint8Array(w * h * 4);
+      gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      return { width: w, height: h, data: px, background: [244, 245, 247] };
+    };
+  }
+
+  // --- 2D schematic --------------------------------------------------------
+  function View2D(stage) {
+    var canvas = document.createElement('canvas');
+    stage.appendChild(canvas);
+    var ctx = canvas.getContext('2d');
+    var nodes = data.layout.nodes, edges = data.layout.edges;
+    var minX = Infinity, maxX = -Infinity, minY = Infinity, maxY = -Infinity;
+    nodes.forEach(function (n) {
+      minX = Math.min(minX, n.x); maxX = Math.max(maxX, n.x); minY = Math.min(minY, n.y); maxY = Math.max(maxY, n.y);
+    });
+    var scale = 1, ox = 0, oy = 0, shown = [], eePos = [0, 0];
+    function resize() {
+      var dpr = window.devicePixelRatio || 1;
+      var w = stage.clientWidth || 640, h = stage.clientHeight || 480;
+      canvas.width = w * dpr; canvas.height = h * dpr;
+      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      var margin = 70;
+      scale = Math.min((w - 2 * margin) / Math.max(maxX - minX, 1e-3), (h - 2 * margin) / Math.max(maxY - minY, 1e-3));
+      scale = Math.min(scale, 160);
+      ox = w / 2 - scale * (minX + maxX) / 2;
+      oy = h / 2 + scale * (minY + maxY) / 2;
+      now.dirty = true;
+    }
+    window.addEventListener('resize', resize);
+    resize();
+    function xy(n) { return [ox + scale * nodes[n].x, oy - scale * nodes[n].y]; }
+    var R = function () { return Math.max(12, Math.min(26, scale * 0.28)); };
+    this.resetView = function () { resize(); };
+    function box(x, y, s, colour, text) {
+      ctx.fillStyle = colour;
+      ctx.strokeStyle = '#222';
+      ctx.lineWidth = 1;
+      ctx.fillRect(x - s / 2, y - s / 2, s, s);
+      ctx.strokeRect(x - s / 2, y - s / 2, s, s);
+      ctx.fillStyle = '#111';
+      ctx.font = '600 11px system-ui, sans-serif';
+      ctx.textAlign = 'center';
+      ctx.fillText(text, x, y - s / 2 - 4);
+    }
+    this.draw = function (t) {
+      var w = canvas.width / (window.devicePixelRatio || 1), h = canvas.height / (window.devicePixelRatio || 1);
+      ctx.fillStyle = '#f4f5f7';
+      ctx.fillRect(0, 0, w, h);
+      ctx.strokeStyle = '#b8bcc4';
+      ctx.lineWidth = 1.5;
+      edges.forEach(function (e) {
+        var a = xy(e[0]), b = xy(e[1]);
+        ctx.beginPath(); ctx.moveTo(a[0], a[1]); ctx.lineTo(b[0], b[1]); ctx.stroke();
+      });
+      var r = R();
+      nodes.forEach(function (n, i) {
+        var p = xy(i);
+        ctx.fillStyle = n.location ? '#ffffff' : '#dde3ea';
+        ctx.strokeStyle = n.location ? '#3a6ea5' : '#7a8694';
+        ctx.lineWidth = 2;
+        ctx.beginPath();
+        if (n.location) ctx.arc(p[0], p[1], r, 0, 2 * Math.PI); else ctx.rect(p[0] - r, p[1] - r, 2 * r, 2 * r);
+        ctx.fill(); ctx.stroke();
+        ctx.fillStyle = '#1d4f80';
+        ctx.font = '12px system-ui, sans-serif';
+        ctx.textAlign = 'center';
+        var text = n.name + (n.labels && n.labels.length ? ' (' + n.labels.join(', ') + ')' : '');
+        ctx.fillText(text, p[0], p[1] + r + 14);
+      });
+      var i = stepAt(t), st = i >= 0 ? steps[i] : null;
+      // The end effector slides from this step's node to the next one's.
+      var from = st ? st.ee : data.robot_start, to = from, a = 0;
+      if (st && i + 1 < steps.length) {
+        to = steps[i + 1].ee;
+        a = Math.min(1, Math.max(0, (t - st.t0) / Math.max(st.t1 - st.t0, 1e-9)));
+      }
+      var pa = xy(from), pb = xy(to);
+      eePos = [pa[0] + a * (pb[0] - pa[0]), pa[1] + a * (pb[1] - pa[1])];
+      var s = r * 0.95;
+      shown = data.objects.map(function (name, o) {
+        var loc = st ? st.at[o] : data.initial[o];
+        if (loc < 0) return 'gripper';
+        var p = xy(loc);
+        box(p[0], p[1], s, objectColour(o), name);
+        return data.nodes[loc];
+      });
+      ctx.strokeStyle = '#e07b00';
+      ctx.lineWidth = 4;
+      ctx.beginPath();
+      ctx.arc(eePos[0], eePos[1], r + 6, 0, 2 * Math.PI);
+      ctx.stroke();
+      if (st && st.holding >= 0) box(eePos[0] + r * 0.9, eePos[1] - r * 0.9, s * 0.9, objectColour(st.holding), data.objects[st.holding]);
+    };
+    this.objects = function () {
+      var out = {};
+      data.objects.forEach(function (name, o) {
+        var at = shown[o];
+        var n = at === 'gripper' ? -1 : data.nodes.indexOf(at);
+        out[name] = { at: at, position: n >= 0 ? [nodes[n].x, nodes[n].y, 0] : null };
+      });
+      return out;
+    };
+    this.frames = function () { return []; };
+    this.canvas = canvas;
+    this.readPixels = function () {
+      var img = ctx.getImageData(0, 0, canvas.width, canvas.height);
+      return { width: canvas.width, height: canvas.height, data: img.data, background: [244, 245, 247] };
+    };
+  }
+
+  // --- timeline and controls -----------------------------------------------
+  var stage = $('stage'), view;
+  function showMessage(text) { var m = $('message'); m.textContent = text; m.hidden = false; }
+  if (data.mode === '3d') {
+    try {
+      view = new View3D(stage);
+    } catch (e) {
+      showMessage('3D view unavailable (' + e.message + '): showing the schematic instead.');
+      while (stage.lastChild && stage.lastChild.id !== 'message') stage.removeChild(stage.lastChild);
+      view = new View2D(stage);
+    }
+  } else {
+    view = new View2D(stage);
+  }
+  buildPanel();
+
+  var slider = $('timeline'), playButton = $('play');
+  function seek(t) {
+    now.time = Math.min(duration, Math.max(0, t));
+    now.dirty = true;
+  }
+  function play() {
+    if (now.time >= duration - 1e-9) now.time = 0;
+    now.playing = true;
+    playButton.innerHTML = '&#10074;&#10074;';
+  }
+  function pause() {
+    now.playing = false;
+    playButton.innerHTML = '&#9654;';
+    now.dirty = true;
+  }
+  function stepForward() {
+    pause();
+    var i = stepAt(now.time);
+    if (i + 1 < steps.length) seek(steps[i + 1].t0); else seek(duration);
+  }
+  function stepBack() {
+    pause();
+    var i = stepAt(now.time);
+    if (i < 0) return seek(0);
+    if (now.time > steps[i].t0 + 1e-6 && now.time < duration) seek(steps[i].t0);
+    else seek(i > 0 ? steps[i - 1].t0 : 0);
+  }
+  function renderNow() {
+    view.draw(now.time);
+    updatePanel(stepAt(now.time));
+    slider.value = String(Math.round(now.time / duration * 10000));
+    $('clock').textContent = now.time.toFixed(1) + ' / ' + duration.toFixed(1) + ' s';
+    now.frames += 1;
+    if (now.firstFrameMs === null) now.firstFrameMs = performance.now();
+    now.dirty = false;
+  }
+  var last = null;
+  function tick(ts) {
+    if (last !== null && now.playing) {
+      now.time += (ts - last) / 1000 * now.speed;
+      if (now.time >= duration) { now.time = duration; pause(); }
+      now.dirty = true;
+    }
+    last = ts;
+    if (now.dirty) renderNow();
+    window.requestAnimationFrame(tick);
+  }
+
+  playButton.addEventListener('click', function () { if (now.playing) pause(); else play(); });
+  $('prev').addEventListener('click', stepBack);
+  $('next').addEventListener('click', stepForward);
+  $('reset').addEventListener('click', function () { view.resetView(); });
+  $('speed').addEventListener('change', function (e) { now.speed = parseFloat(e.target.value); });
+  slider.addEventListener('input', function () { pause(); seek(slider.value / 10000 * duration); });
+  window.addEventListener('keydown', function (e) {
+    if (e.target && e.target.tagName === 'SELECT') return;
+    if (e.key === ' ') { e.preventDefault(); if (now.playing) pause(); else play(); }
+    else if (e.key === 'ArrowRight') stepForward();
+    else if (e.key === 'ArrowLeft') stepBack();
+    else if (e.key === 'r') view.resetView();
+  });
+
+  // Start: "#t=SECONDS" or "#step=N" opens paused there; otherwise it plays.
+  var hash = window.location.hash.replace(/^#/, '');
+  var mt = /(?:^|&)t=([0-9.]+)/.exec(hash), ms = /(?:^|&)step=([0-9]+)/.exec(hash);
+  if (mt) seek(parseFloat(mt[1]));
+  else if (ms && steps.length) seek(steps[Math.min(steps.length - 1, parseInt(ms[1], 10))].t0);
+  else if (!/paused/.test(hash) && steps.length) play();
+  renderNow();
+  window.requestAnimationFrame(tick);
+
+  // --- test hook -----------------------------------------------------------
+  var lastPixels = null;
+  window.ltlmpViewer = {
+    version: data.version,
+    mode: data.mode,
+    duration: duration,
+    steps: steps.length,
+    seek: function (t) { seek(t); renderNow(); },
+    play: play,
+    pause: function () { pause(); renderNow(); },
+    setSpeed: function (x) { now.speed = x; },
+    stepForward: function () { stepForward(); renderNow(); },
+    stepBack: function () { stepBack(); renderNow(); },
+    resetView: function () { view.resetView(); renderNow(); },
+    renderNow: renderNow,
+    state: function () {
+      var i = stepAt(now.time), st = i >= 0 ? steps[i] : null;
+      return {
+        time: now.time, duration: duration, playing: now.playing, speed: now.speed, step: i,
+        action: st ? st.action : null, ee: st ? data.nodes[st.ee] : null,
+        holding: st && st.holding >= 0 ? data.objects[st.holding] : null,
+        dfaState: st ? st.dfa : null, accepting: st ? st.accepting : false,
+        conjuncts: data.conjuncts.map(function (c, k) { return { text: c, status: st ? st.conjuncts[k] : 'open' }; }),
+        objects: view.objects(), frames: view.frames(),
+        rendered: now.frames, firstFrameMs: now.firstFrameMs
+      };
+    },
+    // Pixel statistics of the canvas as last drawn (every 4th pixel).
+    // changed: sampled pixels that differ from the previous call's.
+    pixels: function () {
+      var p = view.readPixels(), d = p.data, bg = p.background, seen = {}, distinct = 0, fg = 0, n = 0, hash = 2166136261;
+      var prev = lastPixels, keys = [], changed = 0;
+      for (var i = 0; i < d.length; i += 16) {
+        var key = (d[i] << 16) | (d[i + 1] << 8) | d[i + 2];
+        keys.push(key);
+        if (prev && prev[keys.length - 1] !== key) ++changed;
+        if (!seen[key]) { seen[key] = 1; ++distinct; }
+        if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 12) ++fg;
+        hash = Math.imul(hash ^ key, 16777619) >>> 0;
+        ++n;
+      }
+      lastPixels = keys;
+      return { width: p.width, height: p.height, distinct: distinct, foreground: fg / Math.max(n, 1), hash: hash,
+               changed: prev && prev.length === keys.length ? changed / Math.max(n, 1) : null };
+    }
+  };
+})();

@@ -1,0 +1,208 @@
+// The plan viewer in a real browser: Debian's headless chromium opens the
+// pages `ltlmp` writes (WebGL on SwiftShader) and the test reads the page's
+// state through window.ltlmpViewer. Screenshots go to the artifacts folder
+// (LTLMP_VIEWER_ARTIFACTS, default BUILD/viewer_artifacts). Without a
+// chromium the cases print "skipped: chromium not found" (CTest counts them
+// as skipped).
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include <ltlmp/motion/world.hpp>
+#include <ltlmp/planner/plan_file.hpp>
+#include <ltlmp/scene/load.hpp>
+
+#include "../viewer_support.hpp"
+#include "cdp.hpp"
+
+using namespace ltlmp;
+using test::scenario_path;
+
+namespace {
+
+std::filesystem::path artifacts() {
+  const char* env = std::getenv("LTLMP_VIEWER_ARTIFACTS");
+  std::filesystem::path dir = env && *env ? env : std::filesystem::path(LTLMP_BINARY_DIR) / "viewer_artifacts";
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+struct Session {
+  std::unique_ptr<test::Chromium> browser;
+  std::filesystem::path profile;
+  explicit Session(const std::string& exe, const std::string& name) {
+    profile = test::viewer_tmp("profile-" + name);
+    std::filesystem::remove_all(profile);
+    browser = std::make_unique<test::Chromium>(exe, profile, artifacts() / (name + ".chromium.log"));
+  }
+  ~Session() {
+    browser.reset();
+    std::error_code ec;
+    std::filesystem::remove_all(profile, ec);
+  }
+};
+
+// The page of `args` (a plan or task-plan command line with --html).
+std::filesystem::path page(const std::string& name, const std::string& args) {
+  const auto html = test::viewer_tmp(name + ".html");
+  test::make_plan(name + ".json", args + " --html " + html.string());
+  return html;
+}
+
+void open_paused(test::Tab& tab, const std::filesystem::path& html) {
+  tab.open("file://" + html.string() + "#paused");
+  tab.wait_for("window.ltlmpViewer && window.ltlmpViewer.state().rendered > 0");
+}
+
+// Final placements of the plan file: object -> location name.
+std::map<std::string, std::string> final_placements(const std::filesystem::path& plan_json) {
+  auto p = planner::read_plan_file(plan_json);
+  REQUIRE(p);
+  REQUIRE_FALSE(p.plan->steps.empty());
+  std::map<std::string, std::string> out;
+  for (const auto& [o, at] : p.plan->steps.back().objects) out[o] = at;
+  return out;
+}
+
+#define REQUIRE_CHROMIUM(exe)                                  \
+  const auto exe##_found = test::find_chromium();              \
+  if (!exe##_found) {                                          \
+    std::cout << "skipped: chromium not found" << std::endl;  \
+    return;                                                    \
+  }                                                            \
+  const std::string exe = *exe##_found
+
+}  // namespace
+
+TEST_CASE("viewer in chromium: Baxter phi4 replays without errors and ends where the plan does", "[viewer][browser]") {
+  REQUIRE_CHROMIUM(exe);
+  const auto html = page("browser_baxter_phi4", "plan " + scenario_path("baxter.yaml") + " --task phi4");
+  Session s(exe, "baxter_phi4");
+  test::Tab tab(*s.browser, 1280, 800);
+  open_paused(tab, html);
+  CHECK(tab.eval("ltlmpViewer.mode") == "3d");
+  const double duration = tab.eval("ltlmpViewer.duration").get<double>();
+  REQUIRE(duration > 1);
+
+  // Not blank: many colours, a good part of it not background.
+  tab.eval("ltlmpViewer.seek(0)");
+  const auto p0 = tab.eval("ltlmpViewer.pixels()");
+  INFO(p0.dump());
+  CHECK(p0["distinct"].get<int>() > 50);
+  CHECK(p0["foreground"].get<double>() > 0.05);
+  tab.screenshot(artifacts() / "baxter_phi4_start.png");
+
+  // The picture changes between two moments of the animation.
+  tab.eval("ltlmpViewer.seek(ltlmpViewer.duration * 0.3)");
+  const auto p1 = tab.eval("ltlmpViewer.pixels()");
+  INFO(p1.dump());
+  CHECK(p1["hash"] != p0["hash"]);
+  CHECK(p1["changed"].get<double>() > 0.001);
+  tab.screenshot(artifacts() / "baxter_phi4_middle.png");
+  auto mid = tab.eval("ltlmpViewer.state()");
+  CHECK(mid["step"].get<int>() > 0);
+
+  // Stepping moves by one guide step.
+  const int before = tab.eval("ltlmpViewer.state().step").get<int>();
+  tab.eval("ltlmpViewer.stepForward()");
+  CHECK(tab.eval("ltlmpViewer.state().step").get<int>() == before + 1);
+  tab.eval("ltlmpViewer.stepBack()");
+  CHECK(tab.eval("ltlmpViewer.state().step").get<int>() == before);
+
+  // Scrubbed to the end: every object where the plan leaves it, at the
+  // world's resting pose (computed here by ltlmp::motion, not by the page).
+  tab.eval("ltlmpViewer.seek(ltlmpViewer.duration)");
+  tab.screenshot(artifacts() / "baxter_phi4_end.png");
+  const auto end = tab.eval("ltlmpViewer.state()");
+  INFO(end.dump());
+  const auto world = motion::load_world(scenario_path("baxter.yaml"), {false});
+  const auto expected = final_placements(test::viewer_tmp("browser_baxter_phi4.json"));
+  REQUIRE(end["objects"].size() == expected.size());
+  for (const auto& [object, at] : expected) {
+    CHECK(end["objects"][object]["at"] == at);
+    const Eigen::Vector3d c = world->resting_pose(*world->location_index(at), *world->object_index(object)).translation();
+    const auto& p = end["objects"][object]["position"];
+    CHECK(std::abs(p[0].get<double>() - c.x()) < 1e-4);
+    CHECK(std::abs(p[1].get<double>() - c.y()) < 1e-4);
+    CHECK(std::abs(p[2].get<double>() - c.z()) < 1e-4);
+  }
+  CHECK(end["accepting"] == true);
+  for (const auto& c : end["conjuncts"]) CHECK(c["status"] == "done");
+
+  // Playing advances time and renders frames.
+  const int frames = tab.eval("ltlmpViewer.state().rendered").get<int>();
+  tab.eval("ltlmpViewer.seek(0); ltlmpViewer.setSpeed(4); ltlmpViewer.play()");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const auto playing = tab.eval("ltlmpViewer.state()");
+  CHECK(playing["time"].get<double>() > 0);
+  CHECK(playing["rendered"].get<int>() > frames + 2);
+
+  const auto errors = tab.errors();
+  for (const auto& e : errors) UNSCOPED_INFO(e);
+  CHECK(errors.empty());
+}
+
+TEST_CASE("viewer in chromium: PR2-1 phi1 in 3D and the PR2-2 k = 8 guide as a schematic", "[viewer][browser]") {
+  REQUIRE_CHROMIUM(exe);
+  const auto pr2 = page("browser_pr2_1_phi1", "plan " + scenario_path("pr2_1.yaml") + " --task phi1");
+  const auto k8 = page("browser_pr2_2_k8", "task-plan " + scenario_path("generated/pr2_2_k8.yaml") +
+                                               " --task phi3 --search astar");
+  Session s(exe, "pr2");
+  test::Tab tab(*s.browser, 1280, 800);
+
+  open_paused(tab, pr2);
+  CHECK(tab.eval("ltlmpViewer.mode") == "3d");
+  const char* moments[] = {"start", "middle", "end"};
+  for (int k = 0; k < 3; ++k) {
+    tab.eval("ltlmpViewer.seek(ltlmpViewer.duration * " + std::to_string(k * 0.5) + ")");
+    tab.screenshot(artifacts() / (std::string("pr2_1_phi1_") + moments[k] + ".png"));
+  }
+  auto end = tab.eval("ltlmpViewer.state()");
+  for (const auto& [object, at] : final_placements(test::viewer_tmp("browser_pr2_1_phi1.json")))
+    CHECK(end["objects"][object]["at"] == at);
+
+  open_paused(tab, k8);
+  CHECK(tab.eval("ltlmpViewer.mode") == "schematic");
+  tab.eval("ltlmpViewer.seek(ltlmpViewer.duration * 0.4)");
+  const auto p = tab.eval("ltlmpViewer.pixels()");
+  CHECK(p["distinct"].get<int>() > 20);
+  tab.screenshot(artifacts() / "pr2_2_k8_schematic.png");
+  tab.eval("ltlmpViewer.seek(ltlmpViewer.duration)");
+  end = tab.eval("ltlmpViewer.state()");
+  for (const auto& [object, at] : final_placements(test::viewer_tmp("browser_pr2_2_k8.json")))
+    CHECK(end["objects"][object]["at"] == at);
+  CHECK(end["conjuncts"].size() == 8);
+  CHECK(end["accepting"] == true);
+
+  const auto errors = tab.errors();
+  for (const auto& e : errors) UNSCOPED_INFO(e);
+  CHECK(errors.empty());
+}
+
+TEST_CASE("viewer in chromium: PR2-1 phi2 page size, time to first frame, frame rate", "[viewer][browser][measure]") {
+  REQUIRE_CHROMIUM(exe);
+  const auto html = page("browser_pr2_1_phi2", "plan " + scenario_path("pr2_1.yaml") + " --task phi2");
+  Session s(exe, "measure");
+  test::Tab tab(*s.browser, 1280, 800);
+  open_paused(tab, html);
+  const double first = tab.eval("ltlmpViewer.state().firstFrameMs").get<double>();
+  tab.eval("ltlmpViewer.seek(0); ltlmpViewer.play()");
+  const int f0 = tab.eval("ltlmpViewer.state().rendered").get<int>();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  const int f1 = tab.eval("ltlmpViewer.state().rendered").get<int>();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double fps = (f1 - f0) / secs;
+  const auto bytes = std::filesystem::file_size(html);
+  std::ofstream(artifacts() / "pr2_1_phi2_measure.json")
+      << nlohmann::json{{"page_bytes", bytes}, {"first_frame_ms", first}, {"fps", fps}}.dump(2) << "\n";
+  std::cout << "PR2-1 phi2 page: " << bytes << " bytes, first frame " << first << " ms after navigation start, "
+            << fps << " frames/s while playing (1280x800, SwiftShader)" << std::endl;
+  CHECK(first > 0);
+  CHECK(f1 > f0);
+  CHECK(tab.errors().empty());
+}
