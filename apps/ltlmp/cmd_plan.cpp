@@ -38,6 +38,7 @@ struct Options {
   std::uint64_t max_nodes = 0;
   std::string symmetry = "on";
   std::string automaton = "auto";
+  std::string semantics = "cosafe";
   bool quiet = false;
 };
 
@@ -49,8 +50,9 @@ int run(const Options& opt) {
   auto loaded = scene::load_scenario_file(opt.scenario);
   if (!loaded) throw BadInput(loaded.error);
   const scene::Scenario& s = *loaded.scenario;
-  const TaskInput task = read_task(s, opt.scenario, opt.task, opt.formula, automaton::Semantics::CoSafe,
-                                   *automaton::parse_tier(opt.automaton));
+  const auto sem = opt.semantics == "ltlf" ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe;
+  const TaskInput task =
+      read_task(s, opt.scenario, opt.task, opt.formula, sem, *automaton::parse_tier(opt.automaton));
   const std::string& formula = task.formula;
   if (!s.has_geometry())
     throw BadInput(fmt::format("{}: the scenario has no `geometry:` key, so there is nothing to plan motions in "
@@ -76,6 +78,7 @@ int run(const Options& opt) {
 
   planner::SynergisticOptions so;
   so.abstraction = opt.abstraction;
+  so.semantics = sem;
   so.search = parse_strategy(opt.search);
   so.weight = opt.weight;
   so.time_limit_s = opt.time_limit;
@@ -137,7 +140,10 @@ Runner setup(CLI::App& app) {
   app.add_option("scenario", opt->scenario, "scenario file with a geometry: key (docs/scenarios.md, docs/geometry.md)")
       ->required();
   app.add_option("--task", opt->task, "name of a formula in the scenario's tasks: map");
-  app.add_option("--formula", opt->formula, "task formula (co-safe LTL, docs/ltl.md)");
+  app.add_option("--formula", opt->formula, "task formula (co-safe LTL, or LTLf with --semantics ltlf; docs/ltl.md)");
+  app.add_option("--semantics", opt->semantics,
+                 "cosafe (default: good prefixes of the infinite-word reading) or ltlf (finite traces: G works)")
+      ->check(CLI::IsMember({"cosafe", "ltlf"}));
   app.add_option("--planner", opt->planner, "OMPL planner (default RRTConnect; the thesis used KPIECE1)");
   app.add_option("--time-limit", opt->time_limit, "give up after SECONDS (default 60; status timeout, exit 1)");
   app.add_option("--query-time", opt->query_time, "motion planning budget per segment query, SECONDS (default 1)");

@@ -69,3 +69,26 @@ TEST_CASE("ltlmp plan: infeasible exits 1, bad input exits 2", "[planner][cli]")
   CHECK(r.rc == 2);
   CHECK(r.out.find("no `geometry:`") != std::string::npos);
 }
+
+TEST_CASE("ltlmp plan --semantics ltlf: a finite task with G plans with motions and validates", "[planner][cli]") {
+  // The co-safe phi1 guide parks the snack on B1 (cus2) to free A1; "never on
+  // a cus2 location" makes the planner put it elsewhere.
+  const auto json = tmp("ltlf.json");
+  auto r = run("plan " + data("pr2_1.yaml") + " --semantics ltlf --formula 'F(drink1@cus1) & G(!snack@cus2)' --json " +
+               json);
+  INFO(r.out);
+  REQUIRE(r.rc == 0);
+  auto p = ltlmp::planner::read_plan_file(json);
+  REQUIRE(p);
+  CHECK(p.plan->semantics == "ltlf");
+  CHECK_FALSE(p.plan->motions.empty());
+  for (const auto& st : p.plan->steps)
+    for (const auto& [o, at] : st.objects)
+      if (o == "snack") CHECK((at != "B1" && at != "B2"));
+  auto v = run("validate " + data("pr2_1.yaml") + " " + json);
+  INFO(v.out);
+  CHECK(v.rc == 0);
+  // The same formula is refused as co-safe (G is not co-safe), exit 2.
+  auto c = run("plan " + data("pr2_1.yaml") + " --formula 'F(drink1@cus1) & G(!snack@cus2)'");
+  CHECK(c.rc == 2);
+}

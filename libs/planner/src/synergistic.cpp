@@ -109,6 +109,7 @@ class Loop {
     SynergisticResult r;
     PlanFile& pf = r.plan;
     pf.formula = formula;
+    pf.semantics = std::string(automaton::to_string(opt_.semantics));
     pf.abstraction = std::string(abs_.name());
     pf.stats.dfa_states = prod_.dfa().num_states();
     pf.stats.automaton = prod_.dfa().on_the_fly() ? "lazy" : "explicit";
@@ -296,7 +297,7 @@ SynergisticResult plan(const scene::Scenario& scenario, const std::string& formu
   if (!parsed) throw std::invalid_argument(fmt::format("formula '{}': {}", formula, parsed.error_line()));
   if (std::string err = scenario.check_formula(*parsed.formula); !err.empty())
     throw std::invalid_argument(fmt::format("formula '{}': {}", formula, err));
-  auto t = automaton::translate(*parsed.formula);
+  auto t = automaton::translate(*parsed.formula, options.semantics);
   if (!t) throw std::invalid_argument(fmt::format("formula '{}': {}", formula, t.error));
   return plan(scenario, *t.dfa, formula, geometry, backend, options);
 }

@@ -69,6 +69,9 @@ std::vector<Segment> split_segments(const std::vector<product::GuideStep>& steps
 
 struct SynergisticOptions {
   std::string abstraction = "manipulation";  // or "naive"
+  // The semantics the DFA was translated under; written into the plan file
+  // (the translate-for-you overload of plan() uses it too).
+  automaton::Semantics semantics = automaton::Semantics::CoSafe;
   product::Strategy search = product::Strategy::Dijkstra;
   double weight = 2.0;           // of weighted A*
   double query_time_s = 1.0;     // motion planning budget per segment query
