@@ -7,4 +7,4 @@ target_link_libraries(consumer PRIVATE ltlmp::automaton)
 # Every other module, so that each installed target links.
 add_executable(consumer_all all_modules.cpp)
 target_link_libraries(consumer_all PRIVATE ltlmp::scene ltlmp::abstraction ltlmp::product ltlmp::bgl
-                      ltlmp::search ltlmp::motion ltlmp::planner)
+                      ltlmp::search ltlmp::motion ltlmp::planner ltlmp::viewer)

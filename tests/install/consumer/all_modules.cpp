@@ -1,12 +1,13 @@
 // Links every installed module: a scenario through ltlmp::scene, a plan
-// file refused by ltlmp::planner, ltlmp::motion's loader refusing a missing
-// file.
+// file refused by ltlmp::planner, a one-step guide drawn by ltlmp::viewer,
+// ltlmp::motion's loader refusing a missing file.
 #include <cstdio>
 
 #include <ltlmp/motion/errors.hpp>
 #include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/scene/load.hpp>
+#include <ltlmp/viewer/page.hpp>
 
 int main() {
   auto r = ltlmp::scene::load_scenario_string(
@@ -16,6 +17,10 @@ int main() {
     return 1;
   }
   if (ltlmp::planner::parse_plan("{}")) return 1;  // a plan file needs its keys
+  ltlmp::planner::PlanFile guide;
+  guide.formula = "F(can@B)";
+  guide.steps.push_back({"MOVE", "I", std::nullopt, {{"can", "A"}}, 0});
+  if (ltlmp::viewer::page_html(*r.scenario, guide, nullptr).rfind("<!doctype html>", 0) != 0) return 1;
   try {
     (void)ltlmp::motion::load_world("/nonexistent/scenario.yaml");
   } catch (const ltlmp::motion::GeometryError& e) {
