@@ -75,6 +75,11 @@ int run(const Options& opt) {
     throw BadInput(fmt::format("--planner {}: {}", opt.planner, e.what()));
   }
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Not an error (docs/geometry.md): the planner works around these pairs,
+  // but a task that needs one becomes infeasible, so say which they are.
+  for (const auto& [l, o] : world->unreachable)
+    fmt::print(stderr, "plan: no collision-free grasp of '{}' at '{}': GRASP/PLACE of it there are left out of the product\n",
+               world->objects[o].name, world->locations[l].name);
 
   planner::SynergisticOptions so;
   so.abstraction = opt.abstraction;

@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "ltlmp/motion/collision.hpp"
 #include "ltlmp/motion/errors.hpp"
@@ -11,8 +14,9 @@ using ltlmp::motion::test::write_temp;
 
 namespace {
 
-// Every (location, object) has collision-free, paired pre- and post-images
-// whose tool poses are the grasp convention's.
+// Every (location, object) but the unreachable ones has collision-free,
+// paired pre- and post-images whose tool poses are the grasp convention's;
+// the unreachable ones have none.
 void check_images(const World& w) {
   CollisionScene scene(w);
   for (std::size_t l = 0; l < w.locations.size(); ++l)
@@ -20,6 +24,13 @@ void check_images(const World& w) {
       INFO("location " << w.locations[l].name << ", object " << w.objects[o].name);
       const auto& pre = w.pre_images(Action::grasp, l, o);
       const auto& post = w.post_images(Action::grasp, l, o);
+      const bool unreachable =
+          std::find(w.unreachable.begin(), w.unreachable.end(), std::pair{l, o}) != w.unreachable.end();
+      if (unreachable) {
+        CHECK(pre.empty());
+        CHECK(post.empty());
+        continue;
+      }
       REQUIRE(!pre.empty());
       REQUIRE(pre.size() == post.size());
       CHECK(w.pre_images(Action::place, l, o) == post);
@@ -78,6 +89,7 @@ TEST_CASE("Baxter scene has every pre-image", "[motion][world]") {
   CHECK(w->location_index("L3") == 2U);
   CHECK(w->object_index("tipjar") == 2U);
   CHECK(w->initial.placement == std::vector<int>{2, 0, 4});
+  CHECK(w->unreachable.empty());
   check_images(*w);
 }
 
@@ -85,7 +97,38 @@ TEST_CASE("PR2 scene has every pre-image", "[motion][world]") {
   const auto w = ltlmp::motion::test::pr2();
   REQUIRE(w->robot.dof() == 8);
   REQUIRE(w->locations.size() == 8);
+  CHECK(w->unreachable.empty());
   check_images(*w);
+}
+
+TEST_CASE("A pair without a pre-image is recorded, not an error", "[motion][world]") {
+  // tests/motion/data/planar_shelf.yaml: the bottle cannot be lifted from
+  // under the shelf at A; the box can, and every other spot suits both.
+  const auto w = load_world(source("tests/motion/data/planar_shelf.yaml"));
+  const std::size_t A = *w->location_index("A"), bottle = *w->object_index("bottle");
+  CHECK(w->unreachable == std::vector<std::pair<std::size_t, std::size_t>>{{A, bottle}});
+  CHECK(w->pre_images(Action::place, A, bottle).empty());
+  CHECK(!w->pre_images(Action::grasp, A, *w->object_index("box")).empty());
+  check_images(*w);
+}
+
+TEST_CASE("A location no object can be grasped at stays an error naming it", "[motion][world][errors]") {
+  // The shelf scene with A moved out of the arm's reach (0.9 m): neither
+  // object has a pre-image there.
+  std::ifstream in(source("tests/motion/data/planar_shelf.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string y = text.str();
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = y.find(from);
+    REQUIRE(at != std::string::npos);
+    y.replace(at, from.size(), to);
+  };
+  replace("../../../data/robots/planar3.urdf", source("data/robots/planar3.urdf").string());
+  replace("A: {xyz: [0.75, 0.0, -0.025]}", "A: {xyz: [2.5, 0.0, -0.025]}");
+  const auto msg = error_of(write_temp("shelf_far.yaml", y));
+  CHECK_THAT(msg, Catch::Contains("geometry.locations.A: location 'A' is not reachable: no collision-free GRASP "
+                                  "pre-image for any object ('box', 'bottle')"));
 }
 
 TEST_CASE("Geometry errors name the key or value or location", "[motion][world][errors]") {
@@ -162,5 +205,6 @@ TEST_CASE("The case-study scenario files load with their geometry", "[motion][wo
       const auto l = static_cast<std::size_t>(w->initial.placement[o]);
       CHECK(!w->pre_images(Action::grasp, l, o).empty());
     }
+    CHECK(w->unreachable.empty());   // the thesis case studies plan as before
   }
 }

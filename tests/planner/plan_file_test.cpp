@@ -35,6 +35,17 @@ TEST_CASE("plan files round-trip through JSON", "[plan_file]") {
   t.motions.clear();
   CHECK(to_json(t).find("motions") == std::string::npos);
   CHECK(*parse_plan(to_json(t)).plan == t);
+  // stats.unreachable: written only when there are pairs, read back in order.
+  CHECK(text.find("unreachable") == std::string::npos);
+  PlanFile u = p;
+  u.stats.unreachable = {{"C2", "tipjar"}, {"A1", "snack"}};
+  const std::string with = to_json(u);
+  CHECK(with.find("\"unreachable\"") != std::string::npos);
+  CHECK(with.find("\"location\": \"C2\"") != std::string::npos);
+  auto ub = parse_plan(with);
+  INFO(ub.error);
+  REQUIRE(ub);
+  CHECK(ub.plan->stats.unreachable == u.stats.unreachable);
 }
 
 TEST_CASE("malformed plan files are refused naming the key", "[plan_file]") {
@@ -54,6 +65,12 @@ TEST_CASE("malformed plan files are refused naming the key", "[plan_file]") {
        "motions[0].path[0]"},
       {R"({"status": "solved", "formula": "F a", "semantics": "cosafe", "abstraction": "m", "cost": "1", "steps": []})",
        "cost"},
+      {R"({"status": "solved", "formula": "F a", "semantics": "cosafe", "abstraction": "m", "cost": 1, "steps": [],
+          "stats": {"unreachable": {"location": "C2"}}})",
+       "stats.unreachable: expected an array"},
+      {R"({"status": "solved", "formula": "F a", "semantics": "cosafe", "abstraction": "m", "cost": 1, "steps": [],
+          "stats": {"unreachable": [{"location": "C2"}]}})",
+       "stats.unreachable[0].object: missing"},
   };
   for (const auto& [text, needle] : bad) {
     auto r = parse_plan(text, "plan.json");

@@ -56,6 +56,11 @@ class FakeGeometry final : public planner::Geometry {
     return a == motion::Action::grasp ? post_[l][o] : pre_[l][o];
   }
   std::vector<std::string> joint_names() const override { return {"a", "l", "o", "i"}; }
+  // No images for (l, o), as motion::World has for an unreachable pair.
+  void drop(std::size_t l, std::size_t o) {
+    pre_[l][o].clear();
+    post_[l][o].clear();
+  }
 
  private:
   std::vector<std::vector<std::vector<Configuration>>> pre_, post_;
@@ -265,6 +270,78 @@ TEST_CASE("synergistic: a task infeasible in the abstraction is infeasible at on
   planner::SynergisticOptions bad;
   bad.abstraction = "other";
   CHECK_THROWS_AS(planner::plan(s, "F(can@cus1)", geo, backend, bad), std::invalid_argument);
+}
+
+TEST_CASE("synergistic: a pair without pre-images is left out of the product from the first guide on", "[planner]") {
+  // The can would go straight to the free trash spot L4; without images
+  // for (L4, can) the first guide already clears L5 or L6 for it instead:
+  // one iteration, no failed segment, on every strategy and both
+  // abstractions, with and without the symmetry reduction.
+  const auto s = load("baxter.yaml");
+  const std::size_t L4 = *s.node_index("L4"), can = *s.object_index("can");
+  FakeGeometry geo(s.num_locations(), s.num_objects());
+  geo.drop(L4, can);
+  CHECK(planner::unreachable_pairs(geo, s.num_locations(), s.num_objects()) ==
+        std::vector<std::pair<std::size_t, std::size_t>>{{L4, can}});
+  const std::string f = *s.task("trash_can");
+  std::optional<double> optimum;
+  for (const char* abs : {"manipulation", "naive"})
+    for (auto st : {product::Strategy::Dijkstra, product::Strategy::AStar, product::Strategy::WeightedAStar,
+                    product::Strategy::Greedy, product::Strategy::Anytime, product::Strategy::BglDijkstra,
+                    product::Strategy::BglAStar})
+      for (bool symmetry : {true, false}) {
+        auto backend = motion::ScriptedBackend::forbidding({});
+        planner::SynergisticOptions opt;
+        opt.abstraction = abs;
+        opt.search = st;
+        opt.symmetry = symmetry;
+        auto r = planner::plan(s, f, geo, backend, opt);
+        INFO(abs << " / " << product::to_string(st) << (symmetry ? "" : " / no symmetry"));
+        check_plan(s, r.plan, geo, f);   // every motion ends at an image: none at (L4, can)
+        CHECK(r.plan.stats.iterations == 1);
+        CHECK(r.segments_failed == 0);
+        CHECK(r.plan.stats.unreachable == std::vector<std::pair<std::string, std::string>>{{"L4", "can"}});
+        for (const auto& step : r.plan.steps) {
+          if (step.ee != "L4") continue;
+          if (step.action == "PLACE") CHECK(step.holding.value_or("") != "can");
+          if (step.action == "GRASP")
+            for (const auto& [o, at] : step.objects) CHECK((o != "can" || at != "L4"));
+        }
+        for (const auto& q : backend.log())
+          CHECK_FALSE((q.segment.to == L4 && q.segment.holding == can));
+        REQUIRE(r.plan.cost);
+        CHECK(*r.plan.cost > 3.0);   // the direct guide (to L4) costs 3
+        if (st == product::Strategy::Dijkstra && std::string(abs) == "manipulation") optimum = r.plan.cost;
+        if (st != product::Strategy::WeightedAStar && st != product::Strategy::Greedy) {
+          REQUIRE(optimum);
+          CHECK(*r.plan.cost == *optimum);
+        }
+      }
+}
+
+TEST_CASE("synergistic: a task that needs a pair without pre-images is infeasible at once", "[planner]") {
+  const auto s = load("baxter.yaml");
+  const std::size_t L2 = *s.node_index("L2"), L4 = *s.node_index("L4"), can = *s.object_index("can");
+  FakeGeometry geo(s.num_locations(), s.num_objects());
+  geo.drop(L4, can);
+  for (const char* abs : {"manipulation", "naive"}) {
+    INFO(abs);
+    planner::SynergisticOptions opt;
+    opt.abstraction = abs;
+    auto backend = motion::ScriptedBackend::forbidding({});
+    auto r = planner::plan(s, "F(can@L4)", geo, backend, opt);
+    CHECK(r.plan.status == "infeasible");
+    CHECK(r.plan.stats.iterations == 1);
+    CHECK(backend.log().empty());
+    CHECK(r.plan.stats.unreachable.size() == 1);
+    // The can cannot be grasped where it starts: it cannot be moved at all.
+    FakeGeometry stuck(s.num_locations(), s.num_objects());
+    stuck.drop(L2, can);
+    auto b2 = motion::ScriptedBackend::forbidding({});
+    auto r2 = planner::plan(s, *s.task("trash_can"), stuck, b2, opt);
+    CHECK(r2.plan.status == "infeasible");
+    CHECK(b2.log().empty());
+  }
 }
 
 TEST_CASE("synergistic: Baxter with OMPL RRTConnect solves trash_can and phi4", "[planner][ompl]") {

@@ -2,17 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "ltlmp/motion/collision.hpp"
 #include "ltlmp/motion/errors.hpp"
 
 namespace ltlmp::motion::detail {
 
+namespace {
+// Whether the pairs recorded so far include (l, o) for every object.
+bool unreachable_for_all(const World& w, std::size_t l) {
+  std::size_t n = 0;
+  for (const auto& [loc, obj] : w.unreachable) n += loc == l ? 1 : 0;
+  return n == w.objects.size();
+}
+}  // namespace
+
 void compute_images(World& w, const std::string& file) {
   CollisionScene scene(w);
   const auto& g = w.grasp;
   const std::size_t n_obj = w.objects.size();
   w.images.assign(w.locations.size(), std::vector<GraspImages>(n_obj));
+  w.unreachable.clear();
   IkOptions ik;
   ik.restarts = g.restarts;
   ik.min_separation = g.min_separation;
@@ -56,10 +67,17 @@ void compute_images(World& w, const std::string& file) {
           im.grasp_post.push_back(std::move(*q_post));
         }
       }
-      if (im.grasp_pre.empty())
-        throw GeometryError(file + ": geometry.locations." + w.locations[l].name + ": location '" +
-                            w.locations[l].name + "' is not reachable: no collision-free GRASP pre-image for object '" +
-                            w.objects[o].name + "'");
+      if (im.grasp_pre.empty()) w.unreachable.emplace_back(l, o);
+    }
+    // One object that cannot be grasped here only removes GRASP/PLACE of it
+    // here (the planner works around that); a location no object can be
+    // grasped at is a mistake in the geometry, so it stays an error.
+    if (n_obj > 0 && unreachable_for_all(w, l)) {
+      std::string objects;
+      for (std::size_t o = 0; o < n_obj; ++o) objects += (o ? ", '" : "'") + w.objects[o].name + "'";
+      throw GeometryError(file + ": geometry.locations." + w.locations[l].name + ": location '" +
+                          w.locations[l].name + "' is not reachable: no collision-free GRASP pre-image for " +
+                          (n_obj == 1 ? "object " : "any object (") + objects + (n_obj == 1 ? "" : ")"));
     }
   }
 }

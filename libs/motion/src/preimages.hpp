@@ -6,8 +6,9 @@
 
 namespace ltlmp::motion::detail {
 
-// Fills w.images; throws GeometryError naming the first location that has no
-// collision-free pre-image for some object.
+// Fills w.images and w.unreachable (the pairs without a collision-free
+// pre-image); throws GeometryError naming the first location that has none
+// for every object.
 void compute_images(World& w, const std::string& file);
 
 }  // namespace ltlmp::motion::detail

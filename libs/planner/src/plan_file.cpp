@@ -115,6 +115,13 @@ PlanFile read(const json& j) {
     get("task_time_s", p.stats.task_time_s);
     get("motion_time_s", p.stats.motion_time_s);
     get("iterations", p.stats.iterations);
+    if (auto u = st.find("unreachable"); u != st.end()) {
+      if (!u->is_array()) throw Bad("stats.unreachable: expected an array of {\"location\", \"object\"}");
+      for (std::size_t i = 0; i < u->size(); ++i) {
+        const std::string w = "stats.unreachable[" + std::to_string(i) + "]";
+        p.stats.unreachable.emplace_back(r.str((*u)[i], "location", w), r.str((*u)[i], "object", w));
+      }
+    }
   }
   if (auto it = j.find("joints"); it != j.end()) {
     if (!it->is_array()) throw Bad("joints: expected an array of names");
@@ -166,6 +173,11 @@ std::string to_json(const PlanFile& p) {
                 {"expanded", p.stats.expanded},         {"task_time_s", p.stats.task_time_s},
                 {"motion_time_s", p.stats.motion_time_s}, {"iterations", p.stats.iterations}};
   if (p.stats.automaton != "explicit") j["stats"]["automaton"] = p.stats.automaton;
+  if (!p.stats.unreachable.empty()) {
+    json u = json::array();
+    for (const auto& [location, object] : p.stats.unreachable) u.push_back({{"location", location}, {"object", object}});
+    j["stats"]["unreachable"] = std::move(u);
+  }
   if (!p.joints.empty() || !p.motions.empty()) {
     j["joints"] = p.joints;
     json motions = json::array();

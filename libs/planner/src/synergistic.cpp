@@ -39,6 +39,15 @@ std::vector<std::string> WorldGeometry::joint_names() const {
   return out;
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> unreachable_pairs(const Geometry& geometry, std::size_t locations,
+                                                                   std::size_t objects) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t l = 0; l < locations; ++l)
+    for (std::size_t o = 0; o < objects; ++o)
+      if (geometry.pre_images(motion::Action::grasp, l, o).empty()) out.emplace_back(l, o);
+  return out;
+}
+
 // ------------------------------------------------------------ segments
 
 namespace {
@@ -102,7 +111,14 @@ class Loop {
 
   Loop(const scene::Scenario& s, const automaton::Dfa& dfa, const Geometry& geo, motion::MotionBackend& backend,
        const SynergisticOptions& opt)
-      : s_(s), abs_(s), prod_(abs_, dfa, s), geo_(geo), backend_(backend), opt_(opt) {}
+      : s_(s), abs_(s), prod_(abs_, dfa, s), geo_(geo), backend_(backend), opt_(opt),
+        unreachable_(unreachable_pairs(geo, s.num_locations(), s.num_objects())) {
+    // A pair without a pre-image can never get a motion: leave its GRASP and
+    // PLACE out of the product before the first guide search, instead of
+    // letting every guide through it fail (weights only change costs).
+    for (const auto& [l, o] : unreachable_)
+      prod_.forbid_grasp_place(static_cast<std::uint32_t>(l), static_cast<std::uint32_t>(o));
+  }
 
   SynergisticResult run(const std::string& formula) {
     const auto t0 = Clock::now();
@@ -114,6 +130,8 @@ class Loop {
     pf.stats.dfa_states = prod_.dfa().num_states();
     pf.stats.automaton = prod_.dfa().on_the_fly() ? "lazy" : "explicit";
     pf.joints = geo_.joint_names();
+    for (const auto& [l, o] : unreachable_)
+      pf.stats.unreachable.emplace_back(s_.locations()[l].name, s_.objects()[o].name);
     pf.status = "timeout";
     while (true) {
       const double left = opt_.time_limit_s - since(t0);
@@ -277,6 +295,7 @@ class Loop {
   const Geometry& geo_;
   motion::MotionBackend& backend_;
   const SynergisticOptions& opt_;
+  const std::vector<std::pair<std::size_t, std::size_t>> unreachable_;   // (location, object) without images
   std::map<QueryKey, Entry> cache_;
   std::uint64_t next_key_ = 1;
 };

@@ -179,8 +179,13 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
       const auto obj = obj_name ? world.object_index(*obj_name) : std::nullopt;
       if (loc && obj && (next.action == "GRASP" || next.action == "PLACE")) {
         const auto a = next.action == "GRASP" ? motion::Action::grasp : motion::Action::place;
-        const auto hit = matching(world.pre_images(a, *loc, *obj), m.path.back(), opt.endpoint_tolerance);
-        if (hit.empty())
+        const auto& pre = world.pre_images(a, *loc, *obj);
+        const auto hit = matching(pre, m.path.back(), opt.endpoint_tolerance);
+        if (pre.empty())   // World::unreachable: no motion can end there
+          fail(k, fmt::format("ends at step {}'s {} of {} at {}, which has no collision-free pre-image (the pair is "
+                              "unreachable, docs/geometry.md)",
+                              m.last_step + 1, next.action, *obj_name, next.ee));
+        else if (hit.empty())
           fail(k, fmt::format("does not end at a pre-image of step {}'s {} ({} at {}) within {} rad", m.last_step + 1,
                               next.action, *obj_name, next.ee, opt.endpoint_tolerance));
         else

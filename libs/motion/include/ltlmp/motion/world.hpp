@@ -91,8 +91,13 @@ class World {
   GraspConvention grasp;
   WorldState initial;  // from the task-level `objects: [{name, at}]`
 
-  // images[location][object]
+  // images[location][object]; empty for an unreachable pair.
   std::vector<std::vector<GraspImages>> images;
+  // (location, object) pairs with no collision-free GRASP pre-image, in
+  // (location, object) order: GRASP and PLACE of that object there are
+  // impossible (the planner leaves them out of the product). Not an error
+  // unless a location has no pre-image for any object.
+  std::vector<std::pair<std::size_t, std::size_t>> unreachable;
 
   [[nodiscard]] std::optional<std::size_t> location_index(const std::string& name) const;
   [[nodiscard]] std::optional<std::size_t> object_index(const std::string& name) const;
@@ -124,7 +129,9 @@ struct LoadOptions {
 // Loads the scenario file's `geometry:` (inline or `geometry: {include: F}`),
 // the task-level location and object names and initial placement, and
 // computes every pre-image. Throws GeometryError (one line, naming the file
-// and the key or location) on any problem, including an unreachable location.
+// and the key or location) on any problem, including a location that no
+// object can be grasped at; a (location, object) pair without a pre-image is
+// recorded in World::unreachable instead.
 [[nodiscard]] std::shared_ptr<const World> load_world(const std::filesystem::path& scenario_file,
                                                       const LoadOptions& options = {});
 

@@ -42,6 +42,10 @@ struct PlanStats {
   double task_time_s = 0;
   double motion_time_s = 0;
   std::size_t iterations = 0;
+  // `plan` only: (location, object) pairs without a collision-free pre-image,
+  // whose GRASP/PLACE the planner left out of the product. Written only when
+  // there are any.
+  std::vector<std::pair<std::string, std::string>> unreachable;
   friend bool operator==(const PlanStats&, const PlanStats&) = default;
 };
 

@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <ltlmp/abstraction/abstraction.hpp>
@@ -56,6 +57,13 @@ class WorldGeometry final : public Geometry {
  private:
   std::shared_ptr<const motion::World> world_;
 };
+
+// The (location, object) pairs, in that order, without a GRASP pre-image
+// (for a WorldGeometry: World::unreachable). The planner leaves GRASP and
+// PLACE of those objects there out of the product from the first guide
+// search on (Product::forbid_grasp_place).
+std::vector<std::pair<std::size_t, std::size_t>> unreachable_pairs(const Geometry& geometry, std::size_t locations,
+                                                                   std::size_t objects);
 
 // One run of MOVE/HOLD steps first..last followed by the GRASP or PLACE step
 // `end` (= last + 1). A trailing run after the guide's last GRASP/PLACE is no

@@ -6,7 +6,9 @@
 // (contracts §2): the letter of a node is the OR of one precomputed mask per
 // resting object, and it is compared with the parent's. Successors whose DFA
 // state is the rejecting sink are pruned. Edge costs are the abstraction
-// transitions' weights in force (weights.hpp).
+// transitions' weights in force (weights.hpp). GRASP and PLACE of an object
+// at a location may be forbidden (the motion layer found no collision-free
+// pre-image there): those transitions are left out.
 
 #include <algorithm>
 #include <bit>
@@ -121,6 +123,7 @@ class Product {
     abs_->for_each_successor(v, [&](const node_type& w, abstraction::Rule r) {
       automaton::State q2 = q;
       if (abstraction::relabels(r)) {
+        if (!forbidden_.empty() && handles_forbidden(v, w, r)) [[unlikely]] return;
         if (!have_lv) { lv = letter(v); have_lv = true; }
         const Letter lw = letter(w);
         if (lw != lv) {
@@ -135,6 +138,22 @@ class Product {
       f(pack(w, q2), weights_.get(v, w, r));
     });
   }
+
+  // Leaves out every transition that grasps `object` at `location` or places
+  // it there (GRASP->HOLD and PLACE->MOVE; the naive grasp and place). Only
+  // removes edges, so an admissible or consistent heuristic stays so; call
+  // it before searching (the symmetry group reads it, symmetry.hpp).
+  void forbid_grasp_place(std::uint32_t location, std::uint32_t object) {
+    if (location >= num_locations_ || object >= num_objects_)
+      throw std::invalid_argument("forbid_grasp_place: no location " + std::to_string(location) + " or object " +
+                                  std::to_string(object));
+    if (forbidden_.empty()) forbidden_.assign(std::size_t{num_locations_} * num_objects_, false);
+    forbidden_[std::size_t{object} * num_locations_ + location] = true;
+  }
+  bool grasp_place_forbidden(std::uint32_t location, std::uint32_t object) const noexcept {
+    return !forbidden_.empty() && forbidden_[std::size_t{object} * num_locations_ + location];
+  }
+  bool any_forbidden() const noexcept { return !forbidden_.empty(); }
 
   // The rule of abstraction transition from -> to, if it is one.
   std::optional<abstraction::Rule> rule(const node_type& from, const node_type& to) const {
@@ -157,9 +176,20 @@ class Product {
   }
 
  private:
+  // Whether relabelling transition v -> w grasps or places an object at a
+  // forbidden location: a grasp leaves it held in w, a place takes it from
+  // v's gripper; both happen where the end effector is.
+  bool handles_forbidden(const node_type& v, const node_type& w, abstraction::Rule r) const noexcept {
+    const bool grasp = r == abstraction::Rule::GraspHold || r == abstraction::Rule::NaiveGrasp;
+    const auto held = grasp ? abs_->holding(w) : abs_->holding(v);
+    const std::uint32_t at = abs_->ee(v);
+    return held && at < num_locations_ && grasp_place_forbidden(at, *held);
+  }
+
   const A* abs_;
   const automaton::Dfa* dfa_;
   std::vector<Letter> masks_;
+  std::vector<bool> forbidden_;   // [object * |L| + location]; empty: nothing forbidden
   std::uint32_t num_locations_, num_objects_;
   abstraction::Field q_field_;
   std::uint64_t q_limit_ = ~std::uint64_t{0};

@@ -16,7 +16,11 @@
 // every changed transition: no object permutation, and only locations that
 // are free and not under the end effector in every changed node stay
 // interchangeable. Then every weight in force is invariant too, and the
-// reduced search stays exact. ReducedProduct::concretize() turns a path of
+// reduced search stays exact. GRASP/PLACE pairs the product forbids
+// (Product::forbid_grasp_place) cut it the same way: an object with a
+// forbidden location is never permuted, and twins must have the same
+// forbidden objects, so the permutations map the product's edges onto its
+// edges. ReducedProduct::concretize() turns a path of
 // canonical states back into a path of the product itself.
 //
 // Not thread-safe: canonical() uses scratch buffers of the object.
@@ -24,6 +28,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <map>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -87,22 +92,29 @@ Symmetry<A>::Symmetry(const Product<A>& p, bool enabled) : abs_(&p.abstraction()
 
   if (!weights_changed) {
     for (std::uint32_t o = 0; o < O_; ++o) {
-      bool mentioned = false;
+      bool mentioned = false, forbidden = false;
       for (std::uint32_t l = 0; l < L_ && !mentioned; ++l) mentioned = p.mask(o, l) != 0;
-      if (!mentioned) interchangeable_.push_back(o);
+      for (std::uint32_t l = 0; l < L_ && !forbidden; ++l) forbidden = p.grasp_place_forbidden(l, o);
+      if (!mentioned && !forbidden) interchangeable_.push_back(o);
     }
     if (interchangeable_.size() < 2) interchangeable_.clear();
     for (std::uint32_t o : interchangeable_) is_interchangeable_[o] = true;
   }
 
-  // Twins: same mask for every object, same neighbour set (which excludes
-  // adjacent pairs, whose neighbour sets differ by each other).
-  std::map<std::pair<std::vector<Letter>, std::vector<std::uint32_t>>, std::vector<std::uint32_t>> groups;
+  // Twins: same mask and the same forbidden GRASP/PLACE for every object,
+  // same neighbour set (which excludes adjacent pairs, whose neighbour sets
+  // differ by each other).
+  using Signature = std::tuple<std::vector<Letter>, std::vector<bool>, std::vector<std::uint32_t>>;
+  std::map<Signature, std::vector<std::uint32_t>> groups;
   for (std::uint32_t l = 0; l < L_; ++l) {
     if (pinned[l]) continue;
     std::vector<Letter> col(O_);
-    for (std::uint32_t o = 0; o < O_; ++o) col[o] = p.mask(o, l);
-    groups[{std::move(col), scene.adjacency()[l]}].push_back(l);
+    std::vector<bool> forbidden(O_);
+    for (std::uint32_t o = 0; o < O_; ++o) {
+      col[o] = p.mask(o, l);
+      forbidden[o] = p.grasp_place_forbidden(l, o);
+    }
+    groups[{std::move(col), std::move(forbidden), scene.adjacency()[l]}].push_back(l);
   }
   for (auto& [sig, locs] : groups)
     if (locs.size() >= 2) classes_.push_back(std::move(locs));
