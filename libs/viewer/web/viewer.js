@@ -197,7 +197,7 @@
     var centre = bounds.getCenter(new THREE.Vector3()), size = bounds.getSize(new THREE.Vector3());
     var extent = Math.max(size.x, size.y, size.z, 0.4);
     // Labels stay readable from the default camera of a large scene.
-    sprites.forEach(function (sp) { sp.scale.multiplyScalar(Math.max(1, extent / 0.9)); });
+    sprites.forEach(function (sp) { sp.scale.multiplyScalar(Math.sqrt(Math.max(1, extent / 0.9))); });
     var grid = new THREE.GridHelper(Math.ceil(extent * 2), Math.ceil(extent * 2) * 10, 0xb0b4ba, 0xd8dbe0);
     grid.rotation.x = Math.PI / 2;
     grid.position.set(centre.x, centre.y, Math.min(bounds.min.z, floor) - 0.001);

@@ -65,6 +65,7 @@ Chromium::Chromium(const std::string& exe, const std::filesystem::path& profile,
                                 "--use-angle=swiftshader",
                                 "--enable-unsafe-swiftshader",
                                 "--remote-debugging-pipe",
+                                "--disable-dev-shm-usage",  // containers often have a tiny /dev/shm
                                 "--no-first-run",
                                 "--no-default-browser-check",
                                 "--disable-extensions",
