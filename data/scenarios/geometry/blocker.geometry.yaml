@@ -1,0 +1,37 @@
+# Geometry of the blocker scene (docs/scenarios.md, "Clutter"): PR2-1's
+# robot at a short bar; a tall bottle on F stands 0.18 m in front of the
+# serving spot T, right where the gripper and wrist must be to put anything
+# on T, so every approach to T is blocked until the bottle is moved. Approach
+# directions are kept within 10 degrees of straight across the bar (a real
+# bar's customers sit opposite), so the arm cannot reach around it.
+# Schema: docs/geometry.md.
+robot:
+  urdf: ../../robots/pr2_right_arm.urdf
+  base_link: world
+  tool_link: r_gripper_tool_frame
+  fixed_joints: {torso_lift_joint: 0.20}
+  gripper_links: [r_gripper_palm_link]
+  disable_collisions:
+    - [torso_lift_link, r_shoulder_lift_link]
+    - [base_link, r_shoulder_lift_link]
+    - [r_upper_arm_roll_link, r_forearm_roll_link]
+    - [r_forearm_roll_link, r_gripper_palm_link]
+  home: [0.0, -1.2, 0.0, 0.0, -1.8, 0.0, -1.0, 0.0]
+obstacles:
+  - {name: bar, box: [0.50, 3.0, 0.75], xyz: [0.65, 0.0, 0.375]}
+  - {name: floor, box: [6.0, 6.0, 0.02], xyz: [0.0, 0.0, -0.02]}
+locations:             # on the bar top (z 0.75)
+  S: {xyz: [0.55, 0.80, 0.75]}
+  F: {xyz: [0.62, 0.00, 0.75]}
+  T: {xyz: [0.80, 0.00, 0.75]}
+  P: {xyz: [0.55, -0.80, 0.75]}
+objects:
+  snack: {box: [0.06, 0.10, 0.14]}
+  bottle: {cylinder: [0.045, 0.35]}
+grasp:
+  approach_axis: x
+  closing_axis: y
+  approach_direction: [1.0, 0.0]   # across the bar
+  yaw_offsets_deg: [0, 10, -10]
+  pregrasp_distance: 0.10
+  lift: 0.05

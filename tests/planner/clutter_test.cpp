@@ -1,0 +1,120 @@
+// Clutter that only geometry reveals (data/scenarios/blocker.yaml,
+// shelf.yaml; docs/scenarios.md "Clutter"): the behaviour each scene is
+// built for, over many seeds, with every plan checked by `ltlmp validate`.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include <ltlmp/motion/collision.hpp>
+#include <ltlmp/motion/world.hpp>
+#include <ltlmp/planner/plan_file.hpp>
+
+#include "run_cli.hpp"
+
+namespace {
+std::string data(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
+std::string tmp(const std::string& f) {
+  auto dir = std::filesystem::path(LTLMP_BINARY_DIR) / "clutter_test";
+  std::filesystem::create_directories(dir);
+  return (dir / f).string();
+}
+
+ltlmp::planner::PlanFile plan_and_validate(const std::string& scene, const std::string& task, int seed,
+                                           const std::string& extra = "") {
+  const std::string json = tmp(task + "_" + std::to_string(seed) + ".json");
+  auto r = ltlmp::test::run_ltlmp("plan " + data(scene) + " --task " + task + " --seed " + std::to_string(seed) +
+                                  " -q --json " + json + extra);
+  INFO(r.out);
+  REQUIRE(r.rc == 0);
+  auto v = ltlmp::test::run_ltlmp("validate " + data(scene) + " " + json);
+  INFO(v.out);
+  CHECK(v.rc == 0);
+  auto p = ltlmp::planner::read_plan_file(json);
+  REQUIRE(p);
+  return *p.plan;
+}
+
+// Index of the first step with this action on this object (the grasped one
+// for GRASP: the object resting where the end effector is).
+std::size_t first_grasp(const ltlmp::planner::PlanFile& p, const std::string& object) {
+  for (std::size_t i = 0; i < p.steps.size(); ++i) {
+    if (p.steps[i].action != "GRASP") continue;
+    for (const auto& [o, at] : p.steps[i].objects)
+      if (o == object && at == p.steps[i].ee) return i;
+  }
+  return p.steps.size();
+}
+}  // namespace
+
+TEST_CASE("blocker: the first guide fails at T and the plan moves the bottle away first (50 seeds)",
+          "[planner][clutter]") {
+  // At task level nothing is in the way: the optimal guide carries the snack
+  // straight to T (cost 3) and never touches the bottle.
+  auto t = ltlmp::test::run_ltlmp("task-plan " + data("blocker.yaml") + " --task serve");
+  INFO(t.out);
+  REQUIRE(t.rc == 0);
+  CHECK(t.out.find("cost 3 under the initial weights") != std::string::npos);
+  CHECK(t.out.find("bottle") == std::string::npos);
+
+  for (int seed = 1; seed <= 50; ++seed) {
+    INFO("seed " << seed);
+    const auto p = plan_and_validate("blocker.yaml", "serve", seed);
+    CHECK(p.stats.iterations > 1);
+    const std::size_t bottle = first_grasp(p, "bottle"), snack = first_grasp(p, "snack");
+    REQUIRE(bottle < p.steps.size());
+    CHECK(bottle < snack);
+    // By the time the snack is grasped, the bottle no longer stands on F.
+    REQUIRE(snack < p.steps.size());
+    for (const auto& [o, at] : p.steps[snack].objects)
+      if (o == "bottle") CHECK(at != "F");
+  }
+}
+
+TEST_CASE("shelf: both levels are served and the motions are not straight lines (50 seeds)", "[planner][clutter]") {
+  const auto world = ltlmp::motion::load_world(data("shelf.yaml"));
+  ltlmp::motion::CollisionScene scene(*world);
+  std::size_t bent = 0, total = 0;
+  for (int seed = 1; seed <= 50; ++seed) {
+    INFO("seed " << seed);
+    const auto p = plan_and_validate("shelf.yaml", "stock", seed);
+    CHECK(p.stats.iterations >= 1);
+    // A segment needs planning when the straight joint-space line from its
+    // start to its end collides (checked at 0.01 rad, in the world of the
+    // segment's first step).
+    for (const auto& m : p.motions) {
+      ++total;
+      ltlmp::motion::WorldState state;
+      const auto& st = p.steps[m.first_step];
+      for (const auto& obj : world->objects) {
+        int at = ltlmp::motion::WorldState::nowhere;
+        for (const auto& [o, loc] : st.objects)
+          if (o == obj.name && loc != "gripper") at = static_cast<int>(*world->location_index(loc));
+        state.placement.push_back(at);
+      }
+      if (st.holding) state.held = *world->object_index(*st.holding);
+      scene.set_state(state);
+      const auto& a = m.path.front();
+      const auto& b = m.path.back();
+      double d = 0;
+      for (std::size_t j = 0; j < a.size(); ++j) d = std::max(d, std::abs(a[j] - b[j]));
+      const auto n = static_cast<std::size_t>(std::ceil(d / 0.01)) + 1;
+      bool hits = false;
+      std::vector<double> q(a.size());
+      for (std::size_t k = 0; k <= n && !hits; ++k) {
+        const double s = static_cast<double>(k) / static_cast<double>(n);
+        for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + s * (b[j] - a[j]);
+        hits = scene.in_collision(q);
+      }
+      if (hits) {
+        ++bent;
+        CHECK(m.path.size() > 2);
+      }
+    }
+  }
+  // Every plan has four segments, and (nearly) none is a straight line: 200
+  // of 200 when this was written.
+  CHECK(total == 200);
+  CHECK(bent * 10 >= total * 9);
+}
