@@ -5,13 +5,12 @@
 #include <fmt/core.h>
 #include <memory>
 
-#include <ltlmp/motion/errors.hpp>
 #include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/planner/validate.hpp>
-#include <ltlmp/scene/load.hpp>
 
 #include "command.hpp"
+#include "plan_input.hpp"
 
 namespace ltlmp::cli {
 namespace {
@@ -29,26 +28,10 @@ Runner setup(CLI::App& app) {
                  "largest joint step (rad) when checking a path edge for collisions (default 0.01)");
   return [opt]() -> int {
     if (!(opt->resolution > 0)) throw BadInput(fmt::format("--resolution {}: must be positive", opt->resolution));
-    auto loaded = scene::load_scenario_file(opt->scenario);
-    if (!loaded) throw BadInput(loaded.error);
-    const scene::Scenario& s = *loaded.scenario;
-    auto read = planner::read_plan_file(opt->plan);
-    if (!read) throw BadInput(read.error);
-    const planner::PlanFile& plan = *read.plan;
-
-    std::shared_ptr<const motion::World> world;
-    const bool motions = !plan.motions.empty() || !plan.joints.empty();
-    if (motions) {
-      if (!s.has_geometry())
-        throw BadInput(fmt::format("{}: the plan has motions but the scenario has no geometry: key, so they cannot "
-                                   "be checked",
-                                   opt->scenario));
-      try {
-        world = motion::load_world(opt->scenario);
-      } catch (const motion::GeometryError& e) {
-        throw BadInput(e.what());
-      }
-    }
+    const PlanInput in = read_plan_input(opt->scenario, opt->plan, true, ", so they cannot be checked");
+    const scene::Scenario& s = *in.scenario;
+    const planner::PlanFile& plan = in.plan;
+    const auto& world = in.world;
     planner::ValidateOptions vo;
     vo.resolution = opt->resolution;
     const auto report = planner::validate(s, plan, world.get(), vo);

@@ -6,12 +6,11 @@
 #include <fmt/core.h>
 #include <memory>
 
-#include <ltlmp/motion/errors.hpp>
 #include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/plan_file.hpp>
-#include <ltlmp/scene/load.hpp>
 
 #include "command.hpp"
+#include "plan_input.hpp"
 #include "html_output.hpp"
 
 namespace ltlmp::cli {
@@ -34,25 +33,11 @@ Runner setup(CLI::App& app) {
   app.add_flag("-q,--quiet", opt->quiet, "print nothing on stdout");
   return [opt]() -> int {
     if (!(opt->speed > 0)) throw BadInput(fmt::format("--speed {}: must be positive", opt->speed));
-    auto loaded = scene::load_scenario_file(opt->scenario);
-    if (!loaded) throw BadInput(loaded.error);
-    const scene::Scenario& s = *loaded.scenario;
-    auto read = planner::read_plan_file(opt->plan);
-    if (!read) throw BadInput(read.error);
-    const planner::PlanFile& plan = *read.plan;
-    std::shared_ptr<const motion::World> world;
-    const bool motions = !plan.motions.empty() || !plan.joints.empty();
-    if (motions && !opt->schematic) {
-      if (!s.has_geometry())
-        throw BadInput(fmt::format("{}: the plan has motions but the scenario has no geometry: key to show them in "
-                                   "(--schematic draws the task level only)",
-                                   opt->scenario));
-      try {
-        world = motion::load_world(opt->scenario);
-      } catch (const motion::GeometryError& e) {
-        throw BadInput(e.what());
-      }
-    }
+    const PlanInput in = read_plan_input(opt->scenario, opt->plan, !opt->schematic,
+                                         " to show them in (--schematic draws the task level only)");
+    const scene::Scenario& s = *in.scenario;
+    const planner::PlanFile& plan = in.plan;
+    const auto& world = in.world;
     HtmlOptions ho;
     ho.title = opt->title;
     ho.schematic = opt->schematic;

@@ -68,6 +68,13 @@ std::map<std::string, std::string> final_placements(const std::filesystem::path&
   return out;
 }
 
+// No console error, uncaught exception or error log entry in the tab so far.
+void check_no_errors(const test::Tab& tab) {
+  const auto errors = tab.errors();
+  for (const auto& e : errors) UNSCOPED_INFO(e);
+  CHECK(errors.empty());
+}
+
 #define REQUIRE_CHROMIUM(exe)                                  \
   const auto exe##_found = test::find_chromium();              \
   if (!exe##_found) {                                          \
@@ -141,9 +148,7 @@ TEST_CASE("viewer in chromium: Baxter phi4 replays without errors and ends where
   CHECK(playing["time"].get<double>() > 0);
   CHECK(playing["rendered"].get<int>() > frames + 2);
 
-  const auto errors = tab.errors();
-  for (const auto& e : errors) UNSCOPED_INFO(e);
-  CHECK(errors.empty());
+  check_no_errors(tab);
 }
 
 TEST_CASE("viewer in chromium: PR2-1 phi1 in 3D and the PR2-2 k = 8 guide as a schematic", "[viewer][browser]") {
@@ -178,9 +183,7 @@ TEST_CASE("viewer in chromium: PR2-1 phi1 in 3D and the PR2-2 k = 8 guide as a s
   CHECK(end["conjuncts"].size() == 8);
   CHECK(end["accepting"] == true);
 
-  const auto errors = tab.errors();
-  for (const auto& e : errors) UNSCOPED_INFO(e);
-  CHECK(errors.empty());
+  check_no_errors(tab);
 }
 
 TEST_CASE("viewer in chromium: PR2-1 phi2 page size, time to first frame, frame rate", "[viewer][browser][measure]") {
@@ -204,5 +207,5 @@ TEST_CASE("viewer in chromium: PR2-1 phi2 page size, time to first frame, frame 
             << fps << " frames/s while playing (1280x800, SwiftShader)" << std::endl;
   CHECK(first > 0);
   CHECK(f1 > f0);
-  CHECK(tab.errors().empty());
+  check_no_errors(tab);
 }

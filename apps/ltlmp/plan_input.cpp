@@ -1,0 +1,33 @@
+#include "plan_input.hpp"
+
+#include <fmt/core.h>
+
+#include <ltlmp/motion/errors.hpp>
+#include <ltlmp/scene/load.hpp>
+
+#include "command.hpp"
+
+namespace ltlmp::cli {
+
+PlanInput read_plan_input(const std::string& scenario_path, const std::string& plan_path, bool want_world,
+                          const std::string& without_geometry) {
+  PlanInput in;
+  auto loaded = scene::load_scenario_file(scenario_path);
+  if (!loaded) throw BadInput(loaded.error);
+  in.scenario = std::move(loaded.scenario);
+  auto read = planner::read_plan_file(plan_path);
+  if (!read) throw BadInput(read.error);
+  in.plan = std::move(*read.plan);
+  if (!want_world || !in.has_motions()) return in;
+  if (!in.scenario->has_geometry())
+    throw BadInput(fmt::format("{}: the plan has motions but the scenario has no geometry: key{}", scenario_path,
+                               without_geometry));
+  try {
+    in.world = motion::load_world(scenario_path);
+  } catch (const motion::GeometryError& e) {
+    throw BadInput(e.what());
+  }
+  return in;
+}
+
+}  // namespace ltlmp::cli
