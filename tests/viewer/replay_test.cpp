@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/plan_file.hpp>
@@ -253,8 +255,14 @@ TEST_CASE("ltlmp view: writes the page, refuses foreign plans with exit 2", "[vi
   REQUIRE(r.rc == 0);
   CHECK(r.out.find("3D replay") != std::string::npos);
   CHECK(std::filesystem::file_size(out) > 500000);
-  // `plan --html` writes the same page as `view` of its JSON.
-  CHECK(std::filesystem::file_size(out) == std::filesystem::file_size(test::viewer_tmp("direct.html")));
+  // `plan --html` writes the same page as `view` of its JSON, byte for byte.
+  auto slurp = [](const std::filesystem::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  CHECK(slurp(out) == slurp(test::viewer_tmp("direct.html")));
 
   r = test::run_ltlmp("view " + scenario_path("pr2_1.yaml") + " " + plan.string() + " -o " + out.string());
   CHECK(r.rc == 2);
