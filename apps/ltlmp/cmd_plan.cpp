@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include <ltlmp/automaton/translate.hpp>
@@ -34,6 +35,7 @@ struct Options {
   double weight_increase = 10.0;
   std::uint32_t seed = 42;
   double resolution = 0.0005;
+  std::optional<double> padding;
   std::string max_memory;
   std::uint64_t max_nodes = 0;
   std::string symmetry = "on";
@@ -45,6 +47,8 @@ struct Options {
 int run(const Options& opt) {
   if (!(opt.time_limit > 0)) throw BadInput(fmt::format("--time-limit {}: must be positive", opt.time_limit));
   if (!(opt.query_time > 0)) throw BadInput(fmt::format("--query-time {}: must be positive", opt.query_time));
+  if (opt.padding && !(*opt.padding >= 0.0 && *opt.padding < 1.0))
+    throw BadInput(fmt::format("--padding {}: must be a distance in metres, >= 0 and below 1", *opt.padding));
   if (!(opt.weight >= 1.0)) throw BadInput(fmt::format("--weight {}: must be at least 1", opt.weight));
   if (!(opt.weight_increase >= 0)) throw BadInput(fmt::format("--weight-increase {}: must be >= 0", opt.weight_increase));
   auto loaded = scene::load_scenario_file(opt.scenario);
@@ -63,7 +67,9 @@ int run(const Options& opt) {
   std::shared_ptr<const motion::World> world;
   std::unique_ptr<motion::OmplBackend> backend;
   try {
-    world = motion::load_world(opt.scenario);
+    motion::LoadOptions lo;
+    lo.padding = opt.padding;
+    world = motion::load_world(opt.scenario, lo);
     motion::OmplOptions oo;
     oo.planner = opt.planner;
     oo.seed = opt.seed;
@@ -107,6 +113,7 @@ int run(const Options& opt) {
   } catch (const std::length_error& e) {
     throw BadInput(e.what());
   }
+  r.plan.padding = world->padding;  // validate and view load the pre-images with it
   const auto& pf = r.plan;
 
   if (!opt.quiet) {
@@ -158,6 +165,9 @@ Runner setup(CLI::App& app) {
   app.add_option("--resolution", opt->resolution,
                  "motion-check step as a fraction of the joint space's extent (default 0.0005, finer than "
                  "OMPL's usual 0.01 so that `ltlmp validate`'s 0.01 rad edge check agrees)");
+  app.add_option("--padding", opt->padding,
+                 "safety padding in metres: motions keep at least this far from obstacles and resting objects "
+                 "(default: the scenario's geometry.padding, else 0.01; docs/geometry.md)");
   app.add_option("--abstraction", opt->abstraction, "manipulation (default) or naive")
       ->check(CLI::IsMember({"manipulation", "naive"}));
   app.add_option("--search", opt->search, "dijkstra (default), astar, wastar, greedy, anytime, bgl-dijkstra or bgl-astar")

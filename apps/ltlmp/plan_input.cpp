@@ -23,7 +23,10 @@ PlanInput read_plan_input(const std::string& scenario_path, const std::string& p
     throw BadInput(fmt::format("{}: the plan has motions but the scenario has no geometry: key{}", scenario_path,
                                without_geometry));
   try {
-    in.world = motion::load_world(scenario_path);
+    // The pre-images depend on the padding: load them as the planner did.
+    motion::LoadOptions lo;
+    lo.padding = in.plan.padding.value_or(0.0);
+    in.world = motion::load_world(scenario_path, lo);
   } catch (const motion::GeometryError& e) {
     throw BadInput(e.what());
   }

@@ -44,7 +44,7 @@ for k in $(seq 2 8); do
     echo "  home: [0.0, -1.2, 0.0, 0.0, -1.8, 0.0, -1.0, 0.0]"
     echo "obstacles:"
     awk -v s="$span" 'BEGIN { printf "  - {name: bar, box: [0.50, %.2f, 0.75], xyz: [0.65, 0.0, 0.375]}\n", s + 1.2;
-                              printf "  - {name: floor, box: [6.0, %.2f, 0.02], xyz: [0.0, 0.0, -0.02]}\n", s + 3.0 }'
+                              printf "  - {name: floor, box: [6.0, %.2f, 0.02], xyz: [0.0, 0.0, -0.02], padding: 0}   # the base stands on it\n", s + 3.0 }'
     echo "locations:             # on the bar top (z 0.75), front row x 0.55, back row x 0.80"
     for j in $(seq 0 $((n - 1))); do
       awk -v j="$j" -v s="$span" -v d="$d" -v name="${names[$j]}" \

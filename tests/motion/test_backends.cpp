@@ -16,7 +16,9 @@ void check_path(const World& w, const MotionQuery& q, const MotionResult& r) {
   CHECK(r.path.front() == q.start);
   REQUIRE(r.goal_index < q.goals.size());
   CHECK(r.path.back() == q.goals[r.goal_index]);
-  CollisionScene scene(w);
+  // Exact shapes: the planner's padding guarantees clearance at its own
+  // motion-check samples; between them only collision freedom is promised.
+  CollisionScene scene(w, 0.0);
   scene.set_state(q.state);
   for (std::size_t i = 0; i + 1 < r.path.size(); ++i) {
     const auto& a = r.path[i];

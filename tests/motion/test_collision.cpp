@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "ltlmp/motion/collision.hpp"
+#include "ltlmp/motion/errors.hpp"
 #include "ltlmp/motion/ik.hpp"
 #include "support.hpp"
 
@@ -128,4 +129,116 @@ TEST_CASE("Cylinders as capsules reach further but the scene stays usable", "[mo
     if (ca && !cy) ++more;
   }
   CHECK(more > 0);
+}
+
+namespace {
+// The planar arm beside a ball (and a block); `extra` goes under geometry.
+std::shared_ptr<const World> planar_with_ball(const std::string& extra, bool block = true) {
+  const auto urdf = ltlmp::motion::test::source("data/robots/planar3.urdf").string();
+  return load_world(ltlmp::motion::test::write_temp("padding_ball.yaml", R"(name: padding-ball
+locations:
+  - {name: spot}
+objects: []
+geometry:
+  robot: {urdf: )" + urdf + R"(, base_link: base, tool_link: tool, home: [-1.57, 0.0, 0.0]}
+  obstacles:
+    - {name: ball, sphere: 0.05, xyz: [0.45, 0.0, 0.30]}
+)" + (block ? "    - {name: block, box: [0.10, 0.30, 0.10], xyz: [0.0, 0.0, -0.55]}\n" : "") + R"(  locations:
+    spot: {xyz: [0.5, 0.0, 0.0]}
+)" + extra));
+}
+
+// Padded and exact scenes of `w`, compared on random collision-free configurations.
+template <class F>
+void on_random_free(const World& w, F&& f) {
+  CollisionScene exact(w, 0.0), padded(w);
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 4000; ++i) {
+    const Configuration q = ltlmp::motion::test::random_configuration(w.robot, rng);
+    if (exact.in_collision(q)) continue;
+    const auto c = exact.clearance(q, 1.0);
+    REQUIRE(c.has_value());
+    INFO(c->pair.first << " to " << c->pair.second << " at " << c->distance);
+    f(*c, padded.in_collision(q));
+  }
+}
+}  // namespace
+
+TEST_CASE("Padding keeps exactly the padding from a ball", "[motion][collision]") {
+  const auto w = planar_with_ball("  padding: 0.03\n", false);
+  REQUIRE(w->padding == 0.03);
+  std::size_t near = 0, far = 0;
+  on_random_free(*w, [&](const CollisionScene::Clearance& c, bool blocked) {
+    // A sphere grown by p is exactly "within p of the sphere".
+    if (std::abs(c.distance - 0.03) < 1e-4) return;
+    CHECK(blocked == (c.distance < 0.03));
+    (c.distance < 0.03 ? near : far) += 1;
+  });
+  CHECK(near > 10);  // the sample meets both cases
+  CHECK(far > 100);
+}
+
+TEST_CASE("Padding keeps at least the padding from a box", "[motion][collision]") {
+  const auto w = planar_with_ball("  padding: 0.03\n");
+  std::size_t near_block = 0, free = 0;
+  on_random_free(*w, [&](const CollisionScene::Clearance& c, bool blocked) {
+    // Nearer than the padding to anything: invalid; farther than a grown
+    // box's worst case (a corner: sqrt(3) p): valid.
+    if (c.distance < 0.03 - 1e-4) CHECK(blocked);
+    if (c.distance > std::sqrt(3.0) * 0.03 + 1e-4) CHECK(!blocked);
+    near_block += c.pair.second == "obstacle:block" && c.distance < 0.03 ? 1 : 0;
+    free += blocked ? 0 : 1;
+  });
+  CHECK(near_block > 10);
+  CHECK(free > 100);
+}
+
+TEST_CASE("Clearance is the exact distance and skips supports with padding 0", "[motion][collision]") {
+  const auto w = planar_with_ball("");
+  CHECK(w->padding == 0.01);  // the default
+  CollisionScene exact(*w, 0.0);
+  // Arm straight along +x (j1 = 0): link boxes 0.04 thick up to x = 0.9 at
+  // z = 0; the ball's bottom is at z = 0.25, 0.23 above the links' top face.
+  const Configuration q{0.0, 0.0, 0.0};
+  const auto c = exact.clearance(q, 1.0);
+  REQUIRE(c.has_value());
+  CHECK(c->pair.first == "robot:link2");
+  CHECK(c->pair.second == "obstacle:ball");
+  CHECK(c->distance == Approx(0.23).margin(1e-6));
+  CHECK_FALSE(exact.clearance(q, 0.2).has_value());  // nothing within the horizon
+  // A support (padding 0) 0.01 below the straight arm: not padded although
+  // the world's padding is 0.05, and not reported.
+  const auto floor = load_world(ltlmp::motion::test::write_temp("padding_floor.yaml", R"(name: padding-floor
+locations:
+  - {name: spot}
+objects: []
+geometry:
+  robot: {urdf: )" + ltlmp::motion::test::source("data/robots/planar3.urdf").string() + R"(, base_link: base, tool_link: tool, home: [-1.57, 0.0, 0.0]}
+  padding: 0.05
+  obstacles:
+    - {name: block, box: [0.10, 0.30, 0.10], xyz: [0.45, 0.0, -0.08], padding: 0}
+  locations:
+    spot: {xyz: [0.5, 0.0, 0.0]}
+)"));
+  CollisionScene fs(*floor);
+  CHECK_FALSE(fs.in_collision(q));
+  CHECK_FALSE(fs.clearance(q, 1.0).has_value());
+  CHECK(fs.in_collision(Configuration{0.1, 0.0, 0.0}));  // tilted down into it
+}
+
+TEST_CASE("Bad paddings are load errors naming the key", "[motion][collision]") {
+  const auto err = [](const std::string& extra) {
+    try {
+      (void)planar_with_ball(extra);
+    } catch (const GeometryError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(err("  padding: -0.01\n"), Catch::Contains("geometry.padding: expected a distance >= 0"));
+  CHECK_THAT(err("  padding: wide\n"), Catch::Contains("geometry.padding: expected a number"));
+  // The home pose (arm straight up, 0.38 m from the ball) is free exactly but
+  // not with a 0.4 m padding.
+  CHECK_THAT(err("  padding: 0.4\n"),
+             Catch::Contains("geometry.robot.home: the start configuration is closer than the padding (0.4 m)"));
 }

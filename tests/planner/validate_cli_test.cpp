@@ -114,5 +114,45 @@ TEST_CASE("ltlmp validate: an `ltlmp plan` result is valid with its motions", "[
   auto r = run("validate " + data("baxter.yaml") + " " + json);
   INFO(r.out);
   CHECK(r.rc == 0);
-  CHECK(r.out == "valid: 8 steps, 2 motions\n");
+  CHECK(r.out.starts_with("valid: 8 steps, 2 motions\nnearest approach 0.0"));
+  CHECK(r.out.ends_with("; planned with padding 0.01 m\n"));
+}
+
+TEST_CASE("ltlmp plan --padding is kept in the plan file and validate reports the nearest approach", "[validate][cli]") {
+  const std::string json = tmp("plan_trash_can_padded.json");
+  auto p = run("plan " + data("baxter.yaml") + " --task trash_can --padding 0.02 --time-limit 20 --json " + json);
+  INFO(p.out);
+  REQUIRE(p.rc == 0);
+  const auto plan = ltlmp::planner::read_plan_file(json);
+  REQUIRE(plan.plan);
+  REQUIRE(plan.plan->padding);
+  CHECK(*plan.plan->padding == 0.02);
+  // validate loads the pre-images with the plan's padding: the motions' ends
+  // match them (with the default padding's images they would not).
+  auto r = run("validate " + data("baxter.yaml") + " " + json);
+  INFO(r.out);
+  REQUIRE(r.rc == 0);
+  CHECK(r.out.ends_with("; planned with padding 0.02 m\n"));
+  const auto at = r.out.find("nearest approach ");
+  REQUIRE(at != std::string::npos);
+  const double d = std::stod(r.out.substr(at + 17));
+  // At validate's samples, between the planner's (0.0005 of the extent apart).
+  CHECK(d >= 0.015);
+  CHECK(d < 0.05);
+  // Asking for more clearance than any plan near a table has is a problem.
+  auto strict = run("validate " + data("baxter.yaml") + " " + json + " --min-clearance 0.3");
+  INFO(strict.out);
+  CHECK(strict.rc == 1);
+  CHECK(strict.out.find("nearer than the required clearance 0.3 m") != std::string::npos);
+  auto lenient = run("validate " + data("baxter.yaml") + " " + json + " --min-clearance 0.01");
+  CHECK(lenient.rc == 0);
+  auto bad = run("validate " + data("baxter.yaml") + " " + json + " --min-clearance -1");
+  CHECK(bad.rc == 2);
+  CHECK(bad.out.find("--min-clearance -1: must be a distance >= 0") != std::string::npos);
+}
+
+TEST_CASE("ltlmp plan refuses a negative padding", "[validate][cli]") {
+  auto p = run("plan " + data("baxter.yaml") + " --task trash_can --padding -0.01");
+  CHECK(p.rc == 2);
+  CHECK(p.out.find("--padding -0.01: must be a distance in metres") != std::string::npos);
 }

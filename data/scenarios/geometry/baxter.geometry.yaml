@@ -13,7 +13,7 @@ robot:
   home: [0.0, -0.55, 0.0, 0.75, 0.0, 1.26, 0.0]   # Baxter's "neutral" pose
 obstacles:
   - {name: table, box: [0.60, 1.40, 0.04], xyz: [0.72, -0.30, -0.20]}
-  - {name: floor, box: [4.0, 4.0, 0.02], xyz: [0.0, 0.0, -0.94]}
+  - {name: floor, box: [4.0, 4.0, 0.02], xyz: [0.0, 0.0, -0.94], padding: 0}   # the base stands on it
 locations:             # on the table top (z -0.18)
   L1: {xyz: [0.647, 0.164, -0.18]}
   L2: {xyz: [0.749, -0.037, -0.18]}
@@ -22,7 +22,7 @@ locations:             # on the table top (z -0.18)
   L5: {xyz: [0.647, -0.682, -0.18]}
   L6: {xyz: [0.487, -0.842, -0.18]}
 objects:
-  can: {cylinder: [0.033, 0.122]}
+  can: {cylinder: [0.033, 0.122], grasp_height: 0.08}   # above mid-height: the wrist clears the table by the padding
   snack: {box: [0.06, 0.12, 0.16]}
   tipjar: {cylinder: [0.05, 0.15]}
 grasp:

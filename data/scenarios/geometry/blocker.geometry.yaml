@@ -19,7 +19,7 @@ robot:
   home: [0.0, -1.2, 0.0, 0.0, -1.8, 0.0, -1.0, 0.0]
 obstacles:
   - {name: bar, box: [0.50, 3.0, 0.75], xyz: [0.65, 0.0, 0.375]}
-  - {name: floor, box: [6.0, 6.0, 0.02], xyz: [0.0, 0.0, -0.02]}
+  - {name: floor, box: [6.0, 6.0, 0.02], xyz: [0.0, 0.0, -0.02], padding: 0}   # the base stands on it
 locations:             # on the bar top (z 0.75)
   S: {xyz: [0.55, 0.80, 0.75]}
   F: {xyz: [0.62, 0.00, 0.75]}

@@ -19,7 +19,7 @@ robot:
   home: [0.0, -1.2, 0.0, 0.0, -1.8, 0.0, -1.0, 0.0]
 obstacles:
   - {name: bar, box: [0.50, 5.0, 0.75], xyz: [0.65, 0.0, 0.375]}
-  - {name: floor, box: [6.0, 8.0, 0.02], xyz: [0.0, 0.0, -0.02]}
+  - {name: floor, box: [6.0, 8.0, 0.02], xyz: [0.0, 0.0, -0.02], padding: 0}   # the base stands on it
 locations:             # on the bar top (z 0.75)
   P1: {xyz: [0.55, 1.85, 0.75]}
   P2: {xyz: [0.55, 2.15, 0.75]}

@@ -14,7 +14,7 @@ robot:
   home: [0.0, -1.2, 0.0, 0.0, -1.8, 0.0, -1.0, 0.0]
 obstacles:
   - {name: bar, box: [0.50, 5.40, 0.75], xyz: [0.65, 0.0, 0.375]}
-  - {name: floor, box: [6.0, 7.20, 0.02], xyz: [0.0, 0.0, -0.02]}
+  - {name: floor, box: [6.0, 7.20, 0.02], xyz: [0.0, 0.0, -0.02], padding: 0}   # the base stands on it
 locations:             # on the bar top (z 0.75), front row x 0.55, back row x 0.80
   P1: {xyz: [0.55, 2.100, 0.75]}
   P2: {xyz: [0.80, 1.500, 0.75]}

@@ -19,7 +19,7 @@ robot:
   home: [0.0, -1.2, 0.0, 0.0, -1.8, 0.0, -1.0, 0.0]
 obstacles:
   - {name: bar, box: [0.50, 3.0, 0.75], xyz: [0.65, 0.0, 0.375]}
-  - {name: floor, box: [6.0, 6.0, 0.02], xyz: [0.0, 0.0, -0.02]}
+  - {name: floor, box: [6.0, 6.0, 0.02], xyz: [0.0, 0.0, -0.02], padding: 0}   # the base stands on it
   - {name: shelf_board, box: [0.40, 0.50, 0.02], xyz: [0.80, 0.0, 1.00]}    # upper level, top at 1.01
   - {name: shelf_top, box: [0.40, 0.50, 0.02], xyz: [0.80, 0.0, 1.26]}
   - {name: shelf_back, box: [0.02, 0.50, 0.53], xyz: [1.01, 0.0, 1.015]}

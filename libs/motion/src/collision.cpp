@@ -7,7 +7,10 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -24,6 +27,18 @@ std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const Shape& s) {
   throw std::logic_error("unknown shape kind");
 }
 
+// The shape grown by `p`: a conservative stand-in for "within p of it".
+Shape inflated(Shape s, double p) {
+  if (p <= 0.0) return s;
+  switch (s.kind) {
+    case Shape::Kind::box: s.size += Eigen::Vector3d::Constant(2.0 * p); break;
+    case Shape::Kind::cylinder: s.size.x() += p; s.size.y() += 2.0 * p; break;
+    case Shape::Kind::capsule: s.size.x() += p; break;
+    case Shape::Kind::sphere: s.size.x() += p; break;
+  }
+  return s;
+}
+
 enum class Role { robot_static, robot_moving, obstacle, object, held };
 
 // What an FCL object stands for; its address is the object's user data.
@@ -36,6 +51,7 @@ struct Entity {
 
 struct CollisionScene::Impl {
   const World& world;
+  double padding;
   WorldState state;
   std::size_t check_count = 0;
 
@@ -49,9 +65,11 @@ struct CollisionScene::Impl {
   };
   std::vector<RobotShape> moving;       // frame > 0
   std::vector<RobotShape> fixed;        // frame 0 (static robot parts)
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> obstacle_objs;
+  // Obstacles and resting objects as checked (inflated by the padding), and
+  // exact, for clearance(); the held object is always exact.
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> obstacle_objs, exact_obstacles;
   std::vector<Entity> obstacle_entities;
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> object_objs;  // per object
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> object_objs, exact_objects, held_objs;  // per object
   std::vector<Entity> object_entities;
   std::optional<std::size_t> held;
 
@@ -63,7 +81,9 @@ struct CollisionScene::Impl {
   std::vector<Eigen::Isometry3d> frames;
   fcl::CollisionRequestd request;  // one contact, no details
 
-  explicit Impl(const World& w) : world(w), frames(w.robot.dof() + 1) {
+  Impl(const World& w, double pad) : world(w), padding(pad), frames(w.robot.dof() + 1) {
+    if (!(pad >= 0.0) || !std::isfinite(pad))
+      throw std::invalid_argument("collision padding must be a non-negative number of metres");
     const auto& bodies = w.robot.bodies();
     const std::size_t nb = bodies.size();
     skip.assign(nb, std::vector<bool>(nb, false));
@@ -99,16 +119,23 @@ struct CollisionScene::Impl {
     obstacle_entities.reserve(w.obstacles.size());
     for (std::size_t i = 0; i < w.obstacles.size(); ++i) {
       obstacle_entities.push_back({Role::obstacle, i});
-      auto o = std::make_unique<fcl::CollisionObjectd>(make_geometry(w.obstacles[i].shape),
-                                                       w.obstacles[i].shape.pose);
+      const Shape& shape = w.obstacles[i].shape;
+      // An obstacle's own padding (a floor: 0) applies whenever the scene pads at all.
+      const double pad_i = padding > 0.0 ? w.obstacles[i].padding.value_or(padding) : 0.0;
+      auto o = std::make_unique<fcl::CollisionObjectd>(make_geometry(inflated(shape, pad_i)), shape.pose);
       o->computeAABB();
       obstacle_objs.push_back(std::move(o));
+      auto e = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape), shape.pose);
+      e->computeAABB();
+      exact_obstacles.push_back(std::move(e));
     }
     for (std::size_t i = 0; i < obstacle_objs.size(); ++i) obstacle_objs[i]->setUserData(&obstacle_entities[i]);
     object_entities.reserve(w.objects.size());
     for (std::size_t i = 0; i < w.objects.size(); ++i) {
       object_entities.push_back({Role::object, i});
-      object_objs.push_back(std::make_unique<fcl::CollisionObjectd>(make_geometry(w.objects[i].shape)));
+      object_objs.push_back(std::make_unique<fcl::CollisionObjectd>(make_geometry(inflated(w.objects[i].shape, padding))));
+      exact_objects.push_back(std::make_unique<fcl::CollisionObjectd>(make_geometry(w.objects[i].shape)));
+      held_objs.push_back(std::make_unique<fcl::CollisionObjectd>(make_geometry(w.objects[i].shape)));
     }
     for (std::size_t i = 0; i < object_objs.size(); ++i) object_objs[i]->setUserData(&object_entities[i]);
     WorldState none;
@@ -145,8 +172,11 @@ struct CollisionScene::Impl {
     for (std::size_t o = 0; o < s.placement.size(); ++o) {
       const int p = s.placement[o];
       if (p >= 0 && !(s.held && *s.held == o)) {
-        object_objs[o]->setTransform(world.resting_pose(static_cast<std::size_t>(p), o));
+        const Eigen::Isometry3d pose = world.resting_pose(static_cast<std::size_t>(p), o);
+        object_objs[o]->setTransform(pose);
         object_objs[o]->computeAABB();
+        exact_objects[o]->setTransform(pose);
+        exact_objects[o]->computeAABB();
         objs.push_back(object_objs[o].get());
       }
     }
@@ -191,16 +221,27 @@ struct CollisionScene::Impl {
     return "?";
   }
 
-  std::optional<Contact> check(std::span<const double> q, bool want_names) {
+  // Forward kinematics into the moving shapes (and the held object).
+  void place_robot(std::span<const double> q) {
     if (q.size() != world.robot.dof())
       throw std::invalid_argument("configuration has " + std::to_string(q.size()) + " joints, robot has " +
                                   std::to_string(world.robot.dof()));
-    ++check_count;
     world.robot.forward(q, frames);
     for (auto& rs : moving) {
       rs.obj->setTransform(world.base_pose * frames[rs.frame] * rs.local);
       rs.obj->computeAABB();
     }
+    if (held) {
+      auto& obj = *held_objs[*held];
+      const Eigen::Isometry3d tool = world.base_pose * frames[world.robot.dof()] * world.robot.tool_offset();
+      obj.setTransform(tool * world.held_offset(*held));
+      obj.computeAABB();
+    }
+  }
+
+  std::optional<Contact> check(std::span<const double> q, bool want_names) {
+    ++check_count;
+    place_robot(q);
     auto hit = [&](const Entity& a, const Entity& b) -> std::optional<Contact> {
       if (!want_names) return Contact{};
       return Contact{name(a), name(b)};
@@ -220,11 +261,7 @@ struct CollisionScene::Impl {
     }
     if (held) {
       const std::size_t o = *held;
-      auto& obj = *object_objs[o];
-      const Eigen::Isometry3d tool =
-          world.base_pose * frames[world.robot.dof()] * world.robot.tool_offset();
-      obj.setTransform(tool * world.held_offset(o));
-      obj.computeAABB();
+      auto& obj = *held_objs[o];
       Entity probe{Role::held, o};
       Query qd{this, &probe};
       env.collide(&obj, &qd, &Impl::on_pair);
@@ -239,9 +276,43 @@ struct CollisionScene::Impl {
     }
     return std::nullopt;
   }
+
+  std::optional<Clearance> clearance(std::span<const double> q, double horizon) {
+    place_robot(q);
+    std::optional<Clearance> best;
+    double limit = horizon;
+    fcl::DistanceRequestd req;
+    auto probe = [&](fcl::CollisionObjectd& a, const Entity& ea, fcl::CollisionObjectd& b, const Entity& eb) {
+      // The AABBs' distance is a lower bound of the shapes'.
+      if (a.getAABB().distance(b.getAABB()) >= limit) return;
+      fcl::DistanceResultd res;
+      double d = fcl::distance(&a, &b, req, res);
+      if (d < 0.0) d = 0.0;  // FCL reports overlap as a negative value
+      if (d < limit) {
+        limit = d;
+        best = Clearance{d, Contact{name(ea), name(eb)}};
+      }
+    };
+    auto against_world = [&](fcl::CollisionObjectd& a, const Entity& ea, std::optional<std::size_t> skip_object) {
+      for (std::size_t i = 0; i < exact_obstacles.size(); ++i)
+        if (world.obstacles[i].padding.value_or(1.0) > 0.0)  // padding 0: a support, contact allowed
+          probe(a, ea, *exact_obstacles[i], obstacle_entities[i]);
+      for (std::size_t o = 0; o < state.placement.size(); ++o)
+        if (state.placement[o] >= 0 && !(held && *held == o) && skip_object != o)
+          probe(a, ea, *exact_objects[o], object_entities[o]);
+    };
+    for (auto& rs : moving) against_world(*rs.obj, rs.entity, std::nullopt);
+    if (held) {
+      const Entity e{Role::held, *held};
+      against_world(*held_objs[*held], e, *held);
+    }
+    return best;
+  }
 };
 
-CollisionScene::CollisionScene(const World& world) : impl_(std::make_unique<Impl>(world)) {
+CollisionScene::CollisionScene(const World& world) : CollisionScene(world, world.padding) {}
+CollisionScene::CollisionScene(const World& world, double padding)
+    : impl_(std::make_unique<Impl>(world, padding)) {
   impl_->apply(world.initial, /*validate=*/world.initial.placement.size() == world.objects.size());
 }
 CollisionScene::~CollisionScene() = default;
@@ -264,5 +335,10 @@ bool CollisionScene::valid(std::span<const double> q) {
 }
 
 std::size_t CollisionScene::checks() const { return impl_->check_count; }
+double CollisionScene::padding() const { return impl_->padding; }
+
+std::optional<CollisionScene::Clearance> CollisionScene::clearance(std::span<const double> q, double horizon) {
+  return impl_->clearance(q, horizon);
+}
 
 }  // namespace ltlmp::motion

@@ -47,15 +47,23 @@ Eigen::Matrix3d tool_from_object(const GraspConvention& g) {
 }
 }  // namespace
 
-Eigen::Isometry3d World::held_offset(std::size_t /*object*/) const {
+Eigen::Vector3d World::grasp_point(std::size_t object) const {
+  const ObjectModel& m = objects.at(object);
+  const double h = m.shape.height();
+  return {0.0, 0.0, m.grasp_height ? *m.grasp_height - 0.5 * h : 0.0};
+}
+
+Eigen::Isometry3d World::held_offset(std::size_t object) const {
+  // The tool point is at the grasp point: the object's centre is below it.
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = tool_from_object(grasp);
+  t.translation() = -(t.linear() * grasp_point(object));
   return t;
 }
 
 Eigen::Isometry3d World::grasp_tool_pose(std::size_t location, std::size_t object, std::size_t k,
                                          double back, double up) const {
-  const Eigen::Vector3d c = resting_pose(location, object).translation();
+  const Eigen::Vector3d c = resting_pose(location, object) * grasp_point(object);
   Eigen::Vector2d d0 = grasp.approach_direction ? *grasp.approach_direction
                                                 : Eigen::Vector2d(c.head<2>() - grasp.approach_from);
   if (d0.norm() < 1e-9) d0 = Eigen::Vector2d::UnitX();
@@ -89,6 +97,12 @@ const std::vector<Configuration>& World::post_images(Action a, std::size_t locat
 // ---------------------------------------------------------------- loading
 
 namespace {
+
+std::string number_text(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
 
 struct Reader {
   std::string file;  // for messages
@@ -254,7 +268,16 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
     r.file = gfile.string();
     if (g.IsMap() && g["include"]) r.fail("geometry.include", "nested includes are not supported");
   }
-  r.only_keys(g, "geometry", {"robot", "obstacles", "locations", "objects", "grasp"});
+  r.only_keys(g, "geometry", {"robot", "obstacles", "locations", "objects", "grasp", "padding"});
+  if (const auto pd = g["padding"]) {
+    w.padding = r.number(pd, "geometry.padding");
+    if (w.padding < 0.0) r.fail("geometry.padding", "expected a distance >= 0 (m), got " + pd.Scalar());
+  }
+  if (options.padding) {
+    if (!(*options.padding >= 0.0) || !std::isfinite(*options.padding))
+      throw GeometryError("padding must be a distance >= 0 (m), got " + number_text(*options.padding));
+    w.padding = *options.padding;
+  }
 
   // Robot.
   const YAML::Node rb = g["robot"];
@@ -318,13 +341,17 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
     std::set<std::string> seen;
     for (std::size_t i = 0; i < obs.size(); ++i) {
       const std::string k = "geometry.obstacles[" + std::to_string(i) + "]";
-      r.only_keys(obs[i], k, {"name", "box", "cylinder", "sphere", "xyz", "rpy"});
+      r.only_keys(obs[i], k, {"name", "box", "cylinder", "sphere", "xyz", "rpy", "padding"});
       Obstacle o;
       o.name = r.string(obs[i]["name"], k + ".name");
       if (!seen.insert(o.name).second) r.fail(k + ".name", "duplicate obstacle '" + o.name + "'");
       o.shape = r.shape(obs[i], k);
       o.shape.pose = pose_from_xyz_rpy(obs[i]["xyz"] ? r.vec3(obs[i]["xyz"], k + ".xyz") : Eigen::Vector3d::Zero(),
                                        obs[i]["rpy"] ? r.vec3(obs[i]["rpy"], k + ".rpy") : Eigen::Vector3d::Zero());
+      if (const auto pd = obs[i]["padding"]) {
+        o.padding = r.number(pd, k + ".padding");
+        if (*o.padding < 0.0) r.fail(k + ".padding", "expected a distance >= 0 (m), got " + pd.Scalar());
+      }
       w.obstacles.push_back(o);
     }
   }
@@ -367,8 +394,14 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
     const std::string k = "geometry.objects." + name;
     const auto n = go[name];
     if (!n) r.fail(k, "missing: every object needs a shape");
-    r.only_keys(n, k, {"box", "cylinder", "sphere"});
-    w.objects.push_back({name, r.shape(n, k)});
+    r.only_keys(n, k, {"box", "cylinder", "sphere", "grasp_height"});
+    ObjectModel om{name, r.shape(n, k), std::nullopt};
+    if (const auto gh = n["grasp_height"]) {
+      om.grasp_height = r.positive(gh, k + ".grasp_height");
+      if (*om.grasp_height >= om.shape.height())
+        r.fail(k + ".grasp_height", "must be below the object's top (height " + number_text(om.shape.height()) + " m)");
+    }
+    w.objects.push_back(std::move(om));
     const auto li = w.location_index(at);
     if (!li) r.fail("objects[" + std::to_string(i) + "].at", "unknown location '" + at + "'");
     w.initial.placement[i] = static_cast<int>(*li);
@@ -409,10 +442,15 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
 
   // The start configuration must be free in the initial world.
   {
-    CollisionScene scene(w);
-    scene.set_state(w.initial);
-    if (auto c = scene.first_contact(w.home))
+    CollisionScene exact(w, 0.0), padded(w);
+    exact.set_state(w.initial);
+    padded.set_state(w.initial);
+    if (auto c = exact.first_contact(w.home))
       r.fail("geometry.robot.home", "the start configuration is in collision (" + c->first + " vs " + c->second + ")");
+    if (auto c = padded.first_contact(w.home))
+      r.fail("geometry.robot.home", "the start configuration is closer than the padding (" +
+                                        number_text(w.padding) + " m) to an obstacle (" + c->first + " vs " +
+                                        c->second + "): move it or lower geometry.padding");
   }
   if (options.compute_images) detail::compute_images(w, r.file);
   return world;

@@ -77,6 +77,10 @@ PlanFile read(const json& j) {
     if (!cost.is_number()) throw Bad("cost: expected a number or null");
     p.cost = cost.get<double>();
   }
+  if (auto it = j.find("padding"); it != j.end()) {
+    if (!it->is_number() || !(it->get<double>() >= 0.0)) throw Bad("padding: expected a distance >= 0 (m)");
+    p.padding = it->get<double>();
+  }
   const json& steps = r.at(j, "steps", "");
   if (!steps.is_array()) throw Bad("steps: expected an array");
   for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -178,6 +182,7 @@ std::string to_json(const PlanFile& p) {
     for (const auto& [location, object] : p.stats.unreachable) u.push_back({{"location", location}, {"object", object}});
     j["stats"]["unreachable"] = std::move(u);
   }
+  if (p.padding) j["padding"] = *p.padding;
   if (!p.joints.empty() || !p.motions.empty()) {
     j["joints"] = p.joints;
     json motions = json::array();

@@ -102,7 +102,9 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
   }
   if (!coverage) return;
 
-  motion::CollisionScene scene(world);
+  // Exact shapes: a collision is a problem whatever padding the plan used;
+  // the nearest approach is measured and reported beside it.
+  motion::CollisionScene scene(world, 0.0);
   std::optional<std::vector<std::size_t>> paired;   // image indices matched by the previous motion's end
   for (std::size_t k = 0; k < plan.motions.size(); ++k) {
     const auto& m = plan.motions[k];
@@ -220,13 +222,30 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
       continue;
     }
 
-    // Collisions: every waypoint, then every edge at the resolution.
+    // Collisions and clearance: every waypoint, then every edge at the resolution.
     bool hit = false;
-    for (std::size_t w = 0; w < m.path.size() && !hit; ++w)
+    bool too_near = false;  // one min_clearance problem per motion
+    auto measure = [&](std::span<const double> q, auto&& where) {
+      const double horizon = r.clearance ? std::min(r.clearance->distance, opt.clearance_horizon) : opt.clearance_horizon;
+      const double need = opt.min_clearance.value_or(0.0);
+      const auto c = scene.clearance(q, std::max(horizon, need));
+      if (!c) return;
+      if (!r.clearance || c->distance < r.clearance->distance)
+        r.clearance = ClearanceReport{c->distance, k, where(), c->pair.first, c->pair.second};
+      if (opt.min_clearance && c->distance < need && !too_near) {
+        fail(k, fmt::format("{} passes {:.4f} m from {} ({}), nearer than the required clearance {} m", where(),
+                            c->distance, c->pair.second, c->pair.first, need));
+        too_near = true;
+      }
+    };
+    for (std::size_t w = 0; w < m.path.size() && !hit; ++w) {
       if (auto c = scene.first_contact(m.path[w])) {
         fail(k, fmt::format("waypoint {} in collision ({})", w, contact_text(c)));
         hit = true;
+      } else {
+        measure(m.path[w], [w] { return fmt::format("waypoint {}", w); });
       }
+    }
     std::vector<double> q;
     for (std::size_t w = 0; w + 1 < m.path.size() && !hit; ++w) {
       const auto& a = m.path[w];
@@ -239,6 +258,8 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
         if (auto c = scene.first_contact(q)) {
           fail(k, fmt::format("edge {} -> {} in collision at {:.3f} of the way ({})", w, w + 1, f, contact_text(c)));
           hit = true;
+        } else {
+          measure(q, [&] { return fmt::format("edge {} -> {} at {:.3f} of the way", w, w + 1, f); });
         }
       }
     }

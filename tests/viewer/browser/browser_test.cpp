@@ -126,7 +126,9 @@ TEST_CASE("viewer in chromium: Baxter phi4 replays without errors and ends where
   tab.screenshot(artifacts() / "baxter_phi4_end.png");
   const auto end = tab.eval("ltlmpViewer.state()");
   INFO(end.dump());
-  const auto world = motion::load_world(scenario_path("baxter.yaml"), {false});
+  motion::LoadOptions lo;
+  lo.compute_images = false;
+  const auto world = motion::load_world(scenario_path("baxter.yaml"), lo);
   const auto expected = final_placements(test::viewer_tmp("browser_baxter_phi4.json"));
   REQUIRE(end["objects"].size() == expected.size());
   for (const auto& [object, at] : expected) {

@@ -4,6 +4,13 @@
 // list, and the held object attached to the tool, checked against everything
 // but the gripper. One CollisionScene is not thread-safe (it caches link
 // transforms); make one per thread. The World must outlive it.
+//
+// Safety padding: obstacles and resting objects are inflated by `padding`
+// (boxes grow by it on every side, cylinders in radius and at both ends,
+// spheres and capsules in radius), so a configuration is valid only when the
+// robot and the held object keep at least that distance from them (more near
+// box edges and corners). Self-collision and the held object against the
+// arm are checked without padding. clearance() measures the exact distance.
 #include <memory>
 #include <optional>
 #include <span>
@@ -21,7 +28,10 @@ struct Contact {
 
 class CollisionScene {
  public:
+  // With the world's padding (World::padding, what the planner uses) ...
   explicit CollisionScene(const World& world);
+  // ... or another one (0: the exact shapes; validate uses that).
+  CollisionScene(const World& world, double padding);
   ~CollisionScene();
   CollisionScene(CollisionScene&&) noexcept;
   CollisionScene& operator=(CollisionScene&&) noexcept;
@@ -42,6 +52,17 @@ class CollisionScene {
   [[nodiscard]] bool valid(std::span<const double> q);
 
   [[nodiscard]] std::size_t checks() const;  // in_collision calls so far
+  [[nodiscard]] double padding() const;
+
+  // The exact distance (no padding) from the robot's moving links and the
+  // held object to the nearest static obstacle or resting object, and which
+  // pair it is; nullopt when nothing is nearer than `horizon`. 0 when they
+  // touch or overlap. Robot self-distances are not looked at.
+  struct Clearance {
+    double distance = 0.0;
+    Contact pair;
+  };
+  [[nodiscard]] std::optional<Clearance> clearance(std::span<const double> q, double horizon);
 
  private:
   struct Impl;

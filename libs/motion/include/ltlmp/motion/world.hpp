@@ -33,6 +33,9 @@ struct WorldState {
 struct Obstacle {
   std::string name;
   Shape shape;  // pose in the world frame
+  // Its own safety padding (m), e.g. 0 for a floor the base rolls on; none:
+  // World::padding. An obstacle with padding 0 is left out of clearance().
+  std::optional<double> padding;
 };
 
 struct Location {
@@ -43,6 +46,10 @@ struct Location {
 struct ObjectModel {
   std::string name;
   Shape shape;  // centred on the object's frame, local z up
+  // Height of the grasp (tool point) above the object's bottom; none: half
+  // its height. A short object is held above mid-height so that the wrist
+  // clears the surface it stands on.
+  std::optional<double> grasp_height;
 };
 
 struct GraspConvention {
@@ -84,6 +91,10 @@ class World {
   // Robot link cylinders checked as FCL capsules of the same radius and
   // segment length (conservative: rounded ends reach r further).
   bool capsules = false;
+  // Safety padding (m): planning keeps the robot and the held object this far
+  // from obstacles and resting objects (CollisionScene inflates them);
+  // geometry key `padding`, LoadOptions::padding overrides it.
+  double padding = 0.01;
 
   std::vector<Obstacle> obstacles;
   std::vector<Location> locations;
@@ -103,9 +114,12 @@ class World {
   [[nodiscard]] std::optional<std::size_t> object_index(const std::string& name) const;
 
   // Resting pose of `object` at `location`, and the held object's pose in
-  // the tool frame (the same for every grasp: side grasp at mid-height).
+  // the tool frame (the same for every grasp: a side grasp at the object's
+  // grasp point).
   [[nodiscard]] Eigen::Isometry3d resting_pose(std::size_t location, std::size_t object) const;
   [[nodiscard]] Eigen::Isometry3d held_offset(std::size_t object) const;
+  // The grasp point in the object's frame (on its axis, at grasp_height).
+  [[nodiscard]] Eigen::Vector3d grasp_point(std::size_t object) const;
   // Tool pose (world frame) grasping `object` at `location` from approach
   // direction number `k` (yaw offset), at distance `back` along the approach
   // and `up` above the grasp.
@@ -124,6 +138,7 @@ class World {
 
 struct LoadOptions {
   bool compute_images = true;  // false: skip the IK pre-images (fast, for tools that only inspect)
+  std::optional<double> padding;  // overrides geometry.padding (m, >= 0)
 };
 
 // Loads the scenario file's `geometry:` (inline or `geometry: {include: F}`),

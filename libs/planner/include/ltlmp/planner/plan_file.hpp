@@ -57,6 +57,10 @@ struct PlanFile {
   std::optional<double> cost;           // under the thesis' initial weights
   std::vector<PlanStep> steps;          // the guide, initial node first
   PlanStats stats;
+  // `plan` only: the safety padding (m) the motions were planned with
+  // (World::padding). Absent in older files: read as 0 by validate and view,
+  // whose pre-images must be the planner's.
+  std::optional<double> padding;
   std::vector<std::string> joints;      // `plan` only
   std::vector<PlanMotion> motions;      // `plan` only
   friend bool operator==(const PlanFile&, const PlanFile&) = default;

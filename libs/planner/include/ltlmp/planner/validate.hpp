@@ -29,6 +29,20 @@ struct ValidateOptions {
   double resolution = 0.01;           // rad: largest joint step when checking a path edge
   double endpoint_tolerance = 1e-6;   // rad: motion endpoints vs. pre-/post-images
   double limit_tolerance = 1e-9;      // rad: slack on joint limits
+  // The nearest approach of the robot (and the held object) to obstacles and
+  // resting objects is measured at every checked sample, up to this far (m).
+  double clearance_horizon = 0.05;
+  // When set: a sample nearer than this (m) to an obstacle or resting object
+  // is a problem (collisions always are).
+  std::optional<double> min_clearance;
+};
+
+// Where a plan's motions come nearest to an obstacle or resting object.
+struct ClearanceReport {
+  double distance = 0.0;          // m, exact shapes
+  std::size_t motion = 0;
+  std::string where;              // "waypoint 3", "edge 2 -> 3 at 0.412 of the way"
+  std::string first, second;      // "robot:<link>" / "held:<object>", "obstacle:<name>" / "object:<name>"
 };
 
 struct Problem {
@@ -46,6 +60,9 @@ struct ValidationReport {
   std::size_t steps = 0;
   std::size_t motions = 0;
   bool motions_checked = false;       // false: task level only
+  // The nearest approach over all checked samples; none when nothing came
+  // within ValidateOptions::clearance_horizon (or no motions were checked).
+  std::optional<ClearanceReport> clearance;
   bool valid() const noexcept { return problems.empty(); }
   // Every problem's text(), in order.
   std::vector<std::string> lines() const;
