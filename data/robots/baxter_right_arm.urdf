@@ -109,15 +109,29 @@
     <origin xyz="0 0 0.11355" rpy="0 0 0"/>
   </joint>
 
-  <!-- Electric gripper as three boxes: palm, two fingers (closing along y). -->
+  <!-- Electric gripper as three boxes: palm, two fingers (closing along y).
+       The fingers are links of their own so that a scenario can model the
+       opening (geometry.robot.fingers slides them along y). -->
   <link name="right_gripper">
     <collision><origin xyz="0 0 0.015" rpy="0 0 0"/><geometry><box size="0.04 0.10 0.03"/></geometry></collision>
-    <collision><origin xyz="0 0.045 0.075" rpy="0 0 0"/><geometry><box size="0.015 0.015 0.11"/></geometry></collision>
-    <collision><origin xyz="0 -0.045 0.075" rpy="0 0 0"/><geometry><box size="0.015 0.015 0.11"/></geometry></collision>
   </link>
   <joint name="right_endpoint" type="fixed">
     <parent link="right_hand"/><child link="right_gripper"/>
     <origin xyz="0 0 0.025" rpy="0 0 0"/>
+  </joint>
+  <link name="right_gripper_l_finger">
+    <collision><origin xyz="0 0.045 0.075" rpy="0 0 0"/><geometry><box size="0.015 0.015 0.11"/></geometry></collision>
+  </link>
+  <joint name="right_gripper_l_finger_joint" type="fixed">
+    <parent link="right_gripper"/><child link="right_gripper_l_finger"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
+  <link name="right_gripper_r_finger">
+    <collision><origin xyz="0 -0.045 0.075" rpy="0 0 0"/><geometry><box size="0.015 0.015 0.11"/></geometry></collision>
+  </link>
+  <joint name="right_gripper_r_finger_joint" type="fixed">
+    <parent link="right_gripper"/><child link="right_gripper_r_finger"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
   </joint>
   <!-- Tool point between the fingertips, 0.1577 m beyond right_hand. -->
   <link name="right_gripper_tool"/>

@@ -85,14 +85,28 @@
     <origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="1 0 0"/>
     <limit effort="10" velocity="3.6"/>
   </joint>
-  <!-- Gripper as a palm box and two finger boxes (closing along y). -->
+  <!-- Gripper as a palm box and two finger boxes (closing along y); the
+       fingers are links of their own so that a scenario can model the
+       opening (geometry.robot.fingers slides them along y). -->
   <link name="r_gripper_palm_link">
     <collision><origin xyz="0.08 0 0" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.05"/></geometry></collision>
-    <collision><origin xyz="0.15 0.05 0" rpy="0 0 0"/><geometry><box size="0.06 0.015 0.025"/></geometry></collision>
-    <collision><origin xyz="0.15 -0.05 0" rpy="0 0 0"/><geometry><box size="0.06 0.015 0.025"/></geometry></collision>
   </link>
   <joint name="r_gripper_palm_joint" type="fixed">
     <parent link="r_wrist_roll_link"/><child link="r_gripper_palm_link"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
+  <link name="r_gripper_l_finger_link">
+    <collision><origin xyz="0.15 0.05 0" rpy="0 0 0"/><geometry><box size="0.06 0.015 0.025"/></geometry></collision>
+  </link>
+  <joint name="r_gripper_l_finger_joint" type="fixed">
+    <parent link="r_gripper_palm_link"/><child link="r_gripper_l_finger_link"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+  </joint>
+  <link name="r_gripper_r_finger_link">
+    <collision><origin xyz="0.15 -0.05 0" rpy="0 0 0"/><geometry><box size="0.06 0.015 0.025"/></geometry></collision>
+  </link>
+  <joint name="r_gripper_r_finger_joint" type="fixed">
+    <parent link="r_gripper_palm_link"/><child link="r_gripper_r_finger_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
   </joint>
   <link name="r_gripper_tool_frame"/>

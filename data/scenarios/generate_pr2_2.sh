@@ -35,7 +35,7 @@ for k in $(seq 2 8); do
     echo "  base_link: world"
     echo "  tool_link: r_gripper_tool_frame"
     echo "  fixed_joints: {torso_lift_joint: 0.20}"
-    echo "  gripper_links: [r_gripper_palm_link]"
+    echo "  fingers: {links: [r_gripper_l_finger_link, r_gripper_r_finger_link], max_opening: 0.09}   # the PR2 gripper opens 90 mm"
     echo "  disable_collisions:"
     echo "    - [torso_lift_link, r_shoulder_lift_link]"
     echo "    - [base_link, r_shoulder_lift_link]"
@@ -52,10 +52,10 @@ for k in $(seq 2 8); do
                  printf "  %s: {xyz: [%.2f, %.3f, 0.75]}\n", name, x, y }'
     done
     echo "objects:"
-    echo "  snack: {box: [0.06, 0.10, 0.14]}"
+    echo "  snack: {box: [0.09, 0.07, 0.14]}   # 0.07 across the fingers"
     echo "  drink1: {cylinder: [0.04, 0.12]}"
     echo "  drink2: {cylinder: [0.04, 0.12]}"
-    echo "  tipjar: {cylinder: [0.045, 0.14]}"
+    echo "  tipjar: {cylinder: [0.04, 0.14]}"
     echo "grasp:"
     echo "  approach_axis: x"
     echo "  closing_axis: y"

@@ -31,6 +31,7 @@ ltlmp_add_library(motion
     src/world.cpp
     src/preimages.cpp
     src/collision.cpp
+    src/controller.cpp
     src/ompl_backend.cpp
     src/scripted_backend.cpp
   PUBLIC_DEPS Eigen3::Eigen

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <ranges>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -13,6 +14,55 @@ using ltlmp::motion::test::source;
 using ltlmp::motion::test::write_temp;
 
 namespace {
+
+// The GRASP controller of image i at (l, o): its approach and lift lines are
+// straight tool lines from the pre-image through the grasp to the
+// post-image, free with exact shapes (fingers open on the approach), and the
+// object it carries, lowered by `lift`, is where World::resting_pose puts it
+// (a box up to a half turn, its symmetry): after a PLACE the model's object
+// is the real one.
+void check_controller(const World& w, std::size_t l, std::size_t o, std::size_t i, const WorldState& resting,
+                      const WorldState& holding) {
+  const auto& im = w.images[l][o];
+  REQUIRE(im.approach.size() == im.grasp_pre.size());
+  REQUIRE(im.lift.size() == im.grasp_pre.size());
+  const auto& ap = im.approach[i];
+  const auto& lf = im.lift[i];
+  REQUIRE(ap.size() >= 2);
+  REQUIRE(lf.size() >= 2);
+  CHECK(ap.front() == im.grasp_pre[i]);
+  CHECK(lf.front() == ap.back());
+  CHECK(lf.back() == im.grasp_post[i]);
+  CollisionScene exact(w, 0.0);
+  auto tool_at = [&](const Configuration& q) { return Eigen::Isometry3d(w.base_pose * w.robot.tool_pose(q)); };
+  const Eigen::Vector3d grasp_point = w.resting_pose(l, o) * w.grasp_point(o);
+  const Eigen::Vector3d start = tool_at(ap.front()).translation();
+  auto off_line = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    const Eigen::Vector3d d = (b - a).normalized();
+    return (p - a - (p - a).dot(d) * d).norm();
+  };
+  exact.set_state(resting);
+  exact.set_opening(w.approach_opening(o));
+  for (std::size_t t = 0; t < ap.size(); ++t) {
+    CHECK_FALSE(exact.in_collision(ap[t]));
+    CHECK(off_line(tool_at(ap[t]).translation(), start, grasp_point) < 1e-3);
+    if (t > 0) CHECK(std::ranges::max(std::views::iota(std::size_t{0}, ap[t].size()) | std::views::transform([&](std::size_t j) { return std::abs(ap[t][j] - ap[t - 1][j]); })) <= 0.25);
+  }
+  CHECK((tool_at(ap.back()).translation() - grasp_point).norm() < 1e-3);
+  exact.set_state(holding);
+  for (const auto& q : lf) {
+    CHECK_FALSE(exact.in_collision(q));
+    CHECK(off_line(tool_at(q).translation(), grasp_point, grasp_point + Eigen::Vector3d(0, 0, 1)) < 1e-3);
+  }
+  Eigen::Isometry3d carried = tool_at(lf.back()) * w.held_offset(o);
+  carried.translation().z() -= w.grasp.lift;
+  const Eigen::Isometry3d rest = w.resting_pose(l, o);
+  CHECK((carried.translation() - rest.translation()).norm() < 1e-3);
+  const Eigen::Matrix3d rel = rest.linear().transpose() * carried.linear();
+  CHECK(rel(2, 2) > 1.0 - 1e-6);  // upright
+  if (w.objects[o].shape.kind == Shape::Kind::box)
+    CHECK(std::abs(std::abs(rel(0, 0)) - 1.0) < 1e-5);  // yawed by 0 or a half turn
+}
 
 // Every (location, object) but the unreachable ones has collision-free,
 // paired pre- and post-images whose tool poses are the grasp convention's;
@@ -56,6 +106,7 @@ void check_images(const World& w) {
         CHECK(matches);
         const Eigen::Isometry3d lifted = w.base_pose * w.robot.tool_pose(post[i]);
         CHECK(lifted.translation().z() - tool.translation().z() == Approx(w.grasp.lift).margin(3e-4));
+        check_controller(w, l, o, i, resting, holding);
       }
     }
 }
@@ -207,4 +258,114 @@ TEST_CASE("The case-study scenario files load with their geometry", "[motion][wo
     }
     CHECK(w->unreachable.empty());   // the thesis case studies plan as before
   }
+}
+
+namespace {
+// The Baxter scene with `objects` for its objects block (three objects named
+// can, snack, tipjar) and `obstacles` appended to its obstacles, written to
+// a temporary file with absolute paths.
+std::filesystem::path baxter_variant(const std::string& name, const std::string& objects, const std::string& obstacles = "",
+                                     const std::string& fingers = "") {
+  std::ifstream in(source("data/scenarios/geometry/baxter.geometry.yaml"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string g = ss.str();
+  auto replace = [&](const std::string& a, const std::string& b) {
+    const auto at = g.find(a);
+    REQUIRE(at != std::string::npos);
+    g.replace(at, a.size(), b);
+  };
+  replace("../../robots/baxter_right_arm.urdf", source("data/robots/baxter_right_arm.urdf").string());
+  replace("../../robots/baxter_right_arm.skip.yaml", source("data/robots/baxter_right_arm.skip.yaml").string());
+  const auto obj_at = g.find("objects:\n"), grasp_at = g.find("grasp:\n");
+  REQUIRE(obj_at != std::string::npos);
+  g.replace(obj_at, grasp_at - obj_at, "objects:\n" + objects);
+  if (!obstacles.empty()) replace("obstacles:\n", "obstacles:\n" + obstacles);
+  if (!fingers.empty()) {
+    const auto f = g.find("  fingers:"), e = g.find('\n', f);
+    g.replace(f, e - f, fingers);
+  }
+  std::ifstream task(source("tests/motion/data/baxter.yaml"));
+  std::stringstream ts;
+  ts << task.rdbuf();
+  std::string t = ts.str();
+  t = t.substr(0, t.find("geometry:"));
+  std::string indented;
+  std::istringstream lines(g);
+  for (std::string line; std::getline(lines, line);) indented += "  " + line + "\n";
+  return write_temp(name, t + "geometry:\n" + indented);
+}
+}  // namespace
+
+TEST_CASE("An object wider than the fingers open is unreachable everywhere", "[motion][world]") {
+  const auto w = load_world(baxter_variant("wide.yaml",
+                                           "  can: {cylinder: [0.033, 0.122], grasp_height: 0.08}\n"
+                                           "  snack: {box: [0.10, 0.12, 0.16]}\n"    // 0.12 across the fingers
+                                           "  tipjar: {cylinder: [0.05, 0.15]}\n"));  // 0.10: fits 0.11
+  REQUIRE(w->fingers);
+  CHECK(w->fingers->max_opening == 0.11);
+  CHECK(w->fingers->rest_opening == Approx(0.075).margin(1e-9));  // the URDF's finger boxes
+  CHECK(w->object_width(*w->object_index("snack")) == 0.12);
+  const std::size_t snack = *w->object_index("snack");
+  std::size_t snack_pairs = 0;
+  for (const auto& [l, o] : w->unreachable) {
+    CHECK(o == snack);
+    snack_pairs += o == snack ? 1 : 0;
+  }
+  CHECK(snack_pairs == w->locations.size());
+  check_images(*w);
+}
+
+TEST_CASE("Fingers slide apart to the held object's width", "[motion][world]") {
+  // A pebble just outside the tip jar's side, where the fingers are when they
+  // hold it (0.10 apart) but not where they rest (0.075 apart).
+  const auto w0 = ltlmp::motion::test::baxter();
+  const std::size_t tipjar = *w0->object_index("tipjar"), l3 = *w0->location_index("L3");
+  const Configuration q = w0->post_images(Action::grasp, l3, tipjar).front();
+  const Eigen::Isometry3d tool = w0->base_pose * w0->robot.tool_pose(q);
+  const Eigen::Vector3d closing = tool.linear().col(w0->grasp.closing_axis);
+  // Finger tips: 0.0025 from the tool point along the approach (z) axis,
+  // inner face at the object's side, 0.015 thick.
+  const Eigen::Vector3d at = tool.translation() + (0.05 + 0.0075) * closing - 0.01 * tool.linear().col(2);
+  std::ostringstream pebble;
+  pebble << "  - {name: pebble, sphere: 0.003, xyz: [" << at.x() << ", " << at.y() << ", " << at.z() << "], padding: 0}\n";
+  const auto w = load_world(baxter_variant("pebble.yaml",
+                                           "  can: {cylinder: [0.033, 0.122], grasp_height: 0.08}\n"
+                                           "  snack: {box: [0.12, 0.06, 0.16]}\n"
+                                           "  tipjar: {cylinder: [0.05, 0.15]}\n",
+                                           pebble.str()));
+  CollisionScene scene(*w, 0.0);
+  WorldState holding;
+  holding.placement.assign(w->objects.size(), WorldState::nowhere);
+  holding.held = tipjar;
+  scene.set_state(holding);
+  CHECK(scene.opening() == Approx(0.10));
+  const auto c = scene.first_contact(q);
+  REQUIRE(c.has_value());
+  CHECK(c->first == "robot:right_gripper_l_finger");
+  CHECK(c->second == "obstacle:pebble");
+  scene.set_opening(w->fingers->rest_opening);  // closed to the URDF's gap: clear of it
+  CHECK_FALSE(scene.in_collision(q));
+  WorldState empty = holding;
+  empty.held.reset();
+  scene.set_state(empty);
+  CHECK(scene.opening() == Approx(0.075).margin(1e-9));
+  CHECK_FALSE(scene.in_collision(q));
+}
+
+TEST_CASE("Bad finger declarations name the problem", "[motion][world]") {
+  const std::string objects = "  can: {cylinder: [0.033, 0.122]}\n  snack: {box: [0.12, 0.06, 0.16]}\n  tipjar: {cylinder: [0.05, 0.15]}\n";
+  auto err = [&](const std::string& fingers) { return error_of(baxter_variant("fingers.yaml", objects, "", fingers)); };
+  CHECK_THAT(err("  fingers: {links: [right_gripper_l_finger], max_opening: 0.1}"),
+             Catch::Contains("geometry.robot.fingers.links: expected two finger links"));
+  CHECK_THAT(err("  fingers: {links: [right_gripper_l_finger, right_gripper_r_finger]}"),
+             Catch::Contains("geometry.robot.fingers.max_opening: missing"));
+  CHECK_THAT(err("  fingers: {links: [right_gripper_l_finger, right_gripper_l_finger], max_opening: 0.1}"),
+             Catch::Contains("both fingers are on the same side of the closing axis"));
+  CHECK_THAT(err("  fingers: {links: [right_gripper_l_finger, right_upper_shoulder], max_opening: 0.1}"),
+             Catch::Contains("finger 'right_upper_shoulder' does not move with the tool"));
+  CHECK_THAT(err("  fingers: {links: [right_gripper_l_finger, thumb], max_opening: 0.1}"),
+             Catch::Contains("'thumb' is not a link with collision geometry"));
+  CHECK_THAT(err("  fingers: {links: [right_gripper_l_finger, right_gripper_r_finger], max_opening: 0.1, grip: 3}"),
+             Catch::Contains("unknown key 'grip'"));
 }

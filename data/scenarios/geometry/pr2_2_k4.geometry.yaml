@@ -5,7 +5,7 @@ robot:
   base_link: world
   tool_link: r_gripper_tool_frame
   fixed_joints: {torso_lift_joint: 0.20}
-  gripper_links: [r_gripper_palm_link]
+  fingers: {links: [r_gripper_l_finger_link, r_gripper_r_finger_link], max_opening: 0.09}   # the PR2 gripper opens 90 mm
   disable_collisions:
     - [torso_lift_link, r_shoulder_lift_link]
     - [base_link, r_shoulder_lift_link]
@@ -27,10 +27,10 @@ locations:             # on the bar top (z 0.75), front row x 0.55, back row x 0
   C4A: {xyz: [0.55, -1.867, 0.75]}
   C4B: {xyz: [0.80, -2.400, 0.75]}
 objects:
-  snack: {box: [0.06, 0.10, 0.14]}
+  snack: {box: [0.09, 0.07, 0.14]}   # 0.07 across the fingers
   drink1: {cylinder: [0.04, 0.12]}
   drink2: {cylinder: [0.04, 0.12]}
-  tipjar: {cylinder: [0.045, 0.14]}
+  tipjar: {cylinder: [0.04, 0.14]}
 grasp:
   approach_axis: x
   closing_axis: y

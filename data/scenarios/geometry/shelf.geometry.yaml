@@ -10,7 +10,7 @@ robot:
   base_link: world
   tool_link: r_gripper_tool_frame
   fixed_joints: {torso_lift_joint: 0.20}
-  gripper_links: [r_gripper_palm_link]
+  fingers: {links: [r_gripper_l_finger_link, r_gripper_r_finger_link], max_opening: 0.09}   # the PR2 gripper opens 90 mm
   disable_collisions:
     - [torso_lift_link, r_shoulder_lift_link]
     - [base_link, r_shoulder_lift_link]
@@ -31,7 +31,7 @@ locations:
   O1: {xyz: [0.55, 0.80, 0.75]}   # on the bar, left of the shelf
   O2: {xyz: [0.55, -0.80, 0.75]}  # right of it
 objects:
-  snack: {box: [0.06, 0.10, 0.14]}
+  snack: {box: [0.09, 0.07, 0.14]}   # 0.07 across the fingers
   drink: {cylinder: [0.04, 0.12]}
 grasp:
   approach_axis: x

@@ -62,6 +62,7 @@ struct CollisionScene::Impl {
     Eigen::Isometry3d local;
     std::unique_ptr<fcl::CollisionObjectd> obj;
     Entity entity;
+    int finger_side = 0;  // +1 / -1 for a finger's shape: slides along the closing axis
   };
   std::vector<RobotShape> moving;       // frame > 0
   std::vector<RobotShape> fixed;        // frame 0 (static robot parts)
@@ -80,6 +81,9 @@ struct CollisionScene::Impl {
   fcl::DynamicAABBTreeCollisionManagerd env;  // obstacles, resting objects, static robot parts
   std::vector<Eigen::Isometry3d> frames;
   fcl::CollisionRequestd request;  // one contact, no details
+  // Fingers: the closing axis in the tool's chain frame and the current gap.
+  Eigen::Vector3d closing_dir = Eigen::Vector3d::UnitY();
+  double opening = 0.0;
 
   Impl(const World& w, double pad) : world(w), padding(pad), frames(w.robot.dof() + 1) {
     if (!(pad >= 0.0) || !std::isfinite(pad))
@@ -110,6 +114,13 @@ struct CollisionScene::Impl {
       rs.obj->setUserData(&rs.entity);
     }
     for (auto& rs : moving) rs.obj->setUserData(&rs.entity);
+    if (w.fingers) {
+      closing_dir = w.robot.tool_offset().linear() * Eigen::Vector3d::Unit(w.grasp.closing_axis);
+      opening = w.fingers->rest_opening;
+      for (auto& rs : moving)
+        for (std::size_t f = 0; f < w.fingers->bodies.size(); ++f)
+          if (rs.body == w.fingers->bodies[f]) rs.finger_side = w.fingers->side[f];
+    }
     for (std::size_t i = 0; i < moving.size(); ++i)
       for (std::size_t j = i + 1; j < moving.size(); ++j)
         if (!skip[moving[i].body][moving[j].body]) self_pairs.emplace_back(i, j);
@@ -165,6 +176,7 @@ struct CollisionScene::Impl {
     }
     state = s;
     held = s.held;
+    if (world.fingers) opening = held ? world.holding_opening(*held) : world.fingers->rest_opening;
     env.clear();
     std::vector<fcl::CollisionObjectd*> objs;
     for (auto& o : obstacle_objs) objs.push_back(o.get());
@@ -227,8 +239,14 @@ struct CollisionScene::Impl {
       throw std::invalid_argument("configuration has " + std::to_string(q.size()) + " joints, robot has " +
                                   std::to_string(world.robot.dof()));
     world.robot.forward(q, frames);
+    // Each finger slides outwards by half the difference to the URDF's gap.
+    const double shift = world.fingers ? 0.5 * (opening - world.fingers->rest_opening) : 0.0;
     for (auto& rs : moving) {
-      rs.obj->setTransform(world.base_pose * frames[rs.frame] * rs.local);
+      if (rs.finger_side != 0)
+        rs.obj->setTransform(world.base_pose * frames[rs.frame] *
+                             Eigen::Translation3d(rs.finger_side * shift * closing_dir) * rs.local);
+      else
+        rs.obj->setTransform(world.base_pose * frames[rs.frame] * rs.local);
       rs.obj->computeAABB();
     }
     if (held) {
@@ -321,6 +339,12 @@ CollisionScene& CollisionScene::operator=(CollisionScene&&) noexcept = default;
 
 void CollisionScene::set_state(const WorldState& state) { impl_->apply(state, true); }
 const WorldState& CollisionScene::state() const { return impl_->state; }
+const World& CollisionScene::world() const { return impl_->world; }
+void CollisionScene::set_opening(double gap) {
+  if (!(gap >= 0.0) || !std::isfinite(gap)) throw std::invalid_argument("finger opening must be >= 0 m");
+  impl_->opening = gap;
+}
+double CollisionScene::opening() const { return impl_->opening; }
 
 bool CollisionScene::in_collision(std::span<const double> q) {
   return impl_->check(q, false).has_value();

@@ -16,10 +16,38 @@ bool unreachable_for_all(const World& w, std::size_t l) {
   for (const auto& [loc, obj] : w.unreachable) n += loc == l ? 1 : 0;
   return n == w.objects.size();
 }
+// Largest joint change between two configurations (max norm).
+double jump(const Configuration& a, const Configuration& b) {
+  double d = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
+  return d;
+}
+
+// The tool's straight line from `from` (configuration q0) through the poses
+// pose(t), t = 1/n ... 1, by IK continued from the previous configuration;
+// every configuration (q0 included) must be accepted. Empty when IK fails,
+// the arm jumps (a wrist flip is not a straight tool line) or a
+// configuration is rejected.
+template <class Pose, class Accept>
+std::vector<Configuration> tool_line(const World& w, const Configuration& q0, double length, Pose&& pose,
+                                     Accept&& accept, const IkOptions& near) {
+  const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(length / 0.01)));
+  std::vector<Configuration> line{q0};
+  if (!accept(q0)) return {};
+  for (std::size_t t = 1; t <= n; ++t) {
+    auto q = ik_descend(w.robot, w.to_base(pose(static_cast<double>(t) / static_cast<double>(n))), line.back(), near);
+    if (!q || jump(*q, line.back()) > 0.25 || !accept(*q)) return {};
+    line.push_back(std::move(*q));
+  }
+  return line;
+}
 }  // namespace
 
 void compute_images(World& w, const std::string& file) {
   CollisionScene scene(w);
+  // The controller's approach and lift lines come within millimetres of the
+  // object and its support by design: exact shapes, fingers open.
+  CollisionScene contact(w, 0.0);
   const auto& g = w.grasp;
   const std::size_t n_obj = w.objects.size();
   w.images.assign(w.locations.size(), std::vector<GraspImages>(n_obj));
@@ -44,9 +72,16 @@ void compute_images(World& w, const std::string& file) {
           return d > g.min_separation;
         });
       };
-      for (std::size_t k = 0; k < g.yaw_offsets.size() && im.grasp_pre.size() < g.max_solutions; ++k) {
+      // Fingers that cannot open around the object cannot grasp it anywhere.
+      const bool fits = !w.fingers || w.object_width(o) <= w.fingers->max_opening + 1e-12;
+      std::vector<double> yaws_tried;
+      for (std::size_t k = 0; fits && k < g.yaw_offsets.size() && im.grasp_pre.size() < g.max_solutions; ++k) {
+        // A box has few approach directions: several offsets may give the same one.
+        const double yaw = w.approach_yaw(l, o, k);
+        if (std::any_of(yaws_tried.begin(), yaws_tried.end(), [&](double y) { return std::abs(y - yaw) < 1e-9; }))
+          continue;
+        yaws_tried.push_back(yaw);
         const Eigen::Isometry3d pre = w.to_base(w.grasp_tool_pose(l, o, k, g.pregrasp_distance, 0.0));
-        const Eigen::Isometry3d post = w.to_base(w.grasp_tool_pose(l, o, k, 0.0, g.lift));
         ik.seed = 1 + 1000 * l + 10 * o + k;  // fixed: the same scene gives the same images
         ik.max_solutions = g.max_solutions - im.grasp_pre.size();
         scene.set_state(resting);
@@ -55,16 +90,31 @@ void compute_images(World& w, const std::string& file) {
         auto pres = solve_ik(w.robot, pre, ik, seed, [&](std::span<const double> q) { return !scene.in_collision(q); });
         for (auto& q_pre : pres) {
           if (!distinct(q_pre)) continue;
-          // The controller's grasp-and-lift ends near where it started.
+          // The controller: approach along the tool's axis with the fingers
+          // open, close, lift; each a straight tool line that must be free.
           IkOptions near = ik;
           near.restarts = 0;
+          contact.set_state(resting);
+          contact.set_opening(w.approach_opening(o));
+          auto approach = tool_line(
+              w, q_pre, g.pregrasp_distance,
+              [&](double t) { return w.grasp_tool_pose(l, o, k, g.pregrasp_distance * (1.0 - t), 0.0); },
+              [&](std::span<const double> q) { return !contact.in_collision(q); }, near);
+          if (approach.empty()) continue;
+          contact.set_state(holding);
+          auto lift = tool_line(
+              w, approach.back(), g.lift, [&](double t) { return w.grasp_tool_pose(l, o, k, 0.0, g.lift * t); },
+              [&](std::span<const double> q) { return !contact.in_collision(q); }, near);
+          if (lift.empty()) continue;
+          // The post-image (lifted) keeps the padding like every planning state.
           scene.set_state(holding);
-          auto q_post = ik_descend(w.robot, post, q_pre, near);
-          const bool ok = q_post && !scene.in_collision(*q_post);
+          const bool ok = !scene.in_collision(lift.back());
           scene.set_state(resting);
           if (!ok) continue;
+          im.grasp_post.push_back(lift.back());
           im.grasp_pre.push_back(std::move(q_pre));
-          im.grasp_post.push_back(std::move(*q_post));
+          im.approach.push_back(std::move(approach));
+          im.lift.push_back(std::move(lift));
         }
       }
       if (im.grasp_pre.empty()) w.unreachable.emplace_back(l, o);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -61,16 +62,40 @@ Eigen::Isometry3d World::held_offset(std::size_t object) const {
   return t;
 }
 
-Eigen::Isometry3d World::grasp_tool_pose(std::size_t location, std::size_t object, std::size_t k,
-                                         double back, double up) const {
-  const Eigen::Vector3d c = resting_pose(location, object) * grasp_point(object);
+double World::object_width(std::size_t object) const {
+  const Shape& s = objects.at(object).shape;
+  return s.kind == Shape::Kind::box ? s.size.y() : 2.0 * s.size.x();
+}
+
+double World::holding_opening(std::size_t object) const { return object_width(object); }
+
+double World::approach_opening(std::size_t object) const {
+  const double want = object_width(object) + 2.0 * (fingers ? fingers->approach_margin : 0.0);
+  return fingers ? std::min(want, fingers->max_opening) : want;
+}
+
+double World::approach_yaw(std::size_t location, std::size_t object, std::size_t k) const {
+  const Eigen::Vector3d c = resting_pose(location, object).translation();
   Eigen::Vector2d d0 = grasp.approach_direction ? *grasp.approach_direction
                                                 : Eigen::Vector2d(c.head<2>() - grasp.approach_from);
   if (d0.norm() < 1e-9) d0 = Eigen::Vector2d::UnitX();
-  d0.normalize();
-  const double yaw = k < grasp.yaw_offsets.size() ? grasp.yaw_offsets[k] : 0.0;
-  const Eigen::Vector2d d = Eigen::Rotation2Dd(yaw) * d0;
-  const Eigen::Vector3d a(d.x(), d.y(), 0.0);
+  const double offset = k < grasp.yaw_offsets.size() ? grasp.yaw_offsets[k] : 0.0;
+  const double yaw = std::atan2(d0.y(), d0.x()) + offset;
+  const Shape& s = objects.at(object).shape;
+  if (s.kind != Shape::Kind::box) return yaw;
+  // A box only along a face normal: its x (the fingers close across its y),
+  // either way; also its y when square, which is then the same box.
+  const Eigen::Matrix3d& r = locations.at(location).pose.linear();
+  const double psi = std::atan2(r(1, 0), r(0, 0));
+  const double step = std::abs(s.size.x() - s.size.y()) < 1e-9 ? 0.5 * std::numbers::pi : std::numbers::pi;
+  return psi + step * std::round((yaw - psi) / step);
+}
+
+Eigen::Isometry3d World::grasp_tool_pose(std::size_t location, std::size_t object, std::size_t k,
+                                         double back, double up) const {
+  const Eigen::Vector3d c = resting_pose(location, object) * grasp_point(object);
+  const double yaw = approach_yaw(location, object, k);
+  const Eigen::Vector3d a(std::cos(yaw), std::sin(yaw), 0.0);
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
   Eigen::Matrix3d world_from_object;
   world_from_object.col(0) = a;
@@ -225,6 +250,72 @@ void read_skip_list(const Reader& r, const YAML::Node& list, const std::string& 
   }
 }
 
+// Half the extent of a shape (pose in the tool frame) along unit direction c.
+double half_extent(const Shape& s, const Eigen::Matrix3d& rot, const Eigen::Vector3d& c) {
+  switch (s.kind) {
+    case Shape::Kind::box: {
+      double h = 0.0;
+      for (int i = 0; i < 3; ++i) h += std::abs(rot.col(i).dot(c)) * 0.5 * s.size[i];
+      return h;
+    }
+    case Shape::Kind::cylinder:
+    case Shape::Kind::capsule: {
+      const double along = std::abs(rot.col(2).dot(c));
+      const double h = along * 0.5 * s.size.y() + s.size.x() * std::sqrt(std::max(0.0, 1.0 - along * along));
+      return s.kind == Shape::Kind::capsule ? h + along * s.size.x() : h;
+    }
+    case Shape::Kind::sphere: return s.size.x();
+  }
+  return 0.0;
+}
+
+// geometry.robot.fingers: {links: [a, b], max_opening: m, approach_margin: d}.
+// Needs the grasp convention (the closing axis), so it runs after it.
+void read_fingers(const Reader& r, const YAML::Node& fn, World& w) {
+  const std::string k = "geometry.robot.fingers";
+  r.only_keys(fn, k, {"links", "max_opening", "approach_margin"});
+  Fingers f;
+  const auto links = fn["links"];
+  if (!links || !links.IsSequence() || links.size() != 2) r.fail(k + ".links", "expected two finger links");
+  if (!fn["max_opening"]) r.fail(k + ".max_opening", "missing: the widest gap between the fingers (m)");
+  f.max_opening = r.positive(fn["max_opening"], k + ".max_opening");
+  if (fn["approach_margin"]) {
+    f.approach_margin = r.number(fn["approach_margin"], k + ".approach_margin");
+    if (f.approach_margin < 0.0) r.fail(k + ".approach_margin", "expected a distance >= 0 (m)");
+  }
+  const Eigen::Vector3d c = Eigen::Vector3d::Unit(w.grasp.closing_axis);
+  const Eigen::Isometry3d tool_inv = w.robot.tool_offset().inverse();
+  double gap = 0.0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto name = r.string(links[i], k + ".links");
+    const auto b = w.robot.body_index(name);
+    if (b == w.robot.bodies().size()) r.fail(k + ".links", "'" + name + "' is not a link with collision geometry on the robot");
+    const Body& body = w.robot.bodies()[b];
+    if (body.frame != w.robot.dof())
+      r.fail(k + ".links", "finger '" + name + "' does not move with the tool (it is on another chain frame)");
+    // Each finger lies on one side of the closing axis; its inner face is
+    // the gap's edge on that side.
+    int side = 0;
+    double inner = std::numeric_limits<double>::infinity();
+    for (const Shape& s : body.shapes) {
+      const Eigen::Isometry3d t = tool_inv * s.pose;
+      const double centre = t.translation().dot(c), half = half_extent(s, t.linear(), c);
+      const int sd = centre > 0.0 ? 1 : -1;
+      if (side != 0 && sd != side) r.fail(k + ".links", "finger '" + name + "' has shapes on both sides of the closing axis");
+      side = sd;
+      inner = std::min(inner, sd * centre - half);
+    }
+    if (inner <= 0.0) r.fail(k + ".links", "finger '" + name + "' crosses the closing axis: no gap between the fingers");
+    f.bodies.push_back(b);
+    f.side.push_back(side);
+    w.gripper_body[b] = true;  // the fingers touch the held object by design
+    gap += inner;
+  }
+  if (f.side[0] == f.side[1]) r.fail(k + ".links", "both fingers are on the same side of the closing axis");
+  f.rest_opening = gap;
+  w.fingers = f;
+}
+
 }  // namespace
 
 namespace {
@@ -284,7 +375,7 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
   if (!rb) r.fail("geometry.robot", "missing");
   r.only_keys(rb, "geometry.robot",
               {"urdf", "base_link", "tool_link", "base_pose", "fixed_joints", "gripper_links",
-               "disable_collisions", "collision_skip", "home", "capsules"});
+               "disable_collisions", "collision_skip", "home", "capsules", "fingers"});
   std::map<std::string, double> fixed;
   if (const auto fj = rb["fixed_joints"]) {
     if (!fj.IsMap()) r.fail("geometry.robot.fixed_joints", "expected a mapping joint: value");
@@ -439,6 +530,8 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
     if (gr["restarts"]) gc.restarts = static_cast<int>(r.positive(gr["restarts"], k + ".restarts"));
     if (gr["min_separation"]) gc.min_separation = r.number(gr["min_separation"], k + ".min_separation");
   }
+
+  if (const auto fn = rb["fingers"]) read_fingers(r, fn, w);
 
   // The start configuration must be free in the initial world.
   {

@@ -12,6 +12,7 @@
 #include <ltlmp/abstraction/naive.hpp>
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/ltl/parse.hpp>
+#include <ltlmp/motion/controller.hpp>
 #include <ltlmp/planner/steps.hpp>
 #include <ltlmp/product/dispatch.hpp>
 #include <ltlmp/product/guide.hpp>
@@ -32,6 +33,12 @@ const std::vector<motion::Configuration>& WorldGeometry::pre_images(motion::Acti
 const std::vector<motion::Configuration>& WorldGeometry::post_images(motion::Action a, std::size_t location,
                                                                      std::size_t object) const {
   return world_->post_images(a, location, object);
+}
+bool WorldGeometry::controller_free(std::size_t location, std::size_t object, std::size_t image,
+                                    const motion::WorldState& state) const {
+  if (world_->images.at(location).at(object).approach.size() <= image) return true;  // no lines recorded
+  if (!exact_) exact_ = std::make_shared<motion::CollisionScene>(*world_, 0.0);
+  return !motion::controller_contact(*exact_, location, object, image, state);
 }
 std::vector<std::string> WorldGeometry::joint_names() const {
   std::vector<std::string> out;
@@ -238,7 +245,16 @@ class Loop {
       if (e.solved) {
         ++r.segments_recalled;
       } else {
-        const auto& goals = geo_.pre_images(action, loc, obj);
+        // Pre-images whose controller (approach, lift) is blocked in this
+        // world state are no goals; usable[k] is goal k's image index.
+        const auto& images = geo_.pre_images(action, loc, obj);
+        std::vector<motion::Configuration> goals;
+        std::vector<std::size_t> usable;
+        for (std::size_t i = 0; i < images.size(); ++i)
+          if (geo_.controller_free(loc, obj, i, state)) {
+            goals.push_back(images[i]);
+            usable.push_back(i);
+          }
         double spent = opt_.query_time_s;  // charged for a segment that cannot be queried
         bool solved = false;
         if (!e.dead && !goals.empty()) {
@@ -257,7 +273,7 @@ class Loop {
             solved = true;
             e.solved = true;
             e.path = res.path;
-            e.goal_index = res.goal_index;
+            e.goal_index = usable.at(res.goal_index);
           } else if (res.status == motion::MotionStatus::timeout) {
             spent = res.time_s;
           } else {

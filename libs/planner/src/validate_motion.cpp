@@ -63,6 +63,46 @@ std::string contact_text(const std::optional<motion::Contact>& c) {
   return c ? fmt::format("{} with {}", c->first, c->second) : std::string("contact unknown");
 }
 
+// The first contact along a line of configurations, every edge interpolated
+// so that no joint moves more than `resolution` between checks.
+std::optional<motion::Contact> line_contact(motion::CollisionScene& scene, const std::vector<motion::Configuration>& line,
+                                            double resolution) {
+  std::vector<double> q;
+  for (std::size_t w = 0; w < line.size(); ++w) {
+    if (auto c = scene.first_contact(line[w])) return c;
+    if (w + 1 == line.size()) break;
+    const auto& a = line[w];
+    const auto& b = line[w + 1];
+    const auto n = static_cast<std::size_t>(std::ceil(distance(a, b) / resolution));
+    q.resize(a.size());
+    for (std::size_t t = 1; t < n; ++t) {
+      const double f = static_cast<double>(t) / static_cast<double>(n);
+      for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + f * (b[j] - a[j]);
+      if (auto c = scene.first_contact(q)) return c;
+    }
+  }
+  return std::nullopt;
+}
+
+// The world of a step: every object's placement and the held one; nullopt
+// when a name is not the world's.
+std::optional<motion::WorldState> state_of(const motion::World& world, const PlanStep& st) {
+  motion::WorldState state;
+  state.placement.assign(world.objects.size(), motion::WorldState::nowhere);
+  for (const auto& [o, l] : st.objects) {
+    const auto oi = world.object_index(o);
+    if (!oi) return std::nullopt;
+    if (l == "gripper") {
+      state.held = *oi;
+      continue;
+    }
+    const auto li = world.location_index(l);
+    if (!li) return std::nullopt;
+    state.placement[*oi] = static_cast<int>(*li);
+  }
+  return state;
+}
+
 }  // namespace
 
 void validate_motions(const scene::Scenario& s, const PlanFile& plan, const motion::World& world,
@@ -105,6 +145,42 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
   // Exact shapes: a collision is a problem whatever padding the plan used;
   // the nearest approach is measured and reported beside it.
   motion::CollisionScene scene(world, 0.0);
+  motion::CollisionScene controller_scene(world, 0.0);
+  // The GRASP/PLACE controller of the step after motion k, run from the
+  // pre-images `images` the motion may have ended at: its approach line
+  // (fingers open, object resting) and lift line (object held) must be free
+  // in the step's world (other objects may stand in the way).
+  auto check_controller = [&](std::size_t k, std::size_t step, std::size_t loc, std::size_t obj,
+                              const std::vector<std::size_t>& images) {
+    const PlanStep& st = plan.steps[step];
+    const auto at_step = state_of(world, st);
+    if (!at_step) return;  // named when the motion's own state is built
+    std::optional<motion::Contact> first;
+    std::string which;
+    for (std::size_t i : images) {
+      const auto& im = world.images[loc][obj];
+      if (i >= im.approach.size()) return;  // no lines recorded
+      motion::WorldState resting = *at_step, holding = *at_step;
+      resting.held.reset();
+      resting.placement[obj] = static_cast<int>(loc);
+      holding.placement[obj] = motion::WorldState::nowhere;
+      holding.held = obj;
+      controller_scene.set_state(resting);
+      controller_scene.set_opening(world.approach_opening(obj));
+      auto c = line_contact(controller_scene, im.approach[i], opt.resolution);
+      std::string line = st.action == "GRASP" ? "approach" : "retreat";
+      if (!c) {
+        controller_scene.set_state(holding);
+        c = line_contact(controller_scene, im.lift[i], opt.resolution);
+        line = st.action == "GRASP" ? "lift" : "lowering";
+      }
+      if (!c) return;  // one free controller is enough
+      if (!first) first = c, which = line;
+    }
+    if (first)
+      fail(k, fmt::format("step {}'s {} of {} at {}: the controller's {} line is in collision ({})", step, st.action,
+                          world.objects[obj].name, world.locations[loc].name, which, contact_text(first)));
+  };
   std::optional<std::vector<std::size_t>> paired;   // image indices matched by the previous motion's end
   for (std::size_t k = 0; k < plan.motions.size(); ++k) {
     const auto& m = plan.motions[k];
@@ -190,8 +266,10 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
         else if (hit.empty())
           fail(k, fmt::format("does not end at a pre-image of step {}'s {} ({} at {}) within {} rad", m.last_step + 1,
                               next.action, *obj_name, next.ee, opt.endpoint_tolerance));
-        else
+        else {
           paired = hit;
+          check_controller(k, m.last_step + 1, *loc, *obj, hit);
+        }
       }
     }
 

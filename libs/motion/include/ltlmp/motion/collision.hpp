@@ -42,6 +42,13 @@ class CollisionScene {
   // std::invalid_argument on a malformed state.
   void set_state(const WorldState& state);
   [[nodiscard]] const WorldState& state() const;
+  [[nodiscard]] const World& world() const;
+  // The gap between the fingers (World::fingers; no effect without them):
+  // set_state makes it the held object's width, or the rest opening when
+  // nothing is held; set_opening overrides that until the next set_state
+  // (the approach and retreat lines are checked with the fingers open).
+  void set_opening(double gap);
+  [[nodiscard]] double opening() const;
 
   // True when q collides (limits are not looked at); throws
   // std::invalid_argument when q.size() is not the robot's dof.

@@ -68,6 +68,21 @@ struct GraspConvention {
   double min_separation = 0.3;
 };
 
+// The gripper's two fingers (geometry.robot.fingers): links on the tool's
+// chain frame, one on each side of the closing axis, that CollisionScene
+// slides apart or together along it so that the gap between their inner
+// faces is the current opening: the object's width while it is held,
+// `rest_opening` (the URDF's) while travelling empty, and the object's width
+// plus twice `approach_margin` (at most max_opening) on the approach and
+// retreat lines of GRASP and PLACE.
+struct Fingers {
+  std::vector<std::size_t> bodies;  // robot body indices of the two fingers
+  std::vector<int> side;            // +1 / -1: which side of the tool's closing axis
+  double rest_opening = 0.0;        // the gap modelled in the URDF (m)
+  double max_opening = 0.0;         // the widest gap (m): wider objects cannot be grasped
+  double approach_margin = 0.01;    // gap each side of the object while approaching (m)
+};
+
 enum class Action { grasp, place };
 
 // Pre-/post-images for one (location, object), paired by index: the GRASP
@@ -76,6 +91,12 @@ enum class Action { grasp, place };
 struct GraspImages {
   std::vector<Configuration> grasp_pre;   // gripper empty, object resting at the location
   std::vector<Configuration> grasp_post;  // object held, lifted by `lift`
+  // The controller's straight tool lines, by IK every 1 cm (both ends
+  // included): approach[i] from grasp_pre[i] to the grasp (fingers open,
+  // object resting; PLACE retreats along it backwards), lift[i] from the
+  // grasp to grasp_post[i] (object held; PLACE lowers along it).
+  std::vector<std::vector<Configuration>> approach;
+  std::vector<std::vector<Configuration>> lift;
 };
 
 class World {
@@ -91,6 +112,7 @@ class World {
   // Robot link cylinders checked as FCL capsules of the same radius and
   // segment length (conservative: rounded ends reach r further).
   bool capsules = false;
+  std::optional<Fingers> fingers;  // none: the gripper is rigid (no opening modelled)
   // Safety padding (m): planning keeps the robot and the held object this far
   // from obstacles and resting objects (CollisionScene inflates them);
   // geometry key `padding`, LoadOptions::padding overrides it.
@@ -118,6 +140,18 @@ class World {
   // grasp point).
   [[nodiscard]] Eigen::Isometry3d resting_pose(std::size_t location, std::size_t object) const;
   [[nodiscard]] Eigen::Isometry3d held_offset(std::size_t object) const;
+  // The object's extent across the closing axis (the gap the fingers close
+  // to): a box's y size, a cylinder's or sphere's diameter.
+  [[nodiscard]] double object_width(std::size_t object) const;
+  // The finger gap: holding `object`, approaching it, or travelling empty.
+  [[nodiscard]] double holding_opening(std::size_t object) const;
+  [[nodiscard]] double approach_opening(std::size_t object) const;
+  // Yaw (world) of the approach direction number k at (location, object): a
+  // box is approached along a face normal, its x axis (or y too when
+  // square), the one nearest the yaw-offset direction, so that it stays at
+  // its location's yaw (up to its symmetry) after every PLACE; a cylinder or
+  // sphere from the yaw-offset direction itself.
+  [[nodiscard]] double approach_yaw(std::size_t location, std::size_t object, std::size_t k) const;
   // The grasp point in the object's frame (on its axis, at grasp_height).
   [[nodiscard]] Eigen::Vector3d grasp_point(std::size_t object) const;
   // Tool pose (world frame) grasping `object` at `location` from approach

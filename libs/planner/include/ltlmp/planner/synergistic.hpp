@@ -21,6 +21,7 @@
 #include <ltlmp/abstraction/abstraction.hpp>
 #include <ltlmp/automaton/dfa.hpp>
 #include <ltlmp/motion/backend.hpp>
+#include <ltlmp/motion/collision.hpp>
 #include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/product/guide.hpp>
@@ -41,6 +42,13 @@ class Geometry {
   [[nodiscard]] virtual const std::vector<motion::Configuration>& post_images(motion::Action a, std::size_t location,
                                                                               std::size_t object) const = 0;
   [[nodiscard]] virtual std::vector<std::string> joint_names() const = 0;
+  // Whether the controller of image i at (location, object) can run in
+  // `state`, the world at the GRASP (object resting there) or PLACE (object
+  // held) step; images that cannot are not offered as goals. Default: all can.
+  [[nodiscard]] virtual bool controller_free(std::size_t /*location*/, std::size_t /*object*/, std::size_t /*image*/,
+                                             const motion::WorldState& /*state*/) const {
+    return true;
+  }
 };
 
 // Geometry of a motion::World (its `home`, its images, its robot's joints).
@@ -53,9 +61,13 @@ class WorldGeometry final : public Geometry {
   [[nodiscard]] const std::vector<motion::Configuration>& post_images(motion::Action a, std::size_t location,
                                                                       std::size_t object) const override;
   [[nodiscard]] std::vector<std::string> joint_names() const override;
+  // The approach and lift lines (motion::controller_contact), exact shapes.
+  [[nodiscard]] bool controller_free(std::size_t location, std::size_t object, std::size_t image,
+                                     const motion::WorldState& state) const override;
 
  private:
   std::shared_ptr<const motion::World> world_;
+  mutable std::shared_ptr<motion::CollisionScene> exact_;  // made on first use; one planner thread
 };
 
 // The (location, object) pairs, in that order, without a GRASP pre-image
