@@ -1,5 +1,5 @@
 // Clutter that only geometry reveals (data/scenarios/blocker.yaml,
-// shelf.yaml; docs/scenarios.md "Clutter"): the behaviour each scene is
+// shelf.yaml, cabinet.yaml; docs/scenarios.md "Clutter"): the behaviour each scene is
 // built for, over many seeds, with every plan checked by `ltlmp validate`.
 #include <catch2/catch.hpp>
 
@@ -8,6 +8,7 @@
 #include <string>
 
 #include <ltlmp/motion/collision.hpp>
+#include <ltlmp/motion/ompl_backend.hpp>
 #include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/plan_file.hpp>
 
@@ -119,4 +120,72 @@ TEST_CASE("shelf: both levels are served and the motions are not straight lines 
   // line (200 of 200 in release, 206 of 232 under ASan when this was written).
   CHECK(total >= 200);
   CHECK(bent * 4 >= total * 3);
+}
+
+TEST_CASE("cabinet: MOVE segments reach W but no HOLD segment takes the ball through the doorway",
+          "[planner][clutter]") {
+  // The ball (a sphere 0.10 m across) is wider than the doorway (0.095 m) is
+  // high in every orientation and the cabinet is otherwise closed, so no
+  // path exists for the held ball; the empty gripper's goals at W are in
+  // front of the doorway and are reached.
+  const auto world = ltlmp::motion::load_world(data("cabinet.yaml"));
+  const std::size_t ball = *world->object_index("ball"), w = *world->location_index("W"),
+                    b = *world->location_index("B");
+  CHECK(world->object_width(ball) > 0.095);
+  CHECK(world->fingers->max_opening >= world->object_width(ball));
+  REQUIRE(!world->pre_images(ltlmp::motion::Action::grasp, w, ball).empty());
+  REQUIRE(!world->pre_images(ltlmp::motion::Action::place, w, ball).empty());
+  for (std::uint32_t seed = 1; seed <= 5; ++seed) {
+    INFO("seed " << seed);
+    ltlmp::motion::OmplOptions oo;
+    oo.seed = seed;
+    oo.resolution = 0.0005;
+    ltlmp::motion::OmplBackend backend(world, oo);
+    ltlmp::motion::MotionQuery move;  // empty gripper to W, the ball resting there
+    move.start = world->home;
+    move.state.placement.assign(world->objects.size(), ltlmp::motion::WorldState::nowhere);
+    move.state.placement[ball] = static_cast<int>(w);
+    move.goals = world->pre_images(ltlmp::motion::Action::grasp, w, ball);
+    const auto m = backend.plan(move, ltlmp::motion::StopCondition::within(5.0));
+    CHECK(m.status == ltlmp::motion::MotionStatus::solved);
+    ltlmp::motion::MotionQuery hold;  // the ball from B into the cabinet
+    hold.start = world->post_images(ltlmp::motion::Action::grasp, b, ball).front();
+    hold.state.placement.assign(world->objects.size(), ltlmp::motion::WorldState::nowhere);
+    hold.state.held = ball;
+    hold.goals = world->pre_images(ltlmp::motion::Action::place, w, ball);
+    const auto h = backend.plan(hold, ltlmp::motion::StopCondition::within(0.5));
+    CHECK(h.status == ltlmp::motion::MotionStatus::timeout);  // valid goals, no path
+  }
+}
+
+TEST_CASE("cabinet: the first guide stows the ball in the cabinet and the plan puts it on V (10 seeds)",
+          "[planner][clutter]") {
+  // At task level W is the cheaper destination (cost 3; V needs the cup
+  // moved first: cost 7).
+  auto t = ltlmp::test::run_ltlmp("task-plan " + data("cabinet.yaml") + " --task stow");
+  INFO(t.out);
+  REQUIRE(t.rc == 0);
+  CHECK(t.out.find("cost 3 under the initial weights") != std::string::npos);
+  CHECK(t.out.find("place ball at W") != std::string::npos);
+  for (int seed = 1; seed <= 10; ++seed) {
+    INFO("seed " << seed);
+    const auto p = plan_and_validate("cabinet.yaml", "stow", seed, " --query-time 0.3");
+    CHECK(p.stats.iterations > 1);
+    for (const auto& st : p.steps)
+      for (const auto& [o, at] : st.objects)
+        if (o == "ball") CHECK(at != "W");
+    REQUIRE(!p.steps.empty());
+    for (const auto& [o, at] : p.steps.back().objects) {
+      if (o == "ball") CHECK(at == "V");
+      if (o == "cup") CHECK(at != "V");
+    }
+  }
+}
+
+TEST_CASE("cabinet: carrying the ball into the cabinet has no motions and the planner runs out of time",
+          "[planner][clutter]") {
+  auto r = ltlmp::test::run_ltlmp("plan " + data("cabinet.yaml") + " --task ball_in --time-limit 2 --query-time 0.5");
+  INFO(r.out);
+  CHECK(r.rc == 1);
+  CHECK(r.out.find("plan cabinet: timeout") != std::string::npos);
 }
