@@ -36,6 +36,7 @@ struct Options {
   std::uint32_t seed = 42;
   double resolution = 0.0005;
   std::optional<double> padding;
+  std::string motion_reuse = "fresh";
   std::string max_memory;
   std::uint64_t max_nodes = 0;
   std::string symmetry = "on";
@@ -51,6 +52,12 @@ int run(const Options& opt) {
     throw BadInput(fmt::format("--padding {}: must be a distance in metres, >= 0 and below 1", *opt.padding));
   if (!(opt.weight >= 1.0)) throw BadInput(fmt::format("--weight {}: must be at least 1", opt.weight));
   if (!(opt.weight_increase >= 0)) throw BadInput(fmt::format("--weight-increase {}: must be >= 0", opt.weight_increase));
+  motion::MotionReuse reuse{};
+  try {
+    reuse = motion::parse_motion_reuse(opt.motion_reuse);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(fmt::format("--motion-reuse {}: {}", opt.motion_reuse, e.what()));
+  }
   auto loaded = scene::load_scenario_file(opt.scenario);
   if (!loaded) throw BadInput(loaded.error);
   const scene::Scenario& s = *loaded.scenario;
@@ -74,6 +81,7 @@ int run(const Options& opt) {
     oo.planner = opt.planner;
     oo.seed = opt.seed;
     oo.resolution = opt.resolution;
+    oo.reuse = reuse;
     backend = std::make_unique<motion::OmplBackend>(world, oo);
   } catch (const motion::GeometryError& e) {
     throw BadInput(e.what());
@@ -118,7 +126,8 @@ int run(const Options& opt) {
 
   if (!opt.quiet) {
     fmt::print("plan {}: {} ({} abstraction, {} search, {} motion planner, seed {})\n", s.name(), pf.status,
-               opt.abstraction, opt.search, opt.planner, opt.seed);
+               opt.abstraction, opt.search,
+               reuse == motion::MotionReuse::roadmap ? "roadmap+" + opt.planner : opt.planner, opt.seed);
     fmt::print("iterations {}; segment queries {} ({} solved, {} failed), {} recalled\n", pf.stats.iterations,
                r.queries, r.segments_solved, r.segments_failed, r.segments_recalled);
     fmt::print("time: task {:.3f} s, motion {:.3f} s, total {:.3f} s (+ {:.3f} s loading the geometry and images)\n",
@@ -168,6 +177,10 @@ Runner setup(CLI::App& app) {
   app.add_option("--padding", opt->padding,
                  "safety padding in metres: motions keep at least this far from obstacles and resting objects "
                  "(default: the scenario's geometry.padding, else 0.01; docs/geometry.md)");
+  app.add_option("--motion-reuse", opt->motion_reuse,
+                 "fresh (default: a new planner per segment query) or roadmap (a LazyPRM roadmap per held "
+                 "object kept across queries and re-validated in each query's world state, searched first; "
+                 "--planner for the rest of the query; docs/motion.md)");
   app.add_option("--abstraction", opt->abstraction, "manipulation (default) or naive")
       ->check(CLI::IsMember({"manipulation", "naive"}));
   app.add_option("--search", opt->search, "dijkstra (default), astar, wastar, greedy, anytime, bgl-dijkstra or bgl-astar")

@@ -3,7 +3,16 @@
 // each run `ltlmp plan`'s defaults in-process, each plan checked by
 // planner::validate (what `ltlmp validate` runs), one JSON line per run:
 //
-//   table51_e2e [--seeds N] [--filter SUBSTRING] [--out FILE]   (default: 50, all, stdout)
+//   table51_e2e [--seeds N] [--filter SUBSTRING]... [--out FILE]   (default: 50, all, stdout)
+//               [--planners LIST] [--abstractions LIST] [--reuse LIST] [--roadmap-samples N]
+//
+// LISTs are comma-separated: planners (default RRTConnect,KPIECE1),
+// abstractions (default manipulation,naive), reuse (OmplOptions::reuse,
+// default fresh; "fresh,roadmap" measures both in one process, docs/results.md
+// "Reuse across queries"). --filter may be given several times (a run matches any) and
+// matches "SCENE TASK ABSTRACTION PLANNER REUSE". Within a (scene,
+// abstraction) the configurations alternate seed by seed, so that a load
+// change on the machine falls on all of them alike.
 //
 // Per run: status, valid, T_task, T_motion, wall time, iterations, queries,
 // guide cost and steps, joint-space path length (sum of Euclidean joint
@@ -18,6 +27,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -72,21 +82,55 @@ Lengths lengths(const ltlmp::motion::World& w, const ltlmp::planner::PlanFile& p
   return out;
 }
 
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> out;
+  std::size_t b = 0;
+  while (b <= list.size()) {
+    const std::size_t e = std::min(list.find(',', b), list.size());
+    if (e > b) out.push_back(list.substr(b, e - b));
+    b = e + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int seeds = 50;
-  std::string filter, out_file;
+  long roadmap_samples = -1;  // -1: OmplOptions' default
+  std::string out_file;
+  std::vector<std::string> filters;
+  std::vector<std::string> planners = {"RRTConnect", "KPIECE1"}, abstractions = {"manipulation", "naive"},
+                           reuses = {"fresh"};
+  const char* usage =
+      "usage: table51_e2e [--seeds N] [--filter SUBSTRING]... [--out FILE] [--planners LIST] "
+      "[--abstractions LIST] [--reuse fresh,roadmap] [--roadmap-samples N]\n";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--seeds" && i + 1 < argc) {
       seeds = std::atoi(argv[++i]);
     } else if (a == "--filter" && i + 1 < argc) {
-      filter = argv[++i];
+      filters.emplace_back(argv[++i]);
     } else if (a == "--out" && i + 1 < argc) {
       out_file = argv[++i];
+    } else if (a == "--planners" && i + 1 < argc) {
+      planners = split(argv[++i]);
+    } else if (a == "--abstractions" && i + 1 < argc) {
+      abstractions = split(argv[++i]);
+    } else if (a == "--reuse" && i + 1 < argc) {
+      reuses = split(argv[++i]);
+    } else if (a == "--roadmap-samples" && i + 1 < argc) {
+      roadmap_samples = std::atol(argv[++i]);
     } else {
-      std::cerr << "usage: table51_e2e [--seeds N] [--filter SUBSTRING] [--out FILE]\n";
+      std::cerr << usage;
+      return 2;
+    }
+  }
+  for (const auto& r : reuses) {
+    try {
+      (void)ltlmp::motion::parse_motion_reuse(r);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "table51_e2e: --reuse: " << e.what() << "\n";
       return 2;
     }
   }
@@ -105,22 +149,36 @@ int main(int argc, char** argv) {
   std::ostream& out = out_file.empty() ? std::cout : file;
   const std::string dir = std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/";
 
+  struct Config {
+    std::string planner, reuse, name;
+  };
   for (const auto& row : kRows) {
-    for (const char* abstraction : {"manipulation", "naive"}) {
-      for (const char* planner : {"RRTConnect", "KPIECE1"}) {
-        const std::string name = fmt::format("{} {} {} {}", row.scene, row.task, abstraction, planner);
-        if (!filter.empty() && name.find(filter) == std::string::npos) continue;
-        auto loaded = ltlmp::scene::load_scenario_file(dir + row.file);
-        if (!loaded) {
-          std::cerr << loaded.error << "\n";
-          return 2;
+    for (const auto& abstraction : abstractions) {
+      std::vector<Config> configs;
+      for (const auto& reuse : reuses) {
+        for (const auto& planner : planners) {
+          const std::string name = fmt::format("{} {} {} {} {}", row.scene, row.task, abstraction, planner, reuse);
+          const bool match = filters.empty() || std::any_of(filters.begin(), filters.end(), [&](const std::string& f) {
+                               return name.find(f) != std::string::npos;
+                             });
+          if (match) configs.push_back({planner, reuse, name});
         }
-        const auto& s = *loaded.scenario;
-        const auto world = ltlmp::motion::load_world(dir + row.file);
-        const ltlmp::planner::WorldGeometry geometry(world);
-        for (int seed = 1; seed <= seeds; ++seed) {
+      }
+      if (configs.empty()) continue;
+      auto loaded = ltlmp::scene::load_scenario_file(dir + row.file);
+      if (!loaded) {
+        std::cerr << loaded.error << "\n";
+        return 2;
+      }
+      const auto& s = *loaded.scenario;
+      const auto world = ltlmp::motion::load_world(dir + row.file);
+      const ltlmp::planner::WorldGeometry geometry(world);
+      for (int seed = 1; seed <= seeds; ++seed) {
+        for (const auto& c : configs) {
           ltlmp::motion::OmplOptions oo;
-          oo.planner = planner;
+          oo.planner = c.planner;
+          oo.reuse = ltlmp::motion::parse_motion_reuse(c.reuse);
+          if (roadmap_samples >= 0) oo.roadmap_samples = static_cast<std::size_t>(roadmap_samples);
           oo.seed = static_cast<std::uint32_t>(seed);
           oo.resolution = 0.0005;  // `ltlmp plan`'s default
           ltlmp::motion::OmplBackend backend(world, oo);
@@ -134,7 +192,8 @@ int main(int argc, char** argv) {
           nlohmann::json j{{"scene", row.scene},
                            {"task", row.task},
                            {"abstraction", abstraction},
-                           {"planner", planner},
+                           {"planner", c.planner},
+                           {"reuse", c.reuse},
                            {"seed", seed},
                            {"status", r.plan.status},
                            {"valid", r.solved() && report.valid()},
@@ -150,8 +209,8 @@ int main(int argc, char** argv) {
           if (r.solved() && !report.valid()) j["problems"] = report.lines();
           out << j.dump() << "\n" << std::flush;
         }
-        std::cerr << "table51_e2e: " << name << " done\n";
       }
+      for (const auto& c : configs) std::cerr << "table51_e2e: " << c.name << " done\n";
     }
   }
   return 0;

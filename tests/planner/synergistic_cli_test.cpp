@@ -50,6 +50,7 @@ TEST_CASE("ltlmp plan: infeasible exits 1, bad input exits 2", "[planner][cli]")
        {"plan " + data("baxter.yaml"), "plan " + data("baxter.yaml") + " --task nope",
         "plan " + data("baxter.yaml") + " --task phi4 --planner NoSuchPlanner",
         "plan " + data("baxter.yaml") + " --task phi4 --time-limit 0",
+        "plan " + data("baxter.yaml") + " --task phi4 --motion-reuse bogus",
         "plan " + data("baxter.yaml") + " --formula 'F(ghost@cus1)'"}) {
     auto r = run(args);
     INFO(args << "\n" << r.out);
@@ -91,4 +92,21 @@ TEST_CASE("ltlmp plan --semantics ltlf: a finite task with G plans with motions 
   // The same formula is refused as co-safe (G is not co-safe), exit 2.
   auto c = run("plan " + data("pr2_1.yaml") + " --formula 'F(drink1@cus1) & G(!snack@cus2)'");
   CHECK(c.rc == 2);
+}
+
+TEST_CASE("ltlmp plan --motion-reuse roadmap: solved and the plan validates", "[planner][cli]") {
+  const auto json = tmp("roadmap.json");
+  auto r = run("plan " + data("blocker.yaml") + " --task serve --motion-reuse roadmap --json " + json);
+  INFO(r.out);
+  REQUIRE(r.rc == 0);
+  CHECK(r.out.find("roadmap+RRTConnect motion planner") != std::string::npos);
+  auto v = run("validate " + data("blocker.yaml") + " " + json);
+  INFO(v.out);
+  CHECK(v.rc == 0);
+  // A bad mode is named in the message, exit 2.
+  auto bad = run("plan " + data("blocker.yaml") + " --task serve --motion-reuse lazy");
+  INFO(bad.out);
+  CHECK(bad.rc == 2);
+  CHECK(bad.out.find("--motion-reuse lazy") != std::string::npos);
+  CHECK(bad.out.find("'lazy'") != std::string::npos);
 }

@@ -29,9 +29,12 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <list>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <span>
 #include <stdexcept>
 
 #include "ltlmp/motion/collision.hpp"
@@ -77,6 +80,35 @@ class SeededSampler final : public ob::RealVectorStateSampler {
   SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
     rng_.setLocalSeed(seed);
   }
+  void reseed(std::uint32_t seed) { rng_.setLocalSeed(seed); }
+};
+
+// LazyPRM with the goal list filled by us: LazyPRM::solve takes one goal
+// state per call from a GoalStates, we give it every valid one at once.
+class RoadmapPRM final : public og::LazyPRM {
+ public:
+  using og::LazyPRM::LazyPRM;
+  void add_goal(const ob::State* s) { goalM_.push_back(addMilestone(si_->cloneState(s))); }
+  // Adds a path whose vertices and edges were checked in the current world
+  // state, marked valid (the caller resets the marks whenever the state
+  // changes): later queries in the roadmap find it.
+  void add_valid_path(const std::vector<const ob::State*>& states) {
+    Vertex prev{};
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      const Vertex v = addMilestone(si_->cloneState(states[i]));
+      vertexValidityProperty_[v] = VALIDITY_TRUE;
+      if (i > 0) {
+        auto [e, exists] = boost::edge(prev, v, g_);
+        if (!exists) {
+          const Graph::edge_property_type properties(opt_->motionCost(stateProperty_[prev], stateProperty_[v]));
+          e = boost::add_edge(prev, v, properties, g_).first;
+          uniteComponents(prev, v);
+        }
+        edgeValidityProperty_[e] = VALIDITY_TRUE;
+      }
+      prev = v;
+    }
+  }
 };
 
 std::uint32_t mix(std::uint64_t a, std::uint64_t b) {
@@ -113,7 +145,57 @@ struct Context {
   double total_time_s = 0.0;
 };
 
+// Roadmap mode: one roadmap per held object (or none). `validated` is the
+// world state its validity marks were made in; in any other state they are
+// reset before the roadmap is searched.
+struct Roadmap {
+  std::optional<std::size_t> held;
+  std::shared_ptr<RoadmapPRM> planner;
+  SeededSampler* sampler = nullptr;  // owned by the planner
+  std::optional<WorldState> validated;
+  std::size_t rebuilds = 0;
+};
+
+// Roadmap mode: a failed query with a key, for `resumed` and `total_time_s`
+// (the exploration itself went into the shared roadmap).
+struct KeptQuery {
+  MotionQuery query;
+  double total_time_s = 0.0;
+  std::uint64_t attempts = 0;
+};
+
+// The joint space with the robot's limits as bounds.
+std::shared_ptr<ob::RealVectorStateSpace> joint_space(const World& world) {
+  const auto& joints = world.robot.joints();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(joints.size()));
+  ob::RealVectorBounds bounds(static_cast<unsigned>(joints.size()));
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    bounds.setLow(static_cast<unsigned>(i), joints[i].lower);
+    bounds.setHigh(static_cast<unsigned>(i), joints[i].upper);
+  }
+  space->setBounds(bounds);
+  return space;
+}
+
+void set_validity(const ob::SpaceInformationPtr& si, const std::shared_ptr<ob::RealVectorStateSpace>& space,
+                  CollisionScene* scene, std::size_t n, double resolution) {
+  si->setStateValidityChecker([scene, n, space](const ob::State* s) {
+    const auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+    return space->satisfiesBounds(s) && !scene->in_collision(std::span<const double>(v, n));
+  });
+  si->setStateValidityCheckingResolution(resolution);
+  si->setup();
+}
+
 }  // namespace
+
+const char* to_string(MotionReuse r) { return r == MotionReuse::roadmap ? "roadmap" : "fresh"; }
+
+MotionReuse parse_motion_reuse(std::string_view name) {
+  if (name == "fresh") return MotionReuse::fresh;
+  if (name == "roadmap") return MotionReuse::roadmap;
+  throw std::invalid_argument("unknown motion reuse '" + std::string(name) + "' (known: fresh, roadmap)");
+}
 
 struct OmplBackend::Impl {
   std::shared_ptr<const World> world;
@@ -122,37 +204,65 @@ struct OmplBackend::Impl {
   std::uint64_t counter = 0;
   std::list<std::pair<std::uint64_t, std::unique_ptr<Context>>> kept;  // most recent first
 
+  // Roadmap mode: long-lived space, SpaceInformation and scene; the roadmaps
+  // (most recently used first) and the failed queries kept.
+  std::shared_ptr<ob::RealVectorStateSpace> space;
+  ob::SpaceInformationPtr si;
+  std::unique_ptr<CollisionScene> scene;
+  SeededSampler* last_sampler = nullptr;
+  std::uint32_t next_seed = 1;  // the seed of the next sampler allocated
+  std::list<Roadmap> roadmaps;
+  std::list<std::pair<std::uint64_t, KeptQuery>> kept_queries;  // most recent first
+
+  void init_roadmap_mode() {
+    scene = std::make_unique<CollisionScene>(*world);
+    space = joint_space(*world);
+    next_seed = options.seed;
+    space->setStateSamplerAllocator([this](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+      auto p = std::make_shared<SeededSampler>(s, next_seed);
+      last_sampler = p.get();
+      return p;
+    });
+    si = std::make_shared<ob::SpaceInformation>(space);
+    set_validity(si, space, scene.get(), world->robot.dof(), options.resolution);
+  }
+
+  Roadmap& roadmap_for(std::optional<std::size_t> held) {
+    for (auto it = roadmaps.begin(); it != roadmaps.end(); ++it)
+      if (it->held == held) {
+        roadmaps.splice(roadmaps.begin(), roadmaps, it);
+        return roadmaps.front();
+      }
+    Roadmap r;
+    r.held = held;
+    r.planner = std::make_shared<RoadmapPRM>(si);
+    if (options.range > 0.0) r.planner->setRange(options.range);
+    roadmaps.push_front(std::move(r));
+    while (roadmaps.size() > std::max<std::size_t>(1, options.max_roadmaps)) roadmaps.pop_back();
+    return roadmaps.front();
+  }
+
+  MotionResult plan_roadmap(const MotionQuery& q, const StopCondition& stop, Clock::time_point t0,
+                            MotionResult r);
+
   std::unique_ptr<Context> make_context(const MotionQuery& q, std::uint32_t seed) {
     auto c = std::make_unique<Context>();
     c->query = q;
     c->scene = std::make_unique<CollisionScene>(*world);
     c->scene->set_state(q.state);
-    const auto& joints = world->robot.joints();
-    auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(joints.size()));
-    ob::RealVectorBounds bounds(static_cast<unsigned>(joints.size()));
-    for (std::size_t i = 0; i < joints.size(); ++i) {
-      bounds.setLow(static_cast<unsigned>(i), joints[i].lower);
-      bounds.setHigh(static_cast<unsigned>(i), joints[i].upper);
-    }
-    space->setBounds(bounds);
-    space->setStateSamplerAllocator(
+    auto js = joint_space(*world);
+    js->setStateSamplerAllocator(
         [seed](const ob::StateSpace* s) -> ob::StateSamplerPtr { return std::make_shared<SeededSampler>(s, seed); });
-    c->si = std::make_shared<ob::SpaceInformation>(space);
-    CollisionScene* scene = c->scene.get();
-    const std::size_t n = joints.size();
-    c->si->setStateValidityChecker([scene, n, space](const ob::State* s) {
-      const auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
-      return space->satisfiesBounds(s) && !scene->in_collision(std::span<const double>(v, n));
-    });
-    c->si->setStateValidityCheckingResolution(options.resolution);
-    c->si->setup();
+    c->si = std::make_shared<ob::SpaceInformation>(js);
+    const std::size_t n = world->robot.dof();
+    set_validity(c->si, js, c->scene.get(), n, options.resolution);
     c->pdef = std::make_shared<ob::ProblemDefinition>(c->si);
-    ob::ScopedState<ob::RealVectorStateSpace> start(space);
+    ob::ScopedState<ob::RealVectorStateSpace> start(js);
     for (std::size_t i = 0; i < n; ++i) start[static_cast<unsigned>(i)] = q.start[i];
     c->pdef->addStartState(start);
     auto goals = std::make_shared<ob::GoalStates>(c->si);
     for (std::size_t g = 0; g < q.goals.size(); ++g) {
-      ob::ScopedState<ob::RealVectorStateSpace> gs(space);
+      ob::ScopedState<ob::RealVectorStateSpace> gs(js);
       for (std::size_t i = 0; i < n; ++i) gs[static_cast<unsigned>(i)] = q.goals[g][i];
       if (!c->si->isValid(gs.get())) continue;  // the planner's own check, bounds included
       goals->addState(gs);
@@ -165,26 +275,51 @@ struct OmplBackend::Impl {
     return c;
   }
 
-  // Greedy shortcutting: from each kept vertex jump to the farthest vertex it
-  // sees by a valid straight motion. Deterministic.
-  static std::vector<Configuration> shortcut(const ob::SpaceInformationPtr& si, og::PathGeometric& path,
-                                             std::size_t n) {
+  // The solution as configurations, shortcut greedily when `simplify` (from
+  // each kept vertex jump to the farthest vertex it sees by a valid straight
+  // motion; deterministic). With `verify` every edge of the result is known
+  // valid in the current state: the ones the shortcut did not check are
+  // checked, and false is returned when one fails.
+  static bool extract(const ob::SpaceInformationPtr& si, og::PathGeometric& path, std::size_t n, bool simplify,
+                      bool verify, std::vector<Configuration>& out) {
     std::vector<const ob::State*> s(path.getStates().begin(), path.getStates().end());
-    std::vector<Configuration> out;
+    out.clear();
     auto to_conf = [n](const ob::State* st) {
       const auto* v = st->as<ob::RealVectorStateSpace::StateType>()->values;
       return Configuration(v, v + n);
     };
-    if (s.empty()) return out;
+    if (s.empty()) return !verify;
+    if (!simplify) {
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        if (verify && i > 0 && !si->checkMotion(s[i - 1], s[i])) return false;
+        out.push_back(to_conf(s[i]));
+      }
+      return true;
+    }
     std::size_t i = 0;
     out.push_back(to_conf(s[0]));
     while (i + 1 < s.size()) {
       std::size_t j = s.size() - 1;
       while (j > i + 1 && !si->checkMotion(s[i], s[j])) --j;
+      if (verify && j == i + 1 && !si->checkMotion(s[i], s[j])) return false;
       out.push_back(to_conf(s[j]));
       i = j;
     }
-    return out;
+    return true;
+  }
+
+  // Which goal the path reached (the nearest to its end); the path's ends
+  // made exactly the query's start and that goal.
+  static void pin_ends(const MotionQuery& q, const std::vector<std::size_t>& goal_map, MotionResult& r) {
+    const std::size_t n = q.start.size();
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t g : goal_map) {
+      double d = 0.0;
+      for (std::size_t i = 0; i < n; ++i) d += (q.goals[g][i] - r.path.back()[i]) * (q.goals[g][i] - r.path.back()[i]);
+      if (d < best) best = d, r.goal_index = g;
+    }
+    r.path.back() = q.goals[r.goal_index];
+    r.path.front() = q.start;
   }
 };
 
@@ -204,6 +339,7 @@ OmplBackend::OmplBackend(std::shared_ptr<const World> world, OmplOptions options
   impl_->world = std::move(world);
   impl_->options = std::move(options);
   impl_->factory = it->second;
+  if (impl_->options.reuse == MotionReuse::roadmap) impl_->init_roadmap_mode();
 }
 
 OmplBackend::~OmplBackend() = default;
@@ -214,11 +350,22 @@ std::vector<std::string> OmplBackend::planner_names() {
   return out;
 }
 
-std::string OmplBackend::name() const { return "ompl:" + impl_->options.planner; }
-std::size_t OmplBackend::kept() const { return impl_->kept.size(); }
+std::string OmplBackend::name() const {
+  return impl_->options.reuse == MotionReuse::roadmap ? "ompl:roadmap+" + impl_->options.planner
+                                                      : "ompl:" + impl_->options.planner;
+}
+std::size_t OmplBackend::kept() const { return impl_->kept.size() + impl_->kept_queries.size(); }
+
+std::size_t OmplBackend::roadmap_size(std::optional<std::size_t> held) const {
+  for (const auto& rm : impl_->roadmaps)
+    if (rm.held == held) return rm.planner->milestoneCount();
+  return 0;
+}
+std::size_t OmplBackend::roadmaps() const { return impl_->roadmaps.size(); }
 
 void OmplBackend::forget(std::uint64_t key) {
   impl_->kept.remove_if([key](const auto& e) { return e.first == key; });
+  impl_->kept_queries.remove_if([key](const auto& e) { return e.first == key; });
 }
 
 MotionResult OmplBackend::plan(const MotionQuery& q, const StopCondition& stop) {
@@ -243,6 +390,8 @@ MotionResult OmplBackend::plan(const MotionQuery& q, const StopCondition& stop) 
   auto finite = [](const Configuration& c) { return std::all_of(c.begin(), c.end(), [](double v) { return std::isfinite(v); }); };
   if (!finite(q.start) || !std::all_of(q.goals.begin(), q.goals.end(), finite))
     return finish(MotionStatus::invalid_query, "a joint value is not finite");
+
+  if (m.options.reuse == MotionReuse::roadmap) return m.plan_roadmap(q, stop, t0, std::move(r));
 
   std::unique_ptr<Context> ctx;
   if (q.resume_key) {
@@ -282,23 +431,8 @@ MotionResult OmplBackend::plan(const MotionQuery& q, const StopCondition& stop) 
   r.total_time_s = ctx->total_time_s;
   if (ctx->pdef->hasExactSolution()) {
     auto path = ctx->pdef->getSolutionPath()->as<og::PathGeometric>();
-    if (m.options.simplify) {
-      r.path = Impl::shortcut(ctx->si, *path, n);
-    } else {
-      for (const ob::State* s : path->getStates()) {
-        const auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
-        r.path.emplace_back(v, v + n);
-      }
-    }
-    // Which goal was reached: the nearest to the path's end.
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t g : ctx->goal_map) {
-      double d = 0.0;
-      for (std::size_t i = 0; i < n; ++i) d += (q.goals[g][i] - r.path.back()[i]) * (q.goals[g][i] - r.path.back()[i]);
-      if (d < best) best = d, r.goal_index = g;
-    }
-    r.path.back() = q.goals[r.goal_index];
-    r.path.front() = q.start;
+    (void)Impl::extract(ctx->si, *path, n, m.options.simplify, false, r.path);
+    Impl::pin_ends(q, ctx->goal_map, r);
     return finish(MotionStatus::solved, {});
   }
   if (q.resume_key) {
@@ -306,6 +440,176 @@ MotionResult OmplBackend::plan(const MotionQuery& q, const StopCondition& stop) 
     while (m.kept.size() > m.options.max_kept) m.kept.pop_back();
   }
   return finish(MotionStatus::timeout, "no path within " + std::to_string(limit) + " s");
+}
+
+}  // namespace ltlmp::motion
+
+namespace ltlmp::motion {
+
+MotionResult OmplBackend::Impl::plan_roadmap(const MotionQuery& q, const StopCondition& stop, Clock::time_point t0,
+                                             MotionResult r) {
+  auto finish = [&](MotionStatus st, std::string msg) {
+    r.status = st;
+    r.message = std::move(msg);
+    r.time_s = seconds_since(t0);
+    if (r.total_time_s < r.time_s) r.total_time_s = r.time_s;
+    return r;
+  };
+  const std::size_t n = world->robot.dof();
+
+  KeptQuery kq;
+  if (q.resume_key) {
+    for (auto it = kept_queries.begin(); it != kept_queries.end(); ++it) {
+      if (it->first != *q.resume_key) continue;
+      if (it->second.query.start == q.start && it->second.query.goals == q.goals && it->second.query.state == q.state) {
+        kq = std::move(it->second);
+        r.resumed = true;
+      }
+      kept_queries.erase(it);
+      break;
+    }
+  }
+
+  // The one scene every roadmap's validity checker reads: this query's state.
+  try {
+    scene->set_state(q.state);
+  } catch (const std::invalid_argument& e) {
+    return finish(MotionStatus::invalid_query, e.what());
+  }
+  if (!world->robot.within_limits(q.start)) return finish(MotionStatus::invalid_start, "start outside the joint limits");
+  if (auto c = scene->first_contact(q.start))
+    return finish(MotionStatus::invalid_start, "start in collision: " + c->first + " vs " + c->second);
+
+  ob::ScopedState<ob::RealVectorStateSpace> start(space);
+  for (std::size_t i = 0; i < n; ++i) start[static_cast<unsigned>(i)] = q.start[i];
+  std::vector<ob::ScopedState<ob::RealVectorStateSpace>> goal_states;
+  std::vector<std::size_t> goal_map;
+  for (std::size_t g = 0; g < q.goals.size(); ++g) {
+    ob::ScopedState<ob::RealVectorStateSpace> gs(space);
+    for (std::size_t i = 0; i < n; ++i) gs[static_cast<unsigned>(i)] = q.goals[g][i];
+    if (!si->isValid(gs.get())) continue;
+    goal_states.push_back(gs);
+    goal_map.push_back(g);
+  }
+  if (goal_map.empty())
+    return finish(MotionStatus::invalid_goal, "every goal configuration is in collision or outside the limits");
+
+  Roadmap& rm = roadmap_for(q.state.held);
+  // Validity marks made in another world state are never trusted.
+  if (!rm.validated || *rm.validated != q.state) {
+    rm.planner->clearValidity();
+    rm.validated = q.state;
+  }
+
+  std::uint64_t salt = 0;
+  if (q.resume_key) {
+    salt = *q.resume_key;
+  } else {
+    salt = (1ULL << 63) + counter;
+    ++counter;
+  }
+  const std::uint32_t query_seed = mix(mix(options.seed, salt), kq.attempts);
+
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stop.time_limit_s));
+  auto out_of_time = [&] { return Clock::now() >= deadline || (stop.cancel && stop.cancel()); };
+  const std::size_t cap = std::max<std::size_t>(options.roadmap_vertices, q.goals.size() + 64);
+  // Phase 1, the roadmap: at most `roadmap_samples` new vertices (and a
+  // quarter of the time), so that a roadmap that cannot answer yet costs
+  // little. Phase 2: the configured planner (default RRTConnect) on the same
+  // SpaceInformation for the rest of the time; its path, checked in this
+  // state, goes into the roadmap for later queries.
+  bool solved = false, first = true;
+  const auto phase1_end =
+      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(0.25 * stop.time_limit_s));
+  while (!solved && options.roadmap_samples > 0) {
+    // Memory: a roadmap at its cap is dropped and grown again from nothing.
+    if (rm.planner->milestoneCount() + goal_states.size() + 1 >= cap) {
+      rm.planner->clear();
+      ++rm.rebuilds;
+    }
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->addStartState(start);
+    auto goals = std::make_shared<ob::GoalStates>(si);
+    for (const auto& gs : goal_states) goals->addState(gs);
+    pdef->setGoal(goals);
+    rm.planner->setProblemDefinition(pdef);  // clears the previous query, keeps the roadmap
+    if (!rm.planner->isSetup()) {
+      next_seed = query_seed;
+      rm.planner->setup();
+      rm.sampler = last_sampler;
+    }
+    if (first && rm.sampler) rm.sampler->reseed(query_seed);
+    first = false;
+    for (const auto& gs : goal_states) rm.planner->add_goal(gs.get());
+    RoadmapPRM* planner = rm.planner.get();
+    std::size_t polls = 0;
+    const std::size_t samples = options.roadmap_samples;
+    bool hit_cap = false;
+    ob::PlannerTerminationCondition ptc([&] {
+      hit_cap = planner->milestoneCount() >= cap;
+      return out_of_time() || Clock::now() >= phase1_end || ++polls > samples || hit_cap;
+    });
+    (void)rm.planner->solve(ptc);
+    if (pdef->hasExactSolution()) {
+      auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
+      if (extract(si, *path, n, options.simplify, true, r.path)) {
+        solved = true;
+        break;
+      }
+      // LazyPRM checked every vertex and edge of its path in this state, so
+      // this does not happen; if it did, no mark is trusted any more.
+      rm.planner->clearValidity();
+    }
+    if (!hit_cap) break;  // else: rebuilt at the top, then tried again
+  }
+  rm.planner->clearQuery();
+  if (!solved && !out_of_time()) {
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->addStartState(start);
+    auto goals = std::make_shared<ob::GoalStates>(si);
+    for (const auto& gs : goal_states) goals->addState(gs);
+    pdef->setGoal(goals);
+    next_seed = mix(query_seed, 0x5eed);
+    auto fallback = factory(si, options.range);
+    fallback->setProblemDefinition(pdef);
+    fallback->setup();
+    ob::PlannerTerminationCondition ptc([&] { return out_of_time(); });
+    (void)fallback->solve(ptc);
+    if (pdef->hasExactSolution()) {
+      auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
+      std::vector<Configuration> out;
+      if (extract(si, *path, n, options.simplify, true, out)) {
+        solved = true;
+        r.path = std::move(out);
+        std::vector<ob::ScopedState<ob::RealVectorStateSpace>> kept_states;
+        std::vector<const ob::State*> states;
+        for (const auto& c : r.path) {
+          ob::ScopedState<ob::RealVectorStateSpace> st(space);
+          for (std::size_t i = 0; i < n; ++i) st[static_cast<unsigned>(i)] = c[i];
+          kept_states.push_back(st);
+        }
+        for (const auto& st : kept_states) states.push_back(st.get());
+        if (rm.planner->isSetup() && rm.planner->milestoneCount() + states.size() < cap)
+          rm.planner->add_valid_path(states);
+      }
+    }
+  }
+  rm.planner->clearQuery();
+  const double spent = seconds_since(t0);
+  kq.total_time_s += spent;
+  r.total_time_s = kq.total_time_s;
+  if (solved) {
+    pin_ends(q, goal_map, r);
+    return finish(MotionStatus::solved, {});
+  }
+  if (q.resume_key) {
+    kq.query = q;
+    ++kq.attempts;
+    kept_queries.emplace_front(*q.resume_key, std::move(kq));
+    while (kept_queries.size() > options.max_kept) kept_queries.pop_back();
+  }
+  r.path.clear();
+  return finish(MotionStatus::timeout, "no path within " + std::to_string(stop.time_limit_s) + " s");
 }
 
 }  // namespace ltlmp::motion

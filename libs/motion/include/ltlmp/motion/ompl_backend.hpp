@@ -11,15 +11,38 @@
 // the same process running the same queries in the same order gets the same
 // paths. Path simplification is deterministic (greedy shortcutting).
 //
+// Reuse across queries (OmplOptions::reuse, docs/motion.md): `fresh` builds
+// a new SpaceInformation, CollisionScene and planner for every query;
+// `roadmap` keeps one LazyPRM roadmap per held object (or none held) on one
+// long-lived SpaceInformation and CollisionScene, re-targets the scene with
+// the query's WorldState, and resets every validity mark of a roadmap whose
+// marks were made in another WorldState, so nothing validated in another
+// state is trusted. A roadmap query searches the roadmap first (a few new
+// vertices), then runs `planner` for the rest of its time and adds that
+// planner's path, checked in the query's state, to the roadmap. Roadmaps are
+// capped (roadmap_vertices each, at most max_roadmaps of them, least recently
+// used dropped): a roadmap that reaches its cap is cleared and rebuilt.
+//
 // One backend is not thread-safe: use one per thread (they may share the
 // World). The first backend also lowers OMPL's console log level to warnings.
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ltlmp/motion/backend.hpp"
 
 namespace ltlmp::motion {
+
+enum class MotionReuse {
+  fresh,    // a new planner, collision scene and SpaceInformation per query
+  roadmap,  // LazyPRM roadmaps kept across queries, re-validated lazily per world state
+};
+[[nodiscard]] const char* to_string(MotionReuse r);
+// "fresh" or "roadmap"; throws std::invalid_argument naming the bad value.
+[[nodiscard]] MotionReuse parse_motion_reuse(std::string_view name);
 
 struct OmplOptions {
   std::string planner = "RRTConnect";  // any of OmplBackend::planner_names()
@@ -28,6 +51,14 @@ struct OmplOptions {
   double resolution = 0.005;  // motion check step, fraction of the space's extent
   double range = 0.0;         // planner range; 0: OMPL's default
   std::size_t max_kept = 64;  // failed queries kept for resumption
+  // How queries share work. With roadmap, a query first searches the kept
+  // LazyPRM roadmap (at most roadmap_samples new vertices, a quarter of the
+  // time), then runs `planner` for the rest; that planner's path goes into
+  // the roadmap.
+  MotionReuse reuse = MotionReuse::fresh;
+  std::size_t roadmap_samples = 100;     // roadmap mode: new roadmap vertices per query (0: planner only)
+  std::size_t roadmap_vertices = 10000;  // roadmap mode: a roadmap reaching this is rebuilt (~1 kB a vertex)
+  std::size_t max_roadmaps = 8;          // roadmap mode: kept roadmaps (one per held object), LRU
 };
 
 class OmplBackend final : public MotionBackend {
@@ -42,6 +73,10 @@ class OmplBackend final : public MotionBackend {
   void forget(std::uint64_t resume_key) override;
   [[nodiscard]] std::string name() const override;
   [[nodiscard]] std::size_t kept() const;  // failed queries currently kept
+  // Roadmap mode: vertices of the roadmap used when holding `held` (none: the
+  // empty gripper), 0 when there is none; and how many roadmaps are kept.
+  [[nodiscard]] std::size_t roadmap_size(std::optional<std::size_t> held) const;
+  [[nodiscard]] std::size_t roadmaps() const;
 
   [[nodiscard]] static std::vector<std::string> planner_names();
 
