@@ -68,7 +68,8 @@ TEST_CASE("viewer: every motion waypoint is a sample whose frames are motion's F
   REQUIRE(j["mode"] == "3d");
   const auto& smp = j["samples"];
   const std::size_t dof = l.world->robot.dof(), F = j["scene"]["robot"]["frames"].get<std::size_t>();
-  REQUIRE(F == dof + 2);
+  REQUIRE(l.world->fingers);
+  REQUIRE(F == dof + 2 + 2);  // chain frames, the two fingers, the tool
   const std::size_t n = smp["t"].size();
   REQUIRE(smp["poses"].size() == n * F * 7);
   REQUIRE(smp["step"].size() == n);
@@ -92,6 +93,21 @@ TEST_CASE("viewer: every motion waypoint is a sample whose frames are motion's F
   }
   CHECK(total > 20);
   CHECK(found == total);
+
+  // The fingers are drawn where CollisionScene has them: while an object is
+  // held, the two finger frames are apart by its width less the URDF's gap
+  // (each slides by half along the closing axis); empty, they coincide.
+  std::size_t held_samples = 0;
+  for (std::size_t s = 0; s < n; ++s) {
+    const Eigen::Vector3d a = pose_at(smp["poses"], F, s, dof + 1).translation(),
+                          b = pose_at(smp["poses"], F, s, dof + 2).translation();
+    const int h = smp["held"][s].get<int>();
+    if (h < 0) continue;
+    ++held_samples;
+    const double want = std::abs(l.world->object_width(static_cast<std::size_t>(h)) - l.world->fingers->rest_opening);
+    REQUIRE((a - b).norm() == Approx(want).margin(1e-5));
+  }
+  CHECK(held_samples > 10);
 
   // Time runs forward; steps are in order and cover the duration.
   const auto& t = smp["t"];

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
+#include <optional>
 
 #include <ltlmp/motion/ik.hpp>
 
@@ -117,11 +118,17 @@ Timeline motion_timeline(const motion::World& w, const planner::PlanFile& plan, 
   auto& sc = out.scene;
   auto& robot = sc["robot"];
   robot["name"] = w.robot.name();
-  robot["frames"] = w.robot.dof() + 2;  // chain frames 0..dof, then the tool
+  // Chain frames 0..dof, one frame per finger (the tool's chain frame slid
+  // along the closing axis by the finger's share of the opening), the tool.
+  const std::size_t nf = w.fingers ? w.fingers->bodies.size() : 0;
+  robot["frames"] = w.robot.dof() + 2 + nf;
   auto& bodies = robot["bodies"] = nlohmann::json::array();
   for (std::size_t b = 0; b < w.robot.bodies().size(); ++b) {
     const auto& body = w.robot.bodies()[b];
-    nlohmann::json jb{{"link", body.link}, {"frame", body.frame},
+    std::size_t frame = body.frame;
+    for (std::size_t f = 0; f < nf; ++f)
+      if (w.fingers->bodies[f] == b) frame = w.robot.dof() + 1 + f;
+    nlohmann::json jb{{"link", body.link}, {"frame", frame},
                       {"gripper", b < w.gripper_body.size() && w.gripper_body[b]}};
     auto& shapes = jb["shapes"] = nlohmann::json::array();
     for (const auto& sh : body.shapes) {
@@ -241,10 +248,32 @@ Timeline motion_timeline(const motion::World& w, const planner::PlanFile& plan, 
       append_number(js, v);
     }
   };
+  // The finger gap as CollisionScene has it: the held object's width, the
+  // approach opening while a GRASP/PLACE step's object is not held, the
+  // URDF's gap while travelling empty.
+  const Eigen::Vector3d closing = w.robot.tool_offset().linear() * Eigen::Vector3d::Unit(w.grasp.closing_axis);
+  auto step_object = [&](const planner::PlanStep& st) -> std::optional<std::size_t> {
+    if (st.action == "PLACE" && st.holding) return w.object_index(*st.holding);
+    if (st.action == "GRASP")
+      for (const auto& [o, l] : st.objects)
+        if (l == st.ee) return w.object_index(o);
+    return std::nullopt;
+  };
+  auto opening = [&](std::size_t k) {
+    if (s.held[k] >= 0) return w.holding_opening(static_cast<std::size_t>(s.held[k]));
+    if (s.step[k] >= 0 && static_cast<std::size_t>(s.step[k]) < plan.steps.size())
+      if (const auto o = step_object(plan.steps[static_cast<std::size_t>(s.step[k])])) return w.approach_opening(*o);
+    return w.fingers->rest_opening;
+  };
   bool first = true;
-  for (const auto& c : s.q) {
-    w.robot.forward(c, frames);
+  for (std::size_t k = 0; k < s.q.size(); ++k) {
+    w.robot.forward(s.q[k], frames);
     for (const auto& f : frames) put(w.base_pose * f, first);
+    if (nf > 0) {
+      const double shift = 0.5 * (opening(k) - w.fingers->rest_opening);
+      for (std::size_t f = 0; f < nf; ++f)
+        put(w.base_pose * frames[dof] * Eigen::Translation3d(w.fingers->side[f] * shift * closing), first);
+    }
     put(w.base_pose * frames[dof] * w.robot.tool_offset(), first);
   }
   js += "]}";
