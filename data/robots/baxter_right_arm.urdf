@@ -110,8 +110,10 @@
   </joint>
 
   <!-- Electric gripper as three boxes: palm, two fingers (closing along y).
-       The fingers are links of their own so that a scenario can model the
-       opening (geometry.robot.fingers slides them along y). -->
+       The fingers are links of their own on prismatic joints, each sliding
+       outwards along y (0 = the modelled gap, 0.075 m; upper limit 0.11 m
+       apart, lower fully closed); ltlmp freezes them at 0 in the robot model
+       and a scenario's geometry.robot.fingers slides them (docs/geometry.md). -->
   <link name="right_gripper">
     <collision><origin xyz="0 0 0.015" rpy="0 0 0"/><geometry><box size="0.04 0.10 0.03"/></geometry></collision>
   </link>
@@ -122,16 +124,18 @@
   <link name="right_gripper_l_finger">
     <collision><origin xyz="0 0.045 0.075" rpy="0 0 0"/><geometry><box size="0.015 0.015 0.11"/></geometry></collision>
   </link>
-  <joint name="right_gripper_l_finger_joint" type="fixed">
+  <joint name="right_gripper_l_finger_joint" type="prismatic">
     <parent link="right_gripper"/><child link="right_gripper_l_finger"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/><limit lower="-0.0375" upper="0.0175" effort="10" velocity="0.1"/>
   </joint>
   <link name="right_gripper_r_finger">
     <collision><origin xyz="0 -0.045 0.075" rpy="0 0 0"/><geometry><box size="0.015 0.015 0.11"/></geometry></collision>
   </link>
-  <joint name="right_gripper_r_finger_joint" type="fixed">
+  <joint name="right_gripper_r_finger_joint" type="prismatic">
     <parent link="right_gripper"/><child link="right_gripper_r_finger"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 -1 0"/><limit lower="-0.0375" upper="0.0175" effort="10" velocity="0.1"/>
   </joint>
   <!-- Tool point between the fingertips, 0.1577 m beyond right_hand. -->
   <link name="right_gripper_tool"/>

@@ -86,8 +86,11 @@
     <limit effort="10" velocity="3.6"/>
   </joint>
   <!-- Gripper as a palm box and two finger boxes (closing along y); the
-       fingers are links of their own so that a scenario can model the
-       opening (geometry.robot.fingers slides them along y). -->
+       fingers are links of their own on prismatic joints, each sliding
+       outwards along y (0 = the modelled gap, 0.085 m; upper limit 0.09 m
+       apart, the PR2's opening; lower fully closed); ltlmp freezes them at 0
+       in the robot model and a scenario's geometry.robot.fingers slides them
+       (docs/geometry.md). -->
   <link name="r_gripper_palm_link">
     <collision><origin xyz="0.08 0 0" rpy="0 0 0"/><geometry><box size="0.09 0.09 0.05"/></geometry></collision>
   </link>
@@ -98,16 +101,18 @@
   <link name="r_gripper_l_finger_link">
     <collision><origin xyz="0.15 0.05 0" rpy="0 0 0"/><geometry><box size="0.06 0.015 0.025"/></geometry></collision>
   </link>
-  <joint name="r_gripper_l_finger_joint" type="fixed">
+  <joint name="r_gripper_l_finger_joint" type="prismatic">
     <parent link="r_gripper_palm_link"/><child link="r_gripper_l_finger_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/><limit lower="-0.0425" upper="0.0025" effort="10" velocity="0.1"/>
   </joint>
   <link name="r_gripper_r_finger_link">
     <collision><origin xyz="0.15 -0.05 0" rpy="0 0 0"/><geometry><box size="0.06 0.015 0.025"/></geometry></collision>
   </link>
-  <joint name="r_gripper_r_finger_joint" type="fixed">
+  <joint name="r_gripper_r_finger_joint" type="prismatic">
     <parent link="r_gripper_palm_link"/><child link="r_gripper_r_finger_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 -1 0"/><limit lower="-0.0425" upper="0.0025" effort="10" velocity="0.1"/>
   </joint>
   <link name="r_gripper_tool_frame"/>
   <joint name="r_gripper_tool_joint" type="fixed">
