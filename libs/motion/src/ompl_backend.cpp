@@ -45,6 +45,15 @@ namespace og = ompl::geometric;
 namespace ltlmp::motion {
 namespace {
 
+// OMPL 1.5's ~LazyPRM is empty: the states of its roadmap's vertices leak
+// (LeakSanitizer finds them). This one frees them (freeMemory also clears
+// the graph, so a later clear() has nothing left to free).
+class OwningLazyPRM : public og::LazyPRM {
+ public:
+  using og::LazyPRM::LazyPRM;
+  ~OwningLazyPRM() override { freeMemory(); }
+};
+
 using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, double range)>;
 
 template <class P>
@@ -65,7 +74,7 @@ const std::map<std::string, Factory>& factories() {
       {"TRRT", make<og::TRRT>()},         {"LazyRRT", make<og::LazyRRT>()},
       {"KPIECE1", make<og::KPIECE1>()},   {"BKPIECE1", make<og::BKPIECE1>()},
       {"LBKPIECE1", make<og::LBKPIECE1>()}, {"PRM", make<og::PRM>()},
-      {"PRMstar", make<og::PRMstar>()},   {"LazyPRM", make<og::LazyPRM>()},
+      {"PRMstar", make<og::PRMstar>()},   {"LazyPRM", make<OwningLazyPRM>()},
       {"EST", make<og::EST>()},           {"BiEST", make<og::BiEST>()},
       {"SBL", make<og::SBL>()},           {"STRIDE", make<og::STRIDE>()},
       {"PDST", make<og::PDST>()},
@@ -85,9 +94,9 @@ class SeededSampler final : public ob::RealVectorStateSampler {
 
 // LazyPRM with the goal list filled by us: LazyPRM::solve takes one goal
 // state per call from a GoalStates, we give it every valid one at once.
-class RoadmapPRM final : public og::LazyPRM {
+class RoadmapPRM final : public OwningLazyPRM {
  public:
-  using og::LazyPRM::LazyPRM;
+  using OwningLazyPRM::OwningLazyPRM;
   void add_goal(const ob::State* s) { goalM_.push_back(addMilestone(si_->cloneState(s))); }
   // Adds a path whose vertices and edges were checked in the current world
   // state, marked valid (the caller resets the marks whenever the state
