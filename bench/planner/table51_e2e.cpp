@@ -50,6 +50,7 @@ const std::vector<Row> kRows = {
     {"PR2-1", "pr2_1.yaml", "phi2"},           {"PR2-2 k=2", "pr2_2_k2.yaml", "phi3"},
     {"PR2-2 k=3", "pr2_2_k3.yaml", "phi3"},    {"PR2-2 k=4", "pr2_2_k4.yaml", "phi3"},
     {"blocker", "blocker.yaml", "serve"},      {"shelf", "shelf.yaml", "stock"},
+    {"cabinet", "cabinet.yaml", "stow"},
 };
 
 struct Lengths {
