@@ -11,25 +11,12 @@ then, per scene, the ratio of the median T_motion (and wall time) of the
 roadmap runs to the fresh ones.
 """
 import json
+import os
 import statistics
 import sys
 
-
-def quartiles(values):
-    v = sorted(values)
-    if not v:
-        return None
-    n = len(v)
-    return statistics.median(v), v[n // 4], v[(3 * n) // 4]
-
-
-def fmt(q, digits):
-    if q is None:
-        return "–"
-    m, a, b = q
-    if digits == 0:
-        return f"{m:g} [{a:g}, {b:g}]"
-    return f"{m:.{digits}f} [{a:.{digits}f}, {b:.{digits}f}]"
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from table51_e2e import fmt, quartiles  # noqa: E402  (the same medians and quartiles)
 
 
 def main(path):
