@@ -12,7 +12,6 @@ roadmap runs to the fresh ones.
 """
 import json
 import os
-import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
