@@ -133,9 +133,11 @@ TEST_CASE("Cylinders as capsules reach further but the scene stays usable", "[mo
 
 namespace {
 // The planar arm beside a ball (and a block); `extra` goes under geometry.
-std::shared_ptr<const World> planar_with_ball(const std::string& extra, bool block = true) {
+// `file` names the scenario written: one per test case, as CTest runs the
+// cases in parallel processes.
+std::shared_ptr<const World> planar_with_ball(const std::string& file, const std::string& extra, bool block = true) {
   const auto urdf = ltlmp::motion::test::source("data/robots/planar3.urdf").string();
-  return load_world(ltlmp::motion::test::write_temp("padding_ball.yaml", R"(name: padding-ball
+  return load_world(ltlmp::motion::test::write_temp(file, R"(name: padding-ball
 locations:
   - {name: spot}
 objects: []
@@ -165,7 +167,7 @@ void on_random_free(const World& w, F&& f) {
 }  // namespace
 
 TEST_CASE("Padding keeps exactly the padding from a ball", "[motion][collision]") {
-  const auto w = planar_with_ball("  padding: 0.03\n", false);
+  const auto w = planar_with_ball("padding_ball_only.yaml", "  padding: 0.03\n", false);
   REQUIRE(w->padding == 0.03);
   std::size_t near = 0, far = 0;
   on_random_free(*w, [&](const CollisionScene::Clearance& c, bool blocked) {
@@ -179,7 +181,7 @@ TEST_CASE("Padding keeps exactly the padding from a ball", "[motion][collision]"
 }
 
 TEST_CASE("Padding keeps at least the padding from a box", "[motion][collision]") {
-  const auto w = planar_with_ball("  padding: 0.03\n");
+  const auto w = planar_with_ball("padding_ball_block.yaml", "  padding: 0.03\n");
   std::size_t near_block = 0, free = 0;
   on_random_free(*w, [&](const CollisionScene::Clearance& c, bool blocked) {
     // Nearer than the padding to anything: invalid; farther than a grown
@@ -194,7 +196,7 @@ TEST_CASE("Padding keeps at least the padding from a box", "[motion][collision]"
 }
 
 TEST_CASE("Clearance is the exact distance and skips supports with padding 0", "[motion][collision]") {
-  const auto w = planar_with_ball("");
+  const auto w = planar_with_ball("padding_default.yaml", "");
   CHECK(w->padding == 0.01);  // the default
   CollisionScene exact(*w, 0.0);
   // Arm straight along +x (j1 = 0): link boxes 0.04 thick up to x = 0.9 at
@@ -229,7 +231,7 @@ geometry:
 TEST_CASE("Bad paddings are load errors naming the key", "[motion][collision]") {
   const auto err = [](const std::string& extra) {
     try {
-      (void)planar_with_ball(extra);
+      (void)planar_with_ball("padding_bad.yaml", extra);
     } catch (const GeometryError& e) {
       return std::string(e.what());
     }
