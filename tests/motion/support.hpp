@@ -7,6 +7,9 @@
 #include <random>
 #include <string>
 
+#include <catch2/catch.hpp>
+
+#include "ltlmp/motion/backend.hpp"
 #include "ltlmp/motion/world.hpp"
 
 namespace ltlmp::motion::test {
@@ -39,6 +42,23 @@ inline Configuration random_configuration(const RobotModel& r, std::mt19937_64& 
   Configuration q;
   for (const auto& j : r.joints()) q.push_back(std::uniform_real_distribution<double>(j.lower, j.upper)(rng));
   return q;
+}
+
+// On the planar pocket scene (`q` a good query from home): a start in the
+// post, a goal in the post and a start of the wrong size are reported as
+// such, whichever backend mode answers.
+inline void check_bad_queries(MotionBackend& b, const MotionQuery& q) {
+  MotionQuery bad = q;
+  bad.start = {-0.5236, 0.0, 0.0};  // in the post
+  auto r = b.plan(bad, StopCondition::within(1.0));
+  CHECK(r.status == MotionStatus::invalid_start);
+  CHECK_THAT(r.message, Catch::Contains("post_up"));
+  bad = q;
+  bad.goals = {{0.5236, 0.0, 0.0}};
+  CHECK(b.plan(bad, StopCondition::within(1.0)).status == MotionStatus::invalid_goal);
+  bad = q;
+  bad.start = {0.0};
+  CHECK(b.plan(bad, StopCondition::within(1.0)).status == MotionStatus::invalid_query);
 }
 
 }  // namespace ltlmp::motion::test

@@ -147,18 +147,8 @@ TEST_CASE("Planners by name and bad queries are reported not crashed on", "[moti
     CHECK_THAT(e.what(), Catch::Contains("NoSuchPlanner") && Catch::Contains("RRTConnect"));
   }
   OmplBackend b(w);
+  ltlmp::motion::test::check_bad_queries(b, q);
   auto bad = q;
-  bad.start = {-0.5236, 0.0, 0.0};  // in the post
-  auto r = b.plan(bad, StopCondition::within(1.0));
-  CHECK(r.status == MotionStatus::invalid_start);
-  CHECK_THAT(r.message, Catch::Contains("post_up"));
-  bad = q;
-  bad.goals = {{0.5236, 0.0, 0.0}};
-  CHECK(b.plan(bad, StopCondition::within(1.0)).status == MotionStatus::invalid_goal);
-  bad = q;
-  bad.start = {0.0};
-  CHECK(b.plan(bad, StopCondition::within(1.0)).status == MotionStatus::invalid_query);
-  bad = q;
   bad.goals.clear();
   CHECK(b.plan(bad, StopCondition::within(1.0)).status == MotionStatus::invalid_query);
   bad = q;

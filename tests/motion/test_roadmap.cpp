@@ -264,18 +264,8 @@ TEST_CASE("Roadmap mode reports bad queries like fresh mode", "[motion][ompl][ro
   q.start = w->home;
   q.goals = {{-2.2, 0.5, 0.5}, {-1.0, -0.5, 0.3}};
   q.state = w->initial;
+  ltlmp::motion::test::check_bad_queries(b, q);
   auto bad = q;
-  bad.start = {-0.5236, 0.0, 0.0};  // in the post
-  auto r = b.plan(bad, StopCondition::within(1.0));
-  CHECK(r.status == MotionStatus::invalid_start);
-  CHECK_THAT(r.message, Catch::Contains("post_up"));
-  bad = q;
-  bad.goals = {{0.5236, 0.0, 0.0}};
-  CHECK(b.plan(bad, StopCondition::within(1.0)).status == MotionStatus::invalid_goal);
-  bad = q;
-  bad.start = {0.0};
-  CHECK(b.plan(bad, StopCondition::within(1.0)).status == MotionStatus::invalid_query);
-  bad = q;
   bad.state.placement = {3};
   CHECK(b.plan(bad, StopCondition::within(1.0)).status == MotionStatus::invalid_query);
   // Two goals, one of them unreachable in the pocket: goal_index names the reached one.

@@ -142,6 +142,16 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// Ends a query, in both reuse modes: its status and message, the time spent
+// in this call, and at least that much in total.
+MotionResult finished(MotionResult& r, MotionStatus s, std::string msg, Clock::time_point t0) {
+  r.status = s;
+  r.message = std::move(msg);
+  r.time_s = seconds_since(t0);
+  if (r.total_time_s < r.time_s) r.total_time_s = r.time_s;
+  return r;
+}
+
 // One planning problem, kept alive while it is unsolved so that solve() can
 // be called again.
 struct Context {
@@ -382,13 +392,7 @@ MotionResult OmplBackend::plan(const MotionQuery& q, const StopCondition& stop) 
   Impl& m = *impl_;
   const World& w = *m.world;
   MotionResult r;
-  auto finish = [&](MotionStatus s, std::string msg) {
-    r.status = s;
-    r.message = std::move(msg);
-    r.time_s = seconds_since(t0);
-    if (r.total_time_s < r.time_s) r.total_time_s = r.time_s;
-    return r;
-  };
+  auto finish = [&](MotionStatus s, std::string msg) { return finished(r, s, std::move(msg), t0); };
   const std::size_t n = w.robot.dof();
   if (q.start.size() != n) return finish(MotionStatus::invalid_query, "start has " + std::to_string(q.start.size()) + " joints, robot has " + std::to_string(n));
   if (q.goals.empty()) return finish(MotionStatus::invalid_query, "no goal configuration");
@@ -457,13 +461,7 @@ namespace ltlmp::motion {
 
 MotionResult OmplBackend::Impl::plan_roadmap(const MotionQuery& q, const StopCondition& stop, Clock::time_point t0,
                                              MotionResult r) {
-  auto finish = [&](MotionStatus st, std::string msg) {
-    r.status = st;
-    r.message = std::move(msg);
-    r.time_s = seconds_since(t0);
-    if (r.total_time_s < r.time_s) r.total_time_s = r.time_s;
-    return r;
-  };
+  auto finish = [&](MotionStatus st, std::string msg) { return finished(r, st, std::move(msg), t0); };
   const std::size_t n = world->robot.dof();
 
   KeptQuery kq;
