@@ -61,4 +61,17 @@ inline void check_bad_queries(MotionBackend& b, const MotionQuery& q) {
   CHECK(b.plan(bad, StopCondition::within(1.0)).status == MotionStatus::invalid_query);
 }
 
+// The HOLD segment carrying `object`, grasped at `from` with image `image`,
+// to the place pre-images at `to`; the other objects where they start.
+inline MotionQuery carry(const World& w, std::size_t from, std::size_t to, std::size_t object, std::size_t image) {
+  MotionQuery hold;
+  hold.start = w.post_images(Action::grasp, from, object).at(image);
+  hold.state = w.initial;
+  hold.state.placement[object] = WorldState::nowhere;
+  hold.state.held = object;
+  hold.goals = w.pre_images(Action::place, to, object);
+  hold.segment = {from, to, object};
+  return hold;
+}
+
 }  // namespace ltlmp::motion::test

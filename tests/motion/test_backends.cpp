@@ -72,13 +72,7 @@ TEST_CASE("Baxter feasible segments are solved by RRTConnect", "[motion][ompl]")
   CHECK(r.time_s < 5.5);
 
   const std::size_t can = *w->object_index("can"), l3 = *w->location_index("L3"), l2 = *w->location_index("L2");
-  MotionQuery hold;
-  hold.start = w->post_images(Action::grasp, l3, can)[r.goal_index];
-  hold.state = w->initial;
-  hold.state.placement[can] = WorldState::nowhere;
-  hold.state.held = can;
-  hold.goals = w->pre_images(Action::place, l2, can);
-  hold.segment = {l3, l2, can};
+  const MotionQuery hold = ltlmp::motion::test::carry(*w, l3, l2, can, r.goal_index);
   const auto h = backend.plan(hold, StopCondition::within(5.0));
   INFO(h.message);
   REQUIRE(h);

@@ -164,13 +164,7 @@ TEST_CASE("Roadmap reuse after a change of held object", "[motion][ompl][roadmap
     REQUIRE(r);
     check_path(*w, move, r);
 
-    MotionQuery hold;
-    hold.start = w->post_images(Action::grasp, l3, can)[r.goal_index];
-    hold.state = w->initial;
-    hold.state.placement[can] = WorldState::nowhere;
-    hold.state.held = can;
-    hold.goals = w->pre_images(Action::place, l2, can);
-    hold.segment = {l3, l2, can};
+    const MotionQuery hold = ltlmp::motion::test::carry(*w, l3, l2, can, r.goal_index);
     const auto h = backend.plan(hold, StopCondition::within(10.0));
     INFO(h.message);
     REQUIRE(h);
