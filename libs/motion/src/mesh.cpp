@@ -1,0 +1,354 @@
+// Mesh files (assimp) and convex hulls (qhull, reentrant C API).
+#include "ltlmp/motion/mesh.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <system_error>
+#include <tuple>
+#include <utility>
+
+#include <Eigen/Eigenvalues>
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+// qset_r.h and mem_r.h declare their functions without C linkage.
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+#include "ltlmp/motion/errors.hpp"
+
+namespace ltlmp::motion {
+namespace {
+
+// ---------------------------------------------------------------- helpers
+
+// Library messages may span lines; ours are one line each.
+std::string one_line(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) text.pop_back();
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  std::replace(text.begin(), text.end(), '\r', ' ');
+  return text;
+}
+
+std::string quoted(const std::filesystem::path& file) { return "mesh file '" + file.string() + "'"; }
+
+Eigen::Affine3d to_eigen(const aiMatrix4x4& m) {
+  Eigen::Matrix4d e;
+  for (unsigned r = 0; r < 4; ++r)
+    for (unsigned c = 0; c < 4; ++c) e(r, c) = static_cast<double>(m[r][c]);
+  return Eigen::Affine3d(e);
+}
+
+// ---------------------------------------------------------------- reading
+
+// Appends the triangle meshes of `node` and its subtree, `to_root` being the
+// transform from the node's parent to the root's frame.
+void collect(const aiScene& scene, const aiNode& node, const Eigen::Affine3d& to_root, Mesh& out) {
+  for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+    const aiMesh& m = *scene.mMeshes[node.mMeshes[i]];
+    // SortByPType has split mixed meshes: points and lines come as meshes of
+    // their own, which collision geometry has no use for. (A triangulated
+    // polygon mesh also has aiPrimitiveType_NGONEncodingFlag set.)
+    if ((m.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0) continue;
+    const auto base = static_cast<std::uint32_t>(out.vertices.size());
+    for (unsigned v = 0; v < m.mNumVertices; ++v) {
+      const aiVector3D& p = m.mVertices[v];
+      out.vertices.push_back(
+          to_root * Eigen::Vector3d(static_cast<double>(p.x), static_cast<double>(p.y), static_cast<double>(p.z)));
+    }
+    for (unsigned f = 0; f < m.mNumFaces; ++f) {
+      const aiFace& face = m.mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      const std::uint32_t a = face.mIndices[0], b = face.mIndices[1], c = face.mIndices[2];
+      // JoinIdenticalVertices turns sliver triangles into ones with a repeated
+      // corner: they bound nothing.
+      if (a == b || b == c || a == c) continue;
+      out.triangles.push_back({base + a, base + b, base + c});
+    }
+  }
+  for (unsigned i = 0; i < node.mNumChildren; ++i) {
+    const aiNode& child = *node.mChildren[i];
+    collect(scene, child, to_root * to_eigen(child.mTransformation), out);
+  }
+}
+
+std::shared_ptr<Mesh> read_mesh(const std::filesystem::path& file, const std::string& resolved,
+                                const Eigen::Vector3d& scale) {
+  Assimp::Importer importer;
+  // Collision needs positions only: without normals, texture coordinates and
+  // colours, JoinIdenticalVertices merges every corner that shares a position
+  // (Collada and STL files otherwise repeat each vertex per face).
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                                          aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                                          aiComponent_BONEWEIGHTS);
+  // assimp 5.2 stores a Collada file's <unit meter> and its up_axis rotation
+  // (to assimp's Y up) in the root node's transformation, nowhere else. ROS
+  // and MoveIt keep the file's axes: with the rotation off, the root holds the
+  // unit alone, which is applied below.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_RemoveComponent | aiProcess_Triangulate |
+                                                              aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  if (scene == nullptr)
+    throw GeometryError(quoted(file) + " could not be read: " + one_line(importer.GetErrorString()));
+  if (scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0)
+    throw GeometryError(quoted(file) + " has no triangles");
+
+  // The root's translation and rotation are dropped, as ROS and MoveIt do
+  // (they reset it); its scale is the Collada unit (1 for STL and OBJ), which
+  // MoveIt applies, once, as a uniform factor.
+  aiVector3D unit_scale, position;
+  aiQuaternion rotation;
+  scene->mRootNode->mTransformation.Decompose(unit_scale, rotation, position);
+  const Eigen::Vector3d unit(static_cast<double>(unit_scale.x), static_cast<double>(unit_scale.y),
+                             static_cast<double>(unit_scale.z));
+
+  auto mesh = std::make_shared<Mesh>();
+  mesh->source = resolved;
+  collect(*scene, *scene->mRootNode, Eigen::Affine3d::Identity(), *mesh);
+  if (mesh->triangles.empty()) throw GeometryError(quoted(file) + " has no triangles");
+
+  const Eigen::Vector3d factor = unit.cwiseProduct(scale);
+  mesh->bounds.setEmpty();
+  for (auto& v : mesh->vertices) {
+    v = v.cwiseProduct(factor);
+    if (!v.allFinite()) throw GeometryError(quoted(file) + " has a vertex that is not finite");
+    mesh->bounds.extend(v);
+  }
+  convex_hull(mesh->vertices, mesh->hull_vertices, mesh->hull_triangles, quoted(file));
+  return mesh;
+}
+
+// ---------------------------------------------------------------- cache
+
+using CacheKey = std::tuple<std::string, double, double, double>;
+
+struct Cache {
+  std::mutex mutex;
+  // Meshes live as long as the process: the header promises one read per
+  // (canonical path, scale), and robot meshes are few and small.
+  std::map<CacheKey, std::shared_ptr<const Mesh>> meshes;
+  std::atomic<std::size_t> reads{0};
+};
+
+Cache& cache() {
+  static Cache c;
+  return c;
+}
+
+// ---------------------------------------------------------------- qhull
+
+// A memory stream for qhull's messages, which it would otherwise print.
+class MessageStream {
+ public:
+  MessageStream() : file_(open_memstream(&buffer_, &size_)) {}
+  MessageStream(const MessageStream&) = delete;
+  MessageStream& operator=(const MessageStream&) = delete;
+  ~MessageStream() {
+    if (file_ != nullptr) std::fclose(file_);
+    std::free(buffer_);
+  }
+  FILE* file() const { return file_; }
+  // The first line qhull wrote (its error message), if any.
+  std::string first_line() const {
+    if (file_ == nullptr) return {};
+    std::fflush(file_);
+    if (buffer_ == nullptr) return {};
+    std::string text(buffer_, size_);
+    text = text.substr(0, text.find('\n'));
+    return one_line(text);
+  }
+
+ private:
+  char* buffer_ = nullptr;
+  std::size_t size_ = 0;
+  FILE* file_;
+};
+
+// qhull's state with its memory released on every path.
+class Qhull {
+ public:
+  explicit Qhull(FILE* messages) : qh_(std::make_unique<qhT>()) { qh_zero(qh_.get(), messages); }
+  Qhull(const Qhull&) = delete;
+  Qhull& operator=(const Qhull&) = delete;
+  ~Qhull() {
+    int curlong = 0, totlong = 0;
+    qh_freeqhull(qh_.get(), !qh_ALL);
+    qh_memfreeshort(qh_.get(), &curlong, &totlong);
+  }
+  qhT* get() const { return qh_.get(); }
+
+ private:
+  std::unique_ptr<qhT> qh_;
+};
+
+// Runs qhull on `coords` (x y z per point) and writes its triangles, outward,
+// over compact vertex ids. Returns qhull's exit code; `message` gets its error.
+int run_qhull(std::vector<coordT>& coords, std::vector<Eigen::Vector3d>& hull_vertices,
+              std::vector<std::array<std::uint32_t, 3>>& hull_triangles, std::string& message) {
+  MessageStream messages;
+  if (messages.file() == nullptr) {
+    message = "cannot open a message stream";
+    return qh_ERRother;
+  }
+  Qhull hull(messages.file());
+  qhT* qh = hull.get();
+  // "Qt": triangulated output (merged coplanar facets split into triangles).
+  char command[] = "qhull Qt";
+  const int exit_code = qh_new_qhull(qh, 3, static_cast<int>(coords.size() / 3), coords.data(), False, command,
+                                     messages.file(), messages.file());
+  if (exit_code != qh_ERRnone) {
+    message = messages.first_line();
+    return exit_code;
+  }
+
+  hull_vertices.clear();
+  hull_triangles.clear();
+  std::vector<std::int64_t> compact(qh->vertex_id, -1);
+  for (vertexT* v = qh->vertex_list; v != nullptr && v->next != nullptr; v = v->next) {
+    compact[v->id] = static_cast<std::int64_t>(hull_vertices.size());
+    hull_vertices.emplace_back(v->point[0], v->point[1], v->point[2]);
+  }
+  for (facetT* f = qh->facet_list; f != nullptr && f->next != nullptr; f = f->next) {
+    if (qh_setsize(qh, f->vertices) != 3) {
+      message = "qhull returned a facet that is not a triangle";
+      return qh_ERRqhull;
+    }
+    std::array<std::uint32_t, 3> t{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto* v = static_cast<const vertexT*>(f->vertices->e[k].p);
+      t[k] = static_cast<std::uint32_t>(compact[v->id]);
+    }
+    const Eigen::Vector3d& a = hull_vertices[t[0]];
+    const Eigen::Vector3d cross = (hull_vertices[t[1]] - a).cross(hull_vertices[t[2]] - a);
+    // "Qt" may add zero-area triangles inside a merged facet: they cover
+    // nothing and have no normal.
+    if (cross.squaredNorm() == 0.0) continue;
+    // qhull's vertex order has no orientation; its facet normal points out.
+    const Eigen::Vector3d normal(f->normal[0], f->normal[1], f->normal[2]);
+    if (cross.dot(normal) < 0.0) std::swap(t[1], t[2]);
+    hull_triangles.push_back(t);
+  }
+  return qh_ERRnone;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- public
+
+std::shared_ptr<const Mesh> load_mesh(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
+  if (!scale.allFinite() || (scale.array() <= 0.0).any()) {
+    std::ostringstream s;
+    s << quoted(file) << ": scale (" << scale.x() << ' ' << scale.y() << ' ' << scale.z()
+      << ") must be finite and positive";
+    throw GeometryError(s.str());
+  }
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw GeometryError(quoted(file) + " not found");
+  if (!std::filesystem::is_regular_file(file, ec)) throw GeometryError(quoted(file) + " is not a regular file");
+  std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+  if (ec) canonical = std::filesystem::absolute(file);
+  CacheKey key{canonical.string(), scale.x(), scale.y(), scale.z()};
+
+  Cache& c = cache();
+  {
+    std::lock_guard lock(c.mutex);
+    if (auto it = c.meshes.find(key); it != c.meshes.end()) return it->second;
+  }
+  // Read without the lock, so that threads loading different files do not
+  // wait for each other; if another thread read the same file meanwhile,
+  // its mesh is the one shared.
+  std::shared_ptr<const Mesh> mesh = read_mesh(file, std::get<0>(key), scale);
+  c.reads.fetch_add(1);
+  std::lock_guard lock(c.mutex);
+  return c.meshes.try_emplace(std::move(key), std::move(mesh)).first->second;
+}
+
+void convex_hull(std::span<const Eigen::Vector3d> points, std::vector<Eigen::Vector3d>& hull_vertices,
+                 std::vector<std::array<std::uint32_t, 3>>& hull_triangles, const std::string& what,
+                 bool thicken_flat) {
+  // Distinct points only: qhull needs 4 that span a volume, and duplicates
+  // only cost it time.
+  std::vector<Eigen::Vector3d> unique(points.begin(), points.end());
+  for (const auto& p : unique)
+    if (!p.allFinite()) throw GeometryError(what + ": convex hull of a point that is not finite");
+  auto less = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+  };
+  std::sort(unique.begin(), unique.end(), less);
+  unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+  if (unique.size() < 4)
+    throw GeometryError(what + ": convex hull needs 4 distinct points, has " + std::to_string(unique.size()));
+
+  // Principal axes: the thinnest extent tells a flat (or straight) set, which
+  // qhull rejects, and its axis is the plane's normal.
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : unique) centroid += p;
+  centroid /= static_cast<double>(unique.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const auto& p : unique) covariance += (p - centroid) * (p - centroid).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> axes(covariance);  // eigenvalues ascending
+  auto extent = [&](const Eigen::Vector3d& axis) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& p : unique) {
+      const double d = axis.dot(p - centroid);
+      lo = std::min(lo, d);
+      hi = std::max(hi, d);
+    }
+    return hi - lo;
+  };
+  constexpr double flat_tolerance = 1e-9;  // m, either side of the plane
+  constexpr double thickening = 1e-6;      // m, either side of the plane
+  const Eigen::Vector3d normal = axes.eigenvectors().col(0);
+  if (extent(axes.eigenvectors().col(1)) <= 2 * flat_tolerance)
+    throw GeometryError(what + ": convex hull of points on a line");
+
+  auto coordinates = [&](bool thicken) {
+    std::vector<coordT> coords;
+    coords.reserve(unique.size() * (thicken ? 6 : 3));
+    for (const auto& p : unique) {
+      if (thicken) {
+        for (const double side : {-thickening, thickening}) {
+          const Eigen::Vector3d q = p + side * normal;
+          coords.insert(coords.end(), {q.x(), q.y(), q.z()});
+        }
+      } else {
+        coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+      }
+    }
+    return coords;
+  };
+  bool thicken = extent(normal) <= 2 * flat_tolerance;
+  std::string message;
+  int exit_code = qh_ERRsingular;
+  if (!thicken) {
+    std::vector<coordT> coords = coordinates(false);
+    exit_code = run_qhull(coords, hull_vertices, hull_triangles, message);
+    // qhull's own test may find flat what the principal axes did not.
+    thicken = exit_code == qh_ERRsingular;
+  }
+  if (thicken) {
+    if (!thicken_flat) throw GeometryError(what + ": convex hull of a flat point set");
+    std::vector<coordT> coords = coordinates(true);
+    exit_code = run_qhull(coords, hull_vertices, hull_triangles, message);
+  }
+  if (exit_code != qh_ERRnone) {
+    hull_vertices.clear();
+    hull_triangles.clear();
+    throw GeometryError(what + ": convex hull failed (qhull: " + (message.empty() ? "error" : message) + ")");
+  }
+}
+
+std::size_t meshes_read() { return cache().reads.load(); }
+
+}  // namespace ltlmp::motion
