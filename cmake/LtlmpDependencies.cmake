@@ -12,3 +12,6 @@ find_dependency(Boost 1.74)
 # exported ltlmp::ltlmp_ompl, which names its libraries by path).
 find_dependency(fcl)
 find_dependency(urdfdom)
+find_dependency(assimp)
+find_dependency(Qhull)
+find_dependency(tinyxml2)

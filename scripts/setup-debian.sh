@@ -10,6 +10,7 @@ PACKAGES=(
   libboost-dev                                 # Boost.Heap (header-only)
   libompl-dev libfcl-dev
   liburdfdom-dev
+  libassimp-dev libqhull-dev libtinyxml2-dev   # robot descriptions: meshes, convex hulls, SRDF
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   catch2 libbenchmark-dev
   graphviz                                     # dot: renders `task-plan --dot` (checked by the tests)

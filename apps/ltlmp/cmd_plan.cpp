@@ -37,6 +37,8 @@ struct Options {
   double resolution = 0.0005;
   std::optional<double> padding;
   std::string motion_reuse = "fresh";
+  std::string collision;  // empty: the scenario's geometry.collision
+  std::vector<std::string> package_paths;
   std::string max_memory;
   std::uint64_t max_nodes = 0;
   std::string symmetry = "on";
@@ -76,6 +78,8 @@ int run(const Options& opt) {
   try {
     motion::LoadOptions lo;
     lo.padding = opt.padding;
+    if (!opt.collision.empty()) lo.collision = opt.collision == "exact" ? motion::MeshCheck::exact : motion::MeshCheck::convex;
+    for (const auto& d : opt.package_paths) lo.package_paths.emplace_back(d);
     world = motion::load_world(opt.scenario, lo);
     motion::OmplOptions oo;
     oo.planner = opt.planner;
@@ -122,6 +126,7 @@ int run(const Options& opt) {
     throw BadInput(e.what());
   }
   r.plan.padding = world->padding;  // validate and view load the pre-images with it
+  r.plan.collision = motion::to_string(world->collision);
   const auto& pf = r.plan;
 
   if (!opt.quiet) {
@@ -177,6 +182,13 @@ Runner setup(CLI::App& app) {
   app.add_option("--padding", opt->padding,
                  "safety padding in metres: motions keep at least this far from obstacles and resting objects "
                  "(default: the scenario's geometry.padding, else 0.01; docs/geometry.md)");
+  app.add_option("--collision", opt->collision,
+                 "convex (default: each mesh checked as its convex hull, conservative and fast) or exact (the "
+                 "triangle meshes); default: the scenario's geometry.collision. validate always checks exact meshes")
+      ->check(CLI::IsMember({"convex", "exact"}));
+  app.add_option("--package-path", opt->package_paths,
+                 "folder holding ROS packages, for package:// URIs in robot descriptions and meshes (repeatable; "
+                 "searched after geometry.packages, before ROS_PACKAGE_PATH)");
   app.add_option("--motion-reuse", opt->motion_reuse,
                  "fresh (default: a new planner per segment query) or roadmap (a LazyPRM roadmap per held "
                  "object kept across queries and re-validated in each query's world state, searched first; "

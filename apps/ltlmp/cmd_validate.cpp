@@ -21,6 +21,7 @@ struct Options {
   std::string scenario, plan;
   double resolution = 0.01;
   std::optional<double> min_clearance;
+  std::vector<std::string> package_paths;
 };
 
 // "nearest approach 0.0132 m (robot:r_gripper_palm_link to obstacle:bar, motion 3, edge 2 -> 3 at 0.412 of
@@ -39,6 +40,8 @@ Runner setup(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   app.add_option("scenario", opt->scenario, "scenario file (YAML, docs/scenarios.md)")->required();
   app.add_option("plan", opt->plan, "plan file (JSON, docs/plan-format.md)")->required();
+  app.add_option("--package-path", opt->package_paths,
+                 "folder holding ROS packages, for package:// URIs in robot descriptions (repeatable)");
   app.add_option("--resolution", opt->resolution,
                  "largest joint step (rad) when checking a path edge for collisions (default 0.01)");
   app.add_option("--min-clearance", opt->min_clearance,
@@ -46,7 +49,8 @@ Runner setup(CLI::App& app) {
                  "collisions are; the nearest approach is always reported)");
   return [opt]() -> int {
     if (!(opt->resolution > 0)) throw BadInput(fmt::format("--resolution {}: must be positive", opt->resolution));
-    const PlanInput in = read_plan_input(opt->scenario, opt->plan, true, ", so they cannot be checked");
+    const PlanInput in = read_plan_input(opt->scenario, opt->plan, true, ", so they cannot be checked",
+                                         opt->package_paths);
     const scene::Scenario& s = *in.scenario;
     const planner::PlanFile& plan = in.plan;
     const auto& world = in.world;

@@ -20,6 +20,7 @@ struct Options {
   std::string scenario, plan, output, title;
   bool schematic = false, quiet = false;
   double speed = 1.0;
+  std::vector<std::string> package_paths;
 };
 
 Runner setup(CLI::App& app) {
@@ -27,6 +28,8 @@ Runner setup(CLI::App& app) {
   app.add_option("scenario", opt->scenario, "scenario file (YAML, docs/scenarios.md)")->required();
   app.add_option("plan", opt->plan, "plan file (JSON, docs/plan-format.md) from task-plan or plan")->required();
   app.add_option("-o,--output", opt->output, "HTML file to write")->required();
+  app.add_option("--package-path", opt->package_paths,
+                 "folder holding ROS packages, for package:// URIs in robot descriptions (repeatable)");
   app.add_option("--title", opt->title, "page title (default: scenario and formula)");
   app.add_flag("--schematic", opt->schematic, "draw the 2D schematic even for a plan with motions");
   app.add_option("--speed", opt->speed, "joint speed of the replay at 1x, rad/s (default 1)");
@@ -34,7 +37,8 @@ Runner setup(CLI::App& app) {
   return [opt]() -> int {
     if (!(opt->speed > 0)) throw BadInput(fmt::format("--speed {}: must be positive", opt->speed));
     const PlanInput in = read_plan_input(opt->scenario, opt->plan, !opt->schematic,
-                                         " to show them in (--schematic draws the task level only)");
+                                         " to show them in (--schematic draws the task level only)",
+                                         opt->package_paths);
     const scene::Scenario& s = *in.scenario;
     const planner::PlanFile& plan = in.plan;
     const auto& world = in.world;

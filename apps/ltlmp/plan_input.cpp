@@ -10,7 +10,7 @@
 namespace ltlmp::cli {
 
 PlanInput read_plan_input(const std::string& scenario_path, const std::string& plan_path, bool want_world,
-                          const std::string& without_geometry) {
+                          const std::string& without_geometry, const std::vector<std::string>& package_paths) {
   PlanInput in;
   auto loaded = scene::load_scenario_file(scenario_path);
   if (!loaded) throw BadInput(loaded.error);
@@ -26,6 +26,8 @@ PlanInput read_plan_input(const std::string& scenario_path, const std::string& p
     // The pre-images depend on the padding: load them as the planner did.
     motion::LoadOptions lo;
     lo.padding = in.plan.padding.value_or(0.0);
+    lo.collision = in.plan.collision == "exact" ? motion::MeshCheck::exact : motion::MeshCheck::convex;
+    for (const auto& d : package_paths) lo.package_paths.emplace_back(d);
     in.world = motion::load_world(scenario_path, lo);
   } catch (const motion::GeometryError& e) {
     throw BadInput(e.what());

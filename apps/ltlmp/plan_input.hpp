@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/plan_file.hpp>
@@ -22,7 +23,9 @@ struct PlanInput {
 // Loads both files; with `want_world`, a plan with motions also loads the
 // World, and a scenario without `geometry:` is refused with a message that
 // ends in `without_geometry` (what the user can do about it).
+// `package_paths`: the --package-path folders (robot description packages).
 PlanInput read_plan_input(const std::string& scenario_path, const std::string& plan_path, bool want_world,
-                          const std::string& without_geometry);
+                          const std::string& without_geometry,
+                          const std::vector<std::string>& package_paths = {});
 
 }  // namespace ltlmp::cli

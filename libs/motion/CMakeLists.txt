@@ -4,6 +4,9 @@
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)     # mesh files: STL, Collada, OBJ
+find_package(Qhull REQUIRED)      # convex hulls of meshes (reentrant qhull_r)
+find_package(tinyxml2 REQUIRED)   # SRDF
 
 # OMPL 1.5.2 exports variables only, and appends libboost_{serialization,
 # filesystem,system}.so by absolute path (and ode) although libompl.so already
@@ -25,6 +28,9 @@ endif()
 
 ltlmp_add_library(motion
   SOURCES
+    src/resources.cpp
+    src/mesh.cpp
+    src/srdf.cpp
     src/robot_model.cpp
     src/ik.cpp
     src/shapes.cpp
@@ -35,7 +41,8 @@ ltlmp_add_library(motion
     src/ompl_backend.cpp
     src/scripted_backend.cpp
   PUBLIC_DEPS Eigen3::Eigen
-  PRIVATE_DEPS ${LTLMP_OMPL_LINK} fcl urdfdom::urdfdom_model yaml-cpp)
+  PRIVATE_DEPS ${LTLMP_OMPL_LINK} fcl urdfdom::urdfdom_model yaml-cpp assimp::assimp Qhull::qhull_r
+               tinyxml2::tinyxml2)
 if(NOT TARGET ompl::ompl)
   target_include_directories(ltlmp_motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 endif()

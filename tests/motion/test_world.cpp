@@ -358,8 +358,15 @@ TEST_CASE("Bad finger declarations name the problem", "[motion][world]") {
   auto err = [&](const std::string& fingers) { return error_of(baxter_variant("fingers.yaml", objects, "", fingers)); };
   CHECK_THAT(err("  fingers: {links: [right_gripper_l_finger], max_opening: 0.1}"),
              Catch::Contains("geometry.robot.fingers.links: expected two finger links"));
-  CHECK_THAT(err("  fingers: {links: [right_gripper_l_finger, right_gripper_r_finger]}"),
-             Catch::Contains("geometry.robot.fingers.max_opening: missing"));
+  // Without max_opening, the fingers' prismatic joints give it: the URDF's
+  // gap 0.075 m plus 0.0175 m of travel outwards each.
+  {
+    const auto w = load_world(baxter_variant("fingers_auto.yaml", objects, "",
+                                             "  fingers: {links: [right_gripper_l_finger, right_gripper_r_finger]}"));
+    REQUIRE(w->fingers);
+    CHECK(w->fingers->max_opening == Approx(0.11).margin(1e-9));
+    CHECK(w->fingers->rest_opening == Approx(0.075).margin(1e-9));
+  }
   CHECK_THAT(err("  fingers: {links: [right_gripper_l_finger, right_gripper_l_finger], max_opening: 0.1}"),
              Catch::Contains("both fingers are on the same side of the closing axis"));
   CHECK_THAT(err("  fingers: {links: [right_gripper_l_finger, right_upper_shoulder], max_opening: 0.1}"),

@@ -1,7 +1,9 @@
 #include "ltlmp/motion/collision.hpp"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
@@ -11,18 +13,87 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
+
+#include "ltlmp/motion/mesh.hpp"
 
 namespace ltlmp::motion {
 namespace {
 
-std::shared_ptr<fcl::CollisionGeometryd> make_geometry(const Shape& s) {
+using Geometry = std::shared_ptr<fcl::CollisionGeometryd>;
+
+std::shared_ptr<fcl::Convexd> make_convex(const std::vector<Eigen::Vector3d>& vertices,
+                                          const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  auto v = std::make_shared<std::vector<Eigen::Vector3d>>(vertices);
+  auto f = std::make_shared<std::vector<int>>();
+  f->reserve(4 * triangles.size());
+  for (const auto& t : triangles) {
+    f->push_back(3);
+    for (auto i : t) f->push_back(static_cast<int>(i));
+  }
+  return std::make_shared<fcl::Convexd>(v, static_cast<int>(triangles.size()), f);
+}
+
+Geometry make_bvh(const Mesh& m) {
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Triangle> tris;
+  tris.reserve(m.triangles.size());
+  for (const auto& t : m.triangles) tris.emplace_back(t[0], t[1], t[2]);
+  bvh->beginModel(static_cast<int>(tris.size()), static_cast<int>(m.vertices.size()));
+  bvh->addSubModel(m.vertices, tris);
+  bvh->endModel();
+  bvh->computeLocalAABB();
+  return bvh;
+}
+
+// FCL geometry of a mesh, built once per (mesh, check, padding) for the whole
+// process: every CollisionScene (one per query and thread) shares it. FCL
+// only reads a geometry while checking, so sharing across threads is safe.
+Geometry mesh_geometry(const std::shared_ptr<const Mesh>& mesh, MeshCheck check, double pad) {
+  static std::mutex mutex;
+  static std::map<std::tuple<const Mesh*, int, double>, std::pair<std::weak_ptr<const Mesh>, std::weak_ptr<fcl::CollisionGeometryd>>> cache;
+  const auto key = std::make_tuple(mesh.get(), static_cast<int>(check), check == MeshCheck::exact ? 0.0 : pad);
+  std::lock_guard lock(mutex);
+  if (auto it = cache.find(key); it != cache.end()) {
+    // The mesh pointer may have been freed and reused: the weak mesh tells.
+    if (auto m = it->second.first.lock(); m == mesh)
+      if (auto g = it->second.second.lock()) return g;
+  }
+  Geometry g;
+  if (check == MeshCheck::exact) {
+    g = make_bvh(*mesh);
+  } else if (pad <= 0.0) {
+    g = make_convex(mesh->hull_vertices, mesh->hull_triangles);
+  } else {
+    // Every hull vertex moved to the 8 corners of a cube of half-side `pad`:
+    // their hull is the hull grown by that cube, which holds every point
+    // within `pad` of it (up to sqrt(3) x pad further at corners, as boxes).
+    std::vector<Eigen::Vector3d> pts;
+    pts.reserve(8 * mesh->hull_vertices.size());
+    for (const auto& v : mesh->hull_vertices)
+      for (int c = 0; c < 8; ++c)
+        pts.push_back(v + pad * Eigen::Vector3d((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1));
+    std::vector<Eigen::Vector3d> hv;
+    std::vector<std::array<std::uint32_t, 3>> ht;
+    convex_hull(pts, hv, ht, mesh->source + " (padded)");
+    g = make_convex(hv, ht);
+  }
+  g->computeLocalAABB();
+  cache[key] = {mesh, g};
+  return g;
+}
+
+Geometry make_geometry(const Shape& s, MeshCheck check = MeshCheck::exact, double pad = 0.0) {
   switch (s.kind) {
     case Shape::Kind::box: return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
     case Shape::Kind::cylinder: return std::make_shared<fcl::Cylinderd>(s.size.x(), s.size.y());
     case Shape::Kind::capsule: return std::make_shared<fcl::Capsuled>(s.size.x(), s.size.y());
     case Shape::Kind::sphere: return std::make_shared<fcl::Sphered>(s.size.x());
+    case Shape::Kind::mesh: return mesh_geometry(s.mesh, check, pad);
   }
   throw std::logic_error("unknown shape kind");
 }
@@ -35,8 +106,15 @@ Shape inflated(Shape s, double p) {
     case Shape::Kind::cylinder: s.size.x() += p; s.size.y() += 2.0 * p; break;
     case Shape::Kind::capsule: s.size.x() += p; break;
     case Shape::Kind::sphere: s.size.x() += p; break;
+    case Shape::Kind::mesh: break;  // grown by mesh_geometry
   }
   return s;
+}
+
+// The FCL geometry a scene checks for a padded obstacle or object.
+Geometry padded_geometry(const Shape& s, double pad, MeshCheck check) {
+  if (s.kind == Shape::Kind::mesh) return make_geometry(s, check, pad);
+  return make_geometry(inflated(s, pad));
 }
 
 enum class Role { robot_static, robot_moving, obstacle, object, held };
@@ -52,6 +130,7 @@ struct Entity {
 struct CollisionScene::Impl {
   const World& world;
   double padding;
+  MeshCheck meshes;
   WorldState state;
   std::size_t check_count = 0;
 
@@ -85,7 +164,18 @@ struct CollisionScene::Impl {
   Eigen::Vector3d closing_dir = Eigen::Vector3d::UnitY();
   double opening = 0.0;
 
-  Impl(const World& w, double pad) : world(w), padding(pad), frames(w.robot.dof() + 1) {
+  // Exact meshes with padding: FCL has no padded BVH, so besides the mesh
+  // itself (in `env`) each is checked by distance against its padding.
+  struct NearMesh {
+    fcl::CollisionObjectd* obj;  // the exact obstacle/object (pose kept up to date)
+    double pad;
+    Entity* entity;
+    std::size_t object = std::numeric_limits<std::size_t>::max();  // object index, or max for an obstacle
+  };
+  std::vector<NearMesh> near_meshes;
+  fcl::DistanceRequestd distance_request;
+
+  Impl(const World& w, double pad, MeshCheck mc) : world(w), padding(pad), meshes(mc), frames(w.robot.dof() + 1) {
     if (!(pad >= 0.0) || !std::isfinite(pad))
       throw std::invalid_argument("collision padding must be a non-negative number of metres");
     const auto& bodies = w.robot.bodies();
@@ -103,7 +193,7 @@ struct CollisionScene::Impl {
       for (Shape s : bodies[b].shapes) {
         if (w.capsules && s.kind == Shape::Kind::cylinder) s.kind = Shape::Kind::capsule;
         RobotShape rs{b, bodies[b].frame, s.pose,
-                      std::make_unique<fcl::CollisionObjectd>(make_geometry(s)),
+                      std::make_unique<fcl::CollisionObjectd>(make_geometry(s, meshes)),
                       Entity{bodies[b].frame == 0 ? Role::robot_static : Role::robot_moving, b}};
         if (rs.frame == 0) fixed.push_back(std::move(rs));
         else moving.push_back(std::move(rs));
@@ -133,22 +223,31 @@ struct CollisionScene::Impl {
       const Shape& shape = w.obstacles[i].shape;
       // An obstacle's own padding (a floor: 0) applies whenever the scene pads at all.
       const double pad_i = padding > 0.0 ? w.obstacles[i].padding.value_or(padding) : 0.0;
-      auto o = std::make_unique<fcl::CollisionObjectd>(make_geometry(inflated(shape, pad_i)), shape.pose);
+      auto o = std::make_unique<fcl::CollisionObjectd>(padded_geometry(shape, pad_i, meshes), shape.pose);
       o->computeAABB();
       obstacle_objs.push_back(std::move(o));
       auto e = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape), shape.pose);
       e->computeAABB();
       exact_obstacles.push_back(std::move(e));
     }
-    for (std::size_t i = 0; i < obstacle_objs.size(); ++i) obstacle_objs[i]->setUserData(&obstacle_entities[i]);
+    for (std::size_t i = 0; i < obstacle_objs.size(); ++i) {
+      obstacle_objs[i]->setUserData(&obstacle_entities[i]);
+      const double pad_i = padding > 0.0 ? w.obstacles[i].padding.value_or(padding) : 0.0;
+      if (meshes == MeshCheck::exact && pad_i > 0.0 && w.obstacles[i].shape.kind == Shape::Kind::mesh)
+        near_meshes.push_back({obstacle_objs[i].get(), pad_i, &obstacle_entities[i]});
+    }
     object_entities.reserve(w.objects.size());
     for (std::size_t i = 0; i < w.objects.size(); ++i) {
       object_entities.push_back({Role::object, i});
-      object_objs.push_back(std::make_unique<fcl::CollisionObjectd>(make_geometry(inflated(w.objects[i].shape, padding))));
+      object_objs.push_back(std::make_unique<fcl::CollisionObjectd>(padded_geometry(w.objects[i].shape, padding, meshes)));
       exact_objects.push_back(std::make_unique<fcl::CollisionObjectd>(make_geometry(w.objects[i].shape)));
-      held_objs.push_back(std::make_unique<fcl::CollisionObjectd>(make_geometry(w.objects[i].shape)));
+      held_objs.push_back(std::make_unique<fcl::CollisionObjectd>(make_geometry(w.objects[i].shape, meshes)));
     }
-    for (std::size_t i = 0; i < object_objs.size(); ++i) object_objs[i]->setUserData(&object_entities[i]);
+    for (std::size_t i = 0; i < object_objs.size(); ++i) {
+      object_objs[i]->setUserData(&object_entities[i]);
+      if (meshes == MeshCheck::exact && padding > 0.0 && w.objects[i].shape.kind == Shape::Kind::mesh)
+        near_meshes.push_back({object_objs[i].get(), padding, &object_entities[i], i});
+    }
     WorldState none;
     none.placement.assign(w.objects.size(), WorldState::nowhere);
     apply(none, /*validate=*/false);
@@ -184,7 +283,7 @@ struct CollisionScene::Impl {
     for (std::size_t o = 0; o < s.placement.size(); ++o) {
       const int p = s.placement[o];
       if (p >= 0 && !(s.held && *s.held == o)) {
-        const Eigen::Isometry3d pose = world.resting_pose(static_cast<std::size_t>(p), o);
+        const Eigen::Isometry3d pose = world.resting_pose(static_cast<std::size_t>(p), o) * world.objects[o].shape.pose;
         object_objs[o]->setTransform(pose);
         object_objs[o]->computeAABB();
         exact_objects[o]->setTransform(pose);
@@ -252,7 +351,7 @@ struct CollisionScene::Impl {
     if (held) {
       auto& obj = *held_objs[*held];
       const Eigen::Isometry3d tool = world.base_pose * frames[world.robot.dof()] * world.robot.tool_offset();
-      obj.setTransform(tool * world.held_offset(*held));
+      obj.setTransform(tool * world.held_offset(*held) * world.objects[*held].shape.pose);
       obj.computeAABB();
     }
   }
@@ -292,6 +391,20 @@ struct CollisionScene::Impl {
       }
       // Static robot parts are in `env` already (never gripper links).
     }
+    if (!near_meshes.empty()) {
+      auto near = [&](fcl::CollisionObjectd& a, const NearMesh& m) {
+        if (a.getAABB().distance(m.obj->getAABB()) >= m.pad) return false;
+        fcl::DistanceResultd res;
+        return fcl::distance(&a, m.obj, distance_request, res) < m.pad;
+      };
+      for (const NearMesh& m : near_meshes) {
+        if (m.object < state.placement.size() && (state.placement[m.object] < 0 || (held && *held == m.object)))
+          continue;  // an object that is not resting anywhere
+        for (auto& rs : moving)
+          if (near(*rs.obj, m)) return hit(rs.entity, *m.entity);
+        if (held && *held != m.object && near(*held_objs[*held], m)) return hit(Entity{Role::held, *held}, *m.entity);
+      }
+    }
     return std::nullopt;
   }
 
@@ -328,9 +441,11 @@ struct CollisionScene::Impl {
   }
 };
 
-CollisionScene::CollisionScene(const World& world) : CollisionScene(world, world.padding) {}
+CollisionScene::CollisionScene(const World& world) : CollisionScene(world, world.padding, world.collision) {}
 CollisionScene::CollisionScene(const World& world, double padding)
-    : impl_(std::make_unique<Impl>(world, padding)) {
+    : CollisionScene(world, padding, world.collision) {}
+CollisionScene::CollisionScene(const World& world, double padding, MeshCheck meshes)
+    : impl_(std::make_unique<Impl>(world, padding, meshes)) {
   impl_->apply(world.initial, /*validate=*/world.initial.placement.size() == world.objects.size());
 }
 CollisionScene::~CollisionScene() = default;
@@ -360,6 +475,7 @@ bool CollisionScene::valid(std::span<const double> q) {
 
 std::size_t CollisionScene::checks() const { return impl_->check_count; }
 double CollisionScene::padding() const { return impl_->padding; }
+MeshCheck CollisionScene::meshes() const { return impl_->meshes; }
 
 std::optional<CollisionScene::Clearance> CollisionScene::clearance(std::span<const double> q, double horizon) {
   return impl_->clearance(q, horizon);

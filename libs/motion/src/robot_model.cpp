@@ -8,9 +8,12 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <set>
+#include <limits>
 #include <unordered_map>
 
 #include "ltlmp/motion/errors.hpp"
+#include "ltlmp/motion/mesh.hpp"
 
 namespace ltlmp::motion {
 namespace {
@@ -41,18 +44,20 @@ bool movable(const urdf::Joint& j) {
          j.type == urdf::Joint::PRISMATIC;
 }
 
-double frozen_value(const urdf::Joint& j, const std::map<std::string, double>& fixed) {
-  if (auto it = fixed.find(j.name); it != fixed.end()) return it->second;
+// The value a frozen joint keeps: the one given (NaN: none given), else a
+// mimic joint follows its leader, else 0 clamped into the limits.
+double frozen_value(const urdf::Joint& j, const std::map<std::string, double>& fixed,
+                    const urdf::ModelInterface* model = nullptr, int depth = 0) {
+  if (auto it = fixed.find(j.name); it != fixed.end() && !std::isnan(it->second)) return it->second;
+  if (j.mimic && model && depth < 16)
+    if (auto leader = model->getJoint(j.mimic->joint_name))
+      return j.mimic->multiplier * frozen_value(*leader, fixed, model, depth + 1) + j.mimic->offset;
   if (j.limits && j.type != urdf::Joint::CONTINUOUS)
     return std::clamp(0.0, j.limits->lower, j.limits->upper);
   return 0.0;
 }
 
-}  // namespace
-
-RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::string& base_link,
-                            const std::string& tool_link,
-                            const std::map<std::string, double>& fixed_joints) {
+urdf::ModelInterfaceSharedPtr parse(const std::filesystem::path& urdf_path) {
   const std::string file = urdf_path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(urdf_path, ec))
@@ -64,6 +69,34 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::s
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
   console_bridge::setLogLevel(level);
   if (!model) throw GeometryError("robot URDF '" + file + "' could not be parsed");
+  return model;
+}
+
+const char* type_name(const urdf::Joint& j) {
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE: return "revolute";
+    case urdf::Joint::CONTINUOUS: return "continuous";
+    case urdf::Joint::PRISMATIC: return "prismatic";
+    case urdf::Joint::FLOATING: return "floating";
+    case urdf::Joint::PLANAR: return "planar";
+    default: return "fixed";
+  }
+}
+
+}  // namespace
+
+RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::string& base_link,
+                            const std::string& tool_link,
+                            const std::map<std::string, double>& fixed_joints) {
+  RobotLoadOptions o;
+  o.fixed_joints = fixed_joints;
+  return load(urdf_path, base_link, tool_link, o);
+}
+
+RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::string& base_link,
+                            const std::string& tool_link, const RobotLoadOptions& options) {
+  const std::string file = urdf_path.string();
+  urdf::ModelInterfaceSharedPtr model = parse(urdf_path);
 
   auto link_of = [&](const std::string& name, const char* what) {
     urdf::LinkConstSharedPtr l = model->getLink(name);
@@ -72,11 +105,34 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::s
   };
   urdf::LinkConstSharedPtr base = link_of(base_link, "base_link");
   urdf::LinkConstSharedPtr tool = link_of(tool_link, "tool_link");
-  for (const auto& [name, value] : fixed_joints) {
+  for (const auto& [name, value] : options.fixed_joints) {
     auto j = model->getJoint(name);
     if (!j) throw GeometryError("robot URDF '" + file + "': fixed_joints names unknown joint '" + name + "'");
     if (!std::isfinite(value))
       throw GeometryError("robot URDF '" + file + "': fixed_joints value for '" + name + "' is not finite");
+  }
+  // With a planning group, joints on the chain outside it are frozen too.
+  std::map<std::string, double> fixed_joints = options.fixed_joints;
+  std::set<std::string> group;
+  if (options.group_joints) {
+    for (const auto& name : *options.group_joints) {
+      auto j = model->getJoint(name);
+      if (!j) throw GeometryError("robot URDF '" + file + "': the planning group names unknown joint '" + name + "'");
+      if (movable(*j)) group.insert(name);
+      fixed_joints.erase(name);
+    }
+    std::set<std::string> on_path;
+    for (urdf::LinkConstSharedPtr l = tool; l && l->name != base->name && l->parent_joint;) {
+      on_path.insert(l->parent_joint->name);
+      if (movable(*l->parent_joint) && !group.contains(l->parent_joint->name) &&
+          !fixed_joints.contains(l->parent_joint->name))
+        fixed_joints[l->parent_joint->name] = std::numeric_limits<double>::quiet_NaN();  // default value, below
+      l = model->getLink(l->parent_joint->parent_link_name);
+    }
+    for (const auto& name : group)
+      if (!on_path.contains(name))
+        throw GeometryError("robot URDF '" + file + "': the planning group's joint '" + name +
+                            "' is not on the chain from '" + base_link + "' to '" + tool_link + "'");
   }
 
   // Movable chain joints, base → tool.
@@ -100,7 +156,7 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::s
   for (urdf::LinkConstSharedPtr l = base; l->parent_joint;) {
     const auto& j = *l->parent_joint;
     root_to_base = to_eigen(j.parent_to_joint_origin_transform) *
-                   frozen_motion(j, frozen_value(j, fixed_joints)) * root_to_base;
+                   frozen_motion(j, frozen_value(j, fixed_joints, model.get())) * root_to_base;
     l = model->getLink(j.parent_link_name);
   }
   const Eigen::Isometry3d base_from_root = root_to_base.inverse();
@@ -121,7 +177,7 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::s
       auto parent = model->getLink(j.parent_link_name);
       auto [f, t] = self(self, *parent);
       r = {f, t * to_eigen(j.parent_to_joint_origin_transform) *
-                  frozen_motion(j, frozen_value(j, fixed_joints))};
+                  frozen_motion(j, frozen_value(j, fixed_joints, model.get()))};
     }
     memo.emplace(l.name, r);
     return r;
@@ -190,9 +246,18 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::s
           s = Shape::sphere(g.radius);
           break;
         }
+        case urdf::Geometry::MESH: {
+          const auto& g = dynamic_cast<const urdf::Mesh&>(*c->geometry);
+          const Eigen::Vector3d scale(g.scale.x, g.scale.y, g.scale.z);
+          try {
+            s = Shape::from_mesh(load_mesh(resolve_resource(g.filename, urdf_path, options.packages), scale));
+          } catch (const GeometryError& e) {
+            throw GeometryError("robot URDF '" + file + "': link '" + l->name + "': mesh " + e.what());
+          }
+          break;
+        }
         default:
-          throw GeometryError("robot URDF '" + file + "': link '" + l->name +
-                              "' has mesh collision geometry; use box/cylinder/sphere");
+          throw GeometryError("robot URDF '" + file + "': link '" + l->name + "' has unsupported collision geometry");
       }
       if (!(s.size.minCoeff() >= 0.0) || !(s.size.maxCoeff() > 0.0))
         throw GeometryError("robot URDF '" + file + "': link '" + l->name + "' has a degenerate shape");
@@ -202,6 +267,123 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::s
     if (!b.shapes.empty()) m.bodies_.push_back(std::move(b));
   }
   return m;
+}
+
+UrdfInfo RobotModel::inspect(const std::filesystem::path& urdf_path) {
+  urdf::ModelInterfaceSharedPtr model = parse(urdf_path);
+  UrdfInfo info;
+  info.file = urdf_path;
+  info.name = model->getName();
+  if (auto root = model->getRoot()) info.root = root->name;
+  std::vector<urdf::LinkSharedPtr> links;
+  model->getLinks(links);
+  std::sort(links.begin(), links.end(), [](const auto& a, const auto& b) { return a->name < b->name; });
+  for (const auto& l : links) {
+    UrdfLinkInfo li;
+    li.name = l->name;
+    if (l->parent_joint) li.parent_joint = l->parent_joint->name;
+    for (const auto& c : l->collision_array) {
+      if (!c || !c->geometry) continue;
+      UrdfCollisionInfo ci;
+      switch (c->geometry->type) {
+        case urdf::Geometry::BOX: ci.kind = "box"; break;
+        case urdf::Geometry::CYLINDER: ci.kind = "cylinder"; break;
+        case urdf::Geometry::SPHERE: ci.kind = "sphere"; break;
+        case urdf::Geometry::MESH: {
+          const auto& g = dynamic_cast<const urdf::Mesh&>(*c->geometry);
+          ci.kind = "mesh";
+          ci.uri = g.filename;
+          ci.scale = Eigen::Vector3d(g.scale.x, g.scale.y, g.scale.z);
+          break;
+        }
+      }
+      li.collisions.push_back(std::move(ci));
+    }
+    info.links.push_back(std::move(li));
+  }
+  for (const auto& [name, j] : model->joints_) {
+    UrdfJointInfo ji;
+    ji.name = name;
+    ji.type = type_name(*j);
+    ji.parent = j->parent_link_name;
+    ji.child = j->child_link_name;
+    if (j->limits) {
+      ji.has_limits = true;
+      ji.lower = j->limits->lower;
+      ji.upper = j->limits->upper;
+    }
+    if (j->mimic) {
+      ji.mimic = j->mimic->joint_name;
+      ji.multiplier = j->mimic->multiplier;
+      ji.offset = j->mimic->offset;
+    }
+    info.joints.push_back(std::move(ji));
+  }
+  return info;
+}
+
+const UrdfJointInfo* UrdfInfo::joint(const std::string& n) const {
+  for (const auto& j : joints)
+    if (j.name == n) return &j;
+  return nullptr;
+}
+
+const UrdfLinkInfo* UrdfInfo::link(const std::string& n) const {
+  for (const auto& l : links)
+    if (l.name == n) return &l;
+  return nullptr;
+}
+
+std::vector<std::string> UrdfInfo::link_names() const {
+  std::vector<std::string> out;
+  for (const auto& l : links) out.push_back(l.name);
+  return out;
+}
+
+std::vector<std::string> UrdfInfo::joint_names() const {
+  std::vector<std::string> out;
+  for (const auto& j : joints) out.push_back(j.name);
+  return out;
+}
+
+std::optional<std::vector<std::string>> UrdfInfo::path(const std::string& from, const std::string& to) const {
+  std::vector<std::string> up;
+  for (const UrdfLinkInfo* l = link(to); l; ) {
+    if (l->name == from) {
+      std::reverse(up.begin(), up.end());
+      return up;
+    }
+    if (l->parent_joint.empty()) break;
+    const UrdfJointInfo* j = joint(l->parent_joint);
+    up.push_back(j->name);
+    l = link(j->parent);
+  }
+  return std::nullopt;
+}
+
+std::pair<std::string, std::string> UrdfInfo::chain_of(const std::vector<std::string>& names,
+                                                       const std::string& what) const {
+  if (names.empty()) throw GeometryError(what + ": no joints");
+  std::vector<const UrdfJointInfo*> js;
+  for (const auto& n : names) {
+    const UrdfJointInfo* j = joint(n);
+    if (!j) throw GeometryError(what + ": unknown joint '" + n + "'");
+    js.push_back(j);
+  }
+  // The deepest joint is the one every other joint is above.
+  auto depth = [&](const UrdfJointInfo* j) {
+    std::size_t d = 0;
+    for (const UrdfLinkInfo* l = link(j->parent); l && !l->parent_joint.empty(); l = link(joint(l->parent_joint)->parent)) ++d;
+    return d;
+  };
+  std::sort(js.begin(), js.end(), [&](auto* a, auto* b) { return depth(a) < depth(b); });
+  const std::string base = js.front()->parent, tip = js.back()->child;
+  const auto p = path(base, tip);
+  for (const auto* j : js)
+    if (!p || std::find(p->begin(), p->end(), j->name) == p->end())
+      throw GeometryError(what + ": joints are not a chain: '" + j->name + "' is not on the path from '" + base +
+                          "' to '" + tip + "'");
+  return {base, tip};
 }
 
 std::size_t RobotModel::body_index(const std::string& link) const {

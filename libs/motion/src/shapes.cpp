@@ -1,5 +1,7 @@
 #include "ltlmp/motion/shapes.hpp"
 
+#include "ltlmp/motion/mesh.hpp"
+
 namespace ltlmp::motion {
 
 Shape Shape::box(double x, double y, double z) {
@@ -23,12 +25,21 @@ Shape Shape::sphere(double radius) {
   return s;
 }
 
+Shape Shape::from_mesh(std::shared_ptr<const Mesh> mesh) {
+  Shape s;
+  s.kind = Kind::mesh;
+  s.size = mesh->bounds.sizes();
+  s.mesh = std::move(mesh);
+  return s;
+}
+
 double Shape::height() const {
   switch (kind) {
     case Kind::box: return size.z();
     case Kind::cylinder: return size.y();
     case Kind::capsule: return size.y() + 2.0 * size.x();
     case Kind::sphere: return 2.0 * size.x();
+    case Kind::mesh: return size.z();
   }
   return 0.0;
 }
@@ -39,9 +50,12 @@ const char* to_string(Shape::Kind kind) {
     case Shape::Kind::cylinder: return "cylinder";
     case Shape::Kind::sphere: return "sphere";
     case Shape::Kind::capsule: return "capsule";
+    case Shape::Kind::mesh: return "mesh";
   }
   return "?";
 }
+
+const char* to_string(MeshCheck m) { return m == MeshCheck::exact ? "exact" : "convex"; }
 
 Eigen::Isometry3d pose_from_xyz_rpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();

@@ -11,6 +11,8 @@
 
 #include "ltlmp/motion/collision.hpp"
 #include "ltlmp/motion/errors.hpp"
+#include "ltlmp/motion/mesh.hpp"
+#include "ltlmp/motion/srdf.hpp"
 #include "preimages.hpp"
 
 namespace ltlmp::motion {
@@ -64,7 +66,7 @@ Eigen::Isometry3d World::held_offset(std::size_t object) const {
 
 double World::object_width(std::size_t object) const {
   const Shape& s = objects.at(object).shape;
-  return s.kind == Shape::Kind::box ? s.size.y() : 2.0 * s.size.x();
+  return s.kind == Shape::Kind::box || s.kind == Shape::Kind::mesh ? s.size.y() : 2.0 * s.size.x();
 }
 
 double World::holding_opening(std::size_t object) const { return object_width(object); }
@@ -82,11 +84,15 @@ double World::approach_yaw(std::size_t location, std::size_t object, std::size_t
   const double offset = k < grasp.yaw_offsets.size() ? grasp.yaw_offsets[k] : 0.0;
   const double yaw = std::atan2(d0.y(), d0.x()) + offset;
   const Shape& s = objects.at(object).shape;
-  if (s.kind != Shape::Kind::box) return yaw;
+  if (s.kind != Shape::Kind::box && s.kind != Shape::Kind::mesh) return yaw;
   // A box only along a face normal: its x (the fingers close across its y),
-  // either way; also its y when square, which is then the same box.
+  // either way; also its y when square, which is then the same box. A mesh
+  // (no symmetry known) only along its x, either way: a mug put down after
+  // a half turn is the mug turned, which the abstraction does not track, so
+  // a mesh object is approached along its x only, never turned.
   const Eigen::Matrix3d& r = locations.at(location).pose.linear();
   const double psi = std::atan2(r(1, 0), r(0, 0));
+  if (s.kind == Shape::Kind::mesh) return psi + 2.0 * std::numbers::pi * std::round((yaw - psi) / (2.0 * std::numbers::pi));
   const double step = std::abs(s.size.x() - s.size.y()) < 1e-9 ? 0.5 * std::numbers::pi : std::numbers::pi;
   return psi + step * std::round((yaw - psi) / step);
 }
@@ -131,6 +137,9 @@ std::string number_text(double v) {
 
 struct Reader {
   std::string file;  // for messages
+  // For mesh: keys: the file they are written in and where packages are.
+  std::filesystem::path referrer;
+  const PackagePaths* packages = nullptr;
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
     throw GeometryError(file + ": " + key + ": " + what);
@@ -187,10 +196,30 @@ struct Reader {
     return {v[0], v[1], v[2]};
   }
 
-  // A shape from one of the keys box: [x,y,z], cylinder: [r, length], sphere: r.
+  // A shape from one of the keys box: [x,y,z], cylinder: [r, length], sphere:
+  // r, mesh: FILE (a path or package:// URI, with scale: s or [x, y, z]).
   Shape shape(const YAML::Node& n, const std::string& key) const {
     int kinds = 0;
     Shape s;
+    if (n["mesh"]) {
+      ++kinds;
+      Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+      if (const auto sc = n["scale"]) {
+        if (sc.IsScalar()) scale.setConstant(positive(sc, key + ".scale"));
+        else {
+          scale = vec3(sc, key + ".scale");
+          for (std::size_t i = 0; i < 3; ++i) positive(sc[i], key + ".scale");
+        }
+      }
+      const auto uri = string(n["mesh"], key + ".mesh");
+      try {
+        s = Shape::from_mesh(load_mesh(resolve_resource(uri, referrer, packages ? *packages : PackagePaths{}), scale));
+      } catch (const GeometryError& e) {
+        fail(key + ".mesh", e.what());
+      }
+    } else if (n["scale"]) {
+      fail(key + ".scale", "only a mesh has a scale");
+    }
     if (n["box"]) {
       ++kinds;
       auto v = numbers(n["box"], key + ".box", 3);
@@ -207,7 +236,8 @@ struct Reader {
       ++kinds;
       s = Shape::sphere(positive(n["sphere"], key + ".sphere"));
     }
-    if (kinds != 1) fail(key, "expected exactly one of box: [x, y, z], cylinder: [radius, length], sphere: radius");
+    if (kinds != 1)
+      fail(key, "expected exactly one of box: [x, y, z], cylinder: [radius, length], sphere: radius, mesh: FILE");
     return s;
   }
 
@@ -265,54 +295,115 @@ double half_extent(const Shape& s, const Eigen::Matrix3d& rot, const Eigen::Vect
       return s.kind == Shape::Kind::capsule ? h + along * s.size.x() : h;
     }
     case Shape::Kind::sphere: return s.size.x();
+    case Shape::Kind::mesh: break;  // read_fingers measures a mesh's hull itself
   }
   return 0.0;
 }
 
+// How far a finger link can move outwards (along +side x the closing axis)
+// from where it is frozen: its own prismatic joint run to either limit, read
+// from the URDF (the widest gap of a gripper description: Panda's hand, the
+// Baxter electric gripper). Throws GeometryError when the link is not on a
+// prismatic joint.
+double finger_travel(const Reader& r, const std::string& k, const std::filesystem::path& urdf,
+                     const RobotLoadOptions& ro, const World& w, const std::string& link, int side) {
+  const UrdfInfo info = RobotModel::inspect(urdf);
+  const UrdfLinkInfo* l = info.link(link);
+  const UrdfJointInfo* j = l && !l->parent_joint.empty() ? info.joint(l->parent_joint) : nullptr;
+  if (!j || j->type != "prismatic" || !j->has_limits)
+    r.fail(k + ".max_opening", "missing, and finger '" + link + "' is not on a prismatic joint with limits to read it from");
+  // The finger's joint alone (base: the hand it slides on), and the hand's
+  // rotation to the tool frame, where the closing axis is.
+  RobotLoadOptions one = ro;
+  one.group_joints.reset();
+  one.fixed_joints.erase(j->name);
+  const RobotModel slide = RobotModel::load(urdf, j->parent, link, one);
+  RobotLoadOptions frozen = ro;
+  frozen.group_joints.reset();
+  const RobotModel hand = RobotModel::load(urdf, j->parent, w.robot.tool_link(), frozen);
+  if (slide.dof() != 1 || hand.dof() != 0)
+    r.fail(k + ".max_opening", "missing, and finger '" + link + "' is not rigidly below the tool's hand on one joint");
+  const Eigen::Vector3d c = hand.tool_offset().linear() * Eigen::Vector3d::Unit(w.grasp.closing_axis);
+  double v = 0.0;
+  if (auto it = ro.fixed_joints.find(j->name); it != ro.fixed_joints.end() && !std::isnan(it->second)) v = it->second;
+  else if (!j->mimic.empty()) {
+    auto lead = ro.fixed_joints.find(j->mimic);
+    v = j->multiplier * (lead != ro.fixed_joints.end() ? lead->second : 0.0) + j->offset;
+  }
+  v = std::clamp(v, j->lower, j->upper);
+  auto at = [&](double q) { return side * slide.tool_pose(std::span<const double>(&q, 1)).translation().dot(c); };
+  return std::max({0.0, at(j->lower) - at(v), at(j->upper) - at(v)});
+}
+
 // geometry.robot.fingers: {links: [a, b], max_opening: m, approach_margin: d}.
-// Needs the grasp convention (the closing axis), so it runs after it.
-void read_fingers(const Reader& r, const YAML::Node& fn, World& w) {
+// A finger may be several links ([[finger, tip], [finger, tip]]). Without
+// max_opening, it is read from the fingers' prismatic joints. Needs the grasp
+// convention (the closing axis), so it runs after it.
+void read_fingers(const Reader& r, const YAML::Node& fn, World& w, const std::filesystem::path& urdf,
+                  const RobotLoadOptions& ro) {
   const std::string k = "geometry.robot.fingers";
   r.only_keys(fn, k, {"links", "max_opening", "approach_margin"});
   Fingers f;
   const auto links = fn["links"];
-  if (!links || !links.IsSequence() || links.size() != 2) r.fail(k + ".links", "expected two finger links");
-  if (!fn["max_opening"]) r.fail(k + ".max_opening", "missing: the widest gap between the fingers (m)");
-  f.max_opening = r.positive(fn["max_opening"], k + ".max_opening");
+  if (!links || !links.IsSequence() || links.size() != 2) r.fail(k + ".links", "expected two finger links (a link, or a list of links, each)");
+  if (fn["max_opening"]) f.max_opening = r.positive(fn["max_opening"], k + ".max_opening");
   if (fn["approach_margin"]) {
     f.approach_margin = r.number(fn["approach_margin"], k + ".approach_margin");
     if (f.approach_margin < 0.0) r.fail(k + ".approach_margin", "expected a distance >= 0 (m)");
   }
   const Eigen::Vector3d c = Eigen::Vector3d::Unit(w.grasp.closing_axis);
   const Eigen::Isometry3d tool_inv = w.robot.tool_offset().inverse();
-  double gap = 0.0;
+  double gap = 0.0, travel = 0.0;
+  int sides[2] = {0, 0};
   for (std::size_t i = 0; i < 2; ++i) {
-    const auto name = r.string(links[i], k + ".links");
-    const auto b = w.robot.body_index(name);
-    if (b == w.robot.bodies().size()) r.fail(k + ".links", "'" + name + "' is not a link with collision geometry on the robot");
-    const Body& body = w.robot.bodies()[b];
-    if (body.frame != w.robot.dof())
-      r.fail(k + ".links", "finger '" + name + "' does not move with the tool (it is on another chain frame)");
-    // Each finger lies on one side of the closing axis; its inner face is
-    // the gap's edge on that side.
+    std::vector<std::string> names;
+    if (links[i].IsSequence()) {
+      for (std::size_t n = 0; n < links[i].size(); ++n) names.push_back(r.string(links[i][n], k + ".links"));
+      if (names.empty()) r.fail(k + ".links", "a finger needs at least one link");
+    } else {
+      names.push_back(r.string(links[i], k + ".links"));
+    }
+    // Each finger lies on one side of the closing axis; its inner face (the
+    // innermost of its links' shapes) is the gap's edge on that side.
     int side = 0;
     double inner = std::numeric_limits<double>::infinity();
-    for (const Shape& s : body.shapes) {
-      const Eigen::Isometry3d t = tool_inv * s.pose;
-      const double centre = t.translation().dot(c), half = half_extent(s, t.linear(), c);
-      const int sd = centre > 0.0 ? 1 : -1;
-      if (side != 0 && sd != side) r.fail(k + ".links", "finger '" + name + "' has shapes on both sides of the closing axis");
-      side = sd;
-      inner = std::min(inner, sd * centre - half);
+    for (const auto& name : names) {
+      const auto b = w.robot.body_index(name);
+      if (b == w.robot.bodies().size()) r.fail(k + ".links", "'" + name + "' is not a link with collision geometry on the robot");
+      const Body& body = w.robot.bodies()[b];
+      if (body.frame != w.robot.dof())
+        r.fail(k + ".links", "finger '" + name + "' does not move with the tool (it is on another chain frame)");
+      for (const Shape& s : body.shapes) {
+        const Eigen::Isometry3d t = tool_inv * s.pose;
+        double centre = t.translation().dot(c), half = half_extent(s, t.linear(), c);
+        if (s.kind == Shape::Kind::mesh) {  // the hull's extent along c, exactly
+          double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+          for (const auto& v : s.mesh->hull_vertices) {
+            const double x = (t * v).dot(c);
+            lo = std::min(lo, x);
+            hi = std::max(hi, x);
+          }
+          centre = 0.5 * (lo + hi);
+          half = 0.5 * (hi - lo);
+        }
+        const int sd = centre > 0.0 ? 1 : -1;
+        if (side != 0 && sd != side) r.fail(k + ".links", "finger '" + name + "' has shapes on both sides of the closing axis");
+        side = sd;
+        inner = std::min(inner, sd * centre - half);
+      }
+      f.bodies.push_back(b);
+      w.gripper_body[b] = true;  // the fingers touch the held object by design
     }
-    if (inner <= 0.0) r.fail(k + ".links", "finger '" + name + "' crosses the closing axis: no gap between the fingers");
-    f.bodies.push_back(b);
-    f.side.push_back(side);
-    w.gripper_body[b] = true;  // the fingers touch the held object by design
+    if (inner <= 0.0) r.fail(k + ".links", "finger '" + names.front() + "' crosses the closing axis: no gap between the fingers");
+    while (f.side.size() < f.bodies.size()) f.side.push_back(side);
+    sides[i] = side;
     gap += inner;
+    if (!fn["max_opening"]) travel += finger_travel(r, k, urdf, ro, w, names.front(), side);
   }
-  if (f.side[0] == f.side[1]) r.fail(k + ".links", "both fingers are on the same side of the closing axis");
+  if (sides[0] == sides[1]) r.fail(k + ".links", "both fingers are on the same side of the closing axis");
   f.rest_opening = gap;
+  if (!fn["max_opening"]) f.max_opening = gap + travel;
+  if (!(f.max_opening > 0.0)) r.fail(k + ".max_opening", "the fingers cannot open");
   w.fingers = f;
 }
 
@@ -325,7 +416,7 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
   World& w = *world;
   w.source = scenario_file;
   YAML::Node root = load_yaml(scenario_file, "scenario file");
-  Reader r{scenario_file.string()};
+  Reader r{scenario_file.string(), scenario_file, nullptr};
   if (!root.IsMap()) r.fail("(top level)", "expected a mapping");
   if (root["name"] && root["name"].IsScalar()) w.scenario_name = root["name"].Scalar();
 
@@ -359,7 +450,24 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
     r.file = gfile.string();
     if (g.IsMap() && g["include"]) r.fail("geometry.include", "nested includes are not supported");
   }
-  r.only_keys(g, "geometry", {"robot", "obstacles", "locations", "objects", "grasp", "padding"});
+  r.only_keys(g, "geometry", {"robot", "obstacles", "locations", "objects", "grasp", "padding", "collision", "packages"});
+  r.referrer = gfile;
+  PackagePaths packages;
+  if (const auto pk = g["packages"]) {
+    if (!pk.IsMap()) r.fail("geometry.packages", "expected a mapping NAME: folder");
+    for (const auto& kv : pk)
+      packages.packages[kv.first.as<std::string>()] = std::filesystem::absolute(
+          relative_to(gfile, r.string(kv.second, "geometry.packages." + kv.first.as<std::string>())));
+  }
+  for (const auto& d : options.package_paths) packages.search.push_back(d);
+  packages.add_ros_package_path();
+  r.packages = &packages;
+  if (const auto cm = g["collision"]) {
+    const auto v = r.string(cm, "geometry.collision");
+    if (v != "convex" && v != "exact") r.fail("geometry.collision", "expected convex or exact, got '" + v + "'");
+    w.collision = v == "exact" ? MeshCheck::exact : MeshCheck::convex;
+  }
+  if (options.collision) w.collision = *options.collision;
   if (const auto pd = g["padding"]) {
     w.padding = r.number(pd, "geometry.padding");
     if (w.padding < 0.0) r.fail("geometry.padding", "expected a distance >= 0 (m), got " + pd.Scalar());
@@ -374,18 +482,85 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
   const YAML::Node rb = g["robot"];
   if (!rb) r.fail("geometry.robot", "missing");
   r.only_keys(rb, "geometry.robot",
-              {"urdf", "base_link", "tool_link", "base_pose", "fixed_joints", "gripper_links",
-               "disable_collisions", "collision_skip", "home", "capsules", "fingers"});
-  std::map<std::string, double> fixed;
+              {"urdf", "srdf", "group", "state", "base_link", "tool_link", "base_pose", "fixed_joints",
+               "gripper_links", "disable_collisions", "collision_skip", "home", "capsules", "fingers"});
+  RobotLoadOptions ro;
+  ro.packages = packages;
+  const auto urdf_path = relative_to(gfile, r.string(rb["urdf"], "geometry.robot.urdf"));
+  // SRDF: names checked against the URDF, then the planning group gives the
+  // chain, its end effector the tool, a group_state the frozen joints.
+  std::optional<Srdf> srdf;
+  std::map<std::string, double> state_values;
+  std::string base_link, tool_link;
+  if (const auto sf = rb["srdf"]) {
+    try {
+      srdf = read_srdf(relative_to(gfile, r.string(sf, "geometry.robot.srdf")));
+      const UrdfInfo info = RobotModel::inspect(urdf_path);
+      strip_robot_prefix(*srdf, info.link_names(), info.joint_names());
+      check_srdf(*srdf, info.link_names(), info.joint_names());
+      base_link = info.root;
+      if (const auto gn = rb["group"]) {
+        const auto name = r.string(gn, "geometry.robot.group");
+        if (!srdf->group(name)) {
+          std::string names;
+          for (const auto& gr : srdf->groups) names += (names.empty() ? "" : ", ") + gr.name;
+          r.fail("geometry.robot.group", "'" + name + "' is not a group of " + srdf->file.string() + " (groups: " + names + ")");
+        }
+        const auto e = srdf->expand(name);
+        std::vector<std::string> joints;
+        std::string tip;
+        const std::string what = srdf->file.string() + ": group '" + name + "'";
+        if (!e.chains.empty()) {
+          if (e.chains.size() > 1) r.fail("geometry.robot.group", what + " has several chains; name a group with one");
+          const auto path = info.path(e.chains[0].first, e.chains[0].second);
+          if (!path) r.fail("geometry.robot.group", what + ": tip_link '" + e.chains[0].second + "' is not below base_link '" + e.chains[0].first + "'");
+          for (const auto& j : *path) joints.push_back(j);
+          tip = e.chains[0].second;
+        } else {
+          for (const auto& j : e.joints)
+            if (const auto* ji = info.joint(j); ji && (ji->type == "revolute" || ji->type == "continuous" || ji->type == "prismatic"))
+              joints.push_back(j);
+          if (joints.empty()) r.fail("geometry.robot.group", what + " has no movable joint");
+          tip = info.chain_of(joints, what).second;
+        }
+        ro.group_joints = joints;
+        // The tool: the end effector attached to this group, else its tip.
+        tool_link = tip;
+        for (const auto& ee : srdf->end_effectors)
+          if (ee.parent_group == name) tool_link = ee.parent_link;
+        if (tool_link == tip)
+          for (const auto& ee : srdf->end_effectors)
+            if (ee.group == name && ee.parent_group.empty()) tool_link = ee.parent_link;
+      }
+      if (const auto st = rb["state"]) {
+        const auto name = r.string(st, "geometry.robot.state");
+        const auto* gs = srdf->group_state(name);
+        if (!gs) r.fail("geometry.robot.state", "'" + name + "' is not a group_state of " + srdf->file.string());
+        state_values = gs->joints;
+      }
+    } catch (const GeometryError& e) {
+      r.fail("geometry.robot.srdf", e.what());
+    }
+  } else {
+    for (const char* k : {"group", "state"})
+      if (rb[k]) r.fail(std::string("geometry.robot.") + k, "needs geometry.robot.srdf (a group or state of an SRDF)");
+  }
+  for (const auto& [j, v] : state_values) ro.fixed_joints[j] = v;
   if (const auto fj = rb["fixed_joints"]) {
     if (!fj.IsMap()) r.fail("geometry.robot.fixed_joints", "expected a mapping joint: value");
     for (const auto& kv : fj)
-      fixed[kv.first.as<std::string>()] = r.number(kv.second, "geometry.robot.fixed_joints." + kv.first.as<std::string>());
+      ro.fixed_joints[kv.first.as<std::string>()] =
+          r.number(kv.second, "geometry.robot.fixed_joints." + kv.first.as<std::string>());
   }
+  // A group joint keeps moving even when the state gives it a value (that
+  // value is its home, below).
+  if (ro.group_joints)
+    for (const auto& j : *ro.group_joints)
+      if (!(rb["fixed_joints"] && rb["fixed_joints"][j])) ro.fixed_joints.erase(j);
+  if (rb["base_link"] || base_link.empty()) base_link = r.string(rb["base_link"], "geometry.robot.base_link");
+  if (rb["tool_link"] || tool_link.empty()) tool_link = r.string(rb["tool_link"], "geometry.robot.tool_link");
   try {
-    w.robot = RobotModel::load(relative_to(gfile, r.string(rb["urdf"], "geometry.robot.urdf")),
-                               r.string(rb["base_link"], "geometry.robot.base_link"),
-                               r.string(rb["tool_link"], "geometry.robot.tool_link"), fixed);
+    w.robot = RobotModel::load(urdf_path, base_link, tool_link, ro);
   } catch (const GeometryError& e) {
     r.fail("geometry.robot", e.what());
   }
@@ -406,11 +581,16 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
       w.gripper_body[b] = true;
     }
   }
+  if (srdf)
+    for (const auto& p : srdf->disabled) {
+      const auto ia = w.robot.body_index(p.link1), ib = w.robot.body_index(p.link2);
+      if (ia < w.robot.bodies().size() && ib < w.robot.bodies().size()) w.disabled_pairs.emplace_back(ia, ib);
+    }
   if (const auto dc = rb["disable_collisions"]) read_skip_list(r, dc, "geometry.robot.disable_collisions", w.robot, w.disabled_pairs);
   if (const auto cs = rb["collision_skip"]) {
     const auto path = relative_to(gfile, r.string(cs, "geometry.robot.collision_skip"));
     YAML::Node skip = load_yaml(path, "collision skip file");
-    Reader sr{path.string()};
+    Reader sr{path.string(), path, nullptr};
     if (!skip.IsMap() || !skip["disable_collisions"]) sr.fail("disable_collisions", "missing");
     read_skip_list(sr, skip["disable_collisions"], "disable_collisions", w.robot, w.disabled_pairs);
   }
@@ -419,11 +599,27 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
       r.fail("geometry.robot.capsules", "expected true or false");
     w.capsules = cp.Scalar() == "true";
   }
-  if (const auto h = rb["home"]) {
+  if (const auto h = rb["home"]; h && h.IsScalar()) {
+    // The name of an SRDF group_state that gives every moving joint.
+    const auto name = r.string(h, "geometry.robot.home");
+    const SrdfGroupState* gs = srdf ? srdf->group_state(name) : nullptr;
+    if (!gs) r.fail("geometry.robot.home", srdf ? "'" + name + "' is not a group_state of " + srdf->file.string()
+                                               : "a list of joint values, or a group_state name with geometry.robot.srdf");
+    for (const auto& j : w.robot.joints()) {
+      auto it = gs->joints.find(j.name);
+      if (it == gs->joints.end()) r.fail("geometry.robot.home", "group_state '" + name + "' gives no value for joint '" + j.name + "'");
+      w.home.push_back(j.type == Joint::Type::continuous ? std::remainder(it->second, 2.0 * std::numbers::pi) : it->second);
+    }
+    if (!w.robot.within_limits(w.home)) r.fail("geometry.robot.home", "group_state '" + name + "' is outside the joint limits");
+  } else if (h) {
     w.home = r.numbers(h, "geometry.robot.home", w.robot.dof());
     if (!w.robot.within_limits(w.home)) r.fail("geometry.robot.home", "outside the joint limits");
   } else {
-    for (const auto& j : w.robot.joints()) w.home.push_back(std::clamp(0.0, j.lower, j.upper));
+    // A moving joint the state names starts there, the others at 0 clamped.
+    for (const auto& j : w.robot.joints()) {
+      auto it = state_values.find(j.name);
+      w.home.push_back(std::clamp(it != state_values.end() ? it->second : 0.0, j.lower, j.upper));
+    }
   }
 
   // Obstacles.
@@ -432,7 +628,7 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
     std::set<std::string> seen;
     for (std::size_t i = 0; i < obs.size(); ++i) {
       const std::string k = "geometry.obstacles[" + std::to_string(i) + "]";
-      r.only_keys(obs[i], k, {"name", "box", "cylinder", "sphere", "xyz", "rpy", "padding"});
+      r.only_keys(obs[i], k, {"name", "box", "cylinder", "sphere", "mesh", "scale", "xyz", "rpy", "padding"});
       Obstacle o;
       o.name = r.string(obs[i]["name"], k + ".name");
       if (!seen.insert(o.name).second) r.fail(k + ".name", "duplicate obstacle '" + o.name + "'");
@@ -485,8 +681,11 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
     const std::string k = "geometry.objects." + name;
     const auto n = go[name];
     if (!n) r.fail(k, "missing: every object needs a shape");
-    r.only_keys(n, k, {"box", "cylinder", "sphere", "grasp_height"});
+    r.only_keys(n, k, {"box", "cylinder", "sphere", "mesh", "scale", "grasp_height"});
     ObjectModel om{name, r.shape(n, k), std::nullopt};
+    // A mesh object's frame is the centre of its bounds (z up), as for the
+    // primitives: resting poses, grasp points and widths all assume it.
+    if (om.shape.kind == Shape::Kind::mesh) om.shape.pose.translation() = -om.shape.mesh->bounds.center();
     if (const auto gh = n["grasp_height"]) {
       om.grasp_height = r.positive(gh, k + ".grasp_height");
       if (*om.grasp_height >= om.shape.height())
@@ -531,19 +730,24 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
     if (gr["min_separation"]) gc.min_separation = r.number(gr["min_separation"], k + ".min_separation");
   }
 
-  if (const auto fn = rb["fingers"]) read_fingers(r, fn, w);
+  if (const auto fn = rb["fingers"]) read_fingers(r, fn, w, urdf_path, ro);
 
   // The start configuration must be free in the initial world.
   {
-    CollisionScene exact(w, 0.0), padded(w);
+    CollisionScene exact(w, 0.0, MeshCheck::exact), padded(w);
     exact.set_state(w.initial);
     padded.set_state(w.initial);
     if (auto c = exact.first_contact(w.home))
       r.fail("geometry.robot.home", "the start configuration is in collision (" + c->first + " vs " + c->second + ")");
-    if (auto c = padded.first_contact(w.home))
+    if (auto c = padded.first_contact(w.home)) {
+      const bool self = c->second.rfind("robot:", 0) == 0;
+      if (self)  // only the hulls touch: the exact meshes do not (checked above)
+        r.fail("geometry.robot.home", "the start configuration is in collision as convex hulls (" + c->first + " vs " +
+                                          c->second + "): disable the pair (SRDF disable_collisions) or use collision: exact");
       r.fail("geometry.robot.home", "the start configuration is closer than the padding (" +
                                         number_text(w.padding) + " m) to an obstacle (" + c->first + " vs " +
                                         c->second + "): move it or lower geometry.padding");
+    }
   }
   if (options.compute_images) detail::compute_images(w, r.file);
   return world;

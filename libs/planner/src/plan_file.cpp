@@ -81,6 +81,10 @@ PlanFile read(const json& j) {
     if (!it->is_number() || !(it->get<double>() >= 0.0)) throw Bad("padding: expected a distance >= 0 (m)");
     p.padding = it->get<double>();
   }
+  if (auto it = j.find("collision"); it != j.end()) {
+    if (!it->is_string() || (*it != "convex" && *it != "exact")) throw Bad("collision: expected \"convex\" or \"exact\"");
+    p.collision = it->get<std::string>();
+  }
   const json& steps = r.at(j, "steps", "");
   if (!steps.is_array()) throw Bad("steps: expected an array");
   for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -183,6 +187,7 @@ std::string to_json(const PlanFile& p) {
     j["stats"]["unreachable"] = std::move(u);
   }
   if (p.padding) j["padding"] = *p.padding;
+  if (p.collision) j["collision"] = *p.collision;
   if (!p.joints.empty() || !p.motions.empty()) {
     j["joints"] = p.joints;
     json motions = json::array();

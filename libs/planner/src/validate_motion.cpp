@@ -144,8 +144,8 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
 
   // Exact shapes: a collision is a problem whatever padding the plan used;
   // the nearest approach is measured and reported beside it.
-  motion::CollisionScene scene(world, 0.0);
-  motion::CollisionScene controller_scene(world, 0.0);
+  motion::CollisionScene scene(world, 0.0, motion::MeshCheck::exact);
+  motion::CollisionScene controller_scene(world, 0.0, motion::MeshCheck::exact);
   // The GRASP/PLACE controller of the step after motion k, run from the
   // pre-images `images` the motion may have ended at: its approach line
   // (fingers open, object resting) and lift line (object held) must be free

@@ -11,6 +11,12 @@
 // robot and the held object keep at least that distance from them (more near
 // box edges and corners). Self-collision and the held object against the
 // arm are checked without padding. clearance() measures the exact distance.
+//
+// Meshes: checked as their convex hulls (MeshCheck::convex; a padded hull is
+// the hull of its vertices moved by +-padding along each axis, a superset of
+// everything within the padding) or as triangle BVHs (MeshCheck::exact; a
+// padded mesh obstacle or object is then also checked by an exact distance
+// query against the padding). FCL geometry is built once per mesh and shared.
 #include <memory>
 #include <optional>
 #include <span>
@@ -30,8 +36,11 @@ class CollisionScene {
  public:
   // With the world's padding (World::padding, what the planner uses) ...
   explicit CollisionScene(const World& world);
-  // ... or another one (0: the exact shapes; validate uses that).
+  // ... or another one (0: no padding) ...
   CollisionScene(const World& world, double padding);
+  // ... and meshes checked as their hulls or exactly (World::collision is
+  // what the planner uses; validate checks MeshCheck::exact, no padding).
+  CollisionScene(const World& world, double padding, MeshCheck meshes);
   ~CollisionScene();
   CollisionScene(CollisionScene&&) noexcept;
   CollisionScene& operator=(CollisionScene&&) noexcept;
@@ -60,6 +69,7 @@ class CollisionScene {
 
   [[nodiscard]] std::size_t checks() const;  // in_collision calls so far
   [[nodiscard]] double padding() const;
+  [[nodiscard]] MeshCheck meshes() const;
 
   // The exact distance (no padding) from the robot's moving links and the
   // held object to the nearest static obstacle or resting object, and which

@@ -6,14 +6,65 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "ltlmp/motion/resources.hpp"
 #include "ltlmp/motion/shapes.hpp"
 
 namespace ltlmp::motion {
+
+// What a URDF file holds, as names: for checks against an SRDF, choosing a
+// chain from a group's joints, and `ltlmp robot`.
+struct UrdfJointInfo {
+  std::string name, type, parent, child;  // type: revolute, continuous, prismatic, fixed, floating, planar
+  bool has_limits = false;
+  double lower = 0.0, upper = 0.0;
+  std::string mimic;  // the joint it follows, or empty
+  double multiplier = 1.0, offset = 0.0;
+};
+struct UrdfCollisionInfo {
+  std::string kind;    // box, cylinder, sphere, mesh
+  std::string uri;     // mesh only: as written
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+};
+struct UrdfLinkInfo {
+  std::string name, parent_joint;  // parent_joint empty for the root
+  std::vector<UrdfCollisionInfo> collisions;
+};
+struct UrdfInfo {
+  std::filesystem::path file;
+  std::string name, root;
+  std::vector<UrdfLinkInfo> links;
+  std::vector<UrdfJointInfo> joints;
+  [[nodiscard]] const UrdfJointInfo* joint(const std::string& name) const;
+  [[nodiscard]] const UrdfLinkInfo* link(const std::string& name) const;
+  [[nodiscard]] std::vector<std::string> link_names() const;
+  [[nodiscard]] std::vector<std::string> joint_names() const;
+  // The joints from link `from` down to its descendant `to`, top first;
+  // nullopt when `to` is not below `from`.
+  [[nodiscard]] std::optional<std::vector<std::string>> path(const std::string& from, const std::string& to) const;
+  // Base and tip of the chain that a set of joints forms (the parent link of
+  // the topmost, the child link of the deepest); throws GeometryError
+  // ("joints ... are not a chain: ...") when some joint is not on the path
+  // between them or a joint is unknown.
+  [[nodiscard]] std::pair<std::string, std::string> chain_of(const std::vector<std::string>& joints,
+                                                             const std::string& what) const;
+};
+
+struct RobotLoadOptions {
+  // Joints frozen at a value (chain or not); other off-chain joints freeze at
+  // 0 clamped into their limits, mimic joints follow the joint they mimic.
+  std::map<std::string, double> fixed_joints;
+  // Where package:// mesh URIs are found.
+  PackagePaths packages;
+  // The planning group's joints: when set, exactly these joints move (every
+  // other joint on the base-tool path is frozen); each must be on that path.
+  std::optional<std::vector<std::string>> group_joints;
+};
 
 struct Joint {
   enum class Type { revolute, continuous, prismatic };
@@ -40,6 +91,10 @@ class RobotModel {
   static RobotModel load(const std::filesystem::path& urdf, const std::string& base_link,
                          const std::string& tool_link,
                          const std::map<std::string, double>& fixed_joints = {});
+  static RobotModel load(const std::filesystem::path& urdf, const std::string& base_link,
+                         const std::string& tool_link, const RobotLoadOptions& options);
+  // The URDF's links, joints and collision elements, without loading meshes.
+  static UrdfInfo inspect(const std::filesystem::path& urdf);
 
   [[nodiscard]] std::size_t dof() const { return joints_.size(); }
   [[nodiscard]] const std::vector<Joint>& joints() const { return joints_; }

@@ -1,25 +1,37 @@
 #pragma once
 // Collision primitives shared by robot links, obstacles and objects.
 #include <Eigen/Geometry>
+#include <memory>
 #include <string>
 
 namespace ltlmp::motion {
 
+struct Mesh;
+
 struct Shape {
-  enum class Kind { box, cylinder, sphere, capsule };
+  enum class Kind { box, cylinder, sphere, capsule, mesh };
   Kind kind = Kind::box;
   // box: full extents x, y, z; cylinder/capsule: radius, length (along local
-  // z, centred; a capsule's length excludes its end caps); sphere: radius.
+  // z, centred; a capsule's length excludes its end caps); sphere: radius;
+  // mesh: the extents of its bounding box (information only: the triangles
+  // are in `mesh`, in the shape's own frame, which `pose` places).
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // in the owner's frame
+  std::shared_ptr<const Mesh> mesh;  // Kind::mesh only; shared by every shape of the same file
 
   static Shape box(double x, double y, double z);
   static Shape cylinder(double radius, double length);
   static Shape sphere(double radius);
+  static Shape from_mesh(std::shared_ptr<const Mesh> mesh);
 
   // Extent of the shape along its local z axis (height of a resting object).
   [[nodiscard]] double height() const;
 };
+
+// How mesh shapes are checked: their convex hull (the default for planning:
+// fast, and hull-free implies mesh-free) or the triangles themselves (a BVH).
+enum class MeshCheck { convex, exact };
+[[nodiscard]] const char* to_string(MeshCheck m);
 
 [[nodiscard]] const char* to_string(Shape::Kind kind);
 

@@ -117,6 +117,9 @@ class World {
   // from obstacles and resting objects (CollisionScene inflates them);
   // geometry key `padding`, LoadOptions::padding overrides it.
   double padding = 0.01;
+  // How the planner checks mesh geometry (geometry key `collision`,
+  // LoadOptions::collision overrides it); validate always checks exact.
+  MeshCheck collision = MeshCheck::convex;
 
   std::vector<Obstacle> obstacles;
   std::vector<Location> locations;
@@ -173,6 +176,10 @@ class World {
 struct LoadOptions {
   bool compute_images = true;  // false: skip the IK pre-images (fast, for tools that only inspect)
   std::optional<double> padding;  // overrides geometry.padding (m, >= 0)
+  std::optional<MeshCheck> collision;  // overrides geometry.collision
+  // Folders holding ROS packages (--package-path), searched after
+  // geometry.packages and before ROS_PACKAGE_PATH.
+  std::vector<std::filesystem::path> package_paths;
 };
 
 // Loads the scenario file's `geometry:` (inline or `geometry: {include: F}`),

@@ -61,6 +61,9 @@ struct PlanFile {
   // (World::padding). Absent in older files: read as 0 by validate and view,
   // whose pre-images must be the planner's.
   std::optional<double> padding;
+  // `plan` only: how meshes were checked ("convex" or "exact"; absent:
+  // convex), so that validate and view compute the planner's pre-images.
+  std::optional<std::string> collision;
   std::vector<std::string> joints;      // `plan` only
   std::vector<PlanMotion> motions;      // `plan` only
   friend bool operator==(const PlanFile&, const PlanFile&) = default;

@@ -1,0 +1,304 @@
+// ltlmp robot: what ltlmp reads of a robot description (contracts §3), so a
+// user can debug their URDF/SRDF before planning, as check_urdf and MoveIt's
+// setup assistant let them: chains and groups, each link's collision geometry
+// (meshes: file, vertices, hull), disabled pairs, joint limits, and whether
+// the home configuration of a group is in self-collision.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <set>
+
+#include <ltlmp/motion/collision.hpp>
+#include <ltlmp/motion/errors.hpp>
+#include <ltlmp/motion/mesh.hpp>
+#include <ltlmp/motion/resources.hpp>
+#include <ltlmp/motion/robot_model.hpp>
+#include <ltlmp/motion/srdf.hpp>
+#include <ltlmp/motion/world.hpp>
+
+#include "command.hpp"
+
+namespace ltlmp::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct Options {
+  std::string urdf, srdf, group, state, format = "text";
+  std::vector<std::string> package_paths;
+};
+
+bool movable(const std::string& type) { return type == "revolute" || type == "continuous" || type == "prismatic"; }
+
+// The planning chain of an SRDF group: its joints (movable ones), base, tip
+// and tool (the end effector attached to it, else the tip).
+struct GroupChain {
+  std::vector<std::string> joints;
+  std::string base, tip, tool;
+};
+
+GroupChain group_chain(const motion::Srdf& srdf, const motion::UrdfInfo& info, const std::string& name) {
+  const auto e = srdf.expand(name);
+  const std::string what = srdf.file.string() + ": group '" + name + "'";
+  GroupChain g;
+  if (!e.chains.empty()) {
+    if (e.chains.size() > 1) throw motion::GeometryError(what + " has several chains");
+    const auto path = info.path(e.chains[0].first, e.chains[0].second);
+    if (!path)
+      throw motion::GeometryError(what + ": tip_link '" + e.chains[0].second + "' is not below base_link '" +
+                                  e.chains[0].first + "'");
+    for (const auto& j : *path)
+      if (movable(info.joint(j)->type)) g.joints.push_back(j);
+    g.base = e.chains[0].first;
+    g.tip = e.chains[0].second;
+  } else {
+    for (const auto& j : e.joints)
+      if (const auto* ji = info.joint(j); ji && movable(ji->type)) g.joints.push_back(j);
+    if (g.joints.empty()) throw motion::GeometryError(what + " has no movable joint");
+    std::tie(g.base, g.tip) = info.chain_of(g.joints, what);
+  }
+  g.tool = g.tip;
+  for (const auto& ee : srdf.end_effectors)
+    if (ee.parent_group == name) g.tool = ee.parent_link;
+  if (g.tool == g.tip)
+    for (const auto& ee : srdf.end_effectors)
+      if (ee.group == name && ee.parent_group.empty()) g.tool = ee.parent_link;
+  return g;
+}
+
+std::string vec_text(const Eigen::Vector3d& v) { return fmt::format("{:.3f} x {:.3f} x {:.3f}", v.x(), v.y(), v.z()); }
+
+int run(const Options& opt) {
+  motion::PackagePaths packages;
+  for (const auto& d : opt.package_paths) packages.search.emplace_back(d);
+  packages.add_ros_package_path();
+  json out;
+  try {
+    const motion::UrdfInfo info = motion::RobotModel::inspect(opt.urdf);
+    std::optional<motion::Srdf> srdf;
+    if (!opt.srdf.empty()) {
+      srdf = motion::read_srdf(opt.srdf);
+      motion::strip_robot_prefix(*srdf, info.link_names(), info.joint_names());
+      motion::check_srdf(*srdf, info.link_names(), info.joint_names());
+    }
+    out["robot"] = info.name;
+    out["file"] = info.file.string();
+    out["root"] = info.root;
+
+    // Chains: root to each leaf link (a link no joint leaves from).
+    std::set<std::string> parents;
+    for (const auto& j : info.joints) parents.insert(j.parent);
+    json chains = json::array();
+    for (const auto& l : info.links) {
+      if (parents.contains(l.name)) continue;
+      const auto path = info.path(info.root, l.name);
+      std::size_t dof = 0;
+      for (const auto& j : path.value_or(std::vector<std::string>{})) dof += movable(info.joint(j)->type) ? 1 : 0;
+      chains.push_back({{"tip", l.name}, {"dof", dof}});
+    }
+    out["chains"] = chains;
+
+    // Links and their collision geometry; every mesh is read (the errors a
+    // planner would meet come here first).
+    json links = json::array();
+    std::size_t mesh_count = 0;
+    for (const auto& l : info.links) {
+      json jl{{"name", l.name}, {"collision", json::array()}};
+      for (const auto& c : l.collisions) {
+        json jc{{"kind", c.kind}};
+        if (c.kind == "mesh") {
+          try {
+            const auto file = motion::resolve_resource(c.uri, info.file, packages);
+            const auto mesh = motion::load_mesh(file, c.scale);
+            jc["uri"] = c.uri;
+            jc["file"] = file.string();
+            jc["vertices"] = mesh->vertices.size();
+            jc["triangles"] = mesh->triangles.size();
+            jc["hull_vertices"] = mesh->hull_vertices.size();
+            jc["hull_triangles"] = mesh->hull_triangles.size();
+            const Eigen::Vector3d size = mesh->bounds.sizes();
+            jc["bounds"] = {size.x(), size.y(), size.z()};
+            if (c.scale != Eigen::Vector3d::Ones()) jc["scale"] = {c.scale.x(), c.scale.y(), c.scale.z()};
+            ++mesh_count;
+          } catch (const motion::GeometryError& e) {
+            throw motion::GeometryError(info.file.string() + ": link '" + l.name + "': mesh " + e.what());
+          }
+        }
+        jl["collision"].push_back(std::move(jc));
+      }
+      links.push_back(std::move(jl));
+    }
+    out["links"] = links;
+    out["meshes"] = mesh_count;
+
+    json joints = json::array();
+    for (const auto& j : info.joints) {
+      json jj{{"name", j.name}, {"type", j.type}, {"parent", j.parent}, {"child", j.child}};
+      if (movable(j.type) && j.type != "continuous" && j.has_limits) jj["limits"] = {j.lower, j.upper};
+      if (!j.mimic.empty()) jj["mimic"] = j.mimic;
+      joints.push_back(std::move(jj));
+    }
+    out["joints"] = joints;
+
+    // Groups, and the home check of each planning chain.
+    std::vector<std::string> check_groups;
+    if (srdf) {
+      json groups = json::array();
+      for (const auto& g : srdf->groups) {
+        json jg{{"name", g.name}};
+        try {
+          const GroupChain c = group_chain(*srdf, info, g.name);
+          jg["joints"] = c.joints;
+          jg["base"] = c.base;
+          jg["tip"] = c.tip;
+          jg["tool"] = c.tool;
+          if (opt.group.empty() || opt.group == g.name) check_groups.push_back(g.name);
+        } catch (const motion::GeometryError& e) {
+          if (opt.group == g.name) throw;
+          jg["not_a_chain"] = e.what();
+        }
+        groups.push_back(std::move(jg));
+      }
+      out["groups"] = groups;
+      json pairs = json::array();
+      for (const auto& p : srdf->disabled) pairs.push_back({p.link1, p.link2, p.reason});
+      out["disabled_pairs"] = pairs;
+      json states = json::array();
+      for (const auto& s : srdf->group_states) states.push_back({{"name", s.name}, {"group", s.group}});
+      out["group_states"] = states;
+      if (!opt.group.empty() && !srdf->group(opt.group))
+        throw BadInput(fmt::format("--group {}: not a group of {}", opt.group, opt.srdf));
+    } else if (!opt.group.empty() || !opt.state.empty()) {
+      throw BadInput("--group and --state need --srdf FILE");
+    }
+    const motion::SrdfGroupState* state = nullptr;
+    if (!opt.state.empty()) {
+      state = srdf->group_state(opt.state);
+      if (!state) throw BadInput(fmt::format("--state {}: not a group_state of {}", opt.state, opt.srdf));
+    }
+
+    json homes = json::array();
+    for (const auto& name : check_groups) {
+      const GroupChain c = group_chain(*srdf, info, name);
+      motion::RobotLoadOptions ro;
+      ro.packages = packages;
+      ro.group_joints = c.joints;
+      if (state)
+        for (const auto& [j, v] : state->joints)
+          if (std::find(c.joints.begin(), c.joints.end(), j) == c.joints.end()) ro.fixed_joints[j] = v;
+      motion::World w;
+      w.robot = motion::RobotModel::load(info.file, info.root, c.tool, ro);
+      w.gripper_body.assign(w.robot.bodies().size(), false);
+      for (const auto& p : srdf->disabled) {
+        const auto a = w.robot.body_index(p.link1), b = w.robot.body_index(p.link2);
+        if (a < w.robot.bodies().size() && b < w.robot.bodies().size()) w.disabled_pairs.emplace_back(a, b);
+      }
+      for (const auto& j : w.robot.joints()) {
+        double v = 0.0;
+        if (state)
+          if (auto it = state->joints.find(j.name); it != state->joints.end()) v = it->second;
+        w.home.push_back(std::clamp(v, j.lower, j.upper));
+      }
+      json jh{{"group", name}, {"dof", w.robot.dof()}, {"home", w.home}};
+      for (auto mode : {motion::MeshCheck::exact, motion::MeshCheck::convex}) {
+        motion::CollisionScene scene(w, 0.0, mode);
+        const auto contact = scene.first_contact(w.home);
+        jh[motion::to_string(mode)] =
+            contact ? json{{"collision", true}, {"pair", {contact->first, contact->second}}} : json{{"collision", false}};
+      }
+      homes.push_back(std::move(jh));
+    }
+    out["home_self_collision"] = homes;
+  } catch (const motion::GeometryError& e) {
+    throw BadInput(e.what());
+  }
+
+  if (opt.format == "json") {
+    fmt::print("{}\n", out.dump(2));
+    return kExitOk;
+  }
+  fmt::print("robot '{}' ({}): {} links, {} joints, root '{}', {} mesh{}\n", out["robot"].get<std::string>(),
+             out["file"].get<std::string>(), out["links"].size(), out["joints"].size(),
+             out["root"].get<std::string>(), out["meshes"].get<std::size_t>(),
+             out["meshes"].get<std::size_t>() == 1 ? "" : "es");
+  fmt::print("chains from the root:\n");
+  for (const auto& c : out["chains"]) fmt::print("  -> {} ({} movable joints)\n", c["tip"].get<std::string>(), c["dof"].get<std::size_t>());
+  if (out.contains("groups")) {
+    fmt::print("SRDF groups:\n");
+    for (const auto& g : out["groups"]) {
+      if (g.contains("not_a_chain")) {
+        fmt::print("  {}: not a planning chain ({})\n", g["name"].get<std::string>(), g["not_a_chain"].get<std::string>());
+        continue;
+      }
+      std::string js;
+      for (const auto& j : g["joints"]) js += (js.empty() ? "" : " ") + j.get<std::string>();
+      fmt::print("  {}: {} -> {}, tool '{}', joints: {}\n", g["name"].get<std::string>(), g["base"].get<std::string>(),
+                 g["tip"].get<std::string>(), g["tool"].get<std::string>(), js);
+    }
+  }
+  fmt::print("links with collision geometry:\n");
+  for (const auto& l : out["links"]) {
+    if (l["collision"].empty()) continue;
+    fmt::print("  {}:\n", l["name"].get<std::string>());
+    for (const auto& c : l["collision"]) {
+      if (c["kind"] != "mesh") {
+        fmt::print("    {}\n", c["kind"].get<std::string>());
+        continue;
+      }
+      const auto& b = c["bounds"];
+      fmt::print("    mesh {} ({}): {} vertices, {} triangles; hull {} vertices, {} triangles; bounds {} m\n",
+                 c["uri"].get<std::string>(), c["file"].get<std::string>(), c["vertices"].get<std::size_t>(),
+                 c["triangles"].get<std::size_t>(), c["hull_vertices"].get<std::size_t>(),
+                 c["hull_triangles"].get<std::size_t>(),
+                 vec_text({b[0].get<double>(), b[1].get<double>(), b[2].get<double>()}));
+    }
+  }
+  fmt::print("movable joints:\n");
+  for (const auto& j : out["joints"]) {
+    if (!movable(j["type"].get<std::string>())) continue;
+    fmt::print("  {} ({}{}){}\n", j["name"].get<std::string>(), j["type"].get<std::string>(),
+               j.contains("mimic") ? ", mimics " + j["mimic"].get<std::string>() : std::string(),
+               j.contains("limits") ? fmt::format(" [{:g}, {:g}]", j["limits"][0].get<double>(), j["limits"][1].get<double>())
+                                    : std::string());
+  }
+  if (out.contains("disabled_pairs")) fmt::print("disabled collision pairs (SRDF): {}\n", out["disabled_pairs"].size());
+  if (out.contains("group_states")) {
+    std::string names;
+    for (const auto& s : out["group_states"]) names += (names.empty() ? "" : ", ") + s["name"].get<std::string>() + " (" + s["group"].get<std::string>() + ")";
+    fmt::print("group states: {}\n", names.empty() ? "(none)" : names);
+  }
+  for (const auto& h : out["home_self_collision"]) {
+    auto text = [&](const json& r) {
+      return r["collision"].get<bool>() ? fmt::format("in self-collision ({} vs {})", r["pair"][0].get<std::string>(),
+                                                      r["pair"][1].get<std::string>())
+                                        : std::string("free");
+    };
+    fmt::print("home of group '{}' ({}{} dof): exact meshes {}; convex hulls {}\n", h["group"].get<std::string>(),
+               opt.state.empty() ? "" : "state " + opt.state + ", ", h["dof"].get<std::size_t>(), text(h["exact"]),
+               text(h["convex"]));
+  }
+  return kExitOk;
+}
+
+Runner setup(CLI::App& app) {
+  auto opt = std::make_shared<Options>();
+  app.add_option("urdf", opt->urdf, "robot description (URDF; primitives or STL/Collada/OBJ meshes)")->required();
+  app.add_option("--srdf", opt->srdf, "MoveIt SRDF: groups, end effectors, group states, disabled collision pairs");
+  app.add_option("--group", opt->group, "check only this SRDF group's home configuration");
+  app.add_option("--state", opt->state, "SRDF group_state whose values the home configuration takes (default: 0)");
+  app.add_option("--package-path", opt->package_paths,
+                 "folder holding ROS packages, for package:// URIs (repeatable; then ROS_PACKAGE_PATH)");
+  app.add_option("--format", opt->format, "text (default) or json")->check(CLI::IsMember({"text", "json"}));
+  return [opt]() -> int { return run(*opt); };
+}
+
+const Registration reg{"robot", "show what ltlmp reads of a robot description (URDF, SRDF, meshes)", setup};
+
+}  // namespace
+}  // namespace ltlmp::cli
