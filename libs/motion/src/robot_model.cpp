@@ -266,6 +266,11 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::s
     }
     if (!b.shapes.empty()) m.bodies_.push_back(std::move(b));
   }
+  if (!options.base_joints.empty()) {
+    const std::size_t n = options.base_joints.size();
+    m.joints_.insert(m.joints_.begin(), options.base_joints.begin(), options.base_joints.end());
+    for (auto& b : m.bodies_) b.frame += n;
+  }
   return m;
 }
 

@@ -316,10 +316,12 @@ double finger_travel(const Reader& r, const std::string& k, const std::filesyste
   // rotation to the tool frame, where the closing axis is.
   RobotLoadOptions one = ro;
   one.group_joints.reset();
+  one.base_joints.clear();
   one.fixed_joints.erase(j->name);
   const RobotModel slide = RobotModel::load(urdf, j->parent, link, one);
   RobotLoadOptions frozen = ro;
   frozen.group_joints.reset();
+  frozen.base_joints.clear();
   const RobotModel hand = RobotModel::load(urdf, j->parent, w.robot.tool_link(), frozen);
   if (slide.dof() != 1 || hand.dof() != 0)
     r.fail(k + ".max_opening", "missing, and finger '" + link + "' is not rigidly below the tool's hand on one joint");
@@ -482,7 +484,7 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
   const YAML::Node rb = g["robot"];
   if (!rb) r.fail("geometry.robot", "missing");
   r.only_keys(rb, "geometry.robot",
-              {"urdf", "srdf", "group", "state", "base_link", "tool_link", "base_pose", "fixed_joints",
+              {"urdf", "srdf", "group", "state", "rail", "base_link", "tool_link", "base_pose", "fixed_joints",
                "gripper_links", "disable_collisions", "collision_skip", "home", "capsules", "fingers"});
   RobotLoadOptions ro;
   ro.packages = packages;
@@ -545,7 +547,6 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
     for (const char* k : {"group", "state"})
       if (rb[k]) r.fail(std::string("geometry.robot.") + k, "needs geometry.robot.srdf (a group or state of an SRDF)");
   }
-  for (const auto& [j, v] : state_values) ro.fixed_joints[j] = v;
   if (const auto fj = rb["fixed_joints"]) {
     if (!fj.IsMap()) r.fail("geometry.robot.fixed_joints", "expected a mapping joint: value");
     for (const auto& kv : fj)
@@ -559,6 +560,37 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
       if (!(rb["fixed_joints"] && rb["fixed_joints"][j])) ro.fixed_joints.erase(j);
   if (rb["base_link"] || base_link.empty()) base_link = r.string(rb["base_link"], "geometry.robot.base_link");
   if (rb["tool_link"] || tool_link.empty()) tool_link = r.string(rb["tool_link"], "geometry.robot.tool_link");
+  // The state freezes the joints that do not move (the other arm, the head,
+  // the torso); those of the moving chain start at its values instead.
+  if (!state_values.empty()) {
+    std::set<std::string> moving;
+    if (ro.group_joints) {
+      moving.insert(ro.group_joints->begin(), ro.group_joints->end());
+    } else {
+      const UrdfInfo info = RobotModel::inspect(urdf_path);
+      for (const auto& j : info.path(base_link, tool_link).value_or(std::vector<std::string>{}))
+        moving.insert(j);
+    }
+    for (const auto& [j, v] : state_values)
+      if (!moving.contains(j) && !ro.fixed_joints.contains(j)) ro.fixed_joints[j] = v;
+  }
+  if (const auto rl = rb["rail"]) {
+    // A prismatic joint the whole robot slides on (a mobile base on a rail),
+    // before the URDF's first joint.
+    const std::string k = "geometry.robot.rail";
+    r.only_keys(rl, k, {"name", "axis", "limits"});
+    Joint j;
+    j.name = rl["name"] ? r.string(rl["name"], k + ".name") : std::string("rail");
+    j.type = Joint::Type::prismatic;
+    j.axis = r.vec3(rl["axis"], k + ".axis");
+    if (j.axis.norm() < 1e-9) r.fail(k + ".axis", "must not be zero");
+    j.axis.normalize();
+    const auto lim = r.numbers(rl["limits"], k + ".limits", 2);
+    j.lower = lim[0];
+    j.upper = lim[1];
+    if (!(j.lower < j.upper)) r.fail(k + ".limits", "expected [lower, upper] with lower < upper");
+    ro.base_joints.push_back(j);
+  }
   try {
     w.robot = RobotModel::load(urdf_path, base_link, tool_link, ro);
   } catch (const GeometryError& e) {

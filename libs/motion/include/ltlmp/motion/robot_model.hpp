@@ -17,6 +17,16 @@
 
 namespace ltlmp::motion {
 
+struct Joint {
+  enum class Type { revolute, continuous, prismatic };
+  std::string name;
+  Type type = Type::revolute;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // from previous chain frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in the joint frame
+  double lower = 0.0;  // continuous joints get [-pi, pi]
+  double upper = 0.0;
+};
+
 // What a URDF file holds, as names: for checks against an SRDF, choosing a
 // chain from a group's joints, and `ltlmp robot`.
 struct UrdfJointInfo {
@@ -64,16 +74,9 @@ struct RobotLoadOptions {
   // The planning group's joints: when set, exactly these joints move (every
   // other joint on the base-tool path is frozen); each must be on that path.
   std::optional<std::vector<std::string>> group_joints;
-};
-
-struct Joint {
-  enum class Type { revolute, continuous, prismatic };
-  std::string name;
-  Type type = Type::revolute;
-  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // from previous chain frame
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in the joint frame
-  double lower = 0.0;  // continuous joints get [-pi, pi]
-  double upper = 0.0;
+  // Joints before the base (a rail the robot slides on): they come first in
+  // the configuration, and the base and everything rigid to it move with them.
+  std::vector<Joint> base_joints;
 };
 
 // One URDF link's collision geometry, rigidly attached to a chain frame.
