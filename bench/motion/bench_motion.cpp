@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <random>
 
 #include "ltlmp/motion/collision.hpp"
@@ -36,8 +37,15 @@ std::vector<Configuration> random_configurations(const RobotModel& r, std::size_
   return out;
 }
 
-void validity(benchmark::State& state, const World& w, bool holding) {
-  CollisionScene scene(w);
+// A real robot description with meshes (data/scenarios/panda_table.yaml:
+// the Panda as published, STL links).
+const std::shared_ptr<const World>& panda() {
+  static const auto w = load_world(std::filesystem::path(LTLMP_SOURCE_DIR) / "data/scenarios/panda_table.yaml");
+  return w;
+}
+
+void validity(benchmark::State& state, const World& w, bool holding, std::optional<MeshCheck> meshes = {}) {
+  CollisionScene scene(w, w.padding, meshes.value_or(w.collision));
   WorldState s = w.initial;
   if (holding) {
     s.placement[0] = WorldState::nowhere;
@@ -65,6 +73,14 @@ BENCHMARK(BM_ValidityBaxter);
 BENCHMARK(BM_ValidityBaxterCapsules);
 BENCHMARK(BM_ValidityBaxterHolding);
 BENCHMARK(BM_ValidityPR2);
+// Mesh links: checked as convex hulls (the planner's default) and as exact
+// triangle BVHs (validate, or collision: exact), beside the primitive Baxter.
+void BM_ValidityPandaConvex(benchmark::State& s) { validity(s, *panda(), false, MeshCheck::convex); }
+void BM_ValidityPandaExact(benchmark::State& s) { validity(s, *panda(), false, MeshCheck::exact); }
+void BM_ValidityPandaConvexHolding(benchmark::State& s) { validity(s, *panda(), true, MeshCheck::convex); }
+BENCHMARK(BM_ValidityPandaConvex);
+BENCHMARK(BM_ValidityPandaExact);
+BENCHMARK(BM_ValidityPandaConvexHolding);
 
 // Loading a scenario: URDF, geometry and every pre-image by IK.
 void BM_LoadWorld(benchmark::State& state, const char* file) {
