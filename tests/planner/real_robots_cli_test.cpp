@@ -1,0 +1,168 @@
+// Real robot descriptions end to end through the CLI (docs/robots.md): the
+// Panda scene plans with motions and validates with exact meshes over 20
+// seeds; `ltlmp robot` reports what it reads; bad descriptions exit 2 naming
+// the file and the element.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include <ltlmp/planner/plan_file.hpp>
+
+#include "run_cli.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+std::string src(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/" + f; }
+std::string tmp(const std::string& f) {
+  auto dir = fs::path(LTLMP_BINARY_DIR) / "real_robots_test";
+  fs::create_directories(dir);
+  return (dir / f).string();
+}
+const std::string robots = src("data/robots/example-robot-data/robots");
+}  // namespace
+
+TEST_CASE("panda_table: the published Panda plans three sequenced deliveries, valid with exact meshes (20 seeds)",
+          "[planner][robots]") {
+  const std::string scene = src("data/scenarios/panda_table.yaml");
+  for (int seed = 1; seed <= 20; ++seed) {
+    INFO("seed " << seed);
+    const std::string json = tmp("panda_" + std::to_string(seed) + ".json");
+    auto r = ltlmp::test::run_ltlmp("plan " + scene + " --task deliver -q --seed " + std::to_string(seed) +
+                                    " --json " + json);
+    INFO(r.out);
+    REQUIRE(r.rc == 0);
+    auto p = ltlmp::planner::read_plan_file(json);
+    REQUIRE(p);
+    CHECK(p.plan->collision == "convex");
+    CHECK(p.plan->joints.size() == 7);
+    CHECK(p.plan->joints.front() == "panda_joint1");
+    // The deliveries in their order: the cup on the tray (T5), then the
+    // juice at the customer (U2), then the can in the bin (T1).
+    std::size_t cup = 0, juice = 0, can = 0;
+    for (std::size_t i = 0; i < p.plan->steps.size(); ++i) {
+      for (const auto& [o, at] : p.plan->steps[i].objects) {
+        if (!cup && o == "cup" && at == "T5") cup = i;
+        if (cup && !juice && o == "juice" && at == "U2") juice = i;
+        if (juice && !can && o == "can" && at == "T1") can = i;
+      }
+    }
+    CHECK(cup > 0);
+    CHECK(juice > cup);
+    CHECK(can > juice);
+    auto v = ltlmp::test::run_ltlmp("validate " + scene + " " + json);
+    INFO(v.out);
+    CHECK(v.rc == 0);
+    CHECK(v.out.find("valid:") != std::string::npos);
+  }
+  // Exact meshes for planning too: recorded, and validate loads its images.
+  const std::string json = tmp("panda_exact.json");
+  auto r = ltlmp::test::run_ltlmp("plan " + scene + " --task serve -q --collision exact --json " + json);
+  INFO(r.out);
+  REQUIRE(r.rc == 0);
+  auto p = ltlmp::planner::read_plan_file(json);
+  REQUIRE(p);
+  CHECK(p.plan->collision == "exact");
+  CHECK(ltlmp::test::run_ltlmp("validate " + scene + " " + json).rc == 0);
+}
+
+TEST_CASE("ltlmp robot: chains, groups, meshes, disabled pairs and the home check of the Panda", "[cli][robots]") {
+  auto r = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf --srdf " + robots +
+                                  "/panda_description/srdf/panda.srdf --package-path " + src("data/robots") +
+                                  " --state default --format json");
+  INFO(r.out);
+  REQUIRE(r.rc == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["robot"] == "panda");
+  CHECK(j["links"].size() == 13);
+  CHECK(j["meshes"] == 9);
+  CHECK(j["disabled_pairs"].size() == 35);
+  bool arm = false;
+  for (const auto& g : j["groups"])
+    if (g["name"] == "arm") {
+      arm = true;
+      CHECK(g["joints"].size() == 7);
+      CHECK(g["tool"] == "panda_hand_tcp");
+      CHECK(g["base"] == "panda_link0");
+    }
+  CHECK(arm);
+  for (const auto& l : j["links"])
+    if (l["name"] == "panda_link0") {
+      REQUIRE(l["collision"].size() == 1);
+      CHECK(l["collision"][0]["kind"] == "mesh");
+      CHECK(l["collision"][0]["vertices"].get<int>() > 50);
+      CHECK(l["collision"][0]["bounds"][2].get<double>() == Approx(0.14).margin(0.001));
+    }
+  for (const auto& h : j["home_self_collision"]) {
+    CHECK(h["exact"]["collision"] == false);
+    CHECK(h["convex"]["collision"] == false);
+  }
+  // The text form names the same things.
+  auto t = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf --srdf " + robots +
+                                  "/panda_description/srdf/panda.srdf --package-path " + src("data/robots"));
+  CHECK(t.rc == 0);
+  CHECK(t.out.find("arm: panda_link0 -> panda_link7, tool 'panda_hand_tcp'") != std::string::npos);
+  CHECK(t.out.find("link0.stl") != std::string::npos);
+  CHECK(t.out.find("disabled collision pairs (SRDF): 35") != std::string::npos);
+}
+
+TEST_CASE("bad robot descriptions exit 2 naming the file and the element", "[cli][robots]") {
+  // Without a package path, package:// cannot resolve: the link and URI are named.
+  auto r = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf");
+  CHECK(r.rc == 2);
+  CHECK(r.out.find("link 'panda_hand'") != std::string::npos);
+  CHECK(r.out.find("unknown package 'example-robot-data'") != std::string::npos);
+
+  // A mesh that is missing in the package.
+  const std::string urdf = tmp("missing_mesh.urdf");
+  std::ofstream(urdf) << R"(<robot name="m"><link name="base"/>
+  <link name="arm"><collision><geometry><mesh filename="package://example-robot-data/robots/none.stl"/></geometry></collision></link>
+  <joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>)";
+  r = ltlmp::test::run_ltlmp("robot " + urdf + " --package-path " + src("data/robots"));
+  CHECK(r.rc == 2);
+  CHECK(r.out.find("link 'arm'") != std::string::npos);
+  CHECK(r.out.find("file not found") != std::string::npos);
+  CHECK(r.out.find("example-robot-data/robots/none.stl") != std::string::npos);
+
+  // SRDF naming a link the URDF lacks; an unknown group.
+  const std::string srdf = tmp("bad.srdf");
+  std::ofstream(srdf) << "<robot name='panda'><group name='arm'><chain base_link='panda_link0' "
+                         "tip_link='panda_link9'/></group></robot>";
+  r = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf --srdf " + srdf +
+                             " --package-path " + src("data/robots"));
+  CHECK(r.rc == 2);
+  CHECK(r.out.find("bad.srdf") != std::string::npos);
+  CHECK(r.out.find("unknown link 'panda_link9'") != std::string::npos);
+  r = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf --srdf " + robots +
+                             "/panda_description/srdf/panda.srdf --group leg --package-path " + src("data/robots"));
+  CHECK(r.rc == 2);
+  CHECK(r.out.find("--group leg") != std::string::npos);
+
+  // plan names the scenario key the problem is under.
+  const std::string scen = tmp("panda_bad_group.yaml");
+  std::ostringstream text;
+  text << std::ifstream(src("data/scenarios/geometry/panda_table.geometry.yaml")).rdbuf();
+  std::string geometry = text.str();
+  const auto at = geometry.find("group: arm");
+  REQUIRE(at != std::string::npos);
+  geometry.replace(at, 10, "group: hand_and_foot");
+  // Paths in the geometry are relative to its own folder: made absolute.
+  for (std::size_t k; (k = geometry.find("../../robots")) != std::string::npos;)
+    geometry.replace(k, 12, src("data/robots"));
+  const std::string gfile = tmp("bad_group.geometry.yaml");
+  std::ofstream(gfile) << geometry;
+  std::ofstream(scen) << "name: t\nlocations:\n  - {name: T1}\n  - {name: T2}\n  - {name: T3}\n  - {name: T4}\n"
+                         "  - {name: T5}\n  - {name: U1}\n  - {name: U2}\n  - {name: U3}\n  - {name: U4}\n"
+                         "objects:\n  - {name: cup, at: T3}\n  - {name: can, at: U3}\n  - {name: juice, at: T2}\n"
+                         "  - {name: bottle, at: U2}\n  - {name: block, at: T4}\n"
+                         "geometry: {include: " + gfile + "}\n";
+  r = ltlmp::test::run_ltlmp("plan " + scen + " --formula 'F(cup@T1)'");
+  CHECK(r.rc == 2);
+  CHECK(r.out.find("geometry.robot.group") != std::string::npos);
+  CHECK(r.out.find("'hand_and_foot' is not a group") != std::string::npos);
+}
