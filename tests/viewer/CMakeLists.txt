@@ -4,5 +4,7 @@ add_subdirectory(browser)
 file(GLOB LTLMP_VIEWER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 ltlmp_add_test(test_viewer LABELS viewer SOURCES ${LTLMP_VIEWER_TESTS}
                LIBS ltlmp::viewer nlohmann_json::nlohmann_json)
+# mesh_test.cpp tests the library's internal base64 encoder (src/base64.hpp).
+target_include_directories(test_viewer PRIVATE ${PROJECT_SOURCE_DIR}/libs/viewer/src)
 add_dependencies(test_viewer ltlmp)
 target_compile_definitions(test_viewer PRIVATE LTLMP_EXE="$<TARGET_FILE:ltlmp>")

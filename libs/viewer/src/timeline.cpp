@@ -14,11 +14,15 @@
 // midpoint.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fmt/core.h>
+#include <map>
 #include <optional>
 
 #include <ltlmp/motion/ik.hpp>
+#include <ltlmp/motion/mesh.hpp>
 
+#include "base64.hpp"
 #include "parts.hpp"
 
 namespace ltlmp::viewer::detail {
@@ -43,10 +47,49 @@ nlohmann::json pose_json(const Eigen::Isometry3d& p) {
           r(q.x()), r(q.y()), r(q.z()), r(q.w())};
 }
 
-nlohmann::json shape_json(const motion::Shape& sh, const Eigen::Isometry3d& frame) {
-  return {{"kind", motion::to_string(sh.kind)},
-          {"size", {sh.size.x(), sh.size.y(), sh.size.z()}},
-          {"pose", pose_json(frame * sh.pose)}};
+// scene.meshes: each Mesh once per page, however many shapes use it. Its
+// exact triangles when it has at most `max_triangles`, else its convex hull;
+// vertices as little-endian float32 xyz, triangles as uint16 indices (uint32
+// past 65536 vertices), both base64.
+struct MeshTable {
+  std::size_t max_triangles;
+  nlohmann::json entries = nlohmann::json::array();
+  std::map<const motion::Mesh*, std::size_t> index;
+
+  std::size_t add(const motion::Mesh& m) {
+    const auto [it, fresh] = index.try_emplace(&m, entries.size());
+    if (!fresh) return it->second;
+    const bool hull = m.triangles.size() > max_triangles && !m.hull_triangles.empty();
+    const auto& vertices = hull ? m.hull_vertices : m.vertices;
+    const auto& triangles = hull ? m.hull_triangles : m.triangles;
+    std::vector<std::uint8_t> vb, ib;
+    vb.reserve(vertices.size() * 12);
+    for (const auto& v : vertices)
+      for (int k = 0; k < 3; ++k) append_le(vb, static_cast<float>(v[k]));
+    const bool wide = vertices.size() > 65536;
+    ib.reserve(triangles.size() * 3 * (wide ? 4 : 2));
+    for (const auto& t : triangles)
+      for (const std::uint32_t i : t) {
+        if (wide) append_le(ib, i);
+        else append_le(ib, static_cast<std::uint16_t>(i));
+      }
+    entries.push_back({{"name", std::filesystem::path(m.source).filename().string()},
+                       {"hull", hull},
+                       {"vertex_count", vertices.size()},
+                       {"triangle_count", triangles.size()},
+                       {"index", wide ? "uint32" : "uint16"},
+                       {"vertices", base64(vb)},
+                       {"indices", base64(ib)}});
+    return it->second;
+  }
+};
+
+nlohmann::json shape_json(const motion::Shape& sh, MeshTable& meshes) {
+  nlohmann::json j{{"kind", motion::to_string(sh.kind)},
+                   {"size", {sh.size.x(), sh.size.y(), sh.size.z()}},
+                   {"pose", pose_json(sh.pose)}};
+  if (sh.kind == motion::Shape::Kind::mesh && sh.mesh) j["mesh"] = meshes.add(*sh.mesh);
+  return j;
 }
 
 double joint_distance(const Configuration& a, const Configuration& b) {
@@ -116,6 +159,7 @@ Timeline motion_timeline(const motion::World& w, const planner::PlanFile& plan, 
 
   // Static scene.
   auto& sc = out.scene;
+  MeshTable meshes{opt.mesh_triangles, nlohmann::json::array(), {}};
   auto& robot = sc["robot"];
   robot["name"] = w.robot.name();
   // Chain frames 0..dof, one frame per finger (the tool's chain frame slid
@@ -132,7 +176,7 @@ Timeline motion_timeline(const motion::World& w, const planner::PlanFile& plan, 
                       {"gripper", b < w.gripper_body.size() && w.gripper_body[b]}};
     auto& shapes = jb["shapes"] = nlohmann::json::array();
     for (const auto& sh : body.shapes) {
-      auto js = shape_json(sh, Eigen::Isometry3d::Identity());
+      auto js = shape_json(sh, meshes);
       if (w.capsules && sh.kind == motion::Shape::Kind::cylinder) js["kind"] = "capsule";
       shapes.push_back(std::move(js));
     }
@@ -140,7 +184,7 @@ Timeline motion_timeline(const motion::World& w, const planner::PlanFile& plan, 
   }
   auto& obstacles = sc["obstacles"] = nlohmann::json::array();
   for (const auto& ob : w.obstacles) {
-    auto j = shape_json(ob.shape, Eigen::Isometry3d::Identity());
+    auto j = shape_json(ob.shape, meshes);
     j["name"] = ob.name;
     obstacles.push_back(std::move(j));
   }
@@ -149,13 +193,16 @@ Timeline motion_timeline(const motion::World& w, const planner::PlanFile& plan, 
   auto& objs = sc["objects"] = nlohmann::json::array();
   for (std::size_t o = 0; o < w.objects.size(); ++o) {
     nlohmann::json jo{{"name", w.objects[o].name}, {"held", pose_json(w.held_offset(o))}};
-    auto js = shape_json(w.objects[o].shape, Eigen::Isometry3d::Identity());
-    jo["kind"] = js["kind"];
-    jo["size"] = js["size"];
+    // The shape in the object's frame (a mesh object's is recentred on its
+    // bounds' centre by shape.pose).
+    auto js = shape_json(w.objects[o].shape, meshes);
+    for (const char* key : {"kind", "size", "pose", "mesh"})
+      if (js.contains(key)) jo[key] = js[key];
     auto& rest = jo["rest"] = nlohmann::json::array();
     for (std::size_t l = 0; l < w.locations.size(); ++l) rest.push_back(pose_json(w.resting_pose(l, o)));
     objs.push_back(std::move(jo));
   }
+  sc["meshes"] = std::move(meshes.entries);
 
   // Motions by first step.
   std::vector<const planner::PlanMotion*> motion_at(n, nullptr);

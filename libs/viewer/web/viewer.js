@@ -107,8 +107,34 @@
     scene.add(sun);
 
     function setPose(o3, p) { o3.position.set(p[0], p[1], p[2]); o3.quaternion.set(p[3], p[4], p[5], p[6]); }
-    function shapeMesh(kind, size, material) {
+    // scene.meshes: one BufferGeometry per entry, shared by every shape
+    // that references it (docs/viewer.md, "Meshes").
+    function decodeBase64(text) {
+      var bin = window.atob(text), bytes = new Uint8Array(bin.length);
+      for (var i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
+      return bytes.buffer;
+    }
+    var meshGeometries = (scn.meshes || []).map(function (e) {
+      var g = new THREE.BufferGeometry();
+      var position = new THREE.BufferAttribute(new Float32Array(decodeBase64(e.vertices)), 3);
+      var indices = e.index === 'uint32' ? new Uint32Array(decodeBase64(e.indices))
+                                          : new Uint16Array(decodeBase64(e.indices));
+      if (g.setAttribute) g.setAttribute('position', position); else g.addAttribute('position', position);
+      g.setIndex(new THREE.BufferAttribute(indices, 1));
+      g.computeVertexNormals();
+      g.computeBoundingBox();
+      g.computeBoundingSphere();
+      return g;
+    });
+    var meshUses = meshGeometries.map(function () { return 0; });
+    function shapeMesh(kind, size, material, mesh) {
       var g;
+      if (kind === 'mesh') {
+        var m0 = new THREE.Mesh(meshGeometries[mesh], material);
+        m0.userData.meshIndex = mesh;
+        meshUses[mesh] += 1;
+        return m0;
+      }
       if (kind === 'box') g = new THREE.BoxBufferGeometry(size[0], size[1], size[2]);
       else if (kind === 'sphere') g = new THREE.SphereBufferGeometry(size[0], 24, 16);
       else {  // cylinder or capsule: three's axis is y, ours z
@@ -157,15 +183,17 @@
     var gripMat = new THREE.MeshStandardMaterial({ color: 0x56606a, roughness: 0.5, metalness: 0.3 });
     scn.robot.bodies.forEach(function (b) {
       b.shapes.forEach(function (sh) {
-        var m = shapeMesh(sh.kind, sh.size, b.gripper ? gripMat : linkMat);
+        var m = shapeMesh(sh.kind, sh.size, b.gripper ? gripMat : linkMat, sh.mesh);
         setPose(m, sh.pose);
+        m.userData.owner = 'link ' + b.link;
         frames[b.frame].add(m);
       });
     });
     var obstacleMat = new THREE.MeshStandardMaterial({ color: 0xd8ccb6, roughness: 0.9 });
     scn.obstacles.forEach(function (ob) {
-      var m = shapeMesh(ob.kind, ob.size, obstacleMat);
+      var m = shapeMesh(ob.kind, ob.size, obstacleMat, ob.mesh);
       setPose(m, ob.pose);
+      m.userData.owner = 'obstacle ' + ob.name;
       scene.add(m);
       m.updateMatrixWorld(true);
       floor = Math.min(floor, new THREE.Box3().setFromObject(m).min.z);
@@ -184,7 +212,13 @@
       bounds.expandByPoint(new THREE.Vector3(l.pose[0], l.pose[1], l.pose[2]));
     });
     var objects = scn.objects.map(function (o, i) {
-      var m = shapeMesh(o.kind, o.size, new THREE.MeshStandardMaterial({ color: objectColour(i), roughness: 0.5 }));
+      // The object's frame (a group), its shape placed in it by its pose (a
+      // mesh object's recentres the mesh on its bounds' centre).
+      var m = new THREE.Group(), inner = shapeMesh(o.kind, o.size,
+        new THREE.MeshStandardMaterial({ color: objectColour(i), roughness: 0.5 }), o.mesh);
+      if (o.pose) setPose(inner, o.pose);
+      inner.userData.owner = 'object ' + o.name;
+      m.add(inner);
       scene.add(m);
       var hm = new THREE.Matrix4().compose(new THREE.Vector3(o.held[0], o.held[1], o.held[2]),
         new THREE.Quaternion(o.held[3], o.held[4], o.held[5], o.held[6]), new THREE.Vector3(1, 1, 1));
@@ -275,6 +309,28 @@
       return frames.map(function (g) {
         return [g.position.x, g.position.y, g.position.z, g.quaternion.x, g.quaternion.y, g.quaternion.z, g.quaternion.w];
       });
+    };
+    // The mesh table as drawn: per entry its geometry's vertex and triangle
+    // counts and how many THREE.Mesh objects share it; per mesh shape in the
+    // scene its entry, owner and world-space bounding box (of its vertices,
+    // as last drawn).
+    this.meshes = function () {
+      scene.updateMatrixWorld(true);
+      var shapes = [], v = new THREE.Vector3();
+      scene.traverse(function (o) {
+        if (!o.isMesh || o.userData.meshIndex === undefined) return;
+        var pos = o.geometry.attributes.position, box = new THREE.Box3();
+        for (var i = 0; i < pos.count; ++i) box.expandByPoint(v.fromBufferAttribute(pos, i).applyMatrix4(o.matrixWorld));
+        shapes.push({ mesh: o.userData.meshIndex, owner: o.userData.owner || null,
+                      min: [box.min.x, box.min.y, box.min.z], max: [box.max.x, box.max.y, box.max.z] });
+      });
+      return {
+        entries: meshGeometries.map(function (g, k) {
+          return { name: scn.meshes[k].name, hull: scn.meshes[k].hull, vertices: g.attributes.position.count,
+                   triangles: g.index.count / 3, uses: meshUses[k] };
+        }),
+        shapes: shapes
+      };
     };
     this.canvas = renderer.domElement;
     this.readPixels = function () {
@@ -383,6 +439,7 @@
       return out;
     };
     this.frames = function () { return []; };
+    this.meshes = function () { return { entries: [], shapes: [] }; };
     this.canvas = canvas;
     this.readPixels = function () {
       var img = ctx.getImageData(0, 0, canvas.width, canvas.height);
@@ -492,6 +549,7 @@
     stepBack: function () { stepBack(); renderNow(); },
     resetView: function () { view.resetView(); renderNow(); },
     renderNow: renderNow,
+    meshes: function () { return view.meshes(); },
     state: function () {
       var i = stepAt(now.time), st = i >= 0 ? steps[i] : null;
       return {

@@ -10,8 +10,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <thread>
 
+#include <ltlmp/motion/mesh.hpp>
 #include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/scene/load.hpp>
@@ -209,5 +211,115 @@ TEST_CASE("viewer in chromium: PR2-1 phi2 page size, time to first frame, frame 
             << fps << " frames/s while playing (1280x800, SwiftShader)" << std::endl;
   CHECK(first > 0);
   CHECK(f1 > f0);
+  check_no_errors(tab);
+}
+
+namespace {
+
+// World-space bounding box of a mesh shape's vertices placed by `pose`.
+Eigen::AlignedBox3d placed_box(const motion::Mesh& m, const Eigen::Isometry3d& pose) {
+  Eigen::AlignedBox3d box;
+  for (const auto& v : m.vertices) box.extend(pose * v);
+  return box;
+}
+
+Eigen::Isometry3d drawn_pose(const nlohmann::json& p) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.translation() = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+  out.linear() = Eigen::Quaterniond(p[6].get<double>(), p[3].get<double>(), p[4].get<double>(), p[5].get<double>())
+                     .normalized()
+                     .toRotationMatrix();
+  return out;
+}
+
+// Every robot mesh the page draws, by owner ("link NAME"): its box in the
+// world as drawn, against the box of the Mesh placed by `frame_pose(body)`.
+template <typename FramePose>
+void check_link_boxes(const nlohmann::json& shapes, const motion::World& w, FramePose frame_pose, double tol) {
+  std::size_t checked = 0;
+  for (const auto& body : w.robot.bodies())
+    for (const auto& sh : body.shapes) {
+      if (sh.kind != motion::Shape::Kind::mesh) continue;
+      const auto want = placed_box(*sh.mesh, frame_pose(body) * sh.pose);
+      std::size_t found = 0;
+      for (const auto& s : shapes) {
+        if (s["owner"] != "link " + body.link) continue;
+        ++found;
+        INFO(body.link << ": drawn " << s.dump() << ", expected min " << want.min().transpose() << " max "
+                       << want.max().transpose());
+        for (int k = 0; k < 3; ++k) {
+          CHECK(std::abs(s["min"][k].get<double>() - want.min()[k]) < tol);
+          CHECK(std::abs(s["max"][k].get<double>() - want.max()[k]) < tol);
+        }
+      }
+      CHECK(found == 1);
+      ++checked;
+    }
+  CHECK(checked == 9);
+}
+
+}  // namespace
+
+TEST_CASE("viewer in chromium: the Panda's STL link meshes are drawn, each where motion's FK puts it",
+          "[viewer][browser]") {
+  REQUIRE_CHROMIUM(exe);
+  const auto html = page("browser_panda_deliver", "plan " + scenario_path("panda_table.yaml") + " --task deliver");
+  std::cout << "Panda table deliver page: " << std::filesystem::file_size(html) << " bytes" << std::endl;
+  Session s(exe, "panda_table");
+  test::Tab tab(*s.browser, 1280, 800);
+  open_paused(tab, html);
+  REQUIRE(tab.eval("ltlmpViewer.mode") == "3d");
+  motion::LoadOptions lo;
+  lo.compute_images = false;
+  const auto world = motion::load_world(scenario_path("panda_table.yaml"), lo);
+  const auto& w = *world;
+
+  // The mesh table as drawn: the nine STL meshes, each one geometry with
+  // the Mesh's vertex and triangle counts, used by one link each.
+  tab.eval("ltlmpViewer.seek(0)");
+  const auto m = tab.eval("ltlmpViewer.meshes()");
+  std::map<std::string, const motion::Mesh*> by_name;
+  for (const auto& body : w.robot.bodies())
+    for (const auto& sh : body.shapes)
+      if (sh.kind == motion::Shape::Kind::mesh)
+        by_name[std::filesystem::path(sh.mesh->source).filename().string()] = sh.mesh.get();
+  REQUIRE(by_name.size() == 9);
+  REQUIRE(m["entries"].size() == 9);
+  for (const auto& e : m["entries"]) {
+    INFO(e.dump());
+    const auto it = by_name.find(e["name"].get<std::string>());
+    REQUIRE(it != by_name.end());
+    CHECK(e["hull"] == false);
+    CHECK(e["vertices"] == it->second->vertices.size());
+    CHECK(e["triangles"] == it->second->triangles.size());
+    CHECK(e["uses"] == 1);
+  }
+  REQUIRE(m["shapes"].size() == 9);
+
+  // At the start (the home configuration), each link's mesh covers the box
+  // that motion's forward kinematics gives it: not exploded, not rotated
+  // (float32 vertices, poses rounded to 1e-6).
+  std::vector<Eigen::Isometry3d> frames(w.robot.dof() + 1);
+  w.robot.forward(w.home, frames);
+  check_link_boxes(m["shapes"], w, [&](const motion::Body& b) { return w.base_pose * frames[b.frame]; }, 1e-4);
+
+  const auto p0 = tab.eval("ltlmpViewer.pixels()");
+  INFO(p0.dump());
+  CHECK(p0["distinct"].get<int>() > 50);
+  CHECK(p0["foreground"].get<double>() > 0.05);
+  tab.screenshot(artifacts() / "panda_table_start.png");
+
+  // Mid-plan, between samples: each mesh rides its chain frame as drawn.
+  tab.eval("ltlmpViewer.seek(ltlmpViewer.duration * 0.5)");
+  const auto mid = tab.eval("ltlmpViewer.meshes()");
+  const auto drawn = tab.eval("ltlmpViewer.state().frames");
+  REQUIRE(drawn.size() == w.robot.dof() + 2 + 2);
+  check_link_boxes(mid["shapes"], w, [&](const motion::Body& b) { return drawn_pose(drawn[b.frame]); }, 1e-4);
+  const auto p1 = tab.eval("ltlmpViewer.pixels()");
+  CHECK(p1["changed"].get<double>() > 0.001);
+  tab.screenshot(artifacts() / "panda_table_middle.png");
+  tab.eval("ltlmpViewer.seek(ltlmpViewer.duration)");
+  tab.screenshot(artifacts() / "panda_table_end.png");
+
   check_no_errors(tab);
 }

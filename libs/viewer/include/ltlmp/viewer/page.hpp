@@ -9,6 +9,7 @@
 // sample of the animation is computed here with ltlmp::motion's forward
 // kinematics and written into the page (rounded to 1e-6).
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -31,6 +32,9 @@ struct PageOptions {
   double joint_speed = 1.0;       // rad/s of the fastest joint at 1x playback
   double max_sample_step = 0.05;  // rad: largest joint step between written samples
   double step_seconds = 0.6;      // duration of one guide step in the schematic
+  // A mesh (scene.meshes) with at most this many triangles is embedded as
+  // it is, a larger one as its convex hull (docs/viewer.md, "Meshes").
+  std::size_t mesh_triangles = 20000;
 };
 
 // Throws PlanMismatch when the plan does not belong to the scenario. A plan
