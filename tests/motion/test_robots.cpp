@@ -277,3 +277,34 @@ TEST_CASE("robots: SRDF names the URDF lacks, and groups that are no chain, are 
   CHECK(w->robot.tool_link() == "r_wrist_roll_link");
   CHECK(w->robot.body_index("l_forearm_link") < w->robot.bodies().size());  // the other arm is a collision body
 }
+
+TEST_CASE("robots: the PR2's linkage fingers map onto the fingers model, opening from the joint limits", "[robots]") {
+  // The tips are the gripping links (their pads face each other); the
+  // proximal finger links reach across the palm's axis near the knuckles,
+  // so they stay at the frozen angle and are gripper links.
+  Scratch s("pr2_fingers");
+  const std::string pkgs = test::source("data/robots").string();
+  const auto scen = s.write(
+      "pr2.yaml", "name: t\nlocations:\n  - {name: A}\nobjects:\n  - {name: box, at: A}\ngeometry:\n"
+                  "  packages: {example-robot-data: " + pkgs + "/example-robot-data}\n  robot:\n    urdf: " +
+                      robots().string() + "/pr2_description/urdf/pr2.urdf\n    srdf: " + robots().string() +
+                      "/pr2_description/srdf/pr2.srdf\n    group: right_arm\n    tool_link: r_gripper_tool_frame\n"
+                      "    fixed_joints: {r_gripper_l_finger_joint: 0.25}\n"
+                      "    fingers: {links: [r_gripper_l_finger_tip_link, r_gripper_r_finger_tip_link]}\n"
+                      "    gripper_links: [r_gripper_l_finger_link, r_gripper_r_finger_link]\n"
+                      "  grasp: {approach_axis: x, closing_axis: y}\n"
+                      "  locations:\n    A: {xyz: [0.0, -1.5, 0.3]}\n  objects:\n    box: {box: [0.05, 0.05, 0.1]}\n");
+  LoadOptions lo;
+  lo.compute_images = false;
+  const auto w = load_world(scen, lo);
+  REQUIRE(w->fingers);
+  CHECK(w->fingers->bodies.size() == 2);
+  // Frozen half open (0.25 rad; the other finger and both tips mimic it);
+  // the linkage opened to its limit (0.548 rad) parts the tips by about the
+  // 9 cm the PR2 gripper opens.
+  INFO("rest " << w->fingers->rest_opening << ", max " << w->fingers->max_opening);
+  CHECK(w->fingers->rest_opening > 0.02);
+  CHECK(w->fingers->max_opening > w->fingers->rest_opening + 0.02);
+  CHECK(w->fingers->max_opening > 0.07);
+  CHECK(w->fingers->max_opening < 0.11);
+}

@@ -108,7 +108,8 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::s
   for (const auto& [name, value] : options.fixed_joints) {
     auto j = model->getJoint(name);
     if (!j) throw GeometryError("robot URDF '" + file + "': fixed_joints names unknown joint '" + name + "'");
-    if (!std::isfinite(value))
+    // NaN stands for "frozen at its default" (0 clamped, or its mimic's value).
+    if (std::isinf(value))
       throw GeometryError("robot URDF '" + file + "': fixed_joints value for '" + name + "' is not finite");
   }
   // With a planning group, joints on the chain outside it are frozen too.

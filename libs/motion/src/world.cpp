@@ -300,41 +300,68 @@ double half_extent(const Shape& s, const Eigen::Matrix3d& rot, const Eigen::Vect
   return 0.0;
 }
 
-// How far a finger link can move outwards (along +side x the closing axis)
-// from where it is frozen: its own prismatic joint run to either limit, read
-// from the URDF (the widest gap of a gripper description: Panda's hand, the
-// Baxter electric gripper). Throws GeometryError when the link is not on a
-// prismatic joint.
+// How far a finger can move outwards (along side x the closing axis) from
+// where it is frozen, read from the URDF: the joints between the hand (the
+// last link the finger shares with the tool) and the finger's gripping link
+// must be one joint with limits and joints that mimic it (Panda's and
+// Baxter's prismatic fingers; the PR2's revolute finger and its
+// counter-rotating tip); that joint is run to either limit and the gripping
+// link's displacement along the closing axis measured. Throws GeometryError
+// when the finger moves on no such joint.
 double finger_travel(const Reader& r, const std::string& k, const std::filesystem::path& urdf,
                      const RobotLoadOptions& ro, const World& w, const std::string& link, int side) {
   const UrdfInfo info = RobotModel::inspect(urdf);
-  const UrdfLinkInfo* l = info.link(link);
-  const UrdfJointInfo* j = l && !l->parent_joint.empty() ? info.joint(l->parent_joint) : nullptr;
-  if (!j || j->type != "prismatic" || !j->has_limits)
-    r.fail(k + ".max_opening", "missing, and finger '" + link + "' is not on a prismatic joint with limits to read it from");
-  // The finger's joint alone (base: the hand it slides on), and the hand's
-  // rotation to the tool frame, where the closing axis is.
-  RobotLoadOptions one = ro;
-  one.group_joints.reset();
-  one.base_joints.clear();
-  one.fixed_joints.erase(j->name);
-  const RobotModel slide = RobotModel::load(urdf, j->parent, link, one);
+  auto ancestors = [&](const std::string& from) {
+    std::vector<std::string> out;
+    for (const UrdfLinkInfo* l = info.link(from); l; l = l->parent_joint.empty() ? nullptr : info.link(info.joint(l->parent_joint)->parent))
+      out.push_back(l->name);
+    return out;
+  };
+  const auto up = ancestors(link), tool_up = ancestors(w.robot.tool_link());
+  std::string hand;
+  for (const auto& a : up)
+    if (std::find(tool_up.begin(), tool_up.end(), a) != tool_up.end()) {
+      hand = a;
+      break;
+    }
+  const auto path = hand.empty() ? std::nullopt : info.path(hand, link);
+  std::string leader;
+  std::vector<std::string> followers;
+  for (const auto& jn : path.value_or(std::vector<std::string>{})) {
+    const UrdfJointInfo* j = info.joint(jn);
+    if (j->type == "fixed") continue;
+    if (!j->mimic.empty()) followers.push_back(jn);
+    else if (leader.empty()) leader = jn;
+    else leader = "?";
+  }
+  // Only mimics on the path (Panda's right finger follows the left one's
+  // joint): their leader drives the finger.
+  if (leader.empty() && !followers.empty()) leader = info.joint(followers.front())->mimic;
+  const UrdfJointInfo* lj = leader.empty() || leader == "?" ? nullptr : info.joint(leader);
+  bool ok = lj && lj->has_limits && lj->type != "continuous";
+  for (const auto& f : followers) ok = ok && info.joint(f)->mimic == leader;
+  if (!ok)
+    r.fail(k + ".max_opening", "missing, and finger '" + link +
+                                   "' does not move on one joint with limits (and joints mimicking it) to read it from");
+  // Everything frozen but the leader's value: mimics follow it (NaN: no
+  // value of their own); the hand's rotation to the tool frame gives the
+  // closing axis in the hand's frame.
   RobotLoadOptions frozen = ro;
   frozen.group_joints.reset();
   frozen.base_joints.clear();
-  const RobotModel hand = RobotModel::load(urdf, j->parent, w.robot.tool_link(), frozen);
-  if (slide.dof() != 1 || hand.dof() != 0)
-    r.fail(k + ".max_opening", "missing, and finger '" + link + "' is not rigidly below the tool's hand on one joint");
-  const Eigen::Vector3d c = hand.tool_offset().linear() * Eigen::Vector3d::Unit(w.grasp.closing_axis);
-  double v = 0.0;
-  if (auto it = ro.fixed_joints.find(j->name); it != ro.fixed_joints.end() && !std::isnan(it->second)) v = it->second;
-  else if (!j->mimic.empty()) {
-    auto lead = ro.fixed_joints.find(j->mimic);
-    v = j->multiplier * (lead != ro.fixed_joints.end() ? lead->second : 0.0) + j->offset;
-  }
-  v = std::clamp(v, j->lower, j->upper);
-  auto at = [&](double q) { return side * slide.tool_pose(std::span<const double>(&q, 1)).translation().dot(c); };
-  return std::max({0.0, at(j->lower) - at(v), at(j->upper) - at(v)});
+  for (const auto& f : followers) frozen.fixed_joints[f] = std::numeric_limits<double>::quiet_NaN();
+  auto place = [&](std::optional<double> q) {
+    RobotLoadOptions o = frozen;
+    if (q) o.fixed_joints[leader] = *q;
+    else if (!o.fixed_joints.contains(leader)) o.fixed_joints[leader] = std::numeric_limits<double>::quiet_NaN();
+    const RobotModel m = RobotModel::load(urdf, hand, link, o);
+    return m.tool_offset().translation();
+  };
+  const RobotModel tool = RobotModel::load(urdf, hand, w.robot.tool_link(), frozen);
+  if (tool.dof() != 0) r.fail(k + ".max_opening", "missing, and the tool moves against the fingers' hand '" + hand + "'");
+  const Eigen::Vector3d c = tool.tool_offset().linear() * Eigen::Vector3d::Unit(w.grasp.closing_axis);
+  const double now = side * place(std::nullopt).dot(c);
+  return std::max({0.0, side * place(lj->lower).dot(c) - now, side * place(lj->upper).dot(c) - now});
 }
 
 // geometry.robot.fingers: {links: [a, b], max_opening: m, approach_margin: d}.
@@ -400,7 +427,8 @@ void read_fingers(const Reader& r, const YAML::Node& fn, World& w, const std::fi
     while (f.side.size() < f.bodies.size()) f.side.push_back(side);
     sides[i] = side;
     gap += inner;
-    if (!fn["max_opening"]) travel += finger_travel(r, k, urdf, ro, w, names.front(), side);
+    // The gripping link: the last one listed (a finger's tip).
+    if (!fn["max_opening"]) travel += finger_travel(r, k, urdf, ro, w, names.back(), side);
   }
   if (sides[0] == sides[1]) r.fail(k + ".links", "both fingers are on the same side of the closing axis");
   f.rest_opening = gap;
