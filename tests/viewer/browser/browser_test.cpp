@@ -307,10 +307,9 @@ TEST_CASE("viewer in chromium: the Panda's STL link meshes are drawn, each where
   INFO(p0.dump());
   CHECK(p0["distinct"].get<int>() > 50);
   CHECK(p0["foreground"].get<double>() > 0.05);
-  tab.screenshot(artifacts() / "panda_table_start.png");
 
   // Mid-plan, between samples: each mesh rides its chain frame as drawn.
-  tab.eval("ltlmpViewer.seek(ltlmpViewer.duration * 0.5)");
+  tab.eval("ltlmpViewer.seek(ltlmpViewer.duration * 0.3)");
   const auto mid = tab.eval("ltlmpViewer.meshes()");
   const auto drawn = tab.eval("ltlmpViewer.state().frames");
   REQUIRE(drawn.size() == w.robot.dof() + 2 + 2);
@@ -318,8 +317,6 @@ TEST_CASE("viewer in chromium: the Panda's STL link meshes are drawn, each where
   const auto p1 = tab.eval("ltlmpViewer.pixels()");
   CHECK(p1["changed"].get<double>() > 0.001);
   tab.screenshot(artifacts() / "panda_table_middle.png");
-  tab.eval("ltlmpViewer.seek(ltlmpViewer.duration)");
-  tab.screenshot(artifacts() / "panda_table_end.png");
 
   check_no_errors(tab);
 }
