@@ -215,7 +215,7 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::s
   }
   {
     auto [f, t] = attach(attach, *tool);
-    m.tool_offset_ = t;
+    m.tool_offset_ = t * options.tool_offset;
     (void)f;
   }
 

@@ -350,7 +350,7 @@ double finger_travel(const Reader& r, const std::string& k, const std::filesyste
   frozen.group_joints.reset();
   frozen.base_joints.clear();
   for (const auto& f : followers) frozen.fixed_joints[f] = std::numeric_limits<double>::quiet_NaN();
-  auto place = [&](std::optional<double> q) {
+  auto place = [&](std::optional<double> q) -> Eigen::Vector3d {
     RobotLoadOptions o = frozen;
     if (q) o.fixed_joints[leader] = *q;
     else if (!o.fixed_joints.contains(leader)) o.fixed_joints[leader] = std::numeric_limits<double>::quiet_NaN();
@@ -512,7 +512,7 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
   const YAML::Node rb = g["robot"];
   if (!rb) r.fail("geometry.robot", "missing");
   r.only_keys(rb, "geometry.robot",
-              {"urdf", "srdf", "group", "state", "rail", "base_link", "tool_link", "base_pose", "fixed_joints",
+              {"urdf", "srdf", "group", "state", "rail", "base_link", "tool_link", "tool_offset", "base_pose", "fixed_joints",
                "gripper_links", "disable_collisions", "collision_skip", "home", "capsules", "fingers"});
   RobotLoadOptions ro;
   ro.packages = packages;
@@ -601,6 +601,12 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
     }
     for (const auto& [j, v] : state_values)
       if (!moving.contains(j) && !ro.fixed_joints.contains(j)) ro.fixed_joints[j] = v;
+  }
+  if (const auto to = rb["tool_offset"]) {
+    r.only_keys(to, "geometry.robot.tool_offset", {"xyz", "rpy"});
+    ro.tool_offset = pose_from_xyz_rpy(
+        to["xyz"] ? r.vec3(to["xyz"], "geometry.robot.tool_offset.xyz") : Eigen::Vector3d::Zero(),
+        to["rpy"] ? r.vec3(to["rpy"], "geometry.robot.tool_offset.rpy") : Eigen::Vector3d::Zero());
   }
   if (const auto rl = rb["rail"]) {
     // A prismatic joint the whole robot slides on (a mobile base on a rail),

@@ -77,6 +77,9 @@ struct RobotLoadOptions {
   // Joints before the base (a rail the robot slides on): they come first in
   // the configuration, and the base and everything rigid to it move with them.
   std::vector<Joint> base_joints;
+  // The tool point relative to the tool link (a grasp point between fingers
+  // that the description names no frame for).
+  Eigen::Isometry3d tool_offset = Eigen::Isometry3d::Identity();
 };
 
 // One URDF link's collision geometry, rigidly attached to a chain frame.
