@@ -70,6 +70,34 @@ TEST_CASE("panda_table: the published Panda plans three sequenced deliveries, va
   CHECK(ltlmp::test::run_ltlmp("validate " + scene + " " + json).rc == 0);
 }
 
+namespace {
+// Plans `task` on `scene` for seeds 1..n, each solved and valid (exact meshes).
+void plan_seeds(const std::string& scene, const std::string& task, int n) {
+  for (int seed = 1; seed <= n; ++seed) {
+    INFO(scene << " " << task << " seed " << seed);
+    const std::string json = tmp(fs::path(scene).stem().string() + "_" + task + "_" + std::to_string(seed) + ".json");
+    auto r = ltlmp::test::run_ltlmp("plan " + src("data/scenarios/" + scene) + " --task " + task + " -q --seed " +
+                                    std::to_string(seed) + " --json " + json);
+    INFO(r.out);
+    REQUIRE(r.rc == 0);
+    auto v = ltlmp::test::run_ltlmp("validate " + src("data/scenarios/" + scene) + " " + json);
+    INFO(v.out);
+    CHECK(v.rc == 0);
+  }
+}
+}  // namespace
+
+TEST_CASE("the thesis case studies on the published Baxter and PR2 plan and validate (20 seeds)", "[planner][robots]") {
+  plan_seeds("baxter_real.yaml", "phi4", 20);
+  plan_seeds("pr2_1_real.yaml", "phi1", 20);
+  plan_seeds("pr2_1_real.yaml", "phi2", 5);
+}
+
+TEST_CASE("the UR5 scenes plan and validate", "[planner][robots]") {
+  plan_seeds("ur5_table.yaml", "ordered", 20);
+  plan_seeds("ur5_platform.yaml", "restock", 5);
+}
+
 TEST_CASE("ltlmp robot: chains, groups, meshes, disabled pairs and the home check of the Panda", "[cli][robots]") {
   auto r = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf --srdf " + robots +
                                   "/panda_description/srdf/panda.srdf --package-path " + src("data/robots") +
