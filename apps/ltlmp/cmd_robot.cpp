@@ -16,6 +16,7 @@
 #include <ltlmp/motion/collision.hpp>
 #include <ltlmp/motion/errors.hpp>
 #include <ltlmp/motion/mesh.hpp>
+#include <ltlmp/motion/planning_group.hpp>
 #include <ltlmp/motion/resources.hpp>
 #include <ltlmp/motion/robot_model.hpp>
 #include <ltlmp/motion/srdf.hpp>
@@ -35,42 +36,6 @@ struct Options {
 };
 
 bool movable(const std::string& type) { return type == "revolute" || type == "continuous" || type == "prismatic"; }
-
-// The planning chain of an SRDF group: its joints (movable ones), base, tip
-// and tool (the end effector attached to it, else the tip).
-struct GroupChain {
-  std::vector<std::string> joints;
-  std::string base, tip, tool;
-};
-
-GroupChain group_chain(const motion::Srdf& srdf, const motion::UrdfInfo& info, const std::string& name) {
-  const auto e = srdf.expand(name);
-  const std::string what = srdf.file.string() + ": group '" + name + "'";
-  GroupChain g;
-  if (!e.chains.empty()) {
-    if (e.chains.size() > 1) throw motion::GeometryError(what + " has several chains");
-    const auto path = info.path(e.chains[0].first, e.chains[0].second);
-    if (!path)
-      throw motion::GeometryError(what + ": tip_link '" + e.chains[0].second + "' is not below base_link '" +
-                                  e.chains[0].first + "'");
-    for (const auto& j : *path)
-      if (movable(info.joint(j)->type)) g.joints.push_back(j);
-    g.base = e.chains[0].first;
-    g.tip = e.chains[0].second;
-  } else {
-    for (const auto& j : e.joints)
-      if (const auto* ji = info.joint(j); ji && movable(ji->type)) g.joints.push_back(j);
-    if (g.joints.empty()) throw motion::GeometryError(what + " has no movable joint");
-    std::tie(g.base, g.tip) = info.chain_of(g.joints, what);
-  }
-  g.tool = g.tip;
-  for (const auto& ee : srdf.end_effectors)
-    if (ee.parent_group == name) g.tool = ee.parent_link;
-  if (g.tool == g.tip)
-    for (const auto& ee : srdf.end_effectors)
-      if (ee.group == name && ee.parent_group.empty()) g.tool = ee.parent_link;
-  return g;
-}
 
 std::string vec_text(const Eigen::Vector3d& v) { return fmt::format("{:.3f} x {:.3f} x {:.3f}", v.x(), v.y(), v.z()); }
 
@@ -153,7 +118,7 @@ int run(const Options& opt) {
       for (const auto& g : srdf->groups) {
         json jg{{"name", g.name}};
         try {
-          const GroupChain c = group_chain(*srdf, info, g.name);
+          const motion::PlanningChain c = motion::planning_chain(*srdf, info, g.name);
           jg["joints"] = c.joints;
           jg["base"] = c.base;
           jg["tip"] = c.tip;
@@ -185,7 +150,7 @@ int run(const Options& opt) {
 
     json homes = json::array();
     for (const auto& name : check_groups) {
-      const GroupChain c = group_chain(*srdf, info, name);
+      const motion::PlanningChain c = motion::planning_chain(*srdf, info, name);
       motion::RobotLoadOptions ro;
       ro.packages = packages;
       ro.group_joints = c.joints;

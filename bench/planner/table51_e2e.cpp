@@ -51,6 +51,11 @@ const std::vector<Row> kRows = {
     {"PR2-2 k=3", "pr2_2_k3.yaml", "phi3"},    {"PR2-2 k=4", "pr2_2_k4.yaml", "phi3"},
     {"blocker", "blocker.yaml", "serve"},      {"shelf", "shelf.yaml", "stock"},
     {"cabinet", "cabinet.yaml", "stow"},
+    // The case studies on the published descriptions (meshes, SRDF; issue 17)
+    // and the vendor robots' scenes.
+    {"Baxter (real)", "baxter_real.yaml", "phi4"}, {"PR2-1 (real)", "pr2_1_real.yaml", "phi1"},
+    {"PR2-1 (real)", "pr2_1_real.yaml", "phi2"},   {"Panda", "panda_table.yaml", "deliver"},
+    {"UR5", "ur5_table.yaml", "ordered"},
 };
 
 struct Lengths {

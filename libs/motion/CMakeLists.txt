@@ -31,6 +31,7 @@ ltlmp_add_library(motion
     src/resources.cpp
     src/mesh.cpp
     src/srdf.cpp
+    src/planning_group.cpp
     src/robot_model.cpp
     src/ik.cpp
     src/shapes.cpp

@@ -15,6 +15,7 @@
 #include "ltlmp/motion/collision.hpp"
 #include "ltlmp/motion/errors.hpp"
 #include "ltlmp/motion/mesh.hpp"
+#include "ltlmp/motion/planning_group.hpp"
 #include "ltlmp/motion/robot_model.hpp"
 #include "ltlmp/motion/srdf.hpp"
 #include "ltlmp/motion/world.hpp"
@@ -93,21 +94,11 @@ TEST_CASE("robots: every example-robot-data URDF loads with its SRDF and meshes"
     // with every other joint frozen and every other link a collision body.
     for (const auto& [group, dof] : d.chains) {
       INFO("group " << group);
-      const auto e = srdf.expand(group);
-      std::vector<std::string> joints;
-      std::string tip;
-      if (!e.chains.empty()) {
-        joints = *info.path(e.chains[0].first, e.chains[0].second);
-        tip = e.chains[0].second;
-      } else {
-        for (const auto& j : e.joints)
-          if (info.joint(j)->type != "fixed") joints.push_back(j);
-        tip = info.chain_of(joints, group).second;
-      }
+      const PlanningChain c = planning_chain(srdf, info, group);
       RobotLoadOptions ro;
       ro.packages = packages;
-      ro.group_joints = joints;
-      const RobotModel m = RobotModel::load(robots() / d.urdf, info.root, tip, ro);
+      ro.group_joints = c.joints;
+      const RobotModel m = RobotModel::load(robots() / d.urdf, info.root, c.tool, ro);
       CHECK(m.dof() == dof);
       std::size_t with_geometry = 0;
       for (const auto& l : info.links) with_geometry += l.collisions.empty() ? 0 : 1;

@@ -12,6 +12,7 @@
 #include "ltlmp/motion/collision.hpp"
 #include "ltlmp/motion/errors.hpp"
 #include "ltlmp/motion/mesh.hpp"
+#include "ltlmp/motion/planning_group.hpp"
 #include "ltlmp/motion/srdf.hpp"
 #include "preimages.hpp"
 
@@ -536,31 +537,14 @@ std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& s
           for (const auto& gr : srdf->groups) names += (names.empty() ? "" : ", ") + gr.name;
           r.fail("geometry.robot.group", "'" + name + "' is not a group of " + srdf->file.string() + " (groups: " + names + ")");
         }
-        const auto e = srdf->expand(name);
-        std::vector<std::string> joints;
-        std::string tip;
-        const std::string what = srdf->file.string() + ": group '" + name + "'";
-        if (!e.chains.empty()) {
-          if (e.chains.size() > 1) r.fail("geometry.robot.group", what + " has several chains; name a group with one");
-          const auto path = info.path(e.chains[0].first, e.chains[0].second);
-          if (!path) r.fail("geometry.robot.group", what + ": tip_link '" + e.chains[0].second + "' is not below base_link '" + e.chains[0].first + "'");
-          for (const auto& j : *path) joints.push_back(j);
-          tip = e.chains[0].second;
-        } else {
-          for (const auto& j : e.joints)
-            if (const auto* ji = info.joint(j); ji && (ji->type == "revolute" || ji->type == "continuous" || ji->type == "prismatic"))
-              joints.push_back(j);
-          if (joints.empty()) r.fail("geometry.robot.group", what + " has no movable joint");
-          tip = info.chain_of(joints, what).second;
+        PlanningChain chain;
+        try {
+          chain = planning_chain(*srdf, info, name);
+        } catch (const GeometryError& e) {
+          r.fail("geometry.robot.group", e.what());
         }
-        ro.group_joints = joints;
-        // The tool: the end effector attached to this group, else its tip.
-        tool_link = tip;
-        for (const auto& ee : srdf->end_effectors)
-          if (ee.parent_group == name) tool_link = ee.parent_link;
-        if (tool_link == tip)
-          for (const auto& ee : srdf->end_effectors)
-            if (ee.group == name && ee.parent_group.empty()) tool_link = ee.parent_link;
+        ro.group_joints = chain.joints;
+        tool_link = chain.tool;
       }
       if (const auto st = rb["state"]) {
         const auto name = r.string(st, "geometry.robot.state");
