@@ -15,6 +15,11 @@ function(ltlmp_add_test name)
   target_compile_definitions(${name} PRIVATE
     LTLMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LTLMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # Seed sweeps (statistical claims) are measured in the release build; the
+  # sanitizer build runs a few seeds of each, for memory errors.
+  if(LTLMP_SANITIZE)
+    target_compile_definitions(${name} PRIVATE LTLMP_SANITIZED=1)
+  endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}: " DISCOVERY_TIMEOUT 60)
   # Catch2 v2's catch_discover_tests flattens a list-valued property, so the
   # labels go on the calling directory, whose tests all inherit them.

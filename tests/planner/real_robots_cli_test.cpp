@@ -17,6 +17,15 @@
 
 namespace {
 namespace fs = std::filesystem;
+// Seeds of a sweep: all of them in the release build, a few under the
+// sanitizers (whose ltlmp is 5-10x slower; memory errors show in any seed).
+int seeds(int n) {
+#ifdef LTLMP_SANITIZED
+  return n < 3 ? n : 3;
+#else
+  return n;
+#endif
+}
 std::string src(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/" + f; }
 std::string tmp(const std::string& f) {
   auto dir = fs::path(LTLMP_BINARY_DIR) / "real_robots_test";
@@ -29,7 +38,7 @@ const std::string robots = src("data/robots/example-robot-data/robots");
 TEST_CASE("panda_table: the published Panda plans three sequenced deliveries, valid with exact meshes (20 seeds)",
           "[planner][robots]") {
   const std::string scene = src("data/scenarios/panda_table.yaml");
-  for (int seed = 1; seed <= 20; ++seed) {
+  for (int seed = 1; seed <= seeds(20); ++seed) {
     INFO("seed " << seed);
     const std::string json = tmp("panda_" + std::to_string(seed) + ".json");
     auto r = ltlmp::test::run_ltlmp("plan " + scene + " --task deliver -q --seed " + std::to_string(seed) +
@@ -73,7 +82,7 @@ TEST_CASE("panda_table: the published Panda plans three sequenced deliveries, va
 namespace {
 // Plans `task` on `scene` for seeds 1..n, each solved and valid (exact meshes).
 void plan_seeds(const std::string& scene, const std::string& task, int n) {
-  for (int seed = 1; seed <= n; ++seed) {
+  for (int seed = 1; seed <= seeds(n); ++seed) {
     INFO(scene << " " << task << " seed " << seed);
     const std::string json = tmp(fs::path(scene).stem().string() + "_" + task + "_" + std::to_string(seed) + ".json");
     auto r = ltlmp::test::run_ltlmp("plan " + src("data/scenarios/" + scene) + " --task " + task + " -q --seed " +
