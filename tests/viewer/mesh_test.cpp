@@ -131,15 +131,6 @@ Panda panda(const std::string& plan_name) {
   return p;
 }
 
-Eigen::Isometry3d pose_of(const nlohmann::json& p) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.translation() = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-  out.linear() = Eigen::Quaterniond(p[6].get<double>(), p[3].get<double>(), p[4].get<double>(), p[5].get<double>())
-                     .normalized()
-                     .toRotationMatrix();
-  return out;
-}
-
 }  // namespace
 
 TEST_CASE("viewer: base64 is RFC 4648's", "[viewer]") {
@@ -224,7 +215,7 @@ TEST_CASE("viewer: the Panda's page carries each link mesh once and exactly in a
       CHECK(e["hull"] == false);
       CHECK(sh.mesh->triangles.size() <= 20000);
       check_entry(e, sh.mesh->vertices, sh.mesh->triangles);
-      CHECK(pose_of(js["pose"]).isApprox(sh.pose, 1e-5));
+      CHECK(test::page_pose(js["pose"]).isApprox(sh.pose, 1e-5));
     }
   }
   CHECK(mesh_shapes == 9);
@@ -306,16 +297,16 @@ TEST_CASE("viewer: mesh obstacles and objects share the table; an object's shape
   CHECK(jo["name"] == "block");
   CHECK(jo["kind"] == "mesh");
   CHECK(jo["mesh"] == entry_named("link7.stl"));
-  CHECK(pose_of(jo["pose"]).isApprox(w.objects[block].shape.pose, 1e-6));
-  CHECK((pose_of(jo["pose"]).translation() + link7->bounds.center()).norm() < 1e-6);
+  CHECK(test::page_pose(jo["pose"]).isApprox(w.objects[block].shape.pose, 1e-6));
+  CHECK((test::page_pose(jo["pose"]).translation() + link7->bounds.center()).norm() < 1e-6);
   const auto& jb = sc["obstacles"].back();
   CHECK(jb["name"] == "hand_on_the_table");
   CHECK(jb["kind"] == "mesh");
   CHECK(jb["mesh"] == entry_named("hand.stl"));
-  CHECK(pose_of(jb["pose"]).isApprox(ob.shape.pose, 1e-6));
+  CHECK(test::page_pose(jb["pose"]).isApprox(ob.shape.pose, 1e-6));
   // Primitive objects keep their (identity) pose and have no mesh.
   const auto& cup = sc["objects"][*w.object_index("cup")];
   CHECK(cup["kind"] == "cylinder");
   CHECK_FALSE(cup.contains("mesh"));
-  CHECK(pose_of(cup["pose"]).isApprox(Eigen::Isometry3d::Identity(), 1e-9));
+  CHECK(test::page_pose(cup["pose"]).isApprox(Eigen::Isometry3d::Identity(), 1e-9));
 }

@@ -223,15 +223,6 @@ Eigen::AlignedBox3d placed_box(const motion::Mesh& m, const Eigen::Isometry3d& p
   return box;
 }
 
-Eigen::Isometry3d drawn_pose(const nlohmann::json& p) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.translation() = Eigen::Vector3d(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-  out.linear() = Eigen::Quaterniond(p[6].get<double>(), p[3].get<double>(), p[4].get<double>(), p[5].get<double>())
-                     .normalized()
-                     .toRotationMatrix();
-  return out;
-}
-
 // Every robot mesh the page draws, by owner ("link NAME"): its box in the
 // world as drawn, against the box of the Mesh placed by `frame_pose(body)`.
 template <typename FramePose>
@@ -313,7 +304,7 @@ TEST_CASE("viewer in chromium: the Panda's STL link meshes are drawn, each where
   const auto mid = tab.eval("ltlmpViewer.meshes()");
   const auto drawn = tab.eval("ltlmpViewer.state().frames");
   REQUIRE(drawn.size() == w.robot.dof() + 2 + 2);
-  check_link_boxes(mid["shapes"], w, [&](const motion::Body& b) { return drawn_pose(drawn[b.frame]); }, 1e-4);
+  check_link_boxes(mid["shapes"], w, [&](const motion::Body& b) { return test::page_pose(drawn[b.frame]); }, 1e-4);
   const auto p1 = tab.eval("ltlmpViewer.pixels()");
   CHECK(p1["changed"].get<double>() > 0.001);
   tab.screenshot(artifacts() / "panda_table_middle.png");
