@@ -16,6 +16,10 @@ option(LTLMP_BUILD_APPS "Build the ltlmp command-line tool" ${LTLMP_TOP_LEVEL})
 option(LTLMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LTLMP_BUILD_VIEWER "Build ltlmp::viewer (needs three.js: Debian's libjs-three)" ON)
 option(LTLMP_WERROR "Treat warnings in ltlmp's own code as errors" ON)
+# On by default; skipped with a message when pybind11 or the Python headers
+# are missing (python/CMakeLists.txt), and in sanitizer builds (an ASan
+# module needs libasan preloaded into the interpreter).
+option(LTLMP_PYTHON "Build the Python module ltlmp (python/; Debian's pybind11-dev, python3-dev)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -58,6 +62,17 @@ endforeach()
 
 if(LTLMP_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+
+if(LTLMP_PYTHON AND NOT LTLMP_ONLY)
+  if(LTLMP_SANITIZE)
+    message(STATUS "ltlmp: Python module skipped in the sanitizer build")
+  else()
+    if(LTLMP_BUILD_TESTS)
+      enable_testing()
+    endif()
+    add_subdirectory(python)
+  endif()
 endif()
 
 if(LTLMP_BUILD_TESTS)

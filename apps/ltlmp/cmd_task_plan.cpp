@@ -1,23 +1,16 @@
 // ltlmp task-plan: a guide for a scenario's task on the product of an
 // abstraction with the task's DFA (contracts §3, §5; docs/plan-format.md).
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <fmt/core.h>
 #include <fstream>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <optional>
 #include <stdexcept>
 
-#include <ltlmp/abstraction/manipulation.hpp>
-#include <ltlmp/abstraction/naive.hpp>
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/ltl/parse.hpp>
 #include <ltlmp/planner/guide_dot.hpp>
-#include <ltlmp/planner/steps.hpp>
-#include <ltlmp/product/dispatch.hpp>
-#include <ltlmp/product/guide.hpp>
-#include <ltlmp/search/best_first.hpp>
+#include <ltlmp/planner/plan_file.hpp>
+#include <ltlmp/planner/task_plan.hpp>
 #include <ltlmp/scene/load.hpp>
 
 #include "command.hpp"
@@ -42,30 +35,13 @@ struct Options {
   bool quiet = false;
 };
 
-// One JSON object per explicit step (contracts §5), by name.
-nlohmann::json step_json(const scene::Scenario& s, const product::GuideStep& g) {
-  const planner::PlanStep p = planner::to_plan_step(s, g);
-  nlohmann::json objs = nlohmann::json::object();
-  for (const auto& [name, at] : p.objects) objs[name] = at;
-  return {{"action", p.action},
-          {"ee", p.ee},
-          {"holding", p.holding ? nlohmann::json(*p.holding) : nlohmann::json(nullptr)},
-          {"objects", objs},
-          {"dfa_state", p.dfa_state}};
-}
-
-template <class A>
-int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa, const std::string& formula) {
-  std::optional<A> abs;
-  std::optional<product::Product<A>> prod;
-  try {
-    abs.emplace(s);
-    prod.emplace(*abs, dfa, s);
-  } catch (const std::length_error& e) {
-    throw BadInput(std::string(e.what()));
-  }
+int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa, const std::string& formula) {
   const product::Strategy strat = parse_strategy(opt.search);
-  product::GuideOptions go;
+  planner::TaskPlanOptions to;
+  to.abstraction = opt.abstraction;
+  to.semantics = opt.semantics == "ltlf" ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe;
+  to.product_size = opt.product_size;
+  product::GuideOptions& go = to.guide;
   go.strategy = strat;
   go.weight = opt.weight;
   if (opt.time_limit > 0) go.stop.time_limit_s = opt.time_limit;
@@ -73,91 +49,59 @@ int run_with(const Options& opt, const scene::Scenario& s, const automaton::Dfa&
   if (opt.max_nodes > 0) go.stop.max_stored = opt.max_nodes;
   go.symmetry = opt.symmetry == "on";
   go.progress = progress_printer("task-plan", opt.quiet);
-  auto g = product::find_guide(*prod, go);
+  planner::TaskPlanResult r;
+  try {
+    r = planner::task_plan(s, dfa, formula, to);
+  } catch (const std::length_error& e) {
+    throw BadInput(std::string(e.what()));
+  }
+  const planner::PlanFile& pf = r.plan;
+  const search::Stats& st = r.search;
 
-  std::optional<search::Stats> whole;
-  if (opt.product_size) whole = search::explore_all(*prod, search::StopCondition::memory(go.stop.max_memory_bytes));
-
-  const char* status = search::to_string(g.status, g.stats.stop_reason);
   if (!opt.quiet) {
-    fmt::print("task-plan {}: {} ({} abstraction, {} search{}), {}\n", s.name(), status, abs->name(), opt.search,
+    fmt::print("task-plan {}: {} ({} abstraction, {} search{}), {}\n", s.name(), pf.status, r.abstraction, opt.search,
                strat == product::Strategy::WeightedAStar ? fmt::format(" w={}", opt.weight) : "", describe_dfa(dfa));
-    if (g) {
+    if (r.solved()) {
       std::string optimal;
-      if (g.optimal)
-        optimal = g.cost == g.initial_cost ? " (optimal)"
-                                           : fmt::format(" (optimal: {} moves of the {} abstraction)", g.cost, abs->name());
-      fmt::print("guide: cost {} under the initial weights{}, {} steps\n", g.initial_cost, optimal, g.steps.size());
+      if (r.optimal)
+        optimal = r.cost == *pf.cost ? " (optimal)"
+                                     : fmt::format(" (optimal: {} moves of the {} abstraction)", r.cost, r.abstraction);
+      fmt::print("guide: cost {} under the initial weights{}, {} steps\n", *pf.cost, optimal, pf.steps.size());
       int n = 0;
-      for (const auto& line : planner::readable_guide(s, g.steps)) fmt::print("  {:3}. {}\n", ++n, line);
-      if (g.steps.size() == 1) fmt::print("  (nothing to do: the initial state already satisfies the task)\n");
-    } else if (g.status == search::Status::Infeasible) {
-      fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", abs->name());
+      for (const auto& line : r.guide) fmt::print("  {:3}. {}\n", ++n, line);
+      if (pf.steps.size() == 1) fmt::print("  (nothing to do: the initial state already satisfies the task)\n");
+    } else if (pf.status == "infeasible") {
+      fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", r.abstraction);
     } else {
-      fmt::print("no guide: the search stopped at {}\n", search::describe(g.stats.stop_reason, go.stop));
+      fmt::print("no guide: the search stopped at {}\n", r.stopped_at);
       if (strat == product::Strategy::Dijkstra || strat == product::Strategy::AStar ||
           strat == product::Strategy::WeightedAStar)
         fmt::print("(for a scene this large, --search greedy finds a guide fast, and --search anytime with a "
                    "--time-limit improves it)\n");
     }
-    fmt::print("search: {} expanded, {} generated, {} stored ({:.1f} bytes/node, peak {}), {:.3f} s\n",
-               g.stats.expanded, g.stats.generated, g.stats.stored, g.stats.bytes_per_node,
-               format_bytes(g.stats.peak_bytes), g.stats.time_s);
-    if (whole) {
-      if (whole->stop_reason != search::StopReason::None)
-        fmt::print("reachable product |P|: more than {} nodes (stopped at {})\n", whole->stored,
-                   search::describe(whole->stop_reason, go.stop));
+    fmt::print("search: {} expanded, {} generated, {} stored ({:.1f} bytes/node, peak {}), {:.3f} s\n", st.expanded,
+               st.generated, st.stored, st.bytes_per_node, format_bytes(st.peak_bytes), st.time_s);
+    if (r.reachable) {
+      if (r.reachable->stop_reason != search::StopReason::None)
+        fmt::print("reachable product |P|: more than {} nodes (stopped at {})\n", r.reachable->stored,
+                   search::describe(r.reachable->stop_reason, go.stop));
       else
-        fmt::print("reachable product |P|: {} nodes ({:.3f} s)\n", whole->stored, whole->time_s);
+        fmt::print("reachable product |P|: {} nodes ({:.3f} s)\n", r.reachable->stored, r.reachable->time_s);
     }
   }
 
   if (!opt.dot.empty()) {
-    std::vector<planner::PlanStep> steps;
-    for (const auto& st : g.steps) steps.push_back(planner::to_plan_step(s, st));
     std::ofstream out(opt.dot);
     if (!out) throw BadInput("cannot write '" + opt.dot + "'");
-    out << planner::guide_dot(steps, formula, bool(g));
+    out << planner::guide_dot(pf.steps, formula, r.solved());
   }
-
-  if (!opt.json.empty() || !opt.html.empty()) {
-    nlohmann::json j;
-    j["status"] = status;
-    j["formula"] = formula;
-    j["semantics"] = opt.semantics;
-    j["abstraction"] = std::string(abs->name());
-    j["search"] = opt.search;
-    j["cost"] = g ? nlohmann::json(g.initial_cost) : nlohmann::json(nullptr);
-    nlohmann::json steps = nlohmann::json::array();
-    for (const auto& st : g.steps) steps.push_back(step_json(s, st));
-    j["steps"] = steps;
-    nlohmann::json stats = {{"dfa_states", dfa.num_states()},
-                            {"automaton", dfa.on_the_fly() ? "lazy" : "explicit"},
-                            {"product_nodes", g.stats.stored},
-                            {"expanded", g.stats.expanded},
-                            {"generated", g.stats.generated},
-                            {"bytes_per_node", g.stats.bytes_per_node},
-                            {"task_time_s", g.stats.time_s},
-                            {"motion_time_s", 0.0},
-                            {"iterations", 1}};
-    stats["optimal"] = g.optimal;
-    stats["peak_bytes"] = g.stats.peak_bytes;
-    stats["symmetry"] = go.symmetry;
-    if (g.status == search::Status::Stopped) stats["stopped_at"] = search::describe(g.stats.stop_reason, go.stop);
-    if (whole && whole->stop_reason == search::StopReason::None) stats["reachable_product_nodes"] = whole->stored;
-    j["stats"] = stats;
-    if (!opt.json.empty()) {
-      std::ofstream out(opt.json);
-      if (!out) throw BadInput("cannot write '" + opt.json + "'");
-      out << j.dump(2) << "\n";
-    }
-    if (!opt.html.empty()) {
-      const auto plan = planner::parse_plan(j.dump(), "the guide");
-      if (!plan) throw std::logic_error("task-plan --html: " + plan.error);  // our own JSON: a bug
-      write_html(opt.html, s, *plan.plan, nullptr);
-    }
+  if (!opt.json.empty()) {
+    std::ofstream out(opt.json);
+    if (!out) throw BadInput("cannot write '" + opt.json + "'");
+    out << planner::to_json(pf);
   }
-  return g ? kExitOk : kExitNoPlan;
+  if (!opt.html.empty()) write_html(opt.html, s, pf, nullptr);
+  return r.solved() ? kExitOk : kExitNoPlan;
 }
 
 Runner setup(CLI::App& app) {
@@ -201,13 +145,7 @@ Runner setup(CLI::App& app) {
     const scene::Scenario& s = *loaded.scenario;
     const auto sem = opt->semantics == "ltlf" ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe;
     const TaskInput task = read_task(s, opt->scenario, opt->task, opt->formula, sem, *automaton::parse_tier(opt->automaton));
-    try {
-      return product::with_abstraction(opt->abstraction, s, task.dfa, [&]<class A>() {
-        return run_with<A>(*opt, s, task.dfa, task.formula);
-      });
-    } catch (const std::length_error& e) {
-      throw BadInput(std::string(e.what()));
-    }
+    return run(*opt, s, task.dfa, task.formula);
   };
 }
 

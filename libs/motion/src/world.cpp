@@ -441,12 +441,11 @@ void read_fingers(const Reader& r, const YAML::Node& fn, World& w, const std::fi
 }  // namespace
 
 namespace {
-std::shared_ptr<const World> load_world_unchecked(const std::filesystem::path& scenario_file,
+std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const std::filesystem::path& scenario_file,
                                                   const LoadOptions& options) {
   auto world = std::make_shared<World>();
   World& w = *world;
   w.source = scenario_file;
-  YAML::Node root = load_yaml(scenario_file, "scenario file");
   Reader r{scenario_file.string(), scenario_file, nullptr};
   if (!root.IsMap()) r.fail("(top level)", "expected a mapping");
   if (root["name"] && root["name"].IsScalar()) w.scenario_name = root["name"].Scalar();
@@ -808,12 +807,24 @@ std::shared_ptr<const World> load_world(const std::filesystem::path& scenario_fi
   // Whatever yaml-cpp throws on a malformed document (a key that is not a
   // string, a subscript of a scalar) becomes a GeometryError too.
   try {
-    return load_world_unchecked(scenario_file, options);
+    return load_world_unchecked(load_yaml(scenario_file, "scenario file"), scenario_file, options);
   } catch (const YAML::Exception& e) {
     throw GeometryError(scenario_file.string() + ": malformed geometry (line " + std::to_string(e.mark.line + 1) +
                         "): " + e.msg);
   } catch (const std::invalid_argument& e) {
     throw GeometryError(scenario_file.string() + ": " + e.what());
+  }
+}
+
+std::shared_ptr<const World> load_world_string(std::string_view yaml, const std::filesystem::path& source,
+                                               const LoadOptions& options) {
+  try {
+    return load_world_unchecked(YAML::Load(std::string(yaml)), source, options);
+  } catch (const YAML::Exception& e) {
+    throw GeometryError(source.string() + ": malformed geometry (line " + std::to_string(e.mark.line + 1) +
+                        "): " + e.msg);
+  } catch (const std::invalid_argument& e) {
+    throw GeometryError(source.string() + ": " + e.what());
   }
 }
 

@@ -72,6 +72,10 @@ PlanFile read(const json& j) {
   p.formula = r.str(j, "formula", "");
   p.semantics = r.str(j, "semantics", "");
   p.abstraction = r.str(j, "abstraction", "");
+  if (auto it = j.find("search"); it != j.end()) {
+    if (!it->is_string()) throw Bad("search: expected a string");
+    p.search = it->get<std::string>();
+  }
   const json& cost = r.at(j, "cost", "");
   if (!cost.is_null()) {
     if (!cost.is_number()) throw Bad("cost: expected a number or null");
@@ -123,6 +127,28 @@ PlanFile read(const json& j) {
     get("task_time_s", p.stats.task_time_s);
     get("motion_time_s", p.stats.motion_time_s);
     get("iterations", p.stats.iterations);
+    auto opt_num = [&](const char* k, auto& field) {
+      if (st.contains(k)) {
+        if (!st[k].is_number()) throw Bad(std::string("stats.") + k + ": expected a number");
+        field = st[k].get<typename std::remove_reference_t<decltype(field)>::value_type>();
+      }
+    };
+    auto opt_bool = [&](const char* k, std::optional<bool>& field) {
+      if (st.contains(k)) {
+        if (!st[k].is_boolean()) throw Bad(std::string("stats.") + k + ": expected true or false");
+        field = st[k].get<bool>();
+      }
+    };
+    opt_bool("optimal", p.stats.optimal);
+    opt_bool("symmetry", p.stats.symmetry);
+    opt_num("generated", p.stats.generated);
+    opt_num("bytes_per_node", p.stats.bytes_per_node);
+    opt_num("peak_bytes", p.stats.peak_bytes);
+    opt_num("reachable_product_nodes", p.stats.reachable_product_nodes);
+    if (st.contains("stopped_at")) {
+      if (!st["stopped_at"].is_string()) throw Bad("stats.stopped_at: expected a string");
+      p.stats.stopped_at = st["stopped_at"].get<std::string>();
+    }
     if (auto u = st.find("unreachable"); u != st.end()) {
       if (!u->is_array()) throw Bad("stats.unreachable: expected an array of {\"location\", \"object\"}");
       for (std::size_t i = 0; i < u->size(); ++i) {
@@ -173,6 +199,7 @@ std::string to_json(const PlanFile& p) {
   j["formula"] = p.formula;
   j["semantics"] = p.semantics;
   j["abstraction"] = p.abstraction;
+  if (p.search) j["search"] = *p.search;
   j["cost"] = p.cost ? json(*p.cost) : json(nullptr);
   json steps = json::array();
   for (const PlanStep& s : p.steps) steps.push_back(step_json(s));
@@ -180,7 +207,15 @@ std::string to_json(const PlanFile& p) {
   j["stats"] = {{"dfa_states", p.stats.dfa_states},     {"product_nodes", p.stats.product_nodes},
                 {"expanded", p.stats.expanded},         {"task_time_s", p.stats.task_time_s},
                 {"motion_time_s", p.stats.motion_time_s}, {"iterations", p.stats.iterations}};
-  if (p.stats.automaton != "explicit") j["stats"]["automaton"] = p.stats.automaton;
+  json& st = j["stats"];
+  st["automaton"] = p.stats.automaton;
+  if (p.stats.optimal) st["optimal"] = *p.stats.optimal;
+  if (p.stats.generated) st["generated"] = *p.stats.generated;
+  if (p.stats.bytes_per_node) st["bytes_per_node"] = *p.stats.bytes_per_node;
+  if (p.stats.peak_bytes) st["peak_bytes"] = *p.stats.peak_bytes;
+  if (p.stats.symmetry) st["symmetry"] = *p.stats.symmetry;
+  if (p.stats.stopped_at) st["stopped_at"] = *p.stats.stopped_at;
+  if (p.stats.reachable_product_nodes) st["reachable_product_nodes"] = *p.stats.reachable_product_nodes;
   if (!p.stats.unreachable.empty()) {
     json u = json::array();
     for (const auto& [location, object] : p.stats.unreachable) u.push_back({{"location", location}, {"object", object}});

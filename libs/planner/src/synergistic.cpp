@@ -141,6 +141,7 @@ class Loop {
       pf.stats.unreachable.emplace_back(s_.locations()[l].name, s_.objects()[o].name);
     pf.status = "timeout";
     while (true) {
+      if (cancelled()) { pf.status = "stopped"; break; }
       const double left = opt_.time_limit_s - since(t0);
       if (left <= 0 || (opt_.max_iterations != 0 && pf.stats.iterations >= opt_.max_iterations)) break;
       ++pf.stats.iterations;
@@ -151,6 +152,9 @@ class Loop {
       go.stop.max_memory_bytes = opt_.max_memory_bytes;
       go.stop.max_stored = opt_.max_stored;
       go.symmetry = opt_.symmetry;
+      go.stop.cancel = opt_.cancel;
+      go.heuristic = opt_.heuristic;
+      go.heuristic_admissible = opt_.heuristic_admissible;
       auto g = product::find_guide(prod_, go);
       pf.stats.task_time_s += g.stats.time_s;
       pf.stats.expanded += g.stats.expanded;
@@ -160,6 +164,7 @@ class Loop {
         pf.status = search::to_string(g.status, g.stats.stop_reason);
         break;
       }
+      if (cancelled()) { pf.status = "stopped"; break; }
       r.guide = readable_guide(s_, g.steps);
       std::vector<PlanMotion> motions;
       const bool ok = realize(g, motions, r, pf.stats.motion_time_s, t0);
@@ -259,15 +264,20 @@ class Loop {
         bool solved = false;
         if (!e.dead && !goals.empty()) {
           const double left = opt_.time_limit_s - since(t0);
-          if (left <= 0) return false;
+          if (left <= 0 || cancelled()) return false;
           motion::MotionQuery q;
           q.start = start;
           q.goals = goals;
           q.state = state;
           q.resume_key = e.resume_key;
           q.segment = {from, loc, first.holding ? std::optional<std::size_t>(*first.holding) : std::nullopt};
-          const auto res = backend_.plan(q, motion::StopCondition::within(std::min(opt_.query_time_s, left)));
+          auto stop = motion::StopCondition::within(std::min(opt_.query_time_s, left));
+          if (opt_.cancel) stop.cancel = [flag = opt_.cancel] { return flag->load(std::memory_order_relaxed); };
+          const auto res = backend_.plan(q, stop);
           ++r.queries;
+          // An interrupted query says nothing about the segment: no weight
+          // change, no cache entry beyond its kept exploration.
+          if (cancelled() && !res) return false;
           motion_time += res.time_s;
           if (res) {
             solved = true;
@@ -304,6 +314,8 @@ class Loop {
     }
     return true;
   }
+
+  bool cancelled() const { return opt_.cancel && opt_.cancel->load(std::memory_order_relaxed); }
 
   const scene::Scenario& s_;
   A abs_;

@@ -190,5 +190,11 @@ struct LoadOptions {
 // recorded in World::unreachable instead.
 [[nodiscard]] std::shared_ptr<const World> load_world(const std::filesystem::path& scenario_file,
                                                       const LoadOptions& options = {});
+// The same for a scenario's YAML text (Scenario.from_dict in Python):
+// `source` names it in messages, and relative file names (geometry
+// include, URDF, meshes) are read from its folder.
+[[nodiscard]] std::shared_ptr<const World> load_world_string(std::string_view yaml,
+                                                             const std::filesystem::path& source,
+                                                             const LoadOptions& options = {});
 
 }  // namespace ltlmp::motion

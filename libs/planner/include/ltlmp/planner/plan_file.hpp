@@ -46,6 +46,15 @@ struct PlanStats {
   // whose GRASP/PLACE the planner left out of the product. Written only when
   // there are any.
   std::vector<std::pair<std::string, std::string>> unreachable;
+  // `task-plan` (and the Python task_plan): the search's own figures,
+  // written when set (docs/plan-format.md, "Additions").
+  std::optional<bool> optimal;                  // proven optimal under the initial weights
+  std::optional<std::uint64_t> generated;       // successor edges produced
+  std::optional<double> bytes_per_node;         // registry + per-state data, per stored node
+  std::optional<std::uint64_t> peak_bytes;      // the search's tables at their largest
+  std::optional<bool> symmetry;                 // ran on the symmetry quotient
+  std::optional<std::string> stopped_at;        // timeout/stopped: the budget reached
+  std::optional<std::uint64_t> reachable_product_nodes;  // --product-size
   friend bool operator==(const PlanStats&, const PlanStats&) = default;
 };
 
@@ -54,6 +63,7 @@ struct PlanFile {
   std::string formula;
   std::string semantics = "cosafe";
   std::string abstraction = "manipulation";
+  std::optional<std::string> search;    // the strategy's name (task-plan writes it)
   std::optional<double> cost;           // under the thesis' initial weights
   std::vector<PlanStep> steps;          // the guide, initial node first
   PlanStats stats;

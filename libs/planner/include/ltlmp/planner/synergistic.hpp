@@ -8,6 +8,7 @@
 // whole guide has motions (solved), no guide exists (infeasible) or the time
 // limit passes (timeout).
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <limits>
@@ -107,6 +108,13 @@ struct SynergisticOptions {
   bool symmetry = true;            // guide searches on the product's quotient (exact)
   // Called after every iteration with a one-line summary (progress reports).
   std::function<void(std::string_view)> progress;
+  // When set and true (a signal handler, another thread), the run stops
+  // within milliseconds: guide searches at their next budget check, motion
+  // queries through motion::StopCondition::cancel. Status "stopped".
+  const std::atomic<bool>* cancel = nullptr;
+  // A caller's heuristic for the guide searches (product::GuideOptions).
+  product::NodeHeuristic heuristic;
+  bool heuristic_admissible = false;
 };
 
 struct SynergisticResult {

@@ -6,6 +6,9 @@
 // template, for other abstractions).
 
 #include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -28,6 +31,18 @@ namespace ltlmp::product {
 enum class Strategy : std::uint8_t { Dijkstra, AStar, WeightedAStar, Greedy, Anytime, BglDijkstra, BglAStar };
 std::string_view to_string(Strategy s) noexcept;
 
+// A product node as a caller's heuristic sees it (GuideOptions::heuristic):
+// every object's location-graph node (abstraction::kGripper when held), the
+// end effector's node, the held object and the DFA state. The span is valid
+// for the call only.
+struct NodeView {
+  std::span<const std::uint32_t> objects;
+  std::uint32_t ee = 0;
+  std::optional<std::uint32_t> holding;
+  automaton::State dfa_state = 0;
+};
+using NodeHeuristic = std::function<double(const NodeView&)>;
+
 struct GuideOptions {
   Strategy strategy = Strategy::Dijkstra;
   double weight = 2.0;                 // of weighted A*
@@ -36,6 +51,15 @@ struct GuideOptions {
   // exact, usually far fewer states.
   bool symmetry = true;
   search::ProgressFn progress;         // called every 65,536 expansions
+  // A caller's heuristic in place of the built-in ones (the Python
+  // bindings'), for astar (with re-opening, so that an admissible but
+  // inconsistent one still gives the optimum) and greedy; other strategies
+  // refuse it (std::invalid_argument). +infinity marks a dead end. A
+  // type-erased call per evaluation: slow next to the built-in heuristics.
+  NodeHeuristic heuristic;
+  // Whether the caller vouches that `heuristic` never overestimates; only
+  // then is an A* guide found with it marked optimal.
+  bool heuristic_admissible = false;
 };
 
 struct GuideStep {

@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <ltlmp/bgl/search.hpp>
 #include <ltlmp/product/guide.hpp>
@@ -84,6 +87,25 @@ search::Result<S> anytime(const Graph& graph, First&& first, const Bound& bound,
   return r;
 }
 
+// GuideOptions::heuristic on product states: decodes each state through the
+// abstraction concept into a NodeView (one buffer, reused).
+template <abstraction::Abstraction A>
+class CallerHeuristic {
+ public:
+  CallerHeuristic(const Product<A>& p, const NodeHeuristic& f) : p_(p), f_(f), objects_(p.abstraction().num_objects()) {}
+  double operator()(const typename Product<A>::state_type& s) const {
+    const auto& a = p_.abstraction();
+    const auto n = p_.node(s);
+    for (std::uint32_t i = 0; i < objects_.size(); ++i) objects_[i] = a.object_location(n, i);
+    return f_(NodeView{objects_, a.ee(n), a.holding(n), p_.dfa_state(s)});
+  }
+
+ private:
+  const Product<A>& p_;
+  const NodeHeuristic& f_;
+  mutable std::vector<std::uint32_t> objects_;
+};
+
 template <abstraction::Abstraction A>
 Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const GuideOptions& o) {
   using S = typename Product<A>::state_type;
@@ -97,7 +119,18 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
   // mandatory-proposition bound, and A* reopens closed states.
   const bool lazy = p.dfa().on_the_fly();
   p.clear_automaton_full();
-  switch (o.strategy) {
+  if (o.heuristic) {
+    const CallerHeuristic<A> h(p, o.heuristic);
+    if (o.strategy == Strategy::AStar) {
+      r = search::best_first(graph, h, search::AStarReopening{}, o.stop, visitor);
+      optimal = o.heuristic_admissible;
+    } else if (o.strategy == Strategy::Greedy) {
+      r = search::greedy_search(graph, h, o.stop, visitor);
+    } else {
+      throw std::invalid_argument("a heuristic of the caller's is used by the astar and greedy searches, not by " +
+                                  std::string(to_string(o.strategy)));
+    }
+  } else switch (o.strategy) {
     case Strategy::Dijkstra:
       r = search::best_first(graph, search::ZeroHeuristic{}, search::Dijkstra{}, o.stop, visitor);
       optimal = true;

@@ -98,6 +98,7 @@ class Budget {
     if (st.expanded > stop_.max_expanded) return StopReason::Expanded;
     if (space.size() > stop_.max_stored) return StopReason::Stored;
     if ((st.expanded & 1023) != 0) return std::nullopt;
+    if (stop_.cancel && stop_.cancel->load(std::memory_order_relaxed)) return StopReason::Interrupted;
     if (elapsed() > stop_.time_limit_s) return StopReason::Time;
     const std::size_t b = space.bytes() + static_cast<std::size_t>(extra_bytes());
     peak_ = std::max(peak_, b);

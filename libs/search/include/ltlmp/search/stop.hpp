@@ -4,6 +4,7 @@
 // expansions). A search that gives up says which budget it reached
 // (StopReason); reaching one is never an error.
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <limits>
@@ -19,6 +20,11 @@ struct StopCondition {
   // list, heuristic tables), including room for the hash table's next
   // doubling.
   std::uint64_t max_memory_bytes = std::numeric_limits<std::uint64_t>::max();
+  // When set and true, the search stops (StopReason::Interrupted) at its next
+  // budget check, every 1,024 expansions: a flag that a signal handler or
+  // another thread may set (an atomic store is async-signal-safe), so that
+  // Ctrl-C and the Python bindings stop a search within milliseconds.
+  const std::atomic<bool>* cancel = nullptr;
 
   static StopCondition none() { return {}; }
   static StopCondition time(double s) { StopCondition c; c.time_limit_s = s; return c; }
@@ -37,6 +43,7 @@ enum class StopReason : std::uint8_t {
   Memory,     // memory budget
   Registry,   // the state registry's id space (2^31 - 2 states)
   Automaton,  // the on-the-fly automaton's states outgrew the product state's field for them
+  Interrupted,  // StopCondition::cancel was set (Ctrl-C, a caller's thread)
 };
 
 // The plan-file status (contracts §5): "solved", "infeasible", "timeout" for
@@ -76,6 +83,7 @@ inline std::string describe(StopReason why, const StopCondition& stop) {
     case StopReason::Registry: return "the state registry's limit of 2^31 - 2 states";
     case StopReason::Automaton:
       return "the on-the-fly automaton's state limit (the DFA-state field of a packed product state is full)";
+    case StopReason::Interrupted: return "an interrupt";
   }
   return "?";
 }

@@ -1,0 +1,62 @@
+#pragma once
+// Task planning alone (`ltlmp task-plan`, the Python task_plan): the task as
+// a DFA, a guide on the abstraction x DFA product, and the plan file of it
+// (contracts §5), in one call that the CLI and the bindings share.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <ltlmp/automaton/dfa.hpp>
+#include <ltlmp/automaton/translate.hpp>
+#include <ltlmp/planner/plan_file.hpp>
+#include <ltlmp/product/guide.hpp>
+#include <ltlmp/scene/scenario.hpp>
+
+namespace ltlmp::planner {
+
+// The task of a run: the formula's text as the user or the scenario wrote it,
+// and its DFA.
+struct TaskDfa {
+  std::string formula;
+  automaton::Dfa dfa;
+};
+
+// Exactly one of `task` (a name in the scenario's tasks: map) and `formula`
+// must be non-empty. Throws std::invalid_argument with a one-line message
+// ("formula 'F(x)': unknown proposition ...", "no task 'nope' in SOURCE
+// (tasks: ...)"); `source` names the scenario in messages.
+TaskDfa task_dfa(const scene::Scenario& scenario, const std::string& source, const std::string& task,
+                 const std::string& formula, automaton::Semantics semantics,
+                 automaton::Tier tier = automaton::Tier::Auto);
+
+struct TaskPlanOptions {
+  std::string abstraction = "manipulation";  // or "naive"
+  automaton::Semantics semantics = automaton::Semantics::CoSafe;  // recorded in the plan file
+  // Strategy, weight, budgets (stop: time, memory, stored nodes, cancel),
+  // symmetry, progress, a caller's heuristic.
+  product::GuideOptions guide;
+  // Also explore the whole reachable product (the thesis' |P|) within the
+  // same memory budget.
+  bool product_size = false;
+};
+
+struct TaskPlanResult {
+  PlanFile plan;                 // status, cost, steps, stats (search figures included)
+  search::Stats search;          // the guide search's
+  bool optimal = false;          // proven optimal under the initial weights
+  double cost = 0;               // under the weights in force (= plan.cost for task-plan)
+  std::optional<search::Stats> reachable;  // product_size
+  std::vector<std::string> guide;          // readable_guide() of the steps
+  std::string abstraction;                 // the abstraction's name
+  std::string stopped_at;                  // search::describe() of the budget reached, if stopped
+  [[nodiscard]] bool solved() const { return plan.status == "solved"; }
+};
+
+// Throws std::invalid_argument for an unknown abstraction or a heuristic the
+// strategy cannot use, std::length_error when a product state does not fit
+// (product/dispatch.hpp).
+TaskPlanResult task_plan(const scene::Scenario& scenario, const automaton::Dfa& dfa, const std::string& formula,
+                         const TaskPlanOptions& options = {});
+
+}  // namespace ltlmp::planner
