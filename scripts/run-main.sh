@@ -7,4 +7,9 @@ cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
 cmake --preset release >/dev/null
 cmake --build --preset release -j "${LTLMP_JOBS:-2}" --target ltlmp
+# The Python module too, installed for Debian's python3 (docs/python.md).
+if cmake --build --preset release --target help | grep -q '^ltlmp_python:'; then
+  cmake --build --preset release -j "${LTLMP_JOBS:-2}" --target ltlmp_python
+  cmake --install build/release --component python >/dev/null
+fi
 exec build/release/apps/ltlmp plan data/scenarios/baxter.yaml --task phi4 "$@"

@@ -10,6 +10,11 @@ jobs="${LTLMP_JOBS:-2}"
 echo "== release build"
 cmake --preset release
 cmake --build --preset release -j "$jobs"
+# `import ltlmp` for Debian's python3 (/usr/local/lib/python3.X/dist-packages;
+# docs/python.md), when the module was built.
+if [ -f build/release/python/ltlmp/__init__.py ]; then
+  cmake --install build/release --component python
+fi
 echo "== release tests"
 ctest --preset release -j "$jobs"
 

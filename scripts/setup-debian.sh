@@ -17,6 +17,9 @@ PACKAGES=(
   gnuplot-nox python3                          # bench/plot/plots.sh (docs/results.md's plots)
   libjs-three                                  # three.js, embedded into `ltlmp view` pages at build time
   chromium                                     # headless browser of the viewer tests (ctest -L browser)
+  pybind11-dev python3-dev                     # the Python module (python/, docs/python.md)
+  python3-numpy python3-pytest python3-matplotlib   # its paths, its tests, the Table 5.2 example's plot
+  jupyter-nbconvert python3-ipykernel python3-nbformat  # the example notebook, executed by the tests
 )
 
 missing=()

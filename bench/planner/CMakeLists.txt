@@ -6,3 +6,7 @@ add_executable(table51_e2e table51_e2e.cpp)
 target_link_libraries(table51_e2e PRIVATE ltlmp::planner ltlmp::motion ltlmp::scene nlohmann_json::nlohmann_json
                       fmt::fmt ltlmp_warnings ltlmp_sanitizers)
 target_compile_definitions(table51_e2e PRIVATE LTLMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# One planner::task_plan call, the C++ baseline of the Python overhead bench
+# (bench/python/overhead.py, docs/python.md).
+ltlmp_add_bench(bench_task_plan_call SOURCES bench_task_plan_call.cpp LIBS ltlmp::planner ltlmp::scene)

@@ -1,0 +1,82 @@
+"""parse, translate and Dfa, checked against a direct evaluation of the formulas."""
+import itertools
+
+import pytest
+
+import ltlmp
+
+
+def test_parse_gives_text_and_propositions():
+    f = ltlmp.parse("F(can@trash & X(snack@cus1))")
+    assert f.propositions == ["can@trash", "snack@cus1"]
+    assert ltlmp.parse(str(f)) == f
+    assert f.is_cosafe
+    assert not ltlmp.parse("G a").is_cosafe
+
+
+@pytest.mark.parametrize("text,column", [("F(a &", 6), ("F a)", 4), ("a U", 4), ("F(a @@ b)", None)])
+def test_bad_formula_raises_formula_error_with_position(text, column):
+    with pytest.raises(ltlmp.FormulaError) as e:
+        ltlmp.parse(text)
+    assert isinstance(e.value, ValueError) and isinstance(e.value, ltlmp.Error)
+    assert e.value.position is not None
+    if column is not None:
+        assert e.value.position == column
+    assert "^" in e.value.report  # the caret line
+    assert f"column {e.value.position}" in str(e.value)
+
+
+def test_translate_refuses_non_cosafe_formula():
+    with pytest.raises(ltlmp.FormulaError, match="co-safe"):
+        ltlmp.translate("G a")
+    assert ltlmp.translate("G a", semantics="ltlf").num_states >= 1
+
+
+def holds_sequence(word):
+    """F(a & F b) on a finite word: an a, then (at or after it) a b."""
+    for i, letter in enumerate(word):
+        if "a" in letter:
+            return any("b" in later for later in word[i:])
+    return False
+
+
+@pytest.mark.parametrize("automaton", ["explicit", "lazy", "auto"])
+def test_dfa_agrees_with_direct_evaluation(automaton):
+    dfa = ltlmp.translate("F(a & F b)", automaton=automaton)
+    letters = [set(), {"a"}, {"b"}, {"a", "b"}]
+    for n in range(0, 5):
+        for word in itertools.product(letters, repeat=n):
+            q = dfa.initial
+            for letter in word:
+                q = dfa.step(q, letter)
+            assert dfa.accepting(q) == holds_sequence(word), word
+
+
+def test_dfa_edges_hoa_and_dot():
+    dfa = ltlmp.translate("F a & F b")
+    assert dfa.num_states == 4 and dfa.propositions == ["a", "b"]
+    edges = dfa.edges()
+    assert len(edges) == dfa.num_edges
+    for q, guard, q2 in edges:
+        assert 0 <= q < dfa.num_states and 0 <= q2 < dfa.num_states
+        assert set(guard) <= {"a", "b"}
+        letter = {p for p, v in guard.items() if v}
+        assert dfa.step(q, letter) == q2
+    hoa = dfa.to_hoa()
+    assert hoa.startswith("HOA: v1") and "States: 4" in hoa
+    assert dfa.to_dot().lstrip().startswith("digraph")
+
+
+def test_dfa_step_rejects_unknown_proposition_and_state():
+    dfa = ltlmp.translate("F a")
+    with pytest.raises(ValueError, match="'zzz' is not a proposition"):
+        dfa.step(dfa.initial, {"zzz"})
+    with pytest.raises(IndexError):
+        dfa.accepting(dfa.num_states)
+
+
+def test_unknown_option_values_are_errors():
+    with pytest.raises(ValueError, match="semantics='nope'"):
+        ltlmp.translate("F a", semantics="nope")
+    with pytest.raises(ValueError, match="automaton='nope'"):
+        ltlmp.translate("F a", automaton="nope")
