@@ -11,6 +11,7 @@ else()
   list(FILTER LTLMP_COMMAND_SOURCES EXCLUDE REGEX "cmd_view\\.cpp$")
 endif()
 add_executable(ltlmp ltlmp/main.cpp ltlmp/command.cpp ltlmp/task_input.cpp ltlmp/html_output.cpp ltlmp/plan_input.cpp
+               ltlmp/output.cpp ltlmp/interrupt.cpp
                ${LTLMP_COMMAND_SOURCES})
 target_compile_definitions(ltlmp PRIVATE LTLMP_HAVE_VIEWER=${have_viewer})
 target_link_libraries(ltlmp PRIVATE ltlmp_warnings ltlmp_sanitizers CLI11::CLI11 fmt::fmt

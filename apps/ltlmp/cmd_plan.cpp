@@ -2,9 +2,9 @@
 // guide on the abstraction x DFA product whose every MOVE/HOLD segment has a
 // collision-free joint path from OMPL (contracts §3, §5).
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <chrono>
 #include <fmt/core.h>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -19,6 +19,8 @@
 
 #include "command.hpp"
 #include "html_output.hpp"
+#include "interrupt.hpp"
+#include "output.hpp"
 #include "task_input.hpp"
 
 namespace ltlmp::cli {
@@ -54,6 +56,7 @@ int run(const Options& opt) {
     throw BadInput(fmt::format("--padding {}: must be a distance in metres, >= 0 and below 1", *opt.padding));
   if (!(opt.weight >= 1.0)) throw BadInput(fmt::format("--weight {}: must be at least 1", opt.weight));
   if (!(opt.weight_increase >= 0)) throw BadInput(fmt::format("--weight-increase {}: must be >= 0", opt.weight_increase));
+  check_outputs({{"--json", opt.json}, {"--html", opt.html}});
   motion::MotionReuse reuse{};
   try {
     reuse = motion::parse_motion_reuse(opt.motion_reuse);
@@ -118,6 +121,8 @@ int run(const Options& opt) {
     last = now;
     fmt::print(stderr, "plan: {}\n", line);
   };
+  const InterruptScope interrupt;
+  so.cancel = interrupt.flag();
   planner::WorldGeometry geometry(world);
   planner::SynergisticResult r;
   try {
@@ -144,7 +149,9 @@ int run(const Options& opt) {
       int n = 0;
       for (const auto& line : r.guide) fmt::print("  {:3}. {}\n", ++n, line);
     }
-    if (pf.status == "infeasible")
+    if (interrupt.signal() != 0)
+      fmt::print("interrupted ({}): no plan with motions yet\n", interrupt.signal() == SIGINT ? "SIGINT" : "SIGTERM");
+    else if (pf.status == "infeasible")
       fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", opt.abstraction);
     else if (pf.status == "timeout")
       fmt::print("no plan within the time limit ({} s)\n", opt.time_limit);
@@ -152,13 +159,9 @@ int run(const Options& opt) {
       fmt::print("no plan: a guide search reached its budget (--max-memory {}{})\n", format_bytes(so.max_memory_bytes),
                  opt.max_nodes > 0 ? fmt::format(", --max-nodes {}", opt.max_nodes) : std::string());
   }
-  if (!opt.json.empty()) {
-    std::ofstream out(opt.json);
-    if (!out) throw BadInput("cannot write '" + opt.json + "'");
-    out << planner::to_json(pf);
-  }
+  if (!opt.json.empty()) write_output(opt.json, planner::to_json(pf));
   if (!opt.html.empty()) write_html(opt.html, s, pf, world.get());
-  return r.solved() ? kExitOk : kExitNoPlan;
+  return interrupt.exit_code(r.solved() ? kExitOk : kExitNoPlan);
 }
 
 Runner setup(CLI::App& app) {

@@ -1,8 +1,8 @@
 // ltlmp task-plan: a guide for a scenario's task on the product of an
 // abstraction with the task's DFA (contracts §3, §5; docs/plan-format.md).
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <fmt/core.h>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 
@@ -15,6 +15,8 @@
 
 #include "command.hpp"
 #include "html_output.hpp"
+#include "interrupt.hpp"
+#include "output.hpp"
 #include "task_input.hpp"
 
 namespace ltlmp::cli {
@@ -37,6 +39,7 @@ struct Options {
 
 int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa, const std::string& formula) {
   const product::Strategy strat = parse_strategy(opt.search);
+  const InterruptScope interrupt;
   planner::TaskPlanOptions to;
   to.abstraction = opt.abstraction;
   to.semantics = opt.semantics == "ltlf" ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe;
@@ -49,6 +52,7 @@ int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa,
   if (opt.max_nodes > 0) go.stop.max_stored = opt.max_nodes;
   go.symmetry = opt.symmetry == "on";
   go.progress = progress_printer("task-plan", opt.quiet);
+  go.stop.cancel = interrupt.flag();
   planner::TaskPlanResult r;
   try {
     r = planner::task_plan(s, dfa, formula, to);
@@ -61,7 +65,10 @@ int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa,
   if (!opt.quiet) {
     fmt::print("task-plan {}: {} ({} abstraction, {} search{}), {}\n", s.name(), pf.status, r.abstraction, opt.search,
                strat == product::Strategy::WeightedAStar ? fmt::format(" w={}", opt.weight) : "", describe_dfa(dfa));
-    if (r.solved()) {
+    if (interrupt.signal() != 0)
+      fmt::print("interrupted ({}): {}\n", interrupt.signal() == SIGINT ? "SIGINT" : "SIGTERM",
+                 pf.cost ? "the best guide so far, not proven optimal" : "no guide yet");
+    if (pf.cost) {  // solved, or an anytime search stopped with its best guide
       std::string optimal;
       if (r.optimal)
         optimal = r.cost == *pf.cost ? " (optimal)"
@@ -72,7 +79,7 @@ int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa,
       if (pf.steps.size() == 1) fmt::print("  (nothing to do: the initial state already satisfies the task)\n");
     } else if (pf.status == "infeasible") {
       fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", r.abstraction);
-    } else {
+    } else if (interrupt.signal() == 0) {
       fmt::print("no guide: the search stopped at {}\n", r.stopped_at);
       if (strat == product::Strategy::Dijkstra || strat == product::Strategy::AStar ||
           strat == product::Strategy::WeightedAStar)
@@ -90,18 +97,10 @@ int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa,
     }
   }
 
-  if (!opt.dot.empty()) {
-    std::ofstream out(opt.dot);
-    if (!out) throw BadInput("cannot write '" + opt.dot + "'");
-    out << planner::guide_dot(pf.steps, formula, r.solved());
-  }
-  if (!opt.json.empty()) {
-    std::ofstream out(opt.json);
-    if (!out) throw BadInput("cannot write '" + opt.json + "'");
-    out << planner::to_json(pf);
-  }
+  if (!opt.dot.empty()) write_output(opt.dot, planner::guide_dot(pf.steps, formula, r.solved()));
+  if (!opt.json.empty()) write_output(opt.json, planner::to_json(pf));
   if (!opt.html.empty()) write_html(opt.html, s, pf, nullptr);
-  return r.solved() ? kExitOk : kExitNoPlan;
+  return interrupt.exit_code(r.solved() ? kExitOk : kExitNoPlan);
 }
 
 Runner setup(CLI::App& app) {
@@ -140,6 +139,7 @@ Runner setup(CLI::App& app) {
   app.add_flag("-q,--quiet", opt->quiet, "print nothing on stdout");
   return [opt]() -> int {
     if (!(opt->weight >= 1.0)) throw BadInput(fmt::format("--weight {}: must be at least 1", opt->weight));
+    check_outputs({{"--json", opt->json}, {"--html", opt->html}, {"--dot", opt->dot}});
     auto loaded = scene::load_scenario_file(opt->scenario);
     if (!loaded) throw BadInput(loaded.error);
     const scene::Scenario& s = *loaded.scenario;

@@ -12,6 +12,7 @@
 #include "command.hpp"
 #include "plan_input.hpp"
 #include "html_output.hpp"
+#include "output.hpp"
 
 namespace ltlmp::cli {
 namespace {
@@ -36,6 +37,7 @@ Runner setup(CLI::App& app) {
   app.add_flag("-q,--quiet", opt->quiet, "print nothing on stdout");
   return [opt]() -> int {
     if (!(opt->speed > 0)) throw BadInput(fmt::format("--speed {}: must be positive", opt->speed));
+    check_outputs({{"-o", opt->output}});
     const PlanInput in = read_plan_input(opt->scenario, opt->plan, !opt->schematic,
                                          " to show them in (--schematic draws the task level only)",
                                          opt->package_paths);

@@ -1,9 +1,9 @@
 #include "html_output.hpp"
 
 #include <fmt/core.h>
-#include <fstream>
 
 #include "command.hpp"
+#include "output.hpp"
 
 #if LTLMP_HAVE_VIEWER
 #include <ltlmp/viewer/page.hpp>
@@ -24,10 +24,7 @@ std::size_t write_html(const std::string& file, const scene::Scenario& scenario,
   } catch (const viewer::PlanMismatch& e) {
     throw BadInput(e.what());
   }
-  std::ofstream out(file, std::ios::binary);
-  out << page;
-  out.close();
-  if (!out) throw BadInput(fmt::format("cannot write '{}'", file));
+  write_output(file, page);
   return page.size();
 #else
   (void)scenario, (void)plan, (void)world, (void)options;

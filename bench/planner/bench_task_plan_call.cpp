@@ -5,6 +5,7 @@
 //
 //   bench_task_plan_call --benchmark_format=json
 #include <benchmark/benchmark.h>
+#include <malloc.h>
 
 #include <stdexcept>
 #include <string>
@@ -15,6 +16,17 @@
 using namespace ltlmp;
 
 namespace {
+
+// The Python interpreter's heap keeps the pages a call frees (its own
+// objects sit above them), so ltlmp.task_plan in a loop pays no page faults
+// for the search's tables; a C++ loop whose heap glibc trims after every
+// call pays about 180 faults per call here (PR2-2 k = 8: 13.9 ms instead of
+// 9.1). For a like-for-like baseline this loop keeps its pages too.
+const bool kKeepPages = [] {
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  return true;
+}();
 
 void task_plan_call(benchmark::State& state, const std::string& file, const std::string& task,
                     product::Strategy strategy) {

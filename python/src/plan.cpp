@@ -14,6 +14,7 @@
 #include <ltlmp/motion/ompl_backend.hpp>
 #include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/guide_dot.hpp>
+#include <ltlmp/planner/output_file.hpp>
 #include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/planner/synergistic.hpp>
 #include <ltlmp/planner/task_plan.hpp>
@@ -77,25 +78,14 @@ py::array path_array(const std::shared_ptr<const PathBuffer>& buf) {
   return a;
 }
 
-// Writes whole or not at all: a temporary file beside it, renamed into place.
+// Writes whole or not at all (planner/output_file.hpp); OSError otherwise.
 void write_whole(const std::string& path, const std::string& text) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path tmp = target.string() + ".tmp-ltlmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw py::value_error(fmt::format("cannot write '{}'", path));
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw py::value_error(fmt::format("cannot write '{}'", path));
+  try {
+    py::gil_scoped_release release;
+    planner::write_file_whole(path, text);
+  } catch (const std::runtime_error& e) {
+    PyErr_SetString(PyExc_OSError, e.what());
+    throw py::error_already_set();
   }
 }
 

@@ -58,7 +58,7 @@ def test_plan_json_round_trip_and_cli_agree(pr2_2, tmp_path):
     path = tmp_path / "plan.json"
     p.save(path)
     assert ltlmp.Plan.load(path).to_json() == p.to_json()
-    assert not list(tmp_path.glob("*.tmp-ltlmp"))
+    assert sorted(tmp_path.iterdir()) == [path]  # no temporary file left behind
     assert p.to_dot().lstrip().startswith("digraph")
     assert "snack" in " ".join(p.guide)
 

@@ -222,4 +222,11 @@ TEST_CASE("validate: status, semantics, abstraction, empty plans", "[validate]")
   p = phi4();
   p.steps.clear();
   CHECK(mentions(check(p), "plan: no steps"));
+  // An interrupted anytime search writes its best guide with status
+  // "stopped": a plan like any other; without a cost it is no plan.
+  p = phi4();
+  p.status = "stopped";
+  CHECK(check(p).valid());
+  p.cost.reset();
+  CHECK(mentions(check(p), "plan: status is 'stopped', not 'solved'"));
 }

@@ -56,6 +56,11 @@ TaskPlanResult run(const scene::Scenario& s, const automaton::Dfa& dfa, const st
   }
   PlanFile& pf = r.plan;
   pf.status = search::to_string(g.status, g.stats.stop_reason);
+  // An anytime search that was interrupted still has its best guide
+  // (status solved, not optimal): the run was stopped all the same, and its
+  // plan file says so while keeping the guide (contracts §3).
+  const bool interrupted = o.guide.stop.cancel && o.guide.stop.cancel->load() && !g.optimal;
+  if (interrupted) pf.status = "stopped";
   pf.formula = formula;
   pf.semantics = std::string(automaton::to_string(o.semantics));
   pf.abstraction = r.abstraction;
@@ -75,8 +80,8 @@ TaskPlanResult run(const scene::Scenario& s, const automaton::Dfa& dfa, const st
   st.optimal = g.optimal;
   st.peak_bytes = g.stats.peak_bytes;
   st.symmetry = o.guide.symmetry;
-  if (g.status == search::Status::Stopped) {
-    r.stopped_at = search::describe(g.stats.stop_reason, o.guide.stop);
+  if (g.status == search::Status::Stopped || interrupted) {
+    r.stopped_at = search::describe(interrupted ? search::StopReason::Interrupted : g.stats.stop_reason, o.guide.stop);
     st.stopped_at = r.stopped_at;
   }
   if (r.reachable && r.reachable->stop_reason == search::StopReason::None)

@@ -359,7 +359,11 @@ std::vector<std::string> ValidationReport::lines() const {
 void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationReport& r) {
   Ctx c{s, r};
   r.steps = plan.steps.size();
-  if (plan.status != "solved") c.plan(fmt::format("status is '{}', not 'solved'", plan.status));
+  // A run stopped (an interrupt) after an anytime search found a guide
+  // keeps that guide: it is checked as a plan too.
+  const bool stopped_with_guide = plan.status == "stopped" && plan.cost && !plan.steps.empty();
+  if (plan.status != "solved" && !stopped_with_guide)
+    c.plan(fmt::format("status is '{}', not 'solved'", plan.status));
   const bool ltlf = plan.semantics == "ltlf";
   if (!ltlf && plan.semantics != "cosafe") c.plan(fmt::format("unknown semantics '{}' (cosafe or ltlf)", plan.semantics));
   if (plan.abstraction != "manipulation" && plan.abstraction != "naive")
