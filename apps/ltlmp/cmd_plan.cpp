@@ -30,7 +30,7 @@ struct Options {
   std::string scenario, task, formula, json, html;
   std::string planner = "RRTConnect";
   std::string abstraction = "manipulation";
-  std::string search = "dijkstra";
+  std::string search = "auto";
   double weight = 2.0;
   double time_limit = 60.0;
   double query_time = 1.0;
@@ -198,8 +198,10 @@ Runner setup(CLI::App& app) {
                  "--planner for the rest of the query; docs/motion.md)");
   app.add_option("--abstraction", opt->abstraction, "manipulation (default) or naive")
       ->check(CLI::IsMember({"manipulation", "naive"}));
-  app.add_option("--search", opt->search, "dijkstra (default), astar, wastar, greedy, anytime, bgl-dijkstra or bgl-astar")
-      ->check(CLI::IsMember({"dijkstra", "astar", "wastar", "greedy", "anytime", "bgl-dijkstra", "bgl-astar"}));
+  app.add_option("--search", opt->search,
+                 "guide searches: auto (default: greedy's guide, improved for at most a twentieth of the time limit "
+                 "per search), dijkstra (the thesis'), astar, wastar, greedy, anytime, bgl-dijkstra or bgl-astar")
+      ->check(CLI::IsMember({"auto", "dijkstra", "astar", "wastar", "greedy", "anytime", "bgl-dijkstra", "bgl-astar"}));
   app.add_option("--weight", opt->weight, "weight w >= 1 of weighted A* (default 2)");
   app.add_option("--max-memory", opt->max_memory,
                  "memory budget of each guide search, e.g. 2G (default: half of the physical memory; status "

@@ -25,11 +25,11 @@ namespace {
 struct Options {
   std::string scenario, task, formula, json, dot, html;
   std::string abstraction = "manipulation";
-  std::string search = "dijkstra";
+  std::string search = "auto";
   std::string semantics = "cosafe";
   std::string automaton = "auto";
   double weight = 2.0;
-  double time_limit = 0;
+  double time_limit = 60.0;  // 0: none
   std::string max_memory;
   std::uint64_t max_nodes = 0;
   std::string symmetry = "on";
@@ -47,6 +47,7 @@ int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa,
   product::GuideOptions& go = to.guide;
   go.strategy = strat;
   go.weight = opt.weight;
+  if (!(opt.time_limit >= 0)) throw BadInput(fmt::format("--time-limit {}: must be >= 0 (0: no limit)", opt.time_limit));
   if (opt.time_limit > 0) go.stop.time_limit_s = opt.time_limit;
   go.stop.max_memory_bytes = opt.max_memory.empty() ? default_memory_budget() : parse_memory(opt.max_memory);
   if (opt.max_nodes > 0) go.stop.max_stored = opt.max_nodes;
@@ -83,8 +84,7 @@ int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa,
       fmt::print("no guide: the search stopped at {}\n", r.stopped_at);
       if (strat == product::Strategy::Dijkstra || strat == product::Strategy::AStar ||
           strat == product::Strategy::WeightedAStar)
-        fmt::print("(for a scene this large, --search greedy finds a guide fast, and --search anytime with a "
-                   "--time-limit improves it)\n");
+        fmt::print("(for a scene this large, --search auto (the default) or greedy finds a guide fast)\n");
     }
     fmt::print("search: {} expanded, {} generated, {} stored ({:.1f} bytes/node, peak {}), {:.3f} s\n", st.expanded,
                st.generated, st.stored, st.bytes_per_node, format_bytes(st.peak_bytes), st.time_s);
@@ -111,16 +111,19 @@ Runner setup(CLI::App& app) {
   app.add_option("--abstraction", opt->abstraction, "manipulation (thesis Sec. 4.1, default) or naive (Sec. 5.5)")
       ->check(CLI::IsMember({"manipulation", "naive"}));
   app.add_option("--search", opt->search,
-                 "dijkstra (default), astar, wastar (weighted A*), greedy, anytime (greedy, then improved until optimal), "
-                 "or bgl-dijkstra / bgl-astar (Boost.Graph's, for comparison)")
-      ->check(CLI::IsMember({"dijkstra", "astar", "wastar", "greedy", "anytime", "bgl-dijkstra", "bgl-astar"}));
+                 "auto (default: a guide fast by greedy search, then improved and proven optimal within the time "
+                 "limit, as anytime), dijkstra (the thesis'), astar, wastar (weighted A*), greedy, anytime, or "
+                 "bgl-dijkstra / bgl-astar (Boost.Graph's, for comparison)")
+      ->check(CLI::IsMember({"auto", "dijkstra", "astar", "wastar", "greedy", "anytime", "bgl-dijkstra", "bgl-astar"}));
   app.add_option("--weight", opt->weight, "weight w >= 1 of weighted A* (default 2)");
   app.add_option("--semantics", opt->semantics, "cosafe (default) or ltlf")->check(CLI::IsMember({"cosafe", "ltlf"}));
   app.add_option("--automaton", opt->automaton,
                  "explicit (the whole minimal DFA), lazy (DFA states built as the search reaches them) or auto "
                  "(default: explicit when small)")
       ->check(CLI::IsMember({"explicit", "lazy", "auto"}));
-  app.add_option("--time-limit", opt->time_limit, "give up after SECONDS (status timeout, exit 1)");
+  app.add_option("--time-limit", opt->time_limit,
+                 "give up after SECONDS (default 60, 0: no limit; status timeout, exit 1, or for auto and anytime "
+                 "the best guide so far, not proven optimal)");
   app.add_option("--max-memory", opt->max_memory,
                  "memory budget of the search, e.g. 2G or 512M (default: half of the physical memory; "
                  "status stopped, exit 1)");

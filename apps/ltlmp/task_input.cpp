@@ -32,6 +32,7 @@ product::Strategy parse_strategy(const std::string& name) {
   if (name == "wastar") return product::Strategy::WeightedAStar;
   if (name == "greedy") return product::Strategy::Greedy;
   if (name == "anytime") return product::Strategy::Anytime;
+  if (name == "auto") return product::Strategy::Auto;
   if (name == "bgl-dijkstra") return product::Strategy::BglDijkstra;
   if (name == "bgl-astar") return product::Strategy::BglAStar;
   return product::Strategy::Dijkstra;

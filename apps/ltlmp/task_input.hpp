@@ -26,7 +26,7 @@ TaskInput read_task(const scene::Scenario& s, const std::string& scenario_path, 
 // "DFA 16 states" or "DFA on the fly, 24 states built".
 std::string describe_dfa(const automaton::Dfa& dfa);
 
-// dijkstra, astar, wastar, greedy, anytime, bgl-dijkstra, bgl-astar (the CLI
+// auto, dijkstra, astar, wastar, greedy, anytime, bgl-dijkstra, bgl-astar (the CLI
 // checks membership).
 product::Strategy parse_strategy(const std::string& name);
 

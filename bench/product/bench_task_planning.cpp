@@ -205,6 +205,7 @@ const char* strat_name(product::Strategy s) {
     case product::Strategy::Anytime: return "anytime";
     case product::Strategy::BglDijkstra: return "bgl_dijkstra";
     case product::Strategy::BglAStar: return "bgl_astar";
+    case product::Strategy::Auto: return "auto";
   }
   return "?";
 }

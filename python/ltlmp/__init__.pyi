@@ -193,7 +193,7 @@ class MotionBackend:
     def __init__(self) -> None: ...
     def plan(self, query: MotionQuery, time_limit: float) -> Union[npt.ArrayLike, None, str]: ...
 
-Search = Literal["dijkstra", "astar", "wastar", "greedy", "anytime", "bgl-dijkstra", "bgl-astar"]
+Search = Literal["auto", "dijkstra", "astar", "wastar", "greedy", "anytime", "bgl-dijkstra", "bgl-astar"]
 Memory = Union[int, str, None]
 
 def task_plan(
@@ -201,12 +201,12 @@ def task_plan(
     task: Optional[str] = None,
     formula: Optional[str] = None,
     *,
-    search: Search = "dijkstra",
+    search: Search = "auto",
     abstraction: Literal["manipulation", "naive"] = "manipulation",
     weight: float = 2.0,
     semantics: Literal["cosafe", "ltlf"] = "cosafe",
     automaton: Literal["explicit", "lazy", "auto"] = "auto",
-    time_limit: Optional[float] = None,
+    time_limit: Optional[float] = 60.0,
     max_memory: Memory = None,
     max_nodes: Optional[int] = None,
     symmetry: Union[bool, Literal["on", "off"]] = True,
@@ -232,7 +232,7 @@ def plan(
     collision: Optional[Literal["convex", "exact"]] = None,
     package_path: Sequence[str] = (),
     abstraction: Literal["manipulation", "naive"] = "manipulation",
-    search: Search = "dijkstra",
+    search: Search = "auto",
     weight: float = 2.0,
     max_memory: Memory = None,
     max_nodes: Optional[int] = None,

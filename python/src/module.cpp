@@ -33,10 +33,10 @@ automaton::Tier tier_arg(const std::string& name) {
 
 product::Strategy strategy_arg(const std::string& name) {
   using S = product::Strategy;
-  for (S s : {S::Dijkstra, S::AStar, S::WeightedAStar, S::Greedy, S::Anytime, S::BglDijkstra, S::BglAStar})
+  for (S s : {S::Auto, S::Dijkstra, S::AStar, S::WeightedAStar, S::Greedy, S::Anytime, S::BglDijkstra, S::BglAStar})
     if (product::to_string(s) == name) return s;
   throw py::value_error(fmt::format(
-      "search='{}': expected one of dijkstra, astar, wastar, greedy, anytime, bgl-dijkstra, bgl-astar", name));
+      "search='{}': expected one of auto, dijkstra, astar, wastar, greedy, anytime, bgl-dijkstra, bgl-astar", name));
 }
 
 std::uint64_t memory_arg(const py::object& value) {

@@ -595,14 +595,15 @@ void bind_plan(py::module_& m) {
       });
 
   m.def("task_plan", &task_plan, py::arg("scenario"), py::arg("task") = py::none(), py::arg("formula") = py::none(),
-        py::kw_only(), py::arg("search") = "dijkstra", py::arg("abstraction") = "manipulation",
+        py::kw_only(), py::arg("search") = "auto", py::arg("abstraction") = "manipulation",
         py::arg("weight") = 2.0, py::arg("semantics") = "cosafe", py::arg("automaton") = "auto",
-        py::arg("time_limit") = py::none(), py::arg("max_memory") = py::none(), py::arg("max_nodes") = py::none(),
+        py::arg("time_limit") = 60.0, py::arg("max_memory") = py::none(), py::arg("max_nodes") = py::none(),
         py::arg("symmetry") = true, py::arg("product_size") = false, py::arg("heuristic") = py::none(),
         py::arg("admissible") = false,
-        "task_plan(scenario, task=None, formula=None, *, search='dijkstra', abstraction='manipulation', ...) -> Plan\n\n"
-        "A guide on the abstraction x DFA product (`ltlmp task-plan`). search: dijkstra, astar, wastar (weight), "
-        "greedy, anytime, bgl-dijkstra, bgl-astar. time_limit (s), max_memory (bytes or '2G'), max_nodes: budgets "
+        "task_plan(scenario, task=None, formula=None, *, search='auto', abstraction='manipulation', ...) -> Plan\n\n"
+        "A guide on the abstraction x DFA product (`ltlmp task-plan`). search: auto (greedy's guide, improved and "
+        "proven optimal within time_limit), dijkstra (the thesis'), astar, wastar (weight), greedy, anytime, "
+        "bgl-dijkstra, bgl-astar. time_limit (s, default 60; None: no limit), max_memory (bytes or '2G'), max_nodes: budgets "
         "(status 'timeout'/'stopped'). heuristic: a callable Node -> float for astar/greedy (slow; the plan is "
         "marked optimal only with admissible=True). The GIL is released; Ctrl-C raises KeyboardInterrupt with the "
         "plan so far as its .plan.");
@@ -611,7 +612,7 @@ void bind_plan(py::module_& m) {
         py::arg("time_limit") = 60.0, py::arg("query_time") = 1.0, py::arg("weight_increase") = 10.0,
         py::arg("resolution") = 0.0005, py::arg("padding") = py::none(), py::arg("motion_reuse") = "fresh",
         py::arg("collision") = py::none(), py::arg("package_path") = std::vector<std::string>{},
-        py::arg("abstraction") = "manipulation", py::arg("search") = "dijkstra", py::arg("weight") = 2.0,
+        py::arg("abstraction") = "manipulation", py::arg("search") = "auto", py::arg("weight") = 2.0,
         py::arg("max_memory") = py::none(), py::arg("max_nodes") = py::none(), py::arg("symmetry") = true,
         py::arg("automaton") = "auto", py::arg("semantics") = "cosafe", py::arg("heuristic") = py::none(),
         py::arg("admissible") = false,

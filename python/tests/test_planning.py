@@ -9,8 +9,8 @@ import pytest
 
 import ltlmp
 
-STRATEGIES = ["dijkstra", "astar", "wastar", "greedy", "anytime", "bgl-dijkstra", "bgl-astar"]
-OPTIMAL = {"dijkstra", "astar", "anytime", "bgl-dijkstra", "bgl-astar"}
+STRATEGIES = ["auto", "dijkstra", "astar", "wastar", "greedy", "anytime", "bgl-dijkstra", "bgl-astar"]
+OPTIMAL = {"auto", "dijkstra", "astar", "anytime", "bgl-dijkstra", "bgl-astar"}
 
 
 @pytest.fixture(scope="module")

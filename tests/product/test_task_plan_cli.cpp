@@ -142,7 +142,7 @@ TEST_CASE("task-plan: a search that reaches its memory budget stops, exit 1, and
   INFO(nodes.out);
   CHECK(nodes.rc == 1);
   CHECK(nodes.out.find("the budget of 20000 stored nodes (--max-nodes)") != std::string::npos);
-  CHECK(nodes.out.find("--search greedy") != std::string::npos);   // the hint
+  CHECK(nodes.out.find("--search auto (the default) or greedy") != std::string::npos);   // the hint
   auto t = run(data("generated/scale_n16_m32.yaml") + " --task deliver --search dijkstra --time-limit 0.2");
   CHECK(t.rc == 1);
   CHECK(t.out.find("timeout") != std::string::npos);

@@ -153,6 +153,9 @@ class Loop {
       go.stop.max_stored = opt_.max_stored;
       go.symmetry = opt_.symmetry;
       go.stop.cancel = opt_.cancel;
+      // Auto: a guide fast, and a bounded effort to improve it, so that
+      // proofs on large scenes leave the motion planner its time.
+      if (opt_.search == product::Strategy::Auto) go.improve_time_s = std::max(0.5, opt_.time_limit_s / 20);
       go.heuristic = opt_.heuristic;
       go.heuristic_admissible = opt_.heuristic_admissible;
       auto g = product::find_guide(prod_, go);

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -28,7 +29,13 @@ namespace ltlmp::product {
 // that when it finishes its guide is optimal (docs/search.md). BglDijkstra
 // and BglAStar run Boost.Graph's algorithms on the same graph with the same
 // heuristic (ltlmp::bgl), for comparison.
-enum class Strategy : std::uint8_t { Dijkstra, AStar, WeightedAStar, Greedy, Anytime, BglDijkstra, BglAStar };
+// Auto, the CLI's default: A* for GuideOptions::auto_astar_time_s (the
+// optimum at once on small scenes), then the anytime schedule, whose first
+// guide comes from greedy search (a plan fast on any scene the
+// representation holds) and whose last round proves it optimal when the
+// budget allows; GuideOptions::improve_time_s caps the improvement after
+// the first guide.
+enum class Strategy : std::uint8_t { Dijkstra, AStar, WeightedAStar, Greedy, Anytime, BglDijkstra, BglAStar, Auto };
 std::string_view to_string(Strategy s) noexcept;
 
 // A product node as a caller's heuristic sees it (GuideOptions::heuristic):
@@ -51,6 +58,13 @@ struct GuideOptions {
   // exact, usually far fewer states.
   bool symmetry = true;
   search::ProgressFn progress;         // called every 65,536 expansions
+  // Anytime and auto: seconds the improvement rounds may take after the
+  // first guide (within stop.time_limit_s); the best guide so far is
+  // returned when they run out. The synergistic loop caps it per guide
+  // search so that proofs do not eat the motion planner's time.
+  double improve_time_s = std::numeric_limits<double>::infinity();
+  // Auto: how long A* runs before auto turns to the anytime schedule.
+  double auto_astar_time_s = 0.25;
   // A caller's heuristic in place of the built-in ones (the Python
   // bindings'), for astar (with re-opening, so that an admissible but
   // inconsistent one still gives the optimum) and greedy; other strategies
@@ -136,6 +150,7 @@ inline std::string_view to_string(Strategy s) noexcept {
     case Strategy::WeightedAStar: return "wastar";
     case Strategy::Greedy: return "greedy";
     case Strategy::Anytime: return "anytime";
+    case Strategy::Auto: return "auto";
     case Strategy::BglDijkstra: return "bgl-dijkstra";
     case Strategy::BglAStar: return "bgl-astar";
   }

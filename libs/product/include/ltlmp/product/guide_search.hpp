@@ -52,13 +52,16 @@ template <class S, class Graph, class First, class Bound, class Final, class Vis
 search::Result<S> anytime(const Graph& graph, First&& first, const Bound& bound, Final final_priority,
                           const GuideOptions& o, Visitor& visitor, bool& optimal) {
   const auto t0 = std::chrono::steady_clock::now();
+  double improve_end = std::numeric_limits<double>::infinity();  // s after t0
   auto left = [&] {
     search::StopCondition s = o.stop;
-    s.time_limit_s -= std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    s.time_limit_s = std::min(s.time_limit_s - now, improve_end - now);
     return s;
   };
   search::Result<S> r = search::greedy_search(graph, first, o.stop, visitor);
   if (!r) return r;
+  improve_end = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() + o.improve_time_s;
   search::Stats total = r.stats;
   auto cheaper = [&](const S& t, double g) { return g + bound(t) >= r.cost - 1e-9; };
   bool stopped = false;
@@ -119,6 +122,17 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
   // mandatory-proposition bound, and A* reopens closed states.
   const bool lazy = p.dfa().on_the_fly();
   p.clear_automaton_full();
+  auto astar = [&](const search::StopCondition& stop) {
+    return lazy ? search::best_first(graph, MandatoryHeuristic<A>(p), search::AStarReopening{}, stop, visitor)
+                : search::best_first(graph, CarryHeuristic<A>(p, true), search::AStar{}, stop, visitor);
+  };
+  auto run_anytime = [&](const GuideOptions& go) {
+    if (lazy) {
+      const MandatoryHeuristic<A> h(p);
+      return anytime<S>(graph, h, h, search::AStarReopening{}, go, visitor, optimal);
+    }
+    return anytime<S>(graph, RolloutHeuristic<A>(p), CarryHeuristic<A>(p, true), search::AStar{}, go, visitor, optimal);
+  };
   if (o.heuristic) {
     const CallerHeuristic<A> h(p, o.heuristic);
     if (o.strategy == Strategy::AStar) {
@@ -136,8 +150,7 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
       optimal = true;
       break;
     case Strategy::AStar:
-      r = lazy ? search::best_first(graph, MandatoryHeuristic<A>(p), search::AStarReopening{}, o.stop, visitor)
-               : search::best_first(graph, CarryHeuristic<A>(p, true), search::AStar{}, o.stop, visitor);
+      r = astar(o.stop);
       optimal = true;
       break;
     case Strategy::WeightedAStar:
@@ -149,13 +162,30 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
                : search::greedy_search(graph, RolloutHeuristic<A>(p), o.stop, visitor);
       break;
     case Strategy::Anytime:
-      if (lazy) {
-        const MandatoryHeuristic<A> h(p);
-        r = anytime<S>(graph, h, h, search::AStarReopening{}, o, visitor, optimal);
-      } else {
-        r = anytime<S>(graph, RolloutHeuristic<A>(p), CarryHeuristic<A>(p, true), search::AStar{}, o, visitor, optimal);
-      }
+      r = run_anytime(o);
       break;
+    case Strategy::Auto: {
+      // A* for a moment: small scenes (every thesis instance) get the
+      // optimum at once, and the synergistic loop its best guides. A scene
+      // where that is not enough goes to the anytime schedule, whose greedy
+      // first guide comes fast on any scene, for the rest of the budget.
+      search::StopCondition first = o.stop;
+      first.time_limit_s = std::min(first.time_limit_s, o.auto_astar_time_s);
+      r = astar(first);
+      const bool out_of_moment = r.status == search::Status::Stopped && r.stats.stop_reason == search::StopReason::Time &&
+                                 o.stop.time_limit_s > o.auto_astar_time_s;
+      if (!out_of_moment) {
+        optimal = r.status != search::Status::Stopped;
+        break;
+      }
+      const search::Stats tried = r.stats;
+      GuideOptions rest = o;
+      rest.stop.time_limit_s -= tried.time_s;
+      r = run_anytime(rest);
+      detail::add_stats(r.stats, tried);
+      r.stats.time_s += tried.time_s;
+      break;
+    }
     case Strategy::BglDijkstra:
       r = bgl::dijkstra(graph, o.stop, visitor);
       optimal = true;
