@@ -262,3 +262,52 @@ TEST_CASE("budgets: a search that reaches one stops and says which", "[product][
     CHECK(g.stats.stop_reason == search::StopReason::Time);
   });
 }
+
+TEST_CASE("auto, the default: A*'s proven optimum on PR2-2 k <= 8, a replayable guide on every scale scene",
+          "[product][scale]") {
+  for (int k = 2; k <= 8; ++k) {
+    INFO("PR2-2 k = " << k);
+    auto s = testing::load("generated/pr2_2_k" + std::to_string(k) + ".yaml");
+    auto dfa = testing::dfa_of(*s.task("phi3"));
+    with_abstraction("manipulation", s, dfa, [&]<class A>() {
+      const A abs(s);
+      const Product<A> p(abs, dfa, s);
+      GuideOptions o;
+      o.strategy = Strategy::Auto;
+      o.stop.time_limit_s = 30;
+      const auto g = find_guide(p, o);
+      const auto a = find_guide(p, Strategy::AStar);
+      CHECK(g.optimal);
+      CHECK(g.cost == a.cost);
+      check_replay(s, *s.task("phi3"), g);
+      return 0;
+    });
+  }
+  // The scale family: A* cannot prove the larger ones in its quarter second;
+  // auto still returns greedy's guide (or better) well within the budget,
+  // and calls it optimal only when it is A*'s cost.
+  for (const char* name : {"scale_n6_m12", "scale_n9_m16", "scale_n12_m24", "scale_n16_m32", "scale_n24_m48",
+                           "aisle_n16_m32", "aisle_n24_m48"}) {
+    INFO(name);
+    auto s = testing::load(family(name));
+    const std::string formula = s.tasks().front().second;
+    auto dfa = testing::dfa_of(formula);
+    with_abstraction("manipulation", s, dfa, [&]<class A>() {
+      const A abs(s);
+      const Product<A> p(abs, dfa, s);
+      GuideOptions o;
+      o.strategy = Strategy::Auto;
+      o.stop.time_limit_s = 2;
+      const auto g = find_guide(p, o);
+      check_replay(s, formula, g);
+      if (g.optimal) {
+        GuideOptions ao;
+        ao.strategy = Strategy::AStar;
+        ao.stop.time_limit_s = 60;
+        const auto a = find_guide(p, ao);
+        if (a.optimal) CHECK(g.cost == a.cost);
+      }
+      return 0;
+    });
+  }
+}
