@@ -151,8 +151,11 @@ int run(const Options& opt) {
     }
     if (interrupt.signal() != 0)
       fmt::print("interrupted ({}): no plan with motions yet\n", interrupt.signal() == SIGINT ? "SIGINT" : "SIGTERM");
-    else if (pf.status == "infeasible")
-      fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", opt.abstraction);
+    else if (pf.status == "infeasible") {
+      fmt::print("infeasible: {}\n", pf.explanation ? pf.explanation->text : "the product was exhausted");
+      if (pf.explanation)
+        for (const auto& f : pf.explanation->facts) fmt::print("  because {}\n", f);
+    }
     else if (pf.status == "timeout")
       fmt::print("no plan within the time limit ({} s)\n", opt.time_limit);
     else if (pf.status == "stopped")

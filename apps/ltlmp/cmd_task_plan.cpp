@@ -80,6 +80,7 @@ int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa,
       if (pf.steps.size() == 1) fmt::print("  (nothing to do: the initial state already satisfies the task)\n");
     } else if (pf.status == "infeasible") {
       fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", r.abstraction);
+      if (pf.explanation) fmt::print("why: {}\n", pf.explanation->text);
     } else if (interrupt.signal() == 0) {
       fmt::print("no guide: the search stopped at {}\n", r.stopped_at);
       if (strat == product::Strategy::Dijkstra || strat == product::Strategy::AStar ||

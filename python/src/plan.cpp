@@ -536,6 +536,18 @@ void bind_plan(py::module_& m) {
       .def_property_readonly("padding", [](const PyPlan& p) { return p.file.padding; })
       .def_property_readonly("collision", [](const PyPlan& p) { return p.file.collision; })
       .def_property_readonly("guide", [](const PyPlan& p) { return p.guide; }, "the guide's actions, readable")
+      .def_property_readonly(
+          "explanation",
+          [](const PyPlan& p) -> py::object {
+            if (!p.file.explanation) return py::none();
+            py::dict d;
+            d["text"] = p.file.explanation->text;
+            d["conjuncts"] = p.file.explanation->conjuncts;
+            d["facts"] = p.file.explanation->facts;
+            d["minimal"] = p.file.explanation->minimal;
+            return d;
+          },
+          "status 'infeasible': why ({text, conjuncts, facts, minimal}; docs/planner.md), else None")
       .def_property_readonly("stats", &stats_dict,
                              "the plan file's stats, and for ltlmp.plan the motion queries and wall time")
       .def("to_json", [](const PyPlan& p) { return planner::to_json(p.file); }, "the plan file (docs/plan-format.md)")

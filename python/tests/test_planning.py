@@ -74,6 +74,16 @@ def test_stats_and_budgets(pr2_2):
 def test_infeasible_task(pr2_2):
     p = ltlmp.task_plan(pr2_2, formula="F(snack@cus1 & snack@cus2)")
     assert p.status == "infeasible" and p.cost is None and p.steps == []
+    p = ltlmp.task_plan(pr2_2, formula="F(tipjar@cus2) & F(snack@cus1 & snack@cus2) & F(drink1@cus3)")
+    assert p.explanation["conjuncts"] == ["F(snack@cus1 & snack@cus2)"] and p.explanation["minimal"]
+    assert ltlmp.task_plan(pr2_2, task="phi3").explanation is None
+
+
+def test_infeasible_with_motions_says_why(scenarios):
+    s = ltlmp.Scenario.load(scenarios / "blocker_fixed.yaml")
+    p = ltlmp.plan(s, task="serve", seed=1)
+    assert p.status == "infeasible" and p.stats["iterations"] <= 3
+    assert "PLACE of snack at T is impossible while bottle rests at F" in p.explanation["facts"][0]
 
 
 def test_argument_errors(pr2_2):

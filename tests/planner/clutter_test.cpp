@@ -189,3 +189,31 @@ TEST_CASE("cabinet: carrying the ball into the cabinet has no motions and the pl
   CHECK(r.rc == 1);
   CHECK(r.out.find("plan cabinet: timeout") != std::string::npos);
 }
+
+TEST_CASE("blocker_fixed: an unmovable blocker makes the task infeasible in a few iterations, and says why (10 seeds)",
+          "[planner][clutter][infeasible]") {
+  for (int seed = 1; seed <= 10; ++seed) {
+    INFO("seed " << seed);
+    const std::string json = tmp("fixed_" + std::to_string(seed) + ".json");
+    auto r = ltlmp::test::run_ltlmp("plan " + data("blocker_fixed.yaml") + " --task serve --seed " +
+                                    std::to_string(seed) + " --json " + json);
+    INFO(r.out);
+    CHECK(r.rc == 1);
+    CHECK(r.out.find("infeasible: no guide remains") != std::string::npos);
+    auto p = ltlmp::planner::read_plan_file(json);
+    REQUIRE(p);
+    CHECK(p.plan->status == "infeasible");
+    // Removed, not re-weighted: no waiting for the 60 s time limit.
+    CHECK(p.plan->stats.iterations <= 3);
+    CHECK(p.plan->stats.task_time_s + p.plan->stats.motion_time_s < 5.0);
+    REQUIRE(p.plan->explanation);
+    REQUIRE(p.plan->explanation->facts.size() == 1);
+    const std::string& fact = p.plan->explanation->facts.front();
+    CHECK(fact.find("PLACE of snack at T is impossible while bottle rests at F") != std::string::npos);
+    // The bottle itself cannot be grasped anywhere: recorded as unreachable.
+    CHECK(std::count_if(p.plan->stats.unreachable.begin(), p.plan->stats.unreachable.end(),
+                        [](const auto& u) { return u.second == "bottle"; }) == 4);
+  }
+  // Elsewhere the same scene plans as usual.
+  for (int seed = 1; seed <= 3; ++seed) plan_and_validate("blocker_fixed.yaml", "serve_P", seed);
+}

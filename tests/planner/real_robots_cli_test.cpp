@@ -52,17 +52,21 @@ TEST_CASE("panda_table: the published Panda plans three sequenced deliveries, va
     CHECK(p.plan->joints.front() == "panda_joint1");
     // The deliveries in their order: the cup on the tray (T5), then the
     // juice at the customer (U2), then the can in the bin (T1).
-    std::size_t cup = 0, juice = 0, can = 0;
-    for (std::size_t i = 0; i < p.plan->steps.size(); ++i) {
-      for (const auto& [o, at] : p.plan->steps[i].objects) {
-        if (!cup && o == "cup" && at == "T5") cup = i;
-        if (cup && !juice && o == "juice" && at == "U2") juice = i;
-        if (juice && !can && o == "can" && at == "T1") can = i;
-      }
-    }
+    // The can may already rest in the bin when the juice arrives (F(can@bin)
+    // holds then): it is there at or after that step.
+    auto first_at = [&](const std::string& object, const std::string& where, std::size_t from) {
+      for (std::size_t i = from; i < p.plan->steps.size(); ++i)
+        for (const auto& [o, at] : p.plan->steps[i].objects)
+          if (o == object && at == where) return i;
+      return p.plan->steps.size();
+    };
+    const std::size_t cup = first_at("cup", "T5", 0);
+    const std::size_t juice = first_at("juice", "U2", cup);
+    const std::size_t can = first_at("can", "T1", juice);
     CHECK(cup > 0);
     CHECK(juice > cup);
-    CHECK(can > juice);
+    CHECK(juice < p.plan->steps.size());
+    CHECK(can < p.plan->steps.size());
     auto v = ltlmp::test::run_ltlmp("validate " + scene + " " + json);
     INFO(v.out);
     CHECK(v.rc == 0);

@@ -157,6 +157,25 @@ PlanFile read(const json& j) {
       }
     }
   }
+  if (auto it = j.find("explanation"); it != j.end() && !it->is_null()) {
+    if (!it->is_object()) throw Bad("explanation: expected an object");
+    PlanExplanation e;
+    e.text = r.str(*it, "text", "explanation");
+    for (const char* key : {"conjuncts", "facts"}) {
+      if (auto l = it->find(key); l != it->end()) {
+        if (!l->is_array()) throw Bad(std::string("explanation.") + key + ": expected an array of strings");
+        for (const auto& x : *l) {
+          if (!x.is_string()) throw Bad(std::string("explanation.") + key + ": expected strings");
+          (std::string(key) == "conjuncts" ? e.conjuncts : e.facts).push_back(x.get<std::string>());
+        }
+      }
+    }
+    if (auto m = it->find("minimal"); m != it->end()) {
+      if (!m->is_boolean()) throw Bad("explanation.minimal: expected true or false");
+      e.minimal = m->get<bool>();
+    }
+    p.explanation = std::move(e);
+  }
   if (auto it = j.find("joints"); it != j.end()) {
     if (!it->is_array()) throw Bad("joints: expected an array of names");
     for (std::size_t i = 0; i < it->size(); ++i) {
@@ -221,6 +240,11 @@ std::string to_json(const PlanFile& p) {
     for (const auto& [location, object] : p.stats.unreachable) u.push_back({{"location", location}, {"object", object}});
     j["stats"]["unreachable"] = std::move(u);
   }
+  if (p.explanation)
+    j["explanation"] = {{"text", p.explanation->text},
+                        {"conjuncts", p.explanation->conjuncts},
+                        {"facts", p.explanation->facts},
+                        {"minimal", p.explanation->minimal}};
   if (p.padding) j["padding"] = *p.padding;
   if (p.collision) j["collision"] = *p.collision;
   if (!p.joints.empty() || !p.motions.empty()) {

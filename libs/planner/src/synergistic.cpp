@@ -162,7 +162,23 @@ class Loop {
       pf.stats.task_time_s += g.stats.time_s;
       pf.stats.expanded += g.stats.expanded;
       pf.stats.product_nodes = std::max<std::size_t>(pf.stats.product_nodes, g.stats.stored);
-      if (g.status == search::Status::Infeasible) { pf.status = "infeasible"; r.guide.clear(); break; }
+      if (g.status == search::Status::Infeasible) {
+        pf.status = "infeasible";
+        r.guide.clear();
+        PlanExplanation e;
+        e.facts = facts_;
+        if (facts_.empty()) {
+          e.text = "no guide exists in the " + pf.abstraction + " abstraction";
+          if (!unreachable_.empty()) e.text += " without the grasps and places that have no pre-image (stats.unreachable)";
+        } else {
+          e.text = facts_.size() == 1
+                       ? std::string("no guide remains once the transition that the geometry rules out is removed")
+                       : fmt::format("no guide remains once the {} transitions that the geometry rules out are removed",
+                                     facts_.size());
+        }
+        pf.explanation = std::move(e);
+        break;
+      }
       if (!g) {  // stopped: out of time, or another budget
         pf.status = search::to_string(g.status, g.stats.stop_reason);
         break;
@@ -265,6 +281,9 @@ class Loop {
           }
         double spent = opt_.query_time_s;  // charged for a segment that cannot be queried
         bool solved = false;
+        // Set when the segment failed for a reason about its world state
+        // alone, which no start configuration and no time cures.
+        std::optional<std::string> dead_because;
         if (!e.dead && !goals.empty()) {
           const double left = opt_.time_limit_s - since(t0);
           if (left <= 0 || cancelled()) return false;
@@ -292,16 +311,29 @@ class Loop {
           } else {
             e.dead = true;
             backend_.forget(e.resume_key);
+            if (res.status == motion::MotionStatus::invalid_goal)
+              dead_because = fmt::format("every pre-image is in collision ({})", res.message);
           }
-        } else {
+        } else if (!e.dead) {
           e.dead = true;
+          dead_because = "every pre-image's approach or lift line is blocked";
         }
         if (solved) {
           ++r.segments_solved;
         } else {
           ++r.segments_failed;
-          const double amount = opt_.weight_increase * std::max(spent, 1e-3);
-          for (const auto& [a, b] : trans) prod_.raise_weight(a, b, amount);
+          if (dead_because && !trans.empty()) {
+            // No goal of this GRASP/PLACE exists in this world state, from
+            // any start: the transition into it is removed, not re-weighted
+            // (docs/planner.md, "Dead transitions").
+            prod_.remove_transition(trans.back().first, trans.back().second);
+            facts_.push_back(fmt::format("{} of {} at {} is impossible while {}: {}", grasp ? "GRASP" : "PLACE",
+                                         s_.objects()[obj].name, s_.locations()[loc].name, describe(state),
+                                         *dead_because));
+          } else {
+            const double amount = opt_.weight_increase * std::max(spent, 1e-3);
+            for (const auto& [a, b] : trans) prod_.raise_weight(a, b, amount);
+          }
           return false;
         }
       }
@@ -320,6 +352,23 @@ class Loop {
 
   bool cancelled() const { return opt_.cancel && opt_.cancel->load(std::memory_order_relaxed); }
 
+  // "bottle rests at F, snack is held" (at most 8 objects named).
+  std::string describe(const motion::WorldState& state) const {
+    std::string out;
+    std::size_t named = 0, resting = 0;
+    for (std::size_t i = 0; i < state.placement.size(); ++i) {
+      if (state.placement[i] < 0) continue;
+      ++resting;
+      if (named == 8) continue;
+      out += fmt::format("{}{} rests at {}", out.empty() ? "" : ", ", s_.objects()[i].name,
+                         s_.locations()[static_cast<std::size_t>(state.placement[i])].name);
+      ++named;
+    }
+    if (resting > named) out += fmt::format(" and {} more", resting - named);
+    if (state.held) out += fmt::format("{}{} is held", out.empty() ? "" : ", ", s_.objects()[*state.held].name);
+    return out.empty() ? "nothing rests anywhere" : out;
+  }
+
   const scene::Scenario& s_;
   A abs_;
   P prod_;
@@ -328,6 +377,7 @@ class Loop {
   const SynergisticOptions& opt_;
   const std::vector<std::pair<std::size_t, std::size_t>> unreachable_;   // (location, object) without images
   std::map<QueryKey, Entry> cache_;
+  std::vector<std::string> facts_;   // why each removed transition was removed
   std::uint64_t next_key_ = 1;
 };
 

@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 #include <stdexcept>
 
+#include <ltlmp/ltl/formula.hpp>
 #include <ltlmp/ltl/parse.hpp>
 #include <ltlmp/planner/steps.hpp>
 #include <ltlmp/product/dispatch.hpp>
@@ -89,11 +90,63 @@ TaskPlanResult run(const scene::Scenario& s, const automaton::Dfa& dfa, const st
   return r;
 }
 
+// Whether the conjunction of `parts` is infeasible: true, false, or none
+// when the search stopped first.
+std::optional<bool> infeasible(const scene::Scenario& s, const std::vector<ltl::Formula>& parts,
+                               const TaskPlanOptions& o) {
+  const ltl::Formula f = parts.size() == 1 ? parts.front() : ltl::and_(parts);
+  auto t = automaton::translate(f, o.semantics, automaton::Tier::Auto);
+  if (!t) return std::nullopt;
+  product::GuideOptions go = o.guide;
+  go.strategy = product::Strategy::AStar;
+  go.heuristic = nullptr;
+  go.progress = nullptr;
+  return product::with_abstraction(o.abstraction, s, *t.dfa, [&]<class A>() -> std::optional<bool> {
+    const A abs(s);
+    const product::Product<A> prod(abs, *t.dfa, s);
+    const auto g = product::find_guide(prod, go);
+    if (g.status == search::Status::Stopped) return std::nullopt;
+    return g.status == search::Status::Infeasible;
+  });
+}
+
 }  // namespace
+
+PlanExplanation explain_infeasible(const scene::Scenario& s, const std::string& formula, const TaskPlanOptions& o) {
+  PlanExplanation e;
+  auto parsed = ltl::parse(formula);
+  if (!parsed) throw std::invalid_argument(fmt::format("formula '{}': {}", formula, parsed.error_line()));
+  std::vector<ltl::Formula> parts;
+  if (parsed.formula->op() == ltl::Op::And)
+    parts.assign(parsed.formula->operands().begin(), parsed.formula->operands().end());
+  else
+    parts.push_back(*parsed.formula);
+  // Drop each conjunct in turn while the rest stays infeasible.
+  for (std::size_t i = 0; i < parts.size() && parts.size() > 1;) {
+    std::vector<ltl::Formula> rest = parts;
+    rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
+    const auto r = infeasible(s, rest, o);
+    if (!r) e.minimal = false;
+    if (r && *r) parts = std::move(rest);
+    else ++i;
+  }
+  for (const auto& f : parts) e.conjuncts.push_back(f.to_string());
+  std::string joined;
+  for (const auto& c : e.conjuncts) joined += (joined.empty() ? "" : " & ") + c;
+  e.text = e.conjuncts.size() == 1
+               ? fmt::format("{} cannot be achieved in the {} abstraction", joined, o.abstraction)
+               : fmt::format("these {} conjuncts cannot all be achieved in the {} abstraction: {}", e.conjuncts.size(),
+                             o.abstraction, joined);
+  if (!e.minimal) e.text += " (a search ran out of budget: the set may not be minimal)";
+  return e;
+}
 
 TaskPlanResult task_plan(const scene::Scenario& s, const automaton::Dfa& dfa, const std::string& formula,
                          const TaskPlanOptions& o) {
-  return product::with_abstraction(o.abstraction, s, dfa, [&]<class A>() { return run<A>(s, dfa, formula, o); });
+  TaskPlanResult r =
+      product::with_abstraction(o.abstraction, s, dfa, [&]<class A>() { return run<A>(s, dfa, formula, o); });
+  if (r.plan.status == "infeasible" && o.explain) r.plan.explanation = explain_infeasible(s, formula, o);
+  return r;
 }
 
 }  // namespace ltlmp::planner

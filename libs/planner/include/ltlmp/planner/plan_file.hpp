@@ -58,6 +58,21 @@ struct PlanStats {
   friend bool operator==(const PlanStats&, const PlanStats&) = default;
 };
 
+// Why a task is infeasible (status "infeasible"; docs/plan-format.md).
+struct PlanExplanation {
+  std::string text;                    // one line: the conjuncts and facts below in words
+  // The smallest set of the formula's top-level conjuncts that is infeasible
+  // on its own (1-minimal: dropping any one of them makes the rest feasible).
+  std::vector<std::string> conjuncts;
+  // `plan`: the facts of the geometry behind it, one per removed transition
+  // ("PLACE of snack at T is impossible while bottle rests at F: ...").
+  std::vector<std::string> facts;
+  // False when a search of the minimisation ran out of budget: the set is
+  // infeasible but may not be minimal.
+  bool minimal = true;
+  friend bool operator==(const PlanExplanation&, const PlanExplanation&) = default;
+};
+
 struct PlanFile {
   std::string status = "solved";        // solved, infeasible, timeout
   std::string formula;
@@ -74,6 +89,7 @@ struct PlanFile {
   // `plan` only: how meshes were checked ("convex" or "exact"; absent:
   // convex), so that validate and view compute the planner's pre-images.
   std::optional<std::string> collision;
+  std::optional<PlanExplanation> explanation;  // status infeasible: why
   std::vector<std::string> joints;      // `plan` only
   std::vector<PlanMotion> motions;      // `plan` only
   friend bool operator==(const PlanFile&, const PlanFile&) = default;

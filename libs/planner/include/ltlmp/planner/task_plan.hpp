@@ -39,6 +39,9 @@ struct TaskPlanOptions {
   // Also explore the whole reachable product (the thesis' |P|) within the
   // same memory budget.
   bool product_size = false;
+  // Status infeasible: add the explanation (explain_infeasible: one more
+  // product search per top-level conjunct).
+  bool explain = true;
 };
 
 struct TaskPlanResult {
@@ -52,6 +55,17 @@ struct TaskPlanResult {
   std::string stopped_at;                  // search::describe() of the budget reached, if stopped
   [[nodiscard]] bool solved() const { return plan.status == "solved"; }
 };
+
+// Why `formula` is infeasible on the scenario: its top-level conjuncts,
+// minimised greedily — each conjunct is dropped when the rest is still
+// infeasible (one exhaustive A* search each, within `options`' budgets).
+// Feasibility is monotone in the set of conjuncts (a plan for a set is one
+// for every subset), so the result is 1-minimal: dropping any one of its
+// conjuncts makes it feasible. A search that runs out of budget keeps its
+// conjunct and clears `minimal`. Only `conjuncts`, `minimal` and `text` are
+// set.
+PlanExplanation explain_infeasible(const scene::Scenario& scenario, const std::string& formula,
+                                   const TaskPlanOptions& options);
 
 // Throws std::invalid_argument for an unknown abstraction or a heuristic the
 // strategy cannot use, std::length_error when a product state does not fit

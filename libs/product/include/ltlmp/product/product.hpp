@@ -135,7 +135,9 @@ class Product {
           }
         }
       }
-      f(pack(w, q2), weights_.get(v, w, r));
+      const double cost = weights_.get(v, w, r);
+      if (weights_type::removed(cost)) [[unlikely]] return;
+      f(pack(w, q2), cost);
     });
   }
 
@@ -169,6 +171,12 @@ class Product {
     auto r = rule(from, to);
     if (!r) throw std::invalid_argument("not an abstraction transition");
     weights_.raise(from, to, *r, amount);
+  }
+  // Removes a transition for good (a dead segment's, docs/planner.md):
+  // removing edges keeps every admissible or consistent heuristic so.
+  void remove_transition(const node_type& from, const node_type& to) {
+    if (!rule(from, to)) throw std::invalid_argument("not an abstraction transition");
+    weights_.remove(from, to);
   }
   void zero_weight(const node_type& from, const node_type& to) {
     if (!rule(from, to)) throw std::invalid_argument("not an abstraction transition");

@@ -43,6 +43,7 @@
 // Not thread-safe: evaluation uses scratch buffers of the object.
 
 #include <algorithm>
+#include <cmath>
 #include <bit>
 #include <cstdint>
 #include <limits>
@@ -214,6 +215,7 @@ void RolloutHeuristic<A>::refresh() {
   auto settle = [](double initial, const Range& r) { return r.lo < initial ? r.lo : std::max(initial, r.hi); };
   std::unordered_map<std::size_t, Range> moved;
   p_->weights().for_each_changed([&](const auto& from, const auto& to, double w) {
+    if (std::isinf(w)) return;  // removed: absent, not expensive (an inf would read as a dead end)
     if (auto m = abs.moved(from, to)) {
       Range& r = moved[std::size_t{m->first} * N_ + m->second];
       r.lo = std::min(r.lo, w);
@@ -228,6 +230,7 @@ void RolloutHeuristic<A>::refresh() {
   const auto carry_edges = abs.carry_edges();
   std::vector<std::unordered_map<std::size_t, Range>> changed(O_);
   p_->weights().for_each_changed([&](const auto& from, const auto& to, double w) {
+    if (std::isinf(w)) return;  // removed: absent, not expensive (an inf would read as a dead end)
     if (auto c = abs.carried(from, to)) {
       Range& r = changed[c->object][std::size_t{c->from} * N_ + c->to];
       r.lo = std::min(r.lo, w);
@@ -251,6 +254,7 @@ void RolloutHeuristic<A>::refresh() {
   // Grasps and places: the two transitions of each, by (object, location).
   std::unordered_map<std::size_t, Range> grasps[2], places[2];
   p_->weights().for_each_changed([&](const auto& from, const auto& to, double w) {
+    if (std::isinf(w)) return;  // removed: absent, not expensive (an inf would read as a dead end)
     const auto r = p_->rule(from, to);
     if (!r) return;
     const std::uint32_t e = abs.ee(from);

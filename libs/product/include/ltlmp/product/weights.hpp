@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
 #include <utility>
 
@@ -33,11 +34,21 @@ class Weights {
     integral_ = integral_ && w == std::floor(w);
     ++version_;
   }
+  // Removes the transition (the synergistic layer's dead segments,
+  // docs/planner.md): its weight becomes +infinity, which the product reads
+  // as "no such transition" and skips.
+  void remove(const Node& from, const Node& to) {
+    changed_[{from, to}] = std::numeric_limits<double>::infinity();
+    ++num_removed_;
+    ++version_;
+  }
+  static bool removed(double w) noexcept { return w == std::numeric_limits<double>::infinity(); }
+  std::size_t num_removed() const noexcept { return num_removed_; }
   void set_zero(const Node& from, const Node& to) {
     changed_[{from, to}] = 0.0;
     ++version_;
   }
-  void reset() { changed_.clear(); integral_ = true; ++version_; }
+  void reset() { changed_.clear(); integral_ = true; num_removed_ = 0; ++version_; }
   // Whether every weight in force is an integer (bucket queues apply).
   bool integral() const noexcept { return integral_; }
 
@@ -58,6 +69,7 @@ class Weights {
   };
   std::unordered_map<Key, double, KeyHash> changed_;
   std::uint64_t version_ = 0;
+  std::size_t num_removed_ = 0;
   bool integral_ = true;   // conservative: stays false once a fractional weight was set
 };
 
