@@ -297,3 +297,21 @@ TEST_CASE("ltlmp view: writes the page, refuses foreign plans with exit 2", "[vi
   CHECK(r.rc == 0);
   CHECK(r.out.find("schematic replay") != std::string::npos);
 }
+
+TEST_CASE("replay: an infeasible plan's explanation reaches the panel's data", "[viewer]") {
+  auto loaded = scene::load_scenario_file(std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/pr2_1.yaml");
+  REQUIRE(loaded);
+  planner::PlanFile p;
+  p.status = "infeasible";
+  p.formula = "F(snack@cus1 & tipjar@cus1 & drink1@cus1)";
+  p.cost.reset();
+  p.explanation = planner::PlanExplanation{"F(snack@cus1 & tipjar@cus1 & drink1@cus1) cannot be achieved",
+                                          {"F(snack@cus1 & tipjar@cus1 & drink1@cus1)"}, {"a fact"}, true};
+  const auto j = nlohmann::json::parse(viewer::replay_json(*loaded.scenario, p, nullptr));
+  CHECK(j["status"] == "infeasible");
+  REQUIRE(j.contains("explanation"));
+  CHECK(j["explanation"]["text"] == p.explanation->text);
+  CHECK(j["explanation"]["facts"][0] == "a fact");
+  p.explanation.reset();
+  CHECK_FALSE(nlohmann::json::parse(viewer::replay_json(*loaded.scenario, p, nullptr)).contains("explanation"));
+}

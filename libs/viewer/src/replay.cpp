@@ -41,6 +41,11 @@ std::string replay_json(const scene::Scenario& s, const planner::PlanFile& plan,
                 {"product_nodes", plan.stats.product_nodes}, {"expanded", plan.stats.expanded},
                 {"task_time_s", plan.stats.task_time_s},     {"motion_time_s", plan.stats.motion_time_s},
                 {"iterations", plan.stats.iterations}};
+  // Why an infeasible plan has no guide (docs/planner.md, "Explanations").
+  if (plan.explanation)
+    j["explanation"] = {{"text", plan.explanation->text},
+                        {"conjuncts", plan.explanation->conjuncts},
+                        {"facts", plan.explanation->facts}};
   j["mode"] = three_d ? "3d" : "schematic";
   auto& nodes = j["nodes"] = nlohmann::json::array();
   for (std::uint32_t n = 0; n < s.num_nodes(); ++n) nodes.push_back(s.node_name(n));

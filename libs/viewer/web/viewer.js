@@ -73,7 +73,22 @@
       ol.appendChild(li);
       guideItems.push(li);
     });
-    if (steps.length === 0) $('guide').textContent = 'no guide (' + data.status + ')';
+    if (steps.length === 0) {
+      $('guide').textContent = 'no guide (' + data.status + ')';
+      if (data.explanation) {  // why: the conjuncts or the facts of the geometry
+        var why = document.createElement('div');
+        why.id = 'why';
+        why.textContent = 'why: ' + data.explanation.text;
+        var facts = document.createElement('ul');
+        data.explanation.facts.forEach(function (f) {
+          var li = document.createElement('li');
+          li.textContent = f;
+          facts.appendChild(li);
+        });
+        why.appendChild(facts);
+        $('guide').appendChild(why);
+      }
+    }
   }
   function updatePanel(i) {
     if (i === now.step) return;
