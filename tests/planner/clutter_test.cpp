@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <ltlmp/motion/collision.hpp>
 #include <ltlmp/motion/ompl_backend.hpp>
@@ -214,6 +215,19 @@ TEST_CASE("blocker_fixed: an unmovable blocker makes the task infeasible in a fe
     CHECK(std::count_if(p.plan->stats.unreachable.begin(), p.plan->stats.unreachable.end(),
                         [](const auto& u) { return u.second == "bottle"; }) == 4);
   }
+  // With a feasible conjunct beside it, the explanation names the one that
+  // has no guide once the geometry's fact is known.
+  const std::string json = tmp("fixed_two.json");
+  auto r = ltlmp::test::run_ltlmp("plan " + data("blocker_fixed.yaml") + " --formula 'F(snack@P) & F(snack@serve)' --json " +
+                                  json);
+  INFO(r.out);
+  CHECK(r.rc == 1);
+  auto p = ltlmp::planner::read_plan_file(json);
+  REQUIRE(p);
+  REQUIRE(p.plan->explanation);
+  CHECK(p.plan->explanation->conjuncts == std::vector<std::string>{"F snack@serve"});
+  CHECK(p.plan->explanation->minimal);
+  CHECK(r.out.find("F snack@serve alone has no guide") != std::string::npos);
   // Elsewhere the same scene plans as usual.
   for (int seed = 1; seed <= 3; ++seed) plan_and_validate("blocker_fixed.yaml", "serve_P", seed);
 }

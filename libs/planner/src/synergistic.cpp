@@ -14,6 +14,7 @@
 #include <ltlmp/ltl/parse.hpp>
 #include <ltlmp/motion/controller.hpp>
 #include <ltlmp/planner/steps.hpp>
+#include <ltlmp/planner/task_plan.hpp>
 #include <ltlmp/product/dispatch.hpp>
 #include <ltlmp/product/guide.hpp>
 #include <ltlmp/product/product.hpp>
@@ -165,7 +166,7 @@ class Loop {
       if (g.status == search::Status::Infeasible) {
         pf.status = "infeasible";
         r.guide.clear();
-        PlanExplanation e;
+        PlanExplanation e = conjuncts_without_guide(formula, t0);
         e.facts = facts_;
         if (facts_.empty()) {
           e.text = "no guide exists in the " + pf.abstraction + " abstraction";
@@ -176,6 +177,8 @@ class Loop {
                        : fmt::format("no guide remains once the {} transitions that the geometry rules out are removed",
                                      facts_.size());
         }
+        if (e.conjuncts.size() > 1 || (e.conjuncts.size() == 1 && e.conjuncts.front() != formula))
+          e.text += "; " + minimal_text(e);
         pf.explanation = std::move(e);
         break;
       }
@@ -351,6 +354,43 @@ class Loop {
   }
 
   bool cancelled() const { return opt_.cancel && opt_.cancel->load(std::memory_order_relaxed); }
+
+  // The smallest set of top-level conjuncts without a guide on this
+  // product as it stands (grasps without pre-images left out, dead
+  // transitions removed): a product of the same abstraction per candidate,
+  // given the same removals (minimise_conjuncts).
+  PlanExplanation conjuncts_without_guide(const std::string& formula, Clock::time_point t0) const {
+    auto infeasible = [&](const ltl::Formula& f) -> std::optional<bool> {
+      auto t = automaton::translate(f, opt_.semantics, automaton::Tier::Auto);
+      if (!t) return std::nullopt;
+      try {
+        P sub(abs_, *t.dfa, s_);
+        for (const auto& [l, o] : unreachable_)
+          sub.forbid_grasp_place(static_cast<std::uint32_t>(l), static_cast<std::uint32_t>(o));
+        prod_.weights().for_each_changed([&](const auto& a, const auto& b, double w) {
+          if (P::weights_type::removed(w)) sub.remove_transition(a, b);
+        });
+        product::GuideOptions go;
+        go.strategy = product::Strategy::AStar;
+        go.stop.time_limit_s = std::max(0.0, opt_.time_limit_s - since(t0));
+        go.stop.max_memory_bytes = opt_.max_memory_bytes;
+        go.stop.max_stored = opt_.max_stored;
+        go.stop.cancel = opt_.cancel;
+        go.symmetry = opt_.symmetry;
+        const auto g = product::find_guide(sub, go);
+        if (g.status == search::Status::Stopped) return std::nullopt;
+        return g.status == search::Status::Infeasible;
+      } catch (const std::length_error&) {  // its DFA does not fit this node type
+        return std::nullopt;
+      }
+    };
+    return minimise_conjuncts(formula, std::string(abs_.name()), infeasible);
+  }
+  static std::string minimal_text(const PlanExplanation& e) {
+    std::string joined;
+    for (const auto& c : e.conjuncts) joined += (joined.empty() ? "" : " & ") + c;
+    return e.conjuncts.size() == 1 ? joined + " alone has no guide" : "these conjuncts together have none: " + joined;
+  }
 
   // "bottle rests at F, snack is held" (at most 8 objects named).
   std::string describe(const motion::WorldState& state) const {

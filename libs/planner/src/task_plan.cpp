@@ -90,11 +90,9 @@ TaskPlanResult run(const scene::Scenario& s, const automaton::Dfa& dfa, const st
   return r;
 }
 
-// Whether the conjunction of `parts` is infeasible: true, false, or none
-// when the search stopped first.
-std::optional<bool> infeasible(const scene::Scenario& s, const std::vector<ltl::Formula>& parts,
-                               const TaskPlanOptions& o) {
-  const ltl::Formula f = parts.size() == 1 ? parts.front() : ltl::and_(parts);
+// Whether `f` is infeasible on the plain product: true, false, or none when
+// the search stopped first.
+std::optional<bool> infeasible(const scene::Scenario& s, const ltl::Formula& f, const TaskPlanOptions& o) {
   auto t = automaton::translate(f, o.semantics, automaton::Tier::Auto);
   if (!t) return std::nullopt;
   product::GuideOptions go = o.guide;
@@ -112,7 +110,8 @@ std::optional<bool> infeasible(const scene::Scenario& s, const std::vector<ltl::
 
 }  // namespace
 
-PlanExplanation explain_infeasible(const scene::Scenario& s, const std::string& formula, const TaskPlanOptions& o) {
+PlanExplanation minimise_conjuncts(const std::string& formula, const std::string& abstraction,
+                                   const std::function<std::optional<bool>(const ltl::Formula&)>& is_infeasible) {
   PlanExplanation e;
   auto parsed = ltl::parse(formula);
   if (!parsed) throw std::invalid_argument(fmt::format("formula '{}': {}", formula, parsed.error_line()));
@@ -125,7 +124,7 @@ PlanExplanation explain_infeasible(const scene::Scenario& s, const std::string& 
   for (std::size_t i = 0; i < parts.size() && parts.size() > 1;) {
     std::vector<ltl::Formula> rest = parts;
     rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(i));
-    const auto r = infeasible(s, rest, o);
+    const auto r = is_infeasible(rest.size() == 1 ? rest.front() : ltl::and_(rest));
     if (!r) e.minimal = false;
     if (r && *r) parts = std::move(rest);
     else ++i;
@@ -134,11 +133,16 @@ PlanExplanation explain_infeasible(const scene::Scenario& s, const std::string& 
   std::string joined;
   for (const auto& c : e.conjuncts) joined += (joined.empty() ? "" : " & ") + c;
   e.text = e.conjuncts.size() == 1
-               ? fmt::format("{} cannot be achieved in the {} abstraction", joined, o.abstraction)
+               ? fmt::format("{} cannot be achieved in the {} abstraction", joined, abstraction)
                : fmt::format("these {} conjuncts cannot all be achieved in the {} abstraction: {}", e.conjuncts.size(),
-                             o.abstraction, joined);
+                             abstraction, joined);
   if (!e.minimal) e.text += " (a search ran out of budget: the set may not be minimal)";
   return e;
+}
+
+PlanExplanation explain_infeasible(const scene::Scenario& s, const std::string& formula, const TaskPlanOptions& o) {
+  return minimise_conjuncts(formula, o.abstraction,
+                            [&](const ltl::Formula& f) { return infeasible(s, f, o); });
 }
 
 TaskPlanResult task_plan(const scene::Scenario& s, const automaton::Dfa& dfa, const std::string& formula,

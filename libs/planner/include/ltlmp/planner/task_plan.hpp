@@ -3,12 +3,14 @@
 // a DFA, a guide on the abstraction x DFA product, and the plan file of it
 // (contracts §5), in one call that the CLI and the bindings share.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <ltlmp/automaton/dfa.hpp>
 #include <ltlmp/automaton/translate.hpp>
+#include <ltlmp/ltl/formula.hpp>
 #include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/product/guide.hpp>
 #include <ltlmp/scene/scenario.hpp>
@@ -66,6 +68,13 @@ struct TaskPlanResult {
 // set.
 PlanExplanation explain_infeasible(const scene::Scenario& scenario, const std::string& formula,
                                    const TaskPlanOptions& options);
+
+// The greedy deletion itself, for any product: `infeasible(f)` says whether
+// formula f has no guide (true), has one (false), or its search stopped
+// (none). The synergistic loop passes one that searches its own product,
+// removed transitions and all. `abstraction` names it in the text.
+PlanExplanation minimise_conjuncts(const std::string& formula, const std::string& abstraction,
+                                   const std::function<std::optional<bool>(const ltl::Formula&)>& infeasible);
 
 // Throws std::invalid_argument for an unknown abstraction or a heuristic the
 // strategy cannot use, std::length_error when a product state does not fit
