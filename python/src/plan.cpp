@@ -119,15 +119,16 @@ planner::TaskDfa task_of(const ScenarioHandle& h, const std::optional<std::strin
   } else {
     text = *formula;
   }
-  py::dict attrs;
-  attrs["formula"] = text;
-  auto parsed = ltl::parse(text);
-  attrs["position"] = parsed || parsed.diagnostics.empty() ? py::object(py::none())
-                                                           : py::object(py::int_(parsed.diagnostics[0].column));
-  attrs["report"] = parsed ? std::string() : parsed.error_report();
   try {
     return planner::task_dfa(*h.scenario, h.source(), "", text, sem, tier);
   } catch (const std::invalid_argument& e) {
+    // Only now: where a syntax error is (the caret report).
+    const auto parsed = ltl::parse(text);
+    py::dict attrs;
+    attrs["formula"] = text;
+    attrs["position"] = parsed || parsed.diagnostics.empty() ? py::object(py::none())
+                                                             : py::object(py::int_(parsed.diagnostics[0].column));
+    attrs["report"] = parsed ? std::string() : parsed.error_report();
     raise(exceptions().formula_error, e.what(), attrs);
   }
 }
