@@ -427,21 +427,6 @@ std::string view(const ScenarioHandle& h, const PyPlan& p, const std::optional<s
 #endif
 }
 
-std::string html_escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size() + s.size() / 8);
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::shared_ptr<PyPlan> parse_plan_text(const std::string& text, const std::string& source) {
   auto r = planner::parse_plan(text, source);
   if (!r) raise(exceptions().plan_error, r.error);
@@ -573,8 +558,12 @@ void bind_plan(py::module_& m) {
            [](const PyPlan& p) -> py::object {
              if (!p.scenario) return py::none();
              const std::string page = view(*p.scenario, p, std::nullopt, false, 1.0, {});
-             return py::str("<iframe style=\"width:100%;height:560px;border:0\" srcdoc=\"" + html_escape(page) +
-                            "\"></iframe>");
+#if LTLMP_HAVE_VIEWER
+             return py::str("<iframe style=\"width:100%;height:560px;border:0\" srcdoc=\"" +
+                            viewer::escape_html(page) + "\"></iframe>");
+#else
+             return py::none();  // not reached: view() raises without the viewer
+#endif
            })
       .def("__repr__", [](const PyPlan& p) {
         return fmt::format("<ltlmp.Plan {}{}, {} steps, {} motions>", p.file.status,

@@ -265,22 +265,30 @@ TEST_CASE("budgets: a search that reaches one stops and says which", "[product][
 
 TEST_CASE("auto, the default: A*'s proven optimum on PR2-2 k <= 8, a replayable guide on every scale scene",
           "[product][scale]") {
-  for (int k = 2; k <= 8; ++k) {
-    INFO("PR2-2 k = " << k);
-    auto s = testing::load("generated/pr2_2_k" + std::to_string(k) + ".yaml");
-    auto dfa = testing::dfa_of(*s.task("phi3"));
+  // Auto's guide on a scene within a budget, and A*'s (60 s) beside it.
+  auto run = [](const scene::Scenario& s, const std::string& formula, double budget, auto&& check) {
+    auto dfa = testing::dfa_of(formula);
     with_abstraction("manipulation", s, dfa, [&]<class A>() {
       const A abs(s);
       const Product<A> p(abs, dfa, s);
       GuideOptions o;
       o.strategy = Strategy::Auto;
-      o.stop.time_limit_s = 30;
+      o.stop.time_limit_s = budget;
       const auto g = find_guide(p, o);
-      const auto a = find_guide(p, Strategy::AStar);
-      CHECK(g.optimal);
-      CHECK(g.cost == a.cost);
-      check_replay(s, *s.task("phi3"), g);
+      check_replay(s, formula, g);
+      GuideOptions ao;
+      ao.strategy = Strategy::AStar;
+      ao.stop.time_limit_s = 60;
+      check(g, [&] { return find_guide(p, ao); });
       return 0;
+    });
+  };
+  for (int k = 2; k <= 8; ++k) {
+    INFO("PR2-2 k = " << k);
+    auto s = testing::load("generated/pr2_2_k" + std::to_string(k) + ".yaml");
+    run(s, *s.task("phi3"), 30, [](const auto& g, auto astar) {
+      CHECK(g.optimal);
+      CHECK(g.cost == astar().cost);
     });
   }
   // The scale family: A* cannot prove the larger ones in its quarter second;
@@ -290,24 +298,10 @@ TEST_CASE("auto, the default: A*'s proven optimum on PR2-2 k <= 8, a replayable 
                            "aisle_n16_m32", "aisle_n24_m48"}) {
     INFO(name);
     auto s = testing::load(family(name));
-    const std::string formula = s.tasks().front().second;
-    auto dfa = testing::dfa_of(formula);
-    with_abstraction("manipulation", s, dfa, [&]<class A>() {
-      const A abs(s);
-      const Product<A> p(abs, dfa, s);
-      GuideOptions o;
-      o.strategy = Strategy::Auto;
-      o.stop.time_limit_s = 2;
-      const auto g = find_guide(p, o);
-      check_replay(s, formula, g);
-      if (g.optimal) {
-        GuideOptions ao;
-        ao.strategy = Strategy::AStar;
-        ao.stop.time_limit_s = 60;
-        const auto a = find_guide(p, ao);
-        if (a.optimal) CHECK(g.cost == a.cost);
-      }
-      return 0;
+    run(s, s.tasks().front().second, 2, [](const auto& g, auto astar) {
+      if (!g.optimal) return;
+      const auto a = astar();
+      if (a.optimal) CHECK(g.cost == a.cost);
     });
   }
 }

@@ -10,10 +10,9 @@ namespace assets {
 extern const std::string_view three_js, orbit_controls_js, viewer_js, viewer_css, page_html;
 }
 
-namespace {
-
 std::string escape_html(std::string_view text) {
   std::string out;
+  out.reserve(text.size() + text.size() / 8);
   for (char c : text) {
     switch (c) {
       case '&': out += "&amp;"; break;
@@ -25,6 +24,8 @@ std::string escape_html(std::string_view text) {
   }
   return out;
 }
+
+namespace {
 
 // Inside <script>, "</" could end the element early; in JSON "<\/" is the
 // same string.

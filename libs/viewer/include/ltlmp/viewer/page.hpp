@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/plan_file.hpp>
@@ -50,5 +51,10 @@ std::string replay_json(const scene::Scenario& scenario, const planner::PlanFile
 // data inlined.
 std::string page_html(const scene::Scenario& scenario, const planner::PlanFile& plan,
                       const motion::World* world, const PageOptions& options = {});
+
+// Text for HTML content or a double-quoted attribute (& < > " escaped): the
+// page's title, and the page itself as an iframe's srcdoc (Python's
+// Plan._repr_html_).
+std::string escape_html(std::string_view text);
 
 }  // namespace ltlmp::viewer
