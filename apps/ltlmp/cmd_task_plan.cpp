@@ -33,6 +33,7 @@ struct Options {
   std::string max_memory;
   std::uint64_t max_nodes = 0;
   std::string symmetry = "on";
+  std::string relevance = "on";
   bool product_size = false;
   bool quiet = false;
 };
@@ -44,6 +45,7 @@ int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa,
   to.abstraction = opt.abstraction;
   to.semantics = opt.semantics == "ltlf" ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe;
   to.product_size = opt.product_size;
+  to.relevance = opt.relevance == "on";
   product::GuideOptions& go = to.guide;
   go.strategy = strat;
   go.weight = opt.weight;
@@ -134,6 +136,10 @@ Runner setup(CLI::App& app) {
   app.add_option("--symmetry", opt->symmetry,
                  "on (default): search one state per orbit of the task's symmetries (interchangeable objects "
                  "and locations; exact); off: the plain product")
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--relevance", opt->relevance,
+                 "on (default): leave out the objects the task cannot need moved, with the spots they stand on "
+                 "(exact: the same optimal cost; docs/search.md); off: search with every object")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--json", opt->json, "write the plan JSON (docs/plan-format.md) to FILE");
   app.add_option("--html", opt->html, "write the guide as a self-contained HTML replay to FILE (docs/viewer.md)");

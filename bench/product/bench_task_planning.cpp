@@ -2,8 +2,8 @@
 // Baxter) and Table 5.2 (Baxter task, 3 objects in 6..12 locations, 4 and 5
 // objects in 6), for both abstractions and every search strategy, plus the
 // whole reachable product |P|; and the scale family (docs/scenarios.md: 6 to
-// 24 objects in 12 to 48 locations) for every strategy, in the node width the
-// scene needs. Counters: generated / expanded / stored nodes, bytes per
+// 64 objects in 12 to 128 locations) for every strategy, in the node width the
+// scene needs, with and without the relevance reduction. Counters: generated / expanded / stored nodes, bytes per
 // stored node, peak bytes of the search's tables, generated nodes per
 // second, guide cost, whether it is proven optimal, solved.
 //
@@ -30,6 +30,7 @@
 #include <ltlmp/product/guide.hpp>
 #include <ltlmp/search/best_first.hpp>
 #include <ltlmp/scene/load.hpp>
+#include <ltlmp/scene/relevance.hpp>
 
 using namespace ltlmp;
 
@@ -92,11 +93,15 @@ void engines(benchmark::State& state, Instance in, product::Strategy strat) {
 }
 
 // A scale-family row: the width the scene needs, a time limit, one or a few
-// iterations (rows take up to a minute).
-void scale_plan(benchmark::State& state, Instance in, product::Strategy strat, double limit) {
-  product::with_abstraction("manipulation", *in.scene, *in.dfa, [&]<class A>() {
-    A abs(*in.scene);
-    product::Product<A> p(abs, *in.dfa, *in.scene);
+// iterations (rows take up to a minute). With `relevance` (what task-plan
+// does by default) on the scene without the objects the task cannot need
+// moved (scene/relevance.hpp); `whole/` rows search every object.
+void scale_plan(benchmark::State& state, Instance in, product::Strategy strat, double limit, bool relevance) {
+  const auto red = relevance ? scene::reduce_irrelevant(*in.scene, in.dfa->aps()) : std::nullopt;
+  const scene::Scenario& sc = red ? red->scenario : *in.scene;
+  product::with_abstraction("manipulation", sc, *in.dfa, [&]<class A>() {
+    A abs(sc);
+    product::Product<A> p(abs, *in.dfa, sc);
     product::GuideOptions o;
     o.strategy = strat;
     o.stop.time_limit_s = limit;
@@ -107,6 +112,7 @@ void scale_plan(benchmark::State& state, Instance in, product::Strategy strat, d
     }
     state.counters["objects"] = static_cast<double>(in.scene->num_objects());
     state.counters["locations"] = static_cast<double>(in.scene->num_locations());
+    state.counters["left_out"] = red ? static_cast<double>(red->dropped.size()) : 0.0;
     state.counters["words"] = static_cast<double>(A::kWords);
     state.counters["solved"] = g ? 1 : 0;
     state.counters["cost"] = g ? g.initial_cost : -1;
@@ -252,21 +258,28 @@ int register_all() {
           ->Unit(benchmark::kMillisecond)
           ->MinTime(0.2);
   }
-  // The scale family: every strategy; Dijkstra where it finishes.
+  // The scale family: every strategy; Dijkstra where it finishes. Rows
+  // `scale/` leave out what the task cannot need (task-plan's default);
+  // `whole/` rows search every object, on the scenes where that differs.
   for (const char* name : {"scale_n6_m12", "scale_n8_m16", "aisle_n8_m16", "scale_n9_m16", "scale_n10_m20",
                            "scale_n12_m24", "aisle_n12_m24", "scale_n14_m28", "scale_n16_m32", "aisle_n16_m32",
-                           "scale_n20_m40", "scale_n24_m48", "aisle_n24_m48"}) {
-    auto in = load(std::string("generated/") + name + ".yaml", "deliver", std::string("scale/") + name);
-    for (auto s : {product::Strategy::Dijkstra, product::Strategy::AStar, product::Strategy::WeightedAStar,
-                   product::Strategy::Greedy, product::Strategy::Anytime}) {
-      if (s == product::Strategy::Dijkstra && in.scene->num_objects() > 10) continue;
-      const bool slow = s == product::Strategy::Dijkstra || s == product::Strategy::AStar ||
-                        s == product::Strategy::Anytime;
-      auto* b = benchmark::RegisterBenchmark((in.name + "/" + strat_name(s)).c_str(), scale_plan, in, s,
-                                             s == product::Strategy::Anytime ? 10.0 : 60.0)
-                    ->Unit(benchmark::kMillisecond);
-      if (slow) b->Iterations(1);
-      else b->MinTime(0.2);
+                           "scale_n20_m40", "scale_n24_m48", "aisle_n24_m48", "scale_n32_m64", "aisle_n32_m64",
+                           "scale_n48_m96", "aisle_n48_m96", "scale_n64_m128", "aisle_n64_m128"}) {
+    for (bool relevance : {true, false}) {
+      auto in = load(std::string("generated/") + name + ".yaml", "deliver",
+                     std::string(relevance ? "scale/" : "whole/") + name);
+      if (!relevance && !scene::reduce_irrelevant(*in.scene, in.dfa->aps())) continue;
+      for (auto s : {product::Strategy::Dijkstra, product::Strategy::AStar, product::Strategy::WeightedAStar,
+                     product::Strategy::Greedy, product::Strategy::Anytime}) {
+        if (s == product::Strategy::Dijkstra && in.scene->num_objects() > 10) continue;
+        const bool slow = s == product::Strategy::Dijkstra || s == product::Strategy::AStar ||
+                          s == product::Strategy::Anytime;
+        auto* b = benchmark::RegisterBenchmark((in.name + "/" + strat_name(s)).c_str(), scale_plan, in, s,
+                                               s == product::Strategy::Anytime ? 10.0 : 60.0, relevance)
+                      ->Unit(benchmark::kMillisecond);
+        if (slow) b->Iterations(1);
+        else b->MinTime(0.2);
+      }
     }
   }
   // Explicit vs on-the-fly automata: where both work (PR2-2 k <= 10, Table

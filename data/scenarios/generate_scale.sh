@@ -23,6 +23,9 @@
 #   n9   F(o0@a & F(o1@a)) & F(o2@a) & F(o3@a & F(o4@a))
 #   n10  F(o0@a & F(o1@a)) & F(o2@b) & F(o3@a) & F(o4@b)       b: 2 spots
 #   n12+ chains in a and b (and c from n = 20), then singles; see below.
+#   n32  the task of n24 (8 deliveries) among 32 objects in 64 locations
+#   n48  9 deliveries, n64 11 (two more chains through a and b): the
+#        warehouse shelf of the Scale II issue, most objects never named
 set -euo pipefail
 cd "$(dirname "$0")/generated"
 
@@ -37,6 +40,9 @@ CONFIGS=(
   "16 32 3 3 0 F(o0@a & F(o1@a)) & F(o2@b & F(o3@b)) & F(o4@a & F(o5@a)) & F(o6@b)"
   "20 40 3 3 3 F(o0@a & F(o1@a)) & F(o2@b & F(o3@b)) & F(o4@c & F(o5@c)) & F(o6@a)"
   "24 48 3 3 3 F(o0@a & F(o1@a)) & F(o2@b & F(o3@b)) & F(o4@c & F(o5@c)) & F(o6@a) & F(o7@b)"
+  "32 64 3 3 3 F(o0@a & F(o1@a)) & F(o2@b & F(o3@b)) & F(o4@c & F(o5@c)) & F(o6@a) & F(o7@b)"
+  "48 96 3 3 3 F(o0@a & F(o1@a)) & F(o2@b & F(o3@b)) & F(o4@c & F(o5@c)) & F(o6@a) & F(o7@b) & F(o8@c)"
+  "64 128 3 3 3 F(o0@a & F(o1@a)) & F(o2@b & F(o3@b)) & F(o4@c & F(o5@c)) & F(o6@a) & F(o7@b) & F(o8@c) & F(o9@a & F(o10@b))"
 )
 
 write() {   # kind n m sa sb sc task
@@ -85,5 +91,5 @@ write() {   # kind n m sa sb sc task
 for c in "${CONFIGS[@]}"; do
   read -r n m sa sb sc task <<<"$c"
   write scale "$n" "$m" "$sa" "$sb" "$sc" "$task"
-  case "$n" in 8|12|16|24) write aisle "$n" "$m" "$sa" "$sb" "$sc" "$task" ;; esac
+  case "$n" in 8|12|16|24|32|48|64) write aisle "$n" "$m" "$sa" "$sb" "$sc" "$task" ;; esac
 done

@@ -5,5 +5,7 @@ ltlmp_add_library(product
   SOURCES src/dispatch.cpp
           src/guide_manipulation_w1.cpp src/guide_manipulation_w2.cpp
           src/guide_manipulation_w3.cpp src/guide_manipulation_w4.cpp
+          src/guide_manipulation_w8.cpp src/guide_manipulation_w16.cpp
           src/guide_naive_w1.cpp src/guide_naive_w2.cpp src/guide_naive_w3.cpp src/guide_naive_w4.cpp
+          src/guide_naive_w8.cpp src/guide_naive_w16.cpp
   PUBLIC_DEPS ltlmp::abstraction ltlmp::automaton ltlmp::search ltlmp::bgl)

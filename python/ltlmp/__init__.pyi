@@ -215,6 +215,7 @@ def task_plan(
     product_size: bool = False,
     heuristic: Optional[Callable[[Node], float]] = None,
     admissible: bool = False,
+    relevance: Union[bool, Literal["on", "off"]] = True,
 ) -> Plan: ...
 
 def plan(

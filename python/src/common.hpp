@@ -34,7 +34,8 @@ automaton::Tier tier_arg(const std::string& name);
 product::Strategy strategy_arg(const std::string& name);
 // An int (bytes) or a size text ("512M", "2G"); none: the default budget.
 std::uint64_t memory_arg(const py::object& value);
-bool symmetry_arg(const py::object& value);  // True/False or "on"/"off"
+// True/False or "on"/"off" (symmetry=, relevance=); errors name the keyword.
+bool symmetry_arg(const py::object& value, const char* keyword = "symmetry");
 
 // A scenario as the module holds it: the task-level Scenario plus where its
 // geometry comes from (a file, or the YAML text of a dict and the folder its

@@ -56,15 +56,15 @@ std::uint64_t memory_arg(const py::object& value) {
   throw py::type_error("max_memory: expected bytes (int) or a size such as '2G'");
 }
 
-bool symmetry_arg(const py::object& value) {
+bool symmetry_arg(const py::object& value, const char* keyword) {
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
   if (py::isinstance<py::str>(value)) {
     const auto s = value.cast<std::string>();
     if (s == "on") return true;
     if (s == "off") return false;
-    throw py::value_error(fmt::format("symmetry='{}': expected True/False or 'on'/'off'", s));
+    throw py::value_error(fmt::format("{}='{}': expected True/False or 'on'/'off'", keyword, s));
   }
-  throw py::type_error("symmetry: expected True/False or 'on'/'off'");
+  throw py::type_error(fmt::format("{}: expected True/False or 'on'/'off'", keyword));
 }
 
 }  // namespace ltlmp::python

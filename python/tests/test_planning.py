@@ -40,6 +40,18 @@ def test_every_strategy_plans_phi3(pr2_2, search):
     assert not report.motions_checked
 
 
+def test_relevance_leaves_out_unnamed_objects_with_the_same_optimum(scenarios):
+    s = ltlmp.Scenario.load(scenarios / "generated" / "scale_n10_m20.yaml")
+    on = ltlmp.task_plan(s, task="deliver", search="astar")
+    off = ltlmp.task_plan(s, task="deliver", search="astar", relevance="off")
+    assert on.optimal and off.optimal and on.cost == off.cost
+    assert on.stats["left_out_objects"] > 0 and "left_out_objects" not in off.stats
+    assert len(on.steps[0].objects) == len(off.steps[0].objects)
+    assert ltlmp.validate(s, on).valid
+    with pytest.raises(ValueError, match="relevance='maybe'"):
+        ltlmp.task_plan(s, task="deliver", relevance="maybe")
+
+
 @pytest.mark.parametrize("abstraction", ["manipulation", "naive"])
 def test_abstractions_agree_on_cost(scenarios, abstraction):
     s = ltlmp.Scenario.load(scenarios / "baxter.yaml")

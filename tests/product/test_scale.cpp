@@ -81,11 +81,23 @@ TEST_CASE("the state width is chosen from the scene, what cannot be packed is re
     unsigned used = with_abstraction("manipulation", s, dfa, [&]<class A>() { return A::kWords; });
     CHECK(used == words);
   }
-  // 40 objects in 120 locations: 40 x 7 bits alone exceed 256.
+  // Past four words the widths are 8 and 16.
+  for (auto [file, width] : {Case{"generated/scale_n32_m64.yaml", 4}, Case{"generated/scale_n48_m96.yaml", 8},
+                             Case{"generated/aisle_n64_m128.yaml", 16}}) {
+    auto s = testing::load(file);
+    auto dfa = testing::dfa_of(*s.task("deliver"));
+    INFO(file);
+    const unsigned words = state_words(s, dfa, 2);
+    CHECK(abstraction::node_width(words) == width);
+    CHECK((width <= 4 ? words == width : words > width / 2));
+    unsigned used = with_abstraction("manipulation", s, dfa, [&]<class A>() { return A::kWords; });
+    CHECK(used == width);
+  }
+  // 150 objects in 300 locations: 150 x 9 bits alone exceed 1024.
   std::string y = "locations:\n";
-  for (int i = 0; i < 120; ++i) y += "  - {name: L" + std::to_string(i) + "}\n";
+  for (int i = 0; i < 300; ++i) y += "  - {name: L" + std::to_string(i) + "}\n";
   y += "objects:\n";
-  for (int i = 0; i < 40; ++i) y += "  - {name: o" + std::to_string(i) + ", at: L" + std::to_string(i) + "}\n";
+  for (int i = 0; i < 150; ++i) y += "  - {name: o" + std::to_string(i) + ", at: L" + std::to_string(i) + "}\n";
   auto s = testing::from_yaml(y);
   auto dfa = testing::dfa_of("F(o0@L100)");
   try {
@@ -93,8 +105,8 @@ TEST_CASE("the state width is chosen from the scene, what cannot be packed is re
     FAIL("no error");
   } catch (const std::length_error& e) {
     const std::string msg = e.what();
-    CHECK(msg.find("needs 296 bits") != std::string::npos);
-    CHECK(msg.find("at most 4 words (256 bits") != std::string::npos);
+    CHECK(msg.find("needs 1370 bits (150 objects x 9 bits") != std::string::npos);
+    CHECK(msg.find("at most 16 words (1024 bits") != std::string::npos);
   }
   CHECK_THROWS_AS(with_abstraction("pddl", s, dfa, [&]<class A>() { return 0; }), std::invalid_argument);
 }

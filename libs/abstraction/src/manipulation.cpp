@@ -64,5 +64,7 @@ template class BasicManipulation<NodeWords<1>>;
 template class BasicManipulation<NodeWords<2>>;
 template class BasicManipulation<NodeWords<3>>;
 template class BasicManipulation<NodeWords<4>>;
+template class BasicManipulation<NodeWords<8>>;
+template class BasicManipulation<NodeWords<16>>;
 
 }  // namespace ltlmp::abstraction

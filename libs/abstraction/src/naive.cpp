@@ -70,5 +70,7 @@ template class BasicNaive<NodeWords<1>>;
 template class BasicNaive<NodeWords<2>>;
 template class BasicNaive<NodeWords<3>>;
 template class BasicNaive<NodeWords<4>>;
+template class BasicNaive<NodeWords<8>>;
+template class BasicNaive<NodeWords<16>>;
 
 }  // namespace ltlmp::abstraction

@@ -145,6 +145,7 @@ PlanFile read(const json& j) {
     opt_num("bytes_per_node", p.stats.bytes_per_node);
     opt_num("peak_bytes", p.stats.peak_bytes);
     opt_num("reachable_product_nodes", p.stats.reachable_product_nodes);
+    opt_num("left_out_objects", p.stats.left_out_objects);
     if (st.contains("stopped_at")) {
       if (!st["stopped_at"].is_string()) throw Bad("stats.stopped_at: expected a string");
       p.stats.stopped_at = st["stopped_at"].get<std::string>();
@@ -233,6 +234,7 @@ std::string to_json(const PlanFile& p) {
   if (p.stats.bytes_per_node) st["bytes_per_node"] = *p.stats.bytes_per_node;
   if (p.stats.peak_bytes) st["peak_bytes"] = *p.stats.peak_bytes;
   if (p.stats.symmetry) st["symmetry"] = *p.stats.symmetry;
+  if (p.stats.left_out_objects) st["left_out_objects"] = *p.stats.left_out_objects;
   if (p.stats.stopped_at) st["stopped_at"] = *p.stats.stopped_at;
   if (p.stats.reachable_product_nodes) st["reachable_product_nodes"] = *p.stats.reachable_product_nodes;
   if (!p.stats.unreachable.empty()) {

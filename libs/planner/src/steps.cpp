@@ -55,4 +55,24 @@ std::vector<std::string> readable_guide(const scene::Scenario& s, const std::vec
   return out;
 }
 
+abstraction::Step lift(const scene::Reduction& r, const scene::Scenario& original, const abstraction::Step& step) {
+  abstraction::Step out;
+  out.action = step.action;
+  out.ee = r.node_of[step.ee];
+  if (step.holding) out.holding = r.object_of[*step.holding];
+  // Every original object, in order: a left-out one where it starts, else
+  // the reduced step's (renumbered).
+  out.objects.reserve(original.num_objects());
+  std::size_t next = 0;
+  for (std::uint32_t o = 0; o < original.num_objects(); ++o) {
+    if (next < r.object_of.size() && r.object_of[next] == o) {
+      const std::uint32_t at = step.objects[next++];
+      out.objects.push_back(at == abstraction::kGripper ? abstraction::kGripper : r.node_of[at]);
+    } else {
+      out.objects.push_back(original.objects()[o].at);
+    }
+  }
+  return out;
+}
+
 }  // namespace ltlmp::planner

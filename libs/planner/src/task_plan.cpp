@@ -38,12 +38,24 @@ TaskDfa task_dfa(const scene::Scenario& s, const std::string& source, const std:
 
 namespace {
 
+// The reduction run() searches on, if any: relevance on, and neither |P|
+// nor a caller's heuristic wants the whole scene.
+std::optional<scene::Reduction> reduction(const scene::Scenario& s, const automaton::Dfa& dfa,
+                                          const TaskPlanOptions& o) {
+  if (!o.relevance || o.product_size || o.guide.heuristic) return std::nullopt;
+  return scene::reduce_irrelevant(s, dfa.aps());
+}
+
+// One guide search on `sc` (the scene, or its reduction `red` of `s`), the
+// plan file in `s`'s terms.
 template <class A>
-TaskPlanResult run(const scene::Scenario& s, const automaton::Dfa& dfa, const std::string& formula,
-                   const TaskPlanOptions& o) {
-  const A abs(s);
-  const product::Product<A> prod(abs, dfa, s);
-  const auto g = product::find_guide(prod, o.guide);
+TaskPlanResult run(const scene::Scenario& sc, const scene::Scenario& s, const scene::Reduction* red,
+                   const automaton::Dfa& dfa, const std::string& formula, const TaskPlanOptions& o) {
+  const A abs(sc);
+  const product::Product<A> prod(abs, dfa, sc);
+  auto g = product::find_guide(prod, o.guide);
+  if (red)
+    for (auto& st : g.steps) st.step = lift(*red, s, st.step);
   TaskPlanResult r;
   r.search = g.stats;
   r.optimal = g.optimal;
@@ -81,6 +93,7 @@ TaskPlanResult run(const scene::Scenario& s, const automaton::Dfa& dfa, const st
   st.optimal = g.optimal;
   st.peak_bytes = g.stats.peak_bytes;
   st.symmetry = o.guide.symmetry;
+  if (red) st.left_out_objects = red->dropped.size();
   if (g.status == search::Status::Stopped || interrupted) {
     r.stopped_at = search::describe(interrupted ? search::StopReason::Interrupted : g.stats.stop_reason, o.guide.stop);
     st.stopped_at = r.stopped_at;
@@ -99,9 +112,12 @@ std::optional<bool> infeasible(const scene::Scenario& s, const ltl::Formula& f, 
   go.strategy = product::Strategy::AStar;
   go.heuristic = nullptr;
   go.progress = nullptr;
-  return product::with_abstraction(o.abstraction, s, *t.dfa, [&]<class A>() -> std::optional<bool> {
-    const A abs(s);
-    const product::Product<A> prod(abs, *t.dfa, s);
+  // Feasibility is the same on the reduction (its optimum is the scene's).
+  const auto red = reduction(s, *t.dfa, o);
+  const scene::Scenario& sc = red ? red->scenario : s;
+  return product::with_abstraction(o.abstraction, sc, *t.dfa, [&]<class A>() -> std::optional<bool> {
+    const A abs(sc);
+    const product::Product<A> prod(abs, *t.dfa, sc);
     const auto g = product::find_guide(prod, go);
     if (g.status == search::Status::Stopped) return std::nullopt;
     return g.status == search::Status::Infeasible;
@@ -147,8 +163,18 @@ PlanExplanation explain_infeasible(const scene::Scenario& s, const std::string& 
 
 TaskPlanResult task_plan(const scene::Scenario& s, const automaton::Dfa& dfa, const std::string& formula,
                          const TaskPlanOptions& o) {
-  TaskPlanResult r =
-      product::with_abstraction(o.abstraction, s, dfa, [&]<class A>() { return run<A>(s, dfa, formula, o); });
+  const auto red = reduction(s, dfa, o);
+  const scene::Scenario& sc = red ? red->scenario : s;
+  TaskPlanResult r;
+  try {
+    r = product::with_abstraction(o.abstraction, sc, dfa, [&]<class A>() {
+      return run<A>(sc, s, red ? &*red : nullptr, dfa, formula, o);
+    });
+  } catch (const std::length_error& e) {
+    if (!red) throw;
+    throw std::length_error(fmt::format("{} (after leaving out {} objects the task cannot need moved)", e.what(),
+                                        red->dropped.size()));
+  }
   if (r.plan.status == "infeasible" && o.explain) r.plan.explanation = explain_infeasible(s, formula, o);
   return r;
 }

@@ -104,6 +104,8 @@ extern template class BasicManipulation<NodeWords<1>>;
 extern template class BasicManipulation<NodeWords<2>>;
 extern template class BasicManipulation<NodeWords<3>>;
 extern template class BasicManipulation<NodeWords<4>>;
+extern template class BasicManipulation<NodeWords<8>>;
+extern template class BasicManipulation<NodeWords<16>>;
 
 }  // namespace ltlmp::abstraction
 

@@ -72,5 +72,7 @@ extern template class BasicNaive<NodeWords<1>>;
 extern template class BasicNaive<NodeWords<2>>;
 extern template class BasicNaive<NodeWords<3>>;
 extern template class BasicNaive<NodeWords<4>>;
+extern template class BasicNaive<NodeWords<8>>;
+extern template class BasicNaive<NodeWords<16>>;
 
 }  // namespace ltlmp::abstraction

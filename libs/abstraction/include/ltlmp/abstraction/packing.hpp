@@ -20,8 +20,18 @@
 
 namespace ltlmp::abstraction {
 
-// Node types the library is built for: one to four words (256 bits).
-inline constexpr unsigned kMaxWords = 4;
+// Node types the library is built for: one to four words exactly, then 8
+// and 16 (a scene that needs 5 to 8 words gets 8, 9 to 16 gets 16): 1024
+// bits, 64 objects in 128 locations without any reduction. Every width is
+// a full instantiation of the searches, so the list stays short.
+inline constexpr unsigned kMaxWords = 16;
+inline constexpr unsigned kNodeWidths[] = {1, 2, 3, 4, 8, 16};
+// The width a layout of `words` words runs on (0 when none is built).
+constexpr unsigned node_width(unsigned words) noexcept {
+  for (unsigned w : kNodeWidths)
+    if (words <= w) return w;
+  return 0;
+}
 template <unsigned N>
 using NodeWords = std::conditional_t<N == 1, std::uint64_t, search::Words<N>>;
 

@@ -53,6 +53,7 @@ struct PlanStats {
   std::optional<double> bytes_per_node;         // registry + per-state data, per stored node
   std::optional<std::uint64_t> peak_bytes;      // the search's tables at their largest
   std::optional<bool> symmetry;                 // ran on the symmetry quotient
+  std::optional<std::uint64_t> left_out_objects;  // relevance: objects the search left where they stand
   std::optional<std::string> stopped_at;        // timeout/stopped: the budget reached
   std::optional<std::uint64_t> reachable_product_nodes;  // --product-size
   friend bool operator==(const PlanStats&, const PlanStats&) = default;

@@ -8,6 +8,7 @@
 
 #include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/product/guide.hpp>
+#include <ltlmp/scene/relevance.hpp>
 #include <ltlmp/scene/scenario.hpp>
 
 namespace ltlmp::planner {
@@ -20,5 +21,9 @@ PlanStep to_plan_step(const scene::Scenario& s, const product::GuideStep& g);
 // One line per action; runs of MOVE/HOLD become one "move to"/"carry ... to"
 // line (with "(via ...)"), a DFA state change is appended as "[task state a -> b]".
 std::vector<std::string> readable_guide(const scene::Scenario& s, const std::vector<product::GuideStep>& steps);
+
+// A step of the reduced scene `r` as a step of the scene it came from: the
+// left-out objects where they start, nodes and objects renumbered.
+abstraction::Step lift(const scene::Reduction& r, const scene::Scenario& original, const abstraction::Step& step);
 
 }  // namespace ltlmp::planner

@@ -41,6 +41,11 @@ struct TaskPlanOptions {
   // Also explore the whole reachable product (the thesis' |P|) within the
   // same memory budget.
   bool product_size = false;
+  // Leave out the objects the task cannot need moved (scene/relevance.hpp;
+  // exact: the same optimal cost, docs/search.md "Relevance"). Off with
+  // product_size (|P| is the whole product's) and with a caller's heuristic
+  // (it sees the whole scene's objects).
+  bool relevance = true;
   // Status infeasible: add the explanation (explain_infeasible: one more
   // product search per top-level conjunct).
   bool explain = true;

@@ -1,11 +1,12 @@
 #pragma once
 // Choosing the state width at run time: the smallest node type (one to
-// abstraction::kMaxWords 64-bit words) that holds a product state of the
-// scene with the task's DFA, so that small scenes keep the one-word state
-// and its speed while large ones still fit.
+// four 64-bit words, then 8 and 16: abstraction::kNodeWidths) that holds a
+// product state of the scene with the task's DFA, so that small scenes keep
+// the one-word state and its speed while large ones still fit.
 //
 //   with_abstraction("manipulation", scene, dfa, [&]<class A>() { A abs(scene); ... });
 
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -39,7 +40,9 @@ decltype(auto) with_width(unsigned words, F&& f) {
     case 1: return f.template operator()<Abs<NodeWords<1>>>();
     case 2: return f.template operator()<Abs<NodeWords<2>>>();
     case 3: return f.template operator()<Abs<NodeWords<3>>>();
-    default: return f.template operator()<Abs<NodeWords<4>>>();
+    case 4: return f.template operator()<Abs<NodeWords<4>>>();
+    case 8: return f.template operator()<Abs<NodeWords<8>>>();
+    default: return f.template operator()<Abs<NodeWords<16>>>();
   }
 }
 }  // namespace detail
@@ -50,15 +53,17 @@ decltype(auto) with_width(unsigned words, F&& f) {
 // too_wide_message) when no supported width fits.
 template <class F>
 decltype(auto) with_abstraction(std::string_view name, const scene::Scenario& s, const automaton::Dfa& dfa, F&& f) {
-  static_assert(abstraction::kMaxWords == 4, "with_width lists the widths");
+  static_assert(abstraction::kMaxWords == 16 && std::size(abstraction::kNodeWidths) == 6,
+                "with_width lists the widths");
   const bool manip = name == "manipulation";
   if (!manip && name != "naive")
     throw std::invalid_argument("unknown abstraction '" + std::string(name) + "' (manipulation or naive)");
   const unsigned bits = manip ? abstraction::Manipulation::kActionBits : abstraction::Naive::kActionBits;
   const unsigned words = state_words(s, dfa, bits);
-  if (words > abstraction::kMaxWords) throw std::length_error(too_wide_message(s, dfa, bits));
-  if (manip) return detail::with_width<abstraction::BasicManipulation>(words, f);
-  return detail::with_width<abstraction::BasicNaive>(words, f);
+  const unsigned width = abstraction::node_width(words);
+  if (width == 0) throw std::length_error(too_wide_message(s, dfa, bits));
+  if (manip) return detail::with_width<abstraction::BasicManipulation>(width, f);
+  return detail::with_width<abstraction::BasicNaive>(width, f);
 }
 
 }  // namespace ltlmp::product

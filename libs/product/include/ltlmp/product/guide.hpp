@@ -164,10 +164,14 @@ LTLMP_GUIDE_EXTERN(BasicManipulation, 1)
 LTLMP_GUIDE_EXTERN(BasicManipulation, 2)
 LTLMP_GUIDE_EXTERN(BasicManipulation, 3)
 LTLMP_GUIDE_EXTERN(BasicManipulation, 4)
+LTLMP_GUIDE_EXTERN(BasicManipulation, 8)
+LTLMP_GUIDE_EXTERN(BasicManipulation, 16)
 LTLMP_GUIDE_EXTERN(BasicNaive, 1)
 LTLMP_GUIDE_EXTERN(BasicNaive, 2)
 LTLMP_GUIDE_EXTERN(BasicNaive, 3)
 LTLMP_GUIDE_EXTERN(BasicNaive, 4)
+LTLMP_GUIDE_EXTERN(BasicNaive, 8)
+LTLMP_GUIDE_EXTERN(BasicNaive, 16)
 #undef LTLMP_GUIDE_EXTERN
 
 }  // namespace ltlmp::product
