@@ -259,8 +259,9 @@ TEST_CASE("budgets: a search that reaches one stops and says which", "[product][
     CHECK(g.stats.stop_reason == search::StopReason::Time);
     CHECK(std::string(search::to_string(g.status, g.stats.stop_reason)) == "timeout");
   });
-  // Anytime keeps its first guide when a budget cuts its improvement short.
-  auto big = testing::load("generated/scale_n24_m48.yaml");
+  // Anytime keeps its first guide when a budget cuts its improvement short
+  // (the aisle variant: A* needs some 20 s to prove its optimum).
+  auto big = testing::load("generated/aisle_n24_m48.yaml");
   auto dfa24 = testing::dfa_of(*big.task("deliver"));
   with_abstraction("manipulation", big, dfa24, [&]<class A>() {
     A abs(big);

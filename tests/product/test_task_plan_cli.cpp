@@ -138,7 +138,7 @@ TEST_CASE("task-plan: a search that reaches its memory budget stops, exit 1, and
   CHECK(j["status"] == "stopped");
   CHECK(j["cost"].is_null());
   CHECK(j["stats"]["stopped_at"].get<std::string>().find("--max-memory") != std::string::npos);
-  auto nodes = run(data("generated/scale_n16_m32.yaml") + " --task deliver --search astar --max-nodes 20000");
+  auto nodes = run(data("generated/aisle_n16_m32.yaml") + " --task deliver --search astar --max-nodes 20000");
   INFO(nodes.out);
   CHECK(nodes.rc == 1);
   CHECK(nodes.out.find("the budget of 20000 stored nodes (--max-nodes)") != std::string::npos);
@@ -156,17 +156,28 @@ TEST_CASE("task-plan: sizes and scenes it cannot take are bad input", "[cli]") {
     CHECK(r.out.find("--max-memory") != std::string::npos);
   }
   for (const char* m : {"512M", "1.5G", "2GiB", "300"}) CHECK(run(data("baxter.yaml") + " --task phi4 -q --max-memory " + m).rc == 0);
-  // 40 objects in 120 locations do not pack into 256 bits
+  // 150 objects in 300 locations do not pack into 1024 bits...
   std::string y = "locations:\n";
-  for (int i = 0; i < 120; ++i) y += "  - {name: L" + std::to_string(i) + "}\n";
+  for (int i = 0; i < 300; ++i) y += "  - {name: L" + std::to_string(i) + "}\n";
   y += "objects:\n";
-  for (int i = 0; i < 40; ++i) y += "  - {name: o" + std::to_string(i) + ", at: L" + std::to_string(i) + "}\n";
+  for (int i = 0; i < 150; ++i) y += "  - {name: o" + std::to_string(i) + ", at: L" + std::to_string(i) + "}\n";
   const std::string file = tmp("too_wide.yaml");
   std::ofstream(file) << y;
-  auto r = run(file + " --formula \"F(o0@L100)\"");
+  auto r = run(file + " --formula \"F(o0@L200)\" --relevance off");
   INFO(r.out);
   CHECK(r.rc == 2);
-  CHECK(r.out.find("at most 4 words (256 bits") != std::string::npos);
+  CHECK(r.out.find("needs 1370 bits") != std::string::npos);
+  CHECK(r.out.find("at most 16 words (1024 bits") != std::string::npos);
+  // ... but the task names one of them: the other 149 are left out.
+  const std::string json = tmp("too_wide.json");
+  auto reduced = run(file + " --formula \"F(o0@L200)\" --json " + json);
+  INFO(reduced.out);
+  CHECK(reduced.rc == 0);
+  CHECK(reduced.out.find("guide: cost 3 under the initial weights (optimal)") != std::string::npos);
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  CHECK(j["stats"]["left_out_objects"] == 149);
+  CHECK(j["steps"][0]["objects"].size() == 150);
 }
 
 TEST_CASE("task-plan with Boost.Graph's searches: the same optimal cost as ours", "[cli]") {

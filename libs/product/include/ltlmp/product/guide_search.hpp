@@ -122,16 +122,20 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
   // mandatory-proposition bound, and A* reopens closed states.
   const bool lazy = p.dfa().on_the_fly();
   p.clear_automaton_full();
+  // The explicit tier's A* bound: carry, blocking, approach and capacity
+  // terms. The capacity term is admissible but not consistent, so A*
+  // reopens (without it, reopening never happens: the same search).
+  auto carry = [&] { return CarryHeuristic<A>(p, true, true, true); };
   auto astar = [&](const search::StopCondition& stop) {
     return lazy ? search::best_first(graph, MandatoryHeuristic<A>(p), search::AStarReopening{}, stop, visitor)
-                : search::best_first(graph, CarryHeuristic<A>(p, true), search::AStar{}, stop, visitor);
+                : search::best_first(graph, carry(), search::AStarReopening{}, stop, visitor);
   };
   auto run_anytime = [&](const GuideOptions& go) {
     if (lazy) {
       const MandatoryHeuristic<A> h(p);
       return anytime<S>(graph, h, h, search::AStarReopening{}, go, visitor, optimal);
     }
-    return anytime<S>(graph, RolloutHeuristic<A>(p), CarryHeuristic<A>(p, true), search::AStar{}, go, visitor, optimal);
+    return anytime<S>(graph, RolloutHeuristic<A>(p), carry(), search::AStarReopening{}, go, visitor, optimal);
   };
   if (o.heuristic) {
     const CallerHeuristic<A> h(p, o.heuristic);
@@ -155,7 +159,7 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
       break;
     case Strategy::WeightedAStar:
       r = lazy ? search::best_first(graph, MandatoryHeuristic<A>(p), search::WeightedAStar{o.weight}, o.stop, visitor)
-               : search::best_first(graph, CarryHeuristic<A>(p, true), search::WeightedAStar{o.weight}, o.stop, visitor);
+               : search::best_first(graph, carry(), search::WeightedAStar{o.weight}, o.stop, visitor);
       break;
     case Strategy::Greedy:
       r = lazy ? search::greedy_search(graph, MandatoryHeuristic<A>(p), o.stop, visitor)

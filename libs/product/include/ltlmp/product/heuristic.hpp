@@ -29,6 +29,7 @@
 // effector, held object).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -50,10 +51,14 @@ class CarryHeuristic {
   // after changing weights. `blocking` adds the blocking penalty (consistent
   // too, docs/search.md; guide.hpp uses it for weighted A* and greedy).
   // `approach` adds the approach term (consistent too, docs/search.md).
-  explicit CarryHeuristic(const Product<A>& p, bool blocking = false, bool approach = true)
-      : p_(&p), blocking_(blocking), approach_(approach) {
+  // `capacity` adds the capacity term (admissible, not consistent:
+  // docs/search.md, "Capacity"); capacity_active() says whether it found a
+  // region to count, in which case an optimal search must reopen states.
+  explicit CarryHeuristic(const Product<A>& p, bool blocking = false, bool approach = true, bool capacity = false)
+      : p_(&p), blocking_(blocking), approach_(approach), capacity_(capacity) {
     refresh();
   }
+  bool capacity_active() const noexcept { return !cap_.empty(); }
 
   void refresh();
   std::uint64_t weights_version() const noexcept { return version_; }
@@ -73,18 +78,26 @@ class CarryHeuristic {
       for (std::uint32_t o : relevant_) key = key * num_nodes_ + pos(v, o);
       key = (key * num_nodes_ + ee) * (num_objects_ + 1) + (held ? *held + 1 : 0);
       if (block_) key = (key << regions_.size()) | blocked;
-      if (double* hit = memo_find(key)) return *hit;
+      if (const std::size_t i = memo_find(key); i != kNoSlot) return combine(memo_vals_[i], memo_plain_[i], v, q);
     }
     const double* avoid = blocked ? avoiding(blocked) : H_.data();
-    double best = kInf;
+    // best: with the blocking penalty; plain: without it (what the capacity
+    // term adds to, docs/search.md "Capacity").
+    double best = kInf, plain = kInf;
     for (std::uint32_t k = exits_begin_[q]; k < exits_begin_[q + 1]; ++k) {
       const Exit& e = exits_[k];
       // The blocking penalty: kappa once the DFA path meets a blocked region.
-      double sum = (e.touch & blocked) ? H_[e.target] + kappa_ : std::min(H_[e.target] + kappa_, avoid[e.target]);
-      for (std::uint32_t j = e.need_begin; j < e.need_end && sum < best; ++j)
-        sum += need_[j].dist[pos(v, need_[j].object)];
-      best = std::min(best, sum);
+      const double lead =
+          (e.touch & blocked) ? H_[e.target] + kappa_ : std::min(H_[e.target] + kappa_, avoid[e.target]);
+      // Neither sum improves once the needs reach this.
+      const double enough = cap_.empty() ? best - lead : std::max(best - lead, plain - H_[e.target]);
+      double needs = 0;
+      for (std::uint32_t j = e.need_begin; j < e.need_end && needs < enough; ++j)
+        needs += need_[j].dist[pos(v, need_[j].object)];
+      best = std::min(best, lead + needs);
+      plain = std::min(plain, H_[e.target] + needs);
     }
+    double approach = 0;
     if (approach_ && best < kInf) {
       double sum = 0, first = 0;
       for (std::uint32_t o : constrained_) {
@@ -93,14 +106,32 @@ class CarryHeuristic {
         sum += d_in_[l];
         if (!held) first = std::max(first, d_in_[l] - dmove_[ee * num_nodes_ + l]);
       }
-      best += sum - first;
+      approach = sum - first;
+      best += approach;
+      plain += approach;
     }
-    if (memoise_) memo_insert(key, best);
-    return best;
+    // The landmark carries (with the capacity term): every object bound to a
+    // region that must still visit it is carried there from where it is.
+    // They count carries the chained bound may count too, hence the max.
+    if (!cap_.empty() && best < kInf) {
+      double lm = 0;
+      for (std::uint32_t o : bound_objects_) {
+        const std::uint32_t l = abs.object_location(v, o);
+        if (l < num_locations_ && cap_of_loc_[l] == bound_to_[o]) continue;
+        if (must_visit(o, q)) lm += to_region_[std::size_t{o} * num_nodes_ + pos(v, o)];
+      }
+      plain = std::max(plain, lm + approach);
+    }
+    if (memoise_) memo_insert(key, best, plain);
+    return combine(best, plain, v, q);
   }
 
   // H(q): the DFA-level part of the bound (exposed for tests and docs).
   double dfa_bound(automaton::State q) const { return H_[q]; }
+  // The capacity term alone at (v, q) (tests and docs).
+  double capacity(const typename A::node_type& v, automaton::State q) const {
+    return cap_.empty() ? 0.0 : capacity_term(v, q);
+  }
 
  private:
   struct Need {
@@ -153,22 +184,55 @@ class CarryHeuristic {
     return avoid_cache_.back().second.data();
   }
 
+  // The capacity term: per region r of cap_, kappa_r times the departures
+  // the region's occupancy forces, max(0, resting + arriving - spots), where
+  // `resting` counts the objects at r that are bound to r or need no region
+  // at all, and `arriving` the objects bound to r that must visit it from q
+  // and rest elsewhere (docs/search.md, "Capacity").
+  double capacity_term(const typename A::node_type& v, automaton::State q) const noexcept {
+    const A& abs = p_->abstraction();
+    std::array<std::int32_t, kMaxCapRegions> count{};
+    for (std::uint32_t o = 0; o < num_objects_; ++o) {
+      const std::uint32_t l = abs.object_location(v, o);
+      const std::int32_t r = l < num_locations_ ? cap_of_loc_[l] : -1;
+      const std::int32_t b = bound_to_[o];
+      if (r >= 0 && (b == kFree || b == r)) ++count[static_cast<std::size_t>(r)];
+      else if (b >= 0 && must_visit(o, q)) ++count[static_cast<std::size_t>(b)];
+    }
+    double sum = 0;
+    for (std::size_t r = 0; r < cap_.size(); ++r)
+      if (count[r] > cap_[r].size) sum += cap_[r].kappa * (count[r] - cap_[r].size);
+    return sum;
+  }
+  // The bound with the blocking penalty, or the one without it plus the
+  // capacity term, whichever is larger: both count a blocker's carry, so
+  // they do not add up.
+  double combine(double best, double plain, const typename A::node_type& v, automaton::State q) const noexcept {
+    if (cap_.empty() || best == kInf) return best;
+    return std::max(best, plain + capacity_term(v, q));
+  }
+  bool must_visit(std::uint32_t o, automaton::State q) const noexcept {
+    const std::uint64_t* row = &visit_[std::size_t{visit_index_[o]} * must_words_];
+    return (row[q >> 6] >> (q & 63)) & 1;
+  }
+
   std::uint32_t pos(const typename A::node_type& v, std::uint32_t o) const noexcept {
     const std::uint32_t l = p_->abstraction().object_location(v, o);
     return l == abstraction::kGripper ? p_->abstraction().ee(v) : l;
   }
 
-  double* memo_find(std::uint64_t key) const {
+  static constexpr std::size_t kNoSlot = ~std::size_t{0};
+  std::size_t memo_find(std::uint64_t key) const {
     const std::size_t mask = memo_keys_.size() - 1;
     for (std::size_t i = search::mix_hash(key) & mask;; i = (i + 1) & mask) {
-      if (memo_keys_[i] == key) return &memo_vals_[i];
-      if (memo_keys_[i] == kEmpty) return nullptr;
+      if (memo_keys_[i] == key) return i;
+      if (memo_keys_[i] == kEmpty) return kNoSlot;
     }
   }
-  void memo_insert(std::uint64_t key, double val) const {
+  void memo_insert(std::uint64_t key, double val, double plain) const {
     if ((memo_size_ + 1) * 2 > memo_keys_.size()) {
       std::vector<std::uint64_t> keys(memo_keys_.size() * 2, kEmpty);
-      std::vector<double> vals(keys.size());
+      std::vector<double> vals(keys.size()), plains(keys.size());
       const std::size_t mask = keys.size() - 1;
       for (std::size_t i = 0; i < memo_keys_.size(); ++i)
         if (memo_keys_[i] != kEmpty) {
@@ -176,15 +240,18 @@ class CarryHeuristic {
           while (keys[j] != kEmpty) j = (j + 1) & mask;
           keys[j] = memo_keys_[i];
           vals[j] = memo_vals_[i];
+          plains[j] = memo_plain_[i];
         }
       memo_keys_.swap(keys);
       memo_vals_.swap(vals);
+      memo_plain_.swap(plains);
     }
     const std::size_t mask = memo_keys_.size() - 1;
     std::size_t i = search::mix_hash(key) & mask;
     while (memo_keys_[i] != kEmpty) i = (i + 1) & mask;
     memo_keys_[i] = key;
     memo_vals_[i] = val;
+    memo_plain_[i] = plain;
     ++memo_size_;
   }
 
@@ -229,8 +296,25 @@ class CarryHeuristic {
     const std::uint64_t* row = &must_[(std::size_t{must_index_[o]} * num_locations_ + l) * must_words_];
     return (row[q >> 6] >> (q & 63)) & 1;
   }
+  // The capacity term's tables.
+  static constexpr std::size_t kMaxCapRegions = 16;
+  static constexpr std::int32_t kFree = -2;   // bound_to_: needs no region, counts at every one
+  struct CapRegion {
+    std::int32_t size;   // spots
+    double kappa;        // least uncounted carry weight of a departure
+  };
+  bool capacity_ = false;
+  std::vector<CapRegion> cap_;
+  std::vector<std::int32_t> cap_of_loc_;     // by location: index in cap_, or -1
+  std::vector<std::int32_t> bound_to_;       // by object: cap_ index, kFree, or -1 (counts nowhere)
+  std::vector<std::uint32_t> visit_index_;   // by bound object: row in visit_
+  std::vector<std::uint64_t> visit_;         // bit q: every accepting path from q has the object in its region
+  std::vector<std::uint32_t> bound_objects_; // objects with bound_to_ >= 0
+  std::vector<double> to_region_;            // by (bound object, node): carry distance into its region
+  void build_capacity(const std::vector<std::vector<double>>& d, const std::vector<Letter>& obits);
   mutable std::vector<std::uint64_t> memo_keys_;
   mutable std::vector<double> memo_vals_;
+  mutable std::vector<double> memo_plain_;   // the bound without the blocking penalty
   mutable std::size_t memo_size_ = 0;
 };
 
@@ -399,6 +483,8 @@ void CarryHeuristic<A>::refresh() {
   }
   block_ = blocking_ && regions_fit && !regions_.empty() && kappa_ > 0 && kappa_ < kInf;
   if (!block_) kappa_ = 0;
+  cap_.clear();
+  if (capacity_) build_capacity(d, obits);
   double key_space = static_cast<double>(Q) * N * (O + 1);
   for (std::size_t i = 0; i < relevant_.size(); ++i) key_space *= N;
   if (block_) key_space *= std::ldexp(1.0, static_cast<int>(regions_.size()));
@@ -416,7 +502,152 @@ void CarryHeuristic<A>::refresh() {
   }
   memo_keys_.assign(1024, kEmpty);
   memo_vals_.assign(1024, 0.0);
+  memo_plain_.assign(1024, 0.0);
   memo_size_ = 0;
+}
+
+template <abstraction::Abstraction A>
+void CarryHeuristic<A>::build_capacity(const std::vector<std::vector<double>>& d, const std::vector<Letter>& obits) {
+  const automaton::Dfa& dfa = p_->dfa();
+  const auto Q = static_cast<automaton::State>(dfa.num_states());
+  const std::uint32_t L = num_locations_, N = num_nodes_, O = num_objects_;
+  auto allowed = [&](std::uint32_t o, const automaton::Cube& c, Letter m) {
+    return (m & c.care & obits[o]) == (c.value & obits[o]);
+  };
+  // An object is bound to a region when every cube with a positive literal
+  // on it allows exactly that set of locations; free when no cube has one.
+  std::vector<std::vector<bool>> region(O);   // by object: its one region, if bound
+  std::vector<int> kind(O, 0);                // 0 free, 1 bound, 2 neither
+  for (automaton::State q = 0; q < Q; ++q) {
+    if (dfa.is_sink(q)) continue;
+    for (const auto& e : dfa.edges(q)) {
+      if (dfa.is_sink(e.target)) continue;
+      for (std::uint32_t o = 0; o < O; ++o) {
+        if ((e.cube.value & obits[o]) == 0 || kind[o] == 2) continue;
+        std::vector<bool> s(L);
+        for (std::uint32_t l = 0; l < L; ++l) s[l] = allowed(o, e.cube, p_->mask(o, l));
+        if (kind[o] == 0) { kind[o] = 1; region[o] = std::move(s); }
+        else if (region[o] != s) kind[o] = 2;
+      }
+    }
+  }
+  // Pairwise disjoint regions, first come first kept.
+  std::vector<std::vector<bool>> regs;
+  cap_of_loc_.assign(L, -1);
+  bound_to_.assign(O, -1);
+  for (std::uint32_t o = 0; o < O; ++o) {
+    if (kind[o] == 0) { bound_to_[o] = kFree; continue; }
+    if (kind[o] != 1) continue;
+    std::int32_t idx = -1;
+    for (std::size_t i = 0; i < regs.size(); ++i)
+      if (regs[i] == region[o]) idx = static_cast<std::int32_t>(i);
+    if (idx < 0) {
+      bool disjoint = regs.size() < kMaxCapRegions;
+      for (std::uint32_t l = 0; l < L && disjoint; ++l)
+        if (region[o][l] && cap_of_loc_[l] >= 0) disjoint = false;
+      if (!disjoint) continue;
+      idx = static_cast<std::int32_t>(regs.size());
+      regs.push_back(region[o]);
+      for (std::uint32_t l = 0; l < L; ++l)
+        if (region[o][l]) cap_of_loc_[l] = idx;
+    }
+    bound_to_[o] = idx;
+  }
+  // A bound object counts only where its carry distances are symmetric
+  // (always under the initial weights): then a carry x -> y raises its
+  // distance to r by at most d(y, x) = d(x, y), its weight. A changed
+  // weight can make one direction cheaper; such an object counts nowhere.
+  for (std::uint32_t o = 0; o < O; ++o) {
+    if (bound_to_[o] < 0) continue;
+    bool symmetric = true;
+    for (std::uint32_t x = 0; x < N && symmetric; ++x)
+      for (std::uint32_t y = x + 1; y < N && symmetric; ++y) symmetric = d[o][x * N + y] == d[o][y * N + x];
+    if (!symmetric) bound_to_[o] = -1;
+  }
+  // kappa_r: the least weight, under the weights in force, that a departure
+  // from r (grasped at r, next put down elsewhere) leaves to no other term:
+  // for an object with no region its whole carry, min d(a, b) over a in r
+  // and b outside it; for one bound to r the carries that move it away from
+  // r, at least min over b outside r of d(b, r).
+  std::vector<CapRegion> cap(regs.size(), CapRegion{0, kInf});
+  for (std::size_t r = 0; r < regs.size(); ++r)
+    for (std::uint32_t l = 0; l < L; ++l) cap[r].size += regs[r][l] ? 1 : 0;
+  for (std::uint32_t o = 0; o < O; ++o) {
+    const std::int32_t b = bound_to_[o];
+    if (b == -1) continue;
+    for (std::size_t r = 0; r < regs.size(); ++r) {
+      if (b != kFree && b != static_cast<std::int32_t>(r)) continue;
+      double k = kInf;
+      for (std::uint32_t x = 0; x < L; ++x) {
+        if (regs[r][x]) continue;
+        for (std::uint32_t a = 0; a < L; ++a)
+          if (regs[r][a]) k = std::min(k, b == kFree ? d[o][a * N + x] : d[o][x * N + a]);
+      }
+      cap[r].kappa = std::min(cap[r].kappa, k);
+    }
+  }
+  // Must-visit tables for the bound objects: backward search from the
+  // accepting states over edges a letter with the object outside its region
+  // (elsewhere, or held: no proposition of it true) can take.
+  std::vector<std::vector<std::pair<automaton::State, const automaton::Cube*>>> into(Q);
+  for (automaton::State q = 0; q < Q; ++q)
+    if (!dfa.is_sink(q))
+      for (const auto& e : dfa.edges(q))
+        if (e.target != q && !dfa.is_sink(e.target)) into[e.target].emplace_back(q, &e.cube);
+  visit_index_.assign(O, 0);
+  visit_.clear();
+  std::vector<bool> ok(Q);
+  std::vector<automaton::State> stack;
+  for (std::uint32_t o = 0; o < O; ++o) {
+    if (bound_to_[o] < 0) continue;
+    const auto& reg = regs[static_cast<std::size_t>(bound_to_[o])];
+    auto outside = [&](const automaton::Cube& c) {
+      if (allowed(o, c, 0)) return true;
+      for (std::uint32_t l = 0; l < L; ++l)
+        if (!reg[l] && allowed(o, c, p_->mask(o, l))) return true;
+      return false;
+    };
+    std::fill(ok.begin(), ok.end(), false);
+    stack.clear();
+    for (automaton::State q = 0; q < Q; ++q)
+      if (dfa.accepting(q)) { ok[q] = true; stack.push_back(q); }
+    while (!stack.empty()) {
+      const automaton::State t = stack.back();
+      stack.pop_back();
+      for (const auto& [q, cube] : into[t])
+        if (!ok[q] && outside(*cube)) { ok[q] = true; stack.push_back(q); }
+    }
+    visit_index_[o] = static_cast<std::uint32_t>(visit_.size() / must_words_);
+    visit_.resize(visit_.size() + must_words_, 0);
+    for (automaton::State q = 0; q < Q; ++q)
+      if (!ok[q]) visit_[visit_index_[o] * must_words_ + (q >> 6)] |= std::uint64_t{1} << (q & 63);
+  }
+  // Regions whose departures cost nothing uncounted, or cannot happen, are
+  // left out (their objects count nowhere).
+  std::vector<std::int32_t> renum(cap.size(), -1);
+  for (std::size_t r = 0; r < cap.size(); ++r)
+    if (cap[r].kappa > 0 && cap[r].kappa < kInf) {
+      renum[r] = static_cast<std::int32_t>(cap_.size());
+      cap_.push_back(cap[r]);
+    }
+  for (auto& c : cap_of_loc_)
+    if (c >= 0) c = renum[static_cast<std::size_t>(c)];
+  for (auto& b : bound_to_)
+    if (b >= 0) b = renum[static_cast<std::size_t>(b)];
+  bound_objects_.clear();
+  to_region_.assign(std::size_t{O} * N, kInf);
+  for (std::uint32_t o = 0; o < O && !cap_.empty(); ++o) {
+    if (bound_to_[o] < 0) continue;
+    bound_objects_.push_back(o);
+    for (std::uint32_t x = 0; x < N; ++x)
+      for (std::uint32_t a = 0; a < L; ++a)
+        if (cap_of_loc_[a] == bound_to_[o]) to_region_[std::size_t{o} * N + x] = std::min(to_region_[std::size_t{o} * N + x], d[o][x * N + a]);
+  }
+  if (cap_.empty()) {
+    cap_of_loc_.clear();
+    bound_to_.clear();
+    to_region_.clear();
+  }
 }
 
 }  // namespace ltlmp::product
