@@ -44,7 +44,7 @@ done
 gnuplot <<GP
 set terminal svg size 720,440 font 'sans,12' background rgb 'white'
 set output '$out'
-set title 'Task planning on the scale family (n objects in 12 to 48 locations, 2 cores)'
+set title 'Task planning on the scale family (n objects in 2n locations, 12 to 128; 2 cores)'
 set xlabel 'objects n'
 set ylabel 'search time (s)'
 set logscale y

@@ -122,9 +122,9 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
   // mandatory-proposition bound, and A* reopens closed states.
   const bool lazy = p.dfa().on_the_fly();
   p.clear_automaton_full();
-  // The explicit tier's A* bound: carry, blocking, approach and capacity
-  // terms. The capacity term is admissible but not consistent, so A*
-  // reopens (without it, reopening never happens: the same search).
+  // The explicit tier's A* bound (and anytime's): carry, blocking, approach
+  // and capacity terms. The capacity term is admissible but not consistent,
+  // so A* reopens (without it, reopening never happens: the same search).
   auto carry = [&] { return CarryHeuristic<A>(p, true, true, true); };
   auto astar = [&](const search::StopCondition& stop) {
     return lazy ? search::best_first(graph, MandatoryHeuristic<A>(p), search::AStarReopening{}, stop, visitor)
@@ -159,7 +159,10 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
       break;
     case Strategy::WeightedAStar:
       r = lazy ? search::best_first(graph, MandatoryHeuristic<A>(p), search::WeightedAStar{o.weight}, o.stop, visitor)
-               : search::best_first(graph, carry(), search::WeightedAStar{o.weight}, o.stop, visitor);
+               // The consistent bound: with the capacity term's larger (and
+               // inconsistent) values, w = 2 settles for worse guides (scale
+               // 6/12: 17 instead of the optimum 15).
+               : search::best_first(graph, CarryHeuristic<A>(p, true), search::WeightedAStar{o.weight}, o.stop, visitor);
       break;
     case Strategy::Greedy:
       r = lazy ? search::greedy_search(graph, MandatoryHeuristic<A>(p), o.stop, visitor)
