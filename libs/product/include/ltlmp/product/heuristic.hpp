@@ -256,6 +256,33 @@ class CarryHeuristic {
   }
 
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  // Each DFA state's entering edges (from another state, not the sink).
+  using Into = std::vector<std::vector<std::pair<automaton::State, const automaton::Cube*>>>;
+  static Into edges_into(const automaton::Dfa& dfa) {
+    Into into(dfa.num_states());
+    for (automaton::State q = 0; q < dfa.num_states(); ++q)
+      if (!dfa.is_sink(q))
+        for (const auto& e : dfa.edges(q))
+          if (e.target != q && !dfa.is_sink(e.target)) into[e.target].emplace_back(q, &e.cube);
+    return into;
+  }
+  // ok[q]: acceptance is reachable from q along edges whose cubes `keep`
+  // (backward search from the accepting states). The landmark tables are
+  // the states where it is not.
+  template <class Keep>
+  static void reach_acceptance(const automaton::Dfa& dfa, const Into& into, Keep&& keep, std::vector<bool>& ok,
+                               std::vector<automaton::State>& stack) {
+    std::fill(ok.begin(), ok.end(), false);
+    stack.clear();
+    for (automaton::State q = 0; q < dfa.num_states(); ++q)
+      if (dfa.accepting(q)) { ok[q] = true; stack.push_back(q); }
+    while (!stack.empty()) {
+      const automaton::State t = stack.back();
+      stack.pop_back();
+      for (const auto& [q, cube] : into[t])
+        if (!ok[q] && keep(*cube)) { ok[q] = true; stack.push_back(q); }
+    }
+  }
   const Product<A>* p_;
   bool blocking_ = false;
   bool approach_ = true;
@@ -432,11 +459,7 @@ void CarryHeuristic<A>::refresh() {
   must_.clear();
   must_words_ = (Q + 63) / 64;
   if (approach_) {
-    std::vector<std::vector<std::pair<automaton::State, const automaton::Cube*>>> into(Q);
-    for (automaton::State q = 0; q < Q; ++q)
-      if (!dfa.is_sink(q))
-        for (const auto& e : dfa.edges(q))
-          if (e.target != q && !dfa.is_sink(e.target)) into[e.target].emplace_back(q, &e.cube);
+    const Into into = edges_into(dfa);
     std::vector<automaton::State> stack;
     std::vector<bool> ok(Q);
     for (std::uint32_t o = 0; o < O; ++o) {
@@ -449,16 +472,7 @@ void CarryHeuristic<A>::refresh() {
       constrained_.push_back(o);
       is_relevant_[o] = true;
       for (std::uint32_t l = 0; l < L; ++l) {
-        std::fill(ok.begin(), ok.end(), false);
-        stack.clear();
-        for (automaton::State q = 0; q < Q; ++q)
-          if (dfa.accepting(q)) { ok[q] = true; stack.push_back(q); }
-        while (!stack.empty()) {
-          const automaton::State t = stack.back();
-          stack.pop_back();
-          for (const auto& [q, cube] : into[t])
-            if (!ok[q] && allowed(o, *cube, l)) { ok[q] = true; stack.push_back(q); }
-        }
+        reach_acceptance(dfa, into, [&](const automaton::Cube& c) { return allowed(o, c, l); }, ok, stack);
         const std::size_t base = must_.size();
         must_.resize(base + must_words_, 0);
         for (automaton::State q = 0; q < Q; ++q)
@@ -589,11 +603,7 @@ void CarryHeuristic<A>::build_capacity(const std::vector<std::vector<double>>& d
   // Must-visit tables for the bound objects: backward search from the
   // accepting states over edges a letter with the object outside its region
   // (elsewhere, or held: no proposition of it true) can take.
-  std::vector<std::vector<std::pair<automaton::State, const automaton::Cube*>>> into(Q);
-  for (automaton::State q = 0; q < Q; ++q)
-    if (!dfa.is_sink(q))
-      for (const auto& e : dfa.edges(q))
-        if (e.target != q && !dfa.is_sink(e.target)) into[e.target].emplace_back(q, &e.cube);
+  const Into into = edges_into(dfa);
   visit_index_.assign(O, 0);
   visit_.clear();
   std::vector<bool> ok(Q);
@@ -607,16 +617,7 @@ void CarryHeuristic<A>::build_capacity(const std::vector<std::vector<double>>& d
         if (!reg[l] && allowed(o, c, p_->mask(o, l))) return true;
       return false;
     };
-    std::fill(ok.begin(), ok.end(), false);
-    stack.clear();
-    for (automaton::State q = 0; q < Q; ++q)
-      if (dfa.accepting(q)) { ok[q] = true; stack.push_back(q); }
-    while (!stack.empty()) {
-      const automaton::State t = stack.back();
-      stack.pop_back();
-      for (const auto& [q, cube] : into[t])
-        if (!ok[q] && outside(*cube)) { ok[q] = true; stack.push_back(q); }
-    }
+    reach_acceptance(dfa, into, outside, ok, stack);
     visit_index_[o] = static_cast<std::uint32_t>(visit_.size() / must_words_);
     visit_.resize(visit_.size() + must_words_, 0);
     for (automaton::State q = 0; q < Q; ++q)
