@@ -42,10 +42,11 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(SQLite3 REQUIRED)   # ltlmp::sweep: Planner Arena's database
 
 # Libraries, bottom up (no arrow points up): each directory defines one
 # target ltlmp::NAME. A library directory that does not exist yet is skipped.
-set(LTLMP_LIBRARIES ltl automaton search bgl scene abstraction product motion planner)
+set(LTLMP_LIBRARIES ltl automaton search bgl scene abstraction product motion planner sweep)
 if(LTLMP_BUILD_VIEWER)
   list(APPEND LTLMP_LIBRARIES viewer)
 endif()

@@ -15,3 +15,5 @@ find_dependency(urdfdom)
 find_dependency(assimp)
 find_dependency(Qhull)
 find_dependency(tinyxml2)
+# ltlmp::sweep writes Planner Arena's database with SQLite (privately).
+find_dependency(SQLite3)

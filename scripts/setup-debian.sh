@@ -20,6 +20,10 @@ PACKAGES=(
   pybind11-dev python3-dev                     # the Python module (python/, docs/python.md)
   python3-numpy python3-pytest python3-matplotlib   # its paths, its tests, the Table 5.2 example's plot
   jupyter-nbconvert python3-ipykernel python3-nbformat  # the example notebook, executed by the tests
+  libsqlite3-dev                               # `ltlmp sweep`: Planner Arena's database (docs/benchmarking.md)
+  parallel                                     # bench/sweep/parallel.sh (ctest -L parallel)
+  slurm-wlm munge                              # bench/sweep/slurm.sbatch on a single-node Slurm (ctest -L slurm)
+  ompl-demos                                   # OMPL's ompl_benchmark_statistics, run on our logs by the tests
 )
 
 missing=()

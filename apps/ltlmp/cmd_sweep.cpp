@@ -1,0 +1,228 @@
+// ltlmp sweep: benchmark campaigns (docs/benchmarking.md).
+//
+//   ltlmp sweep list  SWEEP.yaml [--shard I/N]            the runs, one id a line
+//   ltlmp sweep run   SWEEP.yaml --out FILE [--shard I/N]  run one shard, resumable
+//   ltlmp sweep merge SWEEP.yaml SHARD.jsonl... --out FILE [--ompl-logs DIR] [--db FILE]
+//   ltlmp sweep ompl-db LOG... --db FILE                  OMPL logs -> Planner Arena's SQLite
+//
+// `run` appends one fsync'd record per finished run to FILE and skips runs
+// already there, so a shard that was killed is simply started again; SIGINT
+// or SIGTERM stops the run in progress (not recorded) and exits 130 / 143.
+// `merge` exits 1 when a run is missing or recorded twice.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fmt/core.h>
+#include <memory>
+#include <set>
+#include <unistd.h>
+
+#include <ltlmp/planner/output_file.hpp>
+#include <ltlmp/sweep/merge.hpp>
+#include <ltlmp/sweep/ompl_log.hpp>
+#include <ltlmp/sweep/record_log.hpp>
+#include <ltlmp/sweep/runner.hpp>
+#include <ltlmp/sweep/sweep_file.hpp>
+
+#include "command.hpp"
+#include "interrupt.hpp"
+#include "output.hpp"
+
+namespace ltlmp::cli {
+namespace {
+
+struct Options {
+  std::string sweep, shard = "1/1", out, ompl_logs, db;
+  std::vector<std::string> inputs;
+  bool quiet = false;
+};
+
+sweep::Sweep load(const std::string& file) {
+  try {
+    return sweep::load_sweep_file(file);
+  } catch (const sweep::SweepError& e) {
+    throw BadInput(e.what());
+  }
+}
+
+sweep::Shard shard_of(const std::string& text) {
+  try {
+    return sweep::parse_shard(text);
+  } catch (const sweep::SweepError& e) {
+    throw BadInput(e.what());
+  }
+}
+
+int list(const Options& opt) {
+  const auto sw = load(opt.sweep);
+  const auto shard = shard_of(opt.shard);
+  const auto runs = sweep::shard_runs(sw, shard);
+  for (const auto* r : runs) fmt::print("{}\n", r->id);
+  fmt::print(stderr, "sweep {}: {} runs, {} in shard {}\n", sw.name, sw.runs.size(), runs.size(), shard.str());
+  return kExitOk;
+}
+
+int run(const Options& opt) {
+  const auto sw = load(opt.sweep);
+  const auto shard = shard_of(opt.shard);
+  if (opt.out.empty()) throw BadInput("--out FILE is required (the shard's record file, JSON lines)");
+  if (std::filesystem::is_directory(opt.out)) throw BadInput(fmt::format("--out {}: is a folder", opt.out));
+  std::unique_ptr<sweep::RecordLog> log;
+  try {
+    log = std::make_unique<sweep::RecordLog>(opt.out);
+  } catch (const sweep::RecordError& e) {
+    throw BadInput(e.what());
+  }
+  if (log->torn_bytes() > 0)
+    fmt::print(stderr, "sweep: {}: cut a torn last line ({} bytes: a run interrupted while it was written)\n",
+               opt.out, log->torn_bytes());
+  // Runs already recorded (by this shard or any other) are skipped; a record
+  // of another sweep means the wrong file.
+  std::set<std::string> done;
+  std::set<std::string> ids;
+  for (const auto& r : sw.runs) ids.insert(r.id);
+  std::size_t line = 0;
+  for (const auto& rec : log->existing()) {
+    ++line;
+    const std::string id = rec.value("id", std::string());
+    if (rec.value("sweep", std::string()) != sw.name || !ids.contains(id))
+      throw BadInput(fmt::format("{}:{}: a record of run '{}' of sweep '{}', not of {} (another sweep's file?)",
+                                 opt.out, line, id, rec.value("sweep", std::string("?")), opt.sweep));
+    done.insert(id);
+  }
+  const auto runs = sweep::shard_runs(sw, shard);
+  std::size_t todo = 0;
+  for (const auto* r : runs) todo += done.contains(r->id) ? 0 : 1;
+  if (!opt.quiet)
+    fmt::print(stderr, "sweep {}: shard {}: {} runs, {} already in {}, {} to run\n", sw.name, shard.str(),
+               runs.size(), runs.size() - todo, opt.out, todo);
+  const nlohmann::json machine = sweep::machine_info();
+  sweep::Runner runner;
+  const InterruptScope interrupt;
+  std::size_t n = 0;
+  for (const auto* r : runs) {
+    if (done.contains(r->id)) continue;
+    ++n;
+    nlohmann::json rec;
+    try {
+      rec = runner.run(sw, *r, interrupt.flag());
+    } catch (const sweep::SweepError& e) {
+      throw BadInput(e.what());
+    }
+    if (interrupt.signal() != 0) {
+      fmt::print(stderr, "sweep: interrupted ({}): run '{}' not recorded; start the shard again to resume\n",
+                 interrupt.signal() == SIGINT ? "SIGINT" : "SIGTERM", r->id);
+      return interrupt.exit_code(kExitOk);
+    }
+    rec["shard"] = shard.str();
+    rec["machine"] = machine;
+    try {
+      log->append(rec);
+    } catch (const sweep::RecordError& e) {
+      throw BadInput(e.what());
+    }
+    if (!opt.quiet)
+      fmt::print(stderr, "sweep {} {}: {}/{} {}: {}{} {:.3f} s\n", sw.name, shard.str(), n, todo, r->id,
+                 rec["status"].get<std::string>(), rec["valid"].get<bool>() ? ", valid" : "",
+                 rec["wall"].get<double>());
+  }
+  return kExitOk;
+}
+
+int merge(const Options& opt) {
+  const auto sw = load(opt.sweep);
+  if (opt.inputs.empty()) throw BadInput("no record files to merge");
+  check_outputs({{"--out", opt.out}, {"--db", opt.db}});
+  if (!opt.ompl_logs.empty() && !std::filesystem::is_directory(opt.ompl_logs))
+    throw BadInput(fmt::format("--ompl-logs {}: not a folder", opt.ompl_logs));
+  std::vector<std::filesystem::path> files(opt.inputs.begin(), opt.inputs.end());
+  sweep::MergeResult m;
+  try {
+    m = sweep::merge_records(sw, files);
+  } catch (const sweep::RecordError& e) {
+    throw BadInput(e.what());
+  }
+  if (!m.complete()) {
+    fmt::print(stderr, "ltlmp sweep merge: {}: {}\n", sw.name, m.describe());
+    return kExitNoPlan;
+  }
+  if (!opt.out.empty()) write_output(opt.out, sweep::to_json_lines(m.records));
+  std::vector<std::filesystem::path> logs;
+  if (!opt.ompl_logs.empty() || !opt.db.empty()) {
+    const auto ompl = sweep::ompl_logs(sw, m.records);
+    const std::filesystem::path dir(opt.ompl_logs);
+    std::filesystem::path tmpdir;
+    if (dir.empty()) {  // --db alone: the logs only on the way
+      tmpdir = std::filesystem::temp_directory_path() / fmt::format("ltlmp-sweep-{}", ::getpid());
+      std::filesystem::create_directories(tmpdir);
+    }
+    for (const auto& l : ompl) {
+      logs.push_back((dir.empty() ? tmpdir : dir) / l.file_name);
+      write_output(logs.back().string(), l.text);
+    }
+    if (!opt.db.empty()) {
+      try {
+        sweep::ompl_logs_to_sqlite(logs, opt.db);
+      } catch (const sweep::OmplLogError& e) {
+        throw BadInput(e.what());
+      }
+    }
+    if (!tmpdir.empty()) std::filesystem::remove_all(tmpdir);
+  }
+  if (!opt.quiet)
+    fmt::print("sweep {}: {}{}{}\n", sw.name, m.describe(), opt.ompl_logs.empty() ? "" : fmt::format("; {} OMPL logs in {}", logs.size(), opt.ompl_logs),
+               opt.db.empty() ? "" : fmt::format("; database {}", opt.db));
+  return kExitOk;
+}
+
+int ompl_db(const Options& opt) {
+  if (opt.inputs.empty()) throw BadInput("no OMPL benchmark logs given");
+  check_outputs({{"--db", opt.db}});
+  std::vector<std::filesystem::path> logs(opt.inputs.begin(), opt.inputs.end());
+  try {
+    sweep::ompl_logs_to_sqlite(logs, opt.db);
+  } catch (const sweep::OmplLogError& e) {
+    throw BadInput(e.what());
+  }
+  if (!opt.quiet) fmt::print("{} logs -> {}\n", logs.size(), opt.db);
+  return kExitOk;
+}
+
+Runner setup(CLI::App& app) {
+  auto opt = std::make_shared<Options>();
+  app.require_subcommand(1);
+  auto* l = app.add_subcommand("list", "print the runs of a sweep (or of one shard), one id a line");
+  l->add_option("sweep", opt->sweep, "sweep file (YAML, docs/benchmarking.md)")->required();
+  l->add_option("--shard", opt->shard, "I/N: the runs whose index i has i mod N = I - 1 (default 1/1)");
+  auto* r = app.add_subcommand("run", "run one shard of a sweep, appending one record per run to --out");
+  r->add_option("sweep", opt->sweep, "sweep file (YAML, docs/benchmarking.md)")->required();
+  r->add_option("--shard", opt->shard, "I/N: the runs whose index i has i mod N = I - 1 (default 1/1)");
+  r->add_option("--out", opt->out, "the shard's record file (JSON lines); runs already in it are skipped")
+      ->required();
+  r->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
+  auto* m = app.add_subcommand("merge", "check that every run is recorded once; write the merged records, "
+                                         "OMPL benchmark logs and Planner Arena's database");
+  m->add_option("sweep", opt->sweep, "sweep file (YAML)")->required();
+  m->add_option("records", opt->inputs, "the shards' record files")->required();
+  m->add_option("--out", opt->out, "merged records (JSON lines, in sweep order)");
+  m->add_option("--ompl-logs", opt->ompl_logs, "folder for the OMPL benchmark logs, one per experiment");
+  m->add_option("--db", opt->db, "SQLite database for Planner Arena (ompl_benchmark_statistics.py's schema)");
+  m->add_flag("-q,--quiet", opt->quiet, "print nothing on stdout");
+  auto* d = app.add_subcommand("ompl-db", "read OMPL benchmark logs into Planner Arena's SQLite database");
+  d->add_option("logs", opt->inputs, "OMPL benchmark log files")->required();
+  d->add_option("--db", opt->db, "the database to write (replaced whole)")->required();
+  d->add_flag("-q,--quiet", opt->quiet, "print nothing on stdout");
+  return [opt, l, r, m, d]() -> int {
+    if (l->parsed()) return list(*opt);
+    if (r->parsed()) return run(*opt);
+    if (m->parsed()) return merge(*opt);
+    if (d->parsed()) return ompl_db(*opt);
+    throw BadInput("expected one of: list, run, merge, ompl-db");
+  };
+}
+
+const Registration reg{"sweep", "benchmark sweeps: shards, records, OMPL logs (docs/benchmarking.md)", setup};
+
+}  // namespace
+}  // namespace ltlmp::cli

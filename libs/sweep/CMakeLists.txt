@@ -1,0 +1,10 @@
+# Benchmark sweeps (docs/benchmarking.md): sweep files expanded into runs and
+# shards, the runs executed in-process, one fsync'd JSON record per run,
+# shards merged and checked, OMPL benchmark logs and Planner Arena's SQLite
+# database. Above planner/: it only composes what the planner offers.
+file(GLOB LTLMP_SWEEP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+ltlmp_add_library(sweep
+  SOURCES ${LTLMP_SWEEP_SOURCES}
+  PUBLIC_DEPS ltlmp::planner nlohmann_json::nlohmann_json
+  PRIVATE_DEPS ltlmp::motion ltlmp::scene yaml-cpp fmt::fmt SQLite::SQLite3)
+target_compile_definitions(ltlmp_sweep PRIVATE LTLMP_VERSION="${PROJECT_VERSION}")

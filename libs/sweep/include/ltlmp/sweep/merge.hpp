@@ -1,0 +1,35 @@
+#pragma once
+// Merging shard record files: every run of the sweep must be present
+// exactly once over all the files (matched by the record's "id"). Torn last
+// lines (a shard killed mid-write and never resumed) are skipped and
+// counted; a record of a run the sweep does not have, or of another sweep,
+// is an error, as is a run found twice or not at all.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <ltlmp/sweep/sweep_file.hpp>
+
+namespace ltlmp::sweep {
+
+struct MergeResult {
+  std::vector<nlohmann::json> records;   // in sweep order; complete() only if one per run
+  std::vector<std::string> missing;      // run ids with no record
+  std::vector<std::string> duplicated;   // run ids with more than one
+  std::vector<std::string> foreign;      // "FILE:LINE: why" for records not of this sweep
+  std::size_t torn_lines = 0;
+  [[nodiscard]] bool complete() const { return missing.empty() && duplicated.empty() && foreign.empty(); }
+  // One paragraph for the user: what is wrong, with the first few ids.
+  [[nodiscard]] std::string describe() const;
+};
+
+// Throws RecordError for a file that cannot be read or a line that is not
+// JSON.
+MergeResult merge_records(const Sweep& sweep, const std::vector<std::filesystem::path>& files);
+
+// The records as JSON lines (one per line, newline-terminated).
+std::string to_json_lines(const std::vector<nlohmann::json>& records);
+
+}  // namespace ltlmp::sweep

@@ -1,0 +1,46 @@
+#pragma once
+// Runs the runs of a sweep in-process, as `ltlmp plan` (a motion planner) or
+// `ltlmp task-plan` (planner "none") would, and checks each plan with
+// planner::validate (what `ltlmp validate` runs). Scenarios and worlds are
+// loaded once per file and shared by the runs that use them.
+//
+// A record (docs/benchmarking.md, "Records") holds the run's parameters
+// (sweep, run, id, scene, scenario, task, abstraction, search, planner,
+// reuse, query_time, time_limit, seed), its outcome (status, valid,
+// problems when not valid), its figures (t_task, t_motion, wall,
+// iterations, queries, cost, steps, joint_length, tool_distance), when and
+// where it ran (started, machine) and the shard that ran it.
+#include <atomic>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include <ltlmp/sweep/sweep_file.hpp>
+
+namespace ltlmp::sweep {
+
+// The machine a record was made on: host, cpu (model name), cores,
+// memory_mib, kernel, and the Slurm job and array task when under Slurm.
+nlohmann::json machine_info();
+
+class Runner {
+ public:
+  Runner();
+  ~Runner();
+  Runner(const Runner&) = delete;
+  Runner& operator=(const Runner&) = delete;
+
+  // Runs one run to its end, or until *cancel becomes true (then the
+  // record's status is "stopped": the caller does not keep it). Throws
+  // SweepError when the scenario's geometry cannot be loaded.
+  nlohmann::json run(const Sweep& sweep, const Run& run, const std::atomic<bool>* cancel = nullptr);
+
+ private:
+  struct Loaded;
+  std::map<std::string, std::unique_ptr<Loaded>> loaded_;  // by scenario file
+  Loaded& load(const Run& run);
+};
+
+}  // namespace ltlmp::sweep

@@ -1,0 +1,212 @@
+#include <ltlmp/sweep/runner.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <fmt/core.h>
+#include <fstream>
+#include <optional>
+#include <sys/utsname.h>
+#include <thread>
+#include <unistd.h>
+
+#include <ltlmp/motion/errors.hpp>
+#include <ltlmp/motion/ompl_backend.hpp>
+#include <ltlmp/motion/world.hpp>
+#include <ltlmp/planner/synergistic.hpp>
+#include <ltlmp/planner/task_plan.hpp>
+#include <ltlmp/planner/validate.hpp>
+#include <ltlmp/scene/load.hpp>
+
+namespace ltlmp::sweep {
+namespace {
+
+product::Strategy strategy(const std::string& name) {
+  for (auto s : {product::Strategy::Dijkstra, product::Strategy::AStar, product::Strategy::WeightedAStar,
+                 product::Strategy::Greedy, product::Strategy::Anytime, product::Strategy::Auto,
+                 product::Strategy::BglDijkstra, product::Strategy::BglAStar})
+    if (product::to_string(s) == name) return s;
+  throw SweepError(fmt::format("unknown search '{}'", name));
+}
+
+struct Lengths {
+  double joint = 0, tool = 0;
+};
+
+// Joint-space length (sum of Euclidean joint steps over every motion) and
+// the tool point's travel along the motions (edges cut at 0.01 rad).
+Lengths lengths(const motion::World& w, const planner::PlanFile& p) {
+  Lengths out;
+  for (const auto& m : p.motions)
+    for (std::size_t i = 1; i < m.path.size(); ++i) {
+      const auto& a = m.path[i - 1];
+      const auto& b = m.path[i];
+      double sq = 0, mx = 0;
+      for (std::size_t j = 0; j < a.size(); ++j) {
+        sq += (b[j] - a[j]) * (b[j] - a[j]);
+        mx = std::max(mx, std::abs(b[j] - a[j]));
+      }
+      out.joint += std::sqrt(sq);
+      const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(mx / 0.01)));
+      std::vector<double> q(a.size());
+      Eigen::Vector3d prev = w.robot.tool_pose(a).translation();
+      for (std::size_t k = 1; k <= n; ++k) {
+        const double s = static_cast<double>(k) / static_cast<double>(n);
+        for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + s * (b[j] - a[j]);
+        const Eigen::Vector3d x = w.robot.tool_pose(q).translation();
+        out.tool += (x - prev).norm();
+        prev = x;
+      }
+    }
+  return out;
+}
+
+std::string now_utc() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(" \t", colon + 1));
+    }
+  return "unknown";
+}
+
+}  // namespace
+
+nlohmann::json machine_info() {
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
+  utsname u{};
+  const std::string kernel = ::uname(&u) == 0 ? fmt::format("{} {} {}", u.sysname, u.release, u.machine) : "unknown";
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+  nlohmann::json m{{"host", host},
+                   {"cpu", cpu_model()},
+                   {"cores", std::thread::hardware_concurrency()},
+                   {"memory_mib", pages > 0 && page > 0 ? (static_cast<long long>(pages) * page) >> 20 : 0},
+                   {"kernel", kernel}};
+  if (const char* job = std::getenv("SLURM_JOB_ID")) m["slurm_job"] = job;
+  if (const char* task = std::getenv("SLURM_ARRAY_TASK_ID")) m["slurm_array_task"] = task;
+  return m;
+}
+
+struct Runner::Loaded {
+  scene::Scenario scenario;
+  std::shared_ptr<const motion::World> world;  // loaded at the first motion run
+  std::unique_ptr<planner::WorldGeometry> geometry;
+  std::map<std::string, planner::TaskDfa> dfas;  // by task name
+};
+
+Runner::Runner() = default;
+Runner::~Runner() = default;
+
+Runner::Loaded& Runner::load(const Run& run) {
+  auto& slot = loaded_[run.scenario.string()];
+  if (!slot) {
+    auto l = scene::load_scenario_file(run.scenario);
+    if (!l) throw SweepError(l.error);
+    slot = std::make_unique<Loaded>(Loaded{std::move(*l.scenario), nullptr, nullptr, {}});
+  }
+  if (run.motions() && !slot->world) {
+    try {
+      slot->world = motion::load_world(run.scenario);
+    } catch (const motion::GeometryError& e) {
+      throw SweepError(e.what());
+    }
+    slot->geometry = std::make_unique<planner::WorldGeometry>(slot->world);
+  }
+  return *slot;
+}
+
+nlohmann::json Runner::run(const Sweep& sweep, const Run& run, const std::atomic<bool>* cancel) {
+  Loaded& l = load(run);
+  const scene::Scenario& s = l.scenario;
+  auto dfa_it = l.dfas.find(run.task);
+  if (dfa_it == l.dfas.end()) {
+    try {
+      dfa_it = l.dfas
+                   .emplace(run.task, planner::task_dfa(s, run.scenario.string(), run.task, "",
+                                                        automaton::Semantics::CoSafe))
+                   .first;
+    } catch (const std::invalid_argument& e) {
+      throw SweepError(e.what());
+    }
+  }
+  const planner::TaskDfa& task = dfa_it->second;
+  const std::string started = now_utc();
+
+  planner::PlanFile plan;
+  std::size_t queries = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (run.motions()) {
+    motion::OmplOptions oo;
+    oo.planner = run.planner;
+    oo.reuse = motion::parse_motion_reuse(run.reuse);
+    oo.seed = run.seed;
+    oo.resolution = 0.0005;  // `ltlmp plan`'s default
+    motion::OmplBackend backend(l.world, oo);
+    planner::SynergisticOptions so;
+    so.abstraction = run.abstraction;
+    so.search = strategy(run.search);
+    so.query_time_s = run.budget.query_time_s;
+    so.time_limit_s = run.budget.time_limit_s;
+    so.cancel = cancel;
+    auto r = planner::plan(s, task.dfa, task.formula, *l.geometry, backend, so);
+    plan = std::move(r.plan);
+    queries = r.queries;
+  } else {
+    planner::TaskPlanOptions to;
+    to.abstraction = run.abstraction;
+    to.guide.strategy = strategy(run.search);
+    to.guide.stop.time_limit_s = run.budget.time_limit_s;
+    to.guide.stop.cancel = cancel;
+    plan = planner::task_plan(s, task.dfa, task.formula, to).plan;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const bool solved = plan.status == "solved";
+  const auto report = planner::validate(s, plan, run.motions() ? l.world.get() : nullptr);
+  const Lengths len = solved && run.motions() ? lengths(*l.world, plan) : Lengths{};
+  nlohmann::json j{{"sweep", sweep.name},
+                   {"run", run.index},
+                   {"id", run.id},
+                   {"scene", run.scene},
+                   {"scenario", run.scenario.filename().string()},
+                   {"task", run.task},
+                   {"formula", task.formula},
+                   {"abstraction", run.abstraction},
+                   {"search", run.search},
+                   {"planner", run.planner},
+                   {"reuse", run.reuse},
+                   {"query_time", run.budget.query_time_s},
+                   {"time_limit", run.budget.time_limit_s},
+                   {"seed", run.seed},
+                   {"status", plan.status},
+                   {"valid", solved && report.valid()},
+                   {"t_task", plan.stats.task_time_s},
+                   {"t_motion", plan.stats.motion_time_s},
+                   {"wall", wall},
+                   {"iterations", plan.stats.iterations},
+                   {"queries", queries},
+                   {"cost", plan.cost ? nlohmann::json(*plan.cost) : nlohmann::json(nullptr)},
+                   {"steps", plan.steps.size()},
+                   {"product_nodes", plan.stats.product_nodes},
+                   {"expanded", plan.stats.expanded},
+                   {"joint_length", run.motions() && solved ? nlohmann::json(len.joint) : nlohmann::json(nullptr)},
+                   {"tool_distance", run.motions() && solved ? nlohmann::json(len.tool) : nlohmann::json(nullptr)},
+                   {"started", started}};
+  if (solved && !report.valid()) j["problems"] = report.lines();
+  return j;
+}
+
+}  // namespace ltlmp::sweep
