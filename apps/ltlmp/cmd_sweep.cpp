@@ -171,7 +171,7 @@ int merge(const Options& opt) {
     if (!tmpdir.empty()) std::filesystem::remove_all(tmpdir);
   }
   if (!opt.quiet)
-    fmt::print("sweep {}: {}{}{}\n", sw.name, m.describe(), opt.ompl_logs.empty() ? "" : fmt::format("; {} OMPL logs in {}", logs.size(), opt.ompl_logs),
+    fmt::print("sweep {}: {} runs, each recorded once{}{}\n", sw.name, m.records.size(), opt.ompl_logs.empty() ? "" : fmt::format("; {} OMPL logs in {}", logs.size(), opt.ompl_logs),
                opt.db.empty() ? "" : fmt::format("; database {}", opt.db));
   return kExitOk;
 }

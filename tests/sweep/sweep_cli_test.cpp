@@ -1,0 +1,97 @@
+// `ltlmp sweep`: bad input ends in one line on stderr and exit 2; an
+// incomplete merge in exit 1; list prints a shard's runs.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "run_cli.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ltlmp::test::run_ltlmp;
+
+const std::string kTiny = std::string(LTLMP_SOURCE_DIR) + "/tests/sweep/data/tiny.yaml";
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::path(LTLMP_BINARY_DIR) / "test-sweep-cli" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Lines that are run ids (run_ltlmp mixes stderr into the output).
+std::size_t lines(const std::string& s) {
+  std::size_t n = 0;
+  for (std::size_t b = 0, e; (e = s.find('\n', b)) != std::string::npos; b = e + 1)
+    n += s.substr(b, e - b).find("|seed=") != std::string::npos ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("sweep list prints every run of a shard, one id a line", "[sweep][cli]") {
+  auto r = run_ltlmp("sweep list " + kTiny);
+  CHECK(r.rc == 0);
+  CHECK(lines(r.out) == 30);
+  r = run_ltlmp("sweep list " + kTiny + " --shard 4/4");
+  CHECK(r.rc == 0);
+  CHECK(lines(r.out) == 7);  // indices 3, 7, ..., 27
+  CHECK_THAT(r.out, Catch::Contains("Baxter|phi4|manipulation|astar|none|none|q=1|t=60|seed=2\n") &&
+                        Catch::Contains("sweep tiny: 30 runs, 7 in shard 4/4"));
+}
+
+TEST_CASE("sweep: every bad input is exit 2 with one line that says what", "[sweep][cli]") {
+  const fs::path d = scratch("bad");
+  std::ofstream(d / "malformed.yaml") << "name: x\nscenes: [{file: baxter.yaml\n";
+  std::ofstream(d / "unknown_scene.yaml") << "name: x\nscenes: [{file: nowhere.yaml, tasks: [a]}]\n";
+  std::ofstream(d / "unknown_planner.yaml") << "name: x\nscenario_dir: " << LTLMP_SOURCE_DIR
+                                            << "/data/scenarios\nscenes: [{file: baxter.yaml, tasks: [phi4]}]\n"
+                                               "planners: [RRTStar2]\n";
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"sweep run " + (d / "malformed.yaml").string() + " --out " + (d / "o.jsonl").string(), "not valid YAML"},
+      {"sweep run " + (d / "unknown_scene.yaml").string() + " --out " + (d / "o.jsonl").string(), "nowhere.yaml"},
+      {"sweep run " + (d / "unknown_planner.yaml").string() + " --out " + (d / "o.jsonl").string(),
+       "planners: unknown value 'RRTStar2'"},
+      {"sweep run " + kTiny + " --shard 5/4 --out " + (d / "o.jsonl").string(), "--shard '5/4': expected I/N"},
+      {"sweep run " + kTiny + " --shard 1 --out " + (d / "o.jsonl").string(), "--shard '1': expected I/N"},
+      {"sweep list " + (d / "absent.yaml").string(), "cannot read the sweep file"},
+      {"sweep run " + kTiny + " --out " + d.string(), "is a folder"},
+      {"sweep run " + kTiny + " --out /nonexistent/dir/o.jsonl", "cannot write '/nonexistent/dir/o.jsonl'"},
+      {"sweep merge " + kTiny + " " + (d / "absent.jsonl").string(), "no such record file"},
+      {"sweep ompl-db " + (d / "malformed.yaml").string() + " --db " + (d / "x.db").string(),
+       "malformed.yaml:1: expected 'Experiment NAME'"},
+      {"sweep frobnicate", ""},
+  };
+  for (const auto& c : cases) {
+    INFO(c.args);
+    const auto r = run_ltlmp(c.args);
+    CHECK(r.rc == 2);
+    CHECK_THAT(r.out, Catch::Contains(c.message));
+    CHECK_THAT(r.out, !Catch::Contains("internal error") && !Catch::Contains("terminate"));
+  }
+}
+
+TEST_CASE("sweep run refuses another sweep's record file; merge of a partial sweep is exit 1", "[sweep][cli]") {
+  const fs::path d = scratch("foreign");
+  std::ofstream(d / "other.jsonl") << "{\"sweep\":\"other\",\"id\":\"x\"}\n";
+  auto r = run_ltlmp("sweep run " + kTiny + " --out " + (d / "other.jsonl").string());
+  CHECK(r.rc == 2);
+  CHECK_THAT(r.out, Catch::Contains("other.jsonl:1: a record of run 'x' of sweep 'other'"));
+
+  // Two task-level runs only: the merge names the 28 others.
+  r = run_ltlmp("sweep list " + kTiny + " --shard 1/15");
+  REQUIRE(lines(r.out) == 2);
+  r = run_ltlmp("sweep run " + kTiny + " --shard 1/15 -q --out " + (d / "part.jsonl").string());
+  REQUIRE(r.rc == 0);
+  r = run_ltlmp("sweep merge " + kTiny + " " + (d / "part.jsonl").string() + " --out " + (d / "m.jsonl").string());
+  CHECK(r.rc == 1);
+  CHECK_THAT(r.out, Catch::Contains("tiny: 28 runs missing: 'Baxter|phi4|manipulation|astar|none|none|q=1|t=60|seed=1'"));
+  CHECK_FALSE(fs::exists(d / "m.jsonl"));
+}
