@@ -1,11 +1,5 @@
-# Thesis Table 5.1 end to end, with motions: a driver (not a google-benchmark
-# suite: each run is a whole planning problem with its own seed) that writes
-# one JSON line per run; bench/plot/table51_e2e.py turns them into the table
-# of docs/results.md.
-add_executable(table51_e2e table51_e2e.cpp)
-target_link_libraries(table51_e2e PRIVATE ltlmp::planner ltlmp::motion ltlmp::scene nlohmann_json::nlohmann_json
-                      fmt::fmt ltlmp_warnings ltlmp_sanitizers)
-target_compile_definitions(table51_e2e PRIVATE LTLMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Thesis Table 5.1 end to end with motions is a sweep now (bench/sweep/table51.yaml,
+# `ltlmp sweep`, docs/benchmarking.md); bench/plot/table51_e2e.py reads its records.
 
 # One planner::task_plan call, the C++ baseline of the Python overhead bench
 # (bench/python/overhead.py, docs/python.md).

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Summarises table51_e2e's JSON lines with --reuse fresh,roadmap as the
-markdown table of docs/results.md ("Reuse across queries"):
+"""Summarises the merged records of a sweep with reuse: [fresh, roadmap]
+(bench/sweep/reuse.yaml, `ltlmp sweep merge`) as the markdown table of
+docs/results.md ("Reuse across queries"):
 
     python3 bench/plot/reuse.py docs/data/reuse.jsonl
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Summarises table51_e2e's JSON lines (bench/planner/table51_e2e.cpp) as the
-markdown table of docs/results.md ("Table 5.1 end to end"):
+"""Summarises a sweep's merged records (`ltlmp sweep merge`, docs/benchmarking.md;
+bench/sweep/table51.yaml) as the markdown table of docs/results.md ("Table 5.1
+end to end"):
 
     python3 bench/plot/table51_e2e.py docs/data/table51_e2e.jsonl
 
@@ -25,7 +26,7 @@ THESIS = {  # (scene, task): (T_task s, T_motion s)
 
 
 def quartiles(values):
-    v = sorted(values)
+    v = sorted(x for x in values if x is not None)  # task-level runs have no path lengths
     if not v:
         return None
     n = len(v)
@@ -46,7 +47,12 @@ def main(path):
     with open(path) as f:
         for line in f:
             d = json.loads(line)
-            key = (d["scene"], d["task"], d["abstraction"], d["planner"])
+            planner = d["planner"]
+            if d.get("reuse", "fresh") == "roadmap":
+                planner = "roadmap+" + planner
+            if d.get("search", "dijkstra") != "dijkstra":  # the thesis' search goes unsaid
+                planner = d["search"] + " / " + planner
+            key = (d["scene"], d["task"], d["abstraction"], planner)
             if key not in rows:
                 rows[key] = []
                 order.append(key)

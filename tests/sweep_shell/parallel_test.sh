@@ -6,7 +6,8 @@
 #  2. a shard killed with SIGKILL mid-run (and a torn last line, as a kill
 #     mid-write leaves), then one stopped by SIGTERM, each restarted: complete,
 #     no run twice;
-#  3. the OMPL logs read by OMPL's own ompl_benchmark_statistics (Debian's
+#  3. bench/plot's table and plot from the merged records;
+#  4. the OMPL logs read by OMPL's own ompl_benchmark_statistics (Debian's
 #     ompl-demos) give the same database as `ltlmp sweep ompl-db`.
 #
 #   parallel_test.sh LTLMP WORKDIR
@@ -47,6 +48,13 @@ for i in range(1, 5):
     assert all(r["machine"]["host"] and r["machine"]["cores"] >= 1 for r in recs)
 print("same 30 run records from 1 shard and 4 shards")
 PY
+
+echo "== the plots read the merged records"
+"$py" "$src/bench/plot/table51_e2e.py" "$work/four/merged.jsonl" > "$work/table.md"
+[ "$(grep -c '^| Baxter \|^| PR2-1 \|^| blocker ' "$work/table.md")" -eq 10 ] || { cat "$work/table.md"; fail "table51_e2e.py: expected 10 rows"; }
+grep -q '^| blocker | serve | naive | RRTConnect | 3 / 3 / 3 |' "$work/table.md" || fail "table51_e2e.py: no blocker row"
+"$py" "$src/bench/plot/sweep.py" "$work/four/merged.jsonl" "$work/tiny.svg"
+grep -q '<svg' "$work/tiny.svg" || fail "sweep.py wrote no SVG"
 
 echo "== a shard killed mid-run, then stopped by SIGTERM, restarted each time"
 # kill.yaml: 4 cabinet runs of about 0.3 s each (the HOLD into the cabinet
