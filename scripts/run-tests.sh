@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets everything up on a fresh Debian 12 machine (as root) and runs the
-# whole test suite: the release build with every CTest test, then the
-# ASan+UBSan build with the unit tests. Exits non-zero on any failure.
+# whole test suite: the release build with every CTest test (the Slurm one
+# when its daemons can start here), then the ASan+UBSan build with the unit
+# tests. Exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
@@ -16,7 +17,17 @@ if [ -f build/release/python/ltlmp/__init__.py ]; then
   cmake --install build/release --component python
 fi
 echo "== release tests"
-ctest --preset release -j "$jobs"
+ctest --preset release -j "$jobs" -LE slurm
+# A single-node Slurm on localhost (tests/sweep_shell/slurm_test.sh starts and
+# stops its own munged, slurmctld and slurmd); it reports "skipped: WHY"
+# (CTest: not run, not failed) where the daemons cannot start.
+echo "== slurm test (bench/sweep/slurm.sbatch, an array of 4 tasks)"
+slurm_log=$(mktemp)
+rc=0
+ctest --preset release -L slurm -V > "$slurm_log" 2>&1 || rc=$?
+grep -E '^[0-9]+: (skipped|slurm|submitted|sweep)|tests passed|Not Run|Skipped' "$slurm_log" || true
+if [ "$rc" -ne 0 ]; then cat "$slurm_log"; rm -f "$slurm_log"; exit 1; fi
+rm -f "$slurm_log"
 
 echo "== asan build"
 cmake --preset asan

@@ -82,7 +82,7 @@ TEST_CASE("one OMPL log per experiment, in the format ompl::tools::Benchmark wri
   CHECK(logs[0].file_name == "tiny.Baxter.phi4.q1.t60.log");
   CHECK(logs[1].experiment == "tiny:PR2-1:phi1:q=1:t=60");
   const std::string& t = logs[2].text;
-  CHECK(t.rfind("ltlmp version 0.1.0\nExperiment tiny:blocker:serve:q=1:t=60\n7 experiment properties\n", 0) == 0);
+  CHECK(t.rfind("ltlmp version 0.1.0\nExperiment tiny:blocker:serve:q=1:t=60\n2 experiment properties\n", 0) == 0);
   CHECK_THAT(t, Catch::Contains("\nRunning on node1\nStarting at 2026-12-17 05:39:05\n<<<|\n"));
   CHECK_THAT(t, Catch::Contains("|>>>\n<<<|\nnode1: CPU, 2 cores, 1024 MiB, Linux\n|>>>\n1 is the random seed\n"
                                 "60 seconds per run\n0 MB per run\n3 runs per planner\n"));
@@ -112,7 +112,7 @@ TEST_CASE("the logs convert into Planner Arena's SQLite database", "[sweep][ompl
     CHECK(tables.contains(t));
   const auto exp = db.columns("experiments");
   for (const char* c : {"id", "name", "totaltime", "timelimit", "memorylimit", "runcount", "version", "hostname",
-                        "cpuinfo", "date", "seed", "setup", "scene", "task", "formula", "query_time", "time_limit"})
+                        "cpuinfo", "date", "seed", "setup", "query_time", "time_limit"})
     CHECK(exp.contains(c));
   CHECK(db.columns("plannerConfigs") == std::set<std::string>{"id", "name", "settings"});
   CHECK(db.columns("enums") == std::set<std::string>{"name", "value", "description"});

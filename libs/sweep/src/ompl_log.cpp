@@ -144,12 +144,10 @@ std::vector<OmplLog> ompl_logs(const Sweep& sweep, const std::vector<nlohmann::j
     std::ostringstream o;
     o << "ltlmp version " << LTLMP_VERSION << "\n";
     o << "Experiment " << log.experiment << "\n";
-    o << "7 experiment properties\n";
-    o << "sweep VARCHAR(512) = " << sweep.name << "\n";
-    o << "scene VARCHAR(512) = " << e.scene << "\n";
-    o << "scenario VARCHAR(512) = " << e.scenario << "\n";
-    o << "task VARCHAR(512) = " << e.task << "\n";
-    o << "formula TEXT = " << formula << "\n";
+    // Numbers only, as OMPL's log grammar has them (exp_property ::= name
+    // property_type "=" num): the scene, task and formula are in the name
+    // and the setup block.
+    o << "2 experiment properties\n";
     o << "query_time REAL = " << fmt::format("{}", e.query_time) << "\n";
     o << "time_limit REAL = " << fmt::format("{}", e.time_limit) << "\n";
     o << "Running on " << (host_list.empty() ? "UNKNOWN" : host_list) << "\n";
