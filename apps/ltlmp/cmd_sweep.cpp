@@ -16,6 +16,7 @@
 #include <fmt/core.h>
 #include <memory>
 #include <set>
+#include <stdexcept>
 #include <unistd.h>
 
 #include <ltlmp/planner/output_file.hpp>
@@ -109,6 +110,8 @@ int run(const Options& opt) {
       rec = runner.run(sw, *r, interrupt.flag());
     } catch (const sweep::SweepError& e) {
       throw BadInput(e.what());
+    } catch (const std::length_error& e) {  // a product state wider than any node type (as `plan` says it)
+      throw BadInput(fmt::format("run '{}': {}", r->id, e.what()));
     }
     if (interrupt.signal() != 0) {
       fmt::print(stderr, "sweep: interrupted ({}): run '{}' not recorded; start the shard again to resume\n",

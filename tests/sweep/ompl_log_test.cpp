@@ -147,3 +147,16 @@ TEST_CASE("a malformed log is refused with its file and line", "[sweep][ompl]") 
   }
   CHECK_FALSE(fs::exists(d / "bad.db"));
 }
+
+TEST_CASE("scene names that read alike in a file name still get a log each", "[sweep][ompl]") {
+  const fs::path d = scratch("ompl-alike");
+  std::ofstream(d / "alike.yaml") << "name: alike\nscenario_dir: " << LTLMP_SOURCE_DIR
+                                  << "/data/scenarios\nscenes:\n  - {name: \"x y\", file: baxter.yaml, tasks: [phi4], "
+                                     "planners: [none]}\n  - {name: x_y, file: baxter.yaml, tasks: [phi4], planners: [none]}\n";
+  const auto sw = ltlmp::sweep::load_sweep_file(d / "alike.yaml");
+  const auto logs = ltlmp::sweep::ompl_logs(sw, fake_records(sw));
+  REQUIRE(logs.size() == 2);
+  CHECK(logs[0].file_name == "alike.x_y.phi4.q1.t60.log");
+  CHECK(logs[1].file_name == "alike.x_y.phi4.q1.t60.2.log");
+  CHECK(logs[0].experiment != logs[1].experiment);
+}

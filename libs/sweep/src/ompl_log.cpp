@@ -112,6 +112,7 @@ std::vector<OmplLog> ompl_logs(const Sweep& sweep, const std::vector<nlohmann::j
   }
 
   std::vector<OmplLog> out;
+  std::set<std::string> names;  // scene names that differ only in spaces and '_' get distinct logs
   for (const auto& key : order) {
     const Experiment& e = exps.at(key);
     OmplLog log;
@@ -119,6 +120,11 @@ std::vector<OmplLog> ompl_logs(const Sweep& sweep, const std::vector<nlohmann::j
                                       e.time_limit));
     log.file_name = word(fmt::format("{}.{}.{}.q{:g}.t{:g}.log", sweep.name, e.scene, e.task, e.query_time,
                                      e.time_limit));
+    const std::string base = log.file_name.substr(0, log.file_name.size() - 4), experiment = log.experiment;
+    for (int k = 2; !names.insert(log.file_name).second; ++k) {
+      log.file_name = fmt::format("{}.{}.log", base, k);
+      log.experiment = fmt::format("{}:{}", experiment, k);
+    }
     std::set<std::string> hosts;
     std::vector<std::string> machines;
     std::string first_start;
