@@ -197,10 +197,10 @@ Runner setup(CLI::App& app) {
   app.require_subcommand(1);
   auto* l = app.add_subcommand("list", "print the runs of a sweep (or of one shard), one id a line");
   l->add_option("sweep", opt->sweep, "sweep file (YAML, docs/benchmarking.md)")->required();
-  l->add_option("--shard", opt->shard, "I/N: the runs whose index i has i mod N = I - 1 (default 1/1)");
+  l->add_option("--shard", opt->shard, "I/N: the runs whose slot (place in the order of their ids' hashes) s has s mod N = I - 1 (default 1/1)");
   auto* r = app.add_subcommand("run", "run one shard of a sweep, appending one record per run to --out");
   r->add_option("sweep", opt->sweep, "sweep file (YAML, docs/benchmarking.md)")->required();
-  r->add_option("--shard", opt->shard, "I/N: the runs whose index i has i mod N = I - 1 (default 1/1)");
+  r->add_option("--shard", opt->shard, "I/N: the runs whose slot (place in the order of their ids' hashes) s has s mod N = I - 1 (default 1/1)");
   r->add_option("--out", opt->out, "the shard's record file (JSON lines); runs already in it are skipped")
       ->required();
   r->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");

@@ -66,10 +66,38 @@ TEST_CASE("shards partition the runs, deterministically and evenly", "[sweep]") 
     CHECK(seen.size() == sw.runs.size());
     CHECK(std::set<std::string>(seen.begin(), seen.end()).size() == sw.runs.size());
   }
+  // Slots are a permutation; a shard runs its runs in expansion order.
+  std::set<std::size_t> slots;
+  for (const auto& r : sw.runs) slots.insert(r.slot);
+  CHECK(slots.size() == sw.runs.size());
+  CHECK(*slots.rbegin() == sw.runs.size() - 1);
   const auto a = ltlmp::sweep::shard_runs(sw, {2, 4});
   REQUIRE(a.size() == 8);
-  CHECK(a[0]->index == 1);
-  CHECK(a[1]->index == 5);
+  for (std::size_t i = 1; i < a.size(); ++i) CHECK(a[i - 1]->index < a[i]->index);
+  // The same file, the same shards.
+  const auto again = ltlmp::sweep::load_sweep_file(kTiny);
+  for (std::size_t i = 0; i < sw.runs.size(); ++i) CHECK(again.runs[i].slot == sw.runs[i].slot);
+}
+
+TEST_CASE("no axis of a sweep lines up with its shards", "[sweep]") {
+  // Table 5.1: 2 planners innermost; round robin over 4 shards would give
+  // shards 1 and 3 only RRTConnect.
+  const auto sw = ltlmp::sweep::load_sweep_file(fs::path(LTLMP_SOURCE_DIR) / "bench/sweep/table51.yaml");
+  REQUIRE(sw.runs.size() == 1800);
+  for (std::size_t i = 1; i <= 4; ++i) {
+    const auto runs = ltlmp::sweep::shard_runs(sw, {i, 4});
+    CHECK(runs.size() == 450);
+    std::size_t kpiece = 0, shelf_kpiece = 0;
+    for (const auto* r : runs) {
+      kpiece += r->planner == "KPIECE1";
+      shelf_kpiece += r->planner == "KPIECE1" && r->scene == "shelf";
+    }
+    INFO("shard " << i << "/4: " << kpiece << " KPIECE1 runs, " << shelf_kpiece << " on the shelf");
+    CHECK(kpiece > 180);
+    CHECK(kpiece < 270);
+    CHECK(shelf_kpiece > 10);  // the slow ones (about 10 s each): 100 in all
+    CHECK(shelf_kpiece < 40);
+  }
 }
 
 TEST_CASE("a shard is I/N with 1 <= I <= N", "[sweep]") {

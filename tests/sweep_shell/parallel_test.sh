@@ -26,7 +26,10 @@ SECONDS=0
 echo "== 1 shard and 4 shards"
 bash "$src/bench/sweep/parallel.sh" --ltlmp "$ltlmp" --shards 1 --jobs 1 "$tiny" "$work/one"
 bash "$src/bench/sweep/parallel.sh" --ltlmp "$ltlmp" --shards 4 --jobs 2 --sshlogin 2/: "$tiny" "$work/four"
-for i in 1 2 3 4; do [ -s "$work/four/shard-$i-of-4.jsonl" ] || fail "shard $i of 4 wrote no records"; done
+for i in 1 2 3 4; do
+  [ -s "$work/four/shard-$i-of-4.jsonl" ] || fail "shard $i of 4 wrote no records"
+  "$ltlmp" sweep list "$tiny" --shard $i/4 > "$work/four/list-$i.txt" 2>/dev/null
+done
 # The same runs, parameters and outcomes; each shard's records carry their shard.
 "$py" - "$work/one/merged.jsonl" "$work/four/merged.jsonl" "$work/four" <<'PY'
 import json, sys
@@ -44,7 +47,8 @@ assert {r["shard"] for r in one} == {"1/1"}
 assert {r["shard"] for r in four} == {"1/4", "2/4", "3/4", "4/4"}
 for i in range(1, 5):
     recs = load(f"{sys.argv[3]}/shard-{i}-of-4.jsonl")
-    assert {r["run"] % 4 for r in recs} == {i - 1}, (i, [r["run"] for r in recs])
+    listed = open(f"{sys.argv[3]}/list-{i}.txt").read().split("\n")[:-1]
+    assert [r["id"] for r in recs] == listed, (i, [r["id"] for r in recs], listed)  # its shard, in sweep order
     assert all(r["machine"]["host"] and r["machine"]["cores"] >= 1 for r in recs)
 print("same 30 run records from 1 shard and 4 shards")
 PY

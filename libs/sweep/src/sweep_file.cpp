@@ -156,6 +156,15 @@ class Reader {
 
 std::string number_text(double v) { return fmt::format("{:g}", v); }
 
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const unsigned char c : s) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
 }  // namespace
 
 const std::vector<std::string>& search_names() {
@@ -270,6 +279,13 @@ Sweep load_sweep_file(const std::filesystem::path& file) {
                   sweep.runs.push_back(std::move(r));
                 }
   }
+  // Slots: the runs ordered by the hash of their ids (ties, which would need
+  // two ids with one 64-bit hash, by index).
+  std::vector<std::pair<std::uint64_t, std::size_t>> order;
+  order.reserve(sweep.runs.size());
+  for (const auto& r : sweep.runs) order.emplace_back(fnv1a(r.id), r.index);
+  std::sort(order.begin(), order.end());
+  for (std::size_t s = 0; s < order.size(); ++s) sweep.runs[order[s].second].slot = s;
   return sweep;
 }
 

@@ -2,11 +2,15 @@
 // Benchmark sweeps (docs/benchmarking.md): a sweep file names scenes, tasks,
 // abstractions, guide searches, motion planners, reuse modes, budgets and
 // seeds; load_sweep_file() expands it into runs, in a fixed order, each with
-// an id that names all of its parameters. A shard I/N is the runs whose
-// index i (0-based, in that order) has i mod N == I - 1: deterministic for a
-// given file, and within a shard the configurations of one (scene, task,
-// abstraction) still alternate seed by seed, as Table 5.1's driver did, so
-// that a load change on a machine falls on all of them alike.
+// an id that names all of its parameters. Each run also has a slot: its
+// place when the runs are ordered by a hash of their ids (64-bit FNV-1a, the
+// same on every machine); a shard I/N is the runs whose slot s has
+// s mod N == I - 1. So shards differ in size by at most one run, and no
+// axis of the sweep lines up with the shards (plain round robin over the
+// expansion order would give shard 1 of 4 only the first of two planners).
+// A shard runs its runs in expansion order, in which the configurations of
+// one (scene, task, abstraction) alternate seed by seed, as Table 5.1's
+// driver did, so that a load change on a machine falls on all of them alike.
 //
 //   name: table51                      # names the records and the OMPL logs
 //   scenario_dir: ../../data/scenarios # optional, relative to this file
@@ -45,6 +49,7 @@ struct Budget {
 // One planning problem with one configuration and one seed.
 struct Run {
   std::size_t index = 0;  // position in the sweep's expansion order
+  std::size_t slot = 0;   // position in the order of the ids' hashes (which shard runs it)
   std::string id;         // "SCENE|TASK|ABSTRACTION|SEARCH|PLANNER|REUSE|q=Q|t=T|seed=S"
   std::string scene;      // the scene's name in the sweep
   std::filesystem::path scenario;  // the scenario file
@@ -71,7 +76,7 @@ Sweep load_sweep_file(const std::filesystem::path& file);
 struct Shard {
   std::size_t index = 1;  // 1..count
   std::size_t count = 1;
-  [[nodiscard]] bool contains(const Run& r) const { return r.index % count == index - 1; }
+  [[nodiscard]] bool contains(const Run& r) const { return r.slot % count == index - 1; }
   [[nodiscard]] std::string str() const { return std::to_string(index) + "/" + std::to_string(count); }
 };
 
