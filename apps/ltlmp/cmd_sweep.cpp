@@ -137,8 +137,13 @@ int merge(const Options& opt) {
   const auto sw = load(opt.sweep);
   if (opt.inputs.empty()) throw BadInput("no record files to merge");
   check_outputs({{"--out", opt.out}, {"--db", opt.db}});
-  if (!opt.ompl_logs.empty() && !std::filesystem::is_directory(opt.ompl_logs))
-    throw BadInput(fmt::format("--ompl-logs {}: not a folder", opt.ompl_logs));
+  // --ompl-logs: a folder, or one to make (after the check) in a folder that exists.
+  if (!opt.ompl_logs.empty()) {
+    const std::filesystem::path d(opt.ompl_logs);
+    const auto parent = d.has_parent_path() ? d.parent_path() : std::filesystem::path(".");
+    if (std::filesystem::exists(d) ? !std::filesystem::is_directory(d) : !std::filesystem::is_directory(parent))
+      throw BadInput(fmt::format("--ompl-logs {}: not a folder, nor one that can be made", opt.ompl_logs));
+  }
   std::vector<std::filesystem::path> files(opt.inputs.begin(), opt.inputs.end());
   sweep::MergeResult m;
   try {
@@ -151,6 +156,11 @@ int merge(const Options& opt) {
     return kExitNoPlan;
   }
   if (!opt.out.empty()) write_output(opt.out, sweep::to_json_lines(m.records));
+  if (!opt.ompl_logs.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directory(opt.ompl_logs, ec);
+    if (ec) throw BadInput(fmt::format("--ompl-logs {}: {}", opt.ompl_logs, ec.message()));
+  }
   std::vector<std::filesystem::path> logs;
   if (!opt.ompl_logs.empty() || !opt.db.empty()) {
     const auto ompl = sweep::ompl_logs(sw, m.records);

@@ -94,3 +94,27 @@ TEST_CASE("sweep run refuses another sweep's record file; merge of a partial swe
   CHECK_THAT(r.out, Catch::Contains("tiny: 28 runs missing: '") && Catch::Contains("and 23 more"));
   CHECK_FALSE(fs::exists(d / "m.jsonl"));
 }
+
+TEST_CASE("sweep merge of a complete sweep writes the records, the logs (making their folder) and the database",
+          "[sweep][cli]") {
+  const fs::path d = scratch("complete");
+  auto r = run_ltlmp("sweep run " + kTiny + " -q --out " + (d / "all.jsonl").string());
+  REQUIRE(r.rc == 0);
+  std::ofstream(d / "file") << "x";
+  r = run_ltlmp("sweep merge " + kTiny + " " + (d / "all.jsonl").string() + " --ompl-logs " + (d / "file").string());
+  CHECK(r.rc == 2);
+  CHECK_THAT(r.out, Catch::Contains("--ompl-logs " + (d / "file").string() + ": not a folder"));
+  r = run_ltlmp("sweep merge " + kTiny + " " + (d / "all.jsonl").string() + " --ompl-logs " +
+                (d / "nowhere" / "logs").string());
+  CHECK(r.rc == 2);
+  r = run_ltlmp("sweep merge " + kTiny + " " + (d / "all.jsonl").string() + " --out " + (d / "m.jsonl").string() +
+                " --ompl-logs " + (d / "logs").string() + " --db " + (d / "b.db").string());
+  REQUIRE(r.rc == 0);
+  CHECK_THAT(r.out, Catch::Contains("sweep tiny: 30 runs, each recorded once; 3 OMPL logs in"));
+  CHECK(fs::exists(d / "logs" / "tiny.blocker.serve.q1.t60.log"));
+  CHECK(fs::file_size(d / "b.db") > 0);
+  std::ifstream in(d / "m.jsonl");
+  std::size_t n = 0;
+  for (std::string l; std::getline(in, l);) n += l.find("\"sweep\":\"tiny\"") != std::string::npos ? 1 : 0;
+  CHECK(n == 30);
+}

@@ -94,7 +94,7 @@ echo "slurm up on localhost in ${SECONDS} s (ports $port, $((port + 1)); $cpus C
 
 tiny=$src/tests/sweep/data/tiny.yaml
 out=$work/results
-mkdir -p "$out/ompl"
+mkdir -p "$out"
 job=$(sbatch --parsable --array=1-4 --chdir="$work" --output="$work/task-%a.out" \
   --export=ALL,SWEEP="$tiny",OUT="$out",LTLMP="$ltlmp" "$src/bench/sweep/slurm.sbatch") ||
   fail "sbatch refused the array"
