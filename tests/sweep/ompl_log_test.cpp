@@ -146,6 +146,13 @@ TEST_CASE("a malformed log is refused with its file and line", "[sweep][ompl]") 
     CHECK_THAT(e.what(), Catch::Contains("bad.log:5: expected '<<<|'"));
   }
   CHECK_FALSE(fs::exists(d / "bad.db"));
+  std::ofstream(d / "count.log") << "OMPL version 1.5.2\nExperiment x\nmany experiment properties\nRunning on h\n";
+  try {
+    ltlmp::sweep::ompl_logs_to_sqlite({d / "count.log"}, d / "bad.db");
+    FAIL("accepted");
+  } catch (const ltlmp::sweep::OmplLogError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("count.log:3: 'many': expected a count of experiment properties"));
+  }
 }
 
 TEST_CASE("scene names that read alike in a file name still get a log each", "[sweep][ompl]") {

@@ -236,6 +236,10 @@ class Lines {
   [[noreturn]] void fail(const std::string& what) const {
     throw OmplLogError(fmt::format("{}:{}: {}", file_.string(), std::min(pos_ + 1, lines_.size()), what));
   }
+  // The same about the line just read.
+  [[noreturn]] void fail_last(const std::string& what) const {
+    throw OmplLogError(fmt::format("{}:{}: {}", file_.string(), std::max<std::size_t>(pos_, 1), what));
+  }
   // "N WORDS..." whose last words are `tail`: N.
   std::optional<std::string> first_if(const std::vector<std::string>& tail) {
     if (done()) return std::nullopt;
@@ -249,11 +253,19 @@ class Lines {
   long long count(const std::vector<std::string>& tail, const std::string& what) {
     auto v = first_if(tail);
     if (!v) fail("expected " + what);
+    return number(*v, what);
+  }
+  // A count on the line just read: a whole number >= 0, else fail_last().
+  long long number(const std::string& word, const std::string& what) const {
+    long long n = -1;
     try {
-      return std::stoll(*v);
+      std::size_t used = 0;
+      n = std::stoll(word, &used);
+      if (used != word.size()) n = -1;
     } catch (const std::exception&) {
-      fail("expected a number of " + what);
     }
+    if (n < 0) fail_last(fmt::format("'{}': expected a count of {}", word, what));
+    return n;
   }
   std::string multiline() {
     if (peek().rfind("<<<|", 0) != 0) fail("expected '<<<|'");
@@ -353,7 +365,7 @@ void read_log(Db& db, const std::filesystem::path& file) {
   const std::string expname = split_ws(in.next()).back();
   std::vector<std::pair<std::string, std::pair<std::string, std::string>>> props;  // name -> (value, type)
   if (auto n = in.first_if({"experiment", "properties"})) {
-    for (long long i = 0, k = std::stoll(*n); i < k; ++i) {
+    for (long long i = 0, k = in.number(*n, "experiment properties"); i < k; ++i) {
       const std::string l = in.next();
       const auto eq = l.find(" = ");
       if (eq == std::string::npos) in.fail("expected 'NAME TYPE = VALUE'");
@@ -393,13 +405,13 @@ void read_log(Db& db, const std::filesystem::path& file) {
   const auto ml = in.first_if({"MB", "per", "run"});
   if (!ml) in.fail("expected 'M MB per run'");
   long long runcount = -1;
-  if (auto n = in.first_if({"runs", "per", "planner"})) runcount = std::stoll(*n);
+  if (auto n = in.first_if({"runs", "per", "planner"})) runcount = in.number(*n, "runs per planner");
   const auto total = in.first_if({"collect", "the", "data"});
   if (!total) in.fail("expected 'T seconds spent to collect the data'");
   long long nenums = 0;
   {
     const auto w = split_ws(in.peek());
-    if (w.size() >= 2 && w[w.size() - 2] == "enum") nenums = std::stoll(split_ws(in.next()).front());
+    if (w.size() >= 2 && w[w.size() - 2] == "enum") nenums = in.number(split_ws(in.next()).front(), "enum types");
   }
   for (long long i = 0; i < nenums; ++i) {
     const std::string l = in.next();
@@ -474,7 +486,7 @@ void read_log(Db& db, const std::filesystem::path& file) {
       if (w.size() < 2 || w[1] != "progress") in.fail("expected '.' or 'N progress properties for each run'");
       auto prog_cols = db.columns("progress");
       std::vector<std::string> gnames = {"runid"};
-      for (long long j = 0, k = std::stoll(w[0]); j < k; ++j) {
+      for (long long j = 0, k = in.number(w[0], "progress properties"); j < k; ++j) {
         const auto f = split_ws(in.next());
         if (f.size() < 2) in.fail("expected 'NAME TYPE'");
         std::string name;
