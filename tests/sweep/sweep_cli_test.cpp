@@ -77,7 +77,7 @@ TEST_CASE("sweep: every bad input is exit 2 with one line that says what", "[swe
   }
 }
 
-TEST_CASE("sweep run refuses another sweep's record file; merge of a partial sweep is exit 1", "[sweep][cli]") {
+TEST_CASE("sweep run refuses another sweep's record file, and the merge of a partial sweep is exit 1", "[sweep][cli]") {
   const fs::path d = scratch("foreign");
   std::ofstream(d / "other.jsonl") << "{\"sweep\":\"other\",\"id\":\"x\"}\n";
   auto r = run_ltlmp("sweep run " + kTiny + " --out " + (d / "other.jsonl").string());
