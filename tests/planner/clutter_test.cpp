@@ -16,6 +16,16 @@
 #include "run_cli.hpp"
 
 namespace {
+// Seeds of a sweep: all of them in the release build (the statistical
+// claims), a few under the sanitizers, where each plan takes ~14x longer
+// and memory errors show in any seed.
+int seeds(int n) {
+#ifdef LTLMP_SANITIZED
+  return n < 5 ? n : 5;
+#else
+  return n;
+#endif
+}
 std::string data(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
 std::string tmp(const std::string& f) {
   auto dir = std::filesystem::path(LTLMP_BINARY_DIR) / "clutter_test";
@@ -60,7 +70,7 @@ TEST_CASE("blocker: the first guide fails at T and the plan moves the bottle awa
   CHECK(t.out.find("cost 3 under the initial weights") != std::string::npos);
   CHECK(t.out.find("bottle") == std::string::npos);
 
-  for (int seed = 1; seed <= 50; ++seed) {
+  for (int seed = 1; seed <= seeds(50); ++seed) {
     INFO("seed " << seed);
     const auto p = plan_and_validate("blocker.yaml", "serve", seed);
     CHECK(p.stats.iterations > 1);
@@ -78,7 +88,7 @@ TEST_CASE("shelf: both levels are served and the motions are not straight lines 
   const auto world = ltlmp::motion::load_world(data("shelf.yaml"));
   ltlmp::motion::CollisionScene scene(*world);
   std::size_t bent = 0, total = 0;
-  for (int seed = 1; seed <= 50; ++seed) {
+  for (int seed = 1; seed <= seeds(50); ++seed) {
     INFO("seed " << seed);
     const auto p = plan_and_validate("shelf.yaml", "stock", seed);
     const std::size_t bent_before = bent;
@@ -119,7 +129,7 @@ TEST_CASE("shelf: both levels are served and the motions are not straight lines 
   // A plan has four segments or, when queries time out and the loop
   // re-plans (KPIECE1, a slow machine), more; nearly none is a straight
   // line (200 of 200 in release, 206 of 232 under ASan when this was written).
-  CHECK(total >= 200);
+  CHECK(total >= 4 * static_cast<std::size_t>(seeds(50)));
   CHECK(bent * 4 >= total * 3);
 }
 
