@@ -15,17 +15,10 @@
 
 #include "run_cli.hpp"
 
+#include "seeds.hpp"
+
 namespace {
-// Seeds of a sweep: all of them in the release build (the statistical
-// claims), a few under the sanitizers, where each plan takes ~14x longer
-// and memory errors show in any seed.
-int seeds(int n) {
-#ifdef LTLMP_SANITIZED
-  return n < 5 ? n : 5;
-#else
-  return n;
-#endif
-}
+int seeds(int n) { return ltlmp::test::seeds(n, 5); }
 std::string data(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
 std::string tmp(const std::string& f) {
   auto dir = std::filesystem::path(LTLMP_BINARY_DIR) / "clutter_test";

@@ -15,23 +15,15 @@
 
 #include <ltlmp/planner/output_file.hpp>
 
+#include "scratch.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::path(LTLMP_BINARY_DIR) / "test-output-file" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return ltlmp::test::scratch_dir("test-output-file", name); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ltlmp::test::slurp;
 
 }  // namespace
 

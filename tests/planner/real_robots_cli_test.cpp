@@ -14,18 +14,11 @@
 #include <ltlmp/planner/plan_file.hpp>
 
 #include "run_cli.hpp"
+#include "seeds.hpp"
 
 namespace {
 namespace fs = std::filesystem;
-// Seeds of a sweep: all of them in the release build, a few under the
-// sanitizers (whose ltlmp is 5-10x slower; memory errors show in any seed).
-int seeds(int n) {
-#ifdef LTLMP_SANITIZED
-  return n < 3 ? n : 3;
-#else
-  return n;
-#endif
-}
+int seeds(int n) { return ltlmp::test::seeds(n, 3); }
 std::string src(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/" + f; }
 std::string tmp(const std::string& f) {
   auto dir = fs::path(LTLMP_BINARY_DIR) / "real_robots_test";

@@ -14,17 +14,14 @@
 #include <ltlmp/sweep/ompl_log.hpp>
 #include <ltlmp/sweep/sweep_file.hpp>
 
+#include "scratch.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::path(LTLMP_BINARY_DIR) / "test-sweep" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return ltlmp::test::scratch_dir("test-sweep", name); }
 
 const fs::path kTiny = fs::path(LTLMP_SOURCE_DIR) / "tests/sweep/data/tiny.yaml";
 

@@ -11,24 +11,16 @@
 #include <ltlmp/sweep/record_log.hpp>
 #include <ltlmp/sweep/sweep_file.hpp>
 
+#include "scratch.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::path(LTLMP_BINARY_DIR) / "test-sweep" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return ltlmp::test::scratch_dir("test-sweep", name); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ltlmp::test::slurp;
 
 const fs::path kTiny = fs::path(LTLMP_SOURCE_DIR) / "tests/sweep/data/tiny.yaml";
 
