@@ -33,6 +33,7 @@ ltlmp_add_library(motion
     src/srdf.cpp
     src/planning_group.cpp
     src/robot_model.cpp
+    src/urdf_tree.cpp
     src/ik.cpp
     src/shapes.cpp
     src/world.cpp

@@ -126,7 +126,7 @@ TEST_CASE("Robot loading errors name the problem", "[motion][errors]") {
   expect([] { (void)RobotModel::load(source("data/robots/baxter_right_arm.urdf"), "base", "right_hand", {{"nojoint", 0.0}}); },
          "nojoint");
   const auto bad = ltlmp::motion::test::write_temp("garbage.urdf", "<robot name='x'><link name='a'></robot");
-  expect([&] { (void)RobotModel::load(bad, "a", "a"); }, "could not be parsed");
+  expect([&] { (void)RobotModel::load(bad, "a", "a"); }, "is not XML: line 1");
   const auto mesh = ltlmp::motion::test::write_temp(
       "mesh.urdf",
       "<robot name='m'><link name='a'/><link name='b'><collision><geometry><mesh filename='x.stl'/></geometry>"

@@ -1,29 +1,40 @@
 #include <ltlmp/ltl/task_file.hpp>
 
 #include <fstream>
+#include <sstream>
 
 namespace ltlmp::ltl {
 
-TaskFile read_task_file(const std::filesystem::path& path) {
+TaskFile task_text(std::string_view text, std::string_view source) {
   TaskFile r;
-  std::ifstream in(path);
+  std::string joined;
+  while (!text.empty()) {
+    const auto end = text.find('\n');
+    const std::string_view line = text.substr(0, end);
+    text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string_view::npos || line[first] == '#') continue;
+    if (!joined.empty()) joined += ' ';
+    joined += line;
+  }
+  if (joined.empty()) {
+    r.error = "formula file '" + std::string(source) + "' holds no formula";
+    return r;
+  }
+  r.formula = std::move(joined);
+  return r;
+}
+
+TaskFile read_task_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
   if (!in) {
+    TaskFile r;
     r.error = "cannot read formula file '" + path.string() + "'";
     return r;
   }
-  std::string line, text;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    if (!text.empty()) text += ' ';
-    text += line;
-  }
-  if (text.empty()) {
-    r.error = "formula file '" + path.string() + "' holds no formula";
-    return r;
-  }
-  r.formula = std::move(text);
-  return r;
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return task_text(buffer.str(), path.string());
 }
 
 }  // namespace ltlmp::ltl

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -20,6 +21,7 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <tinyxml2.h>
 
 // qset_r.h and mem_r.h declare their functions without C linkage.
 extern "C" {
@@ -83,8 +85,61 @@ void collect(const aiScene& scene, const aiNode& node, const Eigen::Affine3d& to
   }
 }
 
+// assimp's Collada reader trusts what the file announces: it allocates a
+// count="N" before reading the elements, and a <p> holding anything but
+// digits sends it round a loop that only ends when memory does (both found
+// by fuzz/targets/mesh.cpp: a 1 kB file that wanted gigabytes). So an XML
+// mesh is checked first: index lists hold unsigned integers and number
+// arrays numbers, and no count or index exceeds the file's size in bytes (no
+// array of the file can have more elements than that).
+void check_collada(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = std::move(buffer).str();
+  const auto start = text.find_first_not_of(" \t\r\n");
+  if (start == std::string::npos || text[start] != '<') return;
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
+    throw GeometryError(quoted(file) + " is not XML: line " + std::to_string(doc.ErrorLineNum()) + ": " +
+                        doc.ErrorStr());
+  const std::uint64_t limit = text.size();
+  auto refuse = [&](const tinyxml2::XMLElement& e, const std::string& what) {
+    throw GeometryError(quoted(file) + " line " + std::to_string(e.GetLineNum()) + ": <" + e.Name() + "> " + what);
+  };
+  auto check = [&](auto&& self, const tinyxml2::XMLElement& e) -> void {
+    if (const char* c = e.Attribute("count")) {
+      std::uint64_t n = 0;
+      for (const char* q = c; *q >= '0' && *q <= '9' && n <= limit; ++q) n = n * 10 + static_cast<std::uint64_t>(*q - '0');
+      if (n > limit) refuse(e, std::string("count=\"") + c + "\" is more elements than the file can hold");
+    }
+    const std::string_view name = e.Name();
+    const bool indices = name == "p" || name == "vcount" || name == "v" || name == "h" || name == "int_array";
+    if (indices || name == "float_array") {
+      const char* t = e.GetText();
+      std::uint64_t n = 0;
+      for (const char* q = t ? t : ""; *q != 0; ++q) {
+        const char ch = *q;
+        if (ch >= '0' && ch <= '9') {
+          n = n * 10 + static_cast<std::uint64_t>(ch - '0');
+          if (indices && n > limit) refuse(e, "holds an index larger than the file can hold an array for");
+          if (n > limit) n = limit + 1;  // a float's digits: any size
+          continue;
+        }
+        n = 0;
+        if (ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r') continue;
+        if (!indices && std::string_view("+-.eEnNaAiIfF").find(ch) != std::string_view::npos) continue;
+        refuse(e, indices ? "holds something other than unsigned integers" : "holds something other than numbers");
+      }
+    }
+    for (const auto* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) self(self, *c);
+  };
+  if (const auto* root = doc.RootElement()) check(check, *root);
+}
+
 std::shared_ptr<Mesh> read_mesh(const std::filesystem::path& file, const std::string& resolved,
                                 const Eigen::Vector3d& scale) {
+  check_collada(file);
   Assimp::Importer importer;
   // Collision needs positions only: without normals, texture coordinates and
   // colours, JoinIdenticalVertices merges every corner that shares a position
@@ -98,7 +153,8 @@ std::shared_ptr<Mesh> read_mesh(const std::filesystem::path& file, const std::st
   // unit alone, which is applied below.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_RemoveComponent | aiProcess_Triangulate |
-                                                              aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+                                                              aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                                                              aiProcess_ValidateDataStructure);
   if (scene == nullptr)
     throw GeometryError(quoted(file) + " could not be read: " + one_line(importer.GetErrorString()));
   if (scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0)
@@ -246,7 +302,9 @@ int run_qhull(std::vector<coordT>& coords, std::vector<Eigen::Vector3d>& hull_ve
 
 // ---------------------------------------------------------------- public
 
-std::shared_ptr<const Mesh> load_mesh(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
+namespace {
+// load_mesh's checks before any read; the canonical path, the cache's key.
+std::string checked_path(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
   if (!scale.allFinite() || (scale.array() <= 0.0).any()) {
     std::ostringstream s;
     s << quoted(file) << ": scale (" << scale.x() << ' ' << scale.y() << ' ' << scale.z()
@@ -258,7 +316,16 @@ std::shared_ptr<const Mesh> load_mesh(const std::filesystem::path& file, const E
   if (!std::filesystem::is_regular_file(file, ec)) throw GeometryError(quoted(file) + " is not a regular file");
   std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
   if (ec) canonical = std::filesystem::absolute(file);
-  CacheKey key{canonical.string(), scale.x(), scale.y(), scale.z()};
+  return canonical.string();
+}
+}  // namespace
+
+std::shared_ptr<const Mesh> read_mesh_file(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
+  return read_mesh(file, checked_path(file, scale), scale);
+}
+
+std::shared_ptr<const Mesh> load_mesh(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
+  CacheKey key{checked_path(file, scale), scale.x(), scale.y(), scale.z()};
 
   Cache& c = cache();
   {

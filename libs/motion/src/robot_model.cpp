@@ -14,6 +14,7 @@
 
 #include "ltlmp/motion/errors.hpp"
 #include "ltlmp/motion/mesh.hpp"
+#include "urdf_tree.hpp"
 
 namespace ltlmp::motion {
 namespace {
@@ -62,6 +63,7 @@ urdf::ModelInterfaceSharedPtr parse(const std::filesystem::path& urdf_path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(urdf_path, ec))
     throw GeometryError("robot URDF '" + file + "' not found");
+  check_urdf_tree(urdf_path);
   // urdfdom reports parse errors on stderr through console_bridge; ours is
   // the one-line GeometryError, so silence it while parsing.
   const auto level = console_bridge::getLogLevel();

@@ -267,10 +267,14 @@ PlanFileResult parse_plan(std::string_view text, std::string_view source) {
   json j;
   try {
     j = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    // e.what() says "[json.exception.parse_error.101] parse error at line L, column C: ..."
+  } catch (const json::exception& e) {
+    // e.what() says "[json.exception.parse_error.101] parse error at line L,
+    // column C: ..."; a number too large for a double is an out_of_range
+    // ("[json.exception.out_of_range.406] number overflow parsing '1e999'"),
+    // found by fuzz/targets/plan.cpp.
     std::string what = e.what();
-    const auto at = what.find("parse error");
+    auto at = what.find("parse error");
+    if (at == std::string::npos && (at = what.find("] ")) != std::string::npos) at += 2;
     r.error = std::string(source) + ": not valid JSON: " + (at == std::string::npos ? what : what.substr(at));
     return r;
   }

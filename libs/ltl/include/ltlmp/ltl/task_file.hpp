@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace ltlmp::ltl {
 
@@ -14,5 +15,7 @@ struct TaskFile {
 };
 
 TaskFile read_task_file(const std::filesystem::path& path);
+// The same for a task file's text; `source` names it in the error.
+TaskFile task_text(std::string_view text, std::string_view source);
 
 }  // namespace ltlmp::ltl

@@ -38,6 +38,11 @@ struct Mesh {
 [[nodiscard]] std::shared_ptr<const Mesh> load_mesh(const std::filesystem::path& file,
                                                     const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 
+// The same checks and reading, without the cache: each call reads the file
+// (for a file that changes under one name, as the fuzz target's does).
+[[nodiscard]] std::shared_ptr<const Mesh> read_mesh_file(const std::filesystem::path& file,
+                                                         const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+
 // Convex hull of a point set (qhull): vertices and outward triangles. Throws
 // GeometryError (naming `what`) for fewer than 4 points or a flat set; a flat
 // set (all points within 1e-9 m of a plane) is thickened by 1e-6 m instead
