@@ -12,7 +12,13 @@ target_compile_options(ltlmp_warnings INTERFACE
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 add_library(ltlmp_sanitizers INTERFACE)
-if(LTLMP_SANITIZE)
+if(LTLMP_FUZZ)
+  # The fuzz build (fuzz/CMakeLists.txt): libFuzzer's coverage in every one
+  # of our libraries, ASan and UBSan as in the asan preset.
+  target_compile_options(ltlmp_sanitizers INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(ltlmp_sanitizers INTERFACE -fsanitize=address,undefined)
+elseif(LTLMP_SANITIZE)
   target_compile_options(ltlmp_sanitizers INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(ltlmp_sanitizers INTERFACE -fsanitize=address,undefined)

@@ -2,7 +2,8 @@
 # Sets everything up on a fresh Debian 12 machine (as root) and runs the
 # whole test suite: the release build with every CTest test (the Slurm one
 # when its daemons can start here), then the ASan+UBSan build with the unit
-# tests. Exits non-zero on any failure.
+# tests, then a short run of every fuzz target on its committed corpus
+# (fuzz/run.sh --smoke; clang). Exits non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
@@ -34,3 +35,9 @@ cmake --preset asan
 cmake --build --preset asan -j "$jobs"
 echo "== asan unit tests"
 ctest --preset asan -j "$jobs"
+
+# Every fuzz target for LTLMP_FUZZ_SECONDS (20) on its committed corpus, two
+# at a time: fails on any crash, hang, leak or out-of-memory
+# (docs/reliability.md).
+echo "== fuzz smoke (fuzz/run.sh --smoke ${LTLMP_FUZZ_SECONDS:-20})"
+bash fuzz/run.sh --smoke "${LTLMP_FUZZ_SECONDS:-20}"

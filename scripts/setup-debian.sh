@@ -24,6 +24,7 @@ PACKAGES=(
   parallel                                     # bench/sweep/parallel.sh (ctest -L parallel)
   slurm-wlm munge                              # bench/sweep/slurm.sbatch on a single-node Slurm (ctest -L slurm)
   ompl-demos                                   # OMPL's ompl_benchmark_statistics, run on our logs by the tests
+  clang libclang-rt-14-dev                     # libFuzzer and its sanitizers: the fuzz preset (fuzz/, docs/reliability.md)
 )
 
 missing=()

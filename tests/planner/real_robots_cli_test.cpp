@@ -78,8 +78,10 @@ TEST_CASE("panda_table: the published Panda plans three sequenced deliveries, va
 
 namespace {
 // Plans `task` on `scene` for seeds 1..n, each solved and valid (exact meshes).
-void plan_seeds(const std::string& scene, const std::string& task, int n) {
-  for (int seed = 1; seed <= seeds(n); ++seed) {
+// `sanitized`: the cap under the sanitizers (a UR5 plan with its exact-mesh
+// validation takes about 40 s there).
+void plan_seeds(const std::string& scene, const std::string& task, int n, int sanitized = 3) {
+  for (int seed = 1; seed <= ltlmp::test::seeds(n, sanitized); ++seed) {
     INFO(scene << " " << task << " seed " << seed);
     const std::string json = tmp(fs::path(scene).stem().string() + "_" + task + "_" + std::to_string(seed) + ".json");
     auto r = ltlmp::test::run_ltlmp("plan " + src("data/scenarios/" + scene) + " --task " + task + " -q --seed " +
@@ -100,8 +102,8 @@ TEST_CASE("the thesis case studies on the published Baxter and PR2 plan and vali
 }
 
 TEST_CASE("the UR5 scenes plan and validate", "[planner][robots]") {
-  plan_seeds("ur5_table.yaml", "ordered", 20);
-  plan_seeds("ur5_platform.yaml", "restock", 5);
+  plan_seeds("ur5_table.yaml", "ordered", 20, 1);
+  plan_seeds("ur5_platform.yaml", "restock", 5, 1);
 }
 
 TEST_CASE("ltlmp robot: chains, groups, meshes, disabled pairs and the home check of the Panda", "[cli][robots]") {

@@ -1,0 +1,98 @@
+// What the fuzz targets found (docs/reliability.md, "Findings"), each kept
+// as the CLI a user runs: exit 2 with a message naming the problem, where
+// the reader used to leak, exhaust memory or end in "internal error". The
+// inputs themselves are replayed under ASan by fuzz_replay_* (CMakeLists).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "run_cli.hpp"
+#include "scratch.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+const fs::path regressions = fs::path(LTLMP_SOURCE_DIR) / "tests/fuzz/regressions";
+
+fs::path write(const fs::path& dir, const std::string& name, const std::string& text) {
+  std::ofstream(dir / name, std::ios::binary) << text;
+  return dir / name;
+}
+
+// A two-link robot whose joint is given; the links have boxes.
+std::string robot(const std::string& joints, const std::string& collision = "<box size=\"0.1 0.1 0.1\"/>") {
+  return "<robot name=\"r\">\n"
+         "  <link name=\"a\"><collision><geometry>" + collision + "</geometry></collision></link>\n"
+         "  <link name=\"b\"><collision><geometry>" + collision + "</geometry></collision></link>\n"
+         "  <link name=\"c\"/>\n" + joints + "</robot>\n";
+}
+std::string joint(const std::string& name, const std::string& parent, const std::string& child) {
+  return "  <joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" + child +
+         "\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n";
+}
+}  // namespace
+
+TEST_CASE("fuzz finding: a URDF joint whose child is its parent is refused by name (urdfdom leaked)", "[fuzz]") {
+  const auto found = ltlmp::test::run_ltlmp("robot " + (regressions / "urdf/joint-child-of-itself-urdfdom-leak.urdf").string());
+  INFO(found.out);
+  CHECK(found.rc == 2);
+  CHECK(found.out.find("joint 'panda_joint7' (line 196) makes link 'panda_link6' its own child") != std::string::npos);
+
+  const auto dir = ltlmp::test::scratch_dir("fuzz_findings", "urdf");
+  auto self = ltlmp::test::run_ltlmp("robot " + write(dir, "self.urdf", robot(joint("j1", "a", "b") + joint("j2", "b", "b"))).string());
+  INFO(self.out);
+  CHECK(self.rc == 2);
+  CHECK(self.out.find("joint 'j2' (line 6) makes link 'b' its own child") != std::string::npos);
+  auto two = ltlmp::test::run_ltlmp("robot " + write(dir, "two.urdf", robot(joint("j1", "a", "b") + joint("j2", "c", "b"))).string());
+  INFO(two.out);
+  CHECK(two.rc == 2);
+  CHECK(two.out.find("link 'b' is the child of two joints, 'j1' and 'j2'") != std::string::npos);
+  auto pieces = ltlmp::test::run_ltlmp("robot " + write(dir, "pieces.urdf", robot(joint("j1", "a", "b"))).string());
+  INFO(pieces.out);
+  CHECK(pieces.rc == 2);
+  CHECK(pieces.out.find("2 links have no parent joint ('a', 'c'): the links must form one tree") != std::string::npos);
+  auto unknown = ltlmp::test::run_ltlmp("robot " + write(dir, "unknown.urdf", robot(joint("j1", "a", "b") + joint("j2", "b", "d"))).string());
+  INFO(unknown.out);
+  CHECK(unknown.rc == 2);
+  CHECK(unknown.out.find("joint 'j2' (line 6) names link 'd', which the URDF does not define") != std::string::npos);
+  auto cycle = ltlmp::test::run_ltlmp(
+      "robot " + write(dir, "cycle.urdf", robot(joint("j1", "a", "b") + joint("j2", "b", "c") + joint("j3", "c", "a"))).string());
+  INFO(cycle.out);
+  CHECK(cycle.rc == 2);
+  CHECK(cycle.out.find("the joints form a cycle through link") != std::string::npos);
+  auto orphan = ltlmp::test::run_ltlmp("robot " + write(dir, "noparent.urdf", robot("  <joint name=\"j\" type=\"fixed\"><child link=\"b\"/></joint>\n")).string());
+  INFO(orphan.out);
+  CHECK(orphan.rc == 2);
+  CHECK(orphan.out.find("joint 'j' (line 5) has no <parent link=") != std::string::npos);
+  auto notxml = ltlmp::test::run_ltlmp("robot " + write(dir, "notxml.urdf", "<robot name=\"r\"><link name=\"a\">").string());
+  INFO(notxml.out);
+  CHECK(notxml.rc == 2);
+  CHECK(notxml.out.find("is not XML: line 1") != std::string::npos);
+}
+
+TEST_CASE("fuzz finding: a Collada mesh whose <p> is not indices, or whose count outgrows the file, is refused "
+          "(assimp ran out of memory)",
+          "[fuzz]") {
+  const auto dir = ltlmp::test::scratch_dir("fuzz_findings", "mesh");
+  for (const auto& [file, message] :
+       {std::pair{"collada-p-not-indices-assimp-oom.dae", "line 11: <p> holds something other than unsigned integers"},
+        std::pair{"collada-count-beyond-file.dae", "line 6: <float_array> count=\"1200000000\" is more elements than"}}) {
+    fs::copy_file(regressions / "mesh" / file, dir / file);
+    const auto urdf = write(dir, std::string(file) + ".urdf",
+                            robot(joint("j1", "a", "b") + joint("j2", "b", "c"), std::string("<mesh filename=\"") + file + "\"/>"));
+    const auto r = ltlmp::test::run_ltlmp("robot " + urdf.string());
+    INFO(file << "\n" << r.out);
+    CHECK(r.rc == 2);
+    CHECK(r.out.find(message) != std::string::npos);
+  }
+}
+
+TEST_CASE("fuzz finding: a plan file with a number beyond a double is bad input, not an internal error", "[fuzz]") {
+  const auto r = ltlmp::test::run_ltlmp("validate " + std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/pr2_1.yaml " +
+                                        (regressions / "plan/number-overflow.json").string());
+  INFO(r.out);
+  CHECK(r.rc == 2);
+  CHECK(r.out.find("number-overflow.json: not valid JSON: number overflow parsing '1e999'") != std::string::npos);
+  CHECK(r.out.find("internal error") == std::string::npos);
+}
