@@ -15,6 +15,7 @@ option(LTLMP_BUILD_BENCH "Build ltlmp's google-benchmark suites" ${LTLMP_TOP_LEV
 option(LTLMP_BUILD_APPS "Build the ltlmp command-line tool" ${LTLMP_TOP_LEVEL})
 option(LTLMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LTLMP_BUILD_VIEWER "Build ltlmp::viewer (needs three.js: Debian's libjs-three)" ON)
+option(LTLMP_TSAN "Build with ThreadSanitizer (the tsan preset: tests/concurrency only)" OFF)
 option(LTLMP_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; the fuzz preset)" OFF)
 option(LTLMP_WERROR "Treat warnings in ltlmp's own code as errors" ON)
 # On by default; skipped with a message when pybind11 or the Python headers

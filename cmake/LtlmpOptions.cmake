@@ -18,6 +18,10 @@ if(LTLMP_FUZZ)
   target_compile_options(ltlmp_sanitizers INTERFACE
     -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(ltlmp_sanitizers INTERFACE -fsanitize=address,undefined)
+elseif(LTLMP_TSAN)
+  # The tsan preset: ThreadSanitizer on the calls-from-threads tests.
+  target_compile_options(ltlmp_sanitizers INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(ltlmp_sanitizers INTERFACE -fsanitize=thread)
 elseif(LTLMP_SANITIZE)
   target_compile_options(ltlmp_sanitizers INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

@@ -4,21 +4,22 @@
 # ltlmp_sanitizers, each target links libFuzzer's main.
 #
 # The targets read only: the planner's plan file, validation and task
-# translation are compiled here on their own, without the planner's search
+# translation, and the sweep file reader, are compiled here on their own,
+# without the planner's search
 # (the product's find_guide instantiations are minutes of compilation that
 # no reader reaches), so `cmake --build --preset fuzz` builds what the
 # targets need and nothing else.
 set(planner_src ${PROJECT_SOURCE_DIR}/libs/planner/src)
 add_library(ltlmp_fuzz_planner STATIC
   ${planner_src}/plan_file.cpp ${planner_src}/validate.cpp ${planner_src}/validate_motion.cpp
-  ${planner_src}/task_dfa.cpp)
+  ${planner_src}/task_dfa.cpp ${PROJECT_SOURCE_DIR}/libs/sweep/src/sweep_file.cpp)
 target_include_directories(ltlmp_fuzz_planner PUBLIC ${PROJECT_SOURCE_DIR}/libs/planner/include
-                           ${PROJECT_SOURCE_DIR}/libs/product/include)
+                           ${PROJECT_SOURCE_DIR}/libs/product/include ${PROJECT_SOURCE_DIR}/libs/sweep/include)
 target_link_libraries(ltlmp_fuzz_planner PUBLIC ltlmp::motion ltlmp::scene ltlmp::abstraction ltlmp::automaton
                       ltlmp::search ltlmp::bgl PRIVATE ltlmp_warnings ltlmp_sanitizers nlohmann_json::nlohmann_json
-                      fmt::fmt)
+                      fmt::fmt yaml-cpp)
 
-set(LTLMP_FUZZ_TARGETS formula hoa scenario geometry urdf srdf mesh plan)
+set(LTLMP_FUZZ_TARGETS formula hoa scenario geometry urdf srdf mesh plan sweep)
 set(LTLMP_FUZZ_TARGETS ${LTLMP_FUZZ_TARGETS} PARENT_SCOPE)
 add_custom_target(ltlmp_fuzzers)
 foreach(t IN LISTS LTLMP_FUZZ_TARGETS)

@@ -12,7 +12,7 @@ root=$PWD
 ltlmp=$root/build/release/apps/ltlmp
 [ -x "$ltlmp" ] || { echo "fuzz/seed.sh: needs $ltlmp (cmake --build --preset release)" >&2; exit 2; }
 c=$root/fuzz/corpus
-mkdir -p "$c"/{formula,hoa,scenario,geometry,urdf,srdf,mesh,plan}
+mkdir -p "$c"/{formula,hoa,scenario,geometry,urdf,srdf,mesh,plan,sweep}
 add() {  # add TARGET FILE: a seed named by its content, so that reruns add nothing twice
   local sum; sum=$(sha1sum "$2" | cut -c1-40)
   cp "$2" "$c/$1/seed-$sum"
@@ -130,4 +130,9 @@ done
 "$ltlmp" plan data/scenarios/pr2_1.yaml --task phi1 -q --json "$tmp/p.json" > /dev/null && add plan "$tmp/p.json"
 "$ltlmp" plan data/scenarios/blocker_fixed.yaml --task serve -q --json "$tmp/p.json" > /dev/null || true
 [ -s "$tmp/p.json" ] && add plan "$tmp/p.json"
-for t in formula hoa scenario geometry urdf srdf mesh plan; do echo "$t: $(ls "$c/$t" | wc -l) seeds"; done
+# Sweep files: the shipped ones and the tests', their scenes found as from
+# bench/sweep (the target reads its input there).
+for f in bench/sweep/*.yaml tests/sweep/data/*.yaml; do
+  sed -E 's#^scenario_dir: (\.\./)+data/scenarios#scenario_dir: ../../data/scenarios#' "$f" > "$tmp/s"; add sweep "$tmp/s"
+done
+for t in formula hoa scenario geometry urdf srdf mesh plan sweep; do echo "$t: $(ls "$c/$t" | wc -l) seeds"; done

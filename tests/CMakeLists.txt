@@ -29,7 +29,7 @@ endfunction()
 # One directory per library (and one for the CLI); a directory that does not
 # exist yet is skipped.
 set(LTLMP_TEST_DIRS "" CACHE STRING "Build only these test directories (default: all)")
-set(test_dirs ${LTLMP_LIBRARIES} cli install sweep_shell fuzz)
+set(test_dirs ${LTLMP_LIBRARIES} cli install sweep_shell fuzz concurrency)
 if(LTLMP_TEST_DIRS)
   set(test_dirs ${LTLMP_TEST_DIRS})
 endif()

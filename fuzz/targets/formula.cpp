@@ -18,6 +18,8 @@
 using namespace ltlmp;
 
 namespace {
+constexpr std::size_t kMaxTranslated = 8;
+
 
 // A letter of `from` (over from.aps()) as a letter of `to`, by name.
 automaton::Letter rename(automaton::Letter l, const automaton::Dfa& from, const automaton::Dfa& to) {
@@ -63,6 +65,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto again = ltl::parse(printed);
   if (!again) fuzz::wrong("printed formula does not parse: " + printed + " (" + again.error_line() + ")");
   if (!(*again.formula == f)) fuzz::wrong("printed formula parses to another formula: " + printed);
+  // Translation is exponential in the propositions by nature: beyond eight,
+  // one input under ASan takes a second on its own (the hang limit), and a
+  // hang there is the benchmarks' business, not a reader's.
+  if (f.aps().size() > kMaxTranslated) return 0;
   for (auto semantics : {automaton::Semantics::CoSafe, automaton::Semantics::Ltlf}) {
     const auto t = automaton::translate(f, semantics, automaton::Tier::Auto);
     if (!t || t.dfa->on_the_fly()) continue;

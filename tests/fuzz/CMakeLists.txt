@@ -3,11 +3,14 @@
 # ordinary compiler and libraries: in the asan preset this is the check that
 # no committed input makes a reader crash, leak or misbehave under ASan and
 # UBSan (docs/reliability.md). libFuzzer itself is not needed.
-set(fuzz_targets formula hoa scenario geometry urdf srdf mesh plan)
+if(NOT TARGET ltlmp::sweep)
+  return()   # LTLMP_ONLY builds without the planner and sweeps
+endif()
+set(fuzz_targets formula hoa scenario geometry urdf srdf mesh plan sweep)
 foreach(t IN LISTS fuzz_targets)
   add_executable(replay_${t} replay_main.cpp ${PROJECT_SOURCE_DIR}/fuzz/targets/${t}.cpp)
   target_compile_definitions(replay_${t} PRIVATE LTLMP_FUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(replay_${t} PRIVATE ltlmp_warnings ltlmp_sanitizers ltlmp::planner)
+  target_link_libraries(replay_${t} PRIVATE ltlmp_warnings ltlmp_sanitizers ltlmp::planner ltlmp::sweep)
   set(inputs ${PROJECT_SOURCE_DIR}/fuzz/corpus/${t})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
     list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
@@ -19,7 +22,7 @@ endforeach()
 
 # The findings through the CLI: exit 2 and the message (findings_test.cpp).
 if(TARGET ltlmp)
-  ltlmp_add_test(test_fuzz_findings LABELS fuzz SOURCES findings_test.cpp)
+  ltlmp_add_test(test_fuzz_findings LABELS fuzz SOURCES findings_test.cpp LIBS ltlmp::automaton)
   target_compile_definitions(test_fuzz_findings PRIVATE LTLMP_EXE="$<TARGET_FILE:ltlmp>")
   add_dependencies(test_fuzz_findings ltlmp)
 endif()

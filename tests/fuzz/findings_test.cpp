@@ -6,7 +6,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+
+#include <ltlmp/automaton/io.hpp>
 
 #include "run_cli.hpp"
 #include "scratch.hpp"
@@ -95,4 +98,35 @@ TEST_CASE("fuzz finding: a plan file with a number beyond a double is bad input,
   CHECK(r.rc == 2);
   CHECK(r.out.find("number-overflow.json: not valid JSON: number overflow parsing '1e999'") != std::string::npos);
   CHECK(r.out.find("internal error") == std::string::npos);
+}
+
+TEST_CASE("fuzz finding: an HOA automaton declaring 10^26 states costs what it describes (the reader allocated them all)",
+          "[fuzz]") {
+  // The found file: refused for its broken label, at once.
+  std::ifstream in(regressions / "hoa/states-beyond-reason-timeout.hoa", std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const auto found = ltlmp::automaton::from_hoa(text.str());
+  INFO(found.error);
+  CHECK(!found);
+  // A valid automaton that declares far more states than it names: "F a",
+  // state 1 accepting, the other 999,999,999,998 never mentioned.
+  const auto big = ltlmp::automaton::from_hoa(
+      "HOA: v1\nStates: 999999999999\nStart: 0\nAP: 1 \"a\"\nacc-name: Buchi\nAcceptance: 1 Inf(0)\n"
+      "properties: trans-labels explicit-labels state-acc\n--BODY--\n"
+      "State: 0\n[!0] 0\n[0] 1\nState: 1 {0}\n[t] 1\n--END--\n");
+  INFO(big.error);
+  REQUIRE(big);
+  CHECK(big.dfa->num_states() == 2);
+  CHECK(!big.dfa->accepting(big.dfa->initial()));
+  CHECK(big.dfa->accepting(big.dfa->step(big.dfa->initial(), 1)));
+  // A state named but never described is the rejecting sink, as before.
+  const auto undescribed = ltlmp::automaton::from_hoa(
+      "HOA: v1\nStates: 3\nStart: 0\nAP: 1 \"a\"\nacc-name: Buchi\nAcceptance: 1 Inf(0)\n"
+      "properties: trans-labels explicit-labels state-acc\n--BODY--\n"
+      "State: 0\n[!0] 2\n[0] 1\nState: 1 {0}\n[t] 1\n--END--\n");
+  INFO(undescribed.error);
+  REQUIRE(undescribed);
+  CHECK(!undescribed.dfa->accepting(undescribed.dfa->step(undescribed.dfa->initial(), 0)));
+  CHECK(undescribed.dfa->accepting(undescribed.dfa->step(undescribed.dfa->initial(), 1)));
 }

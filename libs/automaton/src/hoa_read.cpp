@@ -278,9 +278,8 @@ class Reader {
 
   void body() {
     if (states_ < 0) fail("missing States: header");
-    trans_.assign(static_cast<std::size_t>(states_), {});
-    state_acc_.assign(static_cast<std::size_t>(states_), 0);
     if (start_ >= states_) fail("Start: " + std::to_string(start_) + " is not a state");
+    (void)dense(start_);
     while (true) {
       if (cur_.kind == T::Ident && cur_.text == "--END--") return;
       if (!at_header("State")) fail("expected 'State:' or '--END--'");
@@ -289,7 +288,8 @@ class Reader {
       const long s = integer("a state number");
       if (s < 0 || s >= states_) fail("state " + std::to_string(s) + " is out of range (States: " + std::to_string(states_) + ")");
       if (cur_.kind == T::Str) advance();  // state name
-      state_acc_[s] = marks() || all_accepting_;
+      const std::size_t ds = dense(s);
+      state_acc_[ds] = marks() || all_accepting_;
       while (cur_.kind == T::LBracket) {
         advance();
         const Ref l = label_or();
@@ -299,10 +299,13 @@ class Reader {
         if (cur_.kind == T::And) fail("universal branching is not deterministic");
         if (t < 0 || t >= states_) fail("target " + std::to_string(t) + " is out of range");
         const bool acc = marks() || all_accepting_;
-        for (const Trans& o : trans_[s])
-          if (dd_.bdd_and(o.label, l) != detail::kFalse)
-            fail("state " + std::to_string(s) + " has two transitions on a common letter: not deterministic");
-        trans_[s].push_back({l, t, acc});
+        const long dt = static_cast<long>(dense(t));
+        // Against the union of the state's labels so far: linear in its
+        // transitions, not quadratic.
+        if (dd_.bdd_and(covered_[ds], l) != detail::kFalse)
+          fail("state " + std::to_string(s) + " has two transitions on a common letter: not deterministic");
+        covered_[ds] = dd_.bdd_or(covered_[ds], l);
+        trans_[ds].push_back({l, dt, acc});
       }
       if (cur_.kind == T::Int) fail("implicit labels are not supported: write [label] before each target");
     }
@@ -320,7 +323,11 @@ class Reader {
   }
 
   detail::RawDfa build() {
-    const auto n = static_cast<std::size_t>(states_);
+    // The states the file names (Start:, State:, targets), densely: a state
+    // it declares (States: N) but never names is unreachable, so that N
+    // costs nothing — a 1 kB file declaring 10^26 states made the reader
+    // allocate for all of them (found by fuzz/targets/hoa.cpp).
+    const std::size_t n = trans_.size();
     const std::size_t sink = n;  // implicit rejecting sink for missing letters
     std::vector<std::vector<Edge>> edges(n + 1);
     std::vector<std::vector<State>> unmarked(n + 1);
@@ -347,15 +354,22 @@ class Reader {
 
     // Live: an infinite path of unmarked transitions starts here (prune
     // states without unmarked successors until nothing changes).
+    // A worklist, linear in the transitions: a state dies when its last
+    // unmarked successor has died.
     std::vector<std::uint8_t> live(total, 1);
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (std::size_t s = 0; s < total; ++s) {
-        if (!live[s]) continue;
-        bool any = false;
-        for (State t : unmarked[s]) any = any || live[t];
-        if (!any) live[s] = 0, changed = true;
-      }
+    std::vector<std::size_t> alive_successors(total);
+    std::vector<std::vector<State>> unmarked_preds(total);
+    std::deque<State> dying;
+    for (std::size_t s = 0; s < total; ++s) {
+      alive_successors[s] = unmarked[s].size();
+      for (State t : unmarked[s]) unmarked_preds[t].push_back(static_cast<State>(s));
+      if (unmarked[s].empty()) live[s] = 0, dying.push_back(static_cast<State>(s));
+    }
+    while (!dying.empty()) {
+      const State t = dying.front();
+      dying.pop_front();
+      for (State p : unmarked_preds[t])
+        if (live[p] && --alive_successors[p] == 0) live[p] = 0, dying.push_back(p);
     }
     // Rejecting for good prefixes: a live state is reachable.
     std::vector<std::vector<State>> preds(total);
@@ -373,7 +387,7 @@ class Reader {
     }
     detail::RawDfa raw;
     raw.aps = aps_;
-    raw.initial = static_cast<State>(start_);
+    raw.initial = static_cast<State>(dense_.at(start_));
     raw.edges = std::move(edges);
     raw.accepting.resize(total);
     for (std::size_t s = 0; s < total; ++s) {
@@ -389,8 +403,21 @@ class Reader {
   long states_ = -1, start_ = -1;
   bool all_accepting_ = false;
   std::vector<std::string> aps_;
-  std::vector<std::vector<Trans>> trans_;
-  std::vector<std::uint8_t> state_acc_;
+  std::vector<std::vector<Trans>> trans_;     // by dense index
+  std::vector<std::uint8_t> state_acc_;      // by dense index
+  std::vector<Ref> covered_;                 // by dense index: the union of its labels
+  std::map<long, std::size_t> dense_;        // state number -> dense index
+
+  // The dense index of state number `id`, given on first sight.
+  std::size_t dense(long id) {
+    auto [it, fresh] = dense_.try_emplace(id, trans_.size());
+    if (fresh) {
+      trans_.emplace_back();
+      state_acc_.push_back(0);
+      covered_.push_back(detail::kFalse);
+    }
+    return it->second;
+  }
 };
 
 }  // namespace

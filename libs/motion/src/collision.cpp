@@ -52,7 +52,19 @@ Geometry make_bvh(const Mesh& m) {
 
 // FCL geometry of a mesh, built once per (mesh, check, padding) for the whole
 // process: every CollisionScene (one per query and thread) shares it. FCL
-// only reads a geometry while checking, so sharing across threads is safe.
+// only reads a geometry while checking; it writes one when a CollisionObject
+// is made of it (make_object), so sharing across threads is safe.
+// A CollisionObject of a geometry. FCL's constructor recomputes the
+// geometry's local AABB, a write to the geometry, which mesh geometries share
+// across scenes and threads (ThreadSanitizer found two threads loading worlds
+// writing it at once: tests/concurrency): objects are made one at a time.
+std::unique_ptr<fcl::CollisionObjectd> make_object(const Geometry& g,
+                                                   const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity()) {
+  static std::mutex mutex;
+  std::lock_guard lock(mutex);
+  return std::make_unique<fcl::CollisionObjectd>(g, pose);
+}
+
 Geometry mesh_geometry(const std::shared_ptr<const Mesh>& mesh, MeshCheck check, double pad) {
   static std::mutex mutex;
   static std::map<std::tuple<const Mesh*, int, double>, std::pair<std::weak_ptr<const Mesh>, std::weak_ptr<fcl::CollisionGeometryd>>> cache;
@@ -193,7 +205,7 @@ struct CollisionScene::Impl {
       for (Shape s : bodies[b].shapes) {
         if (w.capsules && s.kind == Shape::Kind::cylinder) s.kind = Shape::Kind::capsule;
         RobotShape rs{b, bodies[b].frame, s.pose,
-                      std::make_unique<fcl::CollisionObjectd>(make_geometry(s, meshes)),
+                      make_object(make_geometry(s, meshes)),
                       Entity{bodies[b].frame == 0 ? Role::robot_static : Role::robot_moving, b}};
         if (rs.frame == 0) fixed.push_back(std::move(rs));
         else moving.push_back(std::move(rs));
@@ -223,10 +235,10 @@ struct CollisionScene::Impl {
       const Shape& shape = w.obstacles[i].shape;
       // An obstacle's own padding (a floor: 0) applies whenever the scene pads at all.
       const double pad_i = padding > 0.0 ? w.obstacles[i].padding.value_or(padding) : 0.0;
-      auto o = std::make_unique<fcl::CollisionObjectd>(padded_geometry(shape, pad_i, meshes), shape.pose);
+      auto o = make_object(padded_geometry(shape, pad_i, meshes), shape.pose);
       o->computeAABB();
       obstacle_objs.push_back(std::move(o));
-      auto e = std::make_unique<fcl::CollisionObjectd>(make_geometry(shape), shape.pose);
+      auto e = make_object(make_geometry(shape), shape.pose);
       e->computeAABB();
       exact_obstacles.push_back(std::move(e));
     }
@@ -239,9 +251,9 @@ struct CollisionScene::Impl {
     object_entities.reserve(w.objects.size());
     for (std::size_t i = 0; i < w.objects.size(); ++i) {
       object_entities.push_back({Role::object, i});
-      object_objs.push_back(std::make_unique<fcl::CollisionObjectd>(padded_geometry(w.objects[i].shape, padding, meshes)));
-      exact_objects.push_back(std::make_unique<fcl::CollisionObjectd>(make_geometry(w.objects[i].shape)));
-      held_objs.push_back(std::make_unique<fcl::CollisionObjectd>(make_geometry(w.objects[i].shape, meshes)));
+      object_objs.push_back(make_object(padded_geometry(w.objects[i].shape, padding, meshes)));
+      exact_objects.push_back(make_object(make_geometry(w.objects[i].shape)));
+      held_objs.push_back(make_object(make_geometry(w.objects[i].shape, meshes)));
     }
     for (std::size_t i = 0; i < object_objs.size(); ++i) {
       object_objs[i]->setUserData(&object_entities[i]);

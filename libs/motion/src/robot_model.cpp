@@ -10,6 +10,7 @@
 #include <optional>
 #include <set>
 #include <limits>
+#include <mutex>
 #include <unordered_map>
 
 #include "ltlmp/motion/errors.hpp"
@@ -66,6 +67,10 @@ urdf::ModelInterfaceSharedPtr parse(const std::filesystem::path& urdf_path) {
   check_urdf_tree(urdf_path);
   // urdfdom reports parse errors on stderr through console_bridge; ours is
   // the one-line GeometryError, so silence it while parsing.
+  // The level is process-wide: loads on several threads (Python releases
+  // the GIL) take turns, so that none restores another's "none".
+  static std::mutex mutex;
+  std::lock_guard lock(mutex);
   const auto level = console_bridge::getLogLevel();
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
