@@ -51,7 +51,7 @@ if [ "$smoke" -eq 1 ]; then seed="-seed=1"; fi
 # target found is kept even if another is still running when this script
 # is stopped. Prints one result line to $work/T/result.
 one() {
-  local t=$1 left=$seconds rc=0 slice
+  local t=$1 left=$seconds rc=0 slice started=$SECONDS
   local w=$work/$t
   mkdir -p "$w/new" "$w/findings"
   : > "$w/log"
@@ -65,6 +65,7 @@ one() {
   # libFuzzer also keeps inputs that took over 10 s of wall clock
   # (slow-unit-*): with -timeout=1 in force those are stalls of the machine.
   rm -f "$w/findings"/slow-unit-*
+  local fuzzed=$((SECONDS - started))   # a finding ends the slices early
   local execs edges ft findings corpus result=ok
   execs=$(sed -nE 's/^stat::number_of_executed_units: *([0-9]+).*/\1/p' "$w/log" | awk '{s += $1} END {print s + 0}')
   edges=$( { grep -E '^#[0-9]+' "$w/log" || true; } | tail -1 | sed -nE 's/.* cov: ([0-9]+).*/\1/p')
@@ -84,7 +85,7 @@ one() {
   fi
   corpus=$(find "$root/fuzz/corpus/$t" -type f | wc -l)
   if [ "$smoke" -eq 0 ]; then
-    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%Y-%m-%dT%H:%M:%SZ)" "$t" "$seconds" "$execs" \
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%Y-%m-%dT%H:%M:%SZ)" "$t" "$fuzzed" "$execs" \
       "${edges:-0}" "${ft:-0}" "$corpus" "$findings" >> "$root/fuzz/campaigns.tsv"
   fi
   printf '%-9s %12s %8s %8s %7s %8s  %s\n' "$t" "$execs" "${edges:-?}" "${ft:-?}" "$corpus" "$findings" "$result" \

@@ -130,3 +130,13 @@ TEST_CASE("fuzz finding: an HOA automaton declaring 10^26 states costs what it d
   CHECK(!undescribed.dfa->accepting(undescribed.dfa->step(undescribed.dfa->initial(), 0)));
   CHECK(undescribed.dfa->accepting(undescribed.dfa->step(undescribed.dfa->initial(), 1)));
 }
+
+TEST_CASE("fuzz finding: validate answers a plan whose GRASP location holds another object (the collision scene threw)",
+          "[fuzz]") {
+  const auto r = ltlmp::test::run_ltlmp("validate " + std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/pr2_1.yaml " +
+                                        (regressions / "plan/controller-check-two-objects-at-a-location.json").string());
+  INFO(r.out);
+  CHECK(r.rc == 1);
+  CHECK(r.out.find("invalid: ") != std::string::npos);
+  CHECK(r.out.find("internal error") == std::string::npos);
+}

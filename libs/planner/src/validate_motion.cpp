@@ -161,6 +161,12 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
       const auto& im = world.images[loc][obj];
       if (i >= im.approach.size()) return;  // no lines recorded
       motion::WorldState resting = *at_step, holding = *at_step;
+      // Another object standing at the location is the step's own problem
+      // (validate_task names it); the lines cannot be checked in a world
+      // that places two objects there (fuzz/targets/plan.cpp found the
+      // scene refusing it with an exception).
+      for (std::size_t o = 0; o < resting.placement.size(); ++o)
+        if (o != obj && resting.placement[o] == static_cast<int>(loc)) return;
       resting.held.reset();
       resting.placement[obj] = static_cast<int>(loc);
       holding.placement[obj] = motion::WorldState::nowhere;
