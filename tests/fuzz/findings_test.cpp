@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <ltlmp/automaton/io.hpp>
 
@@ -42,36 +43,26 @@ TEST_CASE("fuzz finding: a URDF joint whose child is its parent is refused by na
   CHECK(found.rc == 2);
   CHECK(found.out.find("joint 'panda_joint7' (line 196) makes link 'panda_link6' its own child") != std::string::npos);
 
+  // Each broken tree, written small, and the line `ltlmp robot` must say.
   const auto dir = ltlmp::test::scratch_dir("fuzz_findings", "urdf");
-  auto self = ltlmp::test::run_ltlmp("robot " + write(dir, "self.urdf", robot(joint("j1", "a", "b") + joint("j2", "b", "b"))).string());
-  INFO(self.out);
-  CHECK(self.rc == 2);
-  CHECK(self.out.find("joint 'j2' (line 6) makes link 'b' its own child") != std::string::npos);
-  auto two = ltlmp::test::run_ltlmp("robot " + write(dir, "two.urdf", robot(joint("j1", "a", "b") + joint("j2", "c", "b"))).string());
-  INFO(two.out);
-  CHECK(two.rc == 2);
-  CHECK(two.out.find("link 'b' is the child of two joints, 'j1' and 'j2'") != std::string::npos);
-  auto pieces = ltlmp::test::run_ltlmp("robot " + write(dir, "pieces.urdf", robot(joint("j1", "a", "b"))).string());
-  INFO(pieces.out);
-  CHECK(pieces.rc == 2);
-  CHECK(pieces.out.find("2 links have no parent joint ('a', 'c'): the links must form one tree") != std::string::npos);
-  auto unknown = ltlmp::test::run_ltlmp("robot " + write(dir, "unknown.urdf", robot(joint("j1", "a", "b") + joint("j2", "b", "d"))).string());
-  INFO(unknown.out);
-  CHECK(unknown.rc == 2);
-  CHECK(unknown.out.find("joint 'j2' (line 6) names link 'd', which the URDF does not define") != std::string::npos);
-  auto cycle = ltlmp::test::run_ltlmp(
-      "robot " + write(dir, "cycle.urdf", robot(joint("j1", "a", "b") + joint("j2", "b", "c") + joint("j3", "c", "a"))).string());
-  INFO(cycle.out);
-  CHECK(cycle.rc == 2);
-  CHECK(cycle.out.find("the joints form a cycle through link") != std::string::npos);
-  auto orphan = ltlmp::test::run_ltlmp("robot " + write(dir, "noparent.urdf", robot("  <joint name=\"j\" type=\"fixed\"><child link=\"b\"/></joint>\n")).string());
-  INFO(orphan.out);
-  CHECK(orphan.rc == 2);
-  CHECK(orphan.out.find("joint 'j' (line 5) has no <parent link=") != std::string::npos);
-  auto notxml = ltlmp::test::run_ltlmp("robot " + write(dir, "notxml.urdf", "<robot name=\"r\"><link name=\"a\">").string());
-  INFO(notxml.out);
-  CHECK(notxml.rc == 2);
-  CHECK(notxml.out.find("is not XML: line 1") != std::string::npos);
+  const std::pair<std::string, std::pair<std::string, std::string>> cases[] = {
+      {"self", {robot(joint("j1", "a", "b") + joint("j2", "b", "b")), "joint 'j2' (line 6) makes link 'b' its own child"}},
+      {"two", {robot(joint("j1", "a", "b") + joint("j2", "c", "b")), "link 'b' is the child of two joints, 'j1' and 'j2'"}},
+      {"pieces", {robot(joint("j1", "a", "b")), "2 links have no parent joint ('a', 'c'): the links must form one tree"}},
+      {"unknown",
+       {robot(joint("j1", "a", "b") + joint("j2", "b", "d")), "joint 'j2' (line 6) names link 'd', which the URDF does not define"}},
+      {"cycle",
+       {robot(joint("j1", "a", "b") + joint("j2", "b", "c") + joint("j3", "c", "a")), "the joints form a cycle through link"}},
+      {"noparent",
+       {robot("  <joint name=\"j\" type=\"fixed\"><child link=\"b\"/></joint>\n"), "joint 'j' (line 5) has no <parent link="}},
+      {"notxml", {"<robot name=\"r\"><link name=\"a\">", "is not XML: line 1"}},
+  };
+  for (const auto& [name, c] : cases) {
+    const auto r = ltlmp::test::run_ltlmp("robot " + write(dir, name + ".urdf", c.first).string());
+    INFO(name << "\n" << r.out);
+    CHECK(r.rc == 2);
+    CHECK(r.out.find(c.second) != std::string::npos);
+  }
 }
 
 TEST_CASE("fuzz finding: a Collada mesh whose <p> is not indices, or whose count outgrows the file, is refused "
