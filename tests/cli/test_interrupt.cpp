@@ -167,18 +167,25 @@ TEST_CASE("an output file killed mid-write is the old file or the whole new one"
   REQUIRE(whole.size() > 100000);
   const std::string old = "the old page\n";
   int old_seen = 0, new_seen = 0;
-  for (int k = 0; k < 16; ++k) {
+  // One kill: after `delay` seconds; the page must be the old one or the
+  // whole new one, never a part.
+  const auto kill_after = [&](double delay) {
     std::ofstream(page, std::ios::binary) << old;
     const pid_t pid = spawn({"view", scene, plan.string(), "-q", "-o", page.string()}, dir / "log.txt");
-    std::this_thread::sleep_for(std::chrono::duration<double>(full * 1.2 * k / 15.0));
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay));
     kill(pid, SIGKILL);
     wait_status(pid);
     const std::string now = slurp(page);
-    INFO("killed after " << full * 1.2 * k / 15.0 << " s");
+    INFO("killed after " << delay << " s");
     CHECK((now == old || now == whole));
     (now == old ? old_seen : new_seen)++;
-  }
-  // Kills from the start to past the end: both outcomes happen.
+  };
+  // Kills from the start to past the end of the reference run.
+  for (int k = 0; k < 16; ++k) kill_after(full * 1.2 * k / 15.0);
+  // A loaded machine (CI runs tests side by side) can make the killed runs
+  // slower than the reference: later kills until one has finished.
+  for (double delay = full * 2; new_seen == 0 && delay < full * 40; delay *= 2) kill_after(delay);
+  // Both outcomes happen.
   CHECK(old_seen > 0);
   CHECK(new_seen > 0);
 }
