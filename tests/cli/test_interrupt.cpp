@@ -71,10 +71,13 @@ int wait_status(pid_t pid) {
   return status;
 }
 
+// "Promptly": the search stops when asked, not at its 120 s limit. The
+// bound leaves room for a machine running tests side by side (a quiet one
+// takes a few milliseconds: docs/cli.md).
 #ifdef LTLMP_SANITIZED
-constexpr double kPrompt = 1.0;  // s: searches run several times slower under ASan
+constexpr double kPrompt = 3.0;  // s: searches run several times slower under ASan
 #else
-constexpr double kPrompt = 0.2;
+constexpr double kPrompt = 1.0;
 #endif
 
 // An anytime search on a scene where proving the optimum takes many seconds

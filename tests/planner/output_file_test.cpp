@@ -72,8 +72,8 @@ TEST_CASE("a writer killed at any moment leaves the old file or the whole new on
   const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   fs::remove(d / "timing.bin");
   int old_seen = 0, new_seen = 0;
-  for (int k = 0; k < 12; ++k) {
-    const auto delay = std::chrono::duration<double>(full * 1.5 * k / 11.0 + (k == 11 ? 0.2 : 0.0));
+  const auto kill_after = [&](double seconds) {
+    const auto delay = std::chrono::duration<double>(seconds);
     { std::ofstream(f, std::ios::binary) << old; }
     const pid_t pid = fork();
     REQUIRE(pid >= 0);
@@ -95,7 +95,11 @@ TEST_CASE("a writer killed at any moment leaves the old file or the whole new on
     (now == old ? old_seen : new_seen)++;
     for (const auto& e : fs::directory_iterator(d))
       if (e.path() != f) fs::remove(e.path());  // a killed writer's temporary file
-  }
+  };
+  for (int k = 0; k < 12; ++k) kill_after(full * 1.5 * k / 11.0 + (k == 11 ? 0.2 : 0.0));
+  // On a loaded machine a killed writer can be slower than the timing run:
+  // later kills until one has finished.
+  for (double s = full * 3 + 0.2; new_seen == 0 && s < full * 60 + 10; s *= 2) kill_after(s);
   CHECK(old_seen > 0);
   CHECK(new_seen > 0);
 }
