@@ -29,15 +29,26 @@ inline std::filesystem::path source_dir() {
 }
 
 // A scratch file per process and name, rewritten for each input: in /dev/shm
-// when there is one, so that an hour of fuzzing does not wear a disk.
+// when there is one, so that an hour of fuzzing does not wear a disk. The
+// folder goes when the process exits normally (libFuzzer's time limit, a
+// replay); a crashed process leaves it for the crash's reproduction.
 inline std::filesystem::path as_file(std::string_view bytes, const std::string& name) {
-  static const std::filesystem::path dir = [] {
-    std::filesystem::path d = std::filesystem::exists("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
-    d /= "ltlmp-fuzz-" + std::to_string(::getpid());
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  const auto path = dir / name;
+  struct Scratch {
+    std::filesystem::path dir;
+    Scratch() {
+      dir = std::filesystem::exists("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
+      dir /= "ltlmp-fuzz-" + std::to_string(::getpid());
+      std::filesystem::create_directories(dir);
+    }
+    ~Scratch() {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    }
+    Scratch(const Scratch&) = delete;
+    Scratch& operator=(const Scratch&) = delete;
+  };
+  static const Scratch scratch;
+  const auto path = scratch.dir / name;
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   return path;
 }

@@ -65,13 +65,19 @@ TEST_CASE("fuzz finding: a URDF joint whose child is its parent is refused by na
   }
 }
 
-TEST_CASE("fuzz finding: a Collada mesh whose <p> is not indices, or whose count outgrows the file, is refused "
-          "(assimp ran out of memory)",
+TEST_CASE("fuzz finding: a Collada mesh whose <p> is not indices, whose counts are not what its arrays hold, or "
+          "whose accessor reads past its array is refused (assimp ran out of memory or dereferenced null)",
           "[fuzz]") {
   const auto dir = ltlmp::test::scratch_dir("fuzz_findings", "mesh");
   for (const auto& [file, message] :
        {std::pair{"collada-p-not-indices-assimp-oom.dae", "line 11: <p> holds something other than unsigned integers"},
-        std::pair{"collada-count-beyond-file.dae", "line 6: <float_array> count=\"1200000000\" is more elements than"}}) {
+        std::pair{"collada-count-beyond-file.dae", "line 6: <float_array> count=\"1200000000\" is more elements than"},
+        std::pair{"collada-count-not-a-number-assimp-segv.dae",
+                  "line 6: <float_array> count=\"0<\" is not an unsigned integer"},
+        std::pair{"collada-array-count-short-assimp-segv.dae",
+                  "line 6: <float_array> count=\"0\" but it holds 12 values"},
+        std::pair{"collada-accessor-past-array.dae",
+                  "line 7: <accessor> reads 4 elements of stride 3 from 'pa', which holds 6 values"}}) {
     fs::copy_file(regressions / "mesh" / file, dir / file);
     const auto urdf = write(dir, std::string(file) + ".urdf",
                             robot(joint("j1", "a", "b") + joint("j2", "b", "c"), std::string("<mesh filename=\"") + file + "\"/>"));

@@ -14,6 +14,7 @@
 #include <system_error>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -86,11 +87,14 @@ void collect(const aiScene& scene, const aiNode& node, const Eigen::Affine3d& to
 }
 
 // assimp's Collada reader trusts what the file announces: it allocates a
-// count="N" before reading the elements, and a <p> holding anything but
-// digits sends it round a loop that only ends when memory does (both found
-// by fuzz/targets/mesh.cpp: a 1 kB file that wanted gigabytes). So an XML
-// mesh is checked first: index lists hold unsigned integers and number
-// arrays numbers, and no count or index exceeds the file's size in bytes (no
+// count="N" before reading the elements, a <p> holding anything but digits
+// sends it round a loop that only ends when memory does, and an <accessor>
+// reading past its array dereferences the empty array's null data (all three
+// found by fuzz/targets/mesh.cpp, from 1 kB files). So an XML mesh is
+// checked first: counts are unsigned integers, index lists hold unsigned
+// integers and number arrays numbers, an array holds as many values as its
+// count says (COLLADA 1.4.1, <float_array>), every accessor reads inside the
+// array it names, and no count or index exceeds the file's size in bytes (no
 // array of the file can have more elements than that).
 void check_collada(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -107,19 +111,33 @@ void check_collada(const std::filesystem::path& file) {
   auto refuse = [&](const tinyxml2::XMLElement& e, const std::string& what) {
     throw GeometryError(quoted(file) + " line " + std::to_string(e.GetLineNum()) + ": <" + e.Name() + "> " + what);
   };
+  // An unsigned integer attribute (absent: `fallback`), at most `limit`.
+  auto number = [&](const tinyxml2::XMLElement& e, const char* attribute, std::uint64_t fallback) {
+    const char* c = e.Attribute(attribute);
+    if (c == nullptr) return fallback;
+    std::uint64_t n = 0;
+    const char* q = c;
+    for (; *q >= '0' && *q <= '9' && n <= limit; ++q) n = n * 10 + static_cast<std::uint64_t>(*q - '0');
+    if (q == c || (*q != 0 && n <= limit))
+      refuse(e, std::string(attribute) + "=\"" + c + "\" is not an unsigned integer");
+    if (n > limit) refuse(e, std::string(attribute) + "=\"" + c + "\" is more elements than the file can hold");
+    return n;
+  };
+  std::map<std::string, std::uint64_t, std::less<>> arrays;  // id -> values held
+  std::vector<const tinyxml2::XMLElement*> accessors;
   auto check = [&](auto&& self, const tinyxml2::XMLElement& e) -> void {
-    if (const char* c = e.Attribute("count")) {
-      std::uint64_t n = 0;
-      for (const char* q = c; *q >= '0' && *q <= '9' && n <= limit; ++q) n = n * 10 + static_cast<std::uint64_t>(*q - '0');
-      if (n > limit) refuse(e, std::string("count=\"") + c + "\" is more elements than the file can hold");
-    }
+    number(e, "count", 0);
     const std::string_view name = e.Name();
     const bool indices = name == "p" || name == "vcount" || name == "v" || name == "h" || name == "int_array";
     if (indices || name == "float_array") {
       const char* t = e.GetText();
-      std::uint64_t n = 0;
+      std::uint64_t n = 0, values = 0;
+      bool in_value = false;
       for (const char* q = t ? t : ""; *q != 0; ++q) {
         const char ch = *q;
+        const bool space = ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r';
+        if (!space && !in_value) ++values;
+        in_value = !space;
         if (ch >= '0' && ch <= '9') {
           n = n * 10 + static_cast<std::uint64_t>(ch - '0');
           if (indices && n > limit) refuse(e, "holds an index larger than the file can hold an array for");
@@ -127,14 +145,50 @@ void check_collada(const std::filesystem::path& file) {
           continue;
         }
         n = 0;
-        if (ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r') continue;
+        if (space) continue;
         if (!indices && std::string_view("+-.eEnNaAiIfF").find(ch) != std::string_view::npos) continue;
         refuse(e, indices ? "holds something other than unsigned integers" : "holds something other than numbers");
       }
+      if (name == "float_array" || name == "int_array") {
+        if (e.Attribute("count") == nullptr) refuse(e, "has no count");
+        const std::uint64_t count = number(e, "count", 0);
+        if (count != values)
+          refuse(e, "count=\"" + std::to_string(count) + "\" but it holds " + std::to_string(values) + " values");
+        if (const char* id = e.Attribute("id")) arrays[id] = values;
+      }
     }
+    if (name == "Name_array" || name == "IDREF_array" || name == "SIDREF_array" || name == "bool_array") {
+      // Values of any text (skins, animations): only counted.
+      std::uint64_t values = 0;
+      bool in_value = false;
+      for (const char* q = e.GetText() ? e.GetText() : ""; *q != 0; ++q) {
+        const bool space = *q == ' ' || *q == '\t' || *q == '\n' || *q == '\r';
+        if (!space && !in_value) ++values;
+        in_value = !space;
+      }
+      if (const char* id = e.Attribute("id")) arrays[id] = values;
+    }
+    if (name == "accessor") accessors.push_back(&e);
     for (const auto* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) self(self, *c);
   };
   if (const auto* root = doc.RootElement()) check(check, *root);
+  // Each accessor reads `count` elements, `stride` values apart from
+  // `offset`, each element as many values as it has <param>s.
+  for (const auto* a : accessors) {
+    const char* source = a->Attribute("source");
+    if (source == nullptr || source[0] != '#') refuse(*a, "names no array (source=\"#id\")");
+    const auto array = arrays.find(std::string_view(source + 1));
+    if (array == arrays.end()) refuse(*a, std::string("source=\"") + source + "\" names no array of the file");
+    const std::uint64_t count = number(*a, "count", 0), stride = number(*a, "stride", 1),
+                        offset = number(*a, "offset", 0);
+    std::uint64_t params = 0;
+    for (const auto* c = a->FirstChildElement("param"); c != nullptr; c = c->NextSiblingElement("param")) ++params;
+    if (stride == 0 || params > stride) refuse(*a, "has a stride smaller than its " + std::to_string(params) + " params");
+    // Each factor is at most the file's size: no overflow.
+    if (count > 0 && offset + (count - 1) * stride + std::max<std::uint64_t>(params, 1) > array->second)
+      refuse(*a, "reads " + std::to_string(count) + " elements of stride " + std::to_string(stride) + " from '" +
+                     array->first + "', which holds " + std::to_string(array->second) + " values");
+  }
 }
 
 std::shared_ptr<Mesh> read_mesh(const std::filesystem::path& file, const std::string& resolved,
