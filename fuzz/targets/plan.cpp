@@ -61,7 +61,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!again) fuzz::wrong("a parsed plan written back does not parse: " + again.error);
   if (!(*again.plan == plan)) fuzz::wrong("a parsed plan written back and parsed again differs");
   const Scene& s = names_objects_of(plan, known[1].scenario) ? known[1] : known[0];
-  const auto report = planner::validate(s.scenario, plan, s.world.get());
+  // Every check runs, on fewer samples per edge than the CLI's 0.01 rad: a
+  // corpus plan's path checked at 0.01 rad (distance queries included) took
+  // 0.3-0.5 s under ASan, near the one-second hang limit on a loaded machine.
+  planner::ValidateOptions vo;
+  vo.resolution = 0.1;
+  const auto report = planner::validate(s.scenario, plan, s.world.get(), vo);
   (void)report.lines();
   return 0;
 }
