@@ -44,6 +44,7 @@ struct Options {
   std::string max_memory;
   std::uint64_t max_nodes = 0;
   std::string symmetry = "on";
+  std::string relevance = "on";
   std::string automaton = "auto";
   std::string semantics = "cosafe";
   bool quiet = false;
@@ -113,6 +114,7 @@ int run(const Options& opt) {
   so.max_memory_bytes = opt.max_memory.empty() ? default_memory_budget() : parse_memory(opt.max_memory);
   if (opt.max_nodes > 0) so.max_stored = opt.max_nodes;
   so.symmetry = opt.symmetry == "on";
+  so.relevance = opt.relevance == "on";
   // Progress on stderr about once a second, from the first second on.
   auto last = std::chrono::steady_clock::now();
   so.progress = [&](std::string_view line) {
@@ -140,6 +142,12 @@ int run(const Options& opt) {
                reuse == motion::MotionReuse::roadmap ? "roadmap+" + opt.planner : opt.planner, opt.seed);
     fmt::print("iterations {}; segment queries {} ({} solved, {} failed), {} recalled\n", pf.stats.iterations,
                r.queries, r.segments_solved, r.segments_failed, r.segments_recalled);
+    if (pf.stats.left_out_objects || !pf.stats.readded_objects.empty()) {
+      std::string taken;
+      for (const auto& o : pf.stats.readded_objects) taken += (taken.empty() ? "" : ", ") + o;
+      fmt::print("relevance: {} objects left out of the guide searches{}\n", pf.stats.left_out_objects.value_or(0),
+                 taken.empty() ? std::string() : "; found in the way and taken back: " + taken);
+    }
     fmt::print("time: task {:.3f} s, motion {:.3f} s, total {:.3f} s (+ {:.3f} s loading the geometry and images)\n",
                pf.stats.task_time_s, pf.stats.motion_time_s, r.time_s, load_s);
     if (!r.guide.empty()) {
@@ -215,6 +223,11 @@ Runner setup(CLI::App& app) {
                  "(default: explicit when small)")
       ->check(CLI::IsMember({"explicit", "lazy", "auto"}));
   app.add_option("--symmetry", opt->symmetry, "on (default) or off: guide searches on the task's symmetry quotient")
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--relevance", opt->relevance,
+                 "on (default): guide searches leave out the objects the task cannot need moved (they stay "
+                 "where they stand, obstacles to every motion) and take back those a motion finds in the way; "
+                 "off: search with every object (docs/planner.md)")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--json", opt->json, "write the plan JSON (docs/plan-format.md) to FILE");
   app.add_option("--html", opt->html, "write the plan as a self-contained HTML replay to FILE (docs/viewer.md)");

@@ -274,7 +274,7 @@ std::shared_ptr<PyPlan> plan(const ScenarioHandle& h, const std::optional<std::s
                              const std::string& search, double weight, const py::object& max_memory,
                              const std::optional<std::uint64_t>& max_nodes, const py::object& symmetry,
                              const std::string& automaton, const std::string& semantics, const py::object& heuristic,
-                             bool admissible) {
+                             bool admissible, const py::object& relevance) {
   if (!(time_limit > 0)) throw py::value_error(fmt::format("time_limit={}: must be positive", time_limit));
   if (!(query_time > 0)) throw py::value_error(fmt::format("query_time={}: must be positive", query_time));
   if (padding && !(*padding >= 0.0 && *padding < 1.0))
@@ -311,6 +311,7 @@ std::shared_ptr<PyPlan> plan(const ScenarioHandle& h, const std::optional<std::s
   so.max_memory_bytes = go.stop.max_memory_bytes;
   so.max_stored = go.stop.max_stored;
   so.symmetry = go.symmetry;
+  so.relevance = symmetry_arg(relevance, "relevance");
   so.time_limit_s = time_limit;
   so.query_time_s = query_time;
   so.weight_increase = weight_increase;
@@ -619,10 +620,12 @@ void bind_plan(py::module_& m) {
         py::arg("abstraction") = "manipulation", py::arg("search") = "auto", py::arg("weight") = 2.0,
         py::arg("max_memory") = py::none(), py::arg("max_nodes") = py::none(), py::arg("symmetry") = true,
         py::arg("automaton") = "auto", py::arg("semantics") = "cosafe", py::arg("heuristic") = py::none(),
-        py::arg("admissible") = false,
+        py::arg("admissible") = false, py::arg("relevance") = true,
         "plan(scenario, task=None, formula=None, *, planner='RRTConnect', backend=None, seed=42, time_limit=60, "
         "...) -> Plan\n\nThe synergistic planner (`ltlmp plan`): a guide whose every segment has a "
         "collision-free joint path. backend: an ltlmp.MotionBackend subclass instance instead of OMPL's `planner`. "
+        "relevance: guide searches leave out the objects the task cannot need moved and take back those a motion "
+        "finds in the way (docs/planner.md). "
         "Each motion's path is a numpy array (waypoints x joints). The GIL is released; Ctrl-C raises "
         "KeyboardInterrupt.");
   m.def("validate", &validate, py::arg("scenario"), py::arg("plan"), py::kw_only(), py::arg("resolution") = 0.01,

@@ -67,6 +67,9 @@ TEST_CASE("blocker: the first guide fails at T and the plan moves the bottle awa
     INFO("seed " << seed);
     const auto p = plan_and_validate("blocker.yaml", "serve", seed);
     CHECK(p.stats.iterations > 1);
+    // Relevance left the bottle out of the first guide search; the probe of
+    // the failed carry to T found it in the way (docs/planner.md).
+    CHECK(p.stats.readded_objects == std::vector<std::string>{"bottle"});
     const std::size_t bottle = first_grasp(p, "bottle"), snack = first_grasp(p, "snack");
     REQUIRE(bottle < p.steps.size());
     CHECK(bottle < snack);

@@ -150,6 +150,13 @@ PlanFile read(const json& j) {
       if (!st["stopped_at"].is_string()) throw Bad("stats.stopped_at: expected a string");
       p.stats.stopped_at = st["stopped_at"].get<std::string>();
     }
+    if (auto u = st.find("readded_objects"); u != st.end()) {
+      if (!u->is_array()) throw Bad("stats.readded_objects: expected an array of object names");
+      for (std::size_t i = 0; i < u->size(); ++i) {
+        if (!(*u)[i].is_string()) throw Bad("stats.readded_objects[" + std::to_string(i) + "]: expected a string");
+        p.stats.readded_objects.push_back((*u)[i].get<std::string>());
+      }
+    }
     if (auto u = st.find("unreachable"); u != st.end()) {
       if (!u->is_array()) throw Bad("stats.unreachable: expected an array of {\"location\", \"object\"}");
       for (std::size_t i = 0; i < u->size(); ++i) {
@@ -235,6 +242,7 @@ std::string to_json(const PlanFile& p) {
   if (p.stats.peak_bytes) st["peak_bytes"] = *p.stats.peak_bytes;
   if (p.stats.symmetry) st["symmetry"] = *p.stats.symmetry;
   if (p.stats.left_out_objects) st["left_out_objects"] = *p.stats.left_out_objects;
+  if (!p.stats.readded_objects.empty()) st["readded_objects"] = p.stats.readded_objects;
   if (p.stats.stopped_at) st["stopped_at"] = *p.stats.stopped_at;
   if (p.stats.reachable_product_nodes) st["reachable_product_nodes"] = *p.stats.reachable_product_nodes;
   if (!p.stats.unreachable.empty()) {

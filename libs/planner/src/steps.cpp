@@ -1,5 +1,7 @@
 #include "ltlmp/planner/steps.hpp"
 
+#include <algorithm>
+
 #include <fmt/core.h>
 
 namespace ltlmp::planner {
@@ -71,6 +73,34 @@ abstraction::Step lift(const scene::Reduction& r, const scene::Scenario& origina
     } else {
       out.objects.push_back(original.objects()[o].at);
     }
+  }
+  return out;
+}
+
+std::optional<abstraction::Step> lower(const scene::Reduction& r, const scene::Scenario& original,
+                                       const abstraction::Step& step) {
+  constexpr std::uint32_t kNone = 0xffffffffu;
+  if (step.objects.size() != original.num_objects() || step.ee >= r.reduced_node_.size()) return std::nullopt;
+  for (auto o : r.dropped)
+    if (step.objects[o] != original.objects()[o].at) return std::nullopt;
+  abstraction::Step out;
+  out.action = step.action;
+  out.ee = r.reduced_node(step.ee);
+  if (out.ee == kNone) return std::nullopt;
+  out.objects.reserve(r.object_of.size());
+  for (std::uint32_t k = 0; k < r.object_of.size(); ++k) {
+    const std::uint32_t at = step.objects[r.object_of[k]];
+    if (at == abstraction::kGripper) {
+      out.objects.push_back(at);
+      continue;
+    }
+    if (at >= r.reduced_node_.size() || r.reduced_node(at) == kNone) return std::nullopt;
+    out.objects.push_back(r.reduced_node(at));
+  }
+  if (step.holding) {
+    const auto it = std::find(r.object_of.begin(), r.object_of.end(), *step.holding);
+    if (it == r.object_of.end()) return std::nullopt;  // a left-out object held
+    out.holding = static_cast<std::uint32_t>(it - r.object_of.begin());
   }
   return out;
 }

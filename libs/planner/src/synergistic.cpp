@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <memory>
+#include <set>
 #include <fmt/core.h>
 #include <map>
 #include <stdexcept>
@@ -18,6 +21,7 @@
 #include <ltlmp/product/dispatch.hpp>
 #include <ltlmp/product/guide.hpp>
 #include <ltlmp/product/product.hpp>
+#include <ltlmp/scene/relevance.hpp>
 
 namespace ltlmp::planner {
 
@@ -41,6 +45,73 @@ bool WorldGeometry::controller_free(std::size_t location, std::size_t object, st
   if (!exact_) exact_ = std::make_shared<motion::CollisionScene>(*world_, 0.0);
   return !motion::controller_contact(*exact_, location, object, image, state);
 }
+std::vector<std::size_t> WorldGeometry::objects_touched(const std::vector<motion::Configuration>& path,
+                                                       const motion::WorldState& state,
+                                                       const std::vector<std::size_t>& candidates) const {
+  std::vector<std::size_t> found;
+  if (path.empty() || candidates.empty()) return found;
+  if (!planner_) planner_ = std::make_shared<motion::CollisionScene>(*world_, world_->padding, world_->collision);
+  auto candidate = [&](const std::string& who) -> std::optional<std::size_t> {
+    if (who.rfind("object:", 0) != 0) return std::nullopt;
+    const auto o = world_->object_index(who.substr(7));
+    if (!o || std::find(candidates.begin(), candidates.end(), *o) == candidates.end()) return std::nullopt;
+    return o;
+  };
+  // Every configuration along the path, no joint moving more than 0.01 rad
+  // between two; a colliding one names its first contact. When that is not
+  // a candidate (a touch the planner's own check tolerated), the candidates
+  // are tried one by one on it below.
+  constexpr double kStep = 0.01;
+  constexpr std::size_t kAmbiguous = 64;
+  std::vector<motion::Configuration> ambiguous;
+  planner_->set_state(state);
+  auto look = [&](const motion::Configuration& q) {
+    if (!planner_->in_collision(q)) return;
+    const auto c = planner_->first_contact(q);
+    if (!c) return;
+    if (auto o = candidate(c->second)) found.push_back(*o);
+    else if (ambiguous.size() < kAmbiguous) ambiguous.push_back(q);
+  };
+  motion::Configuration q;
+  for (std::size_t w = 0; w < path.size(); ++w) {
+    look(path[w]);
+    if (w + 1 == path.size()) break;
+    const auto& a = path[w];
+    const auto& b = path[w + 1];
+    double d = 0;
+    for (std::size_t j = 0; j < a.size() && j < b.size(); ++j) d = std::max(d, std::abs(a[j] - b[j]));
+    const auto n = static_cast<std::size_t>(std::ceil(d / kStep));
+    q.resize(a.size());
+    for (std::size_t t = 1; t < n; ++t) {
+      const double f = static_cast<double>(t) / static_cast<double>(n);
+      for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + f * (b[j] - a[j]);
+      look(q);
+    }
+  }
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  if (!ambiguous.empty()) {
+    // Those free with every candidate taken away collide with candidates
+    // only; each candidate alone then says whether it is one of them.
+    motion::WorldState none = state;
+    for (auto e : candidates)
+      if (e < none.placement.size()) none.placement[e] = motion::WorldState::nowhere;
+    planner_->set_state(none);
+    std::erase_if(ambiguous, [&](const motion::Configuration& a) { return planner_->in_collision(a); });
+    for (auto d : candidates) {
+      if (ambiguous.empty()) break;
+      if (std::binary_search(found.begin(), found.end(), d) || d >= state.placement.size()) continue;
+      motion::WorldState only = none;
+      only.placement[d] = state.placement[d];
+      planner_->set_state(only);
+      if (std::any_of(ambiguous.begin(), ambiguous.end(), [&](const auto& a) { return planner_->in_collision(a); }))
+        found.push_back(d);
+    }
+    std::sort(found.begin(), found.end());
+  }
+  return found;
+}
+
 std::vector<std::string> WorldGeometry::joint_names() const {
   std::vector<std::string> out;
   for (const auto& j : world_->robot.joints()) out.push_back(j.name);
@@ -107,9 +178,15 @@ struct Entry {
   std::uint64_t resume_key = 0;
   bool solved = false;
   bool dead = false;  // failed for a reason more time will not cure (invalid start/goal, no goals)
+  // Why, when the reason is the world state alone: the transition into the
+  // segment's GRASP/PLACE is removed wherever a guide reaches this entry.
+  std::optional<std::string> dead_because;
+  bool looked_for_blockers = false;  // relevance: planned once without the left-out objects
   std::vector<motion::Configuration> path;
   std::size_t goal_index = 0;
 };
+
+enum class Outcome { solved, failed, readd };
 
 template <class A>
 class Loop {
@@ -119,13 +196,10 @@ class Loop {
 
   Loop(const scene::Scenario& s, const automaton::Dfa& dfa, const Geometry& geo, motion::MotionBackend& backend,
        const SynergisticOptions& opt)
-      : s_(s), abs_(s), prod_(abs_, dfa, s), geo_(geo), backend_(backend), opt_(opt),
+      : s_(s), dfa_(dfa), geo_(geo), backend_(backend), opt_(opt),
         unreachable_(unreachable_pairs(geo, s.num_locations(), s.num_objects())) {
-    // A pair without a pre-image can never get a motion: leave its GRASP and
-    // PLACE out of the product before the first guide search, instead of
-    // letting every guide through it fail (weights only change costs).
-    for (const auto& [l, o] : unreachable_)
-      prod_.forbid_grasp_place(static_cast<std::uint32_t>(l), static_cast<std::uint32_t>(o));
+    if (opt_.relevance && !opt_.heuristic) red_ = scene::reduce_irrelevant(s_, dfa_.aps());
+    build();
   }
 
   SynergisticResult run(const std::string& formula) {
@@ -134,9 +208,9 @@ class Loop {
     PlanFile& pf = r.plan;
     pf.formula = formula;
     pf.semantics = std::string(automaton::to_string(opt_.semantics));
-    pf.abstraction = std::string(abs_.name());
-    pf.stats.dfa_states = prod_.dfa().num_states();
-    pf.stats.automaton = prod_.dfa().on_the_fly() ? "lazy" : "explicit";
+    pf.abstraction = std::string(abs_->name());
+    pf.stats.dfa_states = prod_->dfa().num_states();
+    pf.stats.automaton = prod_->dfa().on_the_fly() ? "lazy" : "explicit";
     pf.joints = geo_.joint_names();
     for (const auto& [l, o] : unreachable_)
       pf.stats.unreachable.emplace_back(s_.locations()[l].name, s_.objects()[o].name);
@@ -145,6 +219,17 @@ class Loop {
       if (cancelled()) { pf.status = "stopped"; break; }
       const double left = opt_.time_limit_s - since(t0);
       if (left <= 0 || (opt_.max_iterations != 0 && pf.stats.iterations >= opt_.max_iterations)) break;
+      // The reduction's bet is that a left-out object found in the way is
+      // found by the probe (blockers()); a geometry that cannot tell (no
+      // shapes) or a blocker no probe motion touches would keep the loop in
+      // the reduced scene forever: half the time limit is all it gets.
+      if (red_ && since(t0) > opt_.time_limit_s / 2) {
+        if (opt_.progress)
+          opt_.progress(fmt::format("half the time limit spent with {} objects left out; searching the whole scene",
+                                    red_->dropped.size()));
+        red_.reset();
+        build();
+      }
       ++pf.stats.iterations;
       product::GuideOptions go;
       go.strategy = opt_.search;
@@ -159,10 +244,21 @@ class Loop {
       if (opt_.search == product::Strategy::Auto) go.improve_time_s = std::max(0.5, opt_.time_limit_s / 20);
       go.heuristic = opt_.heuristic;
       go.heuristic_admissible = opt_.heuristic_admissible;
-      auto g = product::find_guide(prod_, go);
+      auto g = product::find_guide(*prod_, go);
       pf.stats.task_time_s += g.stats.time_s;
       pf.stats.expanded += g.stats.expanded;
       pf.stats.product_nodes = std::max<std::size_t>(pf.stats.product_nodes, g.stats.stored);
+      if (g.status == search::Status::Infeasible && red_) {
+        // Exact under the initial weights, the reduction need not be once
+        // transitions are removed: the whole scene decides.
+        if (opt_.progress)
+          opt_.progress(fmt::format("iteration {}: no guide with {} objects left out; searching the whole scene",
+                                    pf.stats.iterations, red_->dropped.size()));
+        red_.reset();
+        build();
+        --pf.stats.iterations;  // the same iteration, on the whole scene
+        continue;
+      }
       if (g.status == search::Status::Infeasible) {
         pf.status = "infeasible";
         r.guide.clear();
@@ -187,27 +283,103 @@ class Loop {
         break;
       }
       if (cancelled()) { pf.status = "stopped"; break; }
-      r.guide = readable_guide(s_, g.steps);
+      // The guide in the whole scene's terms: the left-out objects where
+      // they stand. Geometry, motions and the plan file speak only these.
+      std::vector<product::GuideStep> steps = g.steps;
+      if (red_)
+        for (auto& st : steps) st.step = lift(*red_, s_, st.step);
+      r.guide = readable_guide(s_, steps);
       std::vector<PlanMotion> motions;
-      const bool ok = realize(g, motions, r, pf.stats.motion_time_s, t0);
+      const Outcome out = realize(g, steps, motions, r, pf.stats.motion_time_s, t0);
       if (opt_.progress)
         opt_.progress(fmt::format("iteration {}: guide cost {:g} ({} steps), {}; {} queries ({} solved, {} failed), "
                                   "{} recalled, {:.2f} s",
-                                  pf.stats.iterations, g.cost, g.steps.size(), ok ? "all segments solved" : "a segment failed",
+                                  pf.stats.iterations, g.cost, g.steps.size(),
+                                  out == Outcome::solved ? "all segments solved"
+                                  : out == Outcome::readd ? "left-out objects in the way: " + names(readd_)
+                                                          : std::string("a segment failed"),
                                   r.queries, r.segments_solved, r.segments_failed, r.segments_recalled, since(t0)));
-      if (ok) {
+      if (out == Outcome::readd) {
+        for (auto o : readd_) {
+          kept_.push_back(static_cast<std::uint32_t>(o));
+          pf.stats.readded_objects.push_back(s_.objects()[o].name);
+        }
+        red_ = scene::reduce_irrelevant(s_, dfa_.aps(), kept_);
+        build();
+        continue;
+      }
+      if (out == Outcome::solved) {
         pf.status = "solved";
         pf.cost = g.initial_cost;
-        for (const auto& st : g.steps) pf.steps.push_back(to_plan_step(s_, st));
+        for (const auto& st : steps) pf.steps.push_back(to_plan_step(s_, st));
         pf.motions = std::move(motions);
         break;
       }
     }
+    if (red_) pf.stats.left_out_objects = red_->dropped.size();
     r.time_s = since(t0);
     return r;
   }
 
  private:
+  // The scene the guide searches run on: the reduction's, or the whole.
+  const scene::Scenario& scene() const { return red_ ? red_->scenario : s_; }
+
+  // A fresh abstraction and product on scene(): weights start again; the
+  // solved and dead segments in cache_ (whole-scene keys) carry over.
+  void build() {
+    prod_.reset();
+    abs_ = std::make_unique<A>(scene());
+    prod_ = std::make_unique<P>(*abs_, dfa_, scene());
+    forbid_unreachable(*prod_);
+    // Dead transitions are facts about the whole world: they stay removed
+    // (where the abstraction can encode a step; otherwise a guide meeting
+    // one finds it dead in the cache and removes it again).
+    if constexpr (kEncodes)
+      for (const auto& [a, b] : removed_) {
+        const auto la = red_ ? lower(*red_, s_, a) : std::optional<abstraction::Step>(a);
+        const auto lb = red_ ? lower(*red_, s_, b) : std::optional<abstraction::Step>(b);
+        if (la && lb) prod_->remove_transition(abs_->encode(*la), abs_->encode(*lb));
+      }
+  }
+
+  static constexpr bool kEncodes = requires(const A& a, const typename A::node_type& n, const abstraction::Step& st) {
+    { a.decode(n) } -> std::same_as<abstraction::Step>;
+    { a.encode(st) } -> std::same_as<typename A::node_type>;
+  };
+
+  void remember_removed(const typename A::node_type& a, const typename A::node_type& b) {
+    if constexpr (kEncodes) {
+      auto whole = [&](const typename A::node_type& n) {
+        return red_ ? lift(*red_, s_, abs_->decode(n)) : abs_->decode(n);
+      };
+      removed_.emplace_back(whole(a), whole(b));
+    }
+  }
+
+  // A pair without a pre-image can never get a motion: leave its GRASP and
+  // PLACE out of the product before the first guide search, instead of
+  // letting every guide through it fail (weights only change costs).
+  void forbid_unreachable(P& p) const {
+    std::vector<std::uint32_t> reduced_object(s_.num_objects(), 0xffffffffu);
+    for (std::uint32_t o = 0; o < s_.num_objects(); ++o) reduced_object[o] = o;
+    if (red_) {
+      std::fill(reduced_object.begin(), reduced_object.end(), 0xffffffffu);
+      for (std::uint32_t k = 0; k < red_->object_of.size(); ++k) reduced_object[red_->object_of[k]] = k;
+    }
+    for (const auto& [l, o] : unreachable_) {
+      const std::uint32_t rl = red_ ? red_->reduced_node(static_cast<std::uint32_t>(l)) : static_cast<std::uint32_t>(l);
+      const std::uint32_t ro = reduced_object[o];
+      if (rl != 0xffffffffu && ro != 0xffffffffu) p.forbid_grasp_place(rl, ro);
+    }
+  }
+
+  std::string names(const std::vector<std::size_t>& objects) const {
+    std::string out;
+    for (auto o : objects) out += (out.empty() ? "" : ", ") + s_.objects()[o].name;
+    return out;
+  }
+
   // Steps each product edge covers: edge k (states k -> k+1) makes explicit
   // steps cover_[k] + 1 .. cover_[k + 1] (one each in the manipulation
   // abstraction; a naive move may become several).
@@ -218,8 +390,8 @@ class Loop {
     } else {
       std::vector<typename A::node_type> nodes;
       for (std::size_t k = 0; k < states.size(); ++k) {
-        nodes.push_back(prod_.node(states[k]));
-        c[k] = abs_.explain(nodes).size() - 1;
+        nodes.push_back(prod_->node(states[k]));
+        c[k] = abs_->explain(nodes).size() - 1;
       }
     }
     if (!c.empty() && c.back() + 1 != num_steps) throw std::logic_error("guide steps do not follow its states");
@@ -233,20 +405,21 @@ class Loop {
     std::vector<std::pair<typename A::node_type, typename A::node_type>> out;
     for (std::size_t k = 0; k + 1 < states.size(); ++k) {
       const std::size_t lo = cov[k] + 1, hi = cov[k + 1];
-      if (hi >= seg.first + 1 && lo <= seg.end) out.emplace_back(prod_.node(states[k]), prod_.node(states[k + 1]));
+      if (hi >= seg.first + 1 && lo <= seg.end) out.emplace_back(prod_->node(states[k]), prod_->node(states[k + 1]));
     }
     return out;
   }
 
-  bool realize(const product::Guide<S>& g, std::vector<PlanMotion>& motions, SynergisticResult& r, double& motion_time,
-               Clock::time_point t0) {
-    const auto segments = split_segments(g.steps);
-    const auto cov = cover(g.states, g.steps.size());
+  // `steps`: the guide's steps in the whole scene's terms (lifted).
+  Outcome realize(const product::Guide<S>& g, const std::vector<product::GuideStep>& steps,
+                  std::vector<PlanMotion>& motions, SynergisticResult& r, double& motion_time, Clock::time_point t0) {
+    const auto segments = split_segments(steps);
+    const auto cov = cover(g.states, steps.size());
     motion::Configuration start = geo_.start();
     std::optional<std::size_t> from;  // location of the previous GRASP/PLACE
     for (const auto& seg : segments) {
-      const auto& end = g.steps[seg.end].step;
-      const auto& first = g.steps[seg.first].step;
+      const auto& end = steps[seg.end].step;
+      const auto& first = steps[seg.first].step;
       const bool grasp = end.action == abstraction::Action::Grasp;
       const motion::Action action = grasp ? motion::Action::grasp : motion::Action::place;
       const std::size_t loc = end.ee;
@@ -268,6 +441,8 @@ class Loop {
       Entry& e = it->second;
       if (fresh) e.resume_key = next_key_++;
       const auto trans = transitions(g.states, cov, seg);
+      const motion::SegmentLabel segment{from, loc,
+                                        first.holding ? std::optional<std::size_t>(*first.holding) : std::nullopt};
 
       if (e.solved) {
         ++r.segments_recalled;
@@ -284,25 +459,20 @@ class Loop {
           }
         double spent = opt_.query_time_s;  // charged for a segment that cannot be queried
         bool solved = false;
-        // Set when the segment failed for a reason about its world state
-        // alone, which no start configuration and no time cures.
-        std::optional<std::string> dead_because;
         if (!e.dead && !goals.empty()) {
           const double left = opt_.time_limit_s - since(t0);
-          if (left <= 0 || cancelled()) return false;
+          if (left <= 0 || cancelled()) return Outcome::failed;
           motion::MotionQuery q;
           q.start = start;
           q.goals = goals;
           q.state = state;
           q.resume_key = e.resume_key;
-          q.segment = {from, loc, first.holding ? std::optional<std::size_t>(*first.holding) : std::nullopt};
-          auto stop = motion::StopCondition::within(std::min(opt_.query_time_s, left));
-          if (opt_.cancel) stop.cancel = [flag = opt_.cancel] { return flag->load(std::memory_order_relaxed); };
-          const auto res = backend_.plan(q, stop);
+          q.segment = segment;
+          const auto res = backend_.plan(q, stop_within(std::min(opt_.query_time_s, left)));
           ++r.queries;
           // An interrupted query says nothing about the segment: no weight
           // change, no cache entry beyond its kept exploration.
-          if (cancelled() && !res) return false;
+          if (cancelled() && !res) return Outcome::failed;
           motion_time += res.time_s;
           if (res) {
             solved = true;
@@ -315,32 +485,43 @@ class Loop {
             e.dead = true;
             backend_.forget(e.resume_key);
             if (res.status == motion::MotionStatus::invalid_goal)
-              dead_because = fmt::format("every pre-image is in collision ({})", res.message);
+              e.dead_because = fmt::format("every pre-image is in collision ({})", res.message);
           }
         } else if (!e.dead) {
           e.dead = true;
-          dead_because = "every pre-image's approach or lift line is blocked";
+          e.dead_because = "every pre-image's approach or lift line is blocked";
         }
         if (solved) {
           ++r.segments_solved;
         } else {
           ++r.segments_failed;
-          if (dead_because && !trans.empty()) {
+          if (e.dead_because && !trans.empty()) {
             // No goal of this GRASP/PLACE exists in this world state, from
             // any start: the transition into it is removed, not re-weighted
             // (docs/planner.md, "Dead transitions").
-            prod_.remove_transition(trans.back().first, trans.back().second);
-            facts_.push_back(fmt::format("{} of {} at {} is impossible while {}: {}", grasp ? "GRASP" : "PLACE",
-                                         s_.objects()[obj].name, s_.locations()[loc].name, describe(state),
-                                         *dead_because));
+            // (A dead entry met again after the search was rebuilt is
+            // removed again; its fact is listed once.)
+            prod_->remove_transition(trans.back().first, trans.back().second);
+            remember_removed(trans.back().first, trans.back().second);
+            auto fact = fmt::format("{} of {} at {} is impossible while {}: {}", grasp ? "GRASP" : "PLACE",
+                                    s_.objects()[obj].name, s_.locations()[loc].name, describe(state),
+                                    *e.dead_because);
+            if (std::find(facts_.begin(), facts_.end(), fact) == facts_.end()) facts_.push_back(std::move(fact));
           } else {
             const double amount = opt_.weight_increase * std::max(spent, 1e-3);
-            for (const auto& [a, b] : trans) prod_.raise_weight(a, b, amount);
+            for (const auto& [a, b] : trans) prod_->raise_weight(a, b, amount);
           }
-          return false;
+          // Relevance: is a left-out object what stands in the way? Once
+          // per segment: a motion without them that touches some.
+          if (red_ && !e.looked_for_blockers) {
+            e.looked_for_blockers = true;
+            readd_ = blockers(start, action, loc, obj, state, segment, r, motion_time, t0);
+            if (!readd_.empty()) return Outcome::readd;
+          }
+          return Outcome::failed;
         }
       }
-      for (const auto& [a, b] : trans) prod_.zero_weight(a, b);
+      for (const auto& [a, b] : trans) prod_->zero_weight(a, b);
       PlanMotion m;
       m.first_step = seg.first;
       m.last_step = seg.last;
@@ -350,7 +531,57 @@ class Loop {
       start = geo_.post_images(action, loc, obj).at(e.goal_index);
       from = loc;
     }
-    return true;
+    return Outcome::solved;
+  }
+
+  motion::StopCondition stop_within(double seconds) const {
+    auto stop = motion::StopCondition::within(seconds);
+    if (opt_.cancel) stop.cancel = [flag = opt_.cancel] { return flag->load(std::memory_order_relaxed); };
+    return stop;
+  }
+
+  // The left-out objects in the way of a failed segment: it is planned once
+  // more with them taken away (a query of its own, its exploration not
+  // kept); those the motion found touches, or whose absence alone freed the
+  // approach or lift line of the pre-image it reached, are the answer. None
+  // when no such motion is found in the query time.
+  std::vector<std::size_t> blockers(const motion::Configuration& start, motion::Action action, std::size_t loc,
+                                    std::size_t obj, const motion::WorldState& state,
+                                    const motion::SegmentLabel& segment, SynergisticResult& r, double& motion_time,
+                                    Clock::time_point t0) {
+    const std::vector<std::size_t> candidates(red_->dropped.begin(), red_->dropped.end());
+    motion::WorldState without = state;
+    for (auto d : candidates) without.placement[d] = motion::WorldState::nowhere;
+    const auto& images = geo_.pre_images(action, loc, obj);
+    std::vector<motion::Configuration> goals;
+    std::vector<std::size_t> usable;
+    for (std::size_t i = 0; i < images.size(); ++i)
+      if (geo_.controller_free(loc, obj, i, without)) {
+        goals.push_back(images[i]);
+        usable.push_back(i);
+      }
+    const double left = opt_.time_limit_s - since(t0);
+    if (goals.empty() || left <= 0 || cancelled()) return {};
+    motion::MotionQuery q;
+    q.start = start;
+    q.goals = goals;
+    q.state = without;
+    q.segment = segment;  // no resume key: nothing of it is kept
+    const auto res = backend_.plan(q, stop_within(std::min(opt_.query_time_s, left)));
+    ++r.queries;
+    motion_time += res.time_s;
+    if (!res) return {};
+    auto found = geo_.objects_touched(res.path, state, candidates);
+    const std::size_t image = usable.at(res.goal_index);
+    if (!geo_.controller_free(loc, obj, image, state))
+      for (auto d : candidates) {
+        motion::WorldState w = without;
+        w.placement[d] = state.placement[d];
+        if (!geo_.controller_free(loc, obj, image, w)) found.push_back(d);
+      }
+    std::sort(found.begin(), found.end());
+    found.erase(std::unique(found.begin(), found.end()), found.end());
+    return found;
   }
 
   bool cancelled() const { return opt_.cancel && opt_.cancel->load(std::memory_order_relaxed); }
@@ -364,10 +595,9 @@ class Loop {
       auto t = automaton::translate(f, opt_.semantics, automaton::Tier::Auto);
       if (!t) return std::nullopt;
       try {
-        P sub(abs_, *t.dfa, s_);
-        for (const auto& [l, o] : unreachable_)
-          sub.forbid_grasp_place(static_cast<std::uint32_t>(l), static_cast<std::uint32_t>(o));
-        prod_.weights().for_each_changed([&](const auto& a, const auto& b, double w) {
+        P sub(*abs_, *t.dfa, scene());
+        forbid_unreachable(sub);
+        prod_->weights().for_each_changed([&](const auto& a, const auto& b, double w) {
           if (P::weights_type::removed(w)) sub.remove_transition(a, b);
         });
         product::GuideOptions go;
@@ -384,7 +614,7 @@ class Loop {
         return std::nullopt;
       }
     };
-    return minimise_conjuncts(formula, std::string(abs_.name()), infeasible);
+    return minimise_conjuncts(formula, std::string(abs_->name()), infeasible);
   }
   static std::string minimal_text(const PlanExplanation& e) {
     std::string joined;
@@ -409,13 +639,19 @@ class Loop {
     return out.empty() ? "nothing rests anywhere" : out;
   }
 
-  const scene::Scenario& s_;
-  A abs_;
-  P prod_;
+  const scene::Scenario& s_;   // the whole scene
+  const automaton::Dfa& dfa_;
   const Geometry& geo_;
   motion::MotionBackend& backend_;
   const SynergisticOptions& opt_;
   const std::vector<std::pair<std::size_t, std::size_t>> unreachable_;   // (location, object) without images
+  std::optional<scene::Reduction> red_;   // relevance: what the guide searches leave out
+  std::vector<std::uint32_t> kept_;       // left-out objects found in the way, kept from then on
+  std::vector<std::size_t> readd_;        // the last realize()'s finds
+  // Transitions removed as dead, in the whole scene's steps (kEncodes).
+  std::vector<std::pair<abstraction::Step, abstraction::Step>> removed_;
+  std::unique_ptr<A> abs_;                // on scene()
+  std::unique_ptr<P> prod_;
   std::map<QueryKey, Entry> cache_;
   std::vector<std::string> facts_;   // why each removed transition was removed
   std::uint64_t next_key_ = 1;

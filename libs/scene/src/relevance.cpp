@@ -12,9 +12,16 @@ constexpr std::uint32_t kNone = 0xffffffffu;
 }
 
 std::optional<Reduction> reduce_irrelevant(const Scenario& s, std::span<const std::string> aps) {
+  return reduce_irrelevant(s, aps, {});
+}
+
+std::optional<Reduction> reduce_irrelevant(const Scenario& s, std::span<const std::string> aps,
+                                           std::span<const std::uint32_t> also_named) {
   const auto L = static_cast<std::uint32_t>(s.num_locations());
   const auto n = static_cast<std::uint32_t>(s.num_objects());
   std::vector<bool> named(n, false);
+  for (auto o : also_named)
+    if (o < n) named[o] = true;
   std::vector<std::string> labels;
   for (const auto& ap : aps) {
     auto p = s.proposition(ap).proposition;

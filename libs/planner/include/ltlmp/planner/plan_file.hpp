@@ -54,6 +54,9 @@ struct PlanStats {
   std::optional<std::uint64_t> peak_bytes;      // the search's tables at their largest
   std::optional<bool> symmetry;                 // ran on the symmetry quotient
   std::optional<std::uint64_t> left_out_objects;  // relevance: objects the search left where they stand
+  // `plan` with relevance: left-out objects the motion planner found in the
+  // way and the search took back in, in the order found (written when any).
+  std::vector<std::string> readded_objects;
   std::optional<std::string> stopped_at;        // timeout/stopped: the budget reached
   std::optional<std::uint64_t> reachable_product_nodes;  // --product-size
   friend bool operator==(const PlanStats&, const PlanStats&) = default;

@@ -3,6 +3,7 @@
 // one readable line per action ("move to A1", "grasp can at A1", ...), as
 // `ltlmp task-plan` and `ltlmp plan` print them.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,5 +26,11 @@ std::vector<std::string> readable_guide(const scene::Scenario& s, const std::vec
 // A step of the reduced scene `r` as a step of the scene it came from: the
 // left-out objects where they start, nodes and objects renumbered.
 abstraction::Step lift(const scene::Reduction& r, const scene::Scenario& original, const abstraction::Step& step);
+
+// The inverse: a step of the original scene as one of `r`'s; nullopt when it
+// is none (a left-out object away from where it starts, or the end effector
+// on a spot the reduction removed).
+std::optional<abstraction::Step> lower(const scene::Reduction& r, const scene::Scenario& original,
+                                       const abstraction::Step& step);
 
 }  // namespace ltlmp::planner

@@ -50,6 +50,17 @@ class Geometry {
                                              const motion::WorldState& /*state*/) const {
     return true;
   }
+  // The objects among `candidates` (resting in `state`) that `path` touches:
+  // the robot or the held object collides with them somewhere along it,
+  // edges interpolated. The relevance reduction asks this of a motion
+  // planned with the left-out objects taken away (docs/planner.md,
+  // "Relevance"). Default: none (a geometry without shapes sees nothing in
+  // the way).
+  [[nodiscard]] virtual std::vector<std::size_t> objects_touched(const std::vector<motion::Configuration>& /*path*/,
+                                                                 const motion::WorldState& /*state*/,
+                                                                 const std::vector<std::size_t>& /*candidates*/) const {
+    return {};
+  }
 };
 
 // Geometry of a motion::World (its `home`, its images, its robot's joints).
@@ -65,10 +76,16 @@ class WorldGeometry final : public Geometry {
   // The approach and lift lines (motion::controller_contact), exact shapes.
   [[nodiscard]] bool controller_free(std::size_t location, std::size_t object, std::size_t image,
                                      const motion::WorldState& state) const override;
+  // With the planner's padding and mesh check (World::padding,
+  // World::collision), every edge interpolated at 0.01 rad.
+  [[nodiscard]] std::vector<std::size_t> objects_touched(const std::vector<motion::Configuration>& path,
+                                                         const motion::WorldState& state,
+                                                         const std::vector<std::size_t>& candidates) const override;
 
  private:
   std::shared_ptr<const motion::World> world_;
-  mutable std::shared_ptr<motion::CollisionScene> exact_;  // made on first use; one planner thread
+  mutable std::shared_ptr<motion::CollisionScene> exact_;    // made on first use; one planner thread
+  mutable std::shared_ptr<motion::CollisionScene> planner_;  // likewise, the planner's padding
 };
 
 // The (location, object) pairs, in that order, without a GRASP pre-image
@@ -115,6 +132,14 @@ struct SynergisticOptions {
   // A caller's heuristic for the guide searches (product::GuideOptions).
   product::NodeHeuristic heuristic;
   bool heuristic_admissible = false;
+  // Relevance (docs/planner.md): guide searches leave out the objects the
+  // task cannot need moved (scene::reduce_irrelevant); the motion planner
+  // still sees them where they stand. When a segment fails, it is planned
+  // once more without them: if that motion touches some, they are taken back
+  // into the search. A reduced product without a guide falls back to the
+  // whole scene. Off with a caller's heuristic (it is written for the whole
+  // scene's nodes).
+  bool relevance = true;
 };
 
 struct SynergisticResult {

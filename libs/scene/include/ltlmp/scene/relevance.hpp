@@ -52,4 +52,11 @@ struct Reduction {
 // none.
 std::optional<Reduction> reduce_irrelevant(const Scenario& s, std::span<const std::string> aps);
 
+// The same with the objects `also_named` (original indices) counted as named: the
+// synergistic layer re-adds the left-out objects it finds in the way of a
+// motion (docs/planner.md, "Relevance"). Still exact: naming more objects only
+// shrinks U, and the proof holds for any U that meets the condition.
+std::optional<Reduction> reduce_irrelevant(const Scenario& s, std::span<const std::string> aps,
+                                           std::span<const std::uint32_t> also_named);
+
 }  // namespace ltlmp::scene
