@@ -20,7 +20,8 @@ if(LTLMP_FUZZ)
   target_link_options(ltlmp_sanitizers INTERFACE -fsanitize=address,undefined)
 elseif(LTLMP_TSAN)
   # The tsan preset: ThreadSanitizer on the calls-from-threads tests.
-  target_compile_options(ltlmp_sanitizers INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_compile_options(ltlmp_sanitizers INTERFACE -fsanitize=thread -fno-omit-frame-pointer
+    "SHELL:-include ${CMAKE_CURRENT_LIST_DIR}/tsan_shared_ptr.hpp")
   target_link_options(ltlmp_sanitizers INTERFACE -fsanitize=thread)
 elseif(LTLMP_SANITIZE)
   target_compile_options(ltlmp_sanitizers INTERFACE

@@ -65,15 +65,20 @@ std::unique_ptr<fcl::CollisionObjectd> make_object(const Geometry& g,
   return std::make_unique<fcl::CollisionObjectd>(g, pose);
 }
 
+// The FCL geometry of a mesh, per (mesh, check, padding), kept for the
+// process's life as load_mesh keeps the meshes: a cache of weak geometries
+// had the last scene using one free it on its own thread while another
+// thread, holding the cache's lock, replaced the expired entry
+// (ThreadSanitizer, tests/concurrency, a CI run of 2026-12-17).
 Geometry mesh_geometry(const std::shared_ptr<const Mesh>& mesh, MeshCheck check, double pad) {
   static std::mutex mutex;
-  static std::map<std::tuple<const Mesh*, int, double>, std::pair<std::weak_ptr<const Mesh>, std::weak_ptr<fcl::CollisionGeometryd>>> cache;
+  static std::map<std::tuple<const Mesh*, int, double>, std::pair<std::weak_ptr<const Mesh>, Geometry>> cache;
   const auto key = std::make_tuple(mesh.get(), static_cast<int>(check), check == MeshCheck::exact ? 0.0 : pad);
   std::lock_guard lock(mutex);
   if (auto it = cache.find(key); it != cache.end()) {
-    // The mesh pointer may have been freed and reused: the weak mesh tells.
-    if (auto m = it->second.first.lock(); m == mesh)
-      if (auto g = it->second.second.lock()) return g;
+    // The mesh pointer may have been freed and reused (a mesh read outside
+    // load_mesh's cache): the weak mesh tells.
+    if (auto m = it->second.first.lock(); m == mesh) return it->second.second;
   }
   Geometry g;
   if (check == MeshCheck::exact) {
