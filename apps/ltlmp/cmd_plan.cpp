@@ -145,8 +145,12 @@ int run(const Options& opt) {
     if (pf.stats.left_out_objects || !pf.stats.readded_objects.empty()) {
       std::string taken;
       for (const auto& o : pf.stats.readded_objects) taken += (taken.empty() ? "" : ", ") + o;
-      fmt::print("relevance: {} objects left out of the guide searches{}\n", pf.stats.left_out_objects.value_or(0),
-                 taken.empty() ? std::string() : "; found in the way and taken back: " + taken);
+      if (pf.stats.left_out_objects)
+        fmt::print("relevance: {} objects left out of the guide searches{}\n", *pf.stats.left_out_objects,
+                   taken.empty() ? std::string() : "; found in the way and taken back: " + taken);
+      else
+        fmt::print("relevance: found in the way and taken back: {} (the last guide search had every object)\n",
+                   taken);
     }
     fmt::print("time: task {:.3f} s, motion {:.3f} s, total {:.3f} s (+ {:.3f} s loading the geometry and images)\n",
                pf.stats.task_time_s, pf.stats.motion_time_s, r.time_s, load_s);

@@ -98,6 +98,18 @@ def test_infeasible_with_motions_says_why(scenarios):
     assert "PLACE of snack at T is impossible while bottle rests at F" in p.explanation["facts"][0]
 
 
+def test_plan_takes_back_a_left_out_object_in_the_way(scenarios):
+    # blocker.yaml: no atom names the bottle or F, so the guide searches
+    # leave it out; the motion to T finds it in the way (docs/planner.md).
+    s = ltlmp.Scenario.load(scenarios / "blocker.yaml")
+    p = ltlmp.plan(s, task="serve", seed=1)
+    assert p.status == "solved" and p.stats["readded_objects"] == ["bottle"]
+    off = ltlmp.plan(s, task="serve", seed=1, relevance=False)
+    assert off.status == "solved" and "readded_objects" not in off.stats and off.cost == p.cost
+    with pytest.raises(ValueError, match="relevance='maybe'"):
+        ltlmp.plan(s, task="serve", relevance="maybe")
+
+
 def test_argument_errors(pr2_2):
     with pytest.raises(ValueError, match="search='nope'"):
         ltlmp.task_plan(pr2_2, task="phi3", search="nope")

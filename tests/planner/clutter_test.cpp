@@ -13,11 +13,13 @@
 #include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/plan_file.hpp>
 
+#include "plan_steps.hpp"
 #include "run_cli.hpp"
 
 #include "seeds.hpp"
 
 namespace {
+using ltlmp::test::first_grasp;
 int seeds(int n) { return ltlmp::test::seeds(n, 5); }
 std::string data(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
 std::string tmp(const std::string& f) {
@@ -41,16 +43,6 @@ ltlmp::planner::PlanFile plan_and_validate(const std::string& scene, const std::
   return *p.plan;
 }
 
-// Index of the first step with this action on this object (the grasped one
-// for GRASP: the object resting where the end effector is).
-std::size_t first_grasp(const ltlmp::planner::PlanFile& p, const std::string& object) {
-  for (std::size_t i = 0; i < p.steps.size(); ++i) {
-    if (p.steps[i].action != "GRASP") continue;
-    for (const auto& [o, at] : p.steps[i].objects)
-      if (o == object && at == p.steps[i].ee) return i;
-  }
-  return p.steps.size();
-}
 }  // namespace
 
 TEST_CASE("blocker: the first guide fails at T and the plan moves the bottle away first (50 seeds)",

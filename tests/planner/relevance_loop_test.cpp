@@ -15,10 +15,13 @@
 #include <ltlmp/scene/load.hpp>
 #include <ltlmp/scene/relevance.hpp>
 
+#include "plan_steps.hpp"
+
 namespace {
 
 using namespace ltlmp;
 using motion::Configuration;
+using test::first_grasp;
 
 scene::Scenario load(const std::string& f) {
   auto r = scene::load_scenario_file(std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f);
@@ -72,16 +75,6 @@ struct Blocker {
     return motion::ScriptedOutcome{!blocked, blocked ? 0.05 : 0.001};
   }};
 };
-
-// The index of the first GRASP of `object` (the one resting where the end
-// effector is), or steps.size().
-std::size_t first_grasp(const planner::PlanFile& p, const std::string& object) {
-  for (std::size_t i = 0; i < p.steps.size(); ++i)
-    if (p.steps[i].action == "GRASP")
-      for (const auto& [o, at] : p.steps[i].objects)
-        if (o == object && at == p.steps[i].ee) return i;
-  return p.steps.size();
-}
 
 }  // namespace
 

@@ -447,16 +447,7 @@ class Loop {
       if (e.solved) {
         ++r.segments_recalled;
       } else {
-        // Pre-images whose controller (approach, lift) is blocked in this
-        // world state are no goals; usable[k] is goal k's image index.
-        const auto& images = geo_.pre_images(action, loc, obj);
-        std::vector<motion::Configuration> goals;
-        std::vector<std::size_t> usable;
-        for (std::size_t i = 0; i < images.size(); ++i)
-          if (geo_.controller_free(loc, obj, i, state)) {
-            goals.push_back(images[i]);
-            usable.push_back(i);
-          }
+        const auto [goals, usable] = goals_in(action, loc, obj, state);
         double spent = opt_.query_time_s;  // charged for a segment that cannot be queried
         bool solved = false;
         if (!e.dead && !goals.empty()) {
@@ -534,6 +525,21 @@ class Loop {
     return Outcome::solved;
   }
 
+  // The goals of a GRASP/PLACE in `state`: pre-images whose controller
+  // (approach, lift) is blocked there are none; usable[k] is goal k's image
+  // index.
+  std::pair<std::vector<motion::Configuration>, std::vector<std::size_t>> goals_in(
+      motion::Action action, std::size_t loc, std::size_t obj, const motion::WorldState& state) const {
+    const auto& images = geo_.pre_images(action, loc, obj);
+    std::pair<std::vector<motion::Configuration>, std::vector<std::size_t>> out;
+    for (std::size_t i = 0; i < images.size(); ++i)
+      if (geo_.controller_free(loc, obj, i, state)) {
+        out.first.push_back(images[i]);
+        out.second.push_back(i);
+      }
+    return out;
+  }
+
   motion::StopCondition stop_within(double seconds) const {
     auto stop = motion::StopCondition::within(seconds);
     if (opt_.cancel) stop.cancel = [flag = opt_.cancel] { return flag->load(std::memory_order_relaxed); };
@@ -552,14 +558,7 @@ class Loop {
     const std::vector<std::size_t> candidates(red_->dropped.begin(), red_->dropped.end());
     motion::WorldState without = state;
     for (auto d : candidates) without.placement[d] = motion::WorldState::nowhere;
-    const auto& images = geo_.pre_images(action, loc, obj);
-    std::vector<motion::Configuration> goals;
-    std::vector<std::size_t> usable;
-    for (std::size_t i = 0; i < images.size(); ++i)
-      if (geo_.controller_free(loc, obj, i, without)) {
-        goals.push_back(images[i]);
-        usable.push_back(i);
-      }
+    const auto [goals, usable] = goals_in(action, loc, obj, without);
     const double left = opt_.time_limit_s - since(t0);
     if (goals.empty() || left <= 0 || cancelled()) return {};
     motion::MotionQuery q;
