@@ -183,8 +183,14 @@ TEST_CASE("an output file killed mid-write is the old file or the whole new one"
     CHECK((now == old || now == whole));
     (now == old ? old_seen : new_seen)++;
   };
-  // Kills from the start to past the end of the reference run.
-  for (int k = 0; k < 16; ++k) kill_after(full * 1.2 * k / 15.0);
+  // Kills from the start to past the end of the reference run (fewer under
+  // the sanitizers, where one view run takes about a second).
+#ifdef LTLMP_SANITIZED
+  constexpr int kKills = 8;
+#else
+  constexpr int kKills = 16;
+#endif
+  for (int k = 0; k < kKills; ++k) kill_after(full * 1.2 * k / (kKills - 1));
   // A loaded machine (CI runs tests side by side) can make the killed runs
   // slower than the reference: later kills until one has finished.
   for (double delay = full * 2; new_seen == 0 && delay < full * 40; delay *= 2) kill_after(delay);

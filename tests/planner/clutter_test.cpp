@@ -20,7 +20,7 @@
 
 namespace {
 using ltlmp::test::first_grasp;
-int seeds(int n) { return ltlmp::test::seeds(n, 5); }
+int seeds(int n) { return ltlmp::test::seeds(n, 3); }
 std::string data(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
 std::string tmp(const std::string& f) {
   auto dir = std::filesystem::path(LTLMP_BINARY_DIR) / "clutter_test";
@@ -166,7 +166,7 @@ TEST_CASE("cabinet: the first guide stows the ball in the cabinet and the plan p
   REQUIRE(t.rc == 0);
   CHECK(t.out.find("cost 3 under the initial weights") != std::string::npos);
   CHECK(t.out.find("place ball at W") != std::string::npos);
-  for (int seed = 1; seed <= 10; ++seed) {
+  for (int seed = 1; seed <= seeds(10); ++seed) {
     INFO("seed " << seed);
     const auto p = plan_and_validate("cabinet.yaml", "stow", seed, " --query-time 0.3");
     CHECK(p.stats.iterations > 1);
@@ -191,7 +191,7 @@ TEST_CASE("cabinet: carrying the ball into the cabinet has no motions and the pl
 
 TEST_CASE("blocker_fixed: an unmovable blocker makes the task infeasible in a few iterations, and says why (10 seeds)",
           "[planner][clutter][infeasible]") {
-  for (int seed = 1; seed <= 10; ++seed) {
+  for (int seed = 1; seed <= seeds(10); ++seed) {
     INFO("seed " << seed);
     const std::string json = tmp("fixed_" + std::to_string(seed) + ".json");
     auto r = ltlmp::test::run_ltlmp("plan " + data("blocker_fixed.yaml") + " --task serve --seed " +

@@ -18,7 +18,9 @@
 
 namespace {
 namespace fs = std::filesystem;
-int seeds(int n) { return ltlmp::test::seeds(n, 3); }
+// Under the sanitizers one seed each: memory errors show in any seed, and a
+// real-robot plan with its exact-mesh validation takes 5-10 s there.
+int seeds(int n) { return ltlmp::test::seeds(n, 1); }
 std::string src(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/" + f; }
 std::string tmp(const std::string& f) {
   auto dir = fs::path(LTLMP_BINARY_DIR) / "real_robots_test";
@@ -80,7 +82,7 @@ namespace {
 // Plans `task` on `scene` for seeds 1..n, each solved and valid (exact meshes).
 // `sanitized`: the cap under the sanitizers (a UR5 plan with its exact-mesh
 // validation takes about 40 s there).
-void plan_seeds(const std::string& scene, const std::string& task, int n, int sanitized = 3) {
+void plan_seeds(const std::string& scene, const std::string& task, int n, int sanitized = 1) {
   for (int seed = 1; seed <= ltlmp::test::seeds(n, sanitized); ++seed) {
     INFO(scene << " " << task << " seed " << seed);
     const std::string json = tmp(fs::path(scene).stem().string() + "_" + task + "_" + std::to_string(seed) + ".json");
