@@ -130,10 +130,15 @@ TEST_CASE("fuzz finding: an HOA automaton declaring 10^26 states costs what it d
 
 TEST_CASE("fuzz finding: validate answers a plan whose GRASP location holds another object (the collision scene threw)",
           "[fuzz]") {
-  const auto r = ltlmp::test::run_ltlmp("validate " + std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/pr2_1.yaml " +
-                                        (regressions / "plan/controller-check-two-objects-at-a-location.json").string());
-  INFO(r.out);
-  CHECK(r.rc == 1);
-  CHECK(r.out.find("invalid: ") != std::string::npos);
-  CHECK(r.out.find("internal error") == std::string::npos);
+  // The location grasped at holding a second object (campaign 2), and two
+  // other objects sharing a location elsewhere (campaign 4).
+  for (const char* file : {"controller-check-two-objects-at-a-location.json",
+                           "controller-check-two-objects-elsewhere.json"}) {
+    const auto r = ltlmp::test::run_ltlmp("validate " + std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/pr2_1.yaml " +
+                                          (regressions / "plan" / file).string());
+    INFO(file << "\n" << r.out);
+    CHECK(r.rc == 1);
+    CHECK(r.out.find("invalid: ") != std::string::npos);
+    CHECK(r.out.find("internal error") == std::string::npos);
+  }
 }

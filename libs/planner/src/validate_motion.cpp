@@ -103,6 +103,16 @@ std::optional<motion::WorldState> state_of(const motion::World& world, const Pla
   return state;
 }
 
+// Whether no two objects rest at the same location (what CollisionScene
+// accepts).
+bool one_per_location(const motion::WorldState& state) {
+  std::vector<int> at;
+  for (int p : state.placement)
+    if (p != motion::WorldState::nowhere) at.push_back(p);
+  std::sort(at.begin(), at.end());
+  return std::adjacent_find(at.begin(), at.end()) == at.end();
+}
+
 }  // namespace
 
 void validate_motions(const scene::Scenario& s, const PlanFile& plan, const motion::World& world,
@@ -161,14 +171,14 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
       const auto& im = world.images[loc][obj];
       if (i >= im.approach.size()) return;  // no lines recorded
       motion::WorldState resting = *at_step, holding = *at_step;
-      // Another object standing at the location is the step's own problem
-      // (validate_task names it); the lines cannot be checked in a world
-      // that places two objects there (fuzz/targets/plan.cpp found the
-      // scene refusing it with an exception).
-      for (std::size_t o = 0; o < resting.placement.size(); ++o)
-        if (o != obj && resting.placement[o] == static_cast<int>(loc)) return;
+      // Two objects at one location (another object standing where this
+      // one rests, or two others sharing a spot) are the step's own problem
+      // (validate_task names it, and the motion's world state check); the
+      // lines cannot be checked in such a world: the collision scene refuses
+      // it with an exception (found twice by fuzz/targets/plan.cpp).
       resting.held.reset();
       resting.placement[obj] = static_cast<int>(loc);
+      if (!one_per_location(resting)) return;
       holding.placement[obj] = motion::WorldState::nowhere;
       holding.held = obj;
       controller_scene.set_state(resting);
