@@ -15,6 +15,7 @@
 #include <ltlmp/scene/load.hpp>
 #include <ltlmp/scene/relevance.hpp>
 
+#include "image_geometry.hpp"
 #include "plan_steps.hpp"
 
 namespace {
@@ -29,27 +30,12 @@ scene::Scenario load(const std::string& f) {
   return std::move(*r.scenario);
 }
 
-// Pre-image i at (l, o) is {0, l, o, i}, its post-image {1, l, o, i}
-// (PLACE the reverse); `blocker` is touched by every path that ends at a
-// pre-image of location `at`, when `sees` is set.
-class Images final : public planner::Geometry {
+// One image per pair (image_geometry.hpp); `blocker` is touched by every
+// path that ends at a pre-image of location `at`, when `sees` is set.
+class Images final : public test::ImageGeometry {
  public:
   Images(std::size_t locations, std::size_t objects, std::size_t blocker, std::size_t at, bool sees)
-      : pre_(locations), post_(locations), blocker_(blocker), at_(at), sees_(sees) {
-    for (std::size_t l = 0; l < locations; ++l)
-      for (std::size_t o = 0; o < objects; ++o) {
-        pre_[l].push_back({{0.0, double(l), double(o), 0.0}});
-        post_[l].push_back({{1.0, double(l), double(o), 0.0}});
-      }
-  }
-  Configuration start() const override { return {-1, -1, -1, -1}; }
-  const std::vector<Configuration>& pre_images(motion::Action a, std::size_t l, std::size_t o) const override {
-    return a == motion::Action::grasp ? pre_[l][o] : post_[l][o];
-  }
-  const std::vector<Configuration>& post_images(motion::Action a, std::size_t l, std::size_t o) const override {
-    return a == motion::Action::grasp ? post_[l][o] : pre_[l][o];
-  }
-  std::vector<std::string> joint_names() const override { return {"a", "l", "o", "i"}; }
+      : ImageGeometry(locations, objects, 1), blocker_(blocker), at_(at), sees_(sees) {}
   std::vector<std::size_t> objects_touched(const std::vector<Configuration>& path, const motion::WorldState& state,
                                            const std::vector<std::size_t>& candidates) const override {
     ++asked;
@@ -61,7 +47,6 @@ class Images final : public planner::Geometry {
   mutable int asked = 0;
 
  private:
-  std::vector<std::vector<std::vector<Configuration>>> pre_, post_;
   std::size_t blocker_, at_;
   bool sees_;
 };

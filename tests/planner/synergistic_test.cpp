@@ -18,6 +18,7 @@
 #include <ltlmp/scene/load.hpp>
 
 #include "../product/cosafe_eval.hpp"
+#include "image_geometry.hpp"
 
 namespace {
 
@@ -32,39 +33,8 @@ scene::Scenario load(const std::string& f) {
   return std::move(*r.scenario);
 }
 
-// Images that say what they are: grasp pre-image i at (l, o) is {0, l, o, i},
-// its post-image {1, l, o, i}; PLACE is the reverse pairing, as in World.
-class FakeGeometry final : public planner::Geometry {
- public:
-  FakeGeometry(std::size_t locations, std::size_t objects) : pre_(locations), post_(locations) {
-    for (std::size_t l = 0; l < locations; ++l)
-      for (std::size_t o = 0; o < objects; ++o) {
-        std::vector<Configuration> a, b;
-        for (int i = 0; i < 2; ++i) {
-          a.push_back({0.0, double(l), double(o), double(i)});
-          b.push_back({1.0, double(l), double(o), double(i)});
-        }
-        pre_[l].push_back(a);
-        post_[l].push_back(b);
-      }
-  }
-  Configuration start() const override { return {-1, -1, -1, -1}; }
-  const std::vector<Configuration>& pre_images(motion::Action a, std::size_t l, std::size_t o) const override {
-    return a == motion::Action::grasp ? pre_[l][o] : post_[l][o];
-  }
-  const std::vector<Configuration>& post_images(motion::Action a, std::size_t l, std::size_t o) const override {
-    return a == motion::Action::grasp ? post_[l][o] : pre_[l][o];
-  }
-  std::vector<std::string> joint_names() const override { return {"a", "l", "o", "i"}; }
-  // No images for (l, o), as motion::World has for an unreachable pair.
-  void drop(std::size_t l, std::size_t o) {
-    pre_[l][o].clear();
-    post_[l][o].clear();
-  }
-
- private:
-  std::vector<std::vector<std::vector<Configuration>>> pre_, post_;
-};
+// Images that say what they are (image_geometry.hpp).
+using FakeGeometry = test::ImageGeometry;
 
 bool contains(const std::vector<Configuration>& v, const Configuration& q) {
   return std::find(v.begin(), v.end(), q) != v.end();
