@@ -71,6 +71,11 @@ int run(const Options& opt) {
   const TaskInput task =
       read_task(s, opt.scenario, opt.task, opt.formula, sem, *automaton::parse_tier(opt.automaton));
   const std::string& formula = task.formula;
+  if (s.declares_arms() && !s.one_arm_error().empty())
+    throw BadInput(fmt::format("{}: {} (robot.arms): motions are planned for one arm that reaches every node so far; "
+                               "`ltlmp task-plan` plans guides for several arms (docs/abstractions.md, \"Several arms\")",
+                               opt.scenario, s.num_arms() == 1 ? "the arm does not reach every node"
+                                                               : fmt::format("the scene has {} arms", s.num_arms())));
   if (!s.has_geometry())
     throw BadInput(fmt::format("{}: the scenario has no `geometry:` key, so there is nothing to plan motions in "
                                "(docs/geometry.md; `ltlmp task-plan` needs none)",

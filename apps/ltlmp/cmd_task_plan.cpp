@@ -24,7 +24,7 @@ namespace {
 
 struct Options {
   std::string scenario, task, formula, json, dot, html;
-  std::string abstraction = "manipulation";
+  std::string abstraction;   // empty: the scene's default
   std::string search = "auto";
   std::string semantics = "cosafe";
   std::string automaton = "auto";
@@ -57,6 +57,9 @@ int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa,
   go.progress = progress_printer("task-plan", opt.quiet);
   go.stop.cancel = interrupt.flag();
   planner::TaskPlanResult r;
+  if (opt.abstraction == "manipulation" || opt.abstraction == "naive")
+    if (const std::string why = s.one_arm_error(); !why.empty())
+      throw BadInput(fmt::format("--abstraction {}: {}", opt.abstraction, why));
   try {
     r = planner::task_plan(s, dfa, formula, to);
   } catch (const std::length_error& e) {
@@ -111,8 +114,9 @@ Runner setup(CLI::App& app) {
   app.add_option("scenario", opt->scenario, "scenario file (YAML, docs/scenarios.md)")->required();
   app.add_option("--task", opt->task, "name of a formula in the scenario's tasks: map");
   app.add_option("--formula", opt->formula, "task formula (co-safe LTL, docs/ltl.md)");
-  app.add_option("--abstraction", opt->abstraction, "manipulation (thesis Sec. 4.1, default) or naive (Sec. 5.5)")
-      ->check(CLI::IsMember({"manipulation", "naive"}));
+  app.add_option("--abstraction", opt->abstraction, "manipulation (thesis Sec. 4.1, the default), naive (Sec. 5.5) or multi (several "
+                 "arms with handoffs: the default for a scene with robot.arms, docs/abstractions.md)")
+      ->check(CLI::IsMember({"manipulation", "naive", "multi"}));
   app.add_option("--search", opt->search,
                  "auto (default: a guide fast by greedy search, then improved and proven optimal within the time "
                  "limit, as anytime), dijkstra (the thesis'), astar, wastar (weighted A*), greedy, anytime, or "

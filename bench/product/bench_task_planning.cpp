@@ -21,9 +21,11 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <ltlmp/abstraction/manipulation.hpp>
+#include <ltlmp/abstraction/multi_arm.hpp>
 #include <ltlmp/abstraction/naive.hpp>
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/product/dispatch.hpp>
@@ -240,6 +242,20 @@ int register_all() {
   // Table 5.2
   for (const char* v : {"o3_l6", "o3_l8", "o3_l10", "o3_l12", "o4_l6", "o5_l6"})
     add(load(std::string("generated/table52_") + v + ".yaml", "phi4", std::string("table52/") + v));
+  // Two arms (issue 21, docs/results.md "Two arms"): PR2-2 k = 4 with both
+  // arms at task level (the multi abstraction, sum of actions), the handoff
+  // scene; rows two_arms/NAME/multi/STRATEGY.
+  for (const auto& [file, task, name] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"two_arms/pr2_2_k4.yaml", "phi3", "two_arms/pr2_2_k4_phi3"},
+           {"two_arms/pr2_2_k4.yaml", "phi2", "two_arms/pr2_2_k4_phi2"},
+           {"two_arms/handoff.yaml", "there_and_back", "two_arms/handoff"}}) {
+    auto in = load(file, task, name);
+    for (auto s : {product::Strategy::Dijkstra, product::Strategy::AStar, product::Strategy::Greedy,
+                   product::Strategy::Anytime})
+      benchmark::RegisterBenchmark((in.name + "/multi/" + strat_name(s)).c_str(), plan<abstraction::MultiArm>, in, s)
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(0.2);
+  }
   // Replanning under changed weights (heap open list: fractional weights)
   for (int k : {4, 5}) {
     auto in = load("generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi3", "replan/pr2_2_k" + std::to_string(k));

@@ -1,5 +1,5 @@
 # Mostly templates over the abstraction. find_guide() is compiled here for
-# both abstractions at every node width (one file each: they build in
+# the one-arm abstractions at every node width and the multi-arm one at four (one file each: they build in
 # parallel), so that the CLI and the planner do not instantiate the searches.
 ltlmp_add_library(product
   SOURCES src/dispatch.cpp
@@ -8,4 +8,5 @@ ltlmp_add_library(product
           src/guide_manipulation_w8.cpp src/guide_manipulation_w16.cpp
           src/guide_naive_w1.cpp src/guide_naive_w2.cpp src/guide_naive_w3.cpp src/guide_naive_w4.cpp
           src/guide_naive_w8.cpp src/guide_naive_w16.cpp
+          src/guide_multi_w1.cpp src/guide_multi_w2.cpp src/guide_multi_w4.cpp src/guide_multi_w16.cpp
   PUBLIC_DEPS ltlmp::abstraction ltlmp::automaton ltlmp::search ltlmp::bgl)

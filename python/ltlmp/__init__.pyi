@@ -88,8 +88,11 @@ class Step:
     ee: str
     holding: Optional[str]
     dfa_state: int
+    arm: str
     @property
     def objects(self) -> dict[str, str]: ...
+    @property
+    def arms(self) -> list[dict[str, Optional[str]]]: ...
 
 class Motion:
     first_step: int
@@ -204,7 +207,7 @@ def task_plan(
     formula: Optional[str] = None,
     *,
     search: Search = "auto",
-    abstraction: Literal["manipulation", "naive"] = "manipulation",
+    abstraction: Optional[Literal["manipulation", "naive", "multi"]] = None,
     weight: float = 2.0,
     semantics: Literal["cosafe", "ltlf"] = "cosafe",
     automaton: Literal["explicit", "lazy", "auto"] = "auto",

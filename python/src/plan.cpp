@@ -14,6 +14,7 @@
 #include <ltlmp/motion/ompl_backend.hpp>
 #include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/guide_dot.hpp>
+#include <ltlmp/product/dispatch.hpp>
 #include <ltlmp/planner/output_file.hpp>
 #include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/planner/synergistic.hpp>
@@ -220,13 +221,19 @@ std::vector<std::filesystem::path> package_paths(const std::vector<std::string>&
 
 std::shared_ptr<PyPlan> task_plan(const ScenarioHandle& h, const std::optional<std::string>& task,
                                   const std::optional<std::string>& formula, const std::string& search,
-                                  const std::string& abstraction, double weight, const std::string& semantics,
-                                  const std::string& automaton, const std::optional<double>& time_limit,
+                                  const std::optional<std::string>& abstraction_arg, double weight,
+                                  const std::string& semantics, const std::string& automaton,
+                                  const std::optional<double>& time_limit,
                                   const py::object& max_memory, const std::optional<std::uint64_t>& max_nodes,
                                   const py::object& symmetry, bool product_size, const py::object& heuristic,
                                   bool admissible, const py::object& relevance) {
-  if (abstraction != "manipulation" && abstraction != "naive")
-    throw py::value_error(fmt::format("abstraction='{}': expected 'manipulation' or 'naive'", abstraction));
+  // None: the scene's default (multi when it declares robot.arms).
+  const std::string abstraction = abstraction_arg.value_or(std::string(product::default_abstraction(*h.scenario)));
+  if (abstraction != "manipulation" && abstraction != "naive" && abstraction != "multi")
+    throw py::value_error(fmt::format("abstraction='{}': expected 'manipulation', 'naive' or 'multi'", abstraction));
+  if (abstraction != "multi")
+    if (const std::string why = h.scenario->one_arm_error(); !why.empty())
+      throw py::value_error(fmt::format("abstraction='{}': {}", abstraction, why));
   const auto sem = semantics_arg(semantics);
   const auto t = task_of(h, task, formula, sem, tier_arg(automaton));
   planner::TaskPlanOptions o;
@@ -462,6 +469,23 @@ void bind_plan(py::module_& m) {
           },
           "{object: location or 'gripper'}")
       .def_readonly("dfa_state", &planner::PlanStep::dfa_state, "the DFA state after this step")
+      .def_readonly("arm", &planner::PlanStep::arm,
+                    "several arms (the multi abstraction): the arm that acted to reach this step; '' for one arm")
+      .def_property_readonly(
+          "arms",
+          [](const planner::PlanStep& s) {
+            py::list l;
+            for (const auto& a : s.arms) {
+              py::dict d;
+              d["name"] = a.name;
+              d["action"] = a.action;
+              d["ee"] = a.ee;
+              d["holding"] = a.holding ? py::object(py::str(*a.holding)) : py::object(py::none());
+              l.append(d);
+            }
+            return l;
+          },
+          "several arms: every arm's {name, action, ee, holding}; [] for one arm")
       .def("__repr__", [](const planner::PlanStep& s) {
         return fmt::format("<Step {} ee={} holding={} q={}>", s.action, s.ee, s.holding.value_or("None"), s.dfa_state);
       });
@@ -599,12 +623,12 @@ void bind_plan(py::module_& m) {
       });
 
   m.def("task_plan", &task_plan, py::arg("scenario"), py::arg("task") = py::none(), py::arg("formula") = py::none(),
-        py::kw_only(), py::arg("search") = "auto", py::arg("abstraction") = "manipulation",
+        py::kw_only(), py::arg("search") = "auto", py::arg("abstraction") = py::none(),
         py::arg("weight") = 2.0, py::arg("semantics") = "cosafe", py::arg("automaton") = "auto",
         py::arg("time_limit") = 60.0, py::arg("max_memory") = py::none(), py::arg("max_nodes") = py::none(),
         py::arg("symmetry") = true, py::arg("product_size") = false, py::arg("heuristic") = py::none(),
         py::arg("admissible") = false, py::arg("relevance") = true,
-        "task_plan(scenario, task=None, formula=None, *, search='auto', abstraction='manipulation', ...) -> Plan\n\n"
+        "task_plan(scenario, task=None, formula=None, *, search='auto', abstraction=None, ...) -> Plan\n\n"
         "A guide on the abstraction x DFA product (`ltlmp task-plan`). search: auto (greedy's guide, improved and "
         "proven optimal within time_limit), dijkstra (the thesis'), astar, wastar (weight), greedy, anytime, "
         "bgl-dijkstra, bgl-astar. time_limit (s, default 60; None: no limit), max_memory (bytes or '2G'), max_nodes: budgets "

@@ -334,3 +334,15 @@ def test_interrupt_during_plan_with_python_backend(pr2_1):
         ltlmp.plan(pr2_1, task="phi1", backend=Slow(), time_limit=30, query_time=5)
     timer.join()
     assert time.monotonic() - t0 < 0.3 + 0.2 + 1.5  # + loading the world before the first query
+
+
+def test_two_arms_hand_the_cup_over(scenarios):
+    s = ltlmp.Scenario.load(scenarios / "two_arms" / "handoff.yaml")
+    p = ltlmp.task_plan(s, task="deliver")
+    assert p.abstraction == "multi" and p.cost == 7
+    handoff = [st for st in p.steps if st.arm == "right" and st.action == "HOLD" and st.ee == "H"
+               and st.arms[0]["action"] == "MOVE"]
+    assert handoff and handoff[0].arms[1]["holding"] == "cup"
+    assert [a["name"] for a in p.steps[0].arms] == ["left", "right"]
+    with pytest.raises(ValueError, match="the scene has 2 arms"):
+        ltlmp.task_plan(s, task="deliver", abstraction="manipulation")

@@ -29,12 +29,12 @@ std::vector<std::pair<Step, Rule>> succ(const A& a, typename A::node_type n) {
 std::vector<std::pair<Step, Rule>> succ_naive(const Naive& a, Naive::node_type n) {
   std::vector<std::pair<Step, Rule>> out;
   a.for_each_successor(n, [&](Naive::node_type m, Rule r) {
-    out.push_back({Step{Action::Move, a.ee(m), a.holding(m), {a.object_location(m, 0), a.object_location(m, 1)}}, r});
+    out.push_back({Step{Action::Move, a.ee(m), a.holding(m), {a.object_location(m, 0), a.object_location(m, 1)}, 0, {}}, r});
   });
   return out;
 }
 Step st(Action a, std::uint32_t ee, std::optional<std::uint32_t> h, std::vector<std::uint32_t> objs) {
-  return Step{a, ee, h, std::move(objs)};
+  return Step{a, ee, h, std::move(objs), 0, {}};
 }
 constexpr std::uint32_t I = 3, A1 = 0, B = 1, C = 2, G = kGripper;
 }  // namespace

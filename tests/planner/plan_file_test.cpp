@@ -9,10 +9,10 @@ PlanFile sample() {
   PlanFile p;
   p.formula = "F(can@trash)";
   p.cost = 3;
-  p.steps = {{"MOVE", "I", std::nullopt, {{"can", "A1"}, {"snack", "P"}}, 0},
-             {"MOVE", "A1", std::nullopt, {{"can", "A1"}, {"snack", "P"}}, 0},
-             {"GRASP", "A1", std::nullopt, {{"can", "A1"}, {"snack", "P"}}, 0},
-             {"HOLD", "A1", "can", {{"can", "gripper"}, {"snack", "P"}}, 0}};
+  p.steps = {{"MOVE", "I", std::nullopt, {{"can", "A1"}, {"snack", "P"}}, 0, "", {}},
+             {"MOVE", "A1", std::nullopt, {{"can", "A1"}, {"snack", "P"}}, 0, "", {}},
+             {"GRASP", "A1", std::nullopt, {{"can", "A1"}, {"snack", "P"}}, 0, "", {}},
+             {"HOLD", "A1", "can", {{"can", "gripper"}, {"snack", "P"}}, 0, "", {}}};
   p.stats.dfa_states = 2;
   p.stats.iterations = 1;
   p.joints = {"j1", "j2"};
@@ -80,4 +80,32 @@ TEST_CASE("malformed plan files are refused naming the key", "[plan_file]") {
     CHECK(r.error.find(needle) != std::string::npos);
   }
   CHECK(read_plan_file("/no/such/plan.json").error.find("cannot read") != std::string::npos);
+}
+
+TEST_CASE("plan files with several arms round-trip; a bad arm entry names its key", "[plan_file][multi]") {
+  PlanFile p = sample();
+  p.abstraction = "multi";
+  p.motions.clear();
+  p.joints.clear();
+  for (auto& s : p.steps) {
+    s.arm = "left";
+    s.arms = {{"left", s.action, s.ee, s.holding}, {"right", "MOVE", "IR", std::nullopt}};
+  }
+  const std::string text = to_json(p);
+  CHECK(text.find("\"arms\"") != std::string::npos);
+  auto back = parse_plan(text);
+  INFO(back.error);
+  REQUIRE(back);
+  CHECK(*back.plan == p);
+  // One arm: no arm keys are written.
+  CHECK(to_json(sample()).find("\"arms\"") == std::string::npos);
+  std::string bad = text;
+  // The first arm entry at IR: its action (keys are written in order:
+  // action, ee, holding, name) becomes FLY.
+  const auto ir = bad.find("\"IR\"");
+  REQUIRE(ir != std::string::npos);
+  bad.replace(bad.rfind("\"MOVE\"", ir), 6, "\"FLY\"");
+  auto r = parse_plan(bad, "plan.json");
+  REQUIRE_FALSE(r);
+  CHECK(r.error.find("steps[0].arms[1].action: 'FLY' is not one of MOVE") != std::string::npos);
 }

@@ -271,3 +271,35 @@ TEST_CASE("task-plan --dot draws the guide through the product, DFA state change
   CHECK(inf.rc == 1);
   CHECK(slurp(dot).find("no guide") != std::string::npos);
 }
+
+TEST_CASE("task-plan with two arms: the multi abstraction by default, a handoff, both arms in the plan file", "[cli][multi]") {
+  const std::string json = tmp("task_plan_handoff.json");
+  auto r = run(data("two_arms/handoff.yaml") + " --task deliver --json " + json);
+  INFO(r.out);
+  REQUIRE(r.rc == 0);
+  CHECK(r.out.find("(multi abstraction") != std::string::npos);
+  CHECK(r.out.find("left: grasp cup at A") != std::string::npos);
+  CHECK(r.out.find("left: hand cup to right at H") != std::string::npos);
+  CHECK(r.out.find("right: place cup at B") != std::string::npos);
+  std::ifstream in(json);
+  auto j = nlohmann::json::parse(in);
+  CHECK(j["abstraction"] == "multi");
+  CHECK(j["cost"] == 7);
+  bool handed = false;
+  for (const auto& s : j["steps"]) {
+    REQUIRE(s["arms"].size() == 2);
+    CHECK(s["arms"][0]["name"] == "left");
+    // The left arm never stands where only the right one reaches.
+    CHECK(s["arms"][0]["ee"] != "B");
+    CHECK(s["arms"][1]["ee"] != "A");
+    handed |= s["arm"] == "right" && s["arms"][1]["holding"] == "cup" && s["arms"][1]["ee"] == "H";
+  }
+  CHECK(handed);
+  // A one-arm abstraction named on it, and motions for it: exit 2, saying why.
+  auto m = run(data("two_arms/handoff.yaml") + " --task deliver --abstraction manipulation");
+  CHECK(m.rc == 2);
+  CHECK(m.out.find("--abstraction manipulation: the scene has 2 arms") != std::string::npos);
+  auto p = ltlmp::test::run_ltlmp("plan " + data("two_arms/handoff.yaml") + " --task deliver");
+  CHECK(p.rc == 2);
+  CHECK(p.out.find("the scene has 2 arms (robot.arms): motions are planned for one arm") != std::string::npos);
+}

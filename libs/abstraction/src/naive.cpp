@@ -35,7 +35,7 @@ std::vector<Step> BasicNaive<Node>::explain(const std::vector<node_type>& path) 
     for (std::uint32_t i = 0; i < pack_.num_objects; ++i) v.push_back(this->object_location(n, i));
     return v;
   };
-  out.push_back(Step{Action::Move, this->ee(path[0]), std::nullopt, objects_of(path[0])});
+  out.push_back(Step{Action::Move, this->ee(path[0]), std::nullopt, objects_of(path[0]), 0, {}});
   for (std::size_t k = 1; k < path.size(); ++k) {
     const node_type& a = path[k - 1];
     const node_type& b = path[k];

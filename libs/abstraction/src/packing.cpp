@@ -1,5 +1,7 @@
 #include <ltlmp/abstraction/packing.hpp>
 
+#include <algorithm>
+
 #include <ltlmp/abstraction/abstraction.hpp>
 
 namespace ltlmp::abstraction {
@@ -16,7 +18,8 @@ std::string_view to_string(Action a) noexcept {
 
 std::string_view to_string(Rule r) noexcept {
   constexpr std::string_view names[] = {"GRASP->HOLD", "HOLD->HOLD", "HOLD->PLACE", "PLACE->MOVE",
-                                        "MOVE->MOVE", "MOVE->GRASP", "move", "carry", "grasp", "place"};
+                                        "MOVE->MOVE", "MOVE->GRASP", "move", "carry", "grasp", "place",
+                                        "handoff"};
   return names[static_cast<std::size_t>(r)];
 }
 
@@ -36,14 +39,19 @@ struct Bump {
 }  // namespace
 
 Packing::Packing(std::uint32_t objects, std::uint32_t positions, std::uint32_t ee_values, unsigned action_bits,
-                 unsigned max_words)
+                 unsigned max_words, unsigned arms)
     : num_objects(objects), pos_bits(bits_for(positions)) {
   per_word = 64 / pos_bits;
   Bump b;
   for (std::uint32_t i = 0; i < objects; ++i) pos_fields.push_back(b.take(pos_bits));
-  ee = b.take(bits_for(ee_values));
-  held = b.take(bits_for(objects + 1));
-  action = b.take(action_bits == 0 ? 1 : action_bits);
+  for (unsigned k = 0; k < std::max(arms, 1u); ++k) {
+    arm_ee.push_back(b.take(bits_for(ee_values)));
+    arm_held.push_back(b.take(bits_for(objects + 1)));
+    arm_action.push_back(b.take(action_bits == 0 ? 1 : action_bits));
+  }
+  ee = arm_ee[0];
+  held = arm_held[0];
+  action = arm_action[0];
   words = b.word + 1;
   total_bits = b.bits;
   next_word = b.word;
@@ -55,13 +63,15 @@ Packing::Packing(std::uint32_t objects, std::uint32_t positions, std::uint32_t e
 }
 
 unsigned Packing::words_needed(std::uint32_t objects, std::uint32_t positions, std::uint32_t ee_values,
-                               unsigned action_bits, unsigned extra_bits) {
+                               unsigned action_bits, unsigned extra_bits, unsigned arms) {
   Bump b;
   const unsigned pb = bits_for(positions);
   for (std::uint32_t i = 0; i < objects; ++i) b.take(pb);
-  b.take(bits_for(ee_values));
-  b.take(bits_for(objects + 1));
-  b.take(action_bits == 0 ? 1 : action_bits);
+  for (unsigned k = 0; k < std::max(arms, 1u); ++k) {
+    b.take(bits_for(ee_values));
+    b.take(bits_for(objects + 1));
+    b.take(action_bits == 0 ? 1 : action_bits);
+  }
   if (extra_bits > 0) b.take(extra_bits);
   return b.word + 1;
 }

@@ -16,11 +16,20 @@ using nlohmann::json;
 json step_json(const PlanStep& s) {
   json objects = json::object();
   for (const auto& [name, where] : s.objects) objects[name] = where;
-  return {{"action", s.action},
-          {"ee", s.ee},
-          {"holding", s.holding ? json(*s.holding) : json(nullptr)},
-          {"objects", objects},
-          {"dfa_state", s.dfa_state}};
+  json j = {{"action", s.action},
+            {"ee", s.ee},
+            {"holding", s.holding ? json(*s.holding) : json(nullptr)},
+            {"objects", objects},
+            {"dfa_state", s.dfa_state}};
+  if (!s.arms.empty()) {
+    j["arm"] = s.arm;
+    json arms = json::array();
+    for (const auto& a : s.arms)
+      arms.push_back({{"name", a.name}, {"action", a.action}, {"ee", a.ee},
+                      {"holding", a.holding ? json(*a.holding) : json(nullptr)}});
+    j["arms"] = arms;
+  }
+  return j;
 }
 
 struct Bad : std::runtime_error {
@@ -106,6 +115,22 @@ PlanFile read(const json& j) {
       s.objects.emplace_back(it.key(), it->get<std::string>());
     }
     s.dfa_state = static_cast<std::uint32_t>(r.count(steps[i], "dfa_state", w));
+    if (steps[i].contains("arms")) {
+      s.arm = r.str(steps[i], "arm", w);
+      const json& arms = steps[i]["arms"];
+      if (!arms.is_array() || arms.empty()) throw Bad(w + ".arms: expected a non-empty array");
+      for (std::size_t k = 0; k < arms.size(); ++k) {
+        const std::string wa = w + ".arms[" + std::to_string(k) + "]";
+        PlanArm a;
+        a.name = r.str(arms[k], "name", wa);
+        a.action = r.str(arms[k], "action", wa);
+        if (a.action != "MOVE" && a.action != "GRASP" && a.action != "HOLD" && a.action != "PLACE")
+          throw Bad(wa + ".action: '" + a.action + "' is not one of MOVE, GRASP, HOLD, PLACE");
+        a.ee = r.str(arms[k], "ee", wa);
+        a.holding = r.opt_str(arms[k], "holding", wa);
+        s.arms.push_back(std::move(a));
+      }
+    }
     p.steps.push_back(std::move(s));
   }
   if (auto it = j.find("stats"); it != j.end()) {

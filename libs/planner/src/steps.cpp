@@ -20,10 +20,71 @@ PlanStep to_plan_step(const scene::Scenario& s, const product::GuideStep& g) {
   if (g.step.holding) p.holding = s.objects()[*g.step.holding].name;
   for (std::size_t o = 0; o < s.num_objects(); ++o) p.objects.emplace_back(s.objects()[o].name, node_name(s, g.step.objects[o]));
   p.dfa_state = g.dfa_state;
+  if (!g.step.arms.empty()) {
+    p.arm = s.arms()[g.step.arm].name;
+    for (std::size_t k = 0; k < g.step.arms.size(); ++k) {
+      const auto& a = g.step.arms[k];
+      PlanArm pa;
+      pa.name = s.arms()[k].name;
+      pa.action = std::string(abstraction::to_string(a.action));
+      pa.ee = s.node_name(a.ee);
+      if (a.holding) pa.holding = s.objects()[*a.holding].name;
+      p.arms.push_back(std::move(pa));
+    }
+  }
   return p;
 }
 
+namespace {
+// A guide of several arms, one line per action of an arm (runs of one
+// arm's moves or carries merged), each named by its arm.
+std::vector<std::string> readable_arms(const scene::Scenario& s, const std::vector<product::GuideStep>& steps) {
+  std::vector<std::string> out;
+  std::size_t i = 1;
+  while (i < steps.size()) {
+    const auto& prev = steps[i - 1].step;
+    const auto& cur = steps[i].step;
+    const std::uint32_t k = cur.arm;
+    const auto& arm = s.arms()[k].name;
+    const auto &was = prev.arms[k], &now = cur.arms[k];
+    std::size_t j = i;
+    if (was.action == now.action && (now.action == Action::Move || now.action == Action::Hold)) {
+      std::vector<std::string> via;
+      while (j + 1 < steps.size() && steps[j + 1].step.arm == k && steps[j + 1].step.arms[k].action == now.action &&
+             steps[j + 1].step.arms[k].ee != steps[j].step.arms[k].ee) {
+        via.push_back(node_name(s, steps[j].step.arms[k].ee));
+        ++j;
+      }
+      const auto& last = steps[j].step.arms[k];
+      std::string line = now.action == Action::Move
+                             ? fmt::format("{}: move to {}", arm, node_name(s, last.ee))
+                             : fmt::format("{}: carry {} to {}", arm, s.objects()[*last.holding].name, node_name(s, last.ee));
+      if (!via.empty()) {
+        line += " (via";
+        for (const auto& v : via) line += " " + v;
+        line += ")";
+      }
+      out.push_back(line);
+    } else if (now.action == Action::Hold && was.action == Action::Grasp) {
+      out.push_back(fmt::format("{}: grasp {} at {}", arm, s.objects()[*now.holding].name, node_name(s, now.ee)));
+    } else if (now.action == Action::Move && was.action == Action::Place) {
+      out.push_back(fmt::format("{}: place {} at {}", arm, s.objects()[*was.holding].name, node_name(s, now.ee)));
+    } else if (now.action == Action::Hold && was.action == Action::Move) {
+      std::string giver = "?";
+      for (std::size_t t = 0; t < cur.arms.size(); ++t)
+        if (prev.arms[t].holding == now.holding && t != k) giver = s.arms()[t].name;
+      out.push_back(fmt::format("{}: hand {} to {} at {}", giver, s.objects()[*now.holding].name, arm, node_name(s, now.ee)));
+    }
+    if (steps[j].dfa_state != steps[i - 1].dfa_state && !out.empty())
+      out.back() += fmt::format("   [task state {} -> {}]", steps[i - 1].dfa_state, steps[j].dfa_state);
+    i = j + 1;
+  }
+  return out;
+}
+}  // namespace
+
 std::vector<std::string> readable_guide(const scene::Scenario& s, const std::vector<product::GuideStep>& steps) {
+  if (!steps.empty() && !steps[0].step.arms.empty()) return readable_arms(s, steps);
   std::vector<std::string> out;
   std::size_t i = 1;
   while (i < steps.size()) {
@@ -62,6 +123,10 @@ abstraction::Step lift(const scene::Reduction& r, const scene::Scenario& origina
   out.action = step.action;
   out.ee = r.node_of[step.ee];
   if (step.holding) out.holding = r.object_of[*step.holding];
+  out.arm = step.arm;
+  for (const auto& a : step.arms)
+    out.arms.push_back({a.action, r.node_of[a.ee],
+                        a.holding ? std::optional<std::uint32_t>(r.object_of[*a.holding]) : std::nullopt});
   // Every original object, in order: a left-out one where it starts, else
   // the reduced step's (renumbered).
   out.objects.reserve(original.num_objects());
@@ -97,10 +162,24 @@ std::optional<abstraction::Step> lower(const scene::Reduction& r, const scene::S
     if (at >= r.reduced_node_.size() || r.reduced_node(at) == kNone) return std::nullopt;
     out.objects.push_back(r.reduced_node(at));
   }
+  auto reduced_object = [&](std::uint32_t o) -> std::optional<std::uint32_t> {
+    const auto it = std::find(r.object_of.begin(), r.object_of.end(), o);
+    if (it == r.object_of.end()) return std::nullopt;   // a left-out object
+    return static_cast<std::uint32_t>(it - r.object_of.begin());
+  };
   if (step.holding) {
-    const auto it = std::find(r.object_of.begin(), r.object_of.end(), *step.holding);
-    if (it == r.object_of.end()) return std::nullopt;  // a left-out object held
-    out.holding = static_cast<std::uint32_t>(it - r.object_of.begin());
+    out.holding = reduced_object(*step.holding);
+    if (!out.holding) return std::nullopt;
+  }
+  out.arm = step.arm;
+  for (const auto& a : step.arms) {
+    abstraction::ArmStep m{a.action, a.ee < r.reduced_node_.size() ? r.reduced_node(a.ee) : kNone, std::nullopt};
+    if (m.ee == kNone) return std::nullopt;
+    if (a.holding) {
+      m.holding = reduced_object(*a.holding);
+      if (!m.holding) return std::nullopt;
+    }
+    out.arms.push_back(m);
   }
   return out;
 }

@@ -661,7 +661,11 @@ class Loop {
 SynergisticResult plan(const scene::Scenario& scenario, const automaton::Dfa& dfa, const std::string& formula,
                        const Geometry& geometry, motion::MotionBackend& backend, const SynergisticOptions& options) {
   if (!(options.query_time_s > 0)) throw std::invalid_argument("query time must be positive");
-  return product::with_abstraction(options.abstraction, scenario, dfa, [&]<class A>() {
+  if (scenario.declares_arms() && !scenario.one_arm_error().empty())
+    throw std::invalid_argument(
+        "the scene's robot.arms need the multi abstraction, and motions are planned for one arm that reaches every "
+        "node so far; task-plan plans guides for several arms (docs/abstractions.md, \"Several arms\")");
+  return product::with_abstraction<true>(options.abstraction, scenario, dfa, [&]<class A>() {
     return Loop<A>(scenario, dfa, geometry, backend, options).run(formula);
   });
 }

@@ -133,8 +133,8 @@ PlanExplanation minimise_conjuncts(const std::string& formula, const std::string
 }
 
 PlanExplanation explain_infeasible(const scene::Scenario& s, const std::string& formula, const TaskPlanOptions& o) {
-  return minimise_conjuncts(formula, o.abstraction,
-                            [&](const ltl::Formula& f) { return infeasible(s, f, o); });
+  const std::string abstraction = o.abstraction.empty() ? std::string(product::default_abstraction(s)) : o.abstraction;
+  return minimise_conjuncts(formula, abstraction, [&](const ltl::Formula& f) { return infeasible(s, f, o); });
 }
 
 TaskPlanResult task_plan(const scene::Scenario& s, const automaton::Dfa& dfa, const std::string& formula,

@@ -17,52 +17,9 @@
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/ltl/parse.hpp>
 
-namespace ltlmp::planner {
-namespace {
+#include "validate_rules.hpp"
 
-constexpr std::uint32_t kHeld = 0xffffffffu;   // object position: in the gripper
-constexpr std::uint32_t kBad = 0xfffffffeu;    // object position: unknown
-
-enum class Act { Move, Grasp, Hold, Place };
-const char* name(Act a) {
-  switch (a) {
-    case Act::Move: return "MOVE";
-    case Act::Grasp: return "GRASP";
-    case Act::Hold: return "HOLD";
-    case Act::Place: return "PLACE";
-  }
-  return "?";
-}
-
-// A step decoded against the scenario; ok is false when a field is unknown
-// (then edges into and out of it are not checked).
-struct Node {
-  bool ok = false;
-  Act action = Act::Move;
-  std::uint32_t ee = 0;
-  std::optional<std::uint32_t> holding;
-  std::vector<std::uint32_t> pos;   // per scenario object: node index or kHeld
-};
-
-struct Ctx {
-  const scene::Scenario& s;
-  ValidationReport& r;
-  void step(std::size_t i, std::string msg) { r.problems.push_back({Problem::Kind::Step, i, std::move(msg)}); }
-  void plan(std::string msg) { r.problems.push_back({Problem::Kind::Plan, std::nullopt, std::move(msg)}); }
-  void internal(std::string msg) { r.problems.push_back({Problem::Kind::Internal, std::nullopt, std::move(msg)}); }
-  std::string where(std::uint32_t p) const { return p == kHeld ? "the gripper" : s.node_name(p); }
-  const std::string& obj(std::uint32_t o) const { return s.objects()[o].name; }
-  std::string list_nodes() const {
-    std::string out;
-    for (std::uint32_t n = 0; n < s.num_nodes(); ++n) out += (n ? ", " : "") + s.node_name(n);
-    return out;
-  }
-  std::string list_objects() const {
-    std::string out;
-    for (std::uint32_t o = 0; o < s.num_objects(); ++o) out += (o ? ", " : "") + obj(o);
-    return out;
-  }
-};
+namespace ltlmp::planner::rules {
 
 Node decode(Ctx& c, std::size_t i, const PlanStep& st) {
   Node n;
@@ -167,6 +124,7 @@ bool adjacent(const scene::Scenario& s, std::uint32_t a, std::uint32_t b) {
   return std::binary_search(adj.begin(), adj.end(), b);
 }
 
+namespace {
 // Objects other than `except` must not move; reports the first that does.
 bool same_objects(Ctx& c, std::size_t i, const Node& a, const Node& b, const char* rule,
                   std::optional<std::uint32_t> except = std::nullopt) {
@@ -178,6 +136,8 @@ bool same_objects(Ctx& c, std::size_t i, const Node& a, const Node& b, const cha
     }
   return true;
 }
+
+}  // namespace
 
 // The edge a (step i-1) -> b (step i), by the six rules of thesis Fig. 4.2.
 void check_edge(Ctx& c, std::size_t i, const Node& a, const Node& b) {
@@ -261,6 +221,13 @@ void check_edge(Ctx& c, std::size_t i, const Node& a, const Node& b) {
                         name(a.action), name(b.action), name(a.action), next[static_cast<int>(a.action)]));
 }
 
+}  // namespace ltlmp::planner::rules
+
+namespace ltlmp::planner {
+namespace {
+
+using namespace rules;
+
 // --- the formula on a finite word -------------------------------------------
 // Direct recursive evaluation on the NNF, memoised per (sub-formula, position).
 // Co-safe: the strong finite-trace reading, in which every obligation must be
@@ -338,56 +305,11 @@ std::string letter_text(const std::set<std::string>& l) {
   return out + "}";
 }
 
-}  // namespace
-
-std::string Problem::text() const {
-  switch (kind) {
-    case Kind::Step: return fmt::format("step {}: {}", index.value_or(0), message);
-    case Kind::Motion: return fmt::format("motion {}: {}", index.value_or(0), message);
-    case Kind::Internal: return "internal error: " + message;
-    case Kind::Plan: break;
-  }
-  return "plan: " + message;
-}
-
-std::vector<std::string> ValidationReport::lines() const {
-  std::vector<std::string> out;
-  for (const auto& p : problems) out.push_back(p.text());
-  return out;
-}
-
-void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationReport& r) {
-  Ctx c{s, r};
-  r.steps = plan.steps.size();
-  // A run stopped (an interrupt) after an anytime search found a guide
-  // keeps that guide: it is checked as a plan too.
-  const bool stopped_with_guide = plan.status == "stopped" && plan.cost && !plan.steps.empty();
-  if (plan.status != "solved" && !stopped_with_guide)
-    c.plan(fmt::format("status is '{}', not 'solved'", plan.status));
-  const bool ltlf = plan.semantics == "ltlf";
-  if (!ltlf && plan.semantics != "cosafe") c.plan(fmt::format("unknown semantics '{}' (cosafe or ltlf)", plan.semantics));
-  if (plan.abstraction != "manipulation" && plan.abstraction != "naive")
-    c.plan(fmt::format("unknown abstraction '{}' (manipulation or naive)", plan.abstraction));
-
-  // The formula.
-  std::optional<ltl::Formula> formula;
-  if (auto p = ltl::parse(plan.formula); !p) {
-    c.plan(fmt::format("formula '{}': {}", plan.formula, p.error_line()));
-  } else if (std::string e = s.check_formula(*p.formula); !e.empty()) {
-    c.plan(fmt::format("formula '{}': {}", plan.formula, e));
-  } else if (auto bad = ltl::non_cosafe_subformula(*p.formula); bad && !ltlf) {
-    c.plan(fmt::format("formula '{}' is not co-safe: sub-formula '{}' (use semantics ltlf)", plan.formula,
-                       bad->to_string()));
-  } else {
-    formula = *p.formula;
-  }
-
-  // The steps.
-  if (plan.steps.empty()) {
-    c.plan("no steps (a plan starts with the scenario's initial node)");
-    return;
-  }
-  std::vector<Node> nodes;
+// One arm: each step decoded, dead ends, the initial node, every edge by the
+// rules (with the manipulation abstraction as a second opinion), the cost.
+void check_one_arm_steps(Ctx& c, const PlanFile& plan, std::vector<Node>& nodes) {
+  const scene::Scenario& s = c.s;
+  ValidationReport& r = c.r;
   for (std::size_t i = 0; i < plan.steps.size(); ++i) nodes.push_back(decode(c, i, plan.steps[i]));
 
   // Node-level dead ends: grasping nothing, placing onto an occupied location.
@@ -464,6 +386,74 @@ void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationRep
     c.plan(fmt::format("cost {} but the steps cost {} under the initial weights (1 per MOVE -> MOVE and HOLD -> HOLD)",
                        *plan.cost, cost));
 
+}
+
+}  // namespace
+
+std::string Problem::text() const {
+  switch (kind) {
+    case Kind::Step: return fmt::format("step {}: {}", index.value_or(0), message);
+    case Kind::Motion: return fmt::format("motion {}: {}", index.value_or(0), message);
+    case Kind::Internal: return "internal error: " + message;
+    case Kind::Plan: break;
+  }
+  return "plan: " + message;
+}
+
+std::vector<std::string> ValidationReport::lines() const {
+  std::vector<std::string> out;
+  for (const auto& p : problems) out.push_back(p.text());
+  return out;
+}
+
+void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationReport& r) {
+  Ctx c{s, r};
+  r.steps = plan.steps.size();
+  // A run stopped (an interrupt) after an anytime search found a guide
+  // keeps that guide: it is checked as a plan too.
+  const bool stopped_with_guide = plan.status == "stopped" && plan.cost && !plan.steps.empty();
+  if (plan.status != "solved" && !stopped_with_guide)
+    c.plan(fmt::format("status is '{}', not 'solved'", plan.status));
+  const bool ltlf = plan.semantics == "ltlf";
+  if (!ltlf && plan.semantics != "cosafe") c.plan(fmt::format("unknown semantics '{}' (cosafe or ltlf)", plan.semantics));
+  const bool multi = plan.abstraction == "multi";
+  if (plan.abstraction != "manipulation" && plan.abstraction != "naive" && !multi)
+    c.plan(fmt::format("unknown abstraction '{}' (manipulation, naive or multi)", plan.abstraction));
+  else if (!multi && !s.one_arm_error().empty())
+    c.plan(fmt::format("a plan of the {} abstraction on this scene: {}", plan.abstraction, s.one_arm_error()));
+
+  // The formula.
+  std::optional<ltl::Formula> formula;
+  if (auto p = ltl::parse(plan.formula); !p) {
+    c.plan(fmt::format("formula '{}': {}", plan.formula, p.error_line()));
+  } else if (std::string e = s.check_formula(*p.formula); !e.empty()) {
+    c.plan(fmt::format("formula '{}': {}", plan.formula, e));
+  } else if (auto bad = ltl::non_cosafe_subformula(*p.formula); bad && !ltlf) {
+    c.plan(fmt::format("formula '{}' is not co-safe: sub-formula '{}' (use semantics ltlf)", plan.formula,
+                       bad->to_string()));
+  } else {
+    formula = *p.formula;
+  }
+
+  // The steps.
+  if (plan.steps.empty()) {
+    c.plan("no steps (a plan starts with the scenario's initial node)");
+    return;
+  }
+  std::vector<Node> nodes;
+  if (multi) {
+    // Several arms: their own rule check (validate_arms.cpp); the word and
+    // the DFA below read only the objects' positions.
+    ArmSteps arms = check_arm_steps(c, plan);
+    for (auto& pos : arms.pos) {
+      Node n;
+      n.ok = arms.ok;
+      n.pos = std::move(pos);
+      nodes.push_back(std::move(n));
+    }
+  } else {
+    check_one_arm_steps(c, plan, nodes);
+  }
   const bool all_ok = std::all_of(nodes.begin(), nodes.end(), [](const Node& n) { return n.ok; });
   if (!formula || !all_ok) return;
 

@@ -188,17 +188,84 @@ Scenario build(const YAML::Node& root, const std::filesystem::path& file) {
     }
   }
 
-  // Robot.
+  // Robot: one arm (robot.at) or several (robot.arms, docs/scenarios.md "Arms").
+  auto default_start = [&]() -> std::uint32_t {
+    if (b.intermediates().empty())
+      refuse("robot", "missing: there is no intermediate area to start from, so robot.at is required");
+    return L;
+  };
+  auto node_list = [&](const YAML::Node& list, const std::string& key) {
+    if (!list.IsSequence()) refuse(key, "expected a list of nodes");
+    std::vector<bool> in(b.adjacency().size(), false);
+    for (std::size_t j = 0; j < list.size(); ++j) {
+      const std::string k = key + "[" + std::to_string(j) + "]";
+      const std::string name = scalar(list[j], k);
+      auto n = node_of(name);
+      if (!n) refuse(k, "unknown node '" + name + "' (valid nodes: " + join(all_nodes()) + ")");
+      in[*n] = true;
+    }
+    return in;
+  };
   if (const YAML::Node r = root["robot"]) {
-    only_keys(r, "robot", {"at"});
-    const std::string at = scalar(r["at"], "robot.at");
-    auto n = node_of(at);
-    if (!n) refuse("robot.at", "unknown node '" + at + "' (valid nodes: " + join(all_nodes()) + ")");
-    b.robot_start() = *n;
-  } else if (!b.intermediates().empty()) {
-    b.robot_start() = L;
+    only_keys(r, "robot", {"at", "arms", "handoff"});
+    if (r["arms"] && r["at"]) refuse("robot.at", "give either robot.at (one arm) or robot.arms, not both");
+    if (r["handoff"] && !r["arms"]) refuse("robot.handoff", "a handoff needs two arms (robot.arms)");
+    if (const YAML::Node arms = r["arms"]) {
+      if (!arms.IsSequence() || arms.size() == 0) refuse("robot.arms", "expected a non-empty list of {name, at, reach}");
+      if (arms.size() > kMaxArms)
+        refuse("robot.arms", std::to_string(arms.size()) + " arms: at most " + std::to_string(kMaxArms) + " are supported");
+      std::set<std::string> names;
+      for (std::size_t i = 0; i < arms.size(); ++i) {
+        const std::string key = "robot.arms[" + std::to_string(i) + "]";
+        only_keys(arms[i], key, {"name", "at", "reach"});
+        Arm a;
+        a.name = name_of(arms[i]["name"], key + ".name");
+        if (!names.insert(a.name).second) refuse(key + ".name", "duplicate arm '" + a.name + "' (arm names must be unique)");
+        if (arms[i]["at"]) {
+          const std::string at = scalar(arms[i]["at"], key + ".at");
+          auto n = node_of(at);
+          if (!n) refuse(key + ".at", "unknown node '" + at + "' (valid nodes: " + join(all_nodes()) + ")");
+          a.start = *n;
+        } else {
+          a.start = default_start();
+        }
+        a.reach = arms[i]["reach"] ? node_list(arms[i]["reach"], key + ".reach")
+                                   : std::vector<bool>(b.adjacency().size(), true);
+        if (!a.reach[a.start])
+          refuse(key + ".reach", "does not list '" + (a.start < L ? b.locations()[a.start].name : b.intermediates()[a.start - L]) +
+                                     "', where the arm starts");
+        b.arms().push_back(std::move(a));
+      }
+      b.declares_arms() = true;
+      // Default handoff nodes: every node two arms reach.
+      std::vector<bool> handoff(b.adjacency().size(), false);
+      if (const YAML::Node h = r["handoff"]) {
+        handoff = node_list(h, "robot.handoff");
+        for (std::uint32_t k = 0; k < handoff.size(); ++k) {
+          std::size_t reach = 0;
+          for (const Arm& a : b.arms()) reach += a.reach[k] ? 1 : 0;
+          if (handoff[k] && reach < 2)
+            refuse("robot.handoff", "'" + (k < L ? b.locations()[k].name : b.intermediates()[k - L]) +
+                                        "' is reached by fewer than two arms (a handoff needs both there)");
+        }
+      } else {
+        for (std::uint32_t k = 0; k < handoff.size(); ++k) {
+          std::size_t reach = 0;
+          for (const Arm& a : b.arms()) reach += a.reach[k] ? 1 : 0;
+          handoff[k] = reach >= 2;
+        }
+      }
+      b.handoff() = std::move(handoff);
+      b.robot_start() = b.arms()[0].start;
+    } else {
+      if (!r["at"]) refuse("robot", "expected robot.at (one arm) or robot.arms");
+      const std::string at = scalar(r["at"], "robot.at");
+      auto n = node_of(at);
+      if (!n) refuse("robot.at", "unknown node '" + at + "' (valid nodes: " + join(all_nodes()) + ")");
+      b.robot_start() = *n;
+    }
   } else {
-    refuse("robot", "missing: there is no intermediate area to start from, so robot.at is required");
+    b.robot_start() = default_start();
   }
 
   if (const YAML::Node g = root["geometry"]) {

@@ -29,14 +29,26 @@ std::optional<Reduction> reduce_irrelevant(const Scenario& s, std::span<const st
     named[p->object] = true;
     labels.push_back(p->label);
   }
-  // The robot's start is never freed (the reduced scene keeps its node).
-  auto inert = [&](std::uint32_t l) {
-    return l != s.robot_start() && std::none_of(labels.begin(), labels.end(), [&](const std::string& lab) { return s.has_label(l, lab); });
+  // No arm's start is ever freed (the reduced scene keeps its node).
+  auto starts_arm = [&](std::uint32_t l) {
+    return std::any_of(s.arms().begin(), s.arms().end(), [&](const Arm& a) { return a.start == l; });
   };
-  // Twin classes of inert locations: the same neighbour set.
+  auto inert = [&](std::uint32_t l) {
+    return !starts_arm(l) && std::none_of(labels.begin(), labels.end(), [&](const std::string& lab) { return s.has_label(l, lab); });
+  };
+  // Twin classes of inert locations: the same neighbour set, reached by the
+  // same arms, a handoff spot or not (with several arms, a twin must serve
+  // each arm as the freed spot would). The key: neighbours, then per arm
+  // whether it reaches l, then the handoff flag (kNone separates them).
   std::map<std::vector<std::uint32_t>, std::vector<std::uint32_t>> classes;
   for (std::uint32_t l = 0; l < L; ++l)
-    if (inert(l)) classes[s.adjacency()[l]].push_back(l);
+    if (inert(l)) {
+      std::vector<std::uint32_t> key = s.adjacency()[l];
+      key.push_back(kNone);
+      for (const Arm& a : s.arms()) key.push_back(a.reach[l] ? 1 : 0);
+      key.push_back(s.is_handoff(l) ? 1 : 0);
+      classes[key].push_back(l);
+    }
   std::vector<std::uint32_t> class_of(L, 0xffffffffu), size;
   for (const auto& [nb, locs] : classes) {
     for (auto l : locs) class_of[l] = static_cast<std::uint32_t>(size.size());
@@ -94,6 +106,15 @@ std::optional<Reduction> reduce_irrelevant(const Scenario& s, std::span<const st
     b.objects().push_back(Object{s.objects()[o].name, r.reduced_node_[s.objects()[o].at]});
   }
   b.robot_start() = r.reduced_node_[s.robot_start()];
+  if (s.declares_arms()) {
+    for (const Arm& a : s.arms()) {
+      Arm m{a.name, r.reduced_node_[a.start], {}};
+      for (auto k : r.node_of) m.reach.push_back(a.reach[k]);
+      b.arms().push_back(std::move(m));
+    }
+    b.declares_arms() = true;
+    for (auto k : r.node_of) b.handoff().push_back(s.is_handoff(k));
+  }
   b.adjacency().resize(r.node_of.size());
   for (std::uint32_t k = 0; k < r.node_of.size(); ++k) {
     for (auto m : s.adjacency()[r.node_of[k]])

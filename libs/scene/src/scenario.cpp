@@ -37,7 +37,19 @@ std::optional<std::string> Scenario::task(std::string_view name) const {
   return std::nullopt;
 }
 
+std::string Scenario::one_arm_error() const {
+  if (arms_.size() > 1)
+    return "the scene has " + std::to_string(arms_.size()) + " arms; the one-arm abstractions plan for one (use the multi abstraction)";
+  if (std::find(arms_[0].reach.begin(), arms_[0].reach.end(), false) != arms_[0].reach.end())
+    return "arm '" + arms_[0].name + "' does not reach every node; the one-arm abstractions assume it does (use the multi abstraction)";
+  return {};
+}
+
 void Scenario::finish() {
+  // No robot.arms: one arm at the robot's start that reaches everything.
+  if (arms_.empty()) arms_.push_back(Arm{"arm", robot_start_, std::vector<bool>(num_nodes(), true)});
+  robot_start_ = arms_[0].start;
+  if (handoff_.size() != num_nodes()) handoff_.assign(num_nodes(), false);
   all_labels_.clear();
   for (const Location& l : locations_) {
     all_labels_.push_back(l.name);

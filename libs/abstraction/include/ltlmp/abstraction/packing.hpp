@@ -58,6 +58,9 @@ constexpr unsigned bits_for(std::uint64_t values) noexcept {
 // Layout for `objects` objects whose positions take `positions` values,
 // `ee_values` end-effector values and `action_bits` bits of action, in at
 // most `max_words` words. Throws std::length_error when it does not fit.
+// With `arms` > 1 (the multi-arm abstraction) each arm gets its own end
+// effector, held object and action fields: ee/held/action are arm 0's, and
+// arm_ee/arm_held/arm_action list every arm's (arm 0's first).
 struct Packing {
   std::uint32_t num_objects = 0;
   unsigned pos_bits = 0;
@@ -69,12 +72,12 @@ struct Packing {
 
   Packing() = default;
   Packing(std::uint32_t objects, std::uint32_t positions, std::uint32_t ee_values, unsigned action_bits,
-          unsigned max_words = 1);
+          unsigned max_words = 1, unsigned arms = 1);
 
   // Words a layout with `extra_bits` more bits after it would need (any
   // number: the caller compares with what it supports).
   static unsigned words_needed(std::uint32_t objects, std::uint32_t positions, std::uint32_t ee_values,
-                               unsigned action_bits, unsigned extra_bits);
+                               unsigned action_bits, unsigned extra_bits, unsigned arms = 1);
 
   // A field of `bits` bits after the layout, within `max_words` words.
   std::optional<Field> extra(unsigned bits, unsigned max_words) const noexcept;
@@ -100,6 +103,7 @@ struct Packing {
   const Field& pos_field(std::uint32_t i) const noexcept { return pos_fields[i]; }
 
   std::vector<Field> pos_fields;   // by object
+  std::vector<Field> arm_ee, arm_held, arm_action;   // by arm
 };
 
 }  // namespace ltlmp::abstraction

@@ -33,6 +33,25 @@ class PackedPlacements {
     const std::uint32_t h = pack_.held.get(n);
     return h == 0 ? std::nullopt : std::optional<std::uint32_t>(h - 1);
   }
+  // The concept's arm-wise forms: one arm, so `k` is 0 (a constant the
+  // generic loops over arms unroll to this one case).
+  static constexpr unsigned num_arms() noexcept { return 1; }
+  std::uint32_t ee(const node_type& n, unsigned /*k*/) const noexcept { return ee(n); }
+  std::optional<std::uint32_t> holding(const node_type& n, unsigned /*k*/) const noexcept { return holding(n); }
+  std::uint32_t object_node(const node_type& n, std::uint32_t i) const noexcept {
+    const std::uint32_t p = pack_.pos(n, i);
+    return p == gripper_code_ ? ee(n) : p;
+  }
+  // A grasp leaves the object held in `to`, a place takes it from `from`'s
+  // gripper; both happen where the end effector is.
+  std::optional<Site> site(const node_type& from, const node_type& to, Rule r) const noexcept {
+    const bool grasp = r == Rule::GraspHold || r == Rule::NaiveGrasp;
+    if (!grasp && r != Rule::PlaceMove && r != Rule::NaivePlace) return std::nullopt;
+    const auto held = grasp ? holding(to) : holding(from);
+    const std::uint32_t at = ee(from);
+    if (!held || at >= num_locations_) return std::nullopt;
+    return Site{at, *held};
+  }
   // A location of interest, or kGripper.
   std::uint32_t object_location(const node_type& n, std::uint32_t i) const noexcept {
     const std::uint32_t p = pack_.pos(n, i);

@@ -13,12 +13,25 @@
 
 namespace ltlmp::planner {
 
+// One arm's part of a step of the multi-arm abstraction (docs/plan-format.md).
+struct PlanArm {
+  std::string name;
+  std::string action;
+  std::string ee;
+  std::optional<std::string> holding;
+  friend bool operator==(const PlanArm&, const PlanArm&) = default;
+};
+
 struct PlanStep {
   std::string action;                                       // MOVE, GRASP, HOLD, PLACE
   std::string ee;                                           // end-effector node
   std::optional<std::string> holding;                       // object in the gripper
   std::vector<std::pair<std::string, std::string>> objects; // object -> location or "gripper", scenario order
   std::uint32_t dfa_state = 0;
+  // Several arms: the arm that acted to reach this step (action, ee and
+  // holding are its), and every arm's part; empty for one arm.
+  std::string arm;
+  std::vector<PlanArm> arms;
   friend bool operator==(const PlanStep&, const PlanStep&) = default;
 };
 

@@ -33,7 +33,9 @@ TaskDfa task_dfa(const scene::Scenario& scenario, const std::string& source, con
                  automaton::Tier tier = automaton::Tier::Auto);
 
 struct TaskPlanOptions {
-  std::string abstraction = "manipulation";  // or "naive"
+  // "manipulation", "naive" or "multi"; empty: the scene's default ("multi"
+  // when it declares robot.arms, else "manipulation").
+  std::string abstraction;
   automaton::Semantics semantics = automaton::Semantics::CoSafe;  // recorded in the plan file
   // Strategy, weight, budgets (stop: time, memory, stored nodes, cancel),
   // symmetry, progress, a caller's heuristic.

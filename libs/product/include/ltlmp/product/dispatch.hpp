@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include <ltlmp/abstraction/manipulation.hpp>
+#include <ltlmp/abstraction/multi_arm.hpp>
 #include <ltlmp/abstraction/naive.hpp>
 #include <ltlmp/abstraction/packing.hpp>
 #include <ltlmp/automaton/dfa.hpp>
@@ -30,7 +31,8 @@ inline unsigned state_words(const scene::Scenario& s, const automaton::Dfa& dfa,
 }
 
 // The message for a product state that does not fit in kMaxWords words.
-std::string too_wide_message(const scene::Scenario& s, const automaton::Dfa& dfa, unsigned action_bits);
+std::string too_wide_message(const scene::Scenario& s, const automaton::Dfa& dfa, unsigned action_bits,
+                             unsigned arms = 1);
 
 namespace detail {
 template <template <class> class Abs, class F>
@@ -45,19 +47,55 @@ decltype(auto) with_width(unsigned words, F&& f) {
     default: return f.template operator()<Abs<NodeWords<16>>>();
   }
 }
+// The multi-arm abstraction is built at fewer widths (each is a full
+// instantiation of the searches): 3 words run on 4, 5 to 16 on 16.
+template <class F>
+decltype(auto) with_multi_arm_width(unsigned words, F&& f) {
+  using abstraction::NodeWords;
+  switch (words) {
+    case 1: return f.template operator()<abstraction::BasicMultiArm<NodeWords<1>>>();
+    case 2: return f.template operator()<abstraction::BasicMultiArm<NodeWords<2>>>();
+    case 3: case 4: return f.template operator()<abstraction::BasicMultiArm<NodeWords<4>>>();
+    default: return f.template operator()<abstraction::BasicMultiArm<NodeWords<16>>>();
+  }
+}
 }  // namespace detail
 
+// The abstraction a scene gets when none is named: "multi" when it declares
+// arms (robot.arms), else "manipulation".
+inline std::string_view default_abstraction(const scene::Scenario& s) noexcept {
+  return s.declares_arms() ? "multi" : "manipulation";
+}
+
 // Calls f.template operator()<A>() with A the abstraction `name`
-// ("manipulation" or "naive") on the narrowest node type that fits. Throws
-// std::invalid_argument for another name and std::length_error (with
-// too_wide_message) when no supported width fits.
-template <class F>
+// ("manipulation", "naive" or "multi"; empty: default_abstraction()) on the
+// narrowest node type that fits. Throws std::invalid_argument for another
+// name, or a one-arm abstraction on a scene it cannot represent
+// (Scenario::one_arm_error), and std::length_error (with
+// too_wide_message) when no supported width fits. With OneArmOnly, "multi"
+// is refused too (code written for one arm: the synergistic layer).
+template <bool OneArmOnly = false, class F>
 decltype(auto) with_abstraction(std::string_view name, const scene::Scenario& s, const automaton::Dfa& dfa, F&& f) {
   static_assert(abstraction::kMaxWords == 16 && std::size(abstraction::kNodeWidths) == 6,
                 "with_width lists the widths");
-  const bool manip = name == "manipulation";
-  if (!manip && name != "naive")
-    throw std::invalid_argument("unknown abstraction '" + std::string(name) + "' (manipulation or naive)");
+  if (name.empty()) name = default_abstraction(s);
+  const bool manip = name == "manipulation", multi = name == "multi";
+  if (!manip && !multi && name != "naive")
+    throw std::invalid_argument("unknown abstraction '" + std::string(name) + "' (manipulation, naive or multi)");
+  if (multi) {
+    if constexpr (OneArmOnly) {
+      throw std::invalid_argument("the multi abstraction (several arms) is planned at task level only so far: motions are planned for one arm");
+    } else {
+      const unsigned words = abstraction::MultiArm::words_needed(s, dfa_state_bits(dfa));
+      const unsigned width = abstraction::node_width(words);
+      if (width == 0)
+        throw std::length_error(too_wide_message(s, dfa, abstraction::MultiArm::kActionBits,
+                                                 static_cast<unsigned>(s.num_arms())));
+      return detail::with_multi_arm_width(width, f);
+    }
+  }
+  if (const std::string why = s.one_arm_error(); !why.empty())
+    throw std::invalid_argument("the " + std::string(name) + " abstraction cannot plan here: " + why);
   const unsigned bits = manip ? abstraction::Manipulation::kActionBits : abstraction::Naive::kActionBits;
   const unsigned words = state_words(s, dfa, bits);
   const unsigned width = abstraction::node_width(words);

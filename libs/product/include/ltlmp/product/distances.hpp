@@ -4,9 +4,11 @@
 // object its carry graph's all-pairs distances (an edge a -> b weighs the
 // least weight in force of any transition carrying the object from a to
 // b), the empty moves' all-pairs distances, and per location the least
-// empty move into it from another location (d_in, docs/search.md).
+// empty move into it from another location (d_in, docs/search.md) or
+// handoff node.
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -15,6 +17,30 @@
 #include <ltlmp/product/product.hpp>
 
 namespace ltlmp::product {
+
+// The approach term's first trips (docs/search.md, "Approach"): each empty
+// trip to an object that must be grasped starts where an arm became empty —
+// a location of interest after a place (d_in), or a handoff node — except
+// that each arm whose gripper is empty now may make its first trip from its
+// end effector instead. An arm saves at most its largest difference, so
+// subtracting the sum of those maxima keeps the bound admissible (one arm:
+// the single `first` of the one-arm argument).
+template <class A, class Node>
+struct FirstTrips {
+  std::array<double, scene::kMaxArms> save{};
+  // Object to grasp at location l, whose trip weighs at least d_in_l from
+  // where an arm last became empty.
+  void offer(const A& abs, const Node& v, std::uint32_t l, double d_in_l, const std::vector<double>& dmove,
+             std::uint32_t N) noexcept {
+    for (unsigned k = 0; k < abs.num_arms(); ++k)
+      if (!abs.holding(v, k)) save[k] = std::max(save[k], d_in_l - dmove[std::size_t{abs.ee(v, k)} * N + l]);
+  }
+  double total(const A& abs) const noexcept {
+    double t = 0;
+    for (unsigned k = 0; k < abs.num_arms(); ++k) t += save[k];
+    return t;
+  }
+};
 
 struct MoveTables {
   std::uint32_t nodes = 0;                  // N: every node of the location graph
@@ -63,6 +89,10 @@ MoveTables move_tables(const Product<A>& p) {
     double m = kInf;
     for (std::uint32_t a = 0; a < L; ++a)
       if (a != l) m = std::min(m, t.move[a * N + l]);
+    // With several arms an arm also becomes empty where it hands its object
+    // over (at l itself too: then it may grasp there at once).
+    for (std::uint32_t h = 0; h < N; ++h)
+      if (scene.is_handoff(h)) m = std::min(m, t.move[h * N + l]);
     t.d_in[l] = m == kInf ? 0 : m;   // no other location: no trip to count
   }
   for (auto& m : t.carry) detail::floyd_warshall(m, N);

@@ -15,6 +15,7 @@
 
 #include <ltlmp/abstraction/abstraction.hpp>
 #include <ltlmp/abstraction/manipulation.hpp>
+#include <ltlmp/abstraction/multi_arm.hpp>
 #include <ltlmp/abstraction/naive.hpp>
 #include <ltlmp/product/product.hpp>
 #include <ltlmp/search/progress.hpp>
@@ -94,11 +95,20 @@ struct Guide {
 };
 
 // Cost of explicit steps under the initial weights: one per MOVE->MOVE and
-// HOLD->HOLD edge.
+// HOLD->HOLD edge (of the arm that acts, with several arms) and per handoff.
 inline double initial_cost(const std::vector<GuideStep>& steps) {
   double c = 0;
   for (std::size_t i = 1; i < steps.size(); ++i) {
-    const auto a = steps[i - 1].step.action, b = steps[i].step.action;
+    const auto& from = steps[i - 1].step;
+    const auto& to = steps[i].step;
+    if (!to.arms.empty() && from.arms.size() == to.arms.size()) {
+      unsigned changed = 0;
+      for (std::size_t k = 0; k < to.arms.size(); ++k) changed += from.arms[k] != to.arms[k] ? 1 : 0;
+      const auto a = from.arms[to.arm].action, b = to.arms[to.arm].action;
+      if (changed == 2 || (a == b && (a == abstraction::Action::Move || a == abstraction::Action::Hold))) c += 1;
+      continue;
+    }
+    const auto a = from.action, b = to.action;
     if (a == b && (a == abstraction::Action::Move || a == abstraction::Action::Hold)) c += 1;
   }
   return c;
@@ -172,6 +182,10 @@ LTLMP_GUIDE_EXTERN(BasicNaive, 3)
 LTLMP_GUIDE_EXTERN(BasicNaive, 4)
 LTLMP_GUIDE_EXTERN(BasicNaive, 8)
 LTLMP_GUIDE_EXTERN(BasicNaive, 16)
+LTLMP_GUIDE_EXTERN(BasicMultiArm, 1)
+LTLMP_GUIDE_EXTERN(BasicMultiArm, 2)
+LTLMP_GUIDE_EXTERN(BasicMultiArm, 4)
+LTLMP_GUIDE_EXTERN(BasicMultiArm, 16)
 #undef LTLMP_GUIDE_EXTERN
 
 }  // namespace ltlmp::product

@@ -100,7 +100,7 @@ class CallerHeuristic {
     const auto& a = p_.abstraction();
     const auto n = p_.node(s);
     for (std::uint32_t i = 0; i < objects_.size(); ++i) objects_[i] = a.object_location(n, i);
-    return f_(NodeView{objects_, a.ee(n), a.holding(n), p_.dfa_state(s)});
+    return f_(NodeView{objects_, a.ee(n, 0), a.holding(n, 0), p_.dfa_state(s)});   // the first arm's
   }
 
  private:
@@ -130,12 +130,25 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
     return lazy ? search::best_first(graph, MandatoryHeuristic<A>(p), search::AStarReopening{}, stop, visitor)
                 : search::best_first(graph, carry(), search::AStarReopening{}, stop, visitor);
   };
+  // The rollout heuristic simulates one arm's deliveries: with several arms
+  // the satisficing searches use the carry heuristic instead.
   auto run_anytime = [&](const GuideOptions& go) {
     if (lazy) {
       const MandatoryHeuristic<A> h(p);
       return anytime<S>(graph, h, h, search::AStarReopening{}, go, visitor, optimal);
     }
-    return anytime<S>(graph, RolloutHeuristic<A>(p), carry(), search::AStarReopening{}, go, visitor, optimal);
+    if constexpr (abstraction::is_multi_arm_v<A>) {
+      return anytime<S>(graph, carry(), carry(), search::AStarReopening{}, go, visitor, optimal);
+    } else {
+      return anytime<S>(graph, RolloutHeuristic<A>(p), carry(), search::AStarReopening{}, go, visitor, optimal);
+    }
+  };
+  auto greedy = [&] {
+    if constexpr (abstraction::is_multi_arm_v<A>) {
+      return search::greedy_search(graph, CarryHeuristic<A>(p), o.stop, visitor);
+    } else {
+      return search::greedy_search(graph, RolloutHeuristic<A>(p), o.stop, visitor);
+    }
   };
   if (o.heuristic) {
     const CallerHeuristic<A> h(p, o.heuristic);
@@ -165,8 +178,7 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
                : search::best_first(graph, CarryHeuristic<A>(p, true), search::WeightedAStar{o.weight}, o.stop, visitor);
       break;
     case Strategy::Greedy:
-      r = lazy ? search::greedy_search(graph, MandatoryHeuristic<A>(p), o.stop, visitor)
-               : search::greedy_search(graph, RolloutHeuristic<A>(p), o.stop, visitor);
+      r = lazy ? search::greedy_search(graph, MandatoryHeuristic<A>(p), o.stop, visitor) : greedy();
       break;
     case Strategy::Anytime:
       r = run_anytime(o);

@@ -54,8 +54,14 @@ class CarryHeuristic {
   // `capacity` adds the capacity term (admissible, not consistent:
   // docs/search.md, "Capacity"); capacity_active() says whether it found a
   // region to count, in which case an optimal search must reopen states.
+  // With several arms the blocking penalty and the capacity term are off: one
+  // arm can hold a blocker where it stands while another uses the spot, so
+  // no carry out of the region is forced (docs/search.md, "Several arms").
   explicit CarryHeuristic(const Product<A>& p, bool blocking = false, bool approach = true, bool capacity = false)
-      : p_(&p), blocking_(blocking), approach_(approach), capacity_(capacity) {
+      : p_(&p),
+        blocking_(blocking && p.abstraction().num_arms() == 1),
+        approach_(approach),
+        capacity_(capacity && p.abstraction().num_arms() == 1) {
     refresh();
   }
   bool capacity_active() const noexcept { return !cap_.empty(); }
@@ -71,12 +77,13 @@ class CarryHeuristic {
     const auto v = p_->node(s);
     const A& abs = p_->abstraction();
     const std::uint64_t blocked = block_ ? blocked_regions(v) : 0;
-    const std::uint32_t ee = abs.ee(v);
-    const auto held = abs.holding(v);
     std::uint64_t key = q;
     if (memoise_) {
       for (std::uint32_t o : relevant_) key = key * num_nodes_ + pos(v, o);
-      key = (key * num_nodes_ + ee) * (num_objects_ + 1) + (held ? *held + 1 : 0);
+      for (unsigned k = 0; k < abs.num_arms(); ++k) {
+        const auto held = abs.holding(v, k);
+        key = (key * num_nodes_ + abs.ee(v, k)) * (num_objects_ + 1) + (held ? *held + 1 : 0);
+      }
       if (block_) key = (key << regions_.size()) | blocked;
       if (const std::size_t i = memo_find(key); i != kNoSlot) return combine(memo_vals_[i], memo_plain_[i], v, q);
     }
@@ -99,14 +106,15 @@ class CarryHeuristic {
     }
     double approach = 0;
     if (approach_ && best < kInf) {
-      double sum = 0, first = 0;
+      double sum = 0;
+      FirstTrips<A, typename A::node_type> first;
       for (std::uint32_t o : constrained_) {
         const std::uint32_t l = abs.object_location(v, o);
         if (l >= num_locations_ || !must_grasp(o, l, q)) continue;
         sum += d_in_[l];
-        if (!held) first = std::max(first, d_in_[l] - dmove_[ee * num_nodes_ + l]);
+        first.offer(abs, v, l, d_in_[l], dmove_, num_nodes_);
       }
-      approach = sum - first;
+      approach = sum - first.total(abs);
       best += approach;
       plain += approach;
     }
@@ -156,10 +164,11 @@ class CarryHeuristic {
         if (!is_relevant_[o]) irr |= std::uint64_t{1} << l;
       }
     }
-    if (auto h = abs.holding(v); h && !is_relevant_[*h]) {
-      const std::uint32_t e = abs.ee(v);
-      if (e < num_locations_ && !(rest >> e & 1)) irr |= std::uint64_t{1} << e;
-    }
+    for (unsigned k = 0; k < abs.num_arms(); ++k)
+      if (auto h = abs.holding(v, k); h && !is_relevant_[*h]) {
+        const std::uint32_t e = abs.ee(v, k);
+        if (e < num_locations_ && !(rest >> e & 1)) irr |= std::uint64_t{1} << e;
+      }
     std::uint64_t b = 0;
     for (std::size_t i = 0; i < regions_.size(); ++i)
       if ((regions_[i] & ~irr) == 0) b |= std::uint64_t{1} << i;
@@ -217,8 +226,7 @@ class CarryHeuristic {
   }
 
   std::uint32_t pos(const typename A::node_type& v, std::uint32_t o) const noexcept {
-    const std::uint32_t l = p_->abstraction().object_location(v, o);
-    return l == abstraction::kGripper ? p_->abstraction().ee(v) : l;
+    return p_->abstraction().object_node(v, o);
   }
 
   static constexpr std::size_t kNoSlot = ~std::size_t{0};
@@ -499,7 +507,8 @@ void CarryHeuristic<A>::refresh() {
   if (!block_) kappa_ = 0;
   cap_.clear();
   if (capacity_) build_capacity(d, obits);
-  double key_space = static_cast<double>(Q) * N * (O + 1);
+  double key_space = static_cast<double>(Q);
+  for (unsigned k = 0; k < abs.num_arms(); ++k) key_space *= static_cast<double>(N) * (O + 1);
   for (std::size_t i = 0; i < relevant_.size(); ++i) key_space *= N;
   if (block_) key_space *= std::ldexp(1.0, static_cast<int>(regions_.size()));
   memoise_ = key_space < 1e18;

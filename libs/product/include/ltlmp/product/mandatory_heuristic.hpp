@@ -81,9 +81,8 @@ class MandatoryHeuristic {
     if (pl.dead) return kInf;
     const auto v = p_->node(s);
     const A& abs = p_->abstraction();
-    const std::uint32_t ee = abs.ee(v);
-    const auto held = abs.holding(v);
-    double sum = 0, approach = 0, first = 0;
+    double sum = 0, approach = 0;
+    FirstTrips<A, typename A::node_type> first;
     std::uint64_t movers = 0;   // objects with mandatory propositions
     if (block_) {
       for (std::uint32_t l = 0; l < L_; ++l) resting_[l] = kNobody;
@@ -106,8 +105,7 @@ class MandatoryHeuristic {
       for (std::uint32_t k = cl.begin; k < cl.end && !satisfied; ++k) {
         const auto [o, l] = pairs_[k];
         if (resting_[l] == o) { satisfied = true; break; }
-        const std::uint32_t lo = abs.object_location(v, o);
-        const std::uint32_t at = lo == abstraction::kGripper ? ee : lo;
+        const std::uint32_t at = abs.object_node(v, o);
         best = std::min(best, std::min(carry_[o][std::size_t{at} * N_ + l], into_[std::size_t{o} * L_ + l]));
       }
       if (satisfied) continue;
@@ -119,7 +117,7 @@ class MandatoryHeuristic {
     for (std::uint32_t g = pl.group_begin; g < pl.group_end; ++g) {
       const Group& gr = groups_[g];
       const std::uint32_t l = abs.object_location(v, gr.object);
-      const std::uint32_t pos = l == abstraction::kGripper ? ee : l;
+      const std::uint32_t pos = abs.object_node(v, gr.object);
       double lo = kInf, hi = 0;
       bool leaves = false;
       for (std::uint32_t k = gr.begin; k < gr.end; ++k) {
@@ -139,20 +137,18 @@ class MandatoryHeuristic {
           }
           if (full && blockers && !(blockers & used)) {
             used |= blockers;
-            double out = kInf, trip = kInf, save = 0;
+            double out = kInf, trip = kInf;
             for (std::uint64_t m = blockers; m != 0; m &= m - 1) {
               const auto b = static_cast<std::uint32_t>(std::countr_zero(m));
               const std::uint32_t lb = abs.object_location(v, b);
               out = std::min(out, kappa_[std::size_t{b} * L_ + lb]);
               trip = std::min(trip, d_in_[lb]);
-              if (!held) save = std::max(save, d_in_[lb] - dmove_[std::size_t{ee} * N_ + lb]);
+              // One of them is grasped: its trip may be an arm's first.
+              if (approach_) first.offer(abs, v, lb, d_in_[lb], dmove_, N_);
             }
             if (out == kInf) return kInf;   // none of them can be carried away
             sum += out;
-            if (approach_) {
-              approach += trip;
-              first = std::max(first, save);
-            }
+            if (approach_) approach += trip;
           }
         }
       }
@@ -160,10 +156,10 @@ class MandatoryHeuristic {
       sum += std::max(hi, lo + static_cast<double>(gr.end - gr.begin - 1) * gr.gap);
       if (approach_ && leaves) {
         approach += d_in_[l];
-        if (!held) first = std::max(first, d_in_[l] - dmove_[std::size_t{ee} * N_ + l]);
+        first.offer(abs, v, l, d_in_[l], dmove_, N_);
       }
     }
-    return std::max(sum, arrivals) + approach - first;
+    return std::max(sum, arrivals) + approach - first.total(abs);
   }
 
  private:
@@ -255,7 +251,8 @@ void MandatoryHeuristic<A>::refresh() {
         if (inside_[std::size_t{ap} * L_ + l]) m = std::min(m, dist_[std::size_t{r} * N_ + l]);
       region_gap_[std::size_t{ap} * P_ + r] = m;
     }
-  block_ = O_ <= 64;
+  // Blocking: off with several arms (heuristic.hpp says why).
+  block_ = O_ <= 64 && p_->abstraction().num_arms() == 1;
   region_begin_.assign(1, 0);
   region_.clear();
   for (std::uint32_t ap = 0; ap < P_; ++ap) {

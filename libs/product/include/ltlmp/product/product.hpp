@@ -185,13 +185,10 @@ class Product {
 
  private:
   // Whether relabelling transition v -> w grasps or places an object at a
-  // forbidden location: a grasp leaves it held in w, a place takes it from
-  // v's gripper; both happen where the end effector is.
+  // forbidden location (the abstraction says where: site()).
   bool handles_forbidden(const node_type& v, const node_type& w, abstraction::Rule r) const noexcept {
-    const bool grasp = r == abstraction::Rule::GraspHold || r == abstraction::Rule::NaiveGrasp;
-    const auto held = grasp ? abs_->holding(w) : abs_->holding(v);
-    const std::uint32_t at = abs_->ee(v);
-    return held && at < num_locations_ && grasp_place_forbidden(at, *held);
+    const auto site = abs_->site(v, w, r);
+    return site && grasp_place_forbidden(site->location, site->object);
   }
 
   const A* abs_;

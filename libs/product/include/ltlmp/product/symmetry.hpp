@@ -33,6 +33,7 @@
 #include <vector>
 
 #include <ltlmp/abstraction/abstraction.hpp>
+#include <ltlmp/abstraction/multi_arm.hpp>
 #include <ltlmp/product/product.hpp>
 
 namespace ltlmp::product {
@@ -74,7 +75,9 @@ Symmetry<A>::Symmetry(const Product<A>& p, bool enabled) : abs_(&p.abstraction()
   O_ = static_cast<std::uint32_t>(abs.num_objects());
   content_.assign(L_, 0);
   is_interchangeable_.assign(O_, false);
-  if (!enabled) return;
+  // Several arms: not reduced yet (the orbits would have to keep each arm's
+  // reach and where every arm stands); the identity is exact.
+  if (!enabled || abs.num_arms() != 1) return;
 
   // What changed transitions pin down: their nodes' occupied locations and
   // end-effector locations; and every object.
@@ -86,7 +89,8 @@ Symmetry<A>::Symmetry(const Product<A>& p, bool enabled) : abs_(&p.abstraction()
         const std::uint32_t l = abs.object_location(*n, o);
         if (l < L_) pinned[l] = true;
       }
-      if (abs.ee(*n) < L_) pinned[abs.ee(*n)] = true;
+      for (unsigned k = 0; k < abs.num_arms(); ++k)
+        if (abs.ee(*n, k) < L_) pinned[abs.ee(*n, k)] = true;
     }
   });
 
@@ -125,6 +129,9 @@ Symmetry<A>::Symmetry(const Product<A>& p, bool enabled) : abs_(&p.abstraction()
 template <abstraction::Abstraction A>
 typename Symmetry<A>::node_type Symmetry<A>::canonical(const node_type& v) const {
   if (!active()) return v;
+  if constexpr (abstraction::is_multi_arm_v<A>) {
+    return v;   // never active (the constructor)
+  } else {
   const A& abs = *abs_;
   // Content of each location: 0 free, 1 an interchangeable object, o + 2
   // object o (which the formula mentions, or any object once weights
@@ -169,6 +176,7 @@ typename Symmetry<A>::node_type Symmetry<A>::canonical(const node_type& v) const
     else if (c >= 2) out = abs.with_object_location(out, c - 2, l);
   }
   return out;
+  }
 }
 
 }  // namespace ltlmp::product

@@ -32,6 +32,18 @@ struct Object {
   std::uint32_t at = 0;              // initial location of interest (node index)
 };
 
+// One manipulator arm (docs/scenarios.md "Arms"): its name, the node its end
+// effector starts at, and the location-graph nodes it can be at (reach[k]
+// for node k). A scenario without `robot.arms` has one arm, named "arm",
+// that reaches every node.
+struct Arm {
+  std::string name;
+  std::uint32_t start = 0;
+  std::vector<bool> reach;   // by node
+};
+// Most arms a scenario may have (the abstraction's packing is sized for them).
+inline constexpr std::size_t kMaxArms = 4;
+
 // The proposition "object `object` is at a location carrying label `label`".
 struct Proposition {
   std::uint32_t object = 0;
@@ -56,8 +68,22 @@ class Scenario {
   std::size_t num_objects() const noexcept { return objects_.size(); }
   std::optional<std::uint32_t> object_index(std::string_view name) const noexcept;
 
-  // Initial end-effector node (the robot starts in MOVE, gripper empty).
+  // Initial end-effector node (the robot starts in MOVE, gripper empty); of
+  // the first arm when there are several.
   std::uint32_t robot_start() const noexcept { return robot_start_; }
+
+  // The arms, at least one. `declares_arms()`: the file has `robot.arms`
+  // (the multi-arm abstraction plans for it; the one-arm abstractions refuse
+  // a scene whose arms they cannot represent, see one_arm_error()).
+  std::span<const Arm> arms() const noexcept { return arms_; }
+  std::size_t num_arms() const noexcept { return arms_.size(); }
+  bool declares_arms() const noexcept { return declares_arms_; }
+  // Nodes where one arm may hand its object to another (both reach it).
+  bool is_handoff(std::uint32_t node) const noexcept { return node < handoff_.size() && handoff_[node]; }
+  const std::vector<bool>& handoff() const noexcept { return handoff_; }
+  // Why a one-arm abstraction cannot plan for this scene (several arms, or
+  // one that does not reach every node), or empty when it can.
+  std::string one_arm_error() const;
 
   // Undirected location graph: neighbours of each node, sorted.
   const std::vector<std::vector<std::uint32_t>>& adjacency() const noexcept { return adjacency_; }
@@ -113,6 +139,9 @@ class Scenario {
   std::vector<std::string> intermediates_;
   std::vector<Object> objects_;
   std::uint32_t robot_start_ = 0;
+  std::vector<Arm> arms_;            // empty until finish() (which adds the default arm)
+  bool declares_arms_ = false;
+  std::vector<bool> handoff_;        // by node
   std::vector<std::vector<std::uint32_t>> adjacency_;
   std::vector<std::uint32_t> hops_;
   std::vector<std::string> all_labels_;

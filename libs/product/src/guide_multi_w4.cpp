@@ -1,0 +1,8 @@
+// find_guide() for the multi-arm abstraction with 4-word nodes (built at
+// 1, 2, 4 and 16 words: dispatch.hpp).
+#include <ltlmp/product/guide_search.hpp>
+
+namespace ltlmp::product {
+template Guide<typename Product<abstraction::BasicMultiArm<abstraction::NodeWords<4>>>::state_type> find_guide(
+    const Product<abstraction::BasicMultiArm<abstraction::NodeWords<4>>>&, const GuideOptions&);
+}  // namespace ltlmp::product
