@@ -97,6 +97,17 @@ TEST_CASE("fuzz finding: a plan file with a number beyond a double is bad input,
   CHECK(r.out.find("internal error") == std::string::npos);
 }
 
+TEST_CASE("fuzz finding: a plan's integer stats given as a huge float is bad input (its conversion was undefined)",
+          "[fuzz]") {
+  const auto r = ltlmp::test::run_ltlmp("validate " + std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/pr2_1.yaml " +
+                                        (regressions / "plan/stats-integer-as-huge-float.json").string());
+  INFO(r.out);
+  CHECK(r.rc == 2);
+  CHECK(r.out.find("stats-integer-as-huge-float.json: stats.expanded: expected an integer from 0 to 18446744073709551615") !=
+        std::string::npos);
+  CHECK(r.out.find("internal error") == std::string::npos);
+}
+
 TEST_CASE("fuzz finding: an HOA automaton declaring 10^26 states costs what it describes (the reader allocated them all)",
           "[fuzz]") {
   // The found file: refused for its broken label, at once.

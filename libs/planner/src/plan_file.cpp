@@ -2,7 +2,9 @@
 // key.
 #include <ltlmp/planner/plan_file.hpp>
 
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -71,6 +73,23 @@ class Reader {
   }
 };
 
+// A number of stats into a field of type T: an integral field takes a
+// non-negative integer that fits (converting a float such as 3.7e99, or a
+// value out of range, would be undefined behaviour: fuzzing finding 10), a
+// floating-point field any number.
+template <class T>
+T stat_number(const json& v, const std::string& key) {
+  if (!v.is_number()) throw Bad(key + ": expected a number");
+  if constexpr (std::is_integral_v<T>) {
+    const bool whole = v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0);
+    if (!whole || v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<T>::max()))
+      throw Bad(key + ": expected an integer from 0 to " + std::to_string(std::numeric_limits<T>::max()));
+    return static_cast<T>(v.get<std::uint64_t>());
+  } else {
+    return v.get<T>();
+  }
+}
+
 PlanFile read(const json& j) {
   Reader r;
   PlanFile p;
@@ -136,10 +155,7 @@ PlanFile read(const json& j) {
   if (auto it = j.find("stats"); it != j.end()) {
     const json& st = *it;
     auto get = [&](const char* k, auto& field) {
-      if (st.contains(k)) {
-        if (!st[k].is_number()) throw Bad(std::string("stats.") + k + ": expected a number");
-        field = st[k].get<std::remove_reference_t<decltype(field)>>();
-      }
+      if (st.contains(k)) field = stat_number<std::remove_reference_t<decltype(field)>>(st[k], std::string("stats.") + k);
     };
     get("dfa_states", p.stats.dfa_states);
     if (st.contains("automaton")) {
@@ -153,10 +169,8 @@ PlanFile read(const json& j) {
     get("motion_time_s", p.stats.motion_time_s);
     get("iterations", p.stats.iterations);
     auto opt_num = [&](const char* k, auto& field) {
-      if (st.contains(k)) {
-        if (!st[k].is_number()) throw Bad(std::string("stats.") + k + ": expected a number");
-        field = st[k].get<typename std::remove_reference_t<decltype(field)>::value_type>();
-      }
+      if (st.contains(k))
+        field = stat_number<typename std::remove_reference_t<decltype(field)>::value_type>(st[k], std::string("stats.") + k);
     };
     auto opt_bool = [&](const char* k, std::optional<bool>& field) {
       if (st.contains(k)) {
