@@ -4,6 +4,7 @@
 // scene's and its plan is a valid plan of the whole scene.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 #include <string>
 
@@ -201,4 +202,53 @@ TEST_CASE("relevance is exact on the scale family and makes the states narrower"
   planner::ValidationReport rep;
   planner::validate_task(s, part.plan, rep);
   CHECK(rep.valid());
+}
+
+TEST_CASE("relevance stays exact with two arms (twins must be reached by the same arms)", "[planner][relevance][multi]") {
+  std::mt19937 rng(20261224);
+  int reduced = 0, solved = 0, skipped = 0;
+  for (int i = 0; i < 80; ++i) {
+    int named = 0;
+    std::string yaml = random_scene(rng, named);
+    // Two arms: each reaches the intermediate areas and a random part of the
+    // locations (every location some arm's), so twin classes split by reach.
+    const bool graph = yaml.find("location_graph") != std::string::npos;
+    std::vector<std::string> locs;
+    for (int k = 0; k < 10; ++k)
+      if (yaml.find("{name: L" + std::to_string(k) + ",") != std::string::npos) locs.push_back("L" + std::to_string(k));
+    std::string reach[2] = {graph ? "M, N" : "I", graph ? "M, N" : "I"};
+    std::uniform_int_distribution<int> who(0, 2);
+    for (const auto& l : locs) {
+      const int w = who(rng);   // 0: arm 0, 1: arm 1, 2: both
+      if (w != 1) reach[0] += ", " + l;
+      if (w != 0) reach[1] += ", " + l;
+    }
+    yaml += "robot:\n  arms:\n";
+    for (int k = 0; k < 2; ++k)
+      yaml += "    - {name: a" + std::to_string(k) + ", at: " + (graph ? (k ? "N" : "M") : "I") + ", reach: [" + reach[k] + "]}\n";
+    const auto s = load(yaml);
+    const std::string f = random_task(rng, named);
+    INFO(yaml << "task: " << f);
+    // A* (optimal); two arms without symmetry reduction make large products:
+    // a whole-scene search that runs out of its 2M states is not compared.
+    const auto full = plan(s, f, false, "multi", automaton::Semantics::CoSafe, product::Strategy::AStar);
+    if (full.search.stop_reason != search::StopReason::None) {
+      ++skipped;
+      continue;
+    }
+    const auto part = plan(s, f, true, "multi", automaton::Semantics::CoSafe, product::Strategy::AStar);
+    REQUIRE(part.search.stop_reason == search::StopReason::None);
+    CHECK(part.plan.status == full.plan.status);
+    if (part.plan.stats.left_out_objects) ++reduced;
+    if (!full.solved()) continue;
+    ++solved;
+    CHECK(part.cost == full.cost);
+    planner::ValidationReport rep;
+    planner::validate_task(s, part.plan, rep);
+    CHECK(rep.lines() == std::vector<std::string>{});
+  }
+  INFO("reduced " << reduced << " of 80, solved " << solved << ", too large " << skipped);
+  CHECK(skipped <= 20);
+  CHECK(reduced >= 20);
+  CHECK(solved >= 30);
 }

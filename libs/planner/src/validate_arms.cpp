@@ -121,6 +121,18 @@ void check_arm_edge(Ctx& c, std::size_t i, const ArmNode& a, const ArmNode& b) {
     const std::uint32_t k = changed[0];
     if (b.arm != k)
       c.step(i, fmt::format("arm is '{}' but '{}' is the one that acts", s.arms()[b.arm].name, s.arms()[k].name));
+    const Node &x = a.arms[k], &y = b.arms[k];
+    if (x.action == Act::Grasp && y.action == Act::Hold && !object_at(x, x.ee)) {
+      c.step(i, fmt::format("{}: GRASP -> HOLD at {}: grasping nothing (no object is there)", s.arms()[k].name,
+                            s.node_name(x.ee)));
+      return;
+    }
+    if (x.action == Act::Place && y.action == Act::Move)
+      if (auto o = object_at(x, x.ee)) {
+        c.step(i, fmt::format("{}: PLACE -> MOVE at {} onto an occupied location ({} is there)", s.arms()[k].name,
+                              s.node_name(x.ee), c.obj(*o)));
+        return;
+      }
     const std::size_t before = c.r.problems.size();
     check_edge(c, i, a.arms[k], b.arms[k]);
     for (std::size_t p = before; p < c.r.problems.size(); ++p)
@@ -180,21 +192,10 @@ ArmSteps check_arm_steps(Ctx& c, const PlanFile& plan) {
     out.ok = out.ok && nodes[i].ok;
     out.pos.push_back(nodes[i].ok ? nodes[i].arms[0].pos : std::vector<std::uint32_t>{});
   }
-  // Dead ends: an arm grasping nothing, placing onto an occupied location.
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    if (!nodes[i].ok) continue;
-    for (std::size_t k = 0; k < nodes[i].arms.size(); ++k) {
-      const Node& n = nodes[i].arms[k];
-      const bool acted = i == 0 || !same_arm(nodes[i - 1].arms[k], n);
-      if (!acted) continue;
-      if (n.action == Act::Grasp && !object_at(n, n.ee))
-        c.step(i, fmt::format("{}: GRASP at {}: grasping nothing (no object is there)", s.arms()[k].name, s.node_name(n.ee)));
-      if (n.action == Act::Place)
-        if (auto o = object_at(n, n.ee))
-          c.step(i, fmt::format("{}: PLACE at {} onto an occupied location ({} is there)", s.arms()[k].name,
-                                s.node_name(n.ee), c.obj(*o)));
-    }
-  }
+  // No node-level dead ends here: with several arms an arm may enter GRASP
+  // where another arm will put an object down, or PLACE where another will
+  // take one away; the edge out of it is what must find the object, or the
+  // spot free (check_arm_edge).
   // The initial node: every arm in MOVE at its start, empty; initial placements.
   if (!nodes.empty() && nodes[0].ok) {
     std::vector<std::string> diff;
@@ -241,12 +242,6 @@ ArmSteps check_arm_steps(Ctx& c, const PlanFile& plan) {
     // Cost: a move or carry of the acting arm, or a handoff.
     std::uint32_t changed = 0;
     for (std::size_t k = 0; k < a.arms.size(); ++k) changed += same_arm(a.arms[k], b.arms[k]) ? 0 : 1;
-    // An arm at a dead end (reported at step i - 1) has no step of its own.
-    if (changed == 1) {
-      const Node& n = a.arms[b.arm];
-      if ((n.action == Act::Grasp && !object_at(n, n.ee)) || (n.action == Act::Place && object_at(n, n.ee)))
-        rules_ok = false;
-    }
     const Node &x = a.arms[b.arm], &y = b.arms[b.arm];
     if (changed == 2 || (changed == 1 && x.action == y.action && (x.action == Act::Move || x.action == Act::Hold))) cost += 1;
     if (abs) {
