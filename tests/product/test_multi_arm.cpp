@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <queue>
 #include <random>
@@ -454,4 +456,39 @@ TEST_CASE("PR2-2 with two arms: optimal guides that use both arms", "[product][m
       WARN(task << ": sum of actions with two arms " << a.cost << ", with one arm " << g1.cost);
     });
   }
+}
+
+TEST_CASE("Baxter with both arms: phi4 needs handoffs both ways, and its guide is optimal and valid",
+          "[product][multi]") {
+  const auto s = testing::load("two_arms/baxter.yaml");
+  const std::string f = *s.task("phi4");
+  const auto dfa = testing::dfa_of(f);
+  const MultiArm abs(s);
+  const Product<MultiArm> p(abs, dfa, s);
+  const auto d = find_guide(p, Strategy::Dijkstra), a = find_guide(p, Strategy::AStar);
+  REQUIRE(d);
+  CHECK(a.cost == d.cost);
+  CHECK(testing::good_prefix(*ltl::parse(f).formula, testing::word_of(s, *ltl::parse(f).formula, a.steps)));
+  // The snack goes left -> right and the tip jar right -> left: one handoff
+  // each way at least.
+  int to_right = 0, to_left = 0;
+  for (std::size_t i = 1; i < a.steps.size(); ++i) {
+    const auto &x = a.steps[i - 1].step, &y = a.steps[i].step;
+    if (x.arms[0].holding && y.arms[1].holding == x.arms[0].holding && !x.arms[1].holding) ++to_right;
+    if (x.arms[1].holding && y.arms[0].holding == x.arms[1].holding && !x.arms[0].holding) ++to_left;
+  }
+  CHECK(to_right >= 1);
+  CHECK(to_left >= 1);
+  // One arm cannot: without the handoff node there is no guide.
+  const auto none = testing::from_yaml([&] {
+    std::ifstream in(std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/two_arms/baxter.yaml");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    std::string y = ss.str();
+    y.replace(y.find("handoff: [H]"), 12, "handoff: []");
+    return y;
+  }());
+  const MultiArm abs2(none);
+  const Product<MultiArm> p2(abs2, dfa, none);
+  CHECK(find_guide(p2, Strategy::AStar).status == search::Status::Infeasible);
 }
