@@ -97,7 +97,34 @@ void bind_scenario(py::module_& m) {
           "{object: location} at the start")
       .def_property_readonly("robot_start", [](const ScenarioHandle& h) {
         return h.scenario->node_name(h.scenario->robot_start());
-      }, "the end effector's node at the start")
+      }, "the end effector's node at the start (the first arm's)")
+      .def_property_readonly(
+          "arms",
+          [](const ScenarioHandle& h) {
+            const auto& s = *h.scenario;
+            py::list l;
+            for (const auto& a : s.arms()) {
+              py::dict d;
+              d["name"] = a.name;
+              d["at"] = s.node_name(a.start);
+              py::list reach;
+              for (std::uint32_t n = 0; n < s.num_nodes(); ++n)
+                if (a.reach[n]) reach.append(s.node_name(n));
+              d["reach"] = reach;
+              l.append(d);
+            }
+            return l;
+          },
+          "every arm's {name, at, reach} (docs/scenarios.md, \"Arms\"); one arm 'arm' reaching everything without robot.arms")
+      .def_property_readonly(
+          "handoff",
+          [](const ScenarioHandle& h) {
+            py::list l;
+            for (std::uint32_t n = 0; n < h.scenario->num_nodes(); ++n)
+              if (h.scenario->is_handoff(n)) l.append(h.scenario->node_name(n));
+            return l;
+          },
+          "the nodes where one arm may hand its object to another")
       .def_property_readonly(
           "tasks",
           [](const ScenarioHandle& h) {

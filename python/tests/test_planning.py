@@ -344,5 +344,8 @@ def test_two_arms_hand_the_cup_over(scenarios):
                and st.arms[0]["action"] == "MOVE"]
     assert handoff and handoff[0].arms[1]["holding"] == "cup"
     assert [a["name"] for a in p.steps[0].arms] == ["left", "right"]
+    assert s.arms[0] == {"name": "left", "at": "IL", "reach": ["A", "IL", "H"]}
+    assert s.handoff == ["H"]
+    assert ltlmp.validate(s, p).valid
     with pytest.raises(ValueError, match="the scene has 2 arms"):
         ltlmp.task_plan(s, task="deliver", abstraction="manipulation")
