@@ -15,6 +15,7 @@
 
 #include <ltlmp/abstraction/multi_arm.hpp>
 #include <ltlmp/product/dispatch.hpp>
+#include <ltlmp/product/symmetry.hpp>
 
 #include "helpers.hpp"
 #include "random_tasks.hpp"
@@ -369,7 +370,7 @@ TEST_CASE("one arm that reaches everything: the multi abstraction's optimum is t
 TEST_CASE("two arms: Dijkstra = A* = Boost.Graph A* = the independent model, under weight changes",
           "[product][multi][admissible]") {
   std::mt19937 rng(20261224);
-  int scenes = 0, solved = 0, handoffs = 0;
+  int scenes = 0, solved = 0, handoffs = 0, symmetric = 0;
   while (scenes < 120) {
     const std::string yaml = random_two_arm_scene(rng);
     const auto s = testing::from_yaml(yaml);
@@ -381,6 +382,9 @@ TEST_CASE("two arms: Dijkstra = A* = Boost.Graph A* = the independent model, und
     const MultiArm abs(s);
     Product<MultiArm> p(abs, *t.dfa, s);
     const double model = model_optimum(s, *t.dfa);
+    // The searches run on the symmetry quotient (GuideOptions::symmetry):
+    // objects the formula does not name, twins reached by the same arms.
+    if (Symmetry<MultiArm>(p).active()) ++symmetric;
     std::uniform_int_distribution<int> coin(0, 2);
     std::uniform_real_distribution<double> amount(0.1, 3.0);
     for (int round = 0; round < 3; ++round) {
@@ -421,7 +425,8 @@ TEST_CASE("two arms: Dijkstra = A* = Boost.Graph A* = the independent model, und
   }
   CHECK(solved > 150);
   CHECK(handoffs > 0);
-  WARN("two-arm cases solved " << solved << ", handoffs in guides " << handoffs);
+  CHECK(symmetric > 20);
+  WARN("two-arm cases solved " << solved << ", handoffs in guides " << handoffs << ", with symmetries " << symmetric);
 }
 
 TEST_CASE("PR2-2 with two arms: optimal guides that use both arms", "[product][multi]") {

@@ -169,8 +169,19 @@ class BasicMultiArm {
   std::vector<CarryEdge> carry_edges() const;
   std::vector<CarryEdge> move_edges() const;
 
-  // Field updates (tests, code that rewrites nodes).
+  // Field updates, for code that rewrites nodes (symmetry reduction): arm
+  // k's end effector and held object, object i resting at location loc or
+  // in arm k's gripper.
   node_type with_ee(node_type n, unsigned k, std::uint32_t e) const noexcept { return pack_.arm_ee[k].set(n, e); }
+  node_type with_holding(node_type n, unsigned k, std::optional<std::uint32_t> h) const noexcept {
+    return pack_.arm_held[k].set(n, h ? *h + 1 : 0);
+  }
+  node_type with_object_location(node_type n, std::uint32_t i, std::uint32_t loc) const noexcept {
+    return pack_.set_pos(n, i, loc);
+  }
+  node_type with_object_held(node_type n, std::uint32_t i, unsigned k) const noexcept {
+    return pack_.set_pos(n, i, L_ + k);
+  }
 
   Step decode(const node_type& n) const;
   node_type encode(const Step& s) const;

@@ -73,6 +73,15 @@ class PackedPlacements {
   node_type with_holding(node_type n, std::optional<std::uint32_t> h) const noexcept {
     return pack_.held.set(n, h ? *h + 1 : 0);
   }
+  // The arm-wise forms (one arm: k is 0): arm k's end effector and held
+  // object, and object i in arm k's gripper.
+  node_type with_ee(node_type n, unsigned /*k*/, std::uint32_t e) const noexcept { return with_ee(n, e); }
+  node_type with_holding(node_type n, unsigned /*k*/, std::optional<std::uint32_t> h) const noexcept {
+    return with_holding(n, h);
+  }
+  node_type with_object_held(node_type n, std::uint32_t i, unsigned /*k*/) const noexcept {
+    return with_object_location(n, i, kGripper);
+  }
 
   // Words a node of this abstraction for `s` takes with `extra_bits` more
   // bits (the product's DFA state) after it.

@@ -26,6 +26,7 @@
 // Not thread-safe: canonical() uses scratch buffers of the object.
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <map>
 #include <tuple>
@@ -33,7 +34,6 @@
 #include <vector>
 
 #include <ltlmp/abstraction/abstraction.hpp>
-#include <ltlmp/abstraction/multi_arm.hpp>
 #include <ltlmp/product/product.hpp>
 
 namespace ltlmp::product {
@@ -75,9 +75,7 @@ Symmetry<A>::Symmetry(const Product<A>& p, bool enabled) : abs_(&p.abstraction()
   O_ = static_cast<std::uint32_t>(abs.num_objects());
   content_.assign(L_, 0);
   is_interchangeable_.assign(O_, false);
-  // Several arms: not reduced yet (the orbits would have to keep each arm's
-  // reach and where every arm stands); the identity is exact.
-  if (!enabled || abs.num_arms() != 1) return;
+  if (!enabled) return;
 
   // What changed transitions pin down: their nodes' occupied locations and
   // end-effector locations; and every object.
@@ -107,8 +105,10 @@ Symmetry<A>::Symmetry(const Product<A>& p, bool enabled) : abs_(&p.abstraction()
 
   // Twins: same mask and the same forbidden GRASP/PLACE for every object,
   // same neighbour set (which excludes adjacent pairs, whose neighbour sets
-  // differ by each other).
-  using Signature = std::tuple<std::vector<Letter>, std::vector<bool>, std::vector<std::uint32_t>>;
+  // differ by each other), reached by the same arms and a handoff node or
+  // not alike (several arms: scene::Arm::reach; one arm reaches all).
+  using Signature =
+      std::tuple<std::vector<Letter>, std::vector<bool>, std::vector<std::uint32_t>, std::vector<bool>>;
   std::map<Signature, std::vector<std::uint32_t>> groups;
   for (std::uint32_t l = 0; l < L_; ++l) {
     if (pinned[l]) continue;
@@ -118,7 +118,10 @@ Symmetry<A>::Symmetry(const Product<A>& p, bool enabled) : abs_(&p.abstraction()
       col[o] = p.mask(o, l);
       forbidden[o] = p.grasp_place_forbidden(l, o);
     }
-    groups[{std::move(col), std::move(forbidden), scene.adjacency()[l]}].push_back(l);
+    std::vector<bool> arms;
+    for (const auto& a : scene.arms()) arms.push_back(a.reach[l]);
+    arms.push_back(scene.is_handoff(l));
+    groups[{std::move(col), std::move(forbidden), scene.adjacency()[l], std::move(arms)}].push_back(l);
   }
   for (auto& [sig, locs] : groups)
     if (locs.size() >= 2) classes_.push_back(std::move(locs));
@@ -129,10 +132,8 @@ Symmetry<A>::Symmetry(const Product<A>& p, bool enabled) : abs_(&p.abstraction()
 template <abstraction::Abstraction A>
 typename Symmetry<A>::node_type Symmetry<A>::canonical(const node_type& v) const {
   if (!active()) return v;
-  if constexpr (abstraction::is_multi_arm_v<A>) {
-    return v;   // never active (the constructor)
-  } else {
   const A& abs = *abs_;
+  const unsigned K = abs.num_arms();   // a constant 1 for the one-arm abstractions
   // Content of each location: 0 free, 1 an interchangeable object, o + 2
   // object o (which the formula mentions, or any object once weights
   // changed).
@@ -141,12 +142,20 @@ typename Symmetry<A>::node_type Symmetry<A>::canonical(const node_type& v) const
     const std::uint32_t l = abs.object_location(v, o);
     if (l < L_) content_[l] = is_interchangeable_[o] ? 1 : o + 2;
   }
-  std::uint32_t ee = abs.ee(v);
-  // Within a class only the multiset of (content, end effector here)
-  // matters: sort it and lay it out in location order.
+  std::array<std::uint32_t, scene::kMaxArms> ee{};
+  for (unsigned k = 0; k < K; ++k) ee[k] = abs.ee(v, k);
+  // Within a class only the multiset of (content, which end effectors are
+  // here) matters: sort it and lay it out in location order.
   for (const auto& cls : classes_) {
     keys_.clear();
-    for (std::uint32_t l : cls) keys_.push_back(content_[l] * 2 + (ee == l ? 1 : 0));
+    bool ee_here = false;
+    for (std::uint32_t l : cls) {
+      std::uint32_t arms_here = 0;
+      for (unsigned k = 0; k < K; ++k)
+        if (ee[k] == l) arms_here |= 1u << k;
+      ee_here = ee_here || arms_here != 0;
+      keys_.push_back(content_[l] << K | arms_here);
+    }
     // Insertion sort: a successor's contents differ from its (canonical)
     // parent's in one or two places, so they are nearly sorted.
     for (std::size_t i = 1; i < keys_.size(); ++i) {
@@ -155,28 +164,30 @@ typename Symmetry<A>::node_type Symmetry<A>::canonical(const node_type& v) const
       for (; j > 0 && keys_[j - 1] > k; --j) keys_[j] = keys_[j - 1];
       keys_[j] = k;
     }
-    const bool ee_here = std::find(cls.begin(), cls.end(), ee) != cls.end();
     for (std::size_t i = 0; i < cls.size(); ++i) {
-      content_[cls[i]] = keys_[i] >> 1;
-      if (ee_here && (keys_[i] & 1)) ee = cls[i];
+      content_[cls[i]] = keys_[i] >> K;
+      if (ee_here)
+        for (unsigned k = 0; k < K; ++k)
+          if (keys_[i] >> k & 1) ee[k] = cls[i];
     }
   }
-  node_type out = abs.with_ee(v, ee);
-  std::size_t k = 0;
-  if (auto held = abs.holding(v); held && is_interchangeable_[*held]) {
-    // The held interchangeable object becomes the first of them; the resting
-    // ones follow in location order.
-    out = abs.with_object_location(out, interchangeable_[0], abstraction::kGripper);
-    out = abs.with_holding(out, interchangeable_[0]);
-    k = 1;
-  }
+  node_type out = v;
+  for (unsigned k = 0; k < K; ++k) out = abs.with_ee(out, k, ee[k]);
+  std::size_t next = 0;
+  // Held interchangeable objects become the first of them, in arm order;
+  // the resting ones follow in location order.
+  for (unsigned k = 0; k < K; ++k)
+    if (auto held = abs.holding(v, k); held && is_interchangeable_[*held]) {
+      out = abs.with_object_held(out, interchangeable_[next], k);
+      out = abs.with_holding(out, k, interchangeable_[next]);
+      ++next;
+    }
   for (std::uint32_t l = 0; l < L_; ++l) {
     const std::uint32_t c = content_[l];
-    if (c == 1) out = abs.with_object_location(out, interchangeable_[k++], l);
+    if (c == 1) out = abs.with_object_location(out, interchangeable_[next++], l);
     else if (c >= 2) out = abs.with_object_location(out, c - 2, l);
   }
   return out;
-  }
 }
 
 }  // namespace ltlmp::product
