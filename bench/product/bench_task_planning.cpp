@@ -256,6 +256,18 @@ int register_all() {
           ->Unit(benchmark::kMillisecond)
           ->MinTime(0.2);
   }
+  // The two-arm PR2-2 family (two_arms/generate.sh): rows
+  // two_arms/family/pr2_2_kK/multi/STRATEGY, Dijkstra up to k = 6.
+  for (int k = 2; k <= 8; ++k) {
+    auto in = load("two_arms/generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi3",
+                   "two_arms/family/pr2_2_k" + std::to_string(k));
+    for (auto s : {product::Strategy::Dijkstra, product::Strategy::AStar}) {
+      if (s == product::Strategy::Dijkstra && k > 6 && !big) continue;
+      benchmark::RegisterBenchmark((in.name + "/multi/" + strat_name(s)).c_str(), plan<abstraction::MultiArm>, in, s)
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(0.2);
+    }
+  }
   // Replanning under changed weights (heap open list: fractional weights)
   for (int k : {4, 5}) {
     auto in = load("generated/pr2_2_k" + std::to_string(k) + ".yaml", "phi3", "replan/pr2_2_k" + std::to_string(k));
