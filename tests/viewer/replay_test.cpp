@@ -184,6 +184,30 @@ TEST_CASE("viewer: PR2-2 k = 4 task-level guide, conjuncts ticked off as the sna
   }
 }
 
+TEST_CASE("viewer: a two-arm guide replays every arm's end effector and held object", "[viewer][multi]") {
+  const std::string file = "two_arms/handoff.yaml";
+  const auto plan = make_plan("handoff.json", "task-plan " + scenario_path(file) + " --task deliver");
+  const auto l = load(file, plan, false);
+  const auto j = nlohmann::json::parse(viewer::replay_json(*l.scenario, l.plan, nullptr));
+  REQUIRE(j["arms"].size() == 2);
+  CHECK(j["arms"][0]["name"] == "left");
+  CHECK(j["arms"][1]["start"] == *l.scenario->node_index("IR"));
+  const auto cup = 0;
+  bool right_had_it = false;
+  for (std::size_t i = 0; i < j["steps"].size(); ++i) {
+    const auto& st = j["steps"][i];
+    REQUIRE(st["arms"].size() == 2);
+    // The plan file's parts, by index: the acting arm's is the step's own.
+    const auto& p = l.plan.steps[i];
+    for (std::size_t k = 0; k < 2; ++k) CHECK(st["arms"][k]["ee"] == *l.scenario->node_index(p.arms[k].ee));
+    const std::size_t k = st["arm"];
+    CHECK(st["ee"] == st["arms"][k]["ee"]);
+    right_had_it = right_had_it || st["arms"][1]["holding"] == cup;
+    if (st["arms"][0]["holding"] == cup) CHECK(st["arms"][1]["holding"] == -1);
+  }
+  CHECK(right_had_it);
+}
+
 TEST_CASE("viewer: an LTLf safety conjunct the plan breaks is marked failed", "[viewer]") {
   const auto plan = make_plan("pr2_1_phi1.json", "task-plan " + scenario_path("pr2_1.yaml") + " --task phi1");
   auto l = load("pr2_1.yaml", plan, false);

@@ -56,6 +56,13 @@ std::string replay_json(const scene::Scenario& s, const planner::PlanFile& plan,
   j["initial"] = nlohmann::json::array();
   for (const auto& o : s.objects()) j["initial"].push_back(o.at);
   j["robot_start"] = s.robot_start();
+  // Several arms (the multi abstraction): their names and starts; each step
+  // then lists every arm's end effector and held object.
+  const bool arms = !plan.steps.empty() && !plan.steps[0].arms.empty();
+  if (arms) {
+    auto& a = j["arms"] = nlohmann::json::array();
+    for (const auto& arm : s.arms()) a.push_back({{"name", arm.name}, {"start", arm.start}});
+  }
   j["layout"] = detail::schematic_layout(s);
   j["conjuncts"] = progress.conjuncts;
 
@@ -88,6 +95,14 @@ std::string replay_json(const scene::Scenario& s, const planner::PlanFile& plan,
                      {"conjuncts", progress.status.empty() ? nlohmann::json::array() : nlohmann::json(progress.status[i])},
                      {"t0", std::round(t0[i] * 1e6) / 1e6},
                      {"t1", std::round(t1[i] * 1e6) / 1e6}});
+    if (arms && st.arms.size() == s.num_arms()) {
+      auto& a = steps.back()["arms"] = nlohmann::json::array();
+      for (const auto& pa : st.arms)
+        a.push_back({{"ee", *s.node_index(pa.ee)},
+                     {"holding", pa.holding ? static_cast<int>(*s.object_index(*pa.holding)) : -1}});
+      for (std::size_t k = 0; k < s.num_arms(); ++k)
+        if (s.arms()[k].name == st.arm) steps.back()["arm"] = k;
+    }
   }
   if (!three_d) return j.dump();
   j["samples"] = "@samples@";

@@ -31,6 +31,10 @@
     return -1;
   }
   function stepText(st) {
+    if (st.arms && data.arms && st.arm !== undefined) return data.arms[st.arm].name + ': ' + oneArmText(st);
+    return oneArmText(st);
+  }
+  function oneArmText(st) {
     var ee = data.nodes[st.ee];
     var held = st.holding >= 0 ? data.objects[st.holding] : null;
     switch (st.action) {
@@ -421,6 +425,39 @@
         ctx.fillText(text, p[0], p[1] + r + 14);
       });
       var i = stepAt(t), st = i >= 0 ? steps[i] : null;
+      var s = r * 0.95;
+      if (data.arms) {
+        // Several arms: each end effector slides from this step's node to
+        // the next one's, drawn in its own colour with its name.
+        var colours = ['#e07b00', '#7a3fb0', '#1a8a5a', '#b03060'];
+        var k0 = st && i + 1 < steps.length ? Math.min(1, Math.max(0, (t - st.t0) / Math.max(st.t1 - st.t0, 1e-9))) : 0;
+        shown = data.objects.map(function (name, o) {
+          var loc = st ? st.at[o] : data.initial[o];
+          if (loc < 0) return 'gripper';
+          var p = xy(loc);
+          box(p[0], p[1], s, objectColour(o), name);
+          return data.nodes[loc];
+        });
+        data.arms.forEach(function (arm, k) {
+          var from = st && st.arms ? st.arms[k].ee : arm.start, to = from;
+          if (st && st.arms && i + 1 < steps.length && steps[i + 1].arms) to = steps[i + 1].arms[k].ee;
+          var pa = xy(from), pb = xy(to);
+          var q = [pa[0] + k0 * (pb[0] - pa[0]), pa[1] + k0 * (pb[1] - pa[1]) + (k - 0.5 * (data.arms.length - 1)) * 4];
+          if (k === 0) eePos = q;
+          ctx.strokeStyle = colours[k % colours.length];
+          ctx.lineWidth = 4;
+          ctx.beginPath();
+          ctx.arc(q[0], q[1], r + 6 + 5 * k, 0, 2 * Math.PI);
+          ctx.stroke();
+          ctx.fillStyle = colours[k % colours.length];
+          ctx.font = 'bold 11px system-ui, sans-serif';
+          ctx.textAlign = 'center';
+          ctx.fillText(arm.name, q[0], q[1] - r - 10 - 5 * k);
+          var h = st && st.arms ? st.arms[k].holding : -1;
+          if (h >= 0) box(q[0] + r * 0.9, q[1] - r * 0.9, s * 0.9, objectColour(h), data.objects[h]);
+        });
+        return;
+      }
       // The end effector slides from this step's node to the next one's.
       var from = st ? st.ee : data.robot_start, to = from, a = 0;
       if (st && i + 1 < steps.length) {
@@ -429,7 +466,6 @@
       }
       var pa = xy(from), pb = xy(to);
       eePos = [pa[0] + a * (pb[0] - pa[0]), pa[1] + a * (pb[1] - pa[1])];
-      var s = r * 0.95;
       shown = data.objects.map(function (name, o) {
         var loc = st ? st.at[o] : data.initial[o];
         if (loc < 0) return 'gripper';
