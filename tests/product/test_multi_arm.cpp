@@ -484,6 +484,18 @@ TEST_CASE("Baxter with both arms: phi4 needs handoffs both ways, and its guide i
   }
   CHECK(to_right >= 1);
   CHECK(to_left >= 1);
+  // Tidied (tidy.hpp): no arm grasps an object and puts it back where it was
+  // without moving in between.
+  for (unsigned k = 0; k < 2; ++k) {
+    std::optional<std::uint32_t> grasped_at;
+    for (std::size_t i = 1; i < a.steps.size(); ++i) {
+      const auto &x = a.steps[i - 1].step.arms[k], &y = a.steps[i].step.arms[k];
+      if (x.action == Action::Grasp && y.action == Action::Hold) grasped_at = y.ee;
+      if (x.ee != y.ee) grasped_at.reset();
+      if (x.action == Action::Place && y.action == Action::Move) CHECK(grasped_at != y.ee);
+    }
+  }
+  CHECK(a.steps.size() < 50);   // 57 before tidying
   // One arm cannot: without the handoff node there is no guide.
   const auto none = testing::from_yaml([&] {
     std::ifstream in(std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/two_arms/baxter.yaml");

@@ -182,6 +182,9 @@ class BasicMultiArm {
   node_type with_object_held(node_type n, std::uint32_t i, unsigned k) const noexcept {
     return pack_.set_pos(n, i, L_ + k);
   }
+  node_type with_action(node_type n, unsigned k, Action a) const noexcept {
+    return pack_.arm_action[k].set(n, static_cast<std::uint64_t>(a));
+  }
 
   Step decode(const node_type& n) const;
   node_type encode(const Step& s) const;

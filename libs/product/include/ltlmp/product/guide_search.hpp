@@ -18,6 +18,7 @@
 #include <ltlmp/product/reduced.hpp>
 #include <ltlmp/product/rollout_heuristic.hpp>
 #include <ltlmp/product/symmetry.hpp>
+#include <ltlmp/product/tidy.hpp>
 #include <ltlmp/search/best_first.hpp>
 #include <ltlmp/search/greedy_search.hpp>
 
@@ -229,6 +230,7 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
   g.stats = r.stats;
   if (r) {
     g.states = graph.concretize(r.path, &g.cost);
+    if constexpr (abstraction::is_multi_arm_v<A>) g.states = tidy_idle_grasps(p, std::move(g.states), g.cost);
     g.steps = explain(p, g.states);
     g.initial_cost = initial_cost(g.steps);
     g.optimal = optimal;
