@@ -50,7 +50,9 @@ for f in "$c"/formula/*; do
 done
 
 # Scenarios: every shipped and test scene.
-for f in data/scenarios/*.yaml data/scenarios/generated/*.yaml tests/*/data/*.yaml; do add scenario "$f"; done
+for f in data/scenarios/*.yaml data/scenarios/generated/*.yaml data/scenarios/two_arms/*.yaml tests/*/data/*.yaml; do
+  add scenario "$f"
+done
 
 # Geometry: each scenario with its `geometry: {include: F}` inlined (the
 # target reads its input in data/scenarios/geometry, where F lies).
@@ -127,6 +129,8 @@ add mesh "$tmp/m.dae"
 for t in phi1 phi2 phi3; do
   "$ltlmp" task-plan data/scenarios/pr2_1.yaml --task "$t" --json "$tmp/p.json" > /dev/null && add plan "$tmp/p.json"
 done
+# The multi abstraction on PR2-1 (its one arm): steps with "arm" and "arms".
+"$ltlmp" task-plan data/scenarios/pr2_1.yaml --task phi1 --abstraction multi --json "$tmp/p.json" > /dev/null && add plan "$tmp/p.json"
 "$ltlmp" plan data/scenarios/pr2_1.yaml --task phi1 -q --json "$tmp/p.json" > /dev/null && add plan "$tmp/p.json"
 "$ltlmp" plan data/scenarios/blocker_fixed.yaml --task serve -q --json "$tmp/p.json" > /dev/null || true
 [ -s "$tmp/p.json" ] && add plan "$tmp/p.json"
