@@ -83,6 +83,10 @@ int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa,
       int n = 0;
       for (const auto& line : r.guide) fmt::print("  {:3}. {}\n", ++n, line);
       if (pf.steps.size() == 1) fmt::print("  (nothing to do: the initial state already satisfies the task)\n");
+      if (pf.stats.makespan)
+        fmt::print("makespan: {} with the arms acting at once (this guide's schedule; the search minimised the sum "
+                   "of actions)\n",
+                   *pf.stats.makespan);
     } else if (pf.status == "infeasible") {
       fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", r.abstraction);
       if (pf.explanation) fmt::print("why: {}\n", pf.explanation->text);

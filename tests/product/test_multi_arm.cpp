@@ -509,3 +509,4 @@ TEST_CASE("Baxter with both arms: phi4 needs handoffs both ways, and its guide i
   const Product<MultiArm> p2(abs2, dfa, none);
   CHECK(find_guide(p2, Strategy::AStar).status == search::Status::Infeasible);
 }
+

@@ -184,6 +184,7 @@ PlanFile read(const json& j) {
     opt_num("bytes_per_node", p.stats.bytes_per_node);
     opt_num("peak_bytes", p.stats.peak_bytes);
     opt_num("reachable_product_nodes", p.stats.reachable_product_nodes);
+    opt_num("makespan", p.stats.makespan);
     opt_num("left_out_objects", p.stats.left_out_objects);
     if (st.contains("stopped_at")) {
       if (!st["stopped_at"].is_string()) throw Bad("stats.stopped_at: expected a string");
@@ -284,6 +285,7 @@ std::string to_json(const PlanFile& p) {
   if (!p.stats.readded_objects.empty()) st["readded_objects"] = p.stats.readded_objects;
   if (p.stats.stopped_at) st["stopped_at"] = *p.stats.stopped_at;
   if (p.stats.reachable_product_nodes) st["reachable_product_nodes"] = *p.stats.reachable_product_nodes;
+  if (p.stats.makespan) st["makespan"] = *p.stats.makespan;
   if (!p.stats.unreachable.empty()) {
     json u = json::array();
     for (const auto& [location, object] : p.stats.unreachable) u.push_back({{"location", location}, {"object", object}});

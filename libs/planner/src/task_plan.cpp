@@ -1,5 +1,6 @@
 // task_plan(): one guide search and its plan file (docs/plan-format.md).
 #include <ltlmp/planner/task_plan.hpp>
+#include <ltlmp/planner/schedule.hpp>
 
 #include <fmt/core.h>
 #include <stdexcept>
@@ -76,6 +77,16 @@ TaskPlanResult run(const scene::Scenario& sc, const scene::Scenario& s, const sc
   }
   if (r.reachable && r.reachable->stop_reason == search::StopReason::None)
     st.reachable_product_nodes = r.reachable->stored;
+  if (g && !g.steps.empty() && !g.steps[0].step.arms.empty()) {
+    const auto masks = s.letter_masks(dfa.aps());
+    const auto L = s.num_locations();
+    st.makespan = schedule(g.steps, [&](const abstraction::Step& x) {
+                    std::uint64_t l = 0;
+                    for (std::size_t i = 0; i < x.objects.size(); ++i)
+                      if (x.objects[i] < L) l |= masks[i * L + x.objects[i]];
+                    return l;
+                  }).makespan;
+  }
   return r;
 }
 
