@@ -108,6 +108,15 @@ TEST_CASE("fuzz finding: a plan's integer stats given as a huge float is bad inp
   CHECK(r.out.find("internal error") == std::string::npos);
 }
 
+TEST_CASE("fuzz finding: a multi-arm plan whose step leaves an object out is invalid, not a crash", "[fuzz]") {
+  const auto r = ltlmp::test::run_ltlmp("validate " + std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/pr2_1.yaml " +
+                                        (regressions / "plan/multi-arm-object-missing.json").string());
+  INFO(r.out);
+  CHECK(r.rc == 1);
+  CHECK(r.out.find("invalid: ") != std::string::npos);
+  CHECK(r.out.find("internal error") == std::string::npos);
+}
+
 TEST_CASE("fuzz finding: an HOA automaton declaring 10^26 states costs what it describes (the reader allocated them all)",
           "[fuzz]") {
   // The found file: refused for its broken label, at once.

@@ -81,7 +81,9 @@ ArmNode decode_arms(Ctx& c, std::size_t i, const PlanStep& st) {
   }
   // Objects in "gripper" are exactly those some arm holds; the acting arm's
   // part is the step's action/ee/holding.
-  if (!n.arms.empty() && !n.arms[0].pos.empty())
+  // Only when every part decoded: an object missing from `objects` has no
+  // position to name (fuzzing finding 11: naming it read past the nodes).
+  if (ok && !n.arms.empty() && n.arms[0].pos.size() == s.num_objects())
     for (std::uint32_t o = 0; o < s.num_objects(); ++o) {
       const bool held = n.arms[0].pos[o] == kHeld;
       if (held && n.holder[o] == kNoArm) {
