@@ -426,18 +426,19 @@
       });
       var i = stepAt(t), st = i >= 0 ? steps[i] : null;
       var s = r * 0.95;
+      // The resting objects (held ones are drawn with their gripper below).
+      shown = data.objects.map(function (name, o) {
+        var loc = st ? st.at[o] : data.initial[o];
+        if (loc < 0) return 'gripper';
+        var p = xy(loc);
+        box(p[0], p[1], s, objectColour(o), name);
+        return data.nodes[loc];
+      });
       if (data.arms) {
         // Several arms: each end effector slides from this step's node to
         // the next one's, drawn in its own colour with its name.
         var colours = ['#e07b00', '#7a3fb0', '#1a8a5a', '#b03060'];
         var k0 = st && i + 1 < steps.length ? Math.min(1, Math.max(0, (t - st.t0) / Math.max(st.t1 - st.t0, 1e-9))) : 0;
-        shown = data.objects.map(function (name, o) {
-          var loc = st ? st.at[o] : data.initial[o];
-          if (loc < 0) return 'gripper';
-          var p = xy(loc);
-          box(p[0], p[1], s, objectColour(o), name);
-          return data.nodes[loc];
-        });
         data.arms.forEach(function (arm, k) {
           var from = st && st.arms ? st.arms[k].ee : arm.start, to = from;
           if (st && st.arms && i + 1 < steps.length && steps[i + 1].arms) to = steps[i + 1].arms[k].ee;
@@ -466,13 +467,6 @@
       }
       var pa = xy(from), pb = xy(to);
       eePos = [pa[0] + a * (pb[0] - pa[0]), pa[1] + a * (pb[1] - pa[1])];
-      shown = data.objects.map(function (name, o) {
-        var loc = st ? st.at[o] : data.initial[o];
-        if (loc < 0) return 'gripper';
-        var p = xy(loc);
-        box(p[0], p[1], s, objectColour(o), name);
-        return data.nodes[loc];
-      });
       ctx.strokeStyle = '#e07b00';
       ctx.lineWidth = 4;
       ctx.beginPath();
