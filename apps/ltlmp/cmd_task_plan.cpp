@@ -26,6 +26,7 @@ struct Options {
   std::string scenario, task, formula, json, dot, html;
   std::string abstraction;   // empty: the scene's default
   std::string search = "auto";
+  std::string cost = "sum";
   std::string semantics = "cosafe";
   std::string automaton = "auto";
   double weight = 2.0;
@@ -48,6 +49,7 @@ int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa,
   to.relevance = opt.relevance == "on";
   product::GuideOptions& go = to.guide;
   go.strategy = strat;
+  go.cost = opt.cost == "makespan" ? product::Cost::Makespan : product::Cost::Sum;
   go.weight = opt.weight;
   if (!(opt.time_limit >= 0)) throw BadInput(fmt::format("--time-limit {}: must be >= 0 (0: no limit)", opt.time_limit));
   if (opt.time_limit > 0) go.stop.time_limit_s = opt.time_limit;
@@ -75,17 +77,23 @@ int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa,
       fmt::print("interrupted ({}): {}\n", interrupt.signal() == SIGINT ? "SIGINT" : "SIGTERM",
                  pf.cost ? "the best guide so far, not proven optimal" : "no guide yet");
     if (pf.cost) {  // solved, or an anytime search stopped with its best guide
+      const bool by_makespan = go.cost == product::Cost::Makespan;
       std::string optimal;
-      if (r.optimal)
-        optimal = r.cost == *pf.cost ? " (optimal)"
-                                     : fmt::format(" (optimal: {} moves of the {} abstraction)", r.cost, r.abstraction);
-      fmt::print("guide: cost {} under the initial weights{}, {} steps\n", *pf.cost, optimal, pf.steps.size());
+      if (by_makespan)
+        fmt::print("guide: makespan {}{} with the arms acting at once, cost {} under the initial weights, {} steps\n",
+                   r.cost, r.optimal ? " (optimal)" : "", *pf.cost, pf.steps.size());
+      else {
+        if (r.optimal)
+          optimal = r.cost == *pf.cost ? " (optimal)"
+                                       : fmt::format(" (optimal: {} moves of the {} abstraction)", r.cost, r.abstraction);
+        fmt::print("guide: cost {} under the initial weights{}, {} steps\n", *pf.cost, optimal, pf.steps.size());
+      }
       int n = 0;
       for (const auto& line : r.guide) fmt::print("  {:3}. {}\n", ++n, line);
       if (pf.steps.size() == 1) fmt::print("  (nothing to do: the initial state already satisfies the task)\n");
-      if (pf.stats.makespan)
+      if (pf.stats.makespan && !by_makespan)
         fmt::print("makespan: {} with the arms acting at once (this guide's schedule; the search minimised the sum "
-                   "of actions)\n",
+                   "of actions: --cost makespan minimises it)\n",
                    *pf.stats.makespan);
     } else if (pf.status == "infeasible") {
       fmt::print("the task cannot be achieved in the {} abstraction (the product was exhausted)\n", r.abstraction);
@@ -126,6 +134,10 @@ Runner setup(CLI::App& app) {
                  "limit, as anytime), dijkstra (the thesis'), astar, wastar (weighted A*), greedy, anytime, or "
                  "bgl-dijkstra / bgl-astar (Boost.Graph's, for comparison)")
       ->check(CLI::IsMember({"auto", "dijkstra", "astar", "wastar", "greedy", "anytime", "bgl-dijkstra", "bgl-astar"}));
+  app.add_option("--cost", opt->cost,
+                 "sum (default: the number of moves, the thesis') or makespan (the arms acting at once: the guide "
+                 "that ends first; docs/search.md \"Makespan\")")
+      ->check(CLI::IsMember({"sum", "makespan"}));
   app.add_option("--weight", opt->weight, "weight w >= 1 of weighted A* (default 2)");
   app.add_option("--semantics", opt->semantics, "cosafe (default) or ltlf")->check(CLI::IsMember({"cosafe", "ltlf"}));
   app.add_option("--automaton", opt->automaton,

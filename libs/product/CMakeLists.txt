@@ -2,7 +2,7 @@
 # the one-arm abstractions at every node width and the multi-arm one at four (one file each: they build in
 # parallel), so that the CLI and the planner do not instantiate the searches.
 ltlmp_add_library(product
-  SOURCES src/dispatch.cpp
+  SOURCES src/dispatch.cpp src/schedule.cpp
           src/guide_manipulation_w1.cpp src/guide_manipulation_w2.cpp
           src/guide_manipulation_w3.cpp src/guide_manipulation_w4.cpp
           src/guide_manipulation_w8.cpp src/guide_manipulation_w16.cpp

@@ -223,6 +223,7 @@ def task_plan(
     heuristic: Optional[Callable[[Node], float]] = None,
     admissible: bool = False,
     relevance: Union[bool, Literal["on", "off"]] = True,
+    cost: Literal["sum", "makespan"] = "sum",
 ) -> Plan: ...
 
 def plan(

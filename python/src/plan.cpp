@@ -226,7 +226,9 @@ std::shared_ptr<PyPlan> task_plan(const ScenarioHandle& h, const std::optional<s
                                   const std::optional<double>& time_limit,
                                   const py::object& max_memory, const std::optional<std::uint64_t>& max_nodes,
                                   const py::object& symmetry, bool product_size, const py::object& heuristic,
-                                  bool admissible, const py::object& relevance) {
+                                  bool admissible, const py::object& relevance, const std::string& cost) {
+  if (cost != "sum" && cost != "makespan")
+    throw py::value_error(fmt::format("cost='{}': expected 'sum' or 'makespan'", cost));
   // None: the scene's default (multi when it declares robot.arms).
   const std::string abstraction = abstraction_arg.value_or(std::string(product::default_abstraction(*h.scenario)));
   if (abstraction != "manipulation" && abstraction != "naive" && abstraction != "multi")
@@ -242,6 +244,7 @@ std::shared_ptr<PyPlan> task_plan(const ScenarioHandle& h, const std::optional<s
   o.product_size = product_size;
   o.relevance = symmetry_arg(relevance, "relevance");
   o.guide = guide_options(search, weight, time_limit, max_memory, max_nodes, symmetry);
+  o.guide.cost = cost == "makespan" ? product::Cost::Makespan : product::Cost::Sum;
   std::atomic<bool> cancel{false};
   o.guide.stop.cancel = &cancel;
   std::optional<HeuristicCall> hc;
@@ -627,15 +630,16 @@ void bind_plan(py::module_& m) {
         py::arg("weight") = 2.0, py::arg("semantics") = "cosafe", py::arg("automaton") = "auto",
         py::arg("time_limit") = 60.0, py::arg("max_memory") = py::none(), py::arg("max_nodes") = py::none(),
         py::arg("symmetry") = true, py::arg("product_size") = false, py::arg("heuristic") = py::none(),
-        py::arg("admissible") = false, py::arg("relevance") = true,
+        py::arg("admissible") = false, py::arg("relevance") = true, py::arg("cost") = "sum",
         "task_plan(scenario, task=None, formula=None, *, search='auto', abstraction=None, ...) -> Plan\n\n"
         "A guide on the abstraction x DFA product (`ltlmp task-plan`). search: auto (greedy's guide, improved and "
         "proven optimal within time_limit), dijkstra (the thesis'), astar, wastar (weight), greedy, anytime, "
         "bgl-dijkstra, bgl-astar. time_limit (s, default 60; None: no limit), max_memory (bytes or '2G'), max_nodes: budgets "
         "(status 'timeout'/'stopped'). heuristic: a callable Node -> float for astar/greedy (slow; the plan is "
         "marked optimal only with admissible=True). relevance: leave out the objects the task cannot need moved "
-        "(exact; docs/search.md). The GIL is released; Ctrl-C raises KeyboardInterrupt with the "
-        "plan so far as its .plan.");
+        "(exact; docs/search.md). cost: 'sum' (the number of moves) or 'makespan' (several arms acting at once: "
+        "the guide that ends first, its makespan in .stats['makespan']). The GIL is released; Ctrl-C raises "
+        "KeyboardInterrupt with the plan so far as its .plan.");
   m.def("plan", &plan, py::arg("scenario"), py::arg("task") = py::none(), py::arg("formula") = py::none(), py::kw_only(),
         py::arg("planner") = "RRTConnect", py::arg("backend") = py::none(), py::arg("seed") = 42,
         py::arg("time_limit") = 60.0, py::arg("query_time") = 1.0, py::arg("weight_increase") = 10.0,

@@ -349,3 +349,14 @@ def test_two_arms_hand_the_cup_over(scenarios):
     assert ltlmp.validate(s, p).valid
     with pytest.raises(ValueError, match="the scene has 2 arms"):
         ltlmp.task_plan(s, task="deliver", abstraction="manipulation")
+
+
+def test_two_arms_makespan(scenarios):
+    s = ltlmp.Scenario.load(scenarios / "two_arms" / "pr2_2_k4.yaml")
+    by_sum = ltlmp.task_plan(s, task="deliveries", search="astar")
+    fast = ltlmp.task_plan(s, task="deliveries", search="astar", cost="makespan")
+    assert fast.optimal and fast.stats["minimised"] == "makespan"
+    assert fast.stats["makespan"] == 3 and fast.stats["makespan"] <= by_sum.stats["makespan"]
+    assert ltlmp.validate(s, fast).valid
+    with pytest.raises(ValueError, match="cost='time'"):
+        ltlmp.task_plan(s, task="deliveries", cost="time")

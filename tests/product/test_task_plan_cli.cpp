@@ -303,3 +303,25 @@ TEST_CASE("task-plan with two arms: the multi abstraction by default, a handoff,
   CHECK(p.rc == 2);
   CHECK(p.out.find("the scene has 2 arms (robot.arms): motions are planned for one arm") != std::string::npos);
 }
+
+TEST_CASE("task-plan --cost makespan: the guide that ends first, its makespan in the plan file", "[cli][multi][makespan]") {
+  const std::string json = tmp("task_plan_makespan.json");
+  auto sum = run(data("two_arms/pr2_2_k4.yaml") + " --task deliveries --search astar");
+  auto r = run(data("two_arms/pr2_2_k4.yaml") + " --task deliveries --search astar --cost makespan --json " + json);
+  INFO(sum.out << r.out);
+  REQUIRE(r.rc == 0);
+  CHECK(r.out.find("guide: makespan 3 (optimal) with the arms acting at once") != std::string::npos);
+  std::ifstream in(json);
+  auto j = nlohmann::json::parse(in);
+  CHECK(j["stats"]["minimised"] == "makespan");
+  CHECK(j["stats"]["makespan"] == 3);
+  CHECK(j["stats"]["optimal"] == true);
+  // One arm: the makespan is the sum of actions (PR2-2 phi3 k=4: 13).
+  auto one = run(data("pr2_2_k4.yaml") + " --task phi3 --search astar --cost makespan");
+  INFO(one.out);
+  CHECK(one.rc == 0);
+  CHECK(one.out.find("guide: makespan 13 (optimal)") != std::string::npos);
+  auto bad = run(data("two_arms/pr2_2_k4.yaml") + " --task deliveries --cost time");
+  CHECK(bad.rc == 2);
+  CHECK(bad.out.find("--cost") != std::string::npos);
+}

@@ -186,6 +186,12 @@ PlanFile read(const json& j) {
     opt_num("reachable_product_nodes", p.stats.reachable_product_nodes);
     opt_num("makespan", p.stats.makespan);
     opt_num("left_out_objects", p.stats.left_out_objects);
+    if (st.contains("minimised")) {
+      const auto& m = st["minimised"];
+      if (!m.is_string() || (m.get<std::string>() != "sum" && m.get<std::string>() != "makespan"))
+        throw Bad("stats.minimised: expected \"sum\" or \"makespan\"");
+      p.stats.minimised = m.get<std::string>();
+    }
     if (st.contains("stopped_at")) {
       if (!st["stopped_at"].is_string()) throw Bad("stats.stopped_at: expected a string");
       p.stats.stopped_at = st["stopped_at"].get<std::string>();
@@ -286,6 +292,7 @@ std::string to_json(const PlanFile& p) {
   if (p.stats.stopped_at) st["stopped_at"] = *p.stats.stopped_at;
   if (p.stats.reachable_product_nodes) st["reachable_product_nodes"] = *p.stats.reachable_product_nodes;
   if (p.stats.makespan) st["makespan"] = *p.stats.makespan;
+  if (p.stats.minimised) st["minimised"] = *p.stats.minimised;
   if (!p.stats.unreachable.empty()) {
     json u = json::array();
     for (const auto& [location, object] : p.stats.unreachable) u.push_back({{"location", location}, {"object", object}});

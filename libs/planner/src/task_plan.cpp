@@ -9,6 +9,7 @@
 #include <ltlmp/ltl/parse.hpp>
 #include <ltlmp/planner/steps.hpp>
 #include <ltlmp/product/dispatch.hpp>
+#include <ltlmp/product/makespan.hpp>
 #include <ltlmp/search/best_first.hpp>
 
 namespace ltlmp::planner {
@@ -23,13 +24,20 @@ std::optional<scene::Reduction> reduction(const scene::Scenario& s, const automa
   return scene::reduce_irrelevant(s, dfa.aps());
 }
 
+// Bits the makespan search keeps after the DFA state (makespan.hpp).
+unsigned round_bits(const scene::Scenario& sc, const TaskPlanOptions& o) {
+  return o.guide.cost == product::Cost::Makespan
+             ? product::makespan_round_bits(static_cast<unsigned>(sc.num_arms()))
+             : 0;
+}
+
 // One guide search on `sc` (the scene, or its reduction `red` of `s`), the
 // plan file in `s`'s terms.
 template <class A>
 TaskPlanResult run(const scene::Scenario& sc, const scene::Scenario& s, const scene::Reduction* red,
                    const automaton::Dfa& dfa, const std::string& formula, const TaskPlanOptions& o) {
   const A abs(sc);
-  const product::Product<A> prod(abs, dfa, sc);
+  const product::Product<A> prod(abs, dfa, sc, product::kMaxStateBits, round_bits(sc, o));
   auto g = product::find_guide(prod, o.guide);
   if (red)
     for (auto& st : g.steps) st.step = lift(*red, s, st.step);
@@ -77,7 +85,10 @@ TaskPlanResult run(const scene::Scenario& sc, const scene::Scenario& s, const sc
   }
   if (r.reachable && r.reachable->stop_reason == search::StopReason::None)
     st.reachable_product_nodes = r.reachable->stored;
-  if (g && !g.steps.empty() && !g.steps[0].step.arms.empty()) {
+  if (o.guide.cost == product::Cost::Makespan) st.minimised = "makespan";
+  if (g && o.guide.cost == product::Cost::Makespan) {
+    st.makespan = g.cost;   // find_guide's: the guide's own (with one arm, the sum)
+  } else if (g && !g.steps.empty() && !g.steps[0].step.arms.empty()) {
     const auto masks = s.letter_masks(dfa.aps());
     const auto L = s.num_locations();
     st.makespan = schedule(g.steps, [&](const abstraction::Step& x) {
@@ -97,6 +108,7 @@ std::optional<bool> infeasible(const scene::Scenario& s, const ltl::Formula& f, 
   if (!t) return std::nullopt;
   product::GuideOptions go = o.guide;
   go.strategy = product::Strategy::AStar;
+  go.cost = product::Cost::Sum;   // feasibility does not depend on the cost
   go.heuristic = nullptr;
   go.progress = nullptr;
   // Feasibility is the same on the reduction (its optimum is the scene's).
@@ -154,9 +166,9 @@ TaskPlanResult task_plan(const scene::Scenario& s, const automaton::Dfa& dfa, co
   const scene::Scenario& sc = red ? red->scenario : s;
   TaskPlanResult r;
   try {
-    r = product::with_abstraction(o.abstraction, sc, dfa, [&]<class A>() {
-      return run<A>(sc, s, red ? &*red : nullptr, dfa, formula, o);
-    });
+    r = product::with_abstraction(
+        o.abstraction, sc, dfa, [&]<class A>() { return run<A>(sc, s, red ? &*red : nullptr, dfa, formula, o); },
+        round_bits(sc, o));
   } catch (const std::length_error& e) {
     if (!red) throw;
     throw std::length_error(fmt::format("{} (after leaving out {} objects the task cannot need moved)", e.what(),

@@ -72,7 +72,8 @@ struct PlanStats {
   std::vector<std::string> readded_objects;
   std::optional<std::string> stopped_at;        // timeout/stopped: the budget reached
   std::optional<std::uint64_t> reachable_product_nodes;  // --product-size
-  std::optional<double> makespan;               // several arms: the guide's schedule with the arms at once
+  std::optional<double> makespan;               // several arms (or minimised): the guide's schedule with the arms at once
+  std::optional<std::string> minimised;         // "makespan" when the search minimised it (--cost makespan)
   friend bool operator==(const PlanStats&, const PlanStats&) = default;
 };
 

@@ -23,11 +23,13 @@ namespace ltlmp::product {
 
 // Words a product state of abstraction `action_bits` (2: manipulation, 0:
 // naive) needs for this scene and DFA.
-inline unsigned state_words(const scene::Scenario& s, const automaton::Dfa& dfa, unsigned action_bits) {
+// `extra_bits` more after the DFA state (the makespan's round).
+inline unsigned state_words(const scene::Scenario& s, const automaton::Dfa& dfa, unsigned action_bits,
+                            unsigned extra_bits = 0) {
   return abstraction::Packing::words_needed(static_cast<std::uint32_t>(s.num_objects()),
                                             static_cast<std::uint32_t>(s.num_locations() + 1),
                                             static_cast<std::uint32_t>(s.num_nodes()), action_bits,
-                                            dfa_state_bits(dfa));
+                                            dfa_state_bits(dfa) + extra_bits);
 }
 
 // The message for a product state that does not fit in kMaxWords words.
@@ -74,8 +76,10 @@ inline std::string_view default_abstraction(const scene::Scenario& s) noexcept {
 // (Scenario::one_arm_error), and std::length_error (with
 // too_wide_message) when no supported width fits. With OneArmOnly, "multi"
 // is refused too (code written for one arm: the synergistic layer).
+// `extra_bits`: room to keep after the DFA state (Product's reserve_bits).
 template <bool OneArmOnly = false, class F>
-decltype(auto) with_abstraction(std::string_view name, const scene::Scenario& s, const automaton::Dfa& dfa, F&& f) {
+decltype(auto) with_abstraction(std::string_view name, const scene::Scenario& s, const automaton::Dfa& dfa, F&& f,
+                                unsigned extra_bits = 0) {
   static_assert(abstraction::kMaxWords == 16 && std::size(abstraction::kNodeWidths) == 6,
                 "with_width lists the widths");
   if (name.empty()) name = default_abstraction(s);
@@ -86,7 +90,7 @@ decltype(auto) with_abstraction(std::string_view name, const scene::Scenario& s,
     if constexpr (OneArmOnly) {
       throw std::invalid_argument("the multi abstraction (several arms) is planned at task level only so far: motions are planned for one arm");
     } else {
-      const unsigned words = abstraction::MultiArm::words_needed(s, dfa_state_bits(dfa));
+      const unsigned words = abstraction::MultiArm::words_needed(s, dfa_state_bits(dfa) + extra_bits);
       const unsigned width = abstraction::node_width(words);
       if (width == 0)
         throw std::length_error(too_wide_message(s, dfa, abstraction::MultiArm::kActionBits,
@@ -97,7 +101,7 @@ decltype(auto) with_abstraction(std::string_view name, const scene::Scenario& s,
   if (const std::string why = s.one_arm_error(); !why.empty())
     throw std::invalid_argument("the " + std::string(name) + " abstraction cannot plan here: " + why);
   const unsigned bits = manip ? abstraction::Manipulation::kActionBits : abstraction::Naive::kActionBits;
-  const unsigned words = state_words(s, dfa, bits);
+  const unsigned words = state_words(s, dfa, bits, extra_bits);
   const unsigned width = abstraction::node_width(words);
   if (width == 0) throw std::length_error(too_wide_message(s, dfa, bits));
   if (manip) return detail::with_width<abstraction::BasicManipulation>(width, f);

@@ -39,6 +39,12 @@ namespace ltlmp::product {
 enum class Strategy : std::uint8_t { Dijkstra, AStar, WeightedAStar, Greedy, Anytime, BglDijkstra, BglAStar, Auto };
 std::string_view to_string(Strategy s) noexcept;
 
+// What a guide's cost is: the sum of its actions' weights (the thesis'), or
+// its makespan with the arms acting at once (makespan.hpp; the initial
+// weights as durations; with one arm it is the sum).
+enum class Cost : std::uint8_t { Sum, Makespan };
+std::string_view to_string(Cost c) noexcept;
+
 // A product node as a caller's heuristic sees it (GuideOptions::heuristic):
 // every object's location-graph node (abstraction::kGripper when held), the
 // end effector's node, the held object and the DFA state. The span is valid
@@ -53,6 +59,9 @@ using NodeHeuristic = std::function<double(const NodeView&)>;
 
 struct GuideOptions {
   Strategy strategy = Strategy::Dijkstra;
+  // Makespan: every strategy searches for the guide with the least
+  // makespan (optimal ones prove it least); Guide::cost is the makespan.
+  Cost cost = Cost::Sum;
   double weight = 2.0;                 // of weighted A*
   search::StopCondition stop;
   // Search the product's quotient by the task's symmetries (symmetry.hpp):
@@ -87,7 +96,7 @@ struct Guide {
   search::Status status = search::Status::Infeasible;
   std::vector<S> states;            // product states, initial first
   std::vector<GuideStep> steps;     // explicit manipulation steps
-  double cost = 0;                  // under the weights in force
+  double cost = 0;                  // under the weights in force (the makespan with Cost::Makespan)
   double initial_cost = 0;          // under the thesis' initial weights, of the explicit steps
   bool optimal = false;             // proven optimal under the weights in force
   search::Stats stats;
@@ -166,6 +175,8 @@ inline std::string_view to_string(Strategy s) noexcept {
   }
   return "?";
 }
+
+inline std::string_view to_string(Cost c) noexcept { return c == Cost::Makespan ? "makespan" : "sum"; }
 
 #define LTLMP_GUIDE_EXTERN(ABS, W)                                                        \
   extern template Guide<typename Product<abstraction::ABS<abstraction::NodeWords<W>>>::state_type> \

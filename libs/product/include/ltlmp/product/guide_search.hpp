@@ -14,6 +14,8 @@
 #include <ltlmp/bgl/search.hpp>
 #include <ltlmp/product/guide.hpp>
 #include <ltlmp/product/heuristic.hpp>
+#include <ltlmp/product/makespan.hpp>
+#include <ltlmp/product/schedule.hpp>
 #include <ltlmp/product/mandatory_heuristic.hpp>
 #include <ltlmp/product/reduced.hpp>
 #include <ltlmp/product/rollout_heuristic.hpp>
@@ -110,80 +112,125 @@ class CallerHeuristic {
   mutable std::vector<std::uint32_t> objects_;
 };
 
+namespace detail {
+
+// The heuristics each strategy uses on the product (for the sum of
+// actions), handed to a callback so that the callers need not name their
+// types. An on-the-fly automaton has no whole DFA for the carry and rollout
+// heuristics to chain over: every informed strategy uses the
+// mandatory-proposition bound there.
 template <abstraction::Abstraction A>
-Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const GuideOptions& o) {
-  using S = typename Product<A>::state_type;
-  const Symmetry<A> sym(p, o.symmetry);
-  const ReducedProduct<A> graph(p, sym);
-  search::ProgressVisitor visitor{&o.progress};
-  search::Result<S> r;
-  bool optimal = false;
-  // An on-the-fly automaton has no whole DFA for the carry and rollout
-  // heuristics to chain over: every informed strategy uses the
-  // mandatory-proposition bound, and A* reopens closed states.
-  const bool lazy = p.dfa().on_the_fly();
-  p.clear_automaton_full();
-  // The explicit tier's A* bound (and anytime's): carry, blocking, approach
-  // and capacity terms. The capacity term is admissible but not consistent,
-  // so A* reopens (without it, reopening never happens: the same search).
-  auto carry = [&] { return CarryHeuristic<A>(p, true, true, true); };
-  auto astar = [&](const search::StopCondition& stop) {
-    return lazy ? search::best_first(graph, MandatoryHeuristic<A>(p), search::AStarReopening{}, stop, visitor)
-                : search::best_first(graph, carry(), search::AStarReopening{}, stop, visitor);
-  };
-  // The rollout heuristic simulates one arm's deliveries: with several arms
-  // the satisficing searches use the carry heuristic instead.
-  auto run_anytime = [&](const GuideOptions& go) {
+struct SumHeuristics {
+  const Product<A>& p;
+  bool lazy;
+
+  // A*'s bound and the anytime rounds': carry, blocking, approach and
+  // capacity terms. The capacity term is admissible but not consistent, so
+  // A* reopens (without it, reopening never happens: the same search).
+  template <class F>
+  auto admissible(F&& f) const {
+    if (lazy) return f(MandatoryHeuristic<A>(p));
+    return f(CarryHeuristic<A>(p, true, true, true));
+  }
+  // Weighted A* and bgl-astar: the consistent bound. With the capacity
+  // term's larger (and inconsistent) values, w = 2 settles for worse guides
+  // (scale 6/12: 17 instead of the optimum 15).
+  template <class F>
+  auto consistent(F&& f) const {
+    if (lazy) return f(MandatoryHeuristic<A>(p));
+    return f(CarryHeuristic<A>(p, true));
+  }
+  // Greedy search's. The rollout heuristic simulates one arm's deliveries:
+  // with several arms the satisficing searches use the carry heuristic.
+  template <class F>
+  auto greedy(F&& f) const {
+    if (lazy) return f(MandatoryHeuristic<A>(p));
+    if constexpr (abstraction::is_multi_arm_v<A>) return f(CarryHeuristic<A>(p));
+    else return f(RolloutHeuristic<A>(p));
+  }
+  // Anytime's: f(first guide's heuristic, the rounds' bound).
+  template <class F>
+  auto anytime(F&& f) const {
     if (lazy) {
       const MandatoryHeuristic<A> h(p);
-      return anytime<S>(graph, h, h, search::AStarReopening{}, go, visitor, optimal);
+      return f(h, h);
     }
-    if constexpr (abstraction::is_multi_arm_v<A>) {
-      return anytime<S>(graph, carry(), carry(), search::AStarReopening{}, go, visitor, optimal);
-    } else {
-      return anytime<S>(graph, RolloutHeuristic<A>(p), carry(), search::AStarReopening{}, go, visitor, optimal);
-    }
+    if constexpr (abstraction::is_multi_arm_v<A>) return f(CarryHeuristic<A>(p, true, true, true), CarryHeuristic<A>(p, true, true, true));
+    else return f(RolloutHeuristic<A>(p), CarryHeuristic<A>(p, true, true, true));
+  }
+  template <class F>
+  auto caller(const NodeHeuristic& h, F&& f) const {
+    return f(CallerHeuristic<A>(p, h));
+  }
+};
+
+// The same for the makespan graph: each bound on the sum of actions turned
+// into one on the makespan (MakespanBound).
+template <abstraction::Abstraction A>
+struct MakespanHeuristics {
+  const MakespanGraph<A>& g;
+  SumHeuristics<A> sum;
+
+  template <class H>
+  MakespanBound<A, const H&> bound(const H& h) const { return MakespanBound<A, const H&>(g, h); }
+  template <class F>
+  auto admissible(F&& f) const { return sum.admissible([&](const auto& h) { return f(bound(h)); }); }
+  template <class F>
+  auto consistent(F&& f) const { return sum.consistent([&](const auto& h) { return f(bound(h)); }); }
+  template <class F>
+  auto greedy(F&& f) const { return sum.greedy([&](const auto& h) { return f(bound(h)); }); }
+  template <class F>
+  auto anytime(F&& f) const {
+    return sum.anytime([&](const auto& first, const auto& b) { return f(bound(first), bound(b)); });
+  }
+  template <class F>
+  auto caller(const NodeHeuristic& h, F&& f) const {
+    return sum.caller(h, [&](const auto& c) { return f(bound(c)); });
+  }
+};
+
+// GuideOptions' strategy on `graph` (the reduced product, or the makespan
+// graph on it) with the heuristics of `hs`; `optimal` says whether the
+// result is proven optimal.
+template <class S, class Graph, class Hs, class Visitor>
+search::Result<S> run_strategy(const Graph& graph, const Hs& hs, const GuideOptions& o, Visitor& visitor,
+                               bool& optimal) {
+  auto astar = [&](const search::StopCondition& stop) {
+    return hs.admissible([&](const auto& h) { return search::best_first(graph, h, search::AStarReopening{}, stop, visitor); });
   };
-  auto greedy = [&] {
-    if constexpr (abstraction::is_multi_arm_v<A>) {
-      return search::greedy_search(graph, CarryHeuristic<A>(p), o.stop, visitor);
-    } else {
-      return search::greedy_search(graph, RolloutHeuristic<A>(p), o.stop, visitor);
-    }
+  auto run_anytime = [&](const GuideOptions& go) {
+    return hs.anytime([&](const auto& first, const auto& bound) {
+      return anytime<S>(graph, first, bound, search::AStarReopening{}, go, visitor, optimal);
+    });
   };
   if (o.heuristic) {
-    const CallerHeuristic<A> h(p, o.heuristic);
     if (o.strategy == Strategy::AStar) {
-      r = search::best_first(graph, h, search::AStarReopening{}, o.stop, visitor);
       optimal = o.heuristic_admissible;
-    } else if (o.strategy == Strategy::Greedy) {
-      r = search::greedy_search(graph, h, o.stop, visitor);
-    } else {
-      throw std::invalid_argument("a heuristic of the caller's is used by the astar and greedy searches, not by " +
-                                  std::string(to_string(o.strategy)));
+      return hs.caller(o.heuristic, [&](const auto& h) {
+        return search::best_first(graph, h, search::AStarReopening{}, o.stop, visitor);
+      });
     }
-  } else switch (o.strategy) {
+    if (o.strategy == Strategy::Greedy)
+      return hs.caller(o.heuristic, [&](const auto& h) { return search::greedy_search(graph, h, o.stop, visitor); });
+    throw std::invalid_argument("a heuristic of the caller's is used by the astar and greedy searches, not by " +
+                                std::string(to_string(o.strategy)));
+  }
+  search::Result<S> r;
+  switch (o.strategy) {
     case Strategy::Dijkstra:
-      r = search::best_first(graph, search::ZeroHeuristic{}, search::Dijkstra{}, o.stop, visitor);
       optimal = true;
-      break;
+      return search::best_first(graph, search::ZeroHeuristic{}, search::Dijkstra{}, o.stop, visitor);
     case Strategy::AStar:
-      r = astar(o.stop);
       optimal = true;
-      break;
+      return astar(o.stop);
     case Strategy::WeightedAStar:
-      r = lazy ? search::best_first(graph, MandatoryHeuristic<A>(p), search::WeightedAStar{o.weight}, o.stop, visitor)
-               // The consistent bound: with the capacity term's larger (and
-               // inconsistent) values, w = 2 settles for worse guides (scale
-               // 6/12: 17 instead of the optimum 15).
-               : search::best_first(graph, CarryHeuristic<A>(p, true), search::WeightedAStar{o.weight}, o.stop, visitor);
-      break;
+      return hs.consistent([&](const auto& h) {
+        return search::best_first(graph, h, search::WeightedAStar{o.weight}, o.stop, visitor);
+      });
     case Strategy::Greedy:
-      r = lazy ? search::greedy_search(graph, MandatoryHeuristic<A>(p), o.stop, visitor) : greedy();
-      break;
+      return hs.greedy([&](const auto& h) { return search::greedy_search(graph, h, o.stop, visitor); });
     case Strategy::Anytime:
-      r = run_anytime(o);
-      break;
+      return run_anytime(o);
     case Strategy::Auto: {
       // A* for a moment: small scenes (every thesis instance) get the
       // optimum at once, and the synergistic loop its best guides. A scene
@@ -196,7 +243,7 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
                                  o.stop.time_limit_s > o.auto_astar_time_s;
       if (!out_of_moment) {
         optimal = r.status != search::Status::Stopped;
-        break;
+        return r;
       }
       const search::Stats tried = r.stats;
       GuideOptions rest = o;
@@ -204,17 +251,40 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
       r = run_anytime(rest);
       detail::add_stats(r.stats, tried);
       r.stats.time_s += tried.time_s;
-      break;
+      return r;
     }
     case Strategy::BglDijkstra:
-      r = bgl::dijkstra(graph, o.stop, visitor);
       optimal = true;
-      break;
+      return bgl::dijkstra(graph, o.stop, visitor);
     case Strategy::BglAStar:
-      r = lazy ? bgl::astar(graph, MandatoryHeuristic<A>(p), o.stop, visitor)
-               : bgl::astar(graph, CarryHeuristic<A>(p, true), o.stop, visitor);
       optimal = true;
-      break;
+      return hs.consistent([&](const auto& h) { return bgl::astar(graph, h, o.stop, visitor); });
+  }
+  return r;
+}
+
+}  // namespace detail
+
+template <abstraction::Abstraction A>
+Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const GuideOptions& o) {
+  using S = typename Product<A>::state_type;
+  const Symmetry<A> sym(p, o.symmetry);
+  const ReducedProduct<A> graph(p, sym);
+  search::ProgressVisitor visitor{&o.progress};
+  bool optimal = false;
+  // An on-the-fly automaton: the mandatory-proposition bound, and A*
+  // reopens closed states (SumHeuristics).
+  const detail::SumHeuristics<A> sum{p, p.dfa().on_the_fly()};
+  p.clear_automaton_full();
+  search::Result<S> r;
+  if (o.cost == Cost::Makespan) {
+    if (!p.weights().all_initial())
+      throw std::invalid_argument("the makespan is searched with the initial weights (a task-level cost)");
+    const MakespanGraph<A> mg(p, sym);
+    r = detail::run_strategy<S>(mg, detail::MakespanHeuristics<A>{mg, sum}, o, visitor, optimal);
+    if (r) r.path = mg.strip(r.path);
+  } else {
+    r = detail::run_strategy<S>(graph, sum, o, visitor, optimal);
   }
   // Successors dropped for want of room in the DFA-state field: what was
   // found may not be the best, and "no guide" is not a proof.
@@ -229,9 +299,28 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
   g.status = r.status;
   g.stats = r.stats;
   if (r) {
-    g.states = graph.concretize(r.path, &g.cost);
-    if constexpr (abstraction::is_multi_arm_v<A>) g.states = tidy_idle_grasps(p, std::move(g.states), g.cost);
+    double sum_cost = 0;
+    g.states = graph.concretize(r.path, &sum_cost);
+    if constexpr (abstraction::is_multi_arm_v<A>) g.states = tidy_idle_grasps(p, std::move(g.states), sum_cost);
+    g.cost = sum_cost;
     g.steps = explain(p, g.states);
+    // With one arm the makespan is the sum of actions (every move opens a
+    // round): the cost as it is.
+    if (o.cost == Cost::Makespan && p.abstraction().num_arms() > 1) {
+      // The guide's own makespan: the rounds' cost of its order is that
+      // when the guide is optimal, and at least that otherwise (an order
+      // the rounds pay for may still be scheduled tighter).
+      std::vector<abstraction::Step> plain;
+      plain.reserve(g.steps.size());
+      for (const auto& st : g.steps) plain.push_back(st.step);
+      const auto L = p.abstraction().num_locations();
+      g.cost = schedule(plain, [&](const abstraction::Step& x) {
+                 Letter l = 0;
+                 for (std::uint32_t i = 0; i < x.objects.size(); ++i)
+                   if (x.objects[i] < L) l |= p.mask(i, x.objects[i]);
+                 return l;
+               }).makespan;
+    }
     g.initial_cost = initial_cost(g.steps);
     g.optimal = optimal;
   }

@@ -51,28 +51,34 @@ class Product {
   // not one of the scenario's.
   // `max_state_bits` caps the field of an on-the-fly DFA (tests use a small
   // one to see the search stop when it is full).
+  // `reserve_bits` more bits are kept free after the DFA-state field for a
+  // graph built on the product (makespan.hpp's round): reserved_field().
   Product(const A& abs, const automaton::Dfa& dfa, const scene::Scenario& scene,
-          unsigned max_state_bits = kMaxStateBits)
+          unsigned max_state_bits = kMaxStateBits, unsigned reserve_bits = 0)
       : abs_(&abs), dfa_(&dfa), masks_(scene.letter_masks(dfa.aps())),
         num_locations_(static_cast<std::uint32_t>(scene.num_locations())),
         num_objects_(static_cast<std::uint32_t>(scene.num_objects())) {
     max_state_bits = std::clamp(max_state_bits, 1u, kMaxStateBits);
     unsigned qbits = dfa.on_the_fly() ? std::min(dfa_state_bits(dfa), max_state_bits) : dfa_state_bits(dfa);
     constexpr unsigned words = static_cast<unsigned>(search::word_count_v<node_type>);
-    auto f = abs.packing().extra(qbits, words);
+    auto f = abs.packing().extra(qbits + reserve_bits, words);
     if (!f)
-      throw std::length_error("a product state needs " + std::to_string(abs.node_bits() + qbits) + " bits (" +
-                              std::to_string(abs.node_bits()) + " for the abstraction node, " +
-                              std::to_string(qbits) + " for the DFA state): more than " +
+      throw std::length_error("a product state needs " + std::to_string(abs.node_bits() + qbits + reserve_bits) +
+                              " bits (" + std::to_string(abs.node_bits()) + " for the abstraction node, " +
+                              std::to_string(qbits) + " for the DFA state" +
+                              (reserve_bits ? ", " + std::to_string(reserve_bits) + " for the makespan's round" : "") +
+                              "): more than " +
                               (words == 1 ? std::string("one 64-bit word") : std::to_string(words) + " words"));
-    q_field_ = *f;
     if (dfa.on_the_fly())
       for (unsigned b = max_state_bits; b > qbits; --b)
-        if (auto g = abs.packing().extra(b, words)) {
-          q_field_ = *g;
+        if (auto g = abs.packing().extra(b + reserve_bits, words)) {
+          f = g;
           qbits = b;
           break;
         }
+    // One field from extra(): the DFA state, then the reserved bits.
+    q_field_ = abstraction::Field{f->word, f->shift, qbits};
+    reserved_ = abstraction::Field{f->word, f->shift + qbits, reserve_bits};
     q_limit_ = dfa.on_the_fly() ? (std::uint64_t{1} << qbits) : ~std::uint64_t{0};
     const node_type v0 = abs.initial();
     initial_ = pack(v0, dfa.step(dfa.initial(), letter(v0)));   // the word starts with the initial letter
@@ -86,6 +92,8 @@ class Product {
   state_type pack(const node_type& v, automaton::State q) const noexcept { return q_field_.set(v, q); }
   node_type node(const state_type& s) const noexcept { return q_field_.set(s, 0); }
   automaton::State dfa_state(const state_type& s) const noexcept { return q_field_.get(s); }
+  // The bits kept by `reserve_bits` (zero in every state the product makes).
+  const abstraction::Field& reserved_field() const noexcept { return reserved_; }
 
   // The labelling function: propositions true at node v.
   Letter letter(const node_type& v) const noexcept {
@@ -115,6 +123,11 @@ class Product {
 
   template <class F>
   void for_each_successor(const state_type& s, F&& f) const {
+    for_each_transition(s, [&](const state_type& t, double c, abstraction::Rule) { f(t, c); });
+  }
+  // The same with the abstraction rule of each edge: f(next, cost, rule).
+  template <class F>
+  void for_each_transition(const state_type& s, F&& f) const {
     const node_type v = node(s);
     const automaton::State q = dfa_state(s);
     if (dfa_->is_sink(q)) [[unlikely]] return;   // only the initial state can be there
@@ -137,7 +150,7 @@ class Product {
       }
       const double cost = weights_.get(v, w, r);
       if (weights_type::removed(cost)) [[unlikely]] return;
-      f(pack(w, q2), cost);
+      f(pack(w, q2), cost, r);
     });
   }
 
@@ -196,7 +209,7 @@ class Product {
   std::vector<Letter> masks_;
   std::vector<bool> forbidden_;   // [object * |L| + location]; empty: nothing forbidden
   std::uint32_t num_locations_, num_objects_;
-  abstraction::Field q_field_;
+  abstraction::Field q_field_, reserved_;
   std::uint64_t q_limit_ = ~std::uint64_t{0};
   mutable bool automaton_full_ = false;
   state_type initial_{};

@@ -1,24 +1,24 @@
-#include <ltlmp/planner/schedule.hpp>
+#include <ltlmp/product/schedule.hpp>
 
 #include <algorithm>
 #include <map>
 
-namespace ltlmp::planner {
+namespace ltlmp::product {
 
 using abstraction::Action;
 
-Schedule schedule(const std::vector<product::GuideStep>& steps, const LetterOf& letter) {
+Schedule schedule(const std::vector<abstraction::Step>& steps, const LetterOf& letter) {
   Schedule out;
   if (steps.empty()) return out;
-  const std::size_t arms = std::max<std::size_t>(steps[0].step.arms.size(), 1);
+  const std::size_t arms = std::max<std::size_t>(steps[0].arms.size(), 1);
   std::vector<double> ready(arms, 0.0);
   std::map<std::uint32_t, double> location_done, object_done;
   double handled = 0;   // the last step that changed the letter (or grasped or placed, without `letter`)
   out.start.push_back(0);
   out.end.push_back(0);
   for (std::size_t i = 1; i < steps.size(); ++i) {
-    const auto& a = steps[i - 1].step;
-    const auto& b = steps[i].step;
+    const auto& a = steps[i - 1];
+    const auto& b = steps[i];
     // The arms this step changes (one arm: always that one).
     std::vector<std::size_t> acting;
     if (b.arms.empty() || a.arms.size() != b.arms.size()) {
@@ -66,4 +66,4 @@ Schedule schedule(const std::vector<product::GuideStep>& steps, const LetterOf& 
   return out;
 }
 
-}  // namespace ltlmp::planner
+}  // namespace ltlmp::product
