@@ -315,6 +315,7 @@ TEST_CASE("task-plan --cost makespan: the guide that ends first, its makespan in
   auto j = nlohmann::json::parse(in);
   CHECK(j["stats"]["minimised"] == "makespan");
   CHECK(j["stats"]["makespan"] == 3);
+  CHECK(j["cost"] == 6);   // the tie-break: no more actions than the sum-optimal guide's
   CHECK(j["stats"]["optimal"] == true);
   // One arm: the makespan is the sum of actions (PR2-2 phi3 k=4: 13).
   auto one = run(data("pr2_2_k4.yaml") + " --task phi3 --search astar --cost makespan");

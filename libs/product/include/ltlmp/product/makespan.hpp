@@ -14,7 +14,9 @@
 //   mask  the arms that already moved in this round (their clock is its end)
 //   late  a grasp or place already happened at this round's end
 // and an edge costs 1 when it opens a round: an arm's move when no arm has
-// moved in this round yet, or when this arm already has; 0 otherwise. A
+// moved in this round yet, or when this arm already has; 0 otherwise (plus
+// kActionTieBreak times its weight, so that of two guides of the same
+// makespan the one with fewer actions wins). A
 // grasp or place by an arm that has moved happens at the round's end
 // (late); by one that has not, at its start — unless a grasp or place
 // already happened at the end, which it must follow: then the arm waits for
@@ -51,6 +53,12 @@ namespace ltlmp::product {
 // Bits of the round for an abstraction with `arms` arms.
 constexpr unsigned makespan_round_bits(unsigned arms) noexcept { return arms + 1; }
 
+// Among guides of the least makespan, the search prefers the one with the
+// fewest actions: every edge also costs its initial weight times this
+// (a power of two, so that the sums stay exact; a guide of fewer than 2^16
+// actions' weight cannot trade one round for actions).
+inline constexpr double kActionTieBreak = 1.0 / 65536.0;
+
 template <abstraction::Abstraction A>
 class MakespanGraph {
  public:
@@ -80,7 +88,7 @@ class MakespanGraph {
   state_type initial() const { return canonical(p_->initial()); }
   bool is_goal(const state_type& s) const { return p_->is_goal(inner(s)); }
   std::size_t bytes() const noexcept { return p_->bytes(); }
-  bool integral_costs() const noexcept { return true; }
+  bool integral_costs() const noexcept { return false; }   // the tie-break
 
   template <class F>
   void for_each_successor(const state_type& s, F&& f) const {
@@ -98,8 +106,9 @@ class MakespanGraph {
       for (unsigned k = 0; k < arms_; ++k)
         if (a.ee(v, k) != a.ee(w, k) || a.holding(v, k) != a.holding(w, k)) acting |= std::uint32_t{1} << k;
       std::uint32_t next = r;
+      const double weight = abstraction::initial_weight(rule);
       double cost = 0;
-      if (abstraction::initial_weight(rule) > 0) {   // a move, a carry or a handoff: a round of its arms
+      if (weight > 0) {   // a move, a carry or a handoff: a round of its arms
         if (acting == 0) acting = 1;   // (a naive move changes arm 0)
         if (mask & acting) {
           next = acting;               // a new round, these arms in it
@@ -113,7 +122,7 @@ class MakespanGraph {
         if (mask & acting) next = r | late_bit_;
         else if (late) next = r | acting;
       }
-      f(round_.set(canonical(t), next), cost);
+      f(round_.set(canonical(t), next), cost + kActionTieBreak * weight);
     });
   }
 
@@ -141,8 +150,8 @@ class MakespanGraph {
 // remaining cost under the initial weights). Every remaining unit of work
 // takes an arm for a round; the arms that have not moved in a round already
 // paid for have one unit each there; the rest takes at least
-// ceil((H - free) / arms) more rounds. Admissible; not consistent (A*
-// reopens).
+// ceil((H - free) / arms) more rounds (and H of the tie-break). Admissible;
+// not consistent (A* reopens).
 template <abstraction::Abstraction A, class H>
 class MakespanBound {
  public:
@@ -152,9 +161,9 @@ class MakespanBound {
     if (work == std::numeric_limits<double>::infinity()) return work;
     const std::uint32_t mask = g_->moved(s);
     const double free = mask == 0 ? 0.0 : static_cast<double>(g_->arms() - static_cast<unsigned>(std::popcount(mask)));
-    return std::max(0.0, std::ceil((work - free) / g_->arms() - 1e-9));
+    return std::max(0.0, std::ceil((work - free) / g_->arms() - 1e-9)) + kActionTieBreak * work;
   }
-  static constexpr bool integral() noexcept { return true; }
+  static constexpr bool integral() noexcept { return false; }
 
  private:
   const MakespanGraph<A>* g_;
