@@ -51,6 +51,29 @@ TEST_CASE("validate: two-arm guides are valid, through JSON too", "[validate][mu
   }
 }
 
+TEST_CASE("validate: makespan-optimal guides are valid, their makespan checked", "[validate][multi][makespan]") {
+  for (const auto& [file, task] : std::vector<std::pair<std::string, std::string>>{
+           {"two_arms/pr2_2_k4.yaml", "phi3"}, {"two_arms/baxter.yaml", "phi4"}, {"pr2_2_k4.yaml", "phi3"}}) {
+    const auto& s = scenario(file);
+    const std::string f = *s.task(task);
+    auto t = automaton::translate(*ltl::parse(f).formula);
+    REQUIRE(t);
+    TaskPlanOptions o;
+    o.guide.strategy = product::Strategy::AStar;
+    o.guide.cost = product::Cost::Makespan;
+    auto r = planner::task_plan(s, *t.dfa, f, o);
+    REQUIRE(r.plan.status == "solved");
+    REQUIRE(r.plan.stats.makespan);
+    CHECK(*r.plan.stats.makespan == r.cost);
+    CHECK(r.plan.stats.minimised == "makespan");
+    INFO(file << " " << task);
+    CHECK(check(r.plan, file).valid());
+    PlanFile p = r.plan;
+    p.stats.makespan = *p.stats.makespan + 1;
+    CHECK(mentions(check(p, file), "stats.makespan"));
+  }
+}
+
 TEST_CASE("validate: two-arm tampering is caught with the arm's name", "[validate][multi]") {
   const PlanFile good = two_arm_plan("two_arms/handoff.yaml", "deliver");
   const std::size_t h = handoff_step(good);
@@ -73,6 +96,12 @@ TEST_CASE("validate: two-arm tampering is caught with the arm's name", "[validat
     PlanFile p = good;
     p.steps[1].arms[1].ee = "H";
     CHECK(mentions(check(p), "2 arms act at once (left, right) and it is no handoff"));
+  }
+  {  // a makespan the steps do not take
+    PlanFile p = good;
+    REQUIRE(p.stats.makespan);
+    p.stats.makespan = *p.stats.makespan - 1;
+    CHECK(mentions(check(p), "stats.makespan 5 but the steps take 6 with the arms acting at once"));
   }
   {  // the wrong arm named
     PlanFile p = good;

@@ -16,6 +16,7 @@
 #include <ltlmp/abstraction/manipulation.hpp>
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/ltl/parse.hpp>
+#include <ltlmp/product/schedule.hpp>
 
 #include "validate_rules.hpp"
 
@@ -406,6 +407,30 @@ std::vector<std::string> ValidationReport::lines() const {
   return out;
 }
 
+// stats.makespan, when the plan gives one: with several arms the schedule
+// of the steps with the arms at once (docs/plan-format.md "Makespan"; the
+// letter over the formula's propositions), with one arm the cost.
+void check_makespan(Ctx& c, const PlanFile& plan, const ArmSteps& arms, const std::vector<scene::Proposition>& props) {
+  if (!plan.stats.makespan || !plan.cost) return;
+  double expected = *plan.cost;
+  if (!arms.steps.empty()) {
+    expected = product::schedule(arms.steps, [&](const abstraction::Step& st) {
+                 std::uint64_t l = 0;
+                 for (std::size_t i = 0; i < props.size() && i < 64; ++i) {
+                   const std::uint32_t at = st.objects[props[i].object];
+                   if (at != abstraction::kGripper && c.s.has_label(at, props[i].label)) l |= std::uint64_t{1} << i;
+                 }
+                 return l;
+               }).makespan;
+  } else if (plan.abstraction == "multi") {
+    return;   // the steps did not decode: their problems are reported
+  }
+  if (std::abs(*plan.stats.makespan - expected) > 1e-9)
+    c.plan(fmt::format("stats.makespan {} but the steps take {} {}", *plan.stats.makespan, expected,
+                       arms.steps.empty() ? "(one arm: the makespan is the cost)"
+                                          : "with the arms acting at once (docs/plan-format.md \"Makespan\")"));
+}
+
 void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationReport& r) {
   Ctx c{s, r};
   r.steps = plan.steps.size();
@@ -441,10 +466,11 @@ void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationRep
     return;
   }
   std::vector<Node> nodes;
+  ArmSteps arms;
   if (multi) {
     // Several arms: their own rule check (validate_arms.cpp); the word and
     // the DFA below read only the objects' positions.
-    ArmSteps arms = check_arm_steps(c, plan);
+    arms = check_arm_steps(c, plan);
     for (auto& pos : arms.pos) {
       Node n;
       n.ok = arms.ok;
@@ -472,6 +498,7 @@ void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationRep
     }
     return l;
   };
+  check_makespan(c, plan, arms, props);
   std::vector<std::set<std::string>> word;
   for (const Node& n : nodes) {
     auto l = letter_of(n, aps);

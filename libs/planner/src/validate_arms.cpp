@@ -260,6 +260,8 @@ ArmSteps check_arm_steps(Ctx& c, const PlanFile& plan) {
     c.plan(fmt::format("cost {} but the steps cost {} under the initial weights (1 per MOVE -> MOVE and HOLD -> HOLD "
                        "of the arm that acts, 1 per handoff)",
                        *plan.cost, cost));
+  if (out.ok)
+    for (const ArmNode& n : nodes) out.steps.push_back(to_step(n));
   return out;
 }
 

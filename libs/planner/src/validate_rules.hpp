@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <ltlmp/abstraction/abstraction.hpp>
 #include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/planner/validate.hpp>
 #include <ltlmp/scene/scenario.hpp>
@@ -74,6 +75,7 @@ void check_edge(Ctx& c, std::size_t i, const Node& a, const Node& b);
 struct ArmSteps {
   std::vector<std::vector<std::uint32_t>> pos;
   bool ok = true;
+  std::vector<abstraction::Step> steps;   // when ok: the steps decoded (for the makespan)
 };
 ArmSteps check_arm_steps(Ctx& c, const PlanFile& plan);
 
