@@ -30,6 +30,7 @@
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/product/dispatch.hpp>
 #include <ltlmp/product/guide.hpp>
+#include <ltlmp/product/makespan.hpp>
 #include <ltlmp/search/best_first.hpp>
 #include <ltlmp/scene/load.hpp>
 #include <ltlmp/scene/relevance.hpp>
@@ -69,6 +70,30 @@ void plan(benchmark::State& state, Instance in, product::Strategy strat) {
   state.counters["cost"] = g.initial_cost;
   state.counters["peak_bytes"] = static_cast<double>(g.stats.peak_bytes);
   state.counters["dfa_states"] = static_cast<double>(in.dfa->num_states());
+}
+
+// The makespan cost (docs/search.md "Makespan"): the product with the
+// round's bits reserved, every strategy minimising the makespan; counters
+// as plan()'s, `makespan` the guide's.
+template <class A>
+void plan_makespan(benchmark::State& state, Instance in, product::Strategy strat) {
+  A abs(*in.scene);
+  product::Product<A> p(abs, *in.dfa, *in.scene, product::kMaxStateBits, product::makespan_round_bits(abs.num_arms()));
+  product::GuideOptions o;
+  o.strategy = strat;
+  o.cost = product::Cost::Makespan;
+  o.stop.time_limit_s = 120;
+  product::Guide<typename A::node_type> g;
+  for (auto _ : state) {
+    g = product::find_guide(p, o);
+    benchmark::DoNotOptimize(g.cost);
+  }
+  state.counters["generated"] = static_cast<double>(g.stats.generated);
+  state.counters["expanded"] = static_cast<double>(g.stats.expanded);
+  state.counters["stored"] = static_cast<double>(g.stats.stored);
+  state.counters["makespan"] = g.cost;
+  state.counters["cost"] = g.initial_cost;
+  state.counters["optimal"] = g.optimal ? 1 : 0;
 }
 
 // Our engine against Boost.Graph's on the same graph (the plain product, no
@@ -264,6 +289,24 @@ int register_all() {
     for (auto s : {product::Strategy::Dijkstra, product::Strategy::AStar}) {
       if (s == product::Strategy::Dijkstra && k > 6 && !big) continue;
       benchmark::RegisterBenchmark((in.name + "/multi/" + strat_name(s)).c_str(), plan<abstraction::MultiArm>, in, s)
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(0.2);
+    }
+  }
+  // The makespan (rows two_arms/makespan/NAME/multi/STRATEGY): the PR2-2
+  // tasks with both arms and the family's mix at k = 4 (independent
+  // deliveries; on the whole scene: task-plan's relevance reduction makes
+  // k = 6 and 8 fast, docs/results.md).
+  for (const auto& [file, task, name] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"two_arms/pr2_2_k4.yaml", "phi3", "pr2_2_k4_phi3"},
+           {"two_arms/pr2_2_k4.yaml", "deliveries", "pr2_2_k4_deliveries"},
+           {"two_arms/baxter.yaml", "phi4", "baxter_phi4"},
+           {"two_arms/generated/pr2_2_k4.yaml", "mix", "family_k4_mix"}}) {
+    auto in = load(file, task, "two_arms/makespan/" + name);
+    for (auto s : {product::Strategy::Dijkstra, product::Strategy::AStar}) {
+      if (s == product::Strategy::Dijkstra && name.find("family") != std::string::npos) continue;
+      benchmark::RegisterBenchmark((in.name + "/multi/" + strat_name(s)).c_str(), plan_makespan<abstraction::MultiArm>,
+                                   in, s)
           ->Unit(benchmark::kMillisecond)
           ->MinTime(0.2);
     }
