@@ -229,8 +229,11 @@ TEST_CASE("makespan: Dijkstra = A* = Boost.Graph A* = anytime = the independent 
     shorter += sum_makespan > d.cost;
     const Symmetry<MultiArm> sym(p);
     const MakespanGraph<MultiArm> mg(p, sym);
-    CHECK(MakespanBound<MultiArm, CarryHeuristic<MultiArm>>(mg, CarryHeuristic<MultiArm>(p, true, true, true))(
-              mg.initial()) <= d.cost);
+    CarryHeuristic<MultiArm> chains(p, false, false, false);
+    chains.enable_object_chains();
+    CHECK(MakespanBound<MultiArm, CarryHeuristic<MultiArm>>(mg, CarryHeuristic<MultiArm>(p, true, true, true),
+                                                            &chains)(mg.initial()) <= d.cost);
+    CHECK(chains.object_chain(p.initial()) <= d.cost);
   }
   CHECK(solved > 50);
   CHECK(gave_up < 5);

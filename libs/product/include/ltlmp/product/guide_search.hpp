@@ -170,9 +170,10 @@ template <abstraction::Abstraction A>
 struct MakespanHeuristics {
   const MakespanGraph<A>& g;
   SumHeuristics<A> sum;
+  const CarryHeuristic<A>* chains = nullptr;   // one object's carries (explicit DFA)
 
   template <class H>
-  MakespanBound<A, const H&> bound(const H& h) const { return MakespanBound<A, const H&>(g, h); }
+  MakespanBound<A, const H&> bound(const H& h) const { return MakespanBound<A, const H&>(g, h, chains); }
   template <class F>
   auto admissible(F&& f) const { return sum.admissible([&](const auto& h) { return f(bound(h)); }); }
   template <class F>
@@ -281,7 +282,13 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
     if (!p.weights().all_initial())
       throw std::invalid_argument("the makespan is searched with the initial weights (a task-level cost)");
     const MakespanGraph<A> mg(p, sym);
-    r = detail::run_strategy<S>(mg, detail::MakespanHeuristics<A>{mg, sum}, o, visitor, optimal);
+    std::optional<CarryHeuristic<A>> chains;
+    if (!sum.lazy) {
+      chains.emplace(p, false, false, false);
+      chains->enable_object_chains();
+    }
+    r = detail::run_strategy<S>(mg, detail::MakespanHeuristics<A>{mg, sum, chains ? &*chains : nullptr}, o, visitor,
+                                optimal);
     if (r) r.path = mg.strip(r.path);
   } else {
     r = detail::run_strategy<S>(graph, sum, o, visitor, optimal);

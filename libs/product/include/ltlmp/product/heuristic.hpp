@@ -134,6 +134,38 @@ class CarryHeuristic {
     return combine(best, plain, v, q);
   }
 
+  // One object's carries (the makespan's bound, makespan.hpp): the same
+  // chained bound with only object o's needs counted, for each object some
+  // cube needs; object_chain() is the largest of them at a state — a lower
+  // bound on the carries of one object still to come, which follow one
+  // another. enable_object_chains() computes the tables (and refresh()
+  // keeps them).
+  void enable_object_chains() {
+    chains_ = true;
+    build_object_chains();
+  }
+  double object_chain(const typename Product<A>::state_type& s) const {
+    const auto q = p_->dfa_state(s);
+    if (exits_begin_[q] == exits_begin_[q + 1]) return base_[q];
+    const auto v = p_->node(s);
+    const std::size_t Q = H_.size();
+    double worst = 0;
+    for (std::size_t r = 0; r < relevant_.size(); ++r) {
+      const std::uint32_t o = relevant_[r];
+      const std::uint32_t at = pos(v, o);
+      double best = kInf;
+      for (std::uint32_t k = exits_begin_[q]; k < exits_begin_[q + 1]; ++k) {
+        const Exit& e = exits_[k];
+        double need = 0;
+        for (std::uint32_t j = e.need_begin; j < e.need_end; ++j)
+          if (need_[j].object == o) need = need_[j].dist[at];
+        best = std::min(best, chain_[r * Q + e.target] + need);
+      }
+      worst = std::max(worst, best);
+    }
+    return worst;
+  }
+
   // H(q): the DFA-level part of the bound (exposed for tests and docs).
   double dfa_bound(automaton::State q) const { return H_[q]; }
   // The capacity term alone at (v, q) (tests and docs).
@@ -145,6 +177,7 @@ class CarryHeuristic {
   struct Need {
     std::uint32_t object;
     std::vector<double> dist;   // by position (location-graph node)
+    double least = 0;           // the least over the positions the object may have entering the state
   };
   struct Exit {
     automaton::State target;
@@ -315,6 +348,9 @@ class CarryHeuristic {
   mutable std::vector<std::pair<std::uint64_t, std::vector<double>>> avoid_cache_;
   std::vector<double> base_;                // per DFA state when it has no exit: 0 or inf
   std::vector<double> H_;
+  bool chains_ = false;
+  std::vector<double> chain_;               // [relevant index * |Q| + q]: H with one object's needs
+  void build_object_chains();
   std::vector<std::uint32_t> exits_begin_;
   std::vector<Exit> exits_;
   std::vector<Need> need_;
@@ -442,6 +478,7 @@ void CarryHeuristic<A>::refresh() {
           for (std::uint32_t a = 0; a < N; ++a)
             if (enter_any[q * O + o] || (a < L && enter[q][o][a])) m = std::min(m, nd.dist[a]);
           bound += m;
+          nd.least = m;
           if (regions_fit) x.touch |= region_of(bits);
           is_relevant[o] = true;
           need_.push_back(std::move(nd));
@@ -527,6 +564,32 @@ void CarryHeuristic<A>::refresh() {
   memo_vals_.assign(1024, 0.0);
   memo_plain_.assign(1024, 0.0);
   memo_size_ = 0;
+  if (chains_) build_object_chains();
+}
+
+template <abstraction::Abstraction A>
+void CarryHeuristic<A>::build_object_chains() {
+  // Bellman-Ford per object over the exits, as H_ over all needs.
+  const std::size_t Q = H_.size();
+  const automaton::Dfa& dfa = p_->dfa();
+  chain_.assign(relevant_.size() * Q, kInf);
+  for (std::size_t r = 0; r < relevant_.size(); ++r) {
+    const std::uint32_t o = relevant_[r];
+    double* h = &chain_[r * Q];
+    for (automaton::State q = 0; q < Q; ++q)
+      if (dfa.accepting(q)) h[q] = 0;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (automaton::State q = 0; q < Q; ++q)
+        for (std::uint32_t k = exits_begin_[q]; k < exits_begin_[q + 1]; ++k) {
+          const Exit& e = exits_[k];
+          double b = 0;
+          for (std::uint32_t j = e.need_begin; j < e.need_end; ++j)
+            if (need_[j].object == o) b = need_[j].least;
+          if (h[e.target] + b < h[q]) { h[q] = h[e.target] + b; changed = true; }
+        }
+    }
+  }
 }
 
 template <abstraction::Abstraction A>

@@ -45,6 +45,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include <ltlmp/product/heuristic.hpp>
 #include <ltlmp/product/product.hpp>
 #include <ltlmp/product/symmetry.hpp>
 
@@ -150,24 +151,37 @@ class MakespanGraph {
 // remaining cost under the initial weights). Every remaining unit of work
 // takes an arm for a round; the arms that have not moved in a round already
 // paid for have one unit each there; the rest takes at least
-// ceil((H - free) / arms) more rounds (and H of the tie-break). Admissible;
-// not consistent (A* reopens).
+// ceil((H - free) / arms) more rounds (and H of the tie-break). And one
+// object's carries follow one another, a round each: with `chains`
+// (CarryHeuristic::object_chain, the most carries one object still needs),
+// at least that many rounds, one fewer when the current round is paid for
+// (its holder may carry it in this round). Admissible; not consistent (A*
+// reopens).
 template <abstraction::Abstraction A, class H>
 class MakespanBound {
  public:
-  MakespanBound(const MakespanGraph<A>& g, H h) : g_(&g), h_(std::move(h)) {}
+  MakespanBound(const MakespanGraph<A>& g, H h, const CarryHeuristic<A>* chains = nullptr)
+      : g_(&g), h_(std::move(h)), chains_(chains) {}
   double operator()(const typename MakespanGraph<A>::state_type& s) const {
-    const double work = h_(g_->inner(s));
+    const auto in = g_->inner(s);
+    const double work = h_(in);
     if (work == std::numeric_limits<double>::infinity()) return work;
     const std::uint32_t mask = g_->moved(s);
     const double free = mask == 0 ? 0.0 : static_cast<double>(g_->arms() - static_cast<unsigned>(std::popcount(mask)));
-    return std::max(0.0, std::ceil((work - free) / g_->arms() - 1e-9)) + kActionTieBreak * work;
+    double rounds = std::max(0.0, std::ceil((work - free) / g_->arms() - 1e-9));
+    if (chains_) {
+      const double chain = chains_->object_chain(in);
+      if (chain == std::numeric_limits<double>::infinity()) return chain;
+      rounds = std::max(rounds, chain - (mask == 0 ? 0.0 : 1.0));
+    }
+    return rounds + kActionTieBreak * work;
   }
   static constexpr bool integral() noexcept { return false; }
 
  private:
   const MakespanGraph<A>* g_;
   H h_;
+  const CarryHeuristic<A>* chains_;
 };
 
 }  // namespace ltlmp::product
