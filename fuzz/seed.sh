@@ -129,6 +129,8 @@ add mesh "$tmp/m.dae"
 for t in phi1 phi2 phi3; do
   "$ltlmp" task-plan data/scenarios/pr2_1.yaml --task "$t" --json "$tmp/p.json" > /dev/null && add plan "$tmp/p.json"
 done
+# The makespan cost on PR2-1: stats.makespan and stats.minimised.
+"$ltlmp" task-plan data/scenarios/pr2_1.yaml --task phi2 --cost makespan --json "$tmp/p.json" > /dev/null && add plan "$tmp/p.json"
 # The multi abstraction on PR2-1 (its one arm): steps with "arm" and "arms".
 "$ltlmp" task-plan data/scenarios/pr2_1.yaml --task phi1 --abstraction multi --json "$tmp/p.json" > /dev/null && add plan "$tmp/p.json"
 "$ltlmp" plan data/scenarios/pr2_1.yaml --task phi1 -q --json "$tmp/p.json" > /dev/null && add plan "$tmp/p.json"
