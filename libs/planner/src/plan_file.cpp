@@ -2,6 +2,7 @@
 // key.
 #include <ltlmp/planner/plan_file.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <limits>
@@ -31,6 +32,8 @@ json step_json(const PlanStep& s) {
                       {"holding", a.holding ? json(*a.holding) : json(nullptr)}});
     j["arms"] = arms;
   }
+  if (s.start) j["start"] = *s.start;
+  if (s.end) j["end"] = *s.end;
   return j;
 }
 
@@ -150,6 +153,16 @@ PlanFile read(const json& j) {
         s.arms.push_back(std::move(a));
       }
     }
+    // The schedule's times (several arms): finite, 0 <= start <= end.
+    for (const char* k : {"start", "end"})
+      if (steps[i].contains(k)) {
+        const json& t = steps[i][k];
+        if (!t.is_number() || !std::isfinite(t.get<double>()) || t.get<double>() < 0)
+          throw Bad(w + "." + k + ": expected a time >= 0");
+        (std::string(k) == "start" ? s.start : s.end) = t.get<double>();
+      }
+    if (s.start.has_value() != s.end.has_value()) throw Bad(w + ": start and end come together");
+    if (s.start && *s.end < *s.start) throw Bad(w + ".end: before start");
     p.steps.push_back(std::move(s));
   }
   if (auto it = j.find("stats"); it != j.end()) {

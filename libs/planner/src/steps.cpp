@@ -38,10 +38,12 @@ PlanStep to_plan_step(const scene::Scenario& s, const product::GuideStep& g) {
 namespace {
 // A guide of several arms, one line per action of an arm (runs of one
 // arm's moves or carries merged), each named by its arm.
-std::vector<std::string> readable_arms(const scene::Scenario& s, const std::vector<product::GuideStep>& steps) {
+std::vector<std::string> readable_arms(const scene::Scenario& s, const std::vector<product::GuideStep>& steps,
+                                       const product::Schedule* times) {
   std::vector<std::string> out;
   std::size_t i = 1;
   while (i < steps.size()) {
+    const std::size_t lines = out.size();
     const auto& prev = steps[i - 1].step;
     const auto& cur = steps[i].step;
     const std::uint32_t k = cur.arm;
@@ -75,6 +77,10 @@ std::vector<std::string> readable_arms(const scene::Scenario& s, const std::vect
         if (prev.arms[t].holding == now.holding && t != k) giver = s.arms()[t].name;
       out.push_back(fmt::format("{}: hand {} to {} at {}", giver, s.objects()[*now.holding].name, arm, node_name(s, now.ee)));
     }
+    if (times && out.size() > lines && j < times->start.size()) {
+      const double a = times->start[i], b = times->end[j];
+      out.back() = (b > a ? fmt::format("[{}-{}] ", a, b) : fmt::format("[{}] ", a)) + out.back();
+    }
     if (steps[j].dfa_state != steps[i - 1].dfa_state && !out.empty())
       out.back() += fmt::format("   [task state {} -> {}]", steps[i - 1].dfa_state, steps[j].dfa_state);
     i = j + 1;
@@ -83,8 +89,9 @@ std::vector<std::string> readable_arms(const scene::Scenario& s, const std::vect
 }
 }  // namespace
 
-std::vector<std::string> readable_guide(const scene::Scenario& s, const std::vector<product::GuideStep>& steps) {
-  if (!steps.empty() && !steps[0].step.arms.empty()) return readable_arms(s, steps);
+std::vector<std::string> readable_guide(const scene::Scenario& s, const std::vector<product::GuideStep>& steps,
+                                        const product::Schedule* times) {
+  if (!steps.empty() && !steps[0].step.arms.empty()) return readable_arms(s, steps, times);
   std::vector<std::string> out;
   std::size_t i = 1;
   while (i < steps.size()) {

@@ -46,7 +46,20 @@ TaskPlanResult run(const scene::Scenario& sc, const scene::Scenario& s, const sc
   r.optimal = g.optimal;
   r.cost = g.cost;
   r.abstraction = std::string(abs.name());
-  r.guide = readable_guide(s, g.steps);
+  // Several arms: the schedule with the arms at once (stats.makespan, the
+  // steps' start and end, the times in the readable guide).
+  std::optional<product::Schedule> sch;
+  if (g && !g.steps.empty() && !g.steps[0].step.arms.empty()) {
+    const auto masks = s.letter_masks(dfa.aps());
+    const auto L = s.num_locations();
+    sch = schedule(g.steps, [&](const abstraction::Step& x) {
+      std::uint64_t l = 0;
+      for (std::size_t i = 0; i < x.objects.size(); ++i)
+        if (x.objects[i] < L) l |= masks[i * L + x.objects[i]];
+      return l;
+    });
+  }
+  r.guide = readable_guide(s, g.steps, sch ? &*sch : nullptr);
   if (o.product_size) {
     search::StopCondition stop = search::StopCondition::memory(o.guide.stop.max_memory_bytes);
     stop.cancel = o.guide.stop.cancel;
@@ -65,6 +78,11 @@ TaskPlanResult run(const scene::Scenario& sc, const scene::Scenario& s, const sc
   pf.search = std::string(product::to_string(o.guide.strategy));
   if (g) pf.cost = g.initial_cost;
   for (const auto& st : g.steps) pf.steps.push_back(to_plan_step(s, st));
+  if (sch)
+    for (std::size_t i = 0; i < pf.steps.size(); ++i) {
+      pf.steps[i].start = sch->start[i];
+      pf.steps[i].end = sch->end[i];
+    }
   PlanStats& st = pf.stats;
   st.dfa_states = dfa.num_states();
   st.automaton = dfa.on_the_fly() ? "lazy" : "explicit";
@@ -86,18 +104,8 @@ TaskPlanResult run(const scene::Scenario& sc, const scene::Scenario& s, const sc
   if (r.reachable && r.reachable->stop_reason == search::StopReason::None)
     st.reachable_product_nodes = r.reachable->stored;
   if (o.guide.cost == product::Cost::Makespan) st.minimised = "makespan";
-  if (g && o.guide.cost == product::Cost::Makespan) {
-    st.makespan = g.cost;   // find_guide's: the guide's own (with one arm, the sum)
-  } else if (g && !g.steps.empty() && !g.steps[0].step.arms.empty()) {
-    const auto masks = s.letter_masks(dfa.aps());
-    const auto L = s.num_locations();
-    st.makespan = schedule(g.steps, [&](const abstraction::Step& x) {
-                    std::uint64_t l = 0;
-                    for (std::size_t i = 0; i < x.objects.size(); ++i)
-                      if (x.objects[i] < L) l |= masks[i * L + x.objects[i]];
-                    return l;
-                  }).makespan;
-  }
+  if (sch) st.makespan = sch->makespan;
+  else if (g && o.guide.cost == product::Cost::Makespan) st.makespan = g.cost;   // one arm: the sum
   return r;
 }
 

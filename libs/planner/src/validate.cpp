@@ -407,28 +407,40 @@ std::vector<std::string> ValidationReport::lines() const {
   return out;
 }
 
-// stats.makespan, when the plan gives one: with several arms the schedule
-// of the steps with the arms at once (docs/plan-format.md "Makespan"; the
-// letter over the formula's propositions), with one arm the cost.
+// stats.makespan and the steps' start and end, when the plan gives them:
+// with several arms the schedule of the steps with the arms at once
+// (docs/plan-format.md "Makespan"; the letter over the formula's
+// propositions), with one arm the makespan is the cost.
 void check_makespan(Ctx& c, const PlanFile& plan, const ArmSteps& arms, const std::vector<scene::Proposition>& props) {
-  if (!plan.stats.makespan || !plan.cost) return;
-  double expected = *plan.cost;
-  if (!arms.steps.empty()) {
-    expected = product::schedule(arms.steps, [&](const abstraction::Step& st) {
-                 std::uint64_t l = 0;
-                 for (std::size_t i = 0; i < props.size() && i < 64; ++i) {
-                   const std::uint32_t at = st.objects[props[i].object];
-                   if (at != abstraction::kGripper && c.s.has_label(at, props[i].label)) l |= std::uint64_t{1} << i;
-                 }
-                 return l;
-               }).makespan;
-  } else if (plan.abstraction == "multi") {
-    return;   // the steps did not decode: their problems are reported
-  }
-  if (std::abs(*plan.stats.makespan - expected) > 1e-9)
+  const bool timed = std::any_of(plan.steps.begin(), plan.steps.end(), [](const PlanStep& st) { return st.start.has_value(); });
+  if ((!plan.stats.makespan && !timed) || !plan.cost) return;
+  if (plan.abstraction == "multi" && arms.steps.empty()) return;   // the steps did not decode: reported
+  std::optional<product::Schedule> sch;
+  if (!arms.steps.empty())
+    sch = product::schedule(arms.steps, [&](const abstraction::Step& st) {
+      std::uint64_t l = 0;
+      for (std::size_t i = 0; i < props.size() && i < 64; ++i) {
+        const std::uint32_t at = st.objects[props[i].object];
+        if (at != abstraction::kGripper && c.s.has_label(at, props[i].label)) l |= std::uint64_t{1} << i;
+      }
+      return l;
+    });
+  const double expected = sch ? sch->makespan : *plan.cost;
+  if (plan.stats.makespan && std::abs(*plan.stats.makespan - expected) > 1e-9)
     c.plan(fmt::format("stats.makespan {} but the steps take {} {}", *plan.stats.makespan, expected,
-                       arms.steps.empty() ? "(one arm: the makespan is the cost)"
-                                          : "with the arms acting at once (docs/plan-format.md \"Makespan\")"));
+                       sch ? "with the arms acting at once (docs/plan-format.md \"Makespan\")"
+                           : "(one arm: the makespan is the cost)"));
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    const PlanStep& st = plan.steps[i];
+    if (!st.start) continue;
+    if (!sch) {
+      c.step(i, "start and end are for several arms (the schedule with the arms at once)");
+      break;
+    }
+    if (std::abs(*st.start - sch->start[i]) > 1e-9 || std::abs(*st.end - sch->end[i]) > 1e-9)
+      c.step(i, fmt::format("start {} and end {}, but with the arms at once it runs from {} to {}", *st.start, *st.end,
+                            sch->start[i], sch->end[i]));
+  }
 }
 
 void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationReport& r) {

@@ -102,6 +102,8 @@ std::string replay_json(const scene::Scenario& s, const planner::PlanFile& plan,
                      {"holding", pa.holding ? static_cast<int>(*s.object_index(*pa.holding)) : -1}});
       for (std::size_t k = 0; k < s.num_arms(); ++k)
         if (s.arms()[k].name == st.arm) steps.back()["arm"] = k;
+      // The schedule with the arms at once (docs/plan-format.md "Makespan").
+      if (st.start && st.end) steps.back()["when"] = {*st.start, *st.end};
     }
   }
   if (!three_d) return j.dump();

@@ -31,7 +31,11 @@
     return -1;
   }
   function stepText(st) {
-    if (st.arms && data.arms && st.arm !== undefined) return data.arms[st.arm].name + ': ' + oneArmText(st);
+    if (st.arms && data.arms && st.arm !== undefined) {
+      // Several arms: when the step happens with the arms at once, if known.
+      var when = st.when ? '[' + st.when[0] + (st.when[1] > st.when[0] ? '-' + st.when[1] : '') + '] ' : '';
+      return when + data.arms[st.arm].name + ': ' + oneArmText(st);
+    }
     return oneArmText(st);
   }
   function oneArmText(st) {

@@ -32,6 +32,9 @@ struct PlanStep {
   // holding are its), and every arm's part; empty for one arm.
   std::string arm;
   std::vector<PlanArm> arms;
+  // Several arms: when the step happens with the arms acting at once (the
+  // guide's schedule, docs/plan-format.md "Makespan"); written when set.
+  std::optional<double> start = std::nullopt, end = std::nullopt;
   friend bool operator==(const PlanStep&, const PlanStep&) = default;
 };
 

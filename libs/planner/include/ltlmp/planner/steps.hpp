@@ -9,6 +9,7 @@
 
 #include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/product/guide.hpp>
+#include <ltlmp/product/schedule.hpp>
 #include <ltlmp/scene/relevance.hpp>
 #include <ltlmp/scene/scenario.hpp>
 
@@ -21,7 +22,10 @@ PlanStep to_plan_step(const scene::Scenario& s, const product::GuideStep& g);
 
 // One line per action; runs of MOVE/HOLD become one "move to"/"carry ... to"
 // line (with "(via ...)"), a DFA state change is appended as "[task state a -> b]".
-std::vector<std::string> readable_guide(const scene::Scenario& s, const std::vector<product::GuideStep>& steps);
+// With several arms and `times` (the guide's schedule), each line starts with
+// when it happens with the arms at once: "[2-4] left: carry cup to H".
+std::vector<std::string> readable_guide(const scene::Scenario& s, const std::vector<product::GuideStep>& steps,
+                                        const product::Schedule* times = nullptr);
 
 // A step of the reduced scene `r` as a step of the scene it came from: the
 // left-out objects where they start, nodes and objects renumbered.

@@ -15,8 +15,9 @@
 //   late  a grasp or place already happened at this round's end
 // and an edge costs 1 when it opens a round: an arm's move when no arm has
 // moved in this round yet, or when this arm already has; 0 otherwise (plus
-// kActionTieBreak times its weight, so that of two guides of the same
-// makespan the one with fewer actions wins). A
+// kActionTieBreak times its weight and kStepTieBreak, so that of two guides
+// of the same makespan the one with fewer actions wins, then the one with
+// fewer steps). A
 // grasp or place by an arm that has moved happens at the round's end
 // (late); by one that has not, at its start — unless a grasp or place
 // already happened at the end, which it must follow: then the arm waits for
@@ -59,6 +60,9 @@ constexpr unsigned makespan_round_bits(unsigned arms) noexcept { return arms + 1
 // (a power of two, so that the sums stay exact; a guide of fewer than 2^16
 // actions' weight cannot trade one round for actions).
 inline constexpr double kActionTieBreak = 1.0 / 65536.0;
+// And then the one with the fewest steps: no free grasp that leads nowhere
+// (2^-32 per edge; exact for fewer than 2^16 steps).
+inline constexpr double kStepTieBreak = 1.0 / 4294967296.0;
 
 template <abstraction::Abstraction A>
 class MakespanGraph {
@@ -123,7 +127,7 @@ class MakespanGraph {
         if (mask & acting) next = r | late_bit_;
         else if (late) next = r | acting;
       }
-      f(round_.set(canonical(t), next), cost + kActionTieBreak * weight);
+      f(round_.set(canonical(t), next), cost + kActionTieBreak * weight + kStepTieBreak);
     });
   }
 
