@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <tuple>
+#include <vector>
+
 #include <ltlmp/planner/plan_file.hpp>
 
 using namespace ltlmp::planner;
@@ -108,4 +111,29 @@ TEST_CASE("plan files with several arms round-trip; a bad arm entry names its ke
   auto r = parse_plan(bad, "plan.json");
   REQUIRE_FALSE(r);
   CHECK(r.error.find("steps[0].arms[1].action: 'FLY' is not one of MOVE") != std::string::npos);
+  // The schedule's times and the makespan round-trip; bad ones name the key.
+  PlanFile t = p;
+  for (std::size_t i = 0; i < t.steps.size(); ++i) {
+    t.steps[i].start = static_cast<double>(i);
+    t.steps[i].end = static_cast<double>(i) + (i == 1 ? 1.0 : 0.0);
+  }
+  t.stats.makespan = 4;
+  t.stats.minimised = "makespan";
+  auto tb = parse_plan(to_json(t));
+  INFO(tb.error);
+  REQUIRE(tb);
+  CHECK(*tb.plan == t);
+  for (const auto& [from, to, message] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"\"start\": 1.0", "\"start\": -1.0", "steps[1].start: expected a time >= 0"},
+           {"\"end\": 2.0", "\"end\": 0.5", "steps[1].end: before start"},
+           {"\"minimised\": \"makespan\"", "\"minimised\": \"speed\"", "stats.minimised: expected \"sum\" or \"makespan\""}}) {
+    std::string text2 = to_json(t);
+    const auto at = text2.find(from);
+    INFO(from << "\n" << text2);
+    REQUIRE(at != std::string::npos);
+    text2.replace(at, from.size(), to);
+    auto bad2 = parse_plan(text2);
+    REQUIRE_FALSE(bad2);
+    CHECK(bad2.error.find(message) != std::string::npos);
+  }
 }

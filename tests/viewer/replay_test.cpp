@@ -204,8 +204,13 @@ TEST_CASE("viewer: a two-arm guide replays every arm's end effector and held obj
     CHECK(st["ee"] == st["arms"][k]["ee"]);
     right_had_it = right_had_it || st["arms"][1]["holding"] == cup;
     if (st["arms"][0]["holding"] == cup) CHECK(st["arms"][1]["holding"] == -1);
+    // The schedule's times, as the plan file has them.
+    REQUIRE(p.start);
+    CHECK(st["when"][0] == *p.start);
+    CHECK(st["when"][1] == *p.end);
   }
   CHECK(right_had_it);
+  CHECK(l.plan.steps.back().end == 6.0);   // the makespan: the arms at once
 }
 
 TEST_CASE("viewer: an LTLf safety conjunct the plan breaks is marked failed", "[viewer]") {
