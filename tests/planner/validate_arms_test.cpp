@@ -11,15 +11,20 @@ using namespace ltlmp::planner;
 using namespace ltlmp::planner::test;
 
 namespace {
-PlanFile two_arm_plan(const std::string& file, const std::string& task) {
+TaskPlanResult plan_task(const std::string& file, const std::string& task, product::Cost cost) {
   const auto& s = scenario(file);
   const std::string f = *s.task(task);
   auto t = automaton::translate(*ltl::parse(f).formula);
   REQUIRE(t);
   TaskPlanOptions o;
   o.guide.strategy = product::Strategy::AStar;
+  o.guide.cost = cost;
   auto r = planner::task_plan(s, *t.dfa, f, o);
   REQUIRE(r.plan.status == "solved");
+  return r;
+}
+PlanFile two_arm_plan(const std::string& file, const std::string& task) {
+  auto r = plan_task(file, task, product::Cost::Sum);
   REQUIRE(r.plan.abstraction == "multi");
   return r.plan;
 }
@@ -54,15 +59,7 @@ TEST_CASE("validate: two-arm guides are valid, through JSON too", "[validate][mu
 TEST_CASE("validate: makespan-optimal guides are valid, their makespan checked", "[validate][multi][makespan]") {
   for (const auto& [file, task] : std::vector<std::pair<std::string, std::string>>{
            {"two_arms/pr2_2_k4.yaml", "phi3"}, {"two_arms/baxter.yaml", "phi4"}, {"pr2_2_k4.yaml", "phi3"}}) {
-    const auto& s = scenario(file);
-    const std::string f = *s.task(task);
-    auto t = automaton::translate(*ltl::parse(f).formula);
-    REQUIRE(t);
-    TaskPlanOptions o;
-    o.guide.strategy = product::Strategy::AStar;
-    o.guide.cost = product::Cost::Makespan;
-    auto r = planner::task_plan(s, *t.dfa, f, o);
-    REQUIRE(r.plan.status == "solved");
+    const auto r = plan_task(file, task, product::Cost::Makespan);
     REQUIRE(r.plan.stats.makespan);
     CHECK(*r.plan.stats.makespan == r.cost);
     CHECK(r.plan.stats.minimised == "makespan");

@@ -15,6 +15,11 @@
 #include <ltlmp/automaton/dfa.hpp>
 #include <ltlmp/scene/scenario.hpp>
 
+#include <optional>
+
+#include <ltlmp/automaton/translate.hpp>
+
+#include "helpers.hpp"
 #include "random_tasks.hpp"
 
 namespace multi_model {
@@ -169,6 +174,21 @@ inline std::string random_two_arm_scene(std::mt19937& rng) {
     y += "]}\n";
   }
   return y;
+}
+
+// A random two-arm scene and a formula over it that translates.
+struct TwoArmCase {
+  std::string yaml, formula;
+  scene::Scenario scene;
+  automaton::Dfa dfa;
+};
+inline std::optional<TwoArmCase> random_two_arm_case(std::mt19937& rng) {
+  std::string yaml = random_two_arm_scene(rng);
+  auto s = testing::from_yaml(yaml);
+  std::string f = testing::random_formula(rng, s);
+  auto t = automaton::translate(f);
+  if (!t) return std::nullopt;
+  return TwoArmCase{std::move(yaml), std::move(f), std::move(s), std::move(*t.dfa)};
 }
 
 }  // namespace multi_model

@@ -182,16 +182,16 @@ TEST_CASE("makespan: Dijkstra = A* = Boost.Graph A* = anytime = the independent 
   std::mt19937 rng(20261225);
   int scenes = 0, solved = 0, shorter = 0, gave_up = 0;
   while (scenes < 100) {
-    const std::string yaml = random_two_arm_scene(rng);
-    const auto s = testing::from_yaml(yaml);
-    const std::string f = testing::random_formula(rng, s);
-    auto t = automaton::translate(f);
-    if (!t) continue;
+    const auto c = random_two_arm_case(rng);
+    if (!c) continue;
     ++scenes;
-    INFO(yaml << f);
+    const auto& s = c->scene;
+    const auto& f = c->formula;
+    const automaton::Dfa* dfa = &c->dfa;
+    INFO(c->yaml << f);
     const MultiArm abs(s);
-    if (MultiArm::words_needed(s, dfa_state_bits(*t.dfa) + makespan_round_bits(2)) > 1) continue;
-    const Product<MultiArm> p(abs, *t.dfa, s, kMaxStateBits, makespan_round_bits(2));
+    if (MultiArm::words_needed(s, dfa_state_bits(*dfa) + makespan_round_bits(2)) > 1) continue;
+    const Product<MultiArm> p(abs, *dfa, s, kMaxStateBits, makespan_round_bits(2));
     const auto d = makespan_guide(p, Strategy::Dijkstra);
     const auto a = makespan_guide(p, Strategy::AStar);
     const auto b = makespan_guide(p, Strategy::BglAStar);
@@ -203,7 +203,7 @@ TEST_CASE("makespan: Dijkstra = A* = Boost.Graph A* = anytime = the independent 
     REQUIRE(d.status == b.status);
     REQUIRE(d.status == gr.status);
     REQUIRE(d.status == sum.status);
-    const double model = model_makespan(s, *t.dfa);
+    const double model = model_makespan(s, *dfa);
     if (std::isnan(model)) ++gave_up;
     else REQUIRE(bool(d) == std::isfinite(model));
     if (!d) continue;
@@ -219,12 +219,12 @@ TEST_CASE("makespan: Dijkstra = A* = Boost.Graph A* = anytime = the independent 
     // Every guide's cost is its own makespan by the model's clocks, and
     // satisfies the formula.
     for (const auto* g : {&d, &a, &b, &any, &w, &gr}) {
-      CHECK(guide_makespan(s, *t.dfa, g->steps) == g->cost);
+      CHECK(guide_makespan(s, *dfa, g->steps) == g->cost);
       CHECK(testing::good_prefix(*ltl::parse(f).formula, testing::word_of(s, *ltl::parse(f).formula, g->steps)));
     }
     // The sum-optimal guide is no shorter, and the makespan bound starts
     // below the optimum.
-    const int sum_makespan = guide_makespan(s, *t.dfa, sum.steps);
+    const int sum_makespan = guide_makespan(s, *dfa, sum.steps);
     CHECK(sum_makespan >= d.cost);
     shorter += sum_makespan > d.cost;
     const Symmetry<MultiArm> sym(p);

@@ -224,16 +224,17 @@ TEST_CASE("two arms: Dijkstra = A* = Boost.Graph A* = the independent model, und
   std::mt19937 rng(20261224);
   int scenes = 0, solved = 0, handoffs = 0, symmetric = 0;
   while (scenes < 120) {
-    const std::string yaml = random_two_arm_scene(rng);
-    const auto s = testing::from_yaml(yaml);
-    const std::string f = testing::random_formula(rng, s);
-    auto t = automaton::translate(f);
-    if (!t) continue;
+    const auto c = random_two_arm_case(rng);
+    if (!c) continue;
     ++scenes;
+    const auto& s = c->scene;
+    const auto& f = c->formula;
+    const auto& yaml = c->yaml;
+    const automaton::Dfa* dfa = &c->dfa;
     INFO(yaml << f);
     const MultiArm abs(s);
-    Product<MultiArm> p(abs, *t.dfa, s);
-    const double model = model_optimum(s, *t.dfa);
+    Product<MultiArm> p(abs, *dfa, s);
+    const double model = model_optimum(s, *dfa);
     // The searches run on the symmetry quotient (GuideOptions::symmetry):
     // objects the formula does not name, twins reached by the same arms.
     if (Symmetry<MultiArm>(p).active()) ++symmetric;
