@@ -81,7 +81,7 @@ int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa,
       std::string optimal;
       if (by_makespan)
         fmt::print("guide: makespan {}{} with the arms acting at once, cost {} under the initial weights, {} steps\n",
-                   r.cost, r.optimal ? " (optimal)" : "", *pf.cost, pf.steps.size());
+                   pf.stats.makespan.value_or(r.cost), r.optimal ? " (optimal)" : "", *pf.cost, pf.steps.size());
       else {
         if (r.optimal)
           optimal = r.cost == *pf.cost ? " (optimal)"

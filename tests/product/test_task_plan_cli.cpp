@@ -322,6 +322,18 @@ TEST_CASE("task-plan --cost makespan: the guide that ends first, its makespan in
   INFO(one.out);
   CHECK(one.rc == 0);
   CHECK(one.out.find("guide: makespan 13 (optimal)") != std::string::npos);
+  // The naive abstraction counts its own coarser moves; the makespan is the
+  // explicit steps' (the cost), and validate agrees.
+  const std::string naive = tmp("task_plan_makespan_naive.json");
+  auto n = run(data("pr2_1.yaml") + " --task phi1 --abstraction naive --cost makespan --json " + naive);
+  INFO(n.out);
+  REQUIRE(n.rc == 0);
+  std::ifstream nin(naive);
+  auto nj = nlohmann::json::parse(nin);
+  CHECK(nj["stats"]["makespan"] == nj["cost"]);
+  CHECK(n.out.find("guide: makespan 7 (optimal)") != std::string::npos);
+  auto nv = ltlmp::test::run_ltlmp("validate " + data("pr2_1.yaml") + " " + naive);
+  CHECK(nv.rc == 0);
   auto bad = run(data("two_arms/pr2_2_k4.yaml") + " --task deliveries --cost time");
   CHECK(bad.rc == 2);
   CHECK(bad.out.find("--cost") != std::string::npos);

@@ -105,7 +105,9 @@ TaskPlanResult run(const scene::Scenario& sc, const scene::Scenario& s, const sc
     st.reachable_product_nodes = r.reachable->stored;
   if (o.guide.cost == product::Cost::Makespan) st.minimised = "makespan";
   if (sch) st.makespan = sch->makespan;
-  else if (g && o.guide.cost == product::Cost::Makespan) st.makespan = g.cost;   // one arm: the sum
+  // One arm: the makespan is the explicit steps' cost (the naive
+  // abstraction's own moves are coarser: its cost counts them).
+  else if (g && o.guide.cost == product::Cost::Makespan) st.makespan = g.initial_cost;
   return r;
 }
 
