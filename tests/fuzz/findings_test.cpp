@@ -35,6 +35,12 @@ std::string joint(const std::string& name, const std::string& parent, const std:
   return "  <joint name=\"" + name + "\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" + child +
          "\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n";
 }
+// `ltlmp validate` of a plan regression input against PR2-1 (the plan
+// target's scene).
+ltlmp::test::CliRun validate_regression(const std::string& name) {
+  return ltlmp::test::run_ltlmp("validate " + std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/pr2_1.yaml " +
+                                (regressions / "plan" / name).string());
+}
 }  // namespace
 
 TEST_CASE("fuzz finding: a URDF joint whose child is its parent is refused by name (urdfdom leaked)", "[fuzz]") {
@@ -89,8 +95,7 @@ TEST_CASE("fuzz finding: a Collada mesh whose <p> is not indices, whose counts a
 }
 
 TEST_CASE("fuzz finding: a plan file with a number beyond a double is bad input, not an internal error", "[fuzz]") {
-  const auto r = ltlmp::test::run_ltlmp("validate " + std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/pr2_1.yaml " +
-                                        (regressions / "plan/number-overflow.json").string());
+  const auto r = validate_regression("number-overflow.json");
   INFO(r.out);
   CHECK(r.rc == 2);
   CHECK(r.out.find("number-overflow.json: not valid JSON: number overflow parsing '1e999'") != std::string::npos);
@@ -99,8 +104,7 @@ TEST_CASE("fuzz finding: a plan file with a number beyond a double is bad input,
 
 TEST_CASE("fuzz finding: a plan's integer stats given as a huge float is bad input (its conversion was undefined)",
           "[fuzz]") {
-  const auto r = ltlmp::test::run_ltlmp("validate " + std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/pr2_1.yaml " +
-                                        (regressions / "plan/stats-integer-as-huge-float.json").string());
+  const auto r = validate_regression("stats-integer-as-huge-float.json");
   INFO(r.out);
   CHECK(r.rc == 2);
   CHECK(r.out.find("stats-integer-as-huge-float.json: stats.expanded: expected an integer from 0 to 18446744073709551615") !=
@@ -109,8 +113,7 @@ TEST_CASE("fuzz finding: a plan's integer stats given as a huge float is bad inp
 }
 
 TEST_CASE("fuzz finding: a multi-arm plan whose step leaves an object out is invalid, not a crash", "[fuzz]") {
-  const auto r = ltlmp::test::run_ltlmp("validate " + std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/pr2_1.yaml " +
-                                        (regressions / "plan/multi-arm-object-missing.json").string());
+  const auto r = validate_regression("multi-arm-object-missing.json");
   INFO(r.out);
   CHECK(r.rc == 1);
   CHECK(r.out.find("invalid: ") != std::string::npos);

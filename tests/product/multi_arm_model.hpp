@@ -15,9 +15,11 @@
 #include <ltlmp/automaton/dfa.hpp>
 #include <ltlmp/scene/scenario.hpp>
 
+#include <initializer_list>
 #include <optional>
 
 #include <ltlmp/automaton/translate.hpp>
+#include <ltlmp/product/guide.hpp>
 
 #include "helpers.hpp"
 #include "random_tasks.hpp"
@@ -189,6 +191,34 @@ inline std::optional<TwoArmCase> random_two_arm_case(std::mt19937& rng) {
   auto t = automaton::translate(f);
   if (!t) return std::nullopt;
   return TwoArmCase{std::move(yaml), std::move(f), std::move(s), std::move(*t.dfa)};
+}
+
+// f(scene, formula, dfa) for `count` random two-arm cases (scenes whose
+// formula does not translate are drawn again), the case in the messages.
+template <class F>
+void for_each_two_arm_case(std::mt19937& rng, int count, F&& f) {
+  for (int done = 0; done < count;)
+    if (const auto c = random_two_arm_case(rng)) {
+      ++done;
+      INFO(c->yaml << c->formula);
+      f(c->scene, c->formula, c->dfa);
+    }
+}
+
+// One guide per strategy, in order, under `cost`; they must agree on the
+// status (solved, or infeasible).
+template <class P>
+std::vector<product::Guide<typename P::state_type>> agreeing_guides(const P& p, product::Cost cost,
+                                                                   std::initializer_list<product::Strategy> strategies) {
+  std::vector<product::Guide<typename P::state_type>> out;
+  for (const auto st : strategies) {
+    product::GuideOptions o;
+    o.strategy = st;
+    o.cost = cost;
+    out.push_back(product::find_guide(p, o));
+    REQUIRE(out.back().status == out.front().status);
+  }
+  return out;
 }
 
 }  // namespace multi_model

@@ -180,33 +180,21 @@ Guide<typename Product<A>::state_type> makespan_guide(const Product<A>& p, Strat
 TEST_CASE("makespan: Dijkstra = A* = Boost.Graph A* = anytime = the independent clocks on random two-arm scenes",
           "[product][multi][makespan]") {
   std::mt19937 rng(20261225);
-  int scenes = 0, solved = 0, shorter = 0, gave_up = 0;
-  while (scenes < 100) {
-    const auto c = random_two_arm_case(rng);
-    if (!c) continue;
-    ++scenes;
-    const auto& s = c->scene;
-    const auto& f = c->formula;
-    const automaton::Dfa* dfa = &c->dfa;
-    INFO(c->yaml << f);
+  int solved = 0, shorter = 0, gave_up = 0;
+  for_each_two_arm_case(rng, 100, [&](const scene::Scenario& s, const std::string& f, const automaton::Dfa& dfa) {
     const MultiArm abs(s);
-    if (MultiArm::words_needed(s, dfa_state_bits(*dfa) + makespan_round_bits(2)) > 1) continue;
-    const Product<MultiArm> p(abs, *dfa, s, kMaxStateBits, makespan_round_bits(2));
-    const auto d = makespan_guide(p, Strategy::Dijkstra);
-    const auto a = makespan_guide(p, Strategy::AStar);
-    const auto b = makespan_guide(p, Strategy::BglAStar);
-    const auto any = makespan_guide(p, Strategy::Anytime);
-    const auto w = makespan_guide(p, Strategy::WeightedAStar);
-    const auto gr = makespan_guide(p, Strategy::Greedy);
+    if (MultiArm::words_needed(s, dfa_state_bits(dfa) + makespan_round_bits(2)) > 1) return;
+    const Product<MultiArm> p(abs, dfa, s, kMaxStateBits, makespan_round_bits(2));
+    const auto all = agreeing_guides(p, Cost::Makespan,
+                                   {Strategy::Dijkstra, Strategy::AStar, Strategy::BglAStar, Strategy::Anytime,
+                                    Strategy::WeightedAStar, Strategy::Greedy});
+    const auto &d = all[0], &a = all[1], &b = all[2], &any = all[3], &w = all[4], &gr = all[5];
     const auto sum = find_guide(p, Strategy::AStar);
-    REQUIRE(d.status == a.status);
-    REQUIRE(d.status == b.status);
-    REQUIRE(d.status == gr.status);
     REQUIRE(d.status == sum.status);
-    const double model = model_makespan(s, *dfa);
+    const double model = model_makespan(s, dfa);
     if (std::isnan(model)) ++gave_up;
     else REQUIRE(bool(d) == std::isfinite(model));
-    if (!d) continue;
+    if (!d) return;
     ++solved;
     if (!std::isnan(model)) CHECK(d.cost == model);
     CHECK(a.cost == d.cost);
@@ -219,12 +207,12 @@ TEST_CASE("makespan: Dijkstra = A* = Boost.Graph A* = anytime = the independent 
     // Every guide's cost is its own makespan by the model's clocks, and
     // satisfies the formula.
     for (const auto* g : {&d, &a, &b, &any, &w, &gr}) {
-      CHECK(guide_makespan(s, *dfa, g->steps) == g->cost);
+      CHECK(guide_makespan(s, dfa, g->steps) == g->cost);
       CHECK(testing::good_prefix(*ltl::parse(f).formula, testing::word_of(s, *ltl::parse(f).formula, g->steps)));
     }
     // The sum-optimal guide is no shorter, and the makespan bound starts
     // below the optimum.
-    const int sum_makespan = guide_makespan(s, *dfa, sum.steps);
+    const int sum_makespan = guide_makespan(s, dfa, sum.steps);
     CHECK(sum_makespan >= d.cost);
     shorter += sum_makespan > d.cost;
     const Symmetry<MultiArm> sym(p);
@@ -234,7 +222,7 @@ TEST_CASE("makespan: Dijkstra = A* = Boost.Graph A* = anytime = the independent 
     CHECK(MakespanBound<MultiArm, CarryHeuristic<MultiArm>>(mg, CarryHeuristic<MultiArm>(p, true, true, true),
                                                             &chains)(mg.initial()) <= d.cost);
     CHECK(chains.object_chain(p.initial()) <= d.cost);
-  }
+  });
   CHECK(solved > 50);
   CHECK(gave_up < 5);
   CHECK(shorter > 0);

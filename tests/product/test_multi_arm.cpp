@@ -222,19 +222,11 @@ TEST_CASE("one arm that reaches everything: the multi abstraction's optimum is t
 TEST_CASE("two arms: Dijkstra = A* = Boost.Graph A* = the independent model, under weight changes",
           "[product][multi][admissible]") {
   std::mt19937 rng(20261224);
-  int scenes = 0, solved = 0, handoffs = 0, symmetric = 0;
-  while (scenes < 120) {
-    const auto c = random_two_arm_case(rng);
-    if (!c) continue;
-    ++scenes;
-    const auto& s = c->scene;
-    const auto& f = c->formula;
-    const auto& yaml = c->yaml;
-    const automaton::Dfa* dfa = &c->dfa;
-    INFO(yaml << f);
+  int solved = 0, handoffs = 0, symmetric = 0;
+  for_each_two_arm_case(rng, 120, [&](const scene::Scenario& s, const std::string& f, const automaton::Dfa& dfa) {
     const MultiArm abs(s);
-    Product<MultiArm> p(abs, *dfa, s);
-    const double model = model_optimum(s, *dfa);
+    Product<MultiArm> p(abs, dfa, s);
+    const double model = model_optimum(s, dfa);
     // The searches run on the symmetry quotient (GuideOptions::symmetry):
     // objects the formula does not name, twins reached by the same arms.
     if (Symmetry<MultiArm>(p).active()) ++symmetric;
@@ -242,14 +234,10 @@ TEST_CASE("two arms: Dijkstra = A* = Boost.Graph A* = the independent model, und
     std::uniform_real_distribution<double> amount(0.1, 3.0);
     for (int round = 0; round < 3; ++round) {
       INFO("round " << round << ", changed " << p.weights().num_changed());
-      const auto d = find_guide(p, Strategy::Dijkstra);
-      const auto a = find_guide(p, Strategy::AStar);
-      const auto b = find_guide(p, Strategy::BglAStar);
-      const auto any = find_guide(p, Strategy::Anytime);
-      const auto gr = find_guide(p, Strategy::Greedy);
-      REQUIRE(d.status == a.status);
-      REQUIRE(d.status == b.status);
-      REQUIRE(d.status == gr.status);
+      const auto g = agreeing_guides(p, Cost::Sum,
+                                     {Strategy::Dijkstra, Strategy::AStar, Strategy::BglAStar, Strategy::Anytime,
+                                      Strategy::Greedy});
+      const auto &d = g[0], &a = g[1], &b = g[2], &any = g[3];   // and greedy's status
       if (round == 0) {
         REQUIRE(bool(d) == std::isfinite(model));
         if (d) CHECK(d.cost == model);
@@ -275,7 +263,7 @@ TEST_CASE("two arms: Dijkstra = A* = Boost.Graph A* = the independent model, und
         }
       }
     }
-  }
+  });
   CHECK(solved > 150);
   CHECK(handoffs > 0);
   CHECK(symmetric > 20);

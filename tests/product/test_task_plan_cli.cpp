@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <sstream>
 #include <fstream>
+#include <utility>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -14,6 +15,14 @@ using Run = ltlmp::test::CliRun;
 Run run(const std::string& args) { return ltlmp::test::run_ltlmp("task-plan " + args); }
 std::string data(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
 std::string tmp(const std::string& f) { return std::string(LTLMP_BINARY_DIR) + "/" + f; }
+// task-plan ARGS --json tmp(NAME): the run and its plan file (null when none was written).
+std::pair<Run, nlohmann::json> plan_json(const std::string& args, const std::string& name) {
+  const std::string path = tmp(name);
+  std::remove(path.c_str());
+  Run r = run(args + " --json " + path);
+  std::ifstream in(path);
+  return {std::move(r), in ? nlohmann::json::parse(in) : nlohmann::json()};
+}
 std::string slurp(const std::string& path) {
   std::ifstream in(path);
   std::ostringstream ss;
@@ -305,14 +314,11 @@ TEST_CASE("task-plan with two arms: the multi abstraction by default, a handoff,
 }
 
 TEST_CASE("task-plan --cost makespan: the guide that ends first, its makespan in the plan file", "[cli][multi][makespan]") {
-  const std::string json = tmp("task_plan_makespan.json");
-  auto sum = run(data("two_arms/pr2_2_k4.yaml") + " --task deliveries --search astar");
-  auto r = run(data("two_arms/pr2_2_k4.yaml") + " --task deliveries --search astar --cost makespan --json " + json);
-  INFO(sum.out << r.out);
+  const auto [r, j] = plan_json(data("two_arms/pr2_2_k4.yaml") + " --task deliveries --search astar --cost makespan",
+                                "task_plan_makespan.json");
+  INFO(r.out);
   REQUIRE(r.rc == 0);
   CHECK(r.out.find("guide: makespan 3 (optimal) with the arms acting at once") != std::string::npos);
-  std::ifstream in(json);
-  auto j = nlohmann::json::parse(in);
   CHECK(j["stats"]["minimised"] == "makespan");
   CHECK(j["stats"]["makespan"] == 3);
   CHECK(j["cost"] == 6);   // the tie-break: no more actions than the sum-optimal guide's
@@ -324,16 +330,13 @@ TEST_CASE("task-plan --cost makespan: the guide that ends first, its makespan in
   CHECK(one.out.find("guide: makespan 13 (optimal)") != std::string::npos);
   // The naive abstraction counts its own coarser moves; the makespan is the
   // explicit steps' (the cost), and validate agrees.
-  const std::string naive = tmp("task_plan_makespan_naive.json");
-  auto n = run(data("pr2_1.yaml") + " --task phi1 --abstraction naive --cost makespan --json " + naive);
+  const auto [n, nj] = plan_json(data("pr2_1.yaml") + " --task phi1 --abstraction naive --cost makespan",
+                                 "task_plan_makespan_naive.json");
   INFO(n.out);
   REQUIRE(n.rc == 0);
-  std::ifstream nin(naive);
-  auto nj = nlohmann::json::parse(nin);
   CHECK(nj["stats"]["makespan"] == nj["cost"]);
   CHECK(n.out.find("guide: makespan 7 (optimal)") != std::string::npos);
-  auto nv = ltlmp::test::run_ltlmp("validate " + data("pr2_1.yaml") + " " + naive);
-  CHECK(nv.rc == 0);
+  CHECK(ltlmp::test::run_ltlmp("validate " + data("pr2_1.yaml") + " " + tmp("task_plan_makespan_naive.json")).rc == 0);
   auto bad = run(data("two_arms/pr2_2_k4.yaml") + " --task deliveries --cost time");
   CHECK(bad.rc == 2);
   CHECK(bad.out.find("--cost") != std::string::npos);
