@@ -134,12 +134,13 @@ Geometry padded_geometry(const Shape& s, double pad, MeshCheck check) {
   return make_geometry(inflated(s, pad));
 }
 
-enum class Role { robot_static, robot_moving, obstacle, object, held };
+enum class Role { robot_static, robot_moving, obstacle, object, held, other_arm, other_held };
 
 // What an FCL object stands for; its address is the object's user data.
 struct Entity {
   Role role;
-  std::size_t index;  // robot body, obstacle or object index
+  std::size_t index;  // robot body (the other arm's for other_arm), obstacle or object index
+  std::size_t arm = 0;  // other_arm, other_held: the arm (World::peers index)
 };
 
 }  // namespace
@@ -171,6 +172,22 @@ struct CollisionScene::Impl {
   std::optional<std::size_t> held;
 
   std::vector<std::vector<bool>> skip;  // robot body x robot body
+  // Pairs never checked between this arm and another (the SRDF's and the
+  // geometry's disabled pairs; adjacency means nothing across arms), by this
+  // robot's body indices (a shared URDF: the other arm's links are bodies of
+  // this model too).
+  std::vector<std::vector<bool>> cross_skip;
+
+  // Other arms (WorldState::others), made on first use, posed by apply().
+  struct OtherArm {
+    std::vector<RobotShape> shapes;              // the peer's moving, non-foreign bodies
+    std::vector<std::size_t> mine;               // per peer body: this robot's body of the same link, or bodies().size()
+    std::vector<std::unique_ptr<fcl::CollisionObjectd>> held;  // per object
+    std::vector<Entity> held_entities;
+    std::vector<Eigen::Isometry3d> frames;
+    Eigen::Vector3d closing_dir = Eigen::Vector3d::UnitY();
+  };
+  std::vector<std::unique_ptr<OtherArm>> others;  // by peer index
   std::vector<std::pair<std::size_t, std::size_t>> self_pairs;  // indices into `moving`
   std::vector<std::size_t> held_vs_moving;  // moving shapes the held object is checked against
 
@@ -205,8 +222,11 @@ struct CollisionScene::Impl {
         if (fi == fj || fi + 1 == fj || fj + 1 == fi) skip[i][j] = true;
       }
     for (auto [a, b] : w.disabled_pairs) skip[a][b] = skip[b][a] = true;
+    cross_skip.assign(nb, std::vector<bool>(nb, false));
+    for (auto [a, b] : w.disabled_pairs) cross_skip[a][b] = cross_skip[b][a] = true;
 
-    for (std::size_t b = 0; b < nb; ++b)
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (b < w.foreign_body.size() && w.foreign_body[b]) continue;  // another arm's: checked where it stands
       for (Shape s : bodies[b].shapes) {
         if (w.capsules && s.kind == Shape::Kind::cylinder) s.kind = Shape::Kind::capsule;
         RobotShape rs{b, bodies[b].frame, s.pose,
@@ -215,6 +235,7 @@ struct CollisionScene::Impl {
         if (rs.frame == 0) fixed.push_back(std::move(rs));
         else moving.push_back(std::move(rs));
       }
+    }
     for (auto& rs : fixed) {
       rs.obj->setTransform(w.base_pose * rs.local);
       rs.obj->computeAABB();
@@ -308,8 +329,77 @@ struct CollisionScene::Impl {
         objs.push_back(object_objs[o].get());
       }
     }
+    for (const ArmPose& a : s.others) pose_other(a, objs);
     env.registerObjects(objs);
     env.setup();
+  }
+
+  OtherArm& other_arm(std::size_t k) {
+    if (others.size() <= k) others.resize(k + 1);
+    if (others[k]) return *others[k];
+    const World& p = *world.peers[k];
+    auto oa = std::make_unique<OtherArm>();
+    const auto& bodies = p.robot.bodies();
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      oa->mine.push_back(world.robot.name() == p.robot.name() ? world.robot.body_index(bodies[b].link)
+                                                               : world.robot.bodies().size());
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      if (bodies[b].frame == 0 || (b < p.foreign_body.size() && p.foreign_body[b])) continue;
+      for (Shape sh : bodies[b].shapes) {
+        if (p.capsules && sh.kind == Shape::Kind::cylinder) sh.kind = Shape::Kind::capsule;
+        RobotShape rs{b, bodies[b].frame, sh.pose, make_object(make_geometry(sh, meshes)),
+                      Entity{Role::other_arm, b, k}};
+        if (p.fingers)
+          for (std::size_t f = 0; f < p.fingers->bodies.size(); ++f)
+            if (b == p.fingers->bodies[f]) rs.finger_side = p.fingers->side[f];
+        oa->shapes.push_back(std::move(rs));
+      }
+    }
+    for (auto& rs : oa->shapes) rs.obj->setUserData(&rs.entity);
+    oa->held_entities.reserve(p.objects.size());
+    for (std::size_t i = 0; i < p.objects.size(); ++i) {
+      oa->held_entities.push_back({Role::other_held, i, k});
+      oa->held.push_back(make_object(make_geometry(p.objects[i].shape, meshes)));
+    }
+    for (std::size_t i = 0; i < oa->held.size(); ++i) oa->held[i]->setUserData(&oa->held_entities[i]);
+    oa->frames.resize(p.robot.dof() + 1);
+    if (p.fingers) oa->closing_dir = p.robot.tool_offset().linear() * Eigen::Vector3d::Unit(p.grasp.closing_axis);
+    others[k] = std::move(oa);
+    return *others[k];
+  }
+
+  // Another arm where it stands, and what it holds, into the environment.
+  void pose_other(const ArmPose& a, std::vector<fcl::CollisionObjectd*>& objs) {
+    if (a.arm >= world.peers.size() || world.peers[a.arm] == &world || a.arm == world.arm_index)
+      throw std::invalid_argument("world state names arm " + std::to_string(a.arm) +
+                                  ", which is not another arm of this robot");
+    const World& p = *world.peers[a.arm];
+    if (a.q.size() != p.robot.dof())
+      throw std::invalid_argument("world state gives arm '" + p.arm_name + "' " + std::to_string(a.q.size()) +
+                                  " joint values, it has " + std::to_string(p.robot.dof()));
+    if (a.held && (*a.held >= world.objects.size() || state.placement[*a.held] != WorldState::nowhere ||
+                   (held && *held == *a.held)))
+      throw std::invalid_argument("world state has arm '" + p.arm_name + "' hold an object that is unknown, resting or held");
+    OtherArm& oa = other_arm(a.arm);
+    p.robot.forward(a.q, oa.frames);
+    const double open = a.held ? p.holding_opening(*a.held) : (p.fingers ? p.fingers->rest_opening : 0.0);
+    const double shift = p.fingers ? 0.5 * (open - p.fingers->rest_opening) : 0.0;
+    for (auto& rs : oa.shapes) {
+      if (rs.finger_side != 0)
+        rs.obj->setTransform(p.base_pose * oa.frames[rs.frame] *
+                             Eigen::Translation3d(rs.finger_side * shift * oa.closing_dir) * rs.local);
+      else
+        rs.obj->setTransform(p.base_pose * oa.frames[rs.frame] * rs.local);
+      rs.obj->computeAABB();
+      objs.push_back(rs.obj.get());
+    }
+    if (a.held) {
+      auto& obj = *oa.held[*a.held];
+      const Eigen::Isometry3d tool = p.base_pose * oa.frames[p.robot.dof()] * p.robot.tool_offset();
+      obj.setTransform(tool * p.held_offset(*a.held) * p.objects[*a.held].shape.pose);
+      obj.computeAABB();
+      objs.push_back(&obj);
+    }
   }
 
   struct Query {
@@ -329,6 +419,11 @@ struct CollisionScene::Impl {
       return false;
     if (q->probe->role == Role::held && other->role == Role::object && other->index == q->probe->index)
       return false;
+    if (q->probe->role == Role::robot_moving && other->role == Role::other_arm) {
+      const auto& mine = q->self->others[other->arm]->mine;
+      const std::size_t m = mine[other->index];
+      if (m < q->self->cross_skip.size() && q->self->cross_skip[q->probe->index][m]) return false;
+    }
     fcl::CollisionResultd result;
     fcl::collide(a, b, q->self->request, result);
     if (result.isCollision()) {
@@ -345,6 +440,8 @@ struct CollisionScene::Impl {
       case Role::obstacle: return "obstacle:" + world.obstacles[e.index].name;
       case Role::object: return "object:" + world.objects[e.index].name;
       case Role::held: return "held:" + world.objects[e.index].name;
+      case Role::other_arm: return "arm:" + world.peers[e.arm]->arm_name + ":" + world.peers[e.arm]->robot.bodies()[e.index].link;
+      case Role::other_held: return "arm:" + world.peers[e.arm]->arm_name + ":held:" + world.objects[e.index].name;
     }
     return "?";
   }

@@ -30,6 +30,39 @@ std::optional<std::size_t> World::object_index(const std::string& name) const {
   return std::nullopt;
 }
 
+std::optional<std::size_t> World::arm_index_of(const std::string& name) const {
+  for (std::size_t i = 0; i < arms.size(); ++i)
+    if (arms[i]->arm_name == name) return i;
+  return std::nullopt;
+}
+
+std::optional<std::size_t> World::handoff_site(const std::string& node) const {
+  for (std::size_t i = 0; i < handoff_sites.size(); ++i)
+    if (handoff_sites[i].name == node) return i;
+  return std::nullopt;
+}
+
+const HandoffImages* World::handoff(std::size_t site, std::size_t object, std::size_t giver,
+                                    std::size_t receiver) const {
+  const std::size_t k = std::max<std::size_t>(arms.size(), peers.size());
+  if (site >= handoffs.size() || object >= handoffs[site].size() || giver >= k || receiver >= k) return nullptr;
+  const auto& h = handoffs[site][object][giver * k + receiver];
+  return h.giver.empty() ? nullptr : &h;
+}
+
+Eigen::Isometry3d World::handoff_pose(std::size_t site, std::size_t object, double yaw) const {
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.translation() = handoff_sites.at(site).pose.translation() +
+                    Eigen::Vector3d(0, 0, grasp.clearance + 0.5 * objects.at(object).shape.height());
+  p.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return p;
+}
+
+std::shared_ptr<const World> arm_world(const std::shared_ptr<const World>& world, std::size_t k) {
+  if (!world || k >= world->arms.size()) throw std::out_of_range("arm_world: no arm " + std::to_string(k));
+  return std::shared_ptr<const World>(world, world->arms[k].get());
+}
+
 Eigen::Isometry3d World::resting_pose(std::size_t location, std::size_t object) const {
   Eigen::Isometry3d p = locations.at(location).pose;
   p.translate(Eigen::Vector3d(0, 0, grasp.clearance + 0.5 * objects.at(object).shape.height()));
@@ -54,7 +87,7 @@ Eigen::Matrix3d tool_from_object(const GraspConvention& g) {
 Eigen::Vector3d World::grasp_point(std::size_t object) const {
   const ObjectModel& m = objects.at(object);
   const double h = m.shape.height();
-  return {0.0, 0.0, m.grasp_height ? *m.grasp_height - 0.5 * h : 0.0};
+  return {0.0, 0.0, (m.grasp_height ? *m.grasp_height - 0.5 * h : 0.0) + grasp_shift};
 }
 
 Eigen::Isometry3d World::held_offset(std::size_t object) const {
@@ -369,9 +402,9 @@ double finger_travel(const Reader& r, const std::string& k, const std::filesyste
 // A finger may be several links ([[finger, tip], [finger, tip]]). Without
 // max_opening, it is read from the fingers' prismatic joints. Needs the grasp
 // convention (the closing axis), so it runs after it.
-void read_fingers(const Reader& r, const YAML::Node& fn, World& w, const std::filesystem::path& urdf,
-                  const RobotLoadOptions& ro) {
-  const std::string k = "geometry.robot.fingers";
+void read_fingers(const Reader& r, const YAML::Node& fn, const std::string& key, World& w,
+                  const std::filesystem::path& urdf, const RobotLoadOptions& ro) {
+  const std::string k = key + ".fingers";
   r.only_keys(fn, k, {"links", "max_opening", "approach_margin"});
   Fingers f;
   const auto links = fn["links"];
@@ -441,6 +474,296 @@ void read_fingers(const Reader& r, const YAML::Node& fn, World& w, const std::fi
 }  // namespace
 
 namespace {
+// geometry.robot, or one arm of it (the arm's keys over the robot's): the
+// chain, its bodies' checks and its home into w.
+struct RobotRead {
+  RobotLoadOptions ro;
+  std::filesystem::path urdf;
+};
+RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& key, const std::filesystem::path& gfile,
+                     const PackagePaths& packages, World& w) {
+  RobotLoadOptions ro;
+  ro.packages = packages;
+  const auto urdf_path = relative_to(gfile, r.string(rb["urdf"], key + ".urdf"));
+  // SRDF: names checked against the URDF, then the planning group gives the
+  // chain, its end effector the tool, a group_state the frozen joints.
+  std::optional<Srdf> srdf;
+  std::map<std::string, double> state_values;
+  std::string base_link, tool_link;
+  if (const auto sf = rb["srdf"]) {
+    try {
+      srdf = read_srdf(relative_to(gfile, r.string(sf, key + ".srdf")));
+      const UrdfInfo info = RobotModel::inspect(urdf_path);
+      strip_robot_prefix(*srdf, info.link_names(), info.joint_names());
+      check_srdf(*srdf, info.link_names(), info.joint_names());
+      base_link = info.root;
+      if (const auto gn = rb["group"]) {
+        const auto name = r.string(gn, key + ".group");
+        if (!srdf->group(name)) {
+          std::string names;
+          for (const auto& gr : srdf->groups) names += (names.empty() ? "" : ", ") + gr.name;
+          r.fail(key + ".group", "'" + name + "' is not a group of " + srdf->file.string() + " (groups: " + names + ")");
+        }
+        PlanningChain chain;
+        try {
+          chain = planning_chain(*srdf, info, name);
+        } catch (const GeometryError& e) {
+          r.fail(key + ".group", e.what());
+        }
+        ro.group_joints = chain.joints;
+        tool_link = chain.tool;
+      }
+      if (const auto st = rb["state"]) {
+        const auto name = r.string(st, key + ".state");
+        const auto* gs = srdf->group_state(name);
+        if (!gs) r.fail(key + ".state", "'" + name + "' is not a group_state of " + srdf->file.string());
+        state_values = gs->joints;
+      }
+    } catch (const GeometryError& e) {
+      r.fail(key + ".srdf", e.what());
+    }
+  } else {
+    for (const char* k : {"group", "state"})
+      if (rb[k]) r.fail(key + "." + k, "needs " + key + ".srdf (a group or state of an SRDF)");
+  }
+  if (const auto fj = rb["fixed_joints"]) {
+    if (!fj.IsMap()) r.fail(key + ".fixed_joints", "expected a mapping joint: value");
+    for (const auto& kv : fj)
+      ro.fixed_joints[kv.first.as<std::string>()] =
+          r.number(kv.second, key + ".fixed_joints." + kv.first.as<std::string>());
+  }
+  // A group joint keeps moving even when the state gives it a value (that
+  // value is its home, below).
+  if (ro.group_joints)
+    for (const auto& j : *ro.group_joints)
+      if (!(rb["fixed_joints"] && rb["fixed_joints"][j])) ro.fixed_joints.erase(j);
+  if (rb["base_link"] || base_link.empty()) base_link = r.string(rb["base_link"], key + ".base_link");
+  if (rb["tool_link"] || tool_link.empty()) tool_link = r.string(rb["tool_link"], key + ".tool_link");
+  // The state freezes the joints that do not move (the other arm, the head,
+  // the torso); those of the moving chain start at its values instead.
+  if (!state_values.empty()) {
+    std::set<std::string> moving;
+    if (ro.group_joints) {
+      moving.insert(ro.group_joints->begin(), ro.group_joints->end());
+    } else {
+      const UrdfInfo info = RobotModel::inspect(urdf_path);
+      for (const auto& j : info.path(base_link, tool_link).value_or(std::vector<std::string>{}))
+        moving.insert(j);
+    }
+    for (const auto& [j, v] : state_values)
+      if (!moving.contains(j) && !ro.fixed_joints.contains(j)) ro.fixed_joints[j] = v;
+  }
+  if (const auto to = rb["tool_offset"]) {
+    r.only_keys(to, key + ".tool_offset", {"xyz", "rpy"});
+    ro.tool_offset = pose_from_xyz_rpy(
+        to["xyz"] ? r.vec3(to["xyz"], key + ".tool_offset.xyz") : Eigen::Vector3d::Zero(),
+        to["rpy"] ? r.vec3(to["rpy"], key + ".tool_offset.rpy") : Eigen::Vector3d::Zero());
+  }
+  if (const auto rl = rb["rail"]) {
+    // A prismatic joint the whole robot slides on (a mobile base on a rail),
+    // before the URDF's first joint.
+    const std::string k = key + ".rail";
+    r.only_keys(rl, k, {"name", "axis", "limits"});
+    Joint j;
+    j.name = rl["name"] ? r.string(rl["name"], k + ".name") : std::string("rail");
+    j.type = Joint::Type::prismatic;
+    j.axis = r.vec3(rl["axis"], k + ".axis");
+    if (j.axis.norm() < 1e-9) r.fail(k + ".axis", "must not be zero");
+    j.axis.normalize();
+    const auto lim = r.numbers(rl["limits"], k + ".limits", 2);
+    j.lower = lim[0];
+    j.upper = lim[1];
+    if (!(j.lower < j.upper)) r.fail(k + ".limits", "expected [lower, upper] with lower < upper");
+    ro.base_joints.push_back(j);
+  }
+  try {
+    w.robot = RobotModel::load(urdf_path, base_link, tool_link, ro);
+  } catch (const GeometryError& e) {
+    r.fail(key, e.what());
+  }
+  if (w.robot.dof() == 0) r.fail(key, "the chain from base_link to tool_link has no movable joint");
+  if (const auto bp = rb["base_pose"]) {
+    r.only_keys(bp, key + ".base_pose", {"xyz", "rpy"});
+    w.base_pose = pose_from_xyz_rpy(bp["xyz"] ? r.vec3(bp["xyz"], key + ".base_pose.xyz") : Eigen::Vector3d::Zero(),
+                                    bp["rpy"] ? r.vec3(bp["rpy"], key + ".base_pose.rpy") : Eigen::Vector3d::Zero());
+  }
+  w.gripper_body.assign(w.robot.bodies().size(), false);
+  if (const auto gl = rb["gripper_links"]) {
+    if (!gl.IsSequence()) r.fail(key + ".gripper_links", "expected a list of link names");
+    for (std::size_t i = 0; i < gl.size(); ++i) {
+      const auto name = r.string(gl[i], key + ".gripper_links");
+      const auto b = w.robot.body_index(name);
+      if (b == w.robot.bodies().size())
+        r.fail(key + ".gripper_links", "'" + name + "' is not a link with collision geometry on the robot");
+      w.gripper_body[b] = true;
+    }
+  }
+  if (srdf)
+    for (const auto& p : srdf->disabled) {
+      const auto ia = w.robot.body_index(p.link1), ib = w.robot.body_index(p.link2);
+      if (ia < w.robot.bodies().size() && ib < w.robot.bodies().size()) w.disabled_pairs.emplace_back(ia, ib);
+    }
+  if (const auto dc = rb["disable_collisions"]) read_skip_list(r, dc, key + ".disable_collisions", w.robot, w.disabled_pairs);
+  if (const auto cs = rb["collision_skip"]) {
+    const auto path = relative_to(gfile, r.string(cs, key + ".collision_skip"));
+    YAML::Node skip = load_yaml(path, "collision skip file");
+    Reader sr{path.string(), path, nullptr};
+    if (!skip.IsMap() || !skip["disable_collisions"]) sr.fail("disable_collisions", "missing");
+    read_skip_list(sr, skip["disable_collisions"], "disable_collisions", w.robot, w.disabled_pairs);
+  }
+  if (const auto cp = rb["capsules"]) {
+    if (!cp.IsScalar() || (cp.Scalar() != "true" && cp.Scalar() != "false"))
+      r.fail(key + ".capsules", "expected true or false");
+    w.capsules = cp.Scalar() == "true";
+  }
+  if (const auto h = rb["home"]; h && h.IsScalar()) {
+    // The name of an SRDF group_state that gives every moving joint.
+    const auto name = r.string(h, key + ".home");
+    const SrdfGroupState* gs = srdf ? srdf->group_state(name) : nullptr;
+    if (!gs) r.fail(key + ".home", srdf ? "'" + name + "' is not a group_state of " + srdf->file.string()
+                                               : "a list of joint values, or a group_state name with " + key + ".srdf");
+    for (const auto& j : w.robot.joints()) {
+      auto it = gs->joints.find(j.name);
+      if (it == gs->joints.end()) r.fail(key + ".home", "group_state '" + name + "' gives no value for joint '" + j.name + "'");
+      w.home.push_back(j.type == Joint::Type::continuous ? std::remainder(it->second, 2.0 * std::numbers::pi) : it->second);
+    }
+    if (!w.robot.within_limits(w.home)) r.fail(key + ".home", "group_state '" + name + "' is outside the joint limits");
+  } else if (h) {
+    w.home = r.numbers(h, key + ".home", w.robot.dof());
+    if (!w.robot.within_limits(w.home)) r.fail(key + ".home", "outside the joint limits");
+  } else {
+    // A moving joint the state names starts there, the others at 0 clamped.
+    for (const auto& j : w.robot.joints()) {
+      auto it = state_values.find(j.name);
+      w.home.push_back(std::clamp(it != state_values.end() ? it->second : 0.0, j.lower, j.upper));
+    }
+  }
+  return {ro, urdf_path};
+}
+
+// One arm of geometry.robot.arms: its name, the robot's keys with the
+// arm's over them (fixed_joints merged), and what only an arm has.
+struct ArmSpec {
+  std::string name, key;
+  YAML::Node merged;
+  std::optional<Eigen::Vector2d> approach_from;
+  double grasp_shift = 0.0;
+};
+
+std::vector<ArmSpec> read_arm_specs(const Reader& r, const YAML::Node& rb, const YAML::Node& root) {
+  const auto list = rb["arms"];
+  std::vector<std::string> scene_arms;
+  if (const auto ra = root["robot"]; ra && ra.IsMap() && ra["arms"] && ra["arms"].IsSequence())
+    for (const auto& a : ra["arms"])
+      if (a.IsMap() && a["name"] && a["name"].IsScalar()) scene_arms.push_back(a["name"].Scalar());
+  if (!list) {
+    if (!scene_arms.empty())
+      r.fail("geometry.robot", "the scenario's robot has arms (robot.arms) but the geometry one chain: give each arm in "
+                               "geometry.robot.arms (docs/geometry.md, \"Arms\")");
+    return {};
+  }
+  const std::string k = "geometry.robot.arms";
+  if (!list.IsSequence() || list.size() < 2 || list.size() > 4) r.fail(k, "expected a list of 2 to 4 arms");
+  std::vector<ArmSpec> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node a = list[i];
+    const std::string ki = k + "[" + std::to_string(i) + "]";
+    r.only_keys(a, ki, {"name", "urdf", "srdf", "group", "state", "base_link", "tool_link", "tool_offset", "base_pose",
+                        "fixed_joints", "gripper_links", "disable_collisions", "home", "fingers", "approach_from",
+                        "grasp_shift"});
+    ArmSpec spec;
+    spec.name = r.string(a["name"], ki + ".name");
+    for (const auto& o : out)
+      if (o.name == spec.name) r.fail(ki + ".name", "duplicate arm '" + spec.name + "'");
+    spec.key = k + "." + spec.name;
+    spec.merged = YAML::Clone(rb);
+    spec.merged.remove("arms");
+    for (const auto& kv : a) {
+      const auto key = kv.first.as<std::string>();
+      if (key == "name" || key == "approach_from" || key == "grasp_shift") continue;
+      if (key == "fixed_joints" && rb["fixed_joints"] && rb["fixed_joints"].IsMap() && kv.second.IsMap()) {
+        YAML::Node fj = YAML::Clone(rb["fixed_joints"]);
+        for (const auto& j : kv.second) fj[j.first.as<std::string>()] = j.second;
+        spec.merged["fixed_joints"] = fj;
+      } else {
+        spec.merged[key] = YAML::Clone(kv.second);
+      }
+    }
+    if (a["approach_from"]) {
+      const auto v = r.numbers(a["approach_from"], spec.key + ".approach_from", 2);
+      spec.approach_from = Eigen::Vector2d(v[0], v[1]);
+    }
+    if (a["grasp_shift"]) spec.grasp_shift = r.number(a["grasp_shift"], spec.key + ".grasp_shift");
+    out.push_back(std::move(spec));
+  }
+  std::vector<std::string> names;
+  for (const auto& o : out) names.push_back(o.name);
+  if (names != scene_arms) {
+    auto text = [](const std::vector<std::string>& v) {
+      std::string t;
+      for (const auto& n : v) t += (t.empty() ? "" : ", ") + n;
+      return "[" + t + "]";
+    };
+    r.fail(k, "arms " + text(names) + " are not the scenario's robot.arms " + text(scene_arms) +
+                  " (the same names, in the same order)");
+  }
+  return out;
+}
+
+// Arms of one robot: no joint moves in two of them; each arm's bodies that
+// another arm moves are foreign to it (that arm is checked where it stands).
+void link_arms(const Reader& r, const std::vector<std::shared_ptr<World>>& arms) {
+  for (std::size_t a = 0; a < arms.size(); ++a)
+    for (std::size_t b = a + 1; b < arms.size(); ++b)
+      for (const auto& ja : arms[a]->robot.joints())
+        for (const auto& jb : arms[b]->robot.joints())
+          if (ja.name == jb.name && arms[a]->robot.name() == arms[b]->robot.name())
+            r.fail("geometry.robot.arms", "arms '" + arms[a]->arm_name + "' and '" + arms[b]->arm_name +
+                                              "' both move joint '" + ja.name + "' (an arm's chain is its own)");
+  std::vector<const World*> peers;
+  for (const auto& aw : arms) peers.push_back(aw.get());
+  for (const auto& aw : arms) {
+    aw->peers = peers;
+    const auto& bodies = aw->robot.bodies();
+    aw->foreign_body.assign(bodies.size(), false);
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      if (bodies[i].frame != 0) continue;
+      for (const auto& other : arms) {
+        if (other == aw || other->robot.name() != aw->robot.name()) continue;
+        const auto j = other->robot.body_index(bodies[i].link);
+        if (j < other->robot.bodies().size() && other->robot.bodies()[j].frame != 0) aw->foreign_body[i] = true;
+      }
+    }
+  }
+}
+
+// geometry.handoffs: {NODE: {xyz}} (where a handed object's bottom is), NODE a location or an intermediate
+// node of the scenario's location graph.
+void read_handoff_sites(const Reader& r, const YAML::Node& hs, const YAML::Node& root, std::vector<Location>& out) {
+  if (!hs) return;
+  const std::string k = "geometry.handoffs";
+  if (!hs.IsMap()) r.fail(k, "expected a mapping from node name to {xyz}");
+  std::set<std::string> nodes;
+  if (const auto ls = root["locations"]; ls && ls.IsSequence())
+    for (const auto& l : ls)
+      if (l.IsMap() && l["name"] && l["name"].IsScalar()) nodes.insert(l["name"].Scalar());
+  if (const auto lg = root["location_graph"]; lg && lg.IsMap() && lg["intermediate"] && lg["intermediate"].IsSequence())
+    for (const auto& n : lg["intermediate"])
+      if (n.IsScalar()) nodes.insert(n.Scalar());
+  for (const auto& kv : hs) {
+    const auto name = kv.first.as<std::string>();
+    const std::string kn = k + "." + name;
+    if (!nodes.contains(name)) r.fail(kn, "not a node of the scenario (a location or an intermediate node)");
+    r.only_keys(kv.second, kn, {"xyz"});
+    Location l;
+    l.name = name;
+    l.pose = pose_from_xyz_rpy(r.vec3(kv.second["xyz"], kn + ".xyz"), Eigen::Vector3d::Zero());
+    out.push_back(l);
+  }
+}
+}  // namespace
+
+namespace {
 std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const std::filesystem::path& scenario_file,
                                                   const LoadOptions& options) {
   auto world = std::make_shared<World>();
@@ -480,7 +803,7 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
     r.file = gfile.string();
     if (g.IsMap() && g["include"]) r.fail("geometry.include", "nested includes are not supported");
   }
-  r.only_keys(g, "geometry", {"robot", "obstacles", "locations", "objects", "grasp", "padding", "collision", "packages"});
+  r.only_keys(g, "geometry", {"robot", "obstacles", "locations", "objects", "grasp", "padding", "collision", "packages", "handoffs"});
   r.referrer = gfile;
   PackagePaths packages;
   if (const auto pk = g["packages"]) {
@@ -508,168 +831,18 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
     w.padding = *options.padding;
   }
 
-  // Robot.
+  // Robot: one chain, or one per arm (robot.arms).
   const YAML::Node rb = g["robot"];
   if (!rb) r.fail("geometry.robot", "missing");
   r.only_keys(rb, "geometry.robot",
               {"urdf", "srdf", "group", "state", "rail", "base_link", "tool_link", "tool_offset", "base_pose", "fixed_joints",
-               "gripper_links", "disable_collisions", "collision_skip", "home", "capsules", "fingers"});
-  RobotLoadOptions ro;
-  ro.packages = packages;
-  const auto urdf_path = relative_to(gfile, r.string(rb["urdf"], "geometry.robot.urdf"));
-  // SRDF: names checked against the URDF, then the planning group gives the
-  // chain, its end effector the tool, a group_state the frozen joints.
-  std::optional<Srdf> srdf;
-  std::map<std::string, double> state_values;
-  std::string base_link, tool_link;
-  if (const auto sf = rb["srdf"]) {
-    try {
-      srdf = read_srdf(relative_to(gfile, r.string(sf, "geometry.robot.srdf")));
-      const UrdfInfo info = RobotModel::inspect(urdf_path);
-      strip_robot_prefix(*srdf, info.link_names(), info.joint_names());
-      check_srdf(*srdf, info.link_names(), info.joint_names());
-      base_link = info.root;
-      if (const auto gn = rb["group"]) {
-        const auto name = r.string(gn, "geometry.robot.group");
-        if (!srdf->group(name)) {
-          std::string names;
-          for (const auto& gr : srdf->groups) names += (names.empty() ? "" : ", ") + gr.name;
-          r.fail("geometry.robot.group", "'" + name + "' is not a group of " + srdf->file.string() + " (groups: " + names + ")");
-        }
-        PlanningChain chain;
-        try {
-          chain = planning_chain(*srdf, info, name);
-        } catch (const GeometryError& e) {
-          r.fail("geometry.robot.group", e.what());
-        }
-        ro.group_joints = chain.joints;
-        tool_link = chain.tool;
-      }
-      if (const auto st = rb["state"]) {
-        const auto name = r.string(st, "geometry.robot.state");
-        const auto* gs = srdf->group_state(name);
-        if (!gs) r.fail("geometry.robot.state", "'" + name + "' is not a group_state of " + srdf->file.string());
-        state_values = gs->joints;
-      }
-    } catch (const GeometryError& e) {
-      r.fail("geometry.robot.srdf", e.what());
-    }
-  } else {
-    for (const char* k : {"group", "state"})
-      if (rb[k]) r.fail(std::string("geometry.robot.") + k, "needs geometry.robot.srdf (a group or state of an SRDF)");
-  }
-  if (const auto fj = rb["fixed_joints"]) {
-    if (!fj.IsMap()) r.fail("geometry.robot.fixed_joints", "expected a mapping joint: value");
-    for (const auto& kv : fj)
-      ro.fixed_joints[kv.first.as<std::string>()] =
-          r.number(kv.second, "geometry.robot.fixed_joints." + kv.first.as<std::string>());
-  }
-  // A group joint keeps moving even when the state gives it a value (that
-  // value is its home, below).
-  if (ro.group_joints)
-    for (const auto& j : *ro.group_joints)
-      if (!(rb["fixed_joints"] && rb["fixed_joints"][j])) ro.fixed_joints.erase(j);
-  if (rb["base_link"] || base_link.empty()) base_link = r.string(rb["base_link"], "geometry.robot.base_link");
-  if (rb["tool_link"] || tool_link.empty()) tool_link = r.string(rb["tool_link"], "geometry.robot.tool_link");
-  // The state freezes the joints that do not move (the other arm, the head,
-  // the torso); those of the moving chain start at its values instead.
-  if (!state_values.empty()) {
-    std::set<std::string> moving;
-    if (ro.group_joints) {
-      moving.insert(ro.group_joints->begin(), ro.group_joints->end());
-    } else {
-      const UrdfInfo info = RobotModel::inspect(urdf_path);
-      for (const auto& j : info.path(base_link, tool_link).value_or(std::vector<std::string>{}))
-        moving.insert(j);
-    }
-    for (const auto& [j, v] : state_values)
-      if (!moving.contains(j) && !ro.fixed_joints.contains(j)) ro.fixed_joints[j] = v;
-  }
-  if (const auto to = rb["tool_offset"]) {
-    r.only_keys(to, "geometry.robot.tool_offset", {"xyz", "rpy"});
-    ro.tool_offset = pose_from_xyz_rpy(
-        to["xyz"] ? r.vec3(to["xyz"], "geometry.robot.tool_offset.xyz") : Eigen::Vector3d::Zero(),
-        to["rpy"] ? r.vec3(to["rpy"], "geometry.robot.tool_offset.rpy") : Eigen::Vector3d::Zero());
-  }
-  if (const auto rl = rb["rail"]) {
-    // A prismatic joint the whole robot slides on (a mobile base on a rail),
-    // before the URDF's first joint.
-    const std::string k = "geometry.robot.rail";
-    r.only_keys(rl, k, {"name", "axis", "limits"});
-    Joint j;
-    j.name = rl["name"] ? r.string(rl["name"], k + ".name") : std::string("rail");
-    j.type = Joint::Type::prismatic;
-    j.axis = r.vec3(rl["axis"], k + ".axis");
-    if (j.axis.norm() < 1e-9) r.fail(k + ".axis", "must not be zero");
-    j.axis.normalize();
-    const auto lim = r.numbers(rl["limits"], k + ".limits", 2);
-    j.lower = lim[0];
-    j.upper = lim[1];
-    if (!(j.lower < j.upper)) r.fail(k + ".limits", "expected [lower, upper] with lower < upper");
-    ro.base_joints.push_back(j);
-  }
-  try {
-    w.robot = RobotModel::load(urdf_path, base_link, tool_link, ro);
-  } catch (const GeometryError& e) {
-    r.fail("geometry.robot", e.what());
-  }
-  if (w.robot.dof() == 0) r.fail("geometry.robot", "the chain from base_link to tool_link has no movable joint");
-  if (const auto bp = rb["base_pose"]) {
-    r.only_keys(bp, "geometry.robot.base_pose", {"xyz", "rpy"});
-    w.base_pose = pose_from_xyz_rpy(bp["xyz"] ? r.vec3(bp["xyz"], "geometry.robot.base_pose.xyz") : Eigen::Vector3d::Zero(),
-                                    bp["rpy"] ? r.vec3(bp["rpy"], "geometry.robot.base_pose.rpy") : Eigen::Vector3d::Zero());
-  }
-  w.gripper_body.assign(w.robot.bodies().size(), false);
-  if (const auto gl = rb["gripper_links"]) {
-    if (!gl.IsSequence()) r.fail("geometry.robot.gripper_links", "expected a list of link names");
-    for (std::size_t i = 0; i < gl.size(); ++i) {
-      const auto name = r.string(gl[i], "geometry.robot.gripper_links");
-      const auto b = w.robot.body_index(name);
-      if (b == w.robot.bodies().size())
-        r.fail("geometry.robot.gripper_links", "'" + name + "' is not a link with collision geometry on the robot");
-      w.gripper_body[b] = true;
-    }
-  }
-  if (srdf)
-    for (const auto& p : srdf->disabled) {
-      const auto ia = w.robot.body_index(p.link1), ib = w.robot.body_index(p.link2);
-      if (ia < w.robot.bodies().size() && ib < w.robot.bodies().size()) w.disabled_pairs.emplace_back(ia, ib);
-    }
-  if (const auto dc = rb["disable_collisions"]) read_skip_list(r, dc, "geometry.robot.disable_collisions", w.robot, w.disabled_pairs);
-  if (const auto cs = rb["collision_skip"]) {
-    const auto path = relative_to(gfile, r.string(cs, "geometry.robot.collision_skip"));
-    YAML::Node skip = load_yaml(path, "collision skip file");
-    Reader sr{path.string(), path, nullptr};
-    if (!skip.IsMap() || !skip["disable_collisions"]) sr.fail("disable_collisions", "missing");
-    read_skip_list(sr, skip["disable_collisions"], "disable_collisions", w.robot, w.disabled_pairs);
-  }
-  if (const auto cp = rb["capsules"]) {
-    if (!cp.IsScalar() || (cp.Scalar() != "true" && cp.Scalar() != "false"))
-      r.fail("geometry.robot.capsules", "expected true or false");
-    w.capsules = cp.Scalar() == "true";
-  }
-  if (const auto h = rb["home"]; h && h.IsScalar()) {
-    // The name of an SRDF group_state that gives every moving joint.
-    const auto name = r.string(h, "geometry.robot.home");
-    const SrdfGroupState* gs = srdf ? srdf->group_state(name) : nullptr;
-    if (!gs) r.fail("geometry.robot.home", srdf ? "'" + name + "' is not a group_state of " + srdf->file.string()
-                                               : "a list of joint values, or a group_state name with geometry.robot.srdf");
-    for (const auto& j : w.robot.joints()) {
-      auto it = gs->joints.find(j.name);
-      if (it == gs->joints.end()) r.fail("geometry.robot.home", "group_state '" + name + "' gives no value for joint '" + j.name + "'");
-      w.home.push_back(j.type == Joint::Type::continuous ? std::remainder(it->second, 2.0 * std::numbers::pi) : it->second);
-    }
-    if (!w.robot.within_limits(w.home)) r.fail("geometry.robot.home", "group_state '" + name + "' is outside the joint limits");
-  } else if (h) {
-    w.home = r.numbers(h, "geometry.robot.home", w.robot.dof());
-    if (!w.robot.within_limits(w.home)) r.fail("geometry.robot.home", "outside the joint limits");
-  } else {
-    // A moving joint the state names starts there, the others at 0 clamped.
-    for (const auto& j : w.robot.joints()) {
-      auto it = state_values.find(j.name);
-      w.home.push_back(std::clamp(it != state_values.end() ? it->second : 0.0, j.lower, j.upper));
-    }
-  }
+               "gripper_links", "disable_collisions", "collision_skip", "home", "capsules", "fingers", "arms"});
+  std::vector<ArmSpec> specs = read_arm_specs(r, rb, root);
+  std::vector<RobotRead> reads;
+  std::vector<World> arm_robots(specs.empty() ? 1 : specs.size());
+  for (std::size_t a = 0; a < arm_robots.size(); ++a)
+    reads.push_back(specs.empty() ? read_robot(r, rb, "geometry.robot", gfile, packages, arm_robots[a])
+                                  : read_robot(r, specs[a].merged, specs[a].key, gfile, packages, arm_robots[a]));
 
   // Obstacles.
   if (const auto obs = g["obstacles"]) {
@@ -747,7 +920,6 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
   }
 
   // Grasp convention.
-  w.grasp.approach_from = w.base_pose.translation().head<2>();
   if (const auto gr = g["grasp"]) {
     const std::string k = "geometry.grasp";
     r.only_keys(gr, k, {"approach_axis", "closing_axis", "pregrasp_distance", "lift", "clearance",
@@ -779,27 +951,86 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
     if (gr["min_separation"]) gc.min_separation = r.number(gr["min_separation"], k + ".min_separation");
   }
 
-  if (const auto fn = rb["fingers"]) read_fingers(r, fn, w, urdf_path, ro);
+  const bool approach_from_given = g["grasp"] && g["grasp"]["approach_from"];
 
-  // The start configuration must be free in the initial world.
-  {
-    CollisionScene exact(w, 0.0, MeshCheck::exact), padded(w);
-    exact.set_state(w.initial);
-    padded.set_state(w.initial);
-    if (auto c = exact.first_contact(w.home))
-      r.fail("geometry.robot.home", "the start configuration is in collision (" + c->first + " vs " + c->second + ")");
-    if (auto c = padded.first_contact(w.home)) {
+  // Each arm's World: the scene above with the arm's robot, home, fingers
+  // and grasp convention.
+  std::vector<std::shared_ptr<World>> arms;
+  for (std::size_t a = 0; a < arm_robots.size(); ++a) {
+    auto aw = std::make_shared<World>(w);
+    World& x = *aw;
+    World& rob = arm_robots[a];
+    x.robot = std::move(rob.robot);
+    x.base_pose = rob.base_pose;
+    x.gripper_body = std::move(rob.gripper_body);
+    x.disabled_pairs = std::move(rob.disabled_pairs);
+    x.capsules = rob.capsules;
+    x.home = std::move(rob.home);
+    const std::string key = specs.empty() ? std::string("geometry.robot") : specs[a].key;
+    const YAML::Node node = specs.empty() ? rb : specs[a].merged;
+    if (!approach_from_given) x.grasp.approach_from = x.base_pose.translation().head<2>();
+    if (!specs.empty()) {
+      x.arm_name = specs[a].name;
+      x.arm_index = a;
+      if (specs[a].approach_from) x.grasp.approach_from = *specs[a].approach_from;
+      x.grasp_shift = specs[a].grasp_shift;
+      for (const auto& o : x.objects) {
+        const double h = o.shape.height(), at = o.grasp_height.value_or(0.5 * h) + x.grasp_shift;
+        if (!(at > 0.0 && at < h))
+          r.fail(key + ".grasp_shift", "grasps " + o.name + " at " + number_text(at) + " m, outside its height (" +
+                                           number_text(h) + " m)");
+      }
+    }
+    if (const auto fn = node["fingers"]) read_fingers(r, fn, key, x, reads[a].urdf, reads[a].ro);
+    arms.push_back(std::move(aw));
+  }
+  if (!specs.empty()) link_arms(r, arms);
+
+  // Every start configuration must be free in the initial world (the other
+  // arms at theirs).
+  for (const auto& aw : arms) {
+    World& x = *aw;
+    const std::string key = specs.empty() ? std::string("geometry.robot") : specs[x.arm_index].key;
+    WorldState start = x.initial;
+    for (const auto& other : arms)
+      if (other != aw) start.others.push_back({other->arm_index, other->home, std::nullopt});
+    CollisionScene exact(x, 0.0, MeshCheck::exact), padded(x);
+    exact.set_state(start);
+    padded.set_state(start);
+    if (auto c = exact.first_contact(x.home))
+      r.fail(key + ".home", "the start configuration is in collision (" + c->first + " vs " + c->second + ")");
+    if (auto c = padded.first_contact(x.home)) {
       const bool self = c->second.rfind("robot:", 0) == 0;
       if (self)  // only the hulls touch: the exact meshes do not (checked above)
-        r.fail("geometry.robot.home", "the start configuration is in collision as convex hulls (" + c->first + " vs " +
-                                          c->second + "): disable the pair (SRDF disable_collisions) or use collision: exact");
-      r.fail("geometry.robot.home", "the start configuration is closer than the padding (" +
-                                        number_text(w.padding) + " m) to an obstacle (" + c->first + " vs " +
-                                        c->second + "): move it or lower geometry.padding");
+        r.fail(key + ".home", "the start configuration is in collision as convex hulls (" + c->first + " vs " +
+                                  c->second + "): disable the pair (SRDF disable_collisions) or use collision: exact");
+      r.fail(key + ".home", "the start configuration is closer than the padding (" + number_text(x.padding) +
+                                " m) to an obstacle (" + c->first + " vs " + c->second +
+                                "): move it or lower geometry.padding");
     }
   }
-  if (options.compute_images) detail::compute_images(w, r.file);
-  return world;
+  if (!specs.empty()) read_handoff_sites(r, g["handoffs"], root, w.handoff_sites);
+  else if (g["handoffs"]) r.fail("geometry.handoffs", "needs geometry.robot.arms (handoffs are between arms)");
+  for (auto& aw : arms) aw->handoff_sites = w.handoff_sites;
+  if (options.compute_images)
+    for (auto& aw : arms) detail::compute_images(*aw, r.file, specs.empty());
+  if (specs.empty()) return arms.front();
+  // Some arm must grasp some object at every location.
+  if (options.compute_images && !w.objects.empty())
+    for (std::size_t l = 0; l < w.locations.size(); ++l)
+      if (std::none_of(arms.begin(), arms.end(), [&](const auto& aw) {
+            return std::any_of(aw->images[l].begin(), aw->images[l].end(),
+                               [](const GraspImages& im) { return !im.grasp_pre.empty(); });
+          }))
+        r.fail("geometry.locations." + w.locations[l].name,
+               "location '" + w.locations[l].name + "' is not reachable: no arm has a collision-free GRASP pre-image "
+               "there for any object");
+  if (options.compute_images) detail::compute_handoffs(*arms.front(), arms, r.file);
+  // The World returned: the first arm's, listing every arm.
+  auto top = std::make_shared<World>(*arms.front());
+  top->arms = arms;
+  for (auto& aw : arms) aw->handoffs = top->handoffs;
+  return top;
 }
 }  // namespace
 

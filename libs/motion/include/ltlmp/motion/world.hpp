@@ -22,10 +22,21 @@ namespace ltlmp::motion {
 // WorldState::nowhere for an object that is not resting anywhere (the held
 // one, or one left out of the scene); `held` is the object in the gripper.
 // Cheap to copy and compare.
+// Another arm of a several-arm robot (World::arms) where it stands: its
+// configuration and the object it holds. CollisionScene checks the acting
+// arm and its held object against that arm's moving links and held object.
+struct ArmPose {
+  std::size_t arm = 0;  // index in World::arms
+  std::vector<double> q;
+  std::optional<std::size_t> held;
+  friend bool operator==(const ArmPose&, const ArmPose&) = default;
+};
+
 struct WorldState {
   static constexpr int nowhere = -1;
   std::vector<int> placement;
   std::optional<std::size_t> held;
+  std::vector<ArmPose> others;  // several arms: the arms that do not act, where they stand
 
   friend bool operator==(const WorldState&, const WorldState&) = default;
 };
@@ -99,6 +110,22 @@ struct GraspImages {
   std::vector<std::vector<Configuration>> lift;
 };
 
+// A handoff of an object from one arm (the giver) to another (the
+// receiver) at a handoff site (geometry.handoffs, docs/geometry.md "Arms"),
+// paired by index: the giver holds the object at the site (giver[i], the
+// object upright with its bottom at the site's point); the receiver comes
+// from receiver[i] (empty, its tool pregrasp_distance back along its
+// approach) along approach[i] (fingers open) to receiver_post[i], where it
+// holds the object; the giver opens and retreats along retreat[i] to
+// giver_post[i]. Each arm grasps at its own height (robot.arms[].grasp_shift)
+// so that the two grippers do not meet; the receiver grasps from across the
+// object (a box only turned by a symmetry of it: a half turn, a quarter for a
+// square one; a mesh is never handed over).
+struct HandoffImages {
+  std::vector<Configuration> giver, giver_post, receiver, receiver_post;
+  std::vector<std::vector<Configuration>> approach, retreat;
+};
+
 class World {
  public:
   std::string scenario_name;
@@ -134,6 +161,34 @@ class World {
   // impossible (the planner leaves them out of the product). Not an error
   // unless a location has no pre-image for any object.
   std::vector<std::pair<std::size_t, std::size_t>> unreachable;
+
+  // Several arms (geometry.robot.arms, docs/geometry.md "Arms"). The World
+  // load_world returns lists one World per arm in `arms` (robot.arms'
+  // order); its own robot, home, images and the rest are the first arm's.
+  // An arm's World has the arm's chain as its robot, its own home, fingers
+  // and images, and `peers` (every arm's World, itself included, valid while
+  // the World listing them lives: hold it, or arm_world()). Its robot bodies
+  // that are another arm's moving links are `foreign`: left out of its own
+  // checks, that arm is checked where it stands (WorldState::others).
+  std::string arm_name;   // this arm's name; empty for a one-arm robot
+  std::size_t arm_index = 0;
+  std::vector<std::shared_ptr<World>> arms;
+  std::vector<const World*> peers;
+  std::vector<bool> foreign_body;  // per robot body; empty: none
+  // This arm's grasps are this far above every object's grasp_height (m).
+  double grasp_shift = 0.0;
+  // Handoff sites (geometry.handoffs): scenario node names (a location or an
+  // intermediate node) and the pose of a handed object's bottom there.
+  std::vector<Location> handoff_sites;
+  // handoffs[site][object][giver * arms + receiver]; empty where none was
+  // found (also giver == receiver). Filled in the World listing the arms.
+  std::vector<std::vector<std::vector<HandoffImages>>> handoffs;
+  [[nodiscard]] std::optional<std::size_t> arm_index_of(const std::string& name) const;
+  [[nodiscard]] std::optional<std::size_t> handoff_site(const std::string& node) const;
+  [[nodiscard]] const HandoffImages* handoff(std::size_t site, std::size_t object, std::size_t giver,
+                                             std::size_t receiver) const;
+  // Pose of `object` held over handoff site `site`, its x axis at `yaw`.
+  [[nodiscard]] Eigen::Isometry3d handoff_pose(std::size_t site, std::size_t object, double yaw) const;
 
   [[nodiscard]] std::optional<std::size_t> location_index(const std::string& name) const;
   [[nodiscard]] std::optional<std::size_t> object_index(const std::string& name) const;
@@ -196,5 +251,8 @@ struct LoadOptions {
 [[nodiscard]] std::shared_ptr<const World> load_world_string(std::string_view yaml,
                                                              const std::filesystem::path& source,
                                                              const LoadOptions& options = {});
+
+// Arm k's World of a several-arm `world`, sharing its ownership (peers stay valid).
+[[nodiscard]] std::shared_ptr<const World> arm_world(const std::shared_ptr<const World>& world, std::size_t k);
 
 }  // namespace ltlmp::motion
