@@ -29,7 +29,7 @@ namespace {
 struct Options {
   std::string scenario, task, formula, json, html;
   std::string planner = "RRTConnect";
-  std::string abstraction = "manipulation";
+  std::string abstraction;  // empty: multi for a scene with robot.arms, else manipulation
   std::string search = "auto";
   double weight = 2.0;
   double time_limit = 60.0;
@@ -71,11 +71,12 @@ int run(const Options& opt) {
   const TaskInput task =
       read_task(s, opt.scenario, opt.task, opt.formula, sem, *automaton::parse_tier(opt.automaton));
   const std::string& formula = task.formula;
-  if (s.declares_arms() && !s.one_arm_error().empty())
-    throw BadInput(fmt::format("{}: {} (robot.arms): motions are planned for one arm that reaches every node so far; "
-                               "`ltlmp task-plan` plans guides for several arms (docs/abstractions.md, \"Several arms\")",
-                               opt.scenario, s.num_arms() == 1 ? "the arm does not reach every node"
-                                                               : fmt::format("the scene has {} arms", s.num_arms())));
+  const std::string abstraction = !opt.abstraction.empty() ? opt.abstraction : s.declares_arms() ? "multi" : "manipulation";
+  if (abstraction != "multi")
+    if (const std::string why = s.one_arm_error(); !why.empty())
+      throw BadInput(fmt::format("--abstraction {}: {}", abstraction, why));
+  if (abstraction == "multi" && !s.declares_arms())
+    throw BadInput(fmt::format("--abstraction multi: {} names no arms (robot.arms); its robot has one arm", opt.scenario));
   if (!s.has_geometry())
     throw BadInput(fmt::format("{}: the scenario has no `geometry:` key, so there is nothing to plan motions in "
                                "(docs/geometry.md; `ltlmp task-plan` needs none)",
@@ -104,12 +105,13 @@ int run(const Options& opt) {
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // Not an error (docs/geometry.md): the planner works around these pairs,
   // but a task that needs one becomes infeasible, so say which they are.
-  for (const auto& [l, o] : world->unreachable)
+  for (const auto& [l, o] : planner::unreachable_pairs(planner::WorldGeometry(world), world->locations.size(),
+                                                      world->objects.size()))
     fmt::print(stderr, "plan: no collision-free grasp of '{}' at '{}': GRASP/PLACE of it there are left out of the product\n",
                world->objects[o].name, world->locations[l].name);
 
   planner::SynergisticOptions so;
-  so.abstraction = opt.abstraction;
+  so.abstraction = abstraction;
   so.semantics = sem;
   so.search = parse_strategy(opt.search);
   so.weight = opt.weight;
@@ -143,7 +145,7 @@ int run(const Options& opt) {
 
   if (!opt.quiet) {
     fmt::print("plan {}: {} ({} abstraction, {} search, {} motion planner, seed {})\n", s.name(), pf.status,
-               opt.abstraction, opt.search,
+               abstraction, opt.search,
                reuse == motion::MotionReuse::roadmap ? "roadmap+" + opt.planner : opt.planner, opt.seed);
     fmt::print("iterations {}; segment queries {} ({} solved, {} failed), {} recalled\n", pf.stats.iterations,
                r.queries, r.segments_solved, r.segments_failed, r.segments_recalled);
@@ -216,8 +218,10 @@ Runner setup(CLI::App& app) {
                  "fresh (default: a new planner per segment query) or roadmap (a LazyPRM roadmap per held "
                  "object kept across queries and re-validated in each query's world state, searched first; "
                  "--planner for the rest of the query; docs/motion.md)");
-  app.add_option("--abstraction", opt->abstraction, "manipulation (default) or naive")
-      ->check(CLI::IsMember({"manipulation", "naive"}));
+  app.add_option("--abstraction", opt->abstraction,
+                 "manipulation (the default for one arm), naive, or multi (several arms with handoffs: the default "
+                 "for a scene with robot.arms; docs/geometry.md \"Arms\")")
+      ->check(CLI::IsMember({"manipulation", "naive", "multi"}));
   app.add_option("--search", opt->search,
                  "guide searches: auto (default: greedy's guide, improved for at most a twentieth of the time limit "
                  "per search), dijkstra (the thesis'), astar, wastar, greedy, anytime, bgl-dijkstra or bgl-astar")

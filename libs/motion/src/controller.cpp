@@ -24,4 +24,28 @@ std::optional<Contact> controller_contact(CollisionScene& scene, std::size_t loc
   return std::nullopt;
 }
 
+std::optional<Contact> handoff_contact(CollisionScene& receiver_scene, CollisionScene& giver_scene,
+                                       const HandoffImages& images, std::size_t object, std::size_t giver,
+                                       std::size_t receiver, std::size_t image, const WorldState& state) {
+  const auto& approach = images.approach.at(image);
+  const auto& retreat = images.retreat.at(image);
+  WorldState base = state;
+  base.held.reset();
+  base.placement.at(object) = WorldState::nowhere;
+  std::erase_if(base.others, [&](const ArmPose& a) { return a.arm == giver || a.arm == receiver; });
+  WorldState r = base;
+  r.others.push_back({giver, images.giver.at(image), object});
+  receiver_scene.set_state(r);
+  receiver_scene.set_opening(receiver_scene.world().approach_opening(object));
+  for (const auto& q : approach)
+    if (auto c = receiver_scene.first_contact(q)) return c;
+  WorldState g = base;
+  g.others.push_back({receiver, approach.back(), object});
+  giver_scene.set_state(g);
+  giver_scene.set_opening(giver_scene.world().approach_opening(object));
+  for (const auto& q : retreat)
+    if (auto c = giver_scene.first_contact(q)) return c;
+  return std::nullopt;
+}
+
 }  // namespace ltlmp::motion

@@ -355,6 +355,8 @@ OmplBackend::OmplBackend(std::shared_ptr<const World> world, OmplOptions options
   if (!(options.resolution > 0.0 && options.resolution < 1.0))
     throw std::invalid_argument("OMPL motion-check resolution must be in (0, 1)");
   seed_process_once(options.seed);
+  for (std::size_t k = 0; k < world->arms.size(); ++k)
+    arms_.push_back(std::make_unique<OmplBackend>(arm_world(world, k), options));
   impl_->world = std::move(world);
   impl_->options = std::move(options);
   impl_->factory = it->second;
@@ -373,7 +375,11 @@ std::string OmplBackend::name() const {
   return impl_->options.reuse == MotionReuse::roadmap ? "ompl:roadmap+" + impl_->options.planner
                                                       : "ompl:" + impl_->options.planner;
 }
-std::size_t OmplBackend::kept() const { return impl_->kept.size() + impl_->kept_queries.size(); }
+std::size_t OmplBackend::kept() const {
+  std::size_t n = impl_->kept.size() + impl_->kept_queries.size();
+  for (const auto& a : arms_) n += a->kept();
+  return n;
+}
 
 std::size_t OmplBackend::roadmap_size(std::optional<std::size_t> held) const {
   for (const auto& rm : impl_->roadmaps)
@@ -383,6 +389,7 @@ std::size_t OmplBackend::roadmap_size(std::optional<std::size_t> held) const {
 std::size_t OmplBackend::roadmaps() const { return impl_->roadmaps.size(); }
 
 void OmplBackend::forget(std::uint64_t key) {
+  for (auto& a : arms_) a->forget(key);
   impl_->kept.remove_if([key](const auto& e) { return e.first == key; });
   impl_->kept_queries.remove_if([key](const auto& e) { return e.first == key; });
 }
@@ -393,6 +400,14 @@ MotionResult OmplBackend::plan(const MotionQuery& q, const StopCondition& stop) 
   const World& w = *m.world;
   MotionResult r;
   auto finish = [&](MotionStatus s, std::string msg) { return finished(r, s, std::move(msg), t0); };
+  if (!arms_.empty()) {
+    if (q.arm >= arms_.size())
+      return finish(MotionStatus::invalid_query, "no arm " + std::to_string(q.arm) + " (the robot has " +
+                                                     std::to_string(arms_.size()) + ")");
+    return arms_[q.arm]->plan(q, stop);
+  }
+  if (q.arm != 0 && w.arms.empty() && w.peers.empty())
+    return finish(MotionStatus::invalid_query, "arm " + std::to_string(q.arm) + " asked of a robot with one arm");
   const std::size_t n = w.robot.dof();
   if (q.start.size() != n) return finish(MotionStatus::invalid_query, "start has " + std::to_string(q.start.size()) + " joints, robot has " + std::to_string(n));
   if (q.goals.empty()) return finish(MotionStatus::invalid_query, "no goal configuration");

@@ -250,6 +250,26 @@ PlanFile read(const json& j) {
       p.joints.push_back((*it)[i].get<std::string>());
     }
   }
+  if (auto it = j.find("arm_joints"); it != j.end()) {
+    if (!it->is_array()) throw Bad("arm_joints: expected an array of {arm, joints}");
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const std::string w = "arm_joints[" + std::to_string(i) + "]";
+      const json& a = (*it)[i];
+      if (!a.is_object()) throw Bad(w + ": expected {arm, joints}");
+      const auto name = std::optional<std::string>(r.str(a, "arm", w));
+      if (name->empty()) throw Bad(w + ".arm: expected an arm's name");
+      const json& js = r.at(a, "joints", w);
+      if (!js.is_array()) throw Bad(w + ".joints: expected an array of names");
+      std::vector<std::string> names;
+      for (std::size_t k = 0; k < js.size(); ++k) {
+        if (!js[k].is_string()) throw Bad(w + ".joints[" + std::to_string(k) + "]: expected a name");
+        names.push_back(js[k].get<std::string>());
+      }
+      for (const auto& [n, _] : p.arm_joints)
+        if (n == *name) throw Bad(w + ".arm: '" + n + "' appears twice");
+      p.arm_joints.emplace_back(*name, std::move(names));
+    }
+  }
   if (auto it = j.find("motions"); it != j.end()) {
     if (!it->is_array()) throw Bad("motions: expected an array");
     for (std::size_t i = 0; i < it->size(); ++i) {
@@ -259,6 +279,10 @@ PlanFile read(const json& j) {
       mo.first_step = r.count(m, "first_step", w);
       mo.last_step = r.count(m, "last_step", w);
       mo.holding = r.opt_str(m, "holding", w);
+      if (m.contains("arm")) {
+        mo.arm = r.str(m, "arm", w);
+        if (mo.arm.empty()) throw Bad(w + ".arm: expected an arm's name");
+      }
       const json& path = r.at(m, "path", w);
       if (!path.is_array()) throw Bad(w + ".path: expected an array of configurations");
       for (std::size_t k = 0; k < path.size(); ++k) {
@@ -320,12 +344,20 @@ std::string to_json(const PlanFile& p) {
   if (p.collision) j["collision"] = *p.collision;
   if (!p.joints.empty() || !p.motions.empty()) {
     j["joints"] = p.joints;
+    if (!p.arm_joints.empty()) {
+      json arms = json::array();
+      for (const auto& [name, joints] : p.arm_joints) arms.push_back({{"arm", name}, {"joints", joints}});
+      j["arm_joints"] = std::move(arms);
+    }
     json motions = json::array();
-    for (const PlanMotion& m : p.motions)
-      motions.push_back({{"first_step", m.first_step},
-                         {"last_step", m.last_step},
-                         {"holding", m.holding ? json(*m.holding) : json(nullptr)},
-                         {"path", m.path}});
+    for (const PlanMotion& m : p.motions) {
+      json mo = {{"first_step", m.first_step},
+                 {"last_step", m.last_step},
+                 {"holding", m.holding ? json(*m.holding) : json(nullptr)},
+                 {"path", m.path}};
+      if (!m.arm.empty()) mo["arm"] = m.arm;
+      motions.push_back(std::move(mo));
+    }
     j["motions"] = std::move(motions);
   }
   return j.dump(2) + "\n";

@@ -118,12 +118,61 @@ std::vector<std::string> WorldGeometry::joint_names() const {
   return out;
 }
 
+std::size_t WorldGeometry::num_arms() const { return world_->arms.empty() ? 1 : world_->arms.size(); }
+const motion::World& WorldGeometry::arm(std::size_t k) const {
+  if (world_->arms.empty()) {
+    if (k != 0) throw std::out_of_range("WorldGeometry: the robot has one arm");
+    return *world_;
+  }
+  return *world_->arms.at(k);
+}
+motion::CollisionScene& WorldGeometry::exact_scene(std::size_t k) const {
+  if (arm_exact_.size() <= k) arm_exact_.resize(k + 1);
+  if (!arm_exact_[k]) arm_exact_[k] = std::make_shared<motion::CollisionScene>(arm(k), 0.0);
+  return *arm_exact_[k];
+}
+std::string WorldGeometry::arm_name(std::size_t k) const { return arm(k).arm_name; }
+motion::Configuration WorldGeometry::arm_start(std::size_t k) const { return arm(k).home; }
+const std::vector<motion::Configuration>& WorldGeometry::arm_pre_images(std::size_t k, motion::Action a,
+                                                                        std::size_t location, std::size_t object) const {
+  return arm(k).pre_images(a, location, object);
+}
+const std::vector<motion::Configuration>& WorldGeometry::arm_post_images(std::size_t k, motion::Action a,
+                                                                         std::size_t location, std::size_t object) const {
+  return arm(k).post_images(a, location, object);
+}
+std::vector<std::string> WorldGeometry::arm_joint_names(std::size_t k) const {
+  std::vector<std::string> out;
+  for (const auto& j : arm(k).robot.joints()) out.push_back(j.name);
+  return out;
+}
+bool WorldGeometry::arm_controller_free(std::size_t k, std::size_t location, std::size_t object, std::size_t image,
+                                        const motion::WorldState& state) const {
+  if (arm(k).images.at(location).at(object).approach.size() <= image) return true;  // no lines recorded
+  return !motion::controller_contact(exact_scene(k), location, object, image, state);
+}
+const motion::HandoffImages* WorldGeometry::handoff(const std::string& node, std::size_t object, std::size_t giver,
+                                                    std::size_t receiver) const {
+  const auto site = world_->handoff_site(node);
+  return site ? world_->handoff(*site, object, giver, receiver) : nullptr;
+}
+bool WorldGeometry::handoff_free(const std::string& node, std::size_t object, std::size_t giver, std::size_t receiver,
+                                 std::size_t image, const motion::WorldState& state) const {
+  const motion::HandoffImages* h = handoff(node, object, giver, receiver);
+  if (!h || image >= h->giver.size()) return false;
+  return !motion::handoff_contact(exact_scene(receiver), exact_scene(giver), *h, object, giver, receiver, image, state);
+}
+
 std::vector<std::pair<std::size_t, std::size_t>> unreachable_pairs(const Geometry& geometry, std::size_t locations,
                                                                    std::size_t objects) {
   std::vector<std::pair<std::size_t, std::size_t>> out;
   for (std::size_t l = 0; l < locations; ++l)
-    for (std::size_t o = 0; o < objects; ++o)
-      if (geometry.pre_images(motion::Action::grasp, l, o).empty()) out.emplace_back(l, o);
+    for (std::size_t o = 0; o < objects; ++o) {
+      bool none = true;  // several arms: no arm has one
+      for (std::size_t k = 0; k < geometry.num_arms() && none; ++k)
+        none = geometry.arm_pre_images(k, motion::Action::grasp, l, o).empty();
+      if (none) out.emplace_back(l, o);
+    }
   return out;
 }
 
@@ -168,11 +217,28 @@ struct QueryKey {
   std::size_t location, object;
   std::vector<int> placement;
   std::optional<std::size_t> held;
+  // Several arms: the arm, what its segment ends at (0 GRASP/PLACE, 1 the
+  // giver's and 2 the receiver's side of a handoff, with its image), and
+  // the other arms where they stand (arm, held + 1, joints...).
+  std::size_t arm = 0;
+  int role = 0;
+  std::size_t image = 0;
+  std::vector<double> others = {};
   friend bool operator<(const QueryKey& a, const QueryKey& b) {
-    return std::tie(a.start, a.action, a.location, a.object, a.placement, a.held) <
-           std::tie(b.start, b.action, b.location, b.object, b.placement, b.held);
+    return std::tie(a.start, a.action, a.location, a.object, a.placement, a.held, a.arm, a.role, a.image, a.others) <
+           std::tie(b.start, b.action, b.location, b.object, b.placement, b.held, b.arm, b.role, b.image, b.others);
   }
 };
+
+std::vector<double> others_key(const std::vector<motion::ArmPose>& others) {
+  std::vector<double> out;
+  for (const auto& a : others) {
+    out.push_back(static_cast<double>(a.arm));
+    out.push_back(a.held ? static_cast<double>(*a.held + 1) : 0.0);
+    out.insert(out.end(), a.q.begin(), a.q.end());
+  }
+  return out;
+}
 
 struct Entry {
   std::uint64_t resume_key = 0;
@@ -198,7 +264,9 @@ class Loop {
        const SynergisticOptions& opt)
       : s_(s), dfa_(dfa), geo_(geo), backend_(backend), opt_(opt),
         unreachable_(unreachable_pairs(geo, s.num_locations(), s.num_objects())) {
-    if (opt_.relevance && !opt_.heuristic) red_ = scene::reduce_irrelevant(s_, dfa_.aps());
+    // Several arms: no relevance reduction (its probe for left-out blockers
+    // plans one arm's segment; docs/planner.md "Several arms").
+    if (opt_.relevance && !opt_.heuristic && !kArms) red_ = scene::reduce_irrelevant(s_, dfa_.aps());
     build();
   }
 
@@ -312,6 +380,14 @@ class Loop {
         pf.status = "solved";
         pf.cost = g.initial_cost;
         for (const auto& st : steps) pf.steps.push_back(to_plan_step(s_, st));
+        if (kArms) {
+          pf.joints.clear();
+          for (std::size_t k = 0; k < geo_.num_arms(); ++k) {
+            auto js = geo_.arm_joint_names(k);
+            pf.joints.insert(pf.joints.end(), js.begin(), js.end());
+            pf.arm_joints.emplace_back(geo_.arm_name(k), std::move(js));
+          }
+        }
         pf.motions = std::move(motions);
         break;
       }
@@ -342,6 +418,8 @@ class Loop {
         if (la && lb) prod_->remove_transition(abs_->encode(*la), abs_->encode(*lb));
       }
   }
+
+  static constexpr bool kArms = abstraction::is_multi_arm_v<A>;
 
   static constexpr bool kEncodes = requires(const A& a, const typename A::node_type& n, const abstraction::Step& st) {
     { a.decode(n) } -> std::same_as<abstraction::Step>;
@@ -385,7 +463,7 @@ class Loop {
   // abstraction; a naive move may become several).
   std::vector<std::size_t> cover(const std::vector<S>& states, std::size_t num_steps) const {
     std::vector<std::size_t> c(states.size());
-    if constexpr (abstraction::is_manipulation_v<A>) {
+    if constexpr (abstraction::is_manipulation_v<A> || abstraction::is_multi_arm_v<A>) {
       for (std::size_t k = 0; k < states.size(); ++k) c[k] = k;
     } else {
       std::vector<typename A::node_type> nodes;
@@ -413,6 +491,7 @@ class Loop {
   // `steps`: the guide's steps in the whole scene's terms (lifted).
   Outcome realize(const product::Guide<S>& g, const std::vector<product::GuideStep>& steps,
                   std::vector<PlanMotion>& motions, SynergisticResult& r, double& motion_time, Clock::time_point t0) {
+    if constexpr (kArms) return realize_arms(g, steps, motions, r, motion_time, t0);
     const auto segments = split_segments(steps);
     const auto cov = cover(g.states, steps.size());
     motion::Configuration start = geo_.start();
@@ -521,6 +600,225 @@ class Loop {
       motions.push_back(std::move(m));
       start = geo_.post_images(action, loc, obj).at(e.goal_index);
       from = loc;
+    }
+    return Outcome::solved;
+  }
+
+  // ---------------------------------------------------------- several arms
+  //
+  // The guide's steps executed one at a time in its order (docs/planner.md,
+  // "Several arms"): before each GRASP, PLACE or handoff, the arm (both, for
+  // a handoff: the giver first) moves from where its previous controller
+  // left it to a pre-image, the other arms standing where they are; their
+  // links and held objects are obstacles of the query (WorldState::others).
+  struct ArmNow {
+    motion::Configuration q;
+    std::size_t first = 0;  // the first step of its next segment
+  };
+
+  // Product edges of arm k's segment ending at step e: its own steps from
+  // `first` on and the edge into e (a handoff's is the receiver's step).
+  std::vector<std::pair<typename A::node_type, typename A::node_type>> arm_transitions(
+      const std::vector<S>& states, const std::vector<product::GuideStep>& steps, std::size_t first, std::size_t e,
+      std::size_t k) const {
+    std::vector<std::pair<typename A::node_type, typename A::node_type>> out;
+    for (std::size_t j = first + 1; j <= e && j < states.size(); ++j)
+      if (j == e || steps[j].step.arm == k) out.emplace_back(prod_->node(states[j - 1]), prod_->node(states[j]));
+    return out;
+  }
+
+  // The world before step e: resting objects, arm k's held object, the
+  // other arms where `now` has them with what they hold.
+  motion::WorldState arm_state(const abstraction::Step& before, std::size_t k, const std::vector<ArmNow>& now) const {
+    motion::WorldState state;
+    for (auto p : before.objects)
+      state.placement.push_back(p < s_.num_locations() ? static_cast<int>(p) : motion::WorldState::nowhere);
+    if (before.arms[k].holding) state.held = *before.arms[k].holding;
+    for (std::size_t j = 0; j < now.size(); ++j)
+      if (j != k) {
+        std::optional<std::size_t> h;
+        if (before.arms[j].holding) h = *before.arms[j].holding;
+        state.others.push_back({j, now[j].q, h});
+      }
+    return state;
+  }
+
+  // One arm's segment query (cached like one arm's). `objects_only`: the
+  // goals that remain with the other arms taken away; none of them is a fact
+  // about the world (the transition into e is removed), while goals the
+  // other arms block only make this guide fail.
+  struct ArmGoal {
+    std::vector<motion::Configuration> goals;
+    std::vector<std::size_t> usable;  // image index of each goal
+    bool objects_only_empty = false;
+    std::string why;  // when objects_only_empty
+  };
+  std::optional<std::size_t> arm_segment(const product::Guide<S>& g, const std::vector<product::GuideStep>& steps,
+                                         std::size_t k, std::size_t e, std::vector<ArmNow>& now, int role,
+                                         motion::Action action, std::size_t loc, std::size_t obj, std::size_t image,
+                                         const ArmGoal& goal, const std::string& what, std::vector<PlanMotion>& motions,
+                                         SynergisticResult& r, double& motion_time, Clock::time_point t0,
+                                         bool& interrupted) {
+    const abstraction::Step& before = steps[e - 1].step;
+    const motion::WorldState state = arm_state(before, k, now);
+    QueryKey key{now[k].q, action, loc, obj, state.placement, state.held, k, role, image, others_key(state.others)};
+    auto [it, fresh] = cache_.try_emplace(key);
+    Entry& en = it->second;
+    if (fresh) en.resume_key = next_key_++;
+    const auto trans = arm_transitions(g.states, steps, now[k].first, e, k);
+    if (en.solved) {
+      ++r.segments_recalled;
+    } else {
+      double spent = opt_.query_time_s;
+      bool solved = false;
+      if (!en.dead && !goal.goals.empty()) {
+        const double left = opt_.time_limit_s - since(t0);
+        if (left <= 0 || cancelled()) {
+          interrupted = true;
+          return std::nullopt;
+        }
+        motion::MotionQuery q;
+        q.start = now[k].q;
+        q.goals = goal.goals;
+        q.state = state;
+        q.resume_key = en.resume_key;
+        q.arm = k;
+        q.segment = motion::SegmentLabel{std::nullopt, loc < s_.num_locations() ? std::optional<std::size_t>(loc) : std::nullopt,
+                                         state.held};
+        const auto res = backend_.plan(q, stop_within(std::min(opt_.query_time_s, left)));
+        ++r.queries;
+        if (cancelled() && !res) {
+          interrupted = true;
+          return std::nullopt;
+        }
+        motion_time += res.time_s;
+        if (res) {
+          solved = true;
+          en.solved = true;
+          en.path = res.path;
+          en.goal_index = goal.usable.at(res.goal_index);
+        } else if (res.status == motion::MotionStatus::timeout) {
+          spent = res.time_s;
+        } else {
+          en.dead = true;  // in this world, with the other arms where they are
+          backend_.forget(en.resume_key);
+        }
+      } else if (!en.dead) {
+        en.dead = true;
+        if (goal.objects_only_empty) en.dead_because = goal.why;
+      }
+      if (!solved) {
+        ++r.segments_failed;
+        if (en.dead_because && !trans.empty()) {
+          prod_->remove_transition(trans.back().first, trans.back().second);
+          remember_removed(trans.back().first, trans.back().second);
+          auto fact = fmt::format("{} is impossible while {}: {}", what, describe(state), *en.dead_because);
+          if (std::find(facts_.begin(), facts_.end(), fact) == facts_.end()) facts_.push_back(std::move(fact));
+        } else {
+          const double amount = opt_.weight_increase * std::max(spent, 1e-3);
+          for (const auto& [a, b] : trans) prod_->raise_weight(a, b, amount);
+        }
+        return std::nullopt;
+      }
+      ++r.segments_solved;
+    }
+    for (const auto& [a, b] : trans) prod_->zero_weight(a, b);
+    PlanMotion m;
+    m.first_step = now[k].first;
+    m.last_step = e - 1;
+    m.arm = geo_.arm_name(k);
+    if (before.arms[k].holding) m.holding = s_.objects()[*before.arms[k].holding].name;
+    m.path = en.path;
+    motions.push_back(std::move(m));
+    return en.goal_index;
+  }
+
+  Outcome realize_arms(const product::Guide<S>& g, const std::vector<product::GuideStep>& steps,
+                       std::vector<PlanMotion>& motions, SynergisticResult& r, double& motion_time,
+                       Clock::time_point t0) {
+    const std::size_t K = geo_.num_arms();
+    std::vector<ArmNow> now(K);
+    for (std::size_t k = 0; k < K; ++k) now[k].q = geo_.arm_start(k);
+    bool interrupted = false;
+    using abstraction::Action;
+    for (std::size_t e = 1; e < steps.size(); ++e) {
+      const abstraction::Step& st = steps[e].step;
+      const abstraction::Step& before = steps[e - 1].step;
+      const std::size_t a = st.arm;
+      std::optional<std::size_t> giver;
+      for (std::size_t k = 0; k < K; ++k)
+        if (k != a && before.arms[k].action == Action::Hold && st.arms[k].action == Action::Move &&
+            before.arms[k].holding && !st.arms[k].holding)
+          giver = k;
+      if (giver) {
+        // A handoff at st.arms[a].ee: the giver to a handoff image, then the
+        // receiver to the paired one.
+        const std::size_t obj = *before.arms[*giver].holding;
+        const std::string& node = s_.node_name(st.arms[a].ee);
+        const motion::HandoffImages* h = geo_.handoff(node, obj, *giver, a);
+        motion::WorldState objects = arm_state(before, *giver, now);
+        objects.others.clear();
+        ArmGoal gg;
+        if (h)
+          for (std::size_t i = 0; i < h->giver.size(); ++i)
+            if (geo_.handoff_free(node, obj, *giver, a, i, objects)) {
+              gg.goals.push_back(h->giver[i]);
+              gg.usable.push_back(i);
+            }
+        gg.objects_only_empty = gg.goals.empty();
+        gg.why = h ? "every handoff image's approach or retreat line is blocked"
+                   : "the geometry has no handoff pose there (geometry.handoffs) or no pair of arm configurations for it";
+        const std::string what = fmt::format("the handoff of {} from {} to {} at {}", s_.objects()[obj].name,
+                                             geo_.arm_name(*giver), geo_.arm_name(a), node);
+        const auto i = arm_segment(g, steps, *giver, e, now, 1, motion::Action::place, st.arms[a].ee, obj, 0, gg, what,
+                                   motions, r, motion_time, t0, interrupted);
+        if (!i) return Outcome::failed;
+        // The giver waits at its image, holding the object, while the receiver comes.
+        now[*giver].q = h->giver[*i];
+        ArmGoal rg;
+        rg.goals.push_back(h->receiver[*i]);
+        rg.usable.push_back(*i);
+        const auto j = arm_segment(g, steps, a, e, now, 2, motion::Action::grasp, st.arms[a].ee, obj, *i, rg, what,
+                                   motions, r, motion_time, t0, interrupted);
+        if (!j) return Outcome::failed;
+        now[*giver].q = h->giver_post[*i];
+        now[a].q = h->receiver_post[*i];
+        now[*giver].first = now[a].first = e;
+        continue;
+      }
+      if (before.arms[a].action == st.arms[a].action ||
+          (st.arms[a].action != Action::Grasp && st.arms[a].action != Action::Place))
+        continue;
+      const bool grasp = st.arms[a].action == Action::Grasp;
+      const motion::Action action = grasp ? motion::Action::grasp : motion::Action::place;
+      const std::size_t loc = st.arms[a].ee;
+      std::size_t obj = 0;
+      if (grasp) {
+        const auto it = std::find(st.objects.begin(), st.objects.end(), st.arms[a].ee);
+        if (it == st.objects.end()) throw std::logic_error("a guide grasps where nothing is");
+        obj = static_cast<std::size_t>(it - st.objects.begin());
+      } else {
+        obj = *st.arms[a].holding;
+      }
+      motion::WorldState objects = arm_state(before, a, now);
+      objects.others.clear();
+      ArmGoal goal;
+      const auto& images = geo_.arm_pre_images(a, action, loc, obj);
+      for (std::size_t i = 0; i < images.size(); ++i)
+        if (geo_.arm_controller_free(a, loc, obj, i, objects)) {
+          goal.goals.push_back(images[i]);
+          goal.usable.push_back(i);
+        }
+      goal.objects_only_empty = goal.goals.empty();
+      goal.why = images.empty() ? "the arm has no collision-free pre-image there"
+                                : "every pre-image's approach or lift line is blocked";
+      const std::string what = fmt::format("{} of {} at {} by {}", grasp ? "GRASP" : "PLACE", s_.objects()[obj].name,
+                                           s_.locations()[loc].name, geo_.arm_name(a));
+      const auto i = arm_segment(g, steps, a, e, now, 0, action, loc, obj, 0, goal, what, motions, r, motion_time, t0,
+                                 interrupted);
+      if (!i) return Outcome::failed;
+      now[a].q = geo_.arm_post_images(a, action, loc, obj).at(*i);
+      now[a].first = e + 1;
     }
     return Outcome::solved;
   }
@@ -661,11 +959,23 @@ class Loop {
 SynergisticResult plan(const scene::Scenario& scenario, const automaton::Dfa& dfa, const std::string& formula,
                        const Geometry& geometry, motion::MotionBackend& backend, const SynergisticOptions& options) {
   if (!(options.query_time_s > 0)) throw std::invalid_argument("query time must be positive");
-  if (scenario.declares_arms() && !scenario.one_arm_error().empty())
-    throw std::invalid_argument(
-        "the scene's robot.arms need the multi abstraction, and motions are planned for one arm that reaches every "
-        "node so far; task-plan plans guides for several arms (docs/abstractions.md, \"Several arms\")");
-  return product::with_abstraction<true>(options.abstraction, scenario, dfa, [&]<class A>() {
+  if (scenario.declares_arms()) {
+    if (options.abstraction != "multi" && !scenario.one_arm_error().empty())
+      throw std::invalid_argument("the scene's robot.arms need the multi abstraction (" + scenario.one_arm_error() + ")");
+    if (options.abstraction == "multi") {
+      if (geometry.num_arms() != scenario.num_arms())
+        throw std::invalid_argument(fmt::format("the scene has {} arms (robot.arms) but the geometry {}",
+                                                scenario.num_arms(), geometry.num_arms()));
+      for (std::size_t k = 0; k < scenario.num_arms(); ++k)
+        if (geometry.arm_name(k) != scenario.arms()[k].name)
+          throw std::invalid_argument(fmt::format("arm {} is '{}' in the scene but '{}' in the geometry", k,
+                                                  scenario.arms()[k].name, geometry.arm_name(k)));
+    }
+  } else if (geometry.num_arms() > 1) {
+    throw std::invalid_argument(fmt::format("the geometry has {} arms (geometry.robot.arms) but the scene none "
+                                            "(robot.arms)", geometry.num_arms()));
+  }
+  return product::with_abstraction(options.abstraction, scenario, dfa, [&]<class A>() {
     return Loop<A>(scenario, dfa, geometry, backend, options).run(formula);
   });
 }

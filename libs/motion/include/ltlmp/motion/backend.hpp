@@ -41,6 +41,9 @@ struct MotionQuery {
   // (and the same start, goals and state) continues its exploration.
   std::optional<std::uint64_t> resume_key;
   SegmentLabel segment;
+  // Several arms (World::arms): the arm that moves; state.others holds the
+  // others where they stand.
+  std::size_t arm = 0;
 };
 
 enum class MotionStatus { solved, timeout, invalid_start, invalid_goal, invalid_query };

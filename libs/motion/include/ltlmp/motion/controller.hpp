@@ -25,4 +25,15 @@ namespace ltlmp::motion {
                                                         std::size_t object, std::size_t image,
                                                         const WorldState& state);
 
+// A handoff's lines in the world of an actual step (`state`: the objects
+// resting there, `others` the arms taking no part): the receiver's approach
+// (its fingers open, the giver holding the object at giver[image]) in
+// `receiver_scene` (the receiver's World), then the giver's retreat (fingers
+// open, the receiver holding it at the end of the approach) in
+// `giver_scene`. Exact shapes, as above. The first contact, or nothing.
+[[nodiscard]] std::optional<Contact> handoff_contact(CollisionScene& receiver_scene, CollisionScene& giver_scene,
+                                                     const HandoffImages& images, std::size_t object,
+                                                     std::size_t giver, std::size_t receiver, std::size_t image,
+                                                     const WorldState& state);
+
 }  // namespace ltlmp::motion

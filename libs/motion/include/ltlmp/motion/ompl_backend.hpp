@@ -64,6 +64,8 @@ struct OmplOptions {
 class OmplBackend final : public MotionBackend {
  public:
   // Throws std::invalid_argument on an unknown planner name (listing the known ones).
+  // A World with several arms plans each query for MotionQuery::arm (an
+  // arm's own backend: its roadmaps and kept queries are its own).
   explicit OmplBackend(std::shared_ptr<const World> world, OmplOptions options = {});
   ~OmplBackend() override;
   OmplBackend(const OmplBackend&) = delete;
@@ -83,6 +85,8 @@ class OmplBackend final : public MotionBackend {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  // Several arms (World::arms): one backend per arm, MotionQuery::arm picks.
+  std::vector<std::unique_ptr<OmplBackend>> arms_;
 };
 
 }  // namespace ltlmp::motion

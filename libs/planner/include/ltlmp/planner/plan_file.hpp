@@ -41,10 +41,18 @@ struct PlanStep {
 // One run of MOVE/HOLD steps (a segment, thesis Sec. 4.2.2) and its joint path
 // from the post-image after step first_step - 1 (or the robot's start) to the
 // pre-image of step last_step + 1's GRASP or PLACE.
+//
+// Several arms (docs/plan-format.md "Motions of several arms"): the motion
+// of arm `arm` (its joints: PlanFile::arm_joints) before its next GRASP,
+// PLACE or handoff at step last_step + 1, from its start (first_step 0) or
+// the post-image of its previous one; first_step is the step right after
+// that controller (a GRASP/PLACE step + 1, a handoff step itself). Motions
+// run one at a time in the order listed, the other arms standing still.
 struct PlanMotion {
   std::size_t first_step = 0, last_step = 0;
   std::optional<std::string> holding;
   std::vector<std::vector<double>> path;
+  std::string arm = {};  // several arms: the arm that moves; empty for one arm
   friend bool operator==(const PlanMotion&, const PlanMotion&) = default;
 };
 
@@ -112,7 +120,9 @@ struct PlanFile {
   // convex), so that validate and view compute the planner's pre-images.
   std::optional<std::string> collision;
   std::optional<PlanExplanation> explanation;  // status infeasible: why
-  std::vector<std::string> joints;      // `plan` only
+  std::vector<std::string> joints;      // `plan` only (several arms: every arm's, in arm order)
+  // `plan` with several arms: each arm's name and joints (its motions' paths).
+  std::vector<std::pair<std::string, std::vector<std::string>>> arm_joints = {};
   std::vector<PlanMotion> motions;      // `plan` only
   friend bool operator==(const PlanFile&, const PlanFile&) = default;
 };

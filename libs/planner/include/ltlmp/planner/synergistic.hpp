@@ -61,6 +61,42 @@ class Geometry {
                                                                  const std::vector<std::size_t>& /*candidates*/) const {
     return {};
   }
+
+  // Several arms (the scene's robot.arms; World::arms): arm k's start, images
+  // and joints, by the same rules; one arm: 1, and the functions above.
+  [[nodiscard]] virtual std::size_t num_arms() const { return 1; }
+  [[nodiscard]] virtual std::string arm_name(std::size_t /*arm*/) const { return {}; }
+  [[nodiscard]] virtual motion::Configuration arm_start(std::size_t /*arm*/) const { return start(); }
+  [[nodiscard]] virtual const std::vector<motion::Configuration>& arm_pre_images(std::size_t /*arm*/, motion::Action a,
+                                                                                 std::size_t location,
+                                                                                 std::size_t object) const {
+    return pre_images(a, location, object);
+  }
+  [[nodiscard]] virtual const std::vector<motion::Configuration>& arm_post_images(std::size_t /*arm*/, motion::Action a,
+                                                                                  std::size_t location,
+                                                                                  std::size_t object) const {
+    return post_images(a, location, object);
+  }
+  [[nodiscard]] virtual std::vector<std::string> arm_joint_names(std::size_t /*arm*/) const { return joint_names(); }
+  [[nodiscard]] virtual bool arm_controller_free(std::size_t /*arm*/, std::size_t location, std::size_t object,
+                                                 std::size_t image, const motion::WorldState& state) const {
+    return controller_free(location, object, image, state);
+  }
+  // A handoff of `object` at scenario node `node` (its name) from arm
+  // `giver` to arm `receiver`: its paired images, or nullptr when there are
+  // none (no handoff pose at that node, or no IK solution).
+  [[nodiscard]] virtual const motion::HandoffImages* handoff(const std::string& /*node*/, std::size_t /*object*/,
+                                                             std::size_t /*giver*/, std::size_t /*receiver*/) const {
+    return nullptr;
+  }
+  // Whether handoff image i's lines (the receiver's approach with the giver
+  // holding, the giver's retreat with the receiver holding) are free in
+  // `state` (the objects resting; its `others`, the arms taking no part).
+  [[nodiscard]] virtual bool handoff_free(const std::string& /*node*/, std::size_t /*object*/, std::size_t /*giver*/,
+                                          std::size_t /*receiver*/, std::size_t /*image*/,
+                                          const motion::WorldState& /*state*/) const {
+    return true;
+  }
 };
 
 // Geometry of a motion::World (its `home`, its images, its robot's joints).
@@ -81,15 +117,34 @@ class WorldGeometry final : public Geometry {
   [[nodiscard]] std::vector<std::size_t> objects_touched(const std::vector<motion::Configuration>& path,
                                                          const motion::WorldState& state,
                                                          const std::vector<std::size_t>& candidates) const override;
+  [[nodiscard]] std::size_t num_arms() const override;
+  [[nodiscard]] std::string arm_name(std::size_t arm) const override;
+  [[nodiscard]] motion::Configuration arm_start(std::size_t arm) const override;
+  [[nodiscard]] const std::vector<motion::Configuration>& arm_pre_images(std::size_t arm, motion::Action a,
+                                                                         std::size_t location,
+                                                                         std::size_t object) const override;
+  [[nodiscard]] const std::vector<motion::Configuration>& arm_post_images(std::size_t arm, motion::Action a,
+                                                                          std::size_t location,
+                                                                          std::size_t object) const override;
+  [[nodiscard]] std::vector<std::string> arm_joint_names(std::size_t arm) const override;
+  [[nodiscard]] bool arm_controller_free(std::size_t arm, std::size_t location, std::size_t object, std::size_t image,
+                                         const motion::WorldState& state) const override;
+  [[nodiscard]] const motion::HandoffImages* handoff(const std::string& node, std::size_t object, std::size_t giver,
+                                                     std::size_t receiver) const override;
+  [[nodiscard]] bool handoff_free(const std::string& node, std::size_t object, std::size_t giver, std::size_t receiver,
+                                  std::size_t image, const motion::WorldState& state) const override;
 
  private:
+  const motion::World& arm(std::size_t k) const;
+  motion::CollisionScene& exact_scene(std::size_t k) const;
   std::shared_ptr<const motion::World> world_;
+  mutable std::vector<std::shared_ptr<motion::CollisionScene>> arm_exact_;  // per arm, made on first use
   mutable std::shared_ptr<motion::CollisionScene> exact_;    // made on first use; one planner thread
   mutable std::shared_ptr<motion::CollisionScene> planner_;  // likewise, the planner's padding
 };
 
 // The (location, object) pairs, in that order, without a GRASP pre-image
-// (for a WorldGeometry: World::unreachable). The planner leaves GRASP and
+// (for a WorldGeometry: World::unreachable; several arms: of any arm). The planner leaves GRASP and
 // PLACE of those objects there out of the product from the first guide
 // search on (Product::forbid_grasp_place).
 std::vector<std::pair<std::size_t, std::size_t>> unreachable_pairs(const Geometry& geometry, std::size_t locations,
