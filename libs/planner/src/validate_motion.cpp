@@ -9,7 +9,10 @@
 
 #include <ltlmp/motion/collision.hpp>
 
+#include "motion_checks.hpp"
+
 namespace ltlmp::planner {
+using namespace detail;
 namespace {
 
 struct Run {
@@ -32,77 +35,6 @@ std::vector<Run> runs_of(const PlanFile& p) {
   return out;
 }
 
-std::string join(const std::vector<std::string>& v) {
-  std::string out;
-  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
-
-std::optional<std::string> object_in(const PlanStep& st, const std::string& loc) {
-  for (const auto& [o, l] : st.objects)
-    if (l == loc) return o;
-  return std::nullopt;
-}
-
-double distance(const std::vector<double>& a, const std::vector<double>& b) {
-  double d = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
-  return d;
-}
-
-// Indices i of `images` with images[i] within tol of q.
-std::vector<std::size_t> matching(const std::vector<motion::Configuration>& images, const std::vector<double>& q,
-                                  double tol) {
-  std::vector<std::size_t> out;
-  for (std::size_t i = 0; i < images.size(); ++i)
-    if (images[i].size() == q.size() && distance(images[i], q) <= tol) out.push_back(i);
-  return out;
-}
-
-std::string contact_text(const std::optional<motion::Contact>& c) {
-  return c ? fmt::format("{} with {}", c->first, c->second) : std::string("contact unknown");
-}
-
-// The first contact along a line of configurations, every edge interpolated
-// so that no joint moves more than `resolution` between checks.
-std::optional<motion::Contact> line_contact(motion::CollisionScene& scene, const std::vector<motion::Configuration>& line,
-                                            double resolution) {
-  std::vector<double> q;
-  for (std::size_t w = 0; w < line.size(); ++w) {
-    if (auto c = scene.first_contact(line[w])) return c;
-    if (w + 1 == line.size()) break;
-    const auto& a = line[w];
-    const auto& b = line[w + 1];
-    const auto n = static_cast<std::size_t>(std::ceil(distance(a, b) / resolution));
-    q.resize(a.size());
-    for (std::size_t t = 1; t < n; ++t) {
-      const double f = static_cast<double>(t) / static_cast<double>(n);
-      for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + f * (b[j] - a[j]);
-      if (auto c = scene.first_contact(q)) return c;
-    }
-  }
-  return std::nullopt;
-}
-
-// The world of a step: every object's placement and the held one; nullopt
-// when a name is not the world's.
-std::optional<motion::WorldState> state_of(const motion::World& world, const PlanStep& st) {
-  motion::WorldState state;
-  state.placement.assign(world.objects.size(), motion::WorldState::nowhere);
-  for (const auto& [o, l] : st.objects) {
-    const auto oi = world.object_index(o);
-    if (!oi) return std::nullopt;
-    if (l == "gripper") {
-      state.held = *oi;
-      continue;
-    }
-    const auto li = world.location_index(l);
-    if (!li) return std::nullopt;
-    state.placement[*oi] = static_cast<int>(*li);
-  }
-  return state;
-}
-
 // Whether no two objects rest at the same location (what CollisionScene
 // accepts).
 bool one_per_location(const motion::WorldState& state) {
@@ -117,7 +49,11 @@ bool one_per_location(const motion::WorldState& state) {
 
 void validate_motions(const scene::Scenario& s, const PlanFile& plan, const motion::World& world,
                       const ValidateOptions& opt, ValidationReport& r) {
-  (void)s;
+  if (!world.arms.empty() || !plan.arm_joints.empty() ||
+      std::any_of(plan.motions.begin(), plan.motions.end(), [](const PlanMotion& m) { return !m.arm.empty(); })) {
+    validate_arm_motions(s, plan, world, opt, r);
+    return;
+  }
   r.motions_checked = true;
   r.motions = plan.motions.size();
   auto fail = [&](std::size_t k, std::string msg) { r.problems.push_back({Problem::Kind::Motion, k, std::move(msg)}); };

@@ -78,5 +78,11 @@ ValidationReport validate(const scene::Scenario& scenario, const PlanFile& plan,
 void validate_task(const scene::Scenario& scenario, const PlanFile& plan, ValidationReport& report);
 void validate_motions(const scene::Scenario& scenario, const PlanFile& plan, const motion::World& world,
                       const ValidateOptions& options, ValidationReport& report);
+// Several arms (World::arms; validate_motions calls it for such a world or
+// plan): the motions replayed one at a time in their order, each arm from
+// its home through the post-images its GRASPs, PLACEs and handoffs leave it
+// at, every motion checked with the other arms where the replay has them.
+void validate_arm_motions(const scene::Scenario& scenario, const PlanFile& plan, const motion::World& world,
+                          const ValidateOptions& options, ValidationReport& report);
 
 }  // namespace ltlmp::planner

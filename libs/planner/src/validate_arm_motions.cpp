@@ -1,0 +1,262 @@
+// Motion-level validation of a several-arm plan (docs/validate.md, "Several
+// arms"), written from docs/plan-format.md: the motions are executed one at a
+// time in their order; each is the motion of its arm before that arm's next
+// GRASP, PLACE or handoff, from where the arm's previous controller left it
+// (its home at first), with the other arms standing where the replay has
+// them. A handoff has two motions, the giver's then the receiver's; the
+// receiver's ends at the handoff image paired with the giver's.
+#include <ltlmp/planner/validate.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/core.h>
+
+#include <ltlmp/motion/collision.hpp>
+#include <ltlmp/motion/controller.hpp>
+
+#include "motion_checks.hpp"
+
+namespace ltlmp::planner {
+using namespace detail;
+namespace {
+
+// What the step's arms do there, as the plan says.
+struct Event {
+  enum class Kind { grasp, place, give, receive } kind;
+  std::size_t arm = 0, step = 0, first = 0;  // the motion of `arm` covering steps first..step-1
+  std::size_t partner = 0;                   // give / receive: the other arm
+};
+
+}  // namespace
+
+void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const motion::World& world,
+                          const ValidateOptions& opt, ValidationReport& r) {
+  (void)s;
+  r.motions_checked = true;
+  r.motions = plan.motions.size();
+  auto fail = [&](std::size_t k, std::string msg) { r.problems.push_back({Problem::Kind::Motion, k, std::move(msg)}); };
+  auto plan_fail = [&](std::string msg) { r.problems.push_back({Problem::Kind::Plan, std::nullopt, std::move(msg)}); };
+  if (world.arms.empty()) {
+    plan_fail("the motions are several arms' (arm_joints, motions[].arm) but the geometry's robot has one arm");
+    return;
+  }
+  const std::size_t K = world.arms.size();
+  // Joints: every arm's, in order.
+  std::vector<std::string> all;
+  bool joints_ok = plan.arm_joints.size() == K;
+  for (std::size_t k = 0; k < K; ++k) {
+    std::vector<std::string> names;
+    for (const auto& j : world.arms[k]->robot.joints()) names.push_back(j.name);
+    all.insert(all.end(), names.begin(), names.end());
+    if (k < plan.arm_joints.size() &&
+        (plan.arm_joints[k].first != world.arms[k]->arm_name || plan.arm_joints[k].second != names))
+      joints_ok = false;
+  }
+  if (!joints_ok) {
+    std::string want;
+    for (const auto& a : world.arms) want += fmt::format("{}{} ({} joints)", want.empty() ? "" : ", ", a->arm_name, a->robot.dof());
+    plan_fail(fmt::format("arm_joints do not list the robot's arms and their joints in order: {}", want));
+  }
+  if (plan.joints != all)
+    plan_fail(fmt::format("joints [{}] are not every arm's joints in order [{}]", join(plan.joints), join(all)));
+  auto arm_of = [&](const std::string& name) -> std::optional<std::size_t> {
+    for (std::size_t k = 0; k < K; ++k)
+      if (world.arms[k]->arm_name == name) return k;
+    return std::nullopt;
+  };
+  // Every step must give every arm, in the robot's order (validate_task names what is wrong otherwise).
+  for (const auto& st : plan.steps) {
+    if (st.arms.size() != K) return;
+    for (std::size_t k = 0; k < K; ++k)
+      if (st.arms[k].name != world.arms[k]->arm_name) return;
+  }
+
+  // The events the steps make, and the motions they need, in order.
+  std::vector<Event> events;
+  std::vector<std::size_t> first(K, 0);
+  for (std::size_t i = 1; i < plan.steps.size(); ++i) {
+    const PlanStep& st = plan.steps[i];
+    const PlanStep& pv = plan.steps[i - 1];
+    const auto a = arm_of(st.arm);
+    if (!a) return;  // validate_task names it
+    std::optional<std::size_t> giver;
+    for (std::size_t k = 0; k < K; ++k)
+      if (k != *a && pv.arms[k].action == "HOLD" && st.arms[k].action == "MOVE" && pv.arms[k].holding &&
+          !st.arms[k].holding)
+        giver = k;
+    if (giver) {
+      events.push_back({Event::Kind::give, *giver, i, first[*giver], *a});
+      events.push_back({Event::Kind::receive, *a, i, first[*a], *giver});
+      first[*giver] = first[*a] = i;
+    } else if (pv.arms[*a].action != st.arms[*a].action &&
+               (st.arms[*a].action == "GRASP" || st.arms[*a].action == "PLACE")) {
+      events.push_back({st.arms[*a].action == "GRASP" ? Event::Kind::grasp : Event::Kind::place, *a, i, first[*a], 0});
+      first[*a] = i + 1;
+    }
+  }
+  if (plan.motions.size() != events.size()) {
+    plan_fail(fmt::format("{} motions, but the steps have {} GRASPs, PLACEs and handoff sides (one motion each, "
+                          "a handoff one per arm)",
+                          plan.motions.size(), events.size()));
+    return;
+  }
+  bool coverage = true;
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    const auto& m = plan.motions[k];
+    const auto& ev = events[k];
+    const std::string& arm = world.arms[ev.arm]->arm_name;
+    if (m.arm != arm || m.first_step != ev.first || m.last_step + 1 != ev.step) {
+      fail(k, fmt::format("is {}'s, steps {}..{}, but the motion before step {}'s {} is {}'s, steps {}..{}",
+                          m.arm.empty() ? std::string("no arm") : m.arm, m.first_step, m.last_step, ev.step,
+                          ev.kind == Event::Kind::grasp ? "GRASP" : ev.kind == Event::Kind::place ? "PLACE" : "handoff",
+                          arm, ev.first, ev.step - 1));
+      coverage = false;
+    }
+  }
+  if (!coverage) return;
+
+  std::vector<motion::Configuration> now(K);
+  for (std::size_t k = 0; k < K; ++k) now[k] = world.arms[k]->home;
+  std::vector<std::optional<motion::CollisionScene>> scenes(K), lines(K), lines2(K);
+  auto scene_of = [&](std::vector<std::optional<motion::CollisionScene>>& v, std::size_t k) -> motion::CollisionScene& {
+    if (!v[k]) v[k].emplace(*world.arms[k], 0.0, motion::MeshCheck::exact);
+    return *v[k];
+  };
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t handoff_image = kNone;  // the giver's, for the receiver's motion
+  for (std::size_t k = 0; k < plan.motions.size(); ++k) {
+    const auto& m = plan.motions[k];
+    const Event& ev = events[k];
+    const motion::World& A = *world.arms[ev.arm];
+    const PlanStep& before = plan.steps[ev.step - 1];
+    const PlanStep& at = plan.steps[ev.step];
+    // The world of the motion: the objects before its step, every other arm where it stands.
+    auto base = state_of(world, before);
+    if (!base) {
+      fail(k, fmt::format("the objects of step {} do not name the world's objects and locations", ev.step - 1));
+      return;
+    }
+    motion::WorldState state = *base;
+    state.held.reset();
+    auto held_by = [&](std::size_t arm) -> std::optional<std::size_t> {
+      const auto& h = before.arms[arm].holding;
+      return h ? world.object_index(*h) : std::nullopt;
+    };
+    state.held = held_by(ev.arm);
+    for (std::size_t j = 0; j < K; ++j)
+      if (j != ev.arm) state.others.push_back({j, now[j], held_by(j)});
+    const std::optional<std::string> want = before.arms[ev.arm].holding;
+    if (m.holding != want)
+      fail(k, fmt::format("holding {} but {} holds {} before step {}", m.holding.value_or("nothing"), A.arm_name,
+                          want.value_or("nothing"), ev.step));
+    if (m.path.empty()) {
+      fail(k, "empty path");
+      return;
+    }
+    for (std::size_t w = 0; w < m.path.size(); ++w) {
+      const auto& q = m.path[w];
+      if (q.size() != A.robot.dof()) {
+        fail(k, fmt::format("waypoint {} has {} joint values, arm {} has {} joints", w, q.size(), A.arm_name, A.robot.dof()));
+        return;
+      }
+      for (std::size_t j = 0; j < q.size(); ++j) {
+        const auto& jt = A.robot.joints()[j];
+        if (!std::isfinite(q[j]) || q[j] < jt.lower - opt.limit_tolerance || q[j] > jt.upper + opt.limit_tolerance) {
+          fail(k, fmt::format("waypoint {}: joint {} = {} outside its limits [{}, {}]", w, jt.name, q[j], jt.lower, jt.upper));
+          return;
+        }
+      }
+    }
+    if (distance(m.path.front(), now[ev.arm]) > opt.endpoint_tolerance)
+      fail(k, ev.first == 0 ? fmt::format("does not start at arm {}'s home configuration", A.arm_name)
+                            : fmt::format("does not start where arm {}'s controller before step {} left it (its post-image)",
+                                          A.arm_name, ev.first));
+    // Collisions: every waypoint, every edge at the resolution.
+    motion::CollisionScene& scene = scene_of(scenes, ev.arm);
+    try {
+      scene.set_state(state);
+    } catch (const std::invalid_argument& e) {
+      fail(k, fmt::format("world state of step {}: {}", ev.step - 1, e.what()));
+      return;
+    }
+    if (auto c = line_contact(scene, m.path, opt.resolution)) fail(k, fmt::format("in collision ({})", contact_text(c)));
+    // The end, and where the controller leaves the arms.
+    const auto obj_name = ev.kind == Event::Kind::grasp ? object_in(at, at.arms[ev.arm].ee)
+                          : ev.kind == Event::Kind::place ? at.arms[ev.arm].holding
+                          : ev.kind == Event::Kind::give ? before.arms[ev.arm].holding
+                                                         : before.arms[ev.partner].holding;
+    const auto obj = obj_name ? world.object_index(*obj_name) : std::nullopt;
+    if (!obj) {
+      fail(k, fmt::format("step {} names no object of the world for its controller", ev.step));
+      return;
+    }
+    if (ev.kind == Event::Kind::grasp || ev.kind == Event::Kind::place) {
+      const auto loc = world.location_index(at.arms[ev.arm].ee);
+      if (!loc) {
+        fail(k, fmt::format("step {}'s {} is at {}, which is no location of the world", ev.step, at.action, at.arms[ev.arm].ee));
+        return;
+      }
+      const auto a = ev.kind == Event::Kind::grasp ? motion::Action::grasp : motion::Action::place;
+      const auto hit = matching(A.pre_images(a, *loc, *obj), m.path.back(), opt.endpoint_tolerance);
+      if (hit.empty()) {
+        fail(k, fmt::format("does not end at a pre-image of arm {}'s {} of {} at {}", A.arm_name,
+                            a == motion::Action::grasp ? "GRASP" : "PLACE", *obj_name, at.arms[ev.arm].ee));
+        return;
+      }
+      // One free controller is enough, with the other arms where they stand.
+      std::optional<motion::Contact> contact;
+      bool free = A.images[*loc][*obj].approach.size() <= hit.front();
+      for (std::size_t i : hit) {
+        if (free) break;
+        contact = motion::controller_contact(scene_of(lines, ev.arm), *loc, *obj, i, state);
+        free = !contact;
+        if (free) now[ev.arm] = A.post_images(a, *loc, *obj)[i];
+      }
+      if (!free)
+        fail(k, fmt::format("step {}'s {} of {} at {} by {}: the controller's lines are in collision ({})", ev.step,
+                            a == motion::Action::grasp ? "GRASP" : "PLACE", *obj_name, at.arms[ev.arm].ee, A.arm_name,
+                            contact_text(contact)));
+      else if (A.images[*loc][*obj].approach.size() <= hit.front())
+        now[ev.arm] = A.post_images(a, *loc, *obj)[hit.front()];
+      continue;
+    }
+    const std::string& node = at.arms[ev.arm].ee;
+    const auto site = world.handoff_site(node);
+    const std::size_t giver = ev.kind == Event::Kind::give ? ev.arm : ev.partner;
+    const std::size_t receiver = ev.kind == Event::Kind::give ? ev.partner : ev.arm;
+    const motion::HandoffImages* h = site ? world.handoff(*site, *obj, giver, receiver) : nullptr;
+    if (!h) {
+      fail(k, fmt::format("step {}'s handoff of {} at {} has no handoff images (geometry.handoffs)", ev.step, *obj_name, node));
+      return;
+    }
+    if (ev.kind == Event::Kind::give) {
+      const auto hit = matching(h->giver, m.path.back(), opt.endpoint_tolerance);
+      if (hit.empty()) {
+        fail(k, fmt::format("does not end at a handoff image of {} giving {} at {}", A.arm_name, *obj_name, node));
+        return;
+      }
+      handoff_image = hit.front();
+      now[ev.arm] = m.path.back();
+      continue;
+    }
+    // The receiver: the image paired with the giver's, then both controllers' lines.
+    const std::size_t image = handoff_image;
+    if (image >= h->receiver.size() || distance(h->receiver[image], m.path.back()) > opt.endpoint_tolerance) {
+      fail(k, image == kNone ? std::string("ends a handoff the giver's motion did not reach")
+                            : fmt::format("does not end at the receiver's handoff image paired with the giver's (image {})", image));
+      return;
+    }
+    motion::WorldState rest = state;
+    rest.held.reset();
+    std::erase_if(rest.others, [&](const motion::ArmPose& p) { return p.arm == giver; });
+    if (auto c = motion::handoff_contact(scene_of(lines, receiver), scene_of(lines2, giver), *h, *obj, giver, receiver,
+                                         image, rest))
+      fail(k, fmt::format("step {}'s handoff of {} at {}: a line is in collision ({})", ev.step, *obj_name, node,
+                          contact_text(c)));
+    now[giver] = h->giver_post[image];
+    now[receiver] = h->receiver_post[image];
+    handoff_image = kNone;
+  }
+}
+
+}  // namespace ltlmp::planner
