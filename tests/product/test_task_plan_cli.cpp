@@ -309,8 +309,8 @@ TEST_CASE("task-plan with two arms: the multi abstraction by default, a handoff,
   CHECK(m.rc == 2);
   CHECK(m.out.find("--abstraction manipulation: the scene has 2 arms") != std::string::npos);
   auto p = ltlmp::test::run_ltlmp("plan " + data("two_arms/handoff.yaml") + " --task deliver");
-  CHECK(p.rc == 2);
-  CHECK(p.out.find("the scene has 2 arms (robot.arms): motions are planned for one arm") != std::string::npos);
+  CHECK(p.rc == 2);   // a task-level scene: no geometry to plan motions in
+  CHECK(p.out.find("the scenario has no `geometry:` key") != std::string::npos);
 }
 
 TEST_CASE("task-plan --cost makespan: the guide that ends first, its makespan in the plan file", "[cli][multi][makespan]") {

@@ -179,7 +179,42 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
       fail(k, fmt::format("world state of step {}: {}", ev.step - 1, e.what()));
       return;
     }
-    if (auto c = line_contact(scene, m.path, opt.resolution)) fail(k, fmt::format("in collision ({})", contact_text(c)));
+    // Every waypoint and every edge point at the resolution: the first
+    // contact is the problem; the nearest approach to obstacles and resting
+    // objects is measured at each free sample (other arms: contacts only).
+    bool stop = false;
+    auto sample = [&](std::span<const double> q, auto&& where) {
+      if (stop) return;
+      if (auto c = scene.first_contact(q)) {
+        fail(k, fmt::format("{} in collision ({})", where(), contact_text(c)));
+        stop = true;
+        return;
+      }
+      const double horizon = r.clearance ? std::min(r.clearance->distance, opt.clearance_horizon) : opt.clearance_horizon;
+      const double need = opt.min_clearance.value_or(0.0);
+      const auto c = scene.clearance(q, std::max(horizon, need));
+      if (!c) return;
+      if (!r.clearance || c->distance < r.clearance->distance)
+        r.clearance = ClearanceReport{c->distance, k, where(), c->pair.first, c->pair.second};
+      if (opt.min_clearance && c->distance < need) {
+        fail(k, fmt::format("{} passes {:.4f} m from {} ({}), nearer than the required clearance {} m", where(),
+                            c->distance, c->pair.second, c->pair.first, need));
+        stop = true;
+      }
+    };
+    for (std::size_t w = 0; w < m.path.size(); ++w) sample(m.path[w], [w] { return fmt::format("waypoint {}", w); });
+    std::vector<double> q;
+    for (std::size_t w = 0; w + 1 < m.path.size() && !stop; ++w) {
+      const auto& a = m.path[w];
+      const auto& b = m.path[w + 1];
+      const auto n = static_cast<std::size_t>(std::ceil(distance(a, b) / opt.resolution));
+      q.resize(a.size());
+      for (std::size_t t = 1; t < n && !stop; ++t) {
+        const double f = static_cast<double>(t) / static_cast<double>(n);
+        for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + f * (b[j] - a[j]);
+        sample(q, [&] { return fmt::format("edge {} -> {} at {:.3f} of the way", w, w + 1, f); });
+      }
+    }
     // The end, and where the controller leaves the arms.
     const auto obj_name = ev.kind == Event::Kind::grasp ? object_in(at, at.arms[ev.arm].ee)
                           : ev.kind == Event::Kind::place ? at.arms[ev.arm].holding

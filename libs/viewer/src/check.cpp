@@ -2,6 +2,7 @@
 // needs to draw it: names, every object placed once per step, and for
 // motions the robot's joints. Whether the plan is *correct* (edges, the
 // word, collisions) is `ltlmp validate`'s job; a wrong plan can be watched.
+#include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
 #include <set>
@@ -41,6 +42,35 @@ void check_plan(const scene::Scenario& s, const planner::PlanFile& plan, const m
   }
   if (plan.motions.empty() && plan.joints.empty()) return;
   if (!world) return;  // drawn as a schematic; the caller decided
+  if (!world->arms.empty()) {
+    // Several arms: every arm's joints in order, each motion its arm's.
+    std::vector<std::string> all;
+    for (const auto& a : world->arms)
+      for (const auto& j : a->robot.joints()) all.push_back(j.name);
+    if (plan.joints != all)
+      fail(fmt::format("plan: {} joint names, but the {} arms of scenario '{}' have {} movable joints",
+                       plan.joints.size(), world->arms.size(), s.name(), all.size()));
+    for (std::size_t m = 0; m < plan.motions.size(); ++m) {
+      const auto& mo = plan.motions[m];
+      const auto k = world->arm_index_of(mo.arm);
+      if (!k) fail(fmt::format("plan: motion {}: arm '{}' is not an arm of scenario '{}'", m, mo.arm, s.name()));
+      if (mo.last_step >= plan.steps.size() || mo.first_step > mo.last_step)
+        fail(fmt::format("plan: motion {}: steps {}..{} are not steps of the plan ({} steps)", m, mo.first_step,
+                         mo.last_step, plan.steps.size()));
+      if (mo.path.empty()) fail(fmt::format("plan: motion {}: empty path", m));
+      const std::size_t dof = world->arms[*k]->robot.dof();
+      for (std::size_t w = 0; w < mo.path.size(); ++w) {
+        if (mo.path[w].size() != dof)
+          fail(fmt::format("plan: motion {}: waypoint {} has {} joint values, arm '{}' has {} joints", m, w,
+                           mo.path[w].size(), mo.arm, dof));
+        for (double v : mo.path[w])
+          if (!std::isfinite(v)) fail(fmt::format("plan: motion {}: waypoint {} has a non-finite joint value", m, w));
+      }
+    }
+    return;
+  }
+  if (std::any_of(plan.motions.begin(), plan.motions.end(), [](const auto& m) { return !m.arm.empty(); }))
+    fail(fmt::format("plan: its motions name arms, but the robot of scenario '{}' has one", s.name()));
   const auto& joints = world->robot.joints();
   if (plan.joints.size() != joints.size())
     fail(fmt::format("plan: {} joint names, but the robot of scenario '{}' has {} movable joints", plan.joints.size(),

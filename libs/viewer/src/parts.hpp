@@ -41,6 +41,9 @@ struct Timeline {
   std::vector<double> step_t0, step_t1;
 };
 Timeline motion_timeline(const motion::World& world, const planner::PlanFile& plan, const PageOptions& options);
+// Several arms (World::arms): every arm's frames in one robot, the motions
+// one at a time (timeline_arms.cpp).
+Timeline motion_timeline_arms(const motion::World& world, const planner::PlanFile& plan, const PageOptions& options);
 
 // "0.123457": fixed 6 decimals, trailing zeros dropped, "-0" as "0".
 void append_number(std::string& out, double x);

@@ -243,9 +243,12 @@
       inner.userData.owner = 'object ' + o.name;
       m.add(inner);
       scene.add(m);
-      var hm = new THREE.Matrix4().compose(new THREE.Vector3(o.held[0], o.held[1], o.held[2]),
-        new THREE.Quaternion(o.held[3], o.held[4], o.held[5], o.held[6]), new THREE.Vector3(1, 1, 1));
-      return { mesh: m, held: hm, rest: o.rest };
+      var matrix = function (h) {
+        return new THREE.Matrix4().compose(new THREE.Vector3(h[0], h[1], h[2]),
+          new THREE.Quaternion(h[3], h[4], h[5], h[6]), new THREE.Vector3(1, 1, 1));
+      };
+      // Several arms: the object in each arm's tool frame (each grasps at its own height).
+      return { mesh: m, held: matrix(o.held), heldArms: (o.held_arms || []).map(matrix), rest: o.rest };
     });
 
     // Ground grid under everything, sized to the scene at the start.
@@ -306,8 +309,16 @@
       }
       toolMatrix.copy(frames[F - 1].matrixWorld);
       var held = smp.held[k], st = steps[smp.step[k]] || null;
+      // Several arms: each arm's tool frame (robot.tools) and held object (samples.held_by).
+      var tools = scn.robot.tools, A = tools ? tools.length : 0;
       shown = objects.map(function (o, n) {
-        if (held === n) {
+        for (var a = 0; a < A; ++a) {
+          if (smp.held_by[k * A + a] !== n) continue;
+          m4.multiplyMatrices(frames[tools[a]].matrixWorld, o.heldArms[a]);
+          m4.decompose(o.mesh.position, o.mesh.quaternion, o.mesh.scale);
+          return 'gripper';
+        }
+        if (!A && held === n) {
           m4.multiplyMatrices(toolMatrix, o.held);
           m4.decompose(o.mesh.position, o.mesh.quaternion, o.mesh.scale);
           return 'gripper';

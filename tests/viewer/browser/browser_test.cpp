@@ -311,3 +311,42 @@ TEST_CASE("viewer in chromium: the Panda's STL link meshes are drawn, each where
 
   check_no_errors(tab);
 }
+
+TEST_CASE("viewer in chromium: two arms hand the bottle over, and it ends where the plan leaves it",
+          "[viewer][browser][arms]") {
+  REQUIRE_CHROMIUM(exe);
+  const auto html = page("browser_two_arms", "plan " + scenario_path("two_arms/baxter_handoff.yaml") +
+                                                 " --task there_and_back");
+  Session s(exe, "two_arms");
+  test::Tab tab(*s.browser, 1280, 800);
+  open_paused(tab, html);
+  CHECK(tab.eval("ltlmpViewer.mode") == "3d");
+  motion::LoadOptions lo;
+  lo.compute_images = false;
+  const auto world = motion::load_world(scenario_path("two_arms/baxter_handoff.yaml"), lo);
+  // Halfway the bottle is in some gripper or on the table; at the end back at A.
+  tab.eval("ltlmpViewer.seek(ltlmpViewer.duration * 0.5)");
+  tab.screenshot(artifacts() / "two_arms_middle.png");
+  tab.eval("ltlmpViewer.seek(ltlmpViewer.duration)");
+  tab.screenshot(artifacts() / "two_arms_end.png");
+  const auto end = tab.eval("ltlmpViewer.state()");
+  INFO(end.dump());
+  for (const auto& [object, at] : final_placements(test::viewer_tmp("browser_two_arms.json"))) {
+    CHECK(end["objects"][object]["at"] == at);
+    const Eigen::Vector3d c = world->resting_pose(*world->location_index(at), *world->object_index(object)).translation();
+    const auto& p = end["objects"][object]["position"];
+    CHECK(std::abs(p[0].get<double>() - c.x()) < 1e-4);
+    CHECK(std::abs(p[1].get<double>() - c.y()) < 1e-4);
+  }
+  // Somewhere on the way a gripper carries it, lifted off the table.
+  bool carried = false;
+  for (int k = 1; k < 20 && !carried; ++k) {
+    tab.eval("ltlmpViewer.seek(ltlmpViewer.duration * " + std::to_string(k / 20.0) + ")");
+    const auto st = tab.eval("ltlmpViewer.state()");
+    carried = st["objects"]["bottle"]["at"] == "gripper" &&
+              st["objects"]["bottle"]["position"][2].get<double>() > -0.18 + 0.11 + 0.02;
+  }
+  CHECK(carried);
+  CHECK(end["accepting"] == true);
+  check_no_errors(tab);
+}

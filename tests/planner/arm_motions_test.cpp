@@ -1,0 +1,176 @@
+// Motions for two arms (docs/planner.md "Several arms"): the two-arm Baxter
+// hands a bottle from the table's left end, which only its left arm
+// reaches, to the right end, which only its right arm reaches. Planned with
+// OMPL over 20 seeds, each plan checked by the independent replay of
+// validate_arm_motions and against the formula; tampered copies are caught.
+#include "validate_support.hpp"
+
+#include <ltlmp/automaton/translate.hpp>
+#include <ltlmp/ltl/parse.hpp>
+#include <ltlmp/motion/ompl_backend.hpp>
+#include <ltlmp/planner/synergistic.hpp>
+
+#include "../product/cosafe_eval.hpp"
+
+using namespace ltlmp;
+using namespace ltlmp::planner;
+using namespace ltlmp::planner::test;
+
+namespace {
+
+std::shared_ptr<const motion::World> baxter_two() {
+  static auto w = motion::load_world(data("two_arms/baxter_handoff.yaml"));
+  return w;
+}
+
+std::string task_formula(const scene::Scenario& s, const std::string& task) {
+  for (const auto& [name, f] : s.tasks())
+    if (name == task) return f;
+  FAIL("no task " << task);
+  return {};
+}
+
+PlanFile plan_handoff(const std::string& task, std::uint32_t seed) {
+  const auto& s = scenario("two_arms/baxter_handoff.yaml");
+  const auto w = baxter_two();
+  motion::OmplOptions oo;
+  oo.seed = seed;
+  motion::OmplBackend backend(w, oo);
+  WorldGeometry geo(w);
+  SynergisticOptions so;
+  so.abstraction = "multi";
+  so.time_limit_s = 30;
+  auto r = plan(s, task_formula(s, task), geo, backend, so);
+  return r.plan;
+}
+
+bool handed_over(const PlanFile& p) {
+  for (std::size_t i = 1; i < p.steps.size(); ++i)
+    for (std::size_t k = 0; k < p.steps[i].arms.size(); ++k)
+      if (p.steps[i - 1].arms[k].action == "HOLD" && p.steps[i].arms[k].action == "MOVE" &&
+          p.steps[i - 1].arms[k].holding && !p.steps[i].arms[k].holding)
+        return true;
+  return false;
+}
+
+const PlanFile& deliver_plan() {
+  static const PlanFile p = plan_handoff("deliver", 42);
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("two arms: the handoff task is planned with motions and valid over 20 seeds", "[arms][motion]") {
+  const auto& s = scenario("two_arms/baxter_handoff.yaml");
+  const auto w = baxter_two();
+  for (const std::string task : {"deliver", "there_and_back"})
+    for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+      INFO(task << ", seed " << seed);
+      const PlanFile p = plan_handoff(task, seed);
+      REQUIRE(p.status == "solved");
+      CHECK(handed_over(p));
+      // One motion per GRASP or PLACE, two per handoff, each naming its arm.
+      for (const auto& m : p.motions) CHECK((m.arm == "left" || m.arm == "right"));
+      REQUIRE(p.arm_joints.size() == 2);
+      CHECK(p.arm_joints[0].first == "left");
+      const ValidationReport r = validate(s, p, w.get());
+      INFO(joined(r));
+      CHECK(r.valid());
+      CHECK(r.motions_checked);
+      // The word satisfies the formula (an evaluator independent of the DFA).
+      std::vector<std::set<std::string>> word;
+      for (const auto& st : p.steps) {
+        std::set<std::string> letters;
+        for (const auto& [o, l] : st.objects)
+          if (l != "gripper") {
+            const auto& loc = s.locations()[*s.node_index(l)];
+            letters.insert(o + "@" + loc.name);
+            for (const auto& lab : loc.labels) letters.insert(o + "@" + lab);
+          }
+        word.push_back(letters);
+      }
+      auto f = ltl::parse(task_formula(s, task));
+      REQUIRE(f);
+      CHECK(testing::good_prefix(*f.formula, word));
+    }
+}
+
+TEST_CASE("two arms: the receiver's motion ends at the image paired with the giver's", "[arms][motion]") {
+  const auto w = baxter_two();
+  const PlanFile& p = deliver_plan();
+  REQUIRE(p.status == "solved");
+  // left: to A, (grasp) to H; right: to H; right: to B.
+  REQUIRE(p.motions.size() == 4);
+  CHECK(p.motions[1].arm == "left");
+  CHECK(p.motions[2].arm == "right");
+  CHECK(p.motions[1].last_step == p.motions[2].last_step);   // both before the handoff step
+  const auto* h = w->handoff(0, 0, 0, 1);
+  REQUIRE(h != nullptr);
+  std::size_t i = 0;
+  while (i < h->giver.size() && h->giver[i] != p.motions[1].path.back()) ++i;
+  REQUIRE(i < h->giver.size());
+  CHECK(p.motions[2].path.back() == h->receiver[i]);
+  // After the handoff the right arm starts where the receiver's controller left it.
+  CHECK(p.motions[3].path.front() == h->receiver_post[i]);
+}
+
+TEST_CASE("two arms: validate catches tampered motions", "[arms][motion][validate]") {
+  const auto& s = scenario("two_arms/baxter_handoff.yaml");
+  const auto w = baxter_two();
+  const PlanFile& good = deliver_plan();
+  REQUIRE(good.motions.size() == 4);
+  REQUIRE(validate(s, good, w.get()).valid());
+  SECTION("the right arm through the bottle the left one holds") {
+    PlanFile p = good;
+    // Baxter's arms mirror each other: the left arm's handoff configuration
+    // mirrored puts the right gripper at the left one's height, on the bottle.
+    const auto& q = p.motions[1].path.back();
+    const motion::Configuration mirrored{-q[0], q[1], -q[2], q[3], -q[4], q[5], -q[6]};
+    auto& path = p.motions[2].path;
+    path.insert(path.end() - 1, mirrored);
+    const auto r = validate(s, p, w.get());
+    CHECK_FALSE(r.valid());
+    CHECK(mentions(r, "arm:left:"));
+  }
+  SECTION("motions of the wrong arm, or out of order") {
+    PlanFile p = good;
+    std::swap(p.motions[1], p.motions[2]);
+    const auto r = validate(s, p, w.get());
+    CHECK(mentions(r, "but the motion before step"));
+  }
+  SECTION("a motion missing") {
+    PlanFile p = good;
+    p.motions.pop_back();
+    CHECK(mentions(validate(s, p, w.get()), "3 motions, but the steps have 4"));
+  }
+  SECTION("the receiver ending off its paired image") {
+    PlanFile p = good;
+    p.motions[2].path.back()[0] += 0.01;
+    CHECK(mentions(validate(s, p, w.get()), "paired with the giver's"));
+  }
+  SECTION("a motion starting away from where the arm is") {
+    PlanFile p = good;
+    p.motions[3].path.front()[1] += 0.01;
+    CHECK(mentions(validate(s, p, w.get()), "does not start where arm right's controller"));
+  }
+  SECTION("joints of one arm only") {
+    PlanFile p = good;
+    p.joints.resize(7);
+    CHECK(mentions(validate(s, p, w.get()), "are not every arm's joints in order"));
+  }
+  SECTION("a plan of several arms against a one-arm world") {
+    const auto one = motion::load_world(data("baxter_real.yaml"));
+    CHECK(mentions(validate(s, good, one.get()), "the geometry's robot has one arm"));
+  }
+}
+
+TEST_CASE("two arms: a geometry that does not match the scene is refused", "[arms][motion]") {
+  const auto& s = scenario("two_arms/baxter_handoff.yaml");
+  const auto one = motion::load_world(data("baxter_real.yaml"));
+  WorldGeometry geo(one);
+  motion::OmplBackend backend(one);
+  SynergisticOptions so;
+  so.abstraction = "multi";
+  CHECK_THROWS_WITH(plan(s, "F(bottle@right_end)", geo, backend, so),
+                    Catch::Contains("the scene has 2 arms (robot.arms) but the geometry 1"));
+}
