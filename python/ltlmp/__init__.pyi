@@ -102,6 +102,7 @@ class Motion:
     first_step: int
     last_step: int
     holding: Optional[str]
+    arm: str
     @property
     def path(self) -> npt.NDArray[np.float64]: ...
 
@@ -140,6 +141,8 @@ class Plan:
     def motions(self) -> list[Motion]: ...
     @property
     def joints(self) -> list[str]: ...
+    @property
+    def arm_joints(self) -> dict[str, list[str]]: ...
     @property
     def padding(self) -> Optional[float]: ...
     @property
@@ -242,7 +245,7 @@ def plan(
     motion_reuse: Literal["fresh", "roadmap"] = "fresh",
     collision: Optional[Literal["convex", "exact"]] = None,
     package_path: Sequence[str] = (),
-    abstraction: Literal["manipulation", "naive"] = "manipulation",
+    abstraction: Optional[Literal["manipulation", "naive", "multi"]] = None,
     search: Search = "auto",
     weight: float = 2.0,
     max_memory: Memory = None,
@@ -252,6 +255,7 @@ def plan(
     semantics: Literal["cosafe", "ltlf"] = "cosafe",
     heuristic: Optional[Callable[[Node], float]] = None,
     admissible: bool = False,
+    relevance: Union[bool, Literal["on", "off"]] = True,
 ) -> Plan: ...
 
 def validate(

@@ -41,6 +41,7 @@ struct PyMotion {
   std::size_t first_step = 0, last_step = 0;
   std::optional<std::string> holding;
   std::shared_ptr<const PathBuffer> path;
+  std::string arm;  // several arms: the arm that moves
 };
 
 struct PyPlan {
@@ -62,7 +63,7 @@ std::shared_ptr<PyPlan> make_plan(planner::PlanFile file) {
     buf->cols = m.path.empty() ? file.joints.size() : m.path.front().size();
     buf->data.reserve(buf->rows * buf->cols);
     for (const auto& q : m.path) buf->data.insert(buf->data.end(), q.begin(), q.end());
-    p->motions.push_back({m.first_step, m.last_step, m.holding, std::move(buf)});
+    p->motions.push_back({m.first_step, m.last_step, m.holding, std::move(buf), m.arm});
   }
   p->optimal = file.stats.optimal.value_or(false);
   p->file = std::move(file);
@@ -280,8 +281,9 @@ std::shared_ptr<PyPlan> plan(const ScenarioHandle& h, const std::optional<std::s
                              const py::object& backend, std::uint32_t seed, double time_limit, double query_time,
                              double weight_increase, double resolution, const std::optional<double>& padding,
                              const std::string& motion_reuse, const std::optional<std::string>& collision,
-                             const std::vector<std::string>& package_path, const std::string& abstraction,
-                             const std::string& search, double weight, const py::object& max_memory,
+                             const std::vector<std::string>& package_path,
+                             const std::optional<std::string>& abstraction_arg, const std::string& search,
+                             double weight, const py::object& max_memory,
                              const std::optional<std::uint64_t>& max_nodes, const py::object& symmetry,
                              const std::string& automaton, const std::string& semantics, const py::object& heuristic,
                              bool admissible, const py::object& relevance) {
@@ -293,8 +295,13 @@ std::shared_ptr<PyPlan> plan(const ScenarioHandle& h, const std::optional<std::s
   if (!(resolution > 0)) throw py::value_error(fmt::format("resolution={}: must be positive", resolution));
   if (collision && *collision != "convex" && *collision != "exact")
     throw py::value_error(fmt::format("collision='{}': expected 'convex' or 'exact'", *collision));
-  if (abstraction != "manipulation" && abstraction != "naive")
-    throw py::value_error(fmt::format("abstraction='{}': expected 'manipulation' or 'naive'", abstraction));
+  // None: the scene's default (multi when it declares robot.arms).
+  const std::string abstraction = abstraction_arg.value_or(std::string(product::default_abstraction(*h.scenario)));
+  if (abstraction != "manipulation" && abstraction != "naive" && abstraction != "multi")
+    throw py::value_error(fmt::format("abstraction='{}': expected 'manipulation', 'naive' or 'multi'", abstraction));
+  if (abstraction != "multi")
+    if (const std::string why = h.scenario->one_arm_error(); !why.empty())
+      throw py::value_error(fmt::format("abstraction='{}': {}", abstraction, why));
   motion::MotionReuse reuse{};
   try {
     reuse = motion::parse_motion_reuse(motion_reuse);
@@ -347,6 +354,9 @@ std::shared_ptr<PyPlan> plan(const ScenarioHandle& h, const std::optional<std::s
     std::unique_ptr<motion::OmplBackend> ompl;
     motion::MotionBackend* b = py_backend;
     if (py_backend) {
+      if (!run.world->arms.empty())
+        throw std::invalid_argument("backend=: a Python motion backend plans for one arm; this robot has " +
+                                    std::to_string(run.world->arms.size()) + " (use planner=)");
       py_backend->world = run.world;
     } else {
       motion::OmplOptions oo;
@@ -497,6 +507,7 @@ void bind_plan(py::module_& m) {
       .def_readonly("first_step", &PyMotion::first_step)
       .def_readonly("last_step", &PyMotion::last_step)
       .def_readonly("holding", &PyMotion::holding, "the object carried, or None")
+      .def_readonly("arm", &PyMotion::arm, "several arms: the arm that moves (its joints: Plan.arm_joints); '' for one arm")
       .def_property_readonly("path", [](const PyMotion& mo) { return path_array(mo.path); },
                              "numpy.ndarray (waypoints x joints), read-only, viewing the plan's own buffer")
       .def("__repr__", [](const PyMotion& mo) {
@@ -548,6 +559,14 @@ void bind_plan(py::module_& m) {
           },
           "list of Motion, one per segment (ltlmp.plan only)")
       .def_property_readonly("joints", [](const PyPlan& p) { return p.file.joints; }, "joint names of the paths' columns")
+      .def_property_readonly(
+          "arm_joints",
+          [](const PyPlan& p) {
+            py::dict d;
+            for (const auto& [name, joints] : p.file.arm_joints) d[py::str(name)] = joints;
+            return d;
+          },
+          "several arms: {arm: its joint names, the columns of its motions' paths}; {} for one arm")
       .def_property_readonly("padding", [](const PyPlan& p) { return p.file.padding; })
       .def_property_readonly("collision", [](const PyPlan& p) { return p.file.collision; })
       .def_property_readonly("guide", [](const PyPlan& p) { return p.guide; }, "the guide's actions, readable")
@@ -645,7 +664,7 @@ void bind_plan(py::module_& m) {
         py::arg("time_limit") = 60.0, py::arg("query_time") = 1.0, py::arg("weight_increase") = 10.0,
         py::arg("resolution") = 0.0005, py::arg("padding") = py::none(), py::arg("motion_reuse") = "fresh",
         py::arg("collision") = py::none(), py::arg("package_path") = std::vector<std::string>{},
-        py::arg("abstraction") = "manipulation", py::arg("search") = "auto", py::arg("weight") = 2.0,
+        py::arg("abstraction") = py::none(), py::arg("search") = "auto", py::arg("weight") = 2.0,
         py::arg("max_memory") = py::none(), py::arg("max_nodes") = py::none(), py::arg("symmetry") = true,
         py::arg("automaton") = "auto", py::arg("semantics") = "cosafe", py::arg("heuristic") = py::none(),
         py::arg("admissible") = false, py::arg("relevance") = true,
@@ -653,7 +672,8 @@ void bind_plan(py::module_& m) {
         "...) -> Plan\n\nThe synergistic planner (`ltlmp plan`): a guide whose every segment has a "
         "collision-free joint path. backend: an ltlmp.MotionBackend subclass instance instead of OMPL's `planner`. "
         "relevance: guide searches leave out the objects the task cannot need moved and take back those a motion "
-        "finds in the way (docs/planner.md). "
+        "finds in the way (docs/planner.md). abstraction: None (the scene's default: multi with robot.arms, "
+        "each arm's motions planned with the others where they stand, Motion.arm naming it). "
         "Each motion's path is a numpy array (waypoints x joints). The GIL is released; Ctrl-C raises "
         "KeyboardInterrupt.");
   m.def("validate", &validate, py::arg("scenario"), py::arg("plan"), py::kw_only(), py::arg("resolution") = 0.01,

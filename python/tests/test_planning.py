@@ -360,3 +360,19 @@ def test_two_arms_makespan(scenarios):
     assert ltlmp.validate(s, fast).valid
     with pytest.raises(ValueError, match="cost='time'"):
         ltlmp.task_plan(s, task="deliveries", cost="time")
+
+
+def test_two_arms_plan_motions_with_a_handoff(scenarios):
+    s = ltlmp.Scenario.load(scenarios / "two_arms" / "baxter_handoff.yaml")
+    p = ltlmp.plan(s, task="deliver", seed=3)
+    assert p.status == "solved" and p.abstraction == "multi"
+    assert list(p.arm_joints) == ["left", "right"]
+    assert [m.arm for m in p.motions] == ["left", "left", "right", "right"]
+    for m in p.motions:
+        assert m.path.shape[1] == len(p.arm_joints[m.arm]) == 7
+    # The receiver's motion ends at the handoff step, as the giver's does.
+    assert p.motions[1].last_step == p.motions[2].last_step
+    report = ltlmp.validate(s, p)
+    assert report.valid, report.problems
+    with pytest.raises(ValueError, match="abstraction='manipulation'"):
+        ltlmp.plan(s, task="deliver", abstraction="manipulation")
