@@ -62,6 +62,13 @@ for f in data/scenarios/*.yaml; do
   { grep -v '^geometry:' "$f"; echo "geometry:"; sed 's/^/  /' "data/scenarios/geometry/$inc"; } > "$tmp/g"
   add geometry "$tmp/g"
 done
+# Several arms (robot.arms, handoffs): the two-arm scenes with geometry.
+for f in data/scenarios/two_arms/*.yaml; do
+  inc=$(sed -nE 's/^geometry: \{include: \.\.\/geometry\/(.*)\}$/\1/p' "$f")
+  [ -n "$inc" ] || continue
+  { grep -v '^geometry:' "$f"; echo "geometry:"; sed 's/^/  /' "data/scenarios/geometry/$inc"; } > "$tmp/g"
+  add geometry "$tmp/g"
+done
 
 # Robot descriptions and meshes (meshes under 100 kB: the fuzzer's inputs
 # stay small), and one tiny mesh of each kind assimp reads.
@@ -124,6 +131,10 @@ cat > "$tmp/m.dae" <<'DAE'
 DAE
 add mesh "$tmp/m.dae"
 
+# Plans: the two-arm Baxter's handoffs with motions (arm_joints, motions[].arm).
+for t in deliver there_and_back; do
+  "$ltlmp" plan data/scenarios/two_arms/baxter_handoff.yaml --task "$t" --json "$tmp/p.json" > /dev/null && add plan "$tmp/p.json"
+done
 # Plans: PR2-1's tasks at task level (task-plan) and with motions (plan),
 # and blocker_fixed's infeasible answer with its explanation.
 for t in phi1 phi2 phi3; do

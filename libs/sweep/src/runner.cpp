@@ -39,7 +39,10 @@ struct Lengths {
 // the tool point's travel along the motions (edges cut at 0.01 rad).
 Lengths lengths(const motion::World& w, const planner::PlanFile& p) {
   Lengths out;
-  for (const auto& m : p.motions)
+  for (const auto& m : p.motions) {
+    // Several arms: the motion's arm's tool.
+    const auto arm = m.arm.empty() ? std::nullopt : w.arm_index_of(m.arm);
+    const motion::RobotModel& robot = arm ? w.arms[*arm]->robot : w.robot;
     for (std::size_t i = 1; i < m.path.size(); ++i) {
       const auto& a = m.path[i - 1];
       const auto& b = m.path[i];
@@ -51,15 +54,16 @@ Lengths lengths(const motion::World& w, const planner::PlanFile& p) {
       out.joint += std::sqrt(sq);
       const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(mx / 0.01)));
       std::vector<double> q(a.size());
-      Eigen::Vector3d prev = w.robot.tool_pose(a).translation();
+      Eigen::Vector3d prev = robot.tool_pose(a).translation();
       for (std::size_t k = 1; k <= n; ++k) {
         const double s = static_cast<double>(k) / static_cast<double>(n);
         for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + s * (b[j] - a[j]);
-        const Eigen::Vector3d x = w.robot.tool_pose(q).translation();
+        const Eigen::Vector3d x = robot.tool_pose(q).translation();
         out.tool += (x - prev).norm();
         prev = x;
       }
     }
+  }
   return out;
 }
 

@@ -174,7 +174,7 @@ const std::vector<std::string>& search_names() {
 }
 
 const std::vector<std::string>& abstraction_names() {
-  static const std::vector<std::string> names = {"manipulation", "naive"};
+  static const std::vector<std::string> names = {"manipulation", "naive", "multi"};
   return names;
 }
 
