@@ -130,7 +130,7 @@ TEST_CASE("bad sweep files are refused with the file, the key and what is valid"
   CHECK_THAT(error_of("search", "name: x\n" + scene + "searches: [bfs]\n"),
              Catch::Contains("searches: unknown value 'bfs' (valid: dijkstra, astar"));
   CHECK_THAT(error_of("abstraction", "name: x\n" + scene + "abstractions: [symbolic]\n"),
-             Catch::Contains("abstractions: unknown value 'symbolic' (valid: manipulation, naive)"));
+             Catch::Contains("abstractions: unknown value 'symbolic' (valid: manipulation, naive, multi)"));
   CHECK_THAT(error_of("reuse", "name: x\n" + scene + "reuse: [always]\n"),
              Catch::Contains("reuse: unknown value 'always' (valid: fresh, roadmap)"));
   CHECK_THAT(error_of("budget", "name: x\n" + scene + "budgets: [{query_time: 0}]\n"),
