@@ -45,6 +45,7 @@ struct Options {
   std::uint64_t max_nodes = 0;
   std::string symmetry = "on";
   std::string relevance = "on";
+  std::string arms_at_once = "on";
   std::string automaton = "auto";
   std::string semantics = "cosafe";
   bool quiet = false;
@@ -122,6 +123,7 @@ int run(const Options& opt) {
   if (opt.max_nodes > 0) so.max_stored = opt.max_nodes;
   so.symmetry = opt.symmetry == "on";
   so.relevance = opt.relevance == "on";
+  so.arms_at_once = opt.arms_at_once == "on";
   // Progress on stderr about once a second, from the first second on.
   auto last = std::chrono::steady_clock::now();
   so.progress = [&](std::string_view line) {
@@ -236,6 +238,11 @@ Runner setup(CLI::App& app) {
                  "(default: explicit when small)")
       ->check(CLI::IsMember({"explicit", "lazy", "auto"}));
   app.add_option("--symmetry", opt->symmetry, "on (default) or off: guide searches on the task's symmetry quotient")
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--arms-at-once", opt->arms_at_once,
+                 "on (default): with several arms, two consecutive GRASPs/PLACEs of different arms on other objects "
+                 "at other locations move both arms at once (one path in their joint space, docs/planner.md "
+                 "\"Several arms\"); off: one motion at a time")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--relevance", opt->relevance,
                  "on (default): guide searches leave out the objects the task cannot need moved (they stay "

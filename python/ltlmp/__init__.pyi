@@ -103,6 +103,7 @@ class Motion:
     last_step: int
     holding: Optional[str]
     arm: str
+    with_previous: bool
     @property
     def path(self) -> npt.NDArray[np.float64]: ...
 
@@ -256,6 +257,7 @@ def plan(
     heuristic: Optional[Callable[[Node], float]] = None,
     admissible: bool = False,
     relevance: Union[bool, Literal["on", "off"]] = True,
+    arms_at_once: bool = True,
 ) -> Plan: ...
 
 def validate(

@@ -42,6 +42,7 @@ struct PyMotion {
   std::optional<std::string> holding;
   std::shared_ptr<const PathBuffer> path;
   std::string arm;  // several arms: the arm that moves
+  bool with_previous = false;
 };
 
 struct PyPlan {
@@ -63,7 +64,7 @@ std::shared_ptr<PyPlan> make_plan(planner::PlanFile file) {
     buf->cols = m.path.empty() ? file.joints.size() : m.path.front().size();
     buf->data.reserve(buf->rows * buf->cols);
     for (const auto& q : m.path) buf->data.insert(buf->data.end(), q.begin(), q.end());
-    p->motions.push_back({m.first_step, m.last_step, m.holding, std::move(buf), m.arm});
+    p->motions.push_back({m.first_step, m.last_step, m.holding, std::move(buf), m.arm, m.with_previous});
   }
   p->optimal = file.stats.optimal.value_or(false);
   p->file = std::move(file);
@@ -286,7 +287,7 @@ std::shared_ptr<PyPlan> plan(const ScenarioHandle& h, const std::optional<std::s
                              double weight, const py::object& max_memory,
                              const std::optional<std::uint64_t>& max_nodes, const py::object& symmetry,
                              const std::string& automaton, const std::string& semantics, const py::object& heuristic,
-                             bool admissible, const py::object& relevance) {
+                             bool admissible, const py::object& relevance, bool arms_at_once) {
   if (!(time_limit > 0)) throw py::value_error(fmt::format("time_limit={}: must be positive", time_limit));
   if (!(query_time > 0)) throw py::value_error(fmt::format("query_time={}: must be positive", query_time));
   if (padding && !(*padding >= 0.0 && *padding < 1.0))
@@ -329,6 +330,7 @@ std::shared_ptr<PyPlan> plan(const ScenarioHandle& h, const std::optional<std::s
   so.max_stored = go.stop.max_stored;
   so.symmetry = go.symmetry;
   so.relevance = symmetry_arg(relevance, "relevance");
+  so.arms_at_once = arms_at_once;
   so.time_limit_s = time_limit;
   so.query_time_s = query_time;
   so.weight_increase = weight_increase;
@@ -508,6 +510,8 @@ void bind_plan(py::module_& m) {
       .def_readonly("last_step", &PyMotion::last_step)
       .def_readonly("holding", &PyMotion::holding, "the object carried, or None")
       .def_readonly("arm", &PyMotion::arm, "several arms: the arm that moves (its joints: Plan.arm_joints); '' for one arm")
+      .def_readonly("with_previous", &PyMotion::with_previous,
+                    "several arms: runs at once with the motion before it, waypoint for waypoint")
       .def_property_readonly("path", [](const PyMotion& mo) { return path_array(mo.path); },
                              "numpy.ndarray (waypoints x joints), read-only, viewing the plan's own buffer")
       .def("__repr__", [](const PyMotion& mo) {
@@ -667,13 +671,14 @@ void bind_plan(py::module_& m) {
         py::arg("abstraction") = py::none(), py::arg("search") = "auto", py::arg("weight") = 2.0,
         py::arg("max_memory") = py::none(), py::arg("max_nodes") = py::none(), py::arg("symmetry") = true,
         py::arg("automaton") = "auto", py::arg("semantics") = "cosafe", py::arg("heuristic") = py::none(),
-        py::arg("admissible") = false, py::arg("relevance") = true,
+        py::arg("admissible") = false, py::arg("relevance") = true, py::arg("arms_at_once") = true,
         "plan(scenario, task=None, formula=None, *, planner='RRTConnect', backend=None, seed=42, time_limit=60, "
         "...) -> Plan\n\nThe synergistic planner (`ltlmp plan`): a guide whose every segment has a "
         "collision-free joint path. backend: an ltlmp.MotionBackend subclass instance instead of OMPL's `planner`. "
         "relevance: guide searches leave out the objects the task cannot need moved and take back those a motion "
         "finds in the way (docs/planner.md). abstraction: None (the scene's default: multi with robot.arms, "
-        "each arm's motions planned with the others where they stand, Motion.arm naming it). "
+        "each arm's motions planned with the others where they stand, Motion.arm naming it; arms_at_once: two "
+        "arms' motions in their joint space where they can, Motion.with_previous). "
         "Each motion's path is a numpy array (waypoints x joints). The GIL is released; Ctrl-C raises "
         "KeyboardInterrupt.");
   m.def("validate", &validate, py::arg("scenario"), py::arg("plan"), py::kw_only(), py::arg("resolution") = 0.01,

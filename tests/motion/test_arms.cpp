@@ -110,3 +110,40 @@ TEST_CASE("handoff images hold the object at the site in both grippers", "[arms]
 }
 
 }  // namespace ltlmp::motion::test
+
+namespace ltlmp::motion::test {
+TEST_CASE("moving the other arm in place checks as a fresh state would", "[arms]") {
+  const auto w = baxter_two();
+  const World& left = *w->arms[0];
+  const World& right = *w->arms[1];
+  const HandoffImages* h = w->handoff(0, 0, 1, 0);  // right gives to left
+  REQUIRE(h != nullptr);
+  CollisionScene moved(left, 0.0, MeshCheck::exact), fresh(left, 0.0, MeshCheck::exact);
+  WorldState s = left.initial;
+  s.placement[0] = WorldState::nowhere;
+  s.others.push_back({1, right.home, 0});
+  moved.set_state(s);
+  // Mirrored configurations put the right gripper where the left one is.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  std::size_t agree = 0, collide = 0;
+  for (int i = 0; i < 200; ++i) {
+    Configuration qr = h->giver.front(), ql = h->receiver_post.front();
+    for (auto& v : qr) v += u(rng);
+    for (auto& v : ql) v += u(rng);
+    right.robot.clamp(qr);
+    left.robot.clamp(ql);
+    moved.move_other(1, qr);
+    WorldState t = s;
+    t.others[0].q = qr;
+    fresh.set_state(t);
+    const bool a = moved.in_collision(ql), b = fresh.in_collision(ql);
+    agree += a == b;
+    collide += b;
+  }
+  CHECK(agree == 200);
+  CHECK(collide > 0);  // the samples do meet the other arm or what it holds
+  CHECK_THROWS_AS(moved.move_other(0, left.home), std::invalid_argument);
+  CHECK_THROWS_AS(moved.move_other(1, Configuration{0.0}), std::invalid_argument);
+}
+}  // namespace ltlmp::motion::test

@@ -174,3 +174,93 @@ TEST_CASE("two arms: a geometry that does not match the scene is refused", "[arm
   CHECK_THROWS_WITH(plan(s, "F(bottle@right_end)", geo, backend, so),
                     Catch::Contains("the scene has 2 arms (robot.arms) but the geometry 1"));
 }
+
+namespace {
+PlanFile plan_at_once(std::uint32_t seed, bool at_once) {
+  const auto& s = scenario("two_arms/baxter_handoff.yaml");
+  const auto w = baxter_two();
+  motion::OmplOptions oo;
+  oo.seed = seed;
+  motion::OmplBackend backend(w, oo);
+  WorldGeometry geo(w);
+  SynergisticOptions so;
+  so.abstraction = "multi";
+  so.time_limit_s = 30;
+  so.arms_at_once = at_once;
+  return plan(s, task_formula(s, "at_once"), geo, backend, so).plan;
+}
+
+// The time to run the motions: per motion (or pair run at once, the slower
+// arm) the sum over edges of the largest joint change.
+double run_time(const PlanFile& p) {
+  double total = 0;
+  for (std::size_t k = 0; k < p.motions.size(); ++k) {
+    auto length = [&](const PlanMotion& m, std::size_t w) {
+      double d = 0;
+      for (std::size_t j = 0; j < m.path[w].size(); ++j) d = std::max(d, std::abs(m.path[w + 1][j] - m.path[w][j]));
+      return d;
+    };
+    const bool pair = k + 1 < p.motions.size() && p.motions[k + 1].with_previous;
+    for (std::size_t w = 0; w + 1 < p.motions[k].path.size(); ++w)
+      total += pair ? std::max(length(p.motions[k], w), length(p.motions[k + 1], w)) : length(p.motions[k], w);
+    if (pair) ++k;
+  }
+  return total;
+}
+}  // namespace
+
+TEST_CASE("two arms at once: independent deliveries move both arms together, valid over 20 seeds", "[arms][motion]") {
+  const auto& s = scenario("two_arms/baxter_handoff.yaml");
+  const auto w = baxter_two();
+  std::size_t paired = 0;
+  double together = 0, alone = 0;
+  for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+    INFO("seed " << seed);
+    const PlanFile p = plan_at_once(seed, true);
+    REQUIRE(p.status == "solved");
+    const auto r = validate(s, p, w.get());
+    INFO(joined(r));
+    CHECK(r.valid());
+    for (std::size_t k = 1; k < p.motions.size(); ++k)
+      if (p.motions[k].with_previous) {
+        ++paired;
+        CHECK(p.motions[k].arm != p.motions[k - 1].arm);
+        CHECK(p.motions[k].path.size() == p.motions[k - 1].path.size());
+      }
+    const PlanFile q = plan_at_once(seed, false);
+    REQUIRE(q.status == "solved");
+    CHECK(validate(s, q, w.get()).valid());
+    for (const auto& m : q.motions) CHECK_FALSE(m.with_previous);
+    together += run_time(p);
+    alone += run_time(q);
+  }
+  CHECK(paired >= 20);          // at least one pair per plan
+  CHECK(together < alone);      // running both arms at once takes less time
+}
+
+TEST_CASE("two arms at once: validate checks the pair in lockstep", "[arms][motion][validate]") {
+  const auto& s = scenario("two_arms/baxter_handoff.yaml");
+  const auto w = baxter_two();
+  const PlanFile good = plan_at_once(42, true);
+  REQUIRE(good.status == "solved");
+  REQUIRE(validate(s, good, w.get()).valid());
+  std::size_t k = 1;
+  while (k < good.motions.size() && !good.motions[k].with_previous) ++k;
+  REQUIRE(k < good.motions.size());
+  SECTION("paths of different lengths") {
+    PlanFile p = good;
+    p.motions[k].path.insert(p.motions[k].path.begin() + 1, p.motions[k].path.front());
+    CHECK(mentions(validate(s, p, w.get()), "their paths differ in length"));
+  }
+  SECTION("the first motion cannot run with a previous one") {
+    PlanFile p = good;
+    p.motions[0].with_previous = true;
+    CHECK(mentions(validate(s, p, w.get()), "runs with the previous motion, but it is the first"));
+  }
+  SECTION("with a handoff's motion") {
+    const PlanFile h = plan_handoff("deliver", 42);
+    PlanFile p = h;
+    p.motions[2].with_previous = true;   // the receiver's, after the giver's
+    CHECK(mentions(validate(s, p, w.get()), "no handoff"));
+  }
+}

@@ -137,3 +137,38 @@ TEST_CASE("plan files with several arms round-trip; a bad arm entry names its ke
     CHECK(bad2.error.find(message) != std::string::npos);
   }
 }
+
+TEST_CASE("plan files with several arms' motions round-trip; bad arm fields name their key", "[plan_file][multi]") {
+  PlanFile p = sample();
+  p.abstraction = "multi";
+  for (auto& s : p.steps) {
+    s.arm = "left";
+    s.arms = {{"left", s.action, s.ee, s.holding}, {"right", "MOVE", "IR", std::nullopt}};
+  }
+  p.joints = {"l1", "l2", "r1"};
+  p.arm_joints = {{"left", {"l1", "l2"}}, {"right", {"r1"}}};
+  p.motions = {{0, 0, std::nullopt, {{0.0, 1.0}, {0.5, 1.5}}, "left"},
+               {0, 1, std::nullopt, {{2.0}, {2.5}}, "right", true}};
+  const std::string text = to_json(p);
+  CHECK(text.find("\"arm_joints\"") != std::string::npos);
+  CHECK(text.find("\"with_previous\": true") != std::string::npos);
+  auto back = parse_plan(text);
+  INFO(back.error);
+  REQUIRE(back);
+  CHECK(*back.plan == p);
+  auto refused = [&](const std::string& from, const std::string& to, const std::string& message) {
+    std::string bad = text;
+    const auto at = bad.find(from);
+    REQUIRE(at != std::string::npos);
+    bad.replace(at, from.size(), to);
+    auto r = parse_plan(bad, "plan.json");
+    INFO(bad);
+    REQUIRE_FALSE(r);
+    CHECK_THAT(r.error, Catch::Contains(message));
+  };
+  refused("\"with_previous\": true", "\"with_previous\": 1", "motions[1].with_previous: expected true or false");
+  refused("\"arm\": \"right\",\n      \"first_step\"", "\"arm\": \"\",\n      \"first_step\"",
+          "motions[1].arm: expected an arm's name");
+  refused("\"arm\": \"left\",\n      \"joints\"", "\"arm\": 3,\n      \"joints\"", "arm_joints[0].arm");
+  refused("\"arm\": \"right\",\n      \"joints\"", "\"arm\": \"left\",\n      \"joints\"", "arm_joints[1].arm: 'left' appears twice");
+}

@@ -6,7 +6,8 @@
 # its right end only the right one; the arms hand objects over above its
 # middle (H), the grippers facing each other, the left one grasping 0.08 m
 # above an object's bottom and the right one 0.07 m higher, so that the two
-# grippers pass above one another. World frame = Baxter's base frame.
+# grippers pass above one another. Each side has two more spots (C, E; D, F)
+# for each arm's own deliveries. World frame = Baxter's base frame.
 packages: {example-robot-data: ../../robots/example-robot-data}
 robot:
   urdf: ../../robots/example-robot-data/robots/baxter_description/urdf/baxter.urdf
@@ -35,10 +36,16 @@ obstacles:
 locations:
   A: {xyz: [0.55, 0.80, -0.18], yaw: 0.8}    # the left end: out of the right arm's reach
   B: {xyz: [0.55, -0.80, -0.18], yaw: -0.8}  # the right end: out of the left arm's reach
+  C: {xyz: [0.80, 0.45, -0.18], yaw: 0.4}    # the left side, front and back
+  D: {xyz: [0.80, -0.45, -0.18], yaw: -0.4}  # the right side, front and back
+  E: {xyz: [0.55, 0.45, -0.18], yaw: 0.6}
+  F: {xyz: [0.55, -0.45, -0.18], yaw: -0.6}
 handoffs:
   H: {xyz: [0.68, 0.0, 0.0]}                 # above the middle of the table, the object's bottom 0.18 m above it
 objects:
   bottle: {cylinder: [0.02, 0.22], grasp_height: 0.08}   # the right arm holds it 0.15 m up (grasp_shift)
+  cup: {cylinder: [0.02, 0.20], grasp_height: 0.08}      # as tall as the bottle: the wrist clears the table
+  can: {cylinder: [0.02, 0.20], grasp_height: 0.08}
 grasp:
   approach_axis: z
   closing_axis: y

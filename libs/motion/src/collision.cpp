@@ -11,6 +11,7 @@
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -368,6 +369,39 @@ struct CollisionScene::Impl {
     return *others[k];
   }
 
+  // Moves another arm of the state to q: its shapes' transforms and the
+  // broad phase updated in place (no rebuild), for joint-space planning of
+  // two arms at once.
+  void move_other(std::size_t arm, std::span<const double> q) {
+    auto it = std::find_if(state.others.begin(), state.others.end(), [&](const ArmPose& a) { return a.arm == arm; });
+    if (it == state.others.end())
+      throw std::invalid_argument("move_other: arm " + std::to_string(arm) + " is not in the world state");
+    const World& p = *world.peers[arm];
+    if (q.size() != p.robot.dof())
+      throw std::invalid_argument("move_other: " + std::to_string(q.size()) + " joint values for arm '" + p.arm_name +
+                                  "' of " + std::to_string(p.robot.dof()));
+    it->q.assign(q.begin(), q.end());
+    OtherArm& oa = other_arm(arm);
+    p.robot.forward(q, oa.frames);
+    const double open = it->held ? p.holding_opening(*it->held) : (p.fingers ? p.fingers->rest_opening : 0.0);
+    const double shift = p.fingers ? 0.5 * (open - p.fingers->rest_opening) : 0.0;
+    for (auto& rs : oa.shapes) {
+      if (rs.finger_side != 0)
+        rs.obj->setTransform(p.base_pose * oa.frames[rs.frame] *
+                             Eigen::Translation3d(rs.finger_side * shift * oa.closing_dir) * rs.local);
+      else
+        rs.obj->setTransform(p.base_pose * oa.frames[rs.frame] * rs.local);
+      rs.obj->computeAABB();
+    }
+    if (it->held) {
+      auto& obj = *oa.held[*it->held];
+      const Eigen::Isometry3d tool = p.base_pose * oa.frames[p.robot.dof()] * p.robot.tool_offset();
+      obj.setTransform(tool * p.held_offset(*it->held) * p.objects[*it->held].shape.pose);
+      obj.computeAABB();
+    }
+    env.update();
+  }
+
   // Another arm where it stands, and what it holds, into the environment.
   void pose_other(const ArmPose& a, std::vector<fcl::CollisionObjectd*>& objs) {
     if (a.arm >= world.peers.size() || world.peers[a.arm] == &world || a.arm == world.arm_index)
@@ -567,6 +601,7 @@ CollisionScene::CollisionScene(CollisionScene&&) noexcept = default;
 CollisionScene& CollisionScene::operator=(CollisionScene&&) noexcept = default;
 
 void CollisionScene::set_state(const WorldState& state) { impl_->apply(state, true); }
+void CollisionScene::move_other(std::size_t arm, std::span<const double> q) { impl_->move_other(arm, q); }
 const WorldState& CollisionScene::state() const { return impl_->state; }
 const World& CollisionScene::world() const { return impl_->world; }
 void CollisionScene::set_opening(double gap) {

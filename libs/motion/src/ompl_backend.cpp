@@ -400,6 +400,11 @@ MotionResult OmplBackend::plan(const MotionQuery& q, const StopCondition& stop) 
   const World& w = *m.world;
   MotionResult r;
   auto finish = [&](MotionStatus s, std::string msg) { return finished(r, s, std::move(msg), t0); };
+  if (q.with_arm) {
+    if (arms_.empty() || q.arm >= arms_.size() || *q.with_arm >= arms_.size() || *q.with_arm == q.arm)
+      return finish(MotionStatus::invalid_query, "with_arm: two different arms of a robot with several arms");
+    return plan_together(q, stop, t0);
+  }
   if (!arms_.empty()) {
     if (q.arm >= arms_.size())
       return finish(MotionStatus::invalid_query, "no arm " + std::to_string(q.arm) + " (the robot has " +
@@ -632,6 +637,97 @@ MotionResult OmplBackend::Impl::plan_roadmap(const MotionQuery& q, const StopCon
   }
   r.path.clear();
   return finish(MotionStatus::timeout, "no path within " + std::to_string(stop.time_limit_s) + " s");
+}
+
+// Two arms along one path of their joint space (MotionQuery::with_arm): arm
+// a's scene with arm b moved to each checked configuration in place
+// (CollisionScene::move_other), b's own scene for b against the world and
+// itself; a fresh planner per query.
+MotionResult OmplBackend::plan_together(const MotionQuery& q, const StopCondition& stop,
+                                        std::chrono::steady_clock::time_point t0) {
+  MotionResult r;
+  auto finish = [&](MotionStatus st, std::string msg) { return finished(r, st, std::move(msg), t0); };
+  const World& top = *impl_->world;
+  const World& A = *top.arms[q.arm];
+  const World& B = *top.arms[*q.with_arm];
+  const std::size_t na = A.robot.dof(), nb = B.robot.dof(), n = na + nb;
+  if (q.start.size() != n) return finish(MotionStatus::invalid_query, "start has " + std::to_string(q.start.size()) + " joint values, the two arms " + std::to_string(n));
+  if (q.goals.empty()) return finish(MotionStatus::invalid_query, "no goal configuration");
+  for (const auto& g : q.goals)
+    if (g.size() != n) return finish(MotionStatus::invalid_query, "a goal has " + std::to_string(g.size()) + " joint values, the two arms " + std::to_string(n));
+  if (!(stop.time_limit_s > 0.0) || !std::isfinite(stop.time_limit_s))
+    return finish(MotionStatus::invalid_query, "time limit must be positive and finite");
+  const auto b_pose = std::find_if(q.state.others.begin(), q.state.others.end(),
+                                   [&](const ArmPose& p) { return p.arm == *q.with_arm; });
+  if (b_pose == q.state.others.end())
+    return finish(MotionStatus::invalid_query, "with_arm: the state's others must hold that arm");
+  WorldState bstate = q.state;
+  bstate.held = b_pose->held;
+  bstate.others.clear();
+  for (const auto& p : q.state.others)
+    if (p.arm != *q.with_arm) bstate.others.push_back(p);
+  auto sa = std::make_shared<CollisionScene>(A);
+  auto sb = std::make_shared<CollisionScene>(B);
+  try {
+    WorldState astate = q.state;
+    for (auto& p : astate.others)
+      if (p.arm == *q.with_arm) p.q.assign(q.start.begin() + static_cast<std::ptrdiff_t>(na), q.start.end());
+    sa->set_state(astate);
+    sb->set_state(bstate);
+  } catch (const std::invalid_argument& e) {
+    return finish(MotionStatus::invalid_query, e.what());
+  }
+  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
+  ob::RealVectorBounds bounds(static_cast<unsigned>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& j = i < na ? A.robot.joints()[i] : B.robot.joints()[i - na];
+    bounds.setLow(static_cast<unsigned>(i), j.lower);
+    bounds.setHigh(static_cast<unsigned>(i), j.upper);
+  }
+  space->setBounds(bounds);
+  const std::uint32_t seed = mix(impl_->options.seed, (1ULL << 62) + impl_->counter++);
+  space->setStateSamplerAllocator(
+      [seed](const ob::StateSpace* s) -> ob::StateSamplerPtr { return std::make_shared<SeededSampler>(s, seed); });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  const std::size_t other = *q.with_arm;
+  auto valid = [sa, sb, space, na, nb, other](const double* v) {
+    sa->move_other(other, std::span<const double>(v + na, nb));
+    return !sa->in_collision(std::span<const double>(v, na)) && !sb->in_collision(std::span<const double>(v + na, nb));
+  };
+  si->setStateValidityChecker([valid, space](const ob::State* st) {
+    return space->satisfiesBounds(st) && valid(st->as<ob::RealVectorStateSpace::StateType>()->values);
+  });
+  si->setStateValidityCheckingResolution(impl_->options.resolution);
+  si->setup();
+  ob::ScopedState<ob::RealVectorStateSpace> start(space);
+  for (std::size_t i = 0; i < n; ++i) start[static_cast<unsigned>(i)] = q.start[i];
+  if (!si->isValid(start.get())) return finish(MotionStatus::invalid_start, "the two arms' start is in collision or outside the limits");
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->addStartState(start);
+  auto goals = std::make_shared<ob::GoalStates>(si);
+  std::vector<std::size_t> goal_map;
+  for (std::size_t g = 0; g < q.goals.size(); ++g) {
+    ob::ScopedState<ob::RealVectorStateSpace> gs(space);
+    for (std::size_t i = 0; i < n; ++i) gs[static_cast<unsigned>(i)] = q.goals[g][i];
+    if (!si->isValid(gs.get())) continue;
+    goals->addState(gs);
+    goal_map.push_back(g);
+  }
+  if (goal_map.empty()) return finish(MotionStatus::invalid_goal, "every goal of the two arms is in collision or outside the limits");
+  pdef->setGoal(goals);
+  auto planner = impl_->factory(si, impl_->options.range);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stop.time_limit_s));
+  ob::PlannerTerminationCondition ptc([&] { return Clock::now() >= deadline || (stop.cancel && stop.cancel()); });
+  (void)planner->solve(ptc);
+  r.total_time_s = seconds_since(t0);
+  if (!pdef->hasExactSolution())
+    return finish(MotionStatus::timeout, "no path of the two arms within " + std::to_string(stop.time_limit_s) + " s");
+  auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
+  (void)Impl::extract(si, *path, n, impl_->options.simplify, false, r.path);
+  Impl::pin_ends(q, goal_map, r);
+  return finish(MotionStatus::solved, {});
 }
 
 }  // namespace ltlmp::motion

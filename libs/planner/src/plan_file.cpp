@@ -283,6 +283,12 @@ PlanFile read(const json& j) {
         mo.arm = r.str(m, "arm", w);
         if (mo.arm.empty()) throw Bad(w + ".arm: expected an arm's name");
       }
+      if (m.contains("with_previous")) {
+        if (!m["with_previous"].is_boolean()) throw Bad(w + ".with_previous: expected true or false");
+        mo.with_previous = m["with_previous"].get<bool>();
+        if (mo.with_previous && (i == 0 || mo.arm.empty()))
+          throw Bad(w + ".with_previous: only an arm's motion after another one can run with the previous");
+      }
       const json& path = r.at(m, "path", w);
       if (!path.is_array()) throw Bad(w + ".path: expected an array of configurations");
       for (std::size_t k = 0; k < path.size(); ++k) {
@@ -356,6 +362,7 @@ std::string to_json(const PlanFile& p) {
                  {"holding", m.holding ? json(*m.holding) : json(nullptr)},
                  {"path", m.path}};
       if (!m.arm.empty()) mo["arm"] = m.arm;
+      if (m.with_previous) mo["with_previous"] = true;
       motions.push_back(std::move(mo));
     }
     j["motions"] = std::move(motions);

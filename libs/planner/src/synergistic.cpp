@@ -450,6 +450,16 @@ class Loop {
       const std::uint32_t ro = reduced_object[o];
       if (rl != 0xffffffffu && ro != 0xffffffffu) p.forbid_grasp_place(rl, ro);
     }
+    // Several arms: a pair one arm has no image for is forbidden to that arm.
+    if (geo_.num_arms() > 1 && p.num_arms() == geo_.num_arms())
+      for (std::uint32_t k = 0; k < geo_.num_arms(); ++k)
+        for (std::uint32_t l = 0; l < s_.num_locations(); ++l)
+          for (std::uint32_t o = 0; o < s_.num_objects(); ++o)
+            if (geo_.arm_pre_images(k, motion::Action::grasp, l, o).empty()) {
+              const std::uint32_t rl = red_ ? red_->reduced_node(l) : l;
+              const std::uint32_t ro = reduced_object[o];
+              if (rl != 0xffffffffu && ro != 0xffffffffu) p.forbid_grasp_place(rl, ro, k);
+            }
   }
 
   std::string names(const std::vector<std::size_t>& objects) const {
@@ -733,6 +743,193 @@ class Loop {
     return en.goal_index;
   }
 
+  // A GRASP, PLACE or handoff at step e (a handoff: `arm` the receiver).
+  struct ArmEvent {
+    std::size_t e = 0, arm = 0;
+    std::optional<std::size_t> giver;  // a handoff
+    bool grasp = false;
+    std::size_t loc = 0, obj = 0;
+  };
+  std::vector<ArmEvent> arm_events(const std::vector<product::GuideStep>& steps) const {
+    using abstraction::Action;
+    std::vector<ArmEvent> out;
+    const std::size_t K = geo_.num_arms();
+    for (std::size_t e = 1; e < steps.size(); ++e) {
+      const abstraction::Step& st = steps[e].step;
+      const abstraction::Step& before = steps[e - 1].step;
+      ArmEvent ev;
+      ev.e = e;
+      ev.arm = st.arm;
+      for (std::size_t k = 0; k < K; ++k)
+        if (k != ev.arm && before.arms[k].action == Action::Hold && st.arms[k].action == Action::Move &&
+            before.arms[k].holding && !st.arms[k].holding)
+          ev.giver = k;
+      if (ev.giver) {
+        ev.obj = *before.arms[*ev.giver].holding;
+        ev.loc = st.arms[ev.arm].ee;
+        out.push_back(ev);
+        continue;
+      }
+      const auto& now = st.arms[ev.arm];
+      if (before.arms[ev.arm].action == now.action || (now.action != Action::Grasp && now.action != Action::Place))
+        continue;
+      ev.grasp = now.action == Action::Grasp;
+      ev.loc = now.ee;
+      if (ev.grasp) {
+        // An arm may go into GRASP where nothing rests and stay there to the
+        // guide's end (the other arms finish the task; the abstraction has
+        // that edge for every arm): no action, no motion.
+        const auto it = std::find(st.objects.begin(), st.objects.end(), now.ee);
+        if (it == st.objects.end()) continue;
+        ev.obj = static_cast<std::size_t>(it - st.objects.begin());
+      } else {
+        // Likewise a PLACE where another object rests.
+        if (std::find(st.objects.begin(), st.objects.end(), now.ee) != st.objects.end()) continue;
+        ev.obj = *now.holding;
+      }
+      out.push_back(ev);
+    }
+    return out;
+  }
+
+  // The goals of arm `a`'s GRASP/PLACE of event `ev` in the objects' world
+  // `objects` (no other arms).
+  ArmGoal arm_goal(const ArmEvent& ev, const motion::WorldState& objects) const {
+    const motion::Action action = ev.grasp ? motion::Action::grasp : motion::Action::place;
+    ArmGoal goal;
+    const auto& images = geo_.arm_pre_images(ev.arm, action, ev.loc, ev.obj);
+    for (std::size_t i = 0; i < images.size(); ++i)
+      if (geo_.arm_controller_free(ev.arm, ev.loc, ev.obj, i, objects)) {
+        goal.goals.push_back(images[i]);
+        goal.usable.push_back(i);
+      }
+    goal.objects_only_empty = goal.goals.empty();
+    goal.why = images.empty() ? "the arm has no collision-free pre-image there"
+                              : "every pre-image's approach or lift line is blocked";
+    return goal;
+  }
+
+  motion::WorldState objects_before(const abstraction::Step& before) const {
+    motion::WorldState state;
+    for (auto p : before.objects)
+      state.placement.push_back(p < s_.num_locations() ? static_cast<int>(p) : motion::WorldState::nowhere);
+    return state;
+  }
+
+  // Two consecutive GRASPs/PLACEs of different arms, on different objects at
+  // different locations, planned as one motion of both arms (their joint
+  // space: MotionQuery::with_arm), then the two controllers in step order,
+  // each checked with the other arm where it then is. False (nothing
+  // changed) when that does not work out: the caller plans them one after
+  // the other.
+  bool arm_pair(const product::Guide<S>& g, const std::vector<product::GuideStep>& steps, const ArmEvent& ea,
+                const ArmEvent& eb, std::vector<ArmNow>& now, std::vector<PlanMotion>& motions, SynergisticResult& r,
+                double& motion_time, Clock::time_point t0, bool& interrupted) {
+    const std::size_t a = ea.arm, b = eb.arm;
+    const abstraction::Step& before_a = steps[ea.e - 1].step;
+    const abstraction::Step& before_b = steps[eb.e - 1].step;
+    const ArmGoal ga = arm_goal(ea, objects_before(before_a));
+    const ArmGoal gb = arm_goal(eb, objects_before(before_b));
+    if (ga.goals.empty() || gb.goals.empty()) return false;
+    const motion::WorldState state = arm_state(before_a, a, now);  // b at its start, holding what it holds
+    // Key: the arms, their starts, both events, the world.
+    std::vector<double> key{static_cast<double>(a), static_cast<double>(b), static_cast<double>(ea.loc),
+                            static_cast<double>(ea.obj), ea.grasp ? 1.0 : 0.0, static_cast<double>(eb.loc),
+                            static_cast<double>(eb.obj), eb.grasp ? 1.0 : 0.0};
+    key.insert(key.end(), now[a].q.begin(), now[a].q.end());
+    for (int p : state.placement) key.push_back(p);
+    for (int p : objects_before(before_b).placement) key.push_back(p);
+    key.push_back(state.held ? static_cast<double>(*state.held) : -1.0);
+    const auto ok = others_key(state.others);
+    key.insert(key.end(), ok.begin(), ok.end());
+    auto [it, fresh] = pairs_.try_emplace(key);
+    PairEntry& pe = it->second;
+    if (!fresh && !pe.solved) return false;
+    if (fresh) {
+      const double left = opt_.time_limit_s - since(t0);
+      if (left <= 0 || cancelled()) {
+        interrupted = true;
+        return false;
+      }
+      motion::MotionQuery q;
+      q.arm = a;
+      q.with_arm = b;
+      q.start = now[a].q;
+      q.start.insert(q.start.end(), now[b].q.begin(), now[b].q.end());
+      std::vector<std::pair<std::size_t, std::size_t>> combo;
+      for (std::size_t i = 0; i < ga.goals.size(); ++i)
+        for (std::size_t j = 0; j < gb.goals.size(); ++j) {
+          auto c = ga.goals[i];
+          c.insert(c.end(), gb.goals[j].begin(), gb.goals[j].end());
+          q.goals.push_back(std::move(c));
+          combo.emplace_back(ga.usable[i], gb.usable[j]);
+        }
+      q.state = state;
+      const auto res = backend_.plan(q, stop_within(std::min(opt_.query_time_s, left)));
+      ++r.queries;
+      motion_time += res.time_s;
+      if (cancelled() && !res) {
+        interrupted = true;
+        return false;
+      }
+      if (!res) {  // pe stays unsolved: these two go one after the other
+        ++r.segments_failed;
+        return false;
+      }
+      const std::size_t na = now[a].q.size();
+      for (const auto& c : res.path) {
+        pe.path_a.emplace_back(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(na));
+        pe.path_b.emplace_back(c.begin() + static_cast<std::ptrdiff_t>(na), c.end());
+      }
+      pe.image_a = combo.at(res.goal_index).first;
+      pe.image_b = combo.at(res.goal_index).second;
+      // The controllers where the arms then are: a's with b waiting at its
+      // pre-image, b's with a at its post-image.
+      const motion::Action act_a = ea.grasp ? motion::Action::grasp : motion::Action::place;
+      const auto post_a = geo_.arm_post_images(a, act_a, ea.loc, ea.obj).at(pe.image_a);
+      motion::WorldState wa = objects_before(before_a);
+      wa.others = state.others;
+      for (auto& p : wa.others)
+        if (p.arm == b) p.q = pe.path_b.back();
+      motion::WorldState wb = objects_before(before_b);
+      wb.others = arm_state(before_b, b, now).others;
+      for (auto& p : wb.others)
+        if (p.arm == a) p.q = post_a;
+      pe.solved = geo_.arm_controller_free(a, ea.loc, ea.obj, pe.image_a, wa) &&
+                  geo_.arm_controller_free(b, eb.loc, eb.obj, pe.image_b, wb);
+      if (!pe.solved) {
+        ++r.segments_failed;
+        return false;
+      }
+      ++r.segments_solved;
+    } else {
+      ++r.segments_recalled;
+    }
+    for (const auto& [x, y] : arm_transitions(g.states, steps, now[a].first, ea.e, a)) prod_->zero_weight(x, y);
+    for (const auto& [x, y] : arm_transitions(g.states, steps, now[b].first, eb.e, b)) prod_->zero_weight(x, y);
+    PlanMotion ma, mb;
+    ma.first_step = now[a].first;
+    ma.last_step = ea.e - 1;
+    ma.arm = geo_.arm_name(a);
+    if (before_a.arms[a].holding) ma.holding = s_.objects()[*before_a.arms[a].holding].name;
+    ma.path = pe.path_a;
+    mb.first_step = now[b].first;
+    mb.last_step = eb.e - 1;
+    mb.arm = geo_.arm_name(b);
+    if (before_b.arms[b].holding) mb.holding = s_.objects()[*before_b.arms[b].holding].name;
+    mb.path = pe.path_b;
+    mb.with_previous = true;
+    motions.push_back(std::move(ma));
+    motions.push_back(std::move(mb));
+    const motion::Action act_a = ea.grasp ? motion::Action::grasp : motion::Action::place;
+    const motion::Action act_b = eb.grasp ? motion::Action::grasp : motion::Action::place;
+    now[a].q = geo_.arm_post_images(a, act_a, ea.loc, ea.obj).at(pe.image_a);
+    now[a].first = ea.e + 1;
+    now[b].q = geo_.arm_post_images(b, act_b, eb.loc, eb.obj).at(pe.image_b);
+    now[b].first = eb.e + 1;
+    return true;
+  }
+
   Outcome realize_arms(const product::Guide<S>& g, const std::vector<product::GuideStep>& steps,
                        std::vector<PlanMotion>& motions, SynergisticResult& r, double& motion_time,
                        Clock::time_point t0) {
@@ -740,28 +937,22 @@ class Loop {
     std::vector<ArmNow> now(K);
     for (std::size_t k = 0; k < K; ++k) now[k].q = geo_.arm_start(k);
     bool interrupted = false;
-    using abstraction::Action;
-    for (std::size_t e = 1; e < steps.size(); ++e) {
-      const abstraction::Step& st = steps[e].step;
+    const auto events = arm_events(steps);
+    for (std::size_t n = 0; n < events.size(); ++n) {
+      const ArmEvent& ev = events[n];
+      const std::size_t e = ev.e, a = ev.arm;
       const abstraction::Step& before = steps[e - 1].step;
-      const std::size_t a = st.arm;
-      std::optional<std::size_t> giver;
-      for (std::size_t k = 0; k < K; ++k)
-        if (k != a && before.arms[k].action == Action::Hold && st.arms[k].action == Action::Move &&
-            before.arms[k].holding && !st.arms[k].holding)
-          giver = k;
-      if (giver) {
-        // A handoff at st.arms[a].ee: the giver to a handoff image, then the
-        // receiver to the paired one.
-        const std::size_t obj = *before.arms[*giver].holding;
-        const std::string& node = s_.node_name(st.arms[a].ee);
-        const motion::HandoffImages* h = geo_.handoff(node, obj, *giver, a);
-        motion::WorldState objects = arm_state(before, *giver, now);
-        objects.others.clear();
+      if (ev.giver) {
+        // A handoff at the receiver's node: the giver to a handoff image,
+        // then the receiver to the paired one.
+        const std::size_t obj = ev.obj;
+        const std::string& node = s_.node_name(static_cast<std::uint32_t>(ev.loc));
+        const motion::HandoffImages* h = geo_.handoff(node, obj, *ev.giver, a);
+        motion::WorldState objects = objects_before(before);
         ArmGoal gg;
         if (h)
           for (std::size_t i = 0; i < h->giver.size(); ++i)
-            if (geo_.handoff_free(node, obj, *giver, a, i, objects)) {
+            if (geo_.handoff_free(node, obj, *ev.giver, a, i, objects)) {
               gg.goals.push_back(h->giver[i]);
               gg.usable.push_back(i);
             }
@@ -769,55 +960,42 @@ class Loop {
         gg.why = h ? "every handoff image's approach or retreat line is blocked"
                    : "the geometry has no handoff pose there (geometry.handoffs) or no pair of arm configurations for it";
         const std::string what = fmt::format("the handoff of {} from {} to {} at {}", s_.objects()[obj].name,
-                                             geo_.arm_name(*giver), geo_.arm_name(a), node);
-        const auto i = arm_segment(g, steps, *giver, e, now, 1, motion::Action::place, st.arms[a].ee, obj, 0, gg, what,
+                                             geo_.arm_name(*ev.giver), geo_.arm_name(a), node);
+        const auto i = arm_segment(g, steps, *ev.giver, e, now, 1, motion::Action::place, ev.loc, obj, 0, gg, what,
                                    motions, r, motion_time, t0, interrupted);
         if (!i) return Outcome::failed;
         // The giver waits at its image, holding the object, while the receiver comes.
-        now[*giver].q = h->giver[*i];
+        now[*ev.giver].q = h->giver[*i];
         ArmGoal rg;
         rg.goals.push_back(h->receiver[*i]);
         rg.usable.push_back(*i);
-        const auto j = arm_segment(g, steps, a, e, now, 2, motion::Action::grasp, st.arms[a].ee, obj, *i, rg, what,
+        const auto j = arm_segment(g, steps, a, e, now, 2, motion::Action::grasp, ev.loc, obj, *i, rg, what,
                                    motions, r, motion_time, t0, interrupted);
         if (!j) return Outcome::failed;
-        now[*giver].q = h->giver_post[*i];
+        now[*ev.giver].q = h->giver_post[*i];
         now[a].q = h->receiver_post[*i];
-        now[*giver].first = now[a].first = e;
+        now[*ev.giver].first = now[a].first = e;
         continue;
       }
-      if (before.arms[a].action == st.arms[a].action ||
-          (st.arms[a].action != Action::Grasp && st.arms[a].action != Action::Place))
-        continue;
-      const bool grasp = st.arms[a].action == Action::Grasp;
-      const motion::Action action = grasp ? motion::Action::grasp : motion::Action::place;
-      const std::size_t loc = st.arms[a].ee;
-      std::size_t obj = 0;
-      if (grasp) {
-        const auto it = std::find(st.objects.begin(), st.objects.end(), st.arms[a].ee);
-        if (it == st.objects.end()) throw std::logic_error("a guide grasps where nothing is");
-        obj = static_cast<std::size_t>(it - st.objects.begin());
-      } else {
-        obj = *st.arms[a].holding;
-      }
-      motion::WorldState objects = arm_state(before, a, now);
-      objects.others.clear();
-      ArmGoal goal;
-      const auto& images = geo_.arm_pre_images(a, action, loc, obj);
-      for (std::size_t i = 0; i < images.size(); ++i)
-        if (geo_.arm_controller_free(a, loc, obj, i, objects)) {
-          goal.goals.push_back(images[i]);
-          goal.usable.push_back(i);
+      // Two arms at once where the next action is another arm's, on another
+      // object at another location.
+      if (opt_.arms_at_once && n + 1 < events.size()) {
+        const ArmEvent& nx = events[n + 1];
+        if (!nx.giver && nx.arm != a && nx.loc != ev.loc && nx.obj != ev.obj &&
+            arm_pair(g, steps, ev, nx, now, motions, r, motion_time, t0, interrupted)) {
+          ++n;
+          continue;
         }
-      goal.objects_only_empty = goal.goals.empty();
-      goal.why = images.empty() ? "the arm has no collision-free pre-image there"
-                                : "every pre-image's approach or lift line is blocked";
-      const std::string what = fmt::format("{} of {} at {} by {}", grasp ? "GRASP" : "PLACE", s_.objects()[obj].name,
-                                           s_.locations()[loc].name, geo_.arm_name(a));
-      const auto i = arm_segment(g, steps, a, e, now, 0, action, loc, obj, 0, goal, what, motions, r, motion_time, t0,
-                                 interrupted);
+        if (interrupted) return Outcome::failed;
+      }
+      const motion::Action action = ev.grasp ? motion::Action::grasp : motion::Action::place;
+      const ArmGoal goal = arm_goal(ev, objects_before(before));
+      const std::string what = fmt::format("{} of {} at {} by {}", ev.grasp ? "GRASP" : "PLACE", s_.objects()[ev.obj].name,
+                                           s_.locations()[ev.loc].name, geo_.arm_name(a));
+      const auto i = arm_segment(g, steps, a, e, now, 0, action, ev.loc, ev.obj, 0, goal, what, motions, r,
+                                 motion_time, t0, interrupted);
       if (!i) return Outcome::failed;
-      now[a].q = geo_.arm_post_images(a, action, loc, obj).at(*i);
+      now[a].q = geo_.arm_post_images(a, action, ev.loc, ev.obj).at(*i);
       now[a].first = e + 1;
     }
     return Outcome::solved;
@@ -950,6 +1128,14 @@ class Loop {
   std::unique_ptr<A> abs_;                // on scene()
   std::unique_ptr<P> prod_;
   std::map<QueryKey, Entry> cache_;
+  // Two arms at once (arm_pair): a solved pair's two paths and images; an
+  // unsolved entry means those two go one after the other.
+  struct PairEntry {
+    bool solved = false;
+    std::vector<motion::Configuration> path_a, path_b;
+    std::size_t image_a = 0, image_b = 0;
+  };
+  std::map<std::vector<double>, PairEntry> pairs_;
   std::vector<std::string> facts_;   // why each removed transition was removed
   std::uint64_t next_key_ = 1;
 };

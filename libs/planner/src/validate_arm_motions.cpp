@@ -90,6 +90,10 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
       first[*giver] = first[*a] = i;
     } else if (pv.arms[*a].action != st.arms[*a].action &&
                (st.arms[*a].action == "GRASP" || st.arms[*a].action == "PLACE")) {
+      // A GRASP where nothing rests, or a PLACE where something does, is no
+      // action: the arm stays in that node (validate_task checks the rules).
+      if (st.arms[*a].action == "GRASP" && !object_in(st, st.arms[*a].ee)) continue;
+      if (st.arms[*a].action == "PLACE" && object_in(st, st.arms[*a].ee)) continue;
       events.push_back({st.arms[*a].action == "GRASP" ? Event::Kind::grasp : Event::Kind::place, *a, i, first[*a], 0});
       first[*a] = i + 1;
     }
@@ -145,6 +149,68 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
     state.held = held_by(ev.arm);
     for (std::size_t j = 0; j < K; ++j)
       if (j != ev.arm) state.others.push_back({j, now[j], held_by(j)});
+    motion::WorldState end_state = state;  // the world of its controller
+    // Two arms at once (with_previous): the partner moves in lockstep, waypoint
+    // for waypoint; the world while both move is the one before the earlier
+    // action, the partner holding what it held then.
+    const PlanMotion* partner = nullptr;
+    std::size_t partner_arm = 0;
+    const std::size_t next = k + 1;
+    const bool first_of_pair = next < plan.motions.size() && plan.motions[next].with_previous;
+    if (k == 0 && m.with_previous) {
+      fail(k, "runs with the previous motion, but it is the first");
+      return;
+    }
+    if (m.with_previous || first_of_pair) {
+      const std::size_t pk = m.with_previous ? k - 1 : next;
+      partner = &plan.motions[pk];
+      partner_arm = events[pk].arm;
+      const Event& pe = events[pk];
+      const bool gp = [](const Event& e) { return e.kind == Event::Kind::grasp || e.kind == Event::Kind::place; }(ev) &&
+                      (pe.kind == Event::Kind::grasp || pe.kind == Event::Kind::place);
+      const motion::World& P = *world.arms[partner_arm];
+      bool sizes = partner->path.size() == m.path.size();
+      for (const auto& q : partner->path) sizes = sizes && q.size() == P.robot.dof();
+      if (m.with_previous && k >= 2 && plan.motions[k - 1].with_previous) {
+        fail(k, "runs with the previous motion, which runs with the one before: two arms at once at most");
+        return;
+      }
+      if (partner_arm == ev.arm || !gp) {
+        fail(m.with_previous ? k : next, "runs with the previous motion, but only two arms' motions before a GRASP or "
+                                         "PLACE each can (no handoff)");
+        return;
+      }
+      if (!sizes) {
+        fail(m.with_previous ? k : next, fmt::format("runs with the previous motion but their paths differ in length "
+                                                     "or joint count ({} and {} waypoints)",
+                                                     plan.motions[m.with_previous ? k - 1 : k].path.size(),
+                                                     plan.motions[m.with_previous ? k : next].path.size()));
+        return;
+      }
+      if (m.with_previous) {
+        const PlanStep& earlier = plan.steps[events[k - 1].step - 1];
+        auto objects = state_of(world, earlier);
+        if (!objects) return;
+        state = *objects;
+        state.held.reset();
+        auto held_then = [&](std::size_t arm) -> std::optional<std::size_t> {
+          const auto& h = earlier.arms[arm].holding;
+          return h ? world.object_index(*h) : std::nullopt;
+        };
+        state.held = held_then(ev.arm);
+        for (std::size_t j = 0; j < K; ++j)
+          if (j != ev.arm) state.others.push_back({j, j == partner_arm ? partner->path.front() : now[j], held_then(j)});
+      } else {
+        for (auto& p : end_state.others)
+          if (p.arm == partner_arm) p.q = partner->path.back();  // waiting at its pre-image
+      }
+    }
+    auto partner_at = [&](std::size_t w, double f, std::vector<double>& out) {
+      const auto& a = partner->path[w];
+      const auto& b = partner->path[std::min(w + 1, partner->path.size() - 1)];
+      out.resize(a.size());
+      for (std::size_t j = 0; j < a.size(); ++j) out[j] = a[j] + f * (b[j] - a[j]);
+    };
     const std::optional<std::string> want = before.arms[ev.arm].holding;
     if (m.holding != want)
       fail(k, fmt::format("holding {} but {} holds {} before step {}", m.holding.value_or("nothing"), A.arm_name,
@@ -202,16 +268,29 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
         stop = true;
       }
     };
-    for (std::size_t w = 0; w < m.path.size(); ++w) sample(m.path[w], [w] { return fmt::format("waypoint {}", w); });
+    std::vector<double> pq;
+    for (std::size_t w = 0; w < m.path.size() && !stop; ++w) {
+      if (partner) {
+        partner_at(w, 0.0, pq);
+        scene.move_other(partner_arm, pq);
+      }
+      sample(m.path[w], [w] { return fmt::format("waypoint {}", w); });
+    }
     std::vector<double> q;
     for (std::size_t w = 0; w + 1 < m.path.size() && !stop; ++w) {
       const auto& a = m.path[w];
       const auto& b = m.path[w + 1];
-      const auto n = static_cast<std::size_t>(std::ceil(distance(a, b) / opt.resolution));
+      double d = distance(a, b);
+      if (partner) d = std::max(d, distance(partner->path[w], partner->path[w + 1]));
+      const auto n = static_cast<std::size_t>(std::ceil(d / opt.resolution));
       q.resize(a.size());
       for (std::size_t t = 1; t < n && !stop; ++t) {
         const double f = static_cast<double>(t) / static_cast<double>(n);
         for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + f * (b[j] - a[j]);
+        if (partner) {
+          partner_at(w, f, pq);
+          scene.move_other(partner_arm, pq);
+        }
         sample(q, [&] { return fmt::format("edge {} -> {} at {:.3f} of the way", w, w + 1, f); });
       }
     }
@@ -243,7 +322,7 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
       bool free = A.images[*loc][*obj].approach.size() <= hit.front();
       for (std::size_t i : hit) {
         if (free) break;
-        contact = motion::controller_contact(scene_of(lines, ev.arm), *loc, *obj, i, state);
+        contact = motion::controller_contact(scene_of(lines, ev.arm), *loc, *obj, i, end_state);
         free = !contact;
         if (free) now[ev.arm] = A.post_images(a, *loc, *obj)[i];
       }
@@ -281,7 +360,7 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
                             : fmt::format("does not end at the receiver's handoff image paired with the giver's (image {})", image));
       return;
     }
-    motion::WorldState rest = state;
+    motion::WorldState rest = end_state;
     rest.held.reset();
     std::erase_if(rest.others, [&](const motion::ArmPose& p) { return p.arm == giver; });
     if (auto c = motion::handoff_contact(scene_of(lines, receiver), scene_of(lines2, giver), *h, *obj, giver, receiver,

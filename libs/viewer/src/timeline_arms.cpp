@@ -1,5 +1,6 @@
 // The 3D replay of a several-arm plan (docs/viewer.md, "Several arms"): the
-// motions one at a time in their order, as the planner executes them
+// motions in their order, as the planner executes them (two at once, in
+// lockstep, where a motion runs with the previous one)
 // (docs/plan-format.md "Motions of several arms"); a GRASP/PLACE drawn as
 // for one arm, a handoff as the receiver closing in on the object and the
 // giver backing off. The robot is one set of chain frames: every arm's
@@ -49,6 +50,20 @@ struct ArmSampler {
       const double a = static_cast<double>(p) / static_cast<double>(pieces);
       for (std::size_t j = 0; j < to.size() && j < from.size(); ++j) now[k][j] = from[j] + a * (to[j] - from[j]);
       if (p == pieces) now[k] = to;
+      emit(dt, st);
+    }
+  }
+  // Arms k and j at once to their targets, the slower one setting the pace.
+  void go_both(std::size_t k, const Configuration& to_k, std::size_t j, const Configuration& to_j, int st) {
+    const Configuration fk = now[k], fj = now[j];
+    const double d = std::max(joint_distance(fk, to_k), joint_distance(fj, to_j));
+    const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(d / opt.max_sample_step)));
+    const double dt = d / opt.joint_speed / static_cast<double>(pieces);
+    for (std::size_t p = 1; p <= pieces; ++p) {
+      const double a = static_cast<double>(p) / static_cast<double>(pieces);
+      for (std::size_t i = 0; i < to_k.size() && i < fk.size(); ++i) now[k][i] = fk[i] + a * (to_k[i] - fk[i]);
+      for (std::size_t i = 0; i < to_j.size() && i < fj.size(); ++i) now[j][i] = fj[i] + a * (to_j[i] - fj[i]);
+      if (p == pieces) now[k] = to_k, now[j] = to_j;
       emit(dt, st);
     }
   }
@@ -143,12 +158,17 @@ Timeline motion_timeline_arms(const motion::World& w, const planner::PlanFile& p
     if (!loc) return std::nullopt;
     ev.location = *loc;
     if (a.action == "GRASP") {
+      std::optional<std::size_t> there;
       for (const auto& [o, l] : st.objects)
-        if (l == a.ee) ev.object = *w.object_index(o);
+        if (l == a.ee) there = w.object_index(o);
+      if (!there) return std::nullopt;  // nothing to grasp: no action
+      ev.object = *there;
       ev.grasp = true;
     } else if (a.action == "PLACE") {
       const auto o = object_of(a.holding);
       if (!o) return std::nullopt;
+      for (const auto& [name, l] : st.objects)
+        if (l == a.ee) return std::nullopt;  // occupied: no action
       ev.object = *o;
       ev.place = true;
     } else {
@@ -162,17 +182,12 @@ Timeline motion_timeline_arms(const motion::World& w, const planner::PlanFile& p
     if (first_t[step] < 0) first_t[step] = s.t.back();
     last_t[step] = s.t.back();
   };
-  for (std::size_t mi = 0; mi < plan.motions.size(); ++mi) {
-    const auto& m = plan.motions[mi];
-    const auto k = arm_of(m.arm);
-    if (!k) continue;
-    const std::size_t e = m.last_step + 1;
-    const int before = static_cast<int>(m.last_step);
-    mark(m.last_step);
-    for (const auto& c : m.path) s.go(*k, c, before);
-    mark(m.last_step);
-    const auto ev = event_of(*k, e);
-    if (!ev || e >= n) continue;
+  // The controller at step e after arm k's motion: a GRASP/PLACE as for
+  // one arm; the receiver's side of a handoff draws both arms' lines.
+  auto controller = [&](std::size_t k0, std::size_t e) {
+    const auto ev = event_of(k0, e);
+    if (!ev || e >= n) return;
+    const std::optional<std::size_t> k = k0;
     const motion::World& a = *w.arms[*k];
     const int at = static_cast<int>(e);
     if (ev->grasp || ev->place) {
@@ -198,7 +213,7 @@ Timeline motion_timeline_arms(const motion::World& w, const planner::PlanFile& p
       // the two arms are.
       const auto site = w.handoff_site(plan.steps[e].arms[*k].ee);
       const auto* h = site ? w.handoff(*site, ev->object, ev->partner, *k) : nullptr;
-      if (!h) continue;
+      if (!h) return;
       std::size_t i = 0;
       for (std::size_t c = 1; c < h->receiver.size(); ++c)
         if (joint_distance(h->receiver[c], s.now[*k]) < joint_distance(h->receiver[i], s.now[*k])) i = c;
@@ -209,6 +224,30 @@ Timeline motion_timeline_arms(const motion::World& w, const planner::PlanFile& p
       s.pause(0.15, at);
       for (const auto& c : h->retreat[i]) s.go(ev->partner, c, at);
       mark(e);
+    }
+  };
+  for (std::size_t mi = 0; mi < plan.motions.size(); ++mi) {
+    const auto& m = plan.motions[mi];
+    const auto k = arm_of(m.arm);
+    if (!k) continue;
+    const std::size_t e = m.last_step + 1;
+    const int before = static_cast<int>(m.last_step);
+    mark(m.last_step);
+    // Two arms at once: the next motion (with_previous) in lockstep,
+    // waypoint for waypoint; then this arm's controller, then the other's.
+    const bool paired = mi + 1 < plan.motions.size() && plan.motions[mi + 1].with_previous &&
+                        arm_of(plan.motions[mi + 1].arm) && plan.motions[mi + 1].path.size() == m.path.size();
+    if (paired) {
+      const std::size_t kb = *arm_of(plan.motions[mi + 1].arm);
+      for (std::size_t wp = 0; wp < m.path.size(); ++wp) s.go_both(*k, m.path[wp], kb, plan.motions[mi + 1].path[wp], before);
+    } else {
+      for (const auto& c : m.path) s.go(*k, c, before);
+    }
+    mark(m.last_step);
+    controller(*k, e);
+    if (paired) {
+      ++mi;
+      controller(*arm_of(plan.motions[mi].arm), plan.motions[mi].last_step + 1);
     }
   }
   out.duration = s.t.back();

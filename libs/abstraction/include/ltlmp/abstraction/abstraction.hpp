@@ -76,6 +76,7 @@ struct Step {
 // Where a GRASP->HOLD or PLACE->MOVE transition grasps or places, and what.
 struct Site {
   std::uint32_t location, object;
+  std::uint32_t arm = 0;  // several arms: the arm that grasps or places
 };
 
 // A transition that carries object `object` from node `from` to node `to`.

@@ -150,7 +150,7 @@ class BasicMultiArm {
     const auto held = r == Rule::GraspHold ? holding(to, *k) : holding(from, *k);
     const std::uint32_t at = ee(from, *k);
     if (!held || at >= L_) return std::nullopt;
-    return Site{at, *held};
+    return Site{at, *held, *k};
   }
   std::optional<Carry> carried(const node_type& from, const node_type& to) const noexcept {
     const auto k = acting_arm(from, to);

@@ -44,6 +44,11 @@ struct MotionQuery {
   // Several arms (World::arms): the arm that moves; state.others holds the
   // others where they stand.
   std::size_t arm = 0;
+  // Two arms at once: `arm` and `with_arm` move together along one path in
+  // their joint space (start and goals: arm's joints, then with_arm's;
+  // state.others holds with_arm with what it holds, at its start). A
+  // backend that cannot answers invalid_query. resume_key is not used.
+  std::optional<std::size_t> with_arm;
 };
 
 enum class MotionStatus { solved, timeout, invalid_start, invalid_goal, invalid_query };

@@ -50,6 +50,11 @@ class CollisionScene {
   // Places the resting objects and attaches the held one. Throws
   // std::invalid_argument on a malformed state.
   void set_state(const WorldState& state);
+  // Several arms: moves arm `arm` of the state's `others` to q (what it
+  // holds stays), updating the broad phase in place: a check of two arms
+  // moving at once costs a forward kinematics, not a rebuild. Throws
+  // std::invalid_argument for an arm not in the state or a wrong joint count.
+  void move_other(std::size_t arm, std::span<const double> q);
   [[nodiscard]] const WorldState& state() const;
   [[nodiscard]] const World& world() const;
   // The gap between the fingers (World::fingers; no effect without them):

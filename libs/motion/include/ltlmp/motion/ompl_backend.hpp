@@ -26,6 +26,7 @@
 // One backend is not thread-safe: use one per thread (they may share the
 // World). The first backend also lowers OMPL's console log level to warnings.
 #include <cstdint>
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -87,6 +88,8 @@ class OmplBackend final : public MotionBackend {
   std::unique_ptr<Impl> impl_;
   // Several arms (World::arms): one backend per arm, MotionQuery::arm picks.
   std::vector<std::unique_ptr<OmplBackend>> arms_;
+  MotionResult plan_together(const MotionQuery& query, const StopCondition& stop,
+                             std::chrono::steady_clock::time_point t0);
 };
 
 }  // namespace ltlmp::motion

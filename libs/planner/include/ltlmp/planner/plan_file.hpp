@@ -53,6 +53,10 @@ struct PlanMotion {
   std::optional<std::string> holding;
   std::vector<std::vector<double>> path;
   std::string arm = {};  // several arms: the arm that moves; empty for one arm
+  // Several arms: runs at once with the motion before it (another arm's),
+  // waypoint for waypoint (both paths have as many waypoints); the two
+  // GRASPs/PLACEs follow in step order.
+  bool with_previous = false;
   friend bool operator==(const PlanMotion&, const PlanMotion&) = default;
 };
 

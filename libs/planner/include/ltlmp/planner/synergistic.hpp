@@ -195,6 +195,11 @@ struct SynergisticOptions {
   // whole scene. Off with a caller's heuristic (it is written for the whole
   // scene's nodes).
   bool relevance = true;
+  // Several arms: two consecutive GRASPs/PLACEs of different arms (other
+  // objects, other locations) are planned as one motion of both arms in
+  // their joint space and run at once (PlanMotion::with_previous); when that
+  // fails they go one after the other. Off: every motion alone.
+  bool arms_at_once = true;
 };
 
 struct SynergisticResult {

@@ -57,7 +57,8 @@ class Product {
           unsigned max_state_bits = kMaxStateBits, unsigned reserve_bits = 0)
       : abs_(&abs), dfa_(&dfa), masks_(scene.letter_masks(dfa.aps())),
         num_locations_(static_cast<std::uint32_t>(scene.num_locations())),
-        num_objects_(static_cast<std::uint32_t>(scene.num_objects())) {
+        num_objects_(static_cast<std::uint32_t>(scene.num_objects())),
+        num_arms_(static_cast<std::uint32_t>(abs.num_arms())) {
     max_state_bits = std::clamp(max_state_bits, 1u, kMaxStateBits);
     unsigned qbits = dfa.on_the_fly() ? std::min(dfa_state_bits(dfa), max_state_bits) : dfa_state_bits(dfa);
     constexpr unsigned words = static_cast<unsigned>(search::word_count_v<node_type>);
@@ -155,19 +156,30 @@ class Product {
   }
 
   // Leaves out every transition that grasps `object` at `location` or places
-  // it there (GRASP->HOLD and PLACE->MOVE; the naive grasp and place). Only
-  // removes edges, so an admissible or consistent heuristic stays so; call
-  // it before searching (the symmetry group reads it, symmetry.hpp).
+  // it there (GRASP->HOLD and PLACE->MOVE; the naive grasp and place), by
+  // any arm, or (several arms) by arm `arm` only. Only removes edges, so an
+  // admissible or consistent heuristic stays so; call it before searching
+  // (the symmetry group reads it, symmetry.hpp).
   void forbid_grasp_place(std::uint32_t location, std::uint32_t object) {
-    if (location >= num_locations_ || object >= num_objects_)
-      throw std::invalid_argument("forbid_grasp_place: no location " + std::to_string(location) + " or object " +
-                                  std::to_string(object));
-    if (forbidden_.empty()) forbidden_.assign(std::size_t{num_locations_} * num_objects_, false);
-    forbidden_[std::size_t{object} * num_locations_ + location] = true;
+    for (std::uint32_t k = 0; k < num_arms_; ++k) forbid_grasp_place(location, object, k);
   }
+  void forbid_grasp_place(std::uint32_t location, std::uint32_t object, std::uint32_t arm) {
+    if (location >= num_locations_ || object >= num_objects_ || arm >= num_arms_)
+      throw std::invalid_argument("forbid_grasp_place: no location " + std::to_string(location) + ", object " +
+                                  std::to_string(object) + " or arm " + std::to_string(arm));
+    if (forbidden_.empty()) forbidden_.assign(std::size_t{num_arms_} * num_locations_ * num_objects_, false);
+    forbidden_[(std::size_t{arm} * num_objects_ + object) * num_locations_ + location] = true;
+  }
+  // By some arm (one arm: by the arm), or by arm `arm`.
   bool grasp_place_forbidden(std::uint32_t location, std::uint32_t object) const noexcept {
-    return !forbidden_.empty() && forbidden_[std::size_t{object} * num_locations_ + location];
+    for (std::uint32_t k = 0; k < num_arms_; ++k)
+      if (grasp_place_forbidden(location, object, k)) return true;
+    return false;
   }
+  bool grasp_place_forbidden(std::uint32_t location, std::uint32_t object, std::uint32_t arm) const noexcept {
+    return !forbidden_.empty() && forbidden_[(std::size_t{arm} * num_objects_ + object) * num_locations_ + location];
+  }
+  std::uint32_t num_arms() const noexcept { return num_arms_; }
   bool any_forbidden() const noexcept { return !forbidden_.empty(); }
 
   // The rule of abstraction transition from -> to, if it is one.
@@ -201,14 +213,15 @@ class Product {
   // forbidden location (the abstraction says where: site()).
   bool handles_forbidden(const node_type& v, const node_type& w, abstraction::Rule r) const noexcept {
     const auto site = abs_->site(v, w, r);
-    return site && grasp_place_forbidden(site->location, site->object);
+    return site && site->arm < num_arms_ && grasp_place_forbidden(site->location, site->object, site->arm);
   }
 
   const A* abs_;
   const automaton::Dfa* dfa_;
   std::vector<Letter> masks_;
-  std::vector<bool> forbidden_;   // [object * |L| + location]; empty: nothing forbidden
+  std::vector<bool> forbidden_;   // [(arm * |O| + object) * |L| + location]; empty: nothing forbidden
   std::uint32_t num_locations_, num_objects_;
+  std::uint32_t num_arms_ = 1;
   abstraction::Field q_field_, reserved_;
   std::uint64_t q_limit_ = ~std::uint64_t{0};
   mutable bool automaton_full_ = false;

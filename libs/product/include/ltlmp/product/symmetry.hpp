@@ -113,10 +113,10 @@ Symmetry<A>::Symmetry(const Product<A>& p, bool enabled) : abs_(&p.abstraction()
   for (std::uint32_t l = 0; l < L_; ++l) {
     if (pinned[l]) continue;
     std::vector<Letter> col(O_);
-    std::vector<bool> forbidden(O_);
+    std::vector<bool> forbidden;  // per object and arm
     for (std::uint32_t o = 0; o < O_; ++o) {
       col[o] = p.mask(o, l);
-      forbidden[o] = p.grasp_place_forbidden(l, o);
+      for (std::uint32_t k = 0; k < p.num_arms(); ++k) forbidden.push_back(p.grasp_place_forbidden(l, o, k));
     }
     std::vector<bool> arms;
     for (const auto& a : scene.arms()) arms.push_back(a.reach[l]);
