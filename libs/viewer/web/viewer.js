@@ -324,7 +324,10 @@
           return 'gripper';
         }
         var loc = st ? st.at[n] : data.initial[n];
-        if (loc < 0 && st) loc = st.ee;  // just put down (PLACE) or about to be lifted
+        if (loc < 0 && st) {  // just put down (PLACE) or about to be lifted: where its arm is
+          loc = st.ee;
+          if (st.arms) st.arms.forEach(function (a) { if (a.holding === n) loc = a.ee; });
+        }
         setPose(o.mesh, o.rest[loc]);
         return data.nodes[loc];
       });

@@ -4,6 +4,7 @@
 // (LTLMP_VIEWER_ARTIFACTS, default BUILD/viewer_artifacts). Without a
 // chromium the cases print "skipped: chromium not found" (CTest counts them
 // as skipped).
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -347,6 +348,30 @@ TEST_CASE("viewer in chromium: two arms hand the bottle over, and it ends where 
               st["objects"]["bottle"]["position"][2].get<double>() > -0.18 + 0.11 + 0.02;
   }
   CHECK(carried);
+  CHECK(end["accepting"] == true);
+  check_no_errors(tab);
+}
+
+TEST_CASE("viewer in chromium: two arms moving at once end where the plan leaves their objects",
+          "[viewer][browser][arms]") {
+  REQUIRE_CHROMIUM(exe);
+  const auto html = page("browser_two_arms_at_once", "plan " + scenario_path("two_arms/baxter_handoff.yaml") +
+                                                         " --task at_once");
+  const auto plan = planner::read_plan_file(test::viewer_tmp("browser_two_arms_at_once.json"));
+  REQUIRE(plan);
+  CHECK(std::any_of(plan.plan->motions.begin(), plan.plan->motions.end(),
+                    [](const planner::PlanMotion& m) { return m.with_previous; }));
+  Session s(exe, "two_arms_at_once");
+  test::Tab tab(*s.browser, 1280, 800);
+  open_paused(tab, html);
+  CHECK(tab.eval("ltlmpViewer.mode") == "3d");
+  tab.eval("ltlmpViewer.seek(ltlmpViewer.duration * 0.3)");
+  tab.screenshot(artifacts() / "two_arms_at_once.png");
+  tab.eval("ltlmpViewer.seek(ltlmpViewer.duration)");
+  const auto end = tab.eval("ltlmpViewer.state()");
+  INFO(end.dump());
+  for (const auto& [object, at] : final_placements(test::viewer_tmp("browser_two_arms_at_once.json")))
+    CHECK(end["objects"][object]["at"] == at);
   CHECK(end["accepting"] == true);
   check_no_errors(tab);
 }
