@@ -131,8 +131,9 @@ cat > "$tmp/m.dae" <<'DAE'
 DAE
 add mesh "$tmp/m.dae"
 
-# Plans: the two-arm Baxter's handoffs with motions (arm_joints, motions[].arm).
-for t in deliver there_and_back; do
+# Plans: the two-arm Baxter's handoffs and two arms at once with motions
+# (arm_joints, motions[].arm, with_previous).
+for t in deliver there_and_back at_once; do
   "$ltlmp" plan data/scenarios/two_arms/baxter_handoff.yaml --task "$t" --json "$tmp/p.json" > /dev/null && add plan "$tmp/p.json"
 done
 # Plans: PR2-1's tasks at task level (task-plan) and with motions (plan),

@@ -1,8 +1,9 @@
 // Plan files (docs/plan-format.md, contracts §5) as `validate` and `view`
 // read them: parsed, then validated — steps, word and motions — against the
 // scenario whose objects the plan's first step names (PR2-1 with its
-// geometry, or blocker_fixed, whose plans are infeasible ones with an
-// explanation). Oracle: a parsed plan written back and parsed again is the
+// geometry, blocker_fixed, whose plans are infeasible ones with an
+// explanation, or the two-arm Baxter: several arms' motions, handoffs and
+// two arms at once). Oracle: a parsed plan written back and parsed again is the
 // same plan. validate must answer every parsed plan with a report, never
 // throw.
 #include <ltlmp/motion/world.hpp>
@@ -26,7 +27,7 @@ struct Scene {
 const std::vector<Scene>& scenes() {
   static const auto s = [] {
     std::vector<Scene> v;
-    for (const char* name : {"pr2_1.yaml", "blocker_fixed.yaml"}) {
+    for (const char* name : {"pr2_1.yaml", "blocker_fixed.yaml", "two_arms/baxter_handoff.yaml"}) {
       const auto file = fuzz::source_dir() / "data" / "scenarios" / name;
       auto loaded = scene::load_scenario_file(file);
       if (!loaded) fuzz::wrong(loaded.error);

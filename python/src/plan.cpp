@@ -56,6 +56,18 @@ struct PyPlan {
   std::shared_ptr<const motion::World> world;     // the world it was planned in
 };
 
+// abstraction=: None is the scene's default (multi when it declares
+// robot.arms); a one-arm abstraction must be able to represent the scene.
+std::string abstraction_of(const ScenarioHandle& h, const std::optional<std::string>& arg) {
+  const std::string a = arg.value_or(std::string(product::default_abstraction(*h.scenario)));
+  if (a != "manipulation" && a != "naive" && a != "multi")
+    throw py::value_error(fmt::format("abstraction='{}': expected 'manipulation', 'naive' or 'multi'", a));
+  if (a != "multi")
+    if (const std::string why = h.scenario->one_arm_error(); !why.empty())
+      throw py::value_error(fmt::format("abstraction='{}': {}", a, why));
+  return a;
+}
+
 std::shared_ptr<PyPlan> make_plan(planner::PlanFile file) {
   auto p = std::make_shared<PyPlan>();
   for (const auto& m : file.motions) {
@@ -231,13 +243,7 @@ std::shared_ptr<PyPlan> task_plan(const ScenarioHandle& h, const std::optional<s
                                   bool admissible, const py::object& relevance, const std::string& cost) {
   if (cost != "sum" && cost != "makespan")
     throw py::value_error(fmt::format("cost='{}': expected 'sum' or 'makespan'", cost));
-  // None: the scene's default (multi when it declares robot.arms).
-  const std::string abstraction = abstraction_arg.value_or(std::string(product::default_abstraction(*h.scenario)));
-  if (abstraction != "manipulation" && abstraction != "naive" && abstraction != "multi")
-    throw py::value_error(fmt::format("abstraction='{}': expected 'manipulation', 'naive' or 'multi'", abstraction));
-  if (abstraction != "multi")
-    if (const std::string why = h.scenario->one_arm_error(); !why.empty())
-      throw py::value_error(fmt::format("abstraction='{}': {}", abstraction, why));
+  const std::string abstraction = abstraction_of(h, abstraction_arg);
   const auto sem = semantics_arg(semantics);
   const auto t = task_of(h, task, formula, sem, tier_arg(automaton));
   planner::TaskPlanOptions o;
@@ -296,13 +302,7 @@ std::shared_ptr<PyPlan> plan(const ScenarioHandle& h, const std::optional<std::s
   if (!(resolution > 0)) throw py::value_error(fmt::format("resolution={}: must be positive", resolution));
   if (collision && *collision != "convex" && *collision != "exact")
     throw py::value_error(fmt::format("collision='{}': expected 'convex' or 'exact'", *collision));
-  // None: the scene's default (multi when it declares robot.arms).
-  const std::string abstraction = abstraction_arg.value_or(std::string(product::default_abstraction(*h.scenario)));
-  if (abstraction != "manipulation" && abstraction != "naive" && abstraction != "multi")
-    throw py::value_error(fmt::format("abstraction='{}': expected 'manipulation', 'naive' or 'multi'", abstraction));
-  if (abstraction != "multi")
-    if (const std::string why = h.scenario->one_arm_error(); !why.empty())
-      throw py::value_error(fmt::format("abstraction='{}': {}", abstraction, why));
+  const std::string abstraction = abstraction_of(h, abstraction_arg);
   motion::MotionReuse reuse{};
   try {
     reuse = motion::parse_motion_reuse(motion_reuse);

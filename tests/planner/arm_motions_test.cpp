@@ -30,7 +30,8 @@ std::string task_formula(const scene::Scenario& s, const std::string& task) {
   return {};
 }
 
-PlanFile plan_handoff(const std::string& task, std::uint32_t seed) {
+// `ltlmp plan` on the scene's task, OMPL with this seed.
+PlanFile plan_task(const std::string& task, std::uint32_t seed, bool arms_at_once = true) {
   const auto& s = scenario("two_arms/baxter_handoff.yaml");
   const auto w = baxter_two();
   motion::OmplOptions oo;
@@ -40,9 +41,11 @@ PlanFile plan_handoff(const std::string& task, std::uint32_t seed) {
   SynergisticOptions so;
   so.abstraction = "multi";
   so.time_limit_s = 30;
-  auto r = plan(s, task_formula(s, task), geo, backend, so);
-  return r.plan;
+  so.arms_at_once = arms_at_once;
+  return plan(s, task_formula(s, task), geo, backend, so).plan;
 }
+
+PlanFile plan_handoff(const std::string& task, std::uint32_t seed) { return plan_task(task, seed); }
 
 bool handed_over(const PlanFile& p) {
   for (std::size_t i = 1; i < p.steps.size(); ++i)
@@ -176,19 +179,7 @@ TEST_CASE("two arms: a geometry that does not match the scene is refused", "[arm
 }
 
 namespace {
-PlanFile plan_at_once(std::uint32_t seed, bool at_once) {
-  const auto& s = scenario("two_arms/baxter_handoff.yaml");
-  const auto w = baxter_two();
-  motion::OmplOptions oo;
-  oo.seed = seed;
-  motion::OmplBackend backend(w, oo);
-  WorldGeometry geo(w);
-  SynergisticOptions so;
-  so.abstraction = "multi";
-  so.time_limit_s = 30;
-  so.arms_at_once = at_once;
-  return plan(s, task_formula(s, "at_once"), geo, backend, so).plan;
-}
+PlanFile plan_at_once(std::uint32_t seed, bool at_once) { return plan_task("at_once", seed, at_once); }
 
 // The time to run the motions: per motion (or pair run at once, the slower
 // arm) the sum over edges of the largest joint change.

@@ -381,9 +381,17 @@ struct CollisionScene::Impl {
       throw std::invalid_argument("move_other: " + std::to_string(q.size()) + " joint values for arm '" + p.arm_name +
                                   "' of " + std::to_string(p.robot.dof()));
     it->q.assign(q.begin(), q.end());
-    OtherArm& oa = other_arm(arm);
-    p.robot.forward(q, oa.frames);
-    const double open = it->held ? p.holding_opening(*it->held) : (p.fingers ? p.fingers->rest_opening : 0.0);
+    place_other(*it, nullptr);
+    env.update();
+  }
+
+  // Forward kinematics of another arm into its shapes (fingers at what it
+  // holds, or open at rest) and its held object; into objs when given.
+  void place_other(const ArmPose& a, std::vector<fcl::CollisionObjectd*>* objs) {
+    const World& p = *world.peers[a.arm];
+    OtherArm& oa = other_arm(a.arm);
+    p.robot.forward(a.q, oa.frames);
+    const double open = a.held ? p.holding_opening(*a.held) : (p.fingers ? p.fingers->rest_opening : 0.0);
     const double shift = p.fingers ? 0.5 * (open - p.fingers->rest_opening) : 0.0;
     for (auto& rs : oa.shapes) {
       if (rs.finger_side != 0)
@@ -392,14 +400,15 @@ struct CollisionScene::Impl {
       else
         rs.obj->setTransform(p.base_pose * oa.frames[rs.frame] * rs.local);
       rs.obj->computeAABB();
+      if (objs) objs->push_back(rs.obj.get());
     }
-    if (it->held) {
-      auto& obj = *oa.held[*it->held];
+    if (a.held) {
+      auto& obj = *oa.held[*a.held];
       const Eigen::Isometry3d tool = p.base_pose * oa.frames[p.robot.dof()] * p.robot.tool_offset();
-      obj.setTransform(tool * p.held_offset(*it->held) * p.objects[*it->held].shape.pose);
+      obj.setTransform(tool * p.held_offset(*a.held) * p.objects[*a.held].shape.pose);
       obj.computeAABB();
+      if (objs) objs->push_back(&obj);
     }
-    env.update();
   }
 
   // Another arm where it stands, and what it holds, into the environment.
@@ -414,26 +423,7 @@ struct CollisionScene::Impl {
     if (a.held && (*a.held >= world.objects.size() || state.placement[*a.held] != WorldState::nowhere ||
                    (held && *held == *a.held)))
       throw std::invalid_argument("world state has arm '" + p.arm_name + "' hold an object that is unknown, resting or held");
-    OtherArm& oa = other_arm(a.arm);
-    p.robot.forward(a.q, oa.frames);
-    const double open = a.held ? p.holding_opening(*a.held) : (p.fingers ? p.fingers->rest_opening : 0.0);
-    const double shift = p.fingers ? 0.5 * (open - p.fingers->rest_opening) : 0.0;
-    for (auto& rs : oa.shapes) {
-      if (rs.finger_side != 0)
-        rs.obj->setTransform(p.base_pose * oa.frames[rs.frame] *
-                             Eigen::Translation3d(rs.finger_side * shift * oa.closing_dir) * rs.local);
-      else
-        rs.obj->setTransform(p.base_pose * oa.frames[rs.frame] * rs.local);
-      rs.obj->computeAABB();
-      objs.push_back(rs.obj.get());
-    }
-    if (a.held) {
-      auto& obj = *oa.held[*a.held];
-      const Eigen::Isometry3d tool = p.base_pose * oa.frames[p.robot.dof()] * p.robot.tool_offset();
-      obj.setTransform(tool * p.held_offset(*a.held) * p.objects[*a.held].shape.pose);
-      obj.computeAABB();
-      objs.push_back(&obj);
-    }
+    place_other(a, &objs);
   }
 
   struct Query {

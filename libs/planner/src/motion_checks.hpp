@@ -11,6 +11,7 @@
 
 #include <ltlmp/motion/collision.hpp>
 #include <ltlmp/planner/plan_file.hpp>
+#include <ltlmp/planner/validate.hpp>
 
 namespace ltlmp::planner::detail {
 
@@ -83,6 +84,25 @@ inline std::optional<motion::WorldState> state_of(const motion::World& world, co
     state.placement[*oi] = static_cast<int>(*li);
   }
   return state;
+}
+
+// The exact distance at q (motion k, `where()` says where) to the nearest
+// obstacle or resting object into r.clearance when nearer than any before;
+// the text of a min_clearance problem when it is nearer than that (empty
+// otherwise).
+template <class Where>
+std::string measure_clearance(motion::CollisionScene& scene, std::span<const double> q, std::size_t k, Where&& where,
+                              const ValidateOptions& opt, ValidationReport& r) {
+  const double horizon = r.clearance ? std::min(r.clearance->distance, opt.clearance_horizon) : opt.clearance_horizon;
+  const double need = opt.min_clearance.value_or(0.0);
+  const auto c = scene.clearance(q, std::max(horizon, need));
+  if (!c) return {};
+  if (!r.clearance || c->distance < r.clearance->distance)
+    r.clearance = ClearanceReport{c->distance, k, where(), c->pair.first, c->pair.second};
+  if (opt.min_clearance && c->distance < need)
+    return fmt::format("{} passes {:.4f} m from {} ({}), nearer than the required clearance {} m", where(), c->distance,
+                       c->pair.second, c->pair.first, need);
+  return {};
 }
 
 }  // namespace ltlmp::planner::detail

@@ -256,15 +256,8 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
         stop = true;
         return;
       }
-      const double horizon = r.clearance ? std::min(r.clearance->distance, opt.clearance_horizon) : opt.clearance_horizon;
-      const double need = opt.min_clearance.value_or(0.0);
-      const auto c = scene.clearance(q, std::max(horizon, need));
-      if (!c) return;
-      if (!r.clearance || c->distance < r.clearance->distance)
-        r.clearance = ClearanceReport{c->distance, k, where(), c->pair.first, c->pair.second};
-      if (opt.min_clearance && c->distance < need) {
-        fail(k, fmt::format("{} passes {:.4f} m from {} ({}), nearer than the required clearance {} m", where(),
-                            c->distance, c->pair.second, c->pair.first, need));
+      if (auto text = measure_clearance(scene, q, k, where, opt, r); !text.empty()) {
+        fail(k, std::move(text));
         stop = true;
       }
     };

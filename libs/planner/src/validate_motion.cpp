@@ -256,15 +256,9 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
     bool hit = false;
     bool too_near = false;  // one min_clearance problem per motion
     auto measure = [&](std::span<const double> q, auto&& where) {
-      const double horizon = r.clearance ? std::min(r.clearance->distance, opt.clearance_horizon) : opt.clearance_horizon;
-      const double need = opt.min_clearance.value_or(0.0);
-      const auto c = scene.clearance(q, std::max(horizon, need));
-      if (!c) return;
-      if (!r.clearance || c->distance < r.clearance->distance)
-        r.clearance = ClearanceReport{c->distance, k, where(), c->pair.first, c->pair.second};
-      if (opt.min_clearance && c->distance < need && !too_near) {
-        fail(k, fmt::format("{} passes {:.4f} m from {} ({}), nearer than the required clearance {} m", where(),
-                            c->distance, c->pair.second, c->pair.first, need));
+      auto text = measure_clearance(scene, q, k, where, opt, r);
+      if (!text.empty() && !too_near) {
+        fail(k, std::move(text));
         too_near = true;
       }
     };
