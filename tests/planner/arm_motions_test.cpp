@@ -255,3 +255,27 @@ TEST_CASE("two arms at once: validate checks the pair in lockstep", "[arms][moti
     CHECK(mentions(validate(s, p, w.get()), "no handoff"));
   }
 }
+
+TEST_CASE("two arms on the real PR2: PR2-2 k = 4 phi3 with motions, the snack crossing from arm to arm", "[arms][motion]") {
+  const auto& s = scenario("two_arms/pr2_2_k4.yaml");
+  static const auto w = motion::load_world(data("two_arms/pr2_2_k4.yaml"));
+  REQUIRE(w->arms.size() == 2);
+  for (std::uint32_t seed = 1; seed <= 5; ++seed) {
+    INFO("seed " << seed);
+    motion::OmplOptions oo;
+    oo.seed = seed;
+    motion::OmplBackend backend(w, oo);
+    WorldGeometry geo(w);
+    SynergisticOptions so;
+    so.abstraction = "multi";
+    so.time_limit_s = 60;
+    const PlanFile p = plan(s, task_formula(s, "phi3"), geo, backend, so).plan;
+    REQUIRE(p.status == "solved");
+    const auto r = validate(s, p, w.get());
+    INFO(joined(r));
+    CHECK(r.valid());
+    // Both arms serve their customers: each has motions.
+    CHECK(std::any_of(p.motions.begin(), p.motions.end(), [](const PlanMotion& m) { return m.arm == "left"; }));
+    CHECK(std::any_of(p.motions.begin(), p.motions.end(), [](const PlanMotion& m) { return m.arm == "right"; }));
+  }
+}

@@ -1,7 +1,8 @@
 # PR2-2 (thesis Sec. 5.4) with k = 4 customers and both of the PR2's arms:
 # the left arm serves customers 1 and 2, the right arm customers 3 and 4,
 # and both reach the prep area P1/P2 and the bar's middle I, where they may
-# hand objects over (the default: every node both reach). Task level only.
+# hand objects over (the default: every node both reach). Motions: the real
+# PR2 standing at the bar (geometry/pr2_2_k4_two_arms.geometry.yaml).
 name: pr2_2_k4_two_arms
 locations:
   - {name: P1, labels: [prep]}
@@ -27,3 +28,5 @@ tasks:
   phi3: "F(snack@cus1) & F(snack@cus2) & F(snack@cus3) & F(snack@cus4)"
   phi2: "F(drink1@cus2 & drink2@prep & F(snack@cus1 & F(tipjar@cus1)) & F(snack@cus2 & F(tipjar@cus2)) & F(snack@cus3 & F(tipjar@cus3)) & F(snack@cus4 & F(tipjar@cus4)))"
   deliveries: "F(drink1@cus2) & F(snack@cus4)"
+
+geometry: {include: ../geometry/pr2_2_k4_two_arms.geometry.yaml}

@@ -750,6 +750,7 @@ void read_handoff_sites(const Reader& r, const YAML::Node& hs, const YAML::Node&
   if (const auto lg = root["location_graph"]; lg && lg.IsMap() && lg["intermediate"] && lg["intermediate"].IsSequence())
     for (const auto& n : lg["intermediate"])
       if (n.IsScalar()) nodes.insert(n.Scalar());
+  if (!root["location_graph"]) nodes.insert("I");  // the default graph's one intermediate node (docs/scenarios.md)
   for (const auto& kv : hs) {
     const auto name = kv.first.as<std::string>();
     const std::string kn = k + "." + name;
