@@ -165,3 +165,15 @@ TEST_CASE("fuzz finding: validate answers a plan whose GRASP location holds anot
     CHECK(r.out.find("internal error") == std::string::npos);
   }
 }
+
+TEST_CASE("fuzz finding: validate answers at once a plan whose formula's explicit DFA is slow to build", "[fuzz]") {
+  // F(… & F(snack@cus1 & X^28 F(tipjar@cus1)) …): the minimal DFA is small,
+  // its construction exponential in the X-depth (minutes); validate checks
+  // such a plan on the fly (the word against the formula, the DFA numbers up
+  // to a renaming). The steps are the fuzzer's: invalid, said at once.
+  const auto r = validate_regression("formula-deep-next-explicit-dfa.json");
+  INFO(r.out);
+  CHECK(r.rc == 1);
+  CHECK(r.out.find("invalid: ") != std::string::npos);
+  CHECK(r.out.find("internal error") == std::string::npos);
+}

@@ -529,13 +529,18 @@ void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationRep
   // A plan made on the fly numbers its DFA states in the order its search
   // built them: they are checked against the on-the-fly automaton up to a
   // renaming (one number per state, one state per number).
-  const bool lazy = plan.stats.automaton == "lazy";
+  // An explicit plan's formula is translated by the auto tier: a formula
+  // whose minimal DFA takes too long to build (F(a & X^28 F b): the
+  // construction is exponential in the X-depth although the DFA is small;
+  // fuzz finding 12) is checked on the fly instead, its numbers up to a
+  // renaming as a lazy plan's.
   auto t = automaton::translate(*formula, ltlf ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe,
-                                lazy ? automaton::Tier::Lazy : automaton::Tier::Explicit);
+                                plan.stats.automaton == "lazy" ? automaton::Tier::Lazy : automaton::Tier::Auto);
   if (!t) {
     c.plan(fmt::format("formula '{}': {}", plan.formula, t.error));
     return;
   }
+  const bool lazy = t.dfa->on_the_fly();
   const automaton::Dfa& dfa = *t.dfa;
   automaton::State q = dfa.initial();
   std::optional<automaton::Letter> last;
