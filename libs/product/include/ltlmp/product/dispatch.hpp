@@ -75,7 +75,7 @@ inline std::string_view default_abstraction(const scene::Scenario& s) noexcept {
 // name, or a one-arm abstraction on a scene it cannot represent
 // (Scenario::one_arm_error), and std::length_error (with
 // too_wide_message) when no supported width fits. With OneArmOnly, "multi"
-// is refused too (code written for one arm: the synergistic layer).
+// is refused too (for a caller's code written for one arm only).
 // `extra_bits`: room to keep after the DFA state (Product's reserve_bits).
 template <bool OneArmOnly = false, class F>
 decltype(auto) with_abstraction(std::string_view name, const scene::Scenario& s, const automaton::Dfa& dfa, F&& f,
@@ -88,7 +88,7 @@ decltype(auto) with_abstraction(std::string_view name, const scene::Scenario& s,
     throw std::invalid_argument("unknown abstraction '" + std::string(name) + "' (manipulation, naive or multi)");
   if (multi) {
     if constexpr (OneArmOnly) {
-      throw std::invalid_argument("the multi abstraction (several arms) is planned at task level only so far: motions are planned for one arm");
+      throw std::invalid_argument("the multi abstraction (several arms) is not planned by this code, which is written for one arm");
     } else {
       const unsigned words = abstraction::MultiArm::words_needed(s, dfa_state_bits(dfa) + extra_bits);
       const unsigned width = abstraction::node_width(words);
