@@ -30,19 +30,23 @@ std::string task_formula(const scene::Scenario& s, const std::string& task) {
   return {};
 }
 
-// `ltlmp plan` on the scene's task, OMPL with this seed.
-PlanFile plan_task(const std::string& task, std::uint32_t seed, bool arms_at_once = true) {
-  const auto& s = scenario("two_arms/baxter_handoff.yaml");
-  const auto w = baxter_two();
+// `ltlmp plan` on a two-arm scene's task, OMPL with this seed.
+PlanFile plan_in(const scene::Scenario& s, const std::shared_ptr<const motion::World>& w, const std::string& task,
+                 std::uint32_t seed, bool arms_at_once = true, double time_limit = 30) {
   motion::OmplOptions oo;
   oo.seed = seed;
   motion::OmplBackend backend(w, oo);
   WorldGeometry geo(w);
   SynergisticOptions so;
   so.abstraction = "multi";
-  so.time_limit_s = 30;
+  so.time_limit_s = time_limit;
   so.arms_at_once = arms_at_once;
   return plan(s, task_formula(s, task), geo, backend, so).plan;
+}
+
+// The Baxter handoff scene's.
+PlanFile plan_task(const std::string& task, std::uint32_t seed, bool arms_at_once = true) {
+  return plan_in(scenario("two_arms/baxter_handoff.yaml"), baxter_two(), task, seed, arms_at_once);
 }
 
 PlanFile plan_handoff(const std::string& task, std::uint32_t seed) { return plan_task(task, seed); }
@@ -262,14 +266,7 @@ TEST_CASE("two arms on the real PR2: PR2-2 k = 4 phi3 with motions, the snack cr
   REQUIRE(w->arms.size() == 2);
   for (std::uint32_t seed = 1; seed <= 5; ++seed) {
     INFO("seed " << seed);
-    motion::OmplOptions oo;
-    oo.seed = seed;
-    motion::OmplBackend backend(w, oo);
-    WorldGeometry geo(w);
-    SynergisticOptions so;
-    so.abstraction = "multi";
-    so.time_limit_s = 60;
-    const PlanFile p = plan(s, task_formula(s, "phi3"), geo, backend, so).plan;
+    const PlanFile p = plan_in(s, w, "phi3", seed, true, 60);
     REQUIRE(p.status == "solved");
     const auto r = validate(s, p, w.get());
     INFO(joined(r));
