@@ -57,6 +57,7 @@ for k in $(seq 2 8); do
     echo "  drink2: {cylinder: [0.04, 0.12]}"
     echo "  tipjar: {cylinder: [0.04, 0.14]}"
     echo "grasp:"
+    echo "  approach: side           # side grasps only, across the bar (docs/geometry.md \"Grasps\")"
     echo "  approach_axis: x"
     echo "  closing_axis: y"
     echo "  approach_direction: [1.0, 0.0]   # across the bar"

@@ -37,14 +37,18 @@ ltlmp_add_library(motion
     src/ik.cpp
     src/shapes.cpp
     src/world.cpp
+    src/grasps.cpp
+    src/gripper.cpp
+    src/effector.cpp
     src/preimages.cpp
+    src/reach.cpp
     src/collision.cpp
     src/controller.cpp
     src/ompl_backend.cpp
     src/scripted_backend.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS ${LTLMP_OMPL_LINK} fcl urdfdom::urdfdom_model yaml-cpp assimp::assimp Qhull::qhull_r
-               tinyxml2::tinyxml2)
+               tinyxml2::tinyxml2 fmt::fmt)
 if(NOT TARGET ompl::ompl)
   target_include_directories(ltlmp_motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 endif()

@@ -37,11 +37,12 @@ TEST_CASE("Held object against the table is found and lifted it is free", "[moti
   without.set_state(empty_hand);
   bool found = false;
   for (std::size_t l = 0; l < w->locations.size() && !found; ++l)
-    for (std::size_t k = 0; k < w->grasp.yaw_offsets.size() && !found; ++k)
+    for (const auto& cand : ltlmp::motion::grasp_candidates(*w, l, can))
       for (double drop : {0.02, 0.025, 0.03}) {
+        if (found || cand.grasp != 0) break;
         IkOptions o;
         o.restarts = 10;
-        auto sols = solve_ik(w->robot, w->to_base(w->grasp_tool_pose(l, can, k, 0.0, -drop)), o, w->home,
+        auto sols = solve_ik(w->robot, w->to_base(ltlmp::motion::candidate_pose(cand, 0.0, -drop)), o, w->home,
                              [&](std::span<const double> c) { return !without.in_collision(c); });
         if (sols.empty()) continue;
         const auto c = scene.first_contact(sols.front());
@@ -65,7 +66,7 @@ TEST_CASE("The arm against an occupied location is found and empty it is free", 
   free_scene.set_state(empty);
   busy.set_state(occupied);
   // The gripper closed around where the snack box stands.
-  const auto q = reach(*w, w->grasp_tool_pose(l3, snack, 0, 0.0, 0.0),
+  const auto q = reach(*w, ltlmp::motion::grasp_candidates(*w, l3, snack).front().tool,
                        [&](std::span<const double> c) { return !free_scene.in_collision(c); });
   CHECK(!free_scene.in_collision(q));
   const auto c = busy.first_contact(q);

@@ -383,10 +383,30 @@ TEST_CASE("mesh: file errors name the file", "[mesh]") {
 
   const fs::path tetra = write_file("scale_tetra.stl", ascii_tetrahedron());
   for (const Eigen::Vector3d& bad :
-       {Eigen::Vector3d(0, 1, 1), Eigen::Vector3d(1, -1, 1), Eigen::Vector3d(1, 1, std::nan("")),
+       {Eigen::Vector3d(0, 1, 1), Eigen::Vector3d(1, 1, std::nan("")),
         Eigen::Vector3d(std::numeric_limits<double>::infinity(), 1, 1)})
-    check_error(tetra, "must be finite and positive", bad);
+    check_error(tetra, "must be finite and non-zero", bad);
   CHECK_NOTHROW(load_mesh(tetra, Eigen::Vector3d(1e-3, 1e-3, 1e-3)));
+  // A negative factor mirrors (TIAGo++ mirrors one arm's meshes for the
+  // other): the vertices mirrored, the triangles still facing outwards.
+  const auto plain = load_mesh(tetra), mirrored = load_mesh(tetra, Eigen::Vector3d(1, -1, -1));
+  REQUIRE(mirrored->vertices.size() == plain->vertices.size());
+  for (std::size_t i = 0; i < plain->vertices.size(); ++i)
+    CHECK(mirrored->vertices[i].isApprox(plain->vertices[i].cwiseProduct(Eigen::Vector3d(1, -1, -1))));
+  auto outward = [](const Mesh& m) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const auto& v : m.vertices) c += v;
+    c /= static_cast<double>(m.vertices.size());
+    for (const auto& t : m.triangles) {
+      const Eigen::Vector3d n = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
+      if (n.dot(m.vertices[t[0]] - c) <= 0.0) return false;
+    }
+    return true;
+  };
+  CHECK(outward(*plain));
+  CHECK(outward(*mirrored));
+  // A mirror in one axis only (an odd number) flips too; two (even) rotate.
+  CHECK(outward(*load_mesh(tetra, Eigen::Vector3d(-2, 1, 1))));
 }
 
 TEST_CASE("convex hull: a cube with interior points", "[mesh]") {

@@ -33,16 +33,18 @@ void check_controller(const World& w, std::size_t l, std::size_t o, std::size_t 
   CHECK(ap.front() == im.grasp_pre[i]);
   CHECK(lf.front() == ap.back());
   CHECK(lf.back() == im.grasp_post[i]);
-  CollisionScene exact(w, 0.0);
+  CollisionScene exact(w, 0.0, MeshCheck::exact);
   auto tool_at = [&](const Configuration& q) { return Eigen::Isometry3d(w.base_pose * w.robot.tool_pose(q)); };
-  const Eigen::Vector3d grasp_point = w.resting_pose(l, o) * w.grasp_point(o);
+  // The image's grasp: the tool point in the object's frame (on its axis).
+  const std::size_t g = w.image_grasp(l, o, i);
+  const Eigen::Vector3d grasp_point = w.resting_pose(l, o) * w.held_offset(o, g).inverse().translation();
   const Eigen::Vector3d start = tool_at(ap.front()).translation();
   auto off_line = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
     const Eigen::Vector3d d = (b - a).normalized();
     return (p - a - (p - a).dot(d) * d).norm();
   };
   exact.set_state(resting);
-  exact.set_opening(w.approach_opening(o));
+  exact.set_opening(w.approach_opening(o, g));
   for (std::size_t t = 0; t < ap.size(); ++t) {
     CHECK_FALSE(exact.in_collision(ap[t]));
     CHECK(off_line(tool_at(ap[t]).translation(), start, grasp_point) < 1e-3);
@@ -54,7 +56,7 @@ void check_controller(const World& w, std::size_t l, std::size_t o, std::size_t 
     CHECK_FALSE(exact.in_collision(q));
     CHECK(off_line(tool_at(q).translation(), grasp_point, grasp_point + Eigen::Vector3d(0, 0, 1)) < 1e-3);
   }
-  Eigen::Isometry3d carried = tool_at(lf.back()) * w.held_offset(o);
+  Eigen::Isometry3d carried = tool_at(lf.back()) * w.held_offset(o, g);
   carried.translation().z() -= w.grasp.lift;
   const Eigen::Isometry3d rest = w.resting_pose(l, o);
   CHECK((carried.translation() - rest.translation()).norm() < 1e-3);
@@ -90,22 +92,28 @@ void check_images(const World& w) {
       resting.placement[o] = static_cast<int>(l);
       holding.placement.assign(w.objects.size(), WorldState::nowhere);
       holding.held = o;
+      REQUIRE(w.images[l][o].grasp.size() == pre.size());
+      const auto candidates = ltlmp::motion::grasp_candidates(w, l, o);
       for (std::size_t i = 0; i < pre.size(); ++i) {
+        holding.held_grasp = w.image_grasp(l, o, i);
         scene.set_state(resting);
         CHECK(scene.valid(pre[i]));
         scene.set_state(holding);
         CHECK(scene.valid(post[i]));
-        // The pre-image's tool is pregrasp_distance back along the approach.
+        // The pre-image's tool is pregrasp_distance back along the approach
+        // of a candidate of its own grasp.
         const Eigen::Isometry3d tool = w.base_pose * w.robot.tool_pose(pre[i]);
         bool matches = false;
-        for (std::size_t k = 0; k < w.grasp.yaw_offsets.size(); ++k) {
-          const auto want = w.grasp_tool_pose(l, o, k, w.grasp.pregrasp_distance, 0.0);
+        for (const auto& c : candidates) {
+          if (c.grasp != holding.held_grasp) continue;
+          const auto want = ltlmp::motion::candidate_pose(c, w.grasp.pregrasp_distance, 0.0);
           matches = matches || ((want.translation() - tool.translation()).norm() < 1e-4 &&
                                 Eigen::AngleAxisd(want.linear() * tool.linear().transpose()).angle() < 1e-3);
         }
         CHECK(matches);
         const Eigen::Isometry3d lifted = w.base_pose * w.robot.tool_pose(post[i]);
-        CHECK(lifted.translation().z() - tool.translation().z() == Approx(w.grasp.lift).margin(3e-4));
+        const double back_z = w.grasp.pregrasp_distance * w.images[l][o].grasp[i].approach.z();
+        CHECK(lifted.translation().z() - tool.translation().z() == Approx(w.grasp.lift + back_z).margin(3e-4));
         check_controller(w, l, o, i, resting, holding);
       }
     }
@@ -300,13 +308,17 @@ std::filesystem::path baxter_variant(const std::string& name, const std::string&
 TEST_CASE("An object wider than the fingers open is unreachable everywhere", "[motion][world]") {
   const auto w = load_world(baxter_variant("wide.yaml",
                                            "  can: {cylinder: [0.033, 0.122], grasp_height: 0.08}\n"
-                                           "  snack: {box: [0.10, 0.12, 0.16]}\n"    // 0.12 across the fingers
+                                           "  snack: {box: [0.12, 0.13, 0.16]}\n"    // 0.13 or 0.12 across the fingers
                                            "  tipjar: {cylinder: [0.05, 0.15]}\n"));  // 0.10: fits 0.11
   REQUIRE(w->fingers);
   CHECK(w->fingers->max_opening == 0.11);
   CHECK(w->fingers->rest_opening == Approx(0.075).margin(1e-9));  // the URDF's finger boxes
-  CHECK(w->object_width(*w->object_index("snack")) == 0.12);
   const std::size_t snack = *w->object_index("snack");
+  CHECK(w->object_width(snack) == 0.13);
+  // Every way of holding it is too wide: from the side closing across
+  // either axis (the scene takes side grasps only).
+  CHECK(w->objects[snack].grasps.size() == 2);
+  for (std::size_t g = 0; g < w->objects[snack].grasps.size(); ++g) CHECK(!w->fits(snack, g));
   std::size_t snack_pairs = 0;
   for (const auto& [l, o] : w->unreachable) {
     CHECK(o == snack);

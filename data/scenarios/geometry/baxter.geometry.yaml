@@ -26,6 +26,7 @@ objects:
   snack: {box: [0.12, 0.06, 0.16]}   # 0.06 across the fingers
   tipjar: {cylinder: [0.05, 0.15]}
 grasp:
+  approach: side           # side grasps only, as this scene was laid out for (docs/geometry.md "Grasps")
   approach_axis: z       # the gripper's z points into the object
   closing_axis: y        # the fingers close along y
   approach_from: [0.064, -0.259]   # side grasps along the ray from the right shoulder

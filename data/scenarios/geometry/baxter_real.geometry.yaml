@@ -40,6 +40,7 @@ objects:               # narrower than baxter.yaml's: the narrow fingers open 0.
   snack: {box: [0.10, 0.04, 0.14]}   # 0.04 across the fingers
   tipjar: {cylinder: [0.022, 0.15]}
 grasp:
+  approach: side           # side grasps only, as this scene was laid out for (docs/geometry.md "Grasps")
   approach_axis: z       # the gripper's z points into the object
   closing_axis: y        # the fingers slide along y
   approach_from: [0.064, -0.259]   # side grasps along the ray from the right shoulder

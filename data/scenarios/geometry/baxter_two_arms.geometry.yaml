@@ -47,6 +47,7 @@ objects:
   cup: {cylinder: [0.02, 0.20], grasp_height: 0.08}      # as tall as the bottle: the wrist clears the table
   can: {cylinder: [0.02, 0.20], grasp_height: 0.08}
 grasp:
+  approach: side           # side grasps only, as this scene was laid out for (docs/geometry.md "Grasps")
   approach_axis: z
   closing_axis: y
   yaw_offsets_deg: [0, 15, -15, 30, -30]

@@ -27,6 +27,7 @@ objects:
   snack: {box: [0.09, 0.07, 0.14]}   # 0.07 across the fingers
   bottle: {cylinder: [0.065, 0.35]}   # 0.13 across: wider than the 0.09 m the gripper opens
 grasp:
+  approach: side           # side grasps only, as this scene was laid out for (docs/geometry.md "Grasps")
   approach_axis: x
   closing_axis: y
   approach_direction: [1.0, 0.0]   # across the bar

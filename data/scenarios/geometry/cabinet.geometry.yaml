@@ -42,6 +42,7 @@ objects:
   ball: {sphere: 0.05}
   cup: {cylinder: [0.03, 0.04], grasp_height: 0.03}   # carried upright it fits the doorway
 grasp:
+  approach: side           # side grasps only, as this scene was laid out for (docs/geometry.md "Grasps")
   approach_axis: z
   closing_axis: y
   approach_from: [0.064, -0.259]   # side grasps along the ray from the right shoulder

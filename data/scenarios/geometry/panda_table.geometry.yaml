@@ -30,6 +30,7 @@ objects:
   bottle: {cylinder: [0.03, 0.16], grasp_height: 0.09}
   block: {box: [0.05, 0.05, 0.08], grasp_height: 0.05}
 grasp:
+  approach: side           # side grasps only, as this scene was laid out for (docs/geometry.md "Grasps")
   approach_axis: z       # the hand's z points out between the fingers
   closing_axis: y        # panda_finger_joint1/2 slide along y
   approach_from: [0.0, 0.0]   # side grasps along the ray from the base

@@ -53,6 +53,7 @@ objects:
   snack: {box: [0.09, 0.07, 0.16], grasp_height: 0.05}   # 0.07 across the fingers
   tipjar: {cylinder: [0.035, 0.16], grasp_height: 0.05}
 grasp:
+  approach: side           # side grasps only, as this scene was laid out for (docs/geometry.md "Grasps")
   approach_axis: x       # the PR2 gripper's x points into the object
   closing_axis: y
   approach_direction: [1.0, 0.0]   # across the bar

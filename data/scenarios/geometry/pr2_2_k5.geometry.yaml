@@ -34,6 +34,7 @@ objects:
   drink2: {cylinder: [0.04, 0.12]}
   tipjar: {cylinder: [0.04, 0.14]}
 grasp:
+  approach: side           # side grasps only, across the bar (docs/geometry.md "Grasps")
   approach_axis: x
   closing_axis: y
   approach_direction: [1.0, 0.0]   # across the bar

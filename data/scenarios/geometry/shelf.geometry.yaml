@@ -34,6 +34,7 @@ objects:
   snack: {box: [0.09, 0.07, 0.14]}   # 0.07 across the fingers
   drink: {cylinder: [0.04, 0.12]}
 grasp:
+  approach: side           # side grasps only, as this scene was laid out for (docs/geometry.md "Grasps")
   approach_axis: x
   closing_axis: y
   approach_direction: [1.0, 0.0]   # into the shelf

@@ -31,6 +31,7 @@ objects:               # at most 0.04 m across the fingers (0.055 m apart)
   bottle: {cylinder: [0.02, 0.16], grasp_height: 0.09}
   block: {box: [0.04, 0.04, 0.08], grasp_height: 0.05}
 grasp:
+  approach: side           # side grasps only, as this scene was laid out for (docs/geometry.md "Grasps")
   approach_axis: z       # tool0's z points out between the fingers
   closing_axis: x        # the fingers sit at tool0 x = +-0.03
   approach_from: [0.0, 0.0]   # side grasps along the ray from the base

@@ -82,9 +82,10 @@ Geometry mesh_geometry(const std::shared_ptr<const Mesh>& mesh, MeshCheck check,
     if (auto m = it->second.first.lock(); m == mesh) return it->second.second;
   }
   Geometry g;
-  if (check == MeshCheck::exact) {
+  if (check == MeshCheck::exact && !mesh->convex) {
     g = make_bvh(*mesh);
-  } else if (pad <= 0.0) {
+  } else if (check == MeshCheck::exact || pad <= 0.0) {
+    // A convex mesh is its hull: its exact check is the hull's.
     g = make_convex(mesh->hull_vertices, mesh->hull_triangles);
   } else {
     // Every hull vertex moved to the 8 corners of a cube of half-side `pad`:
@@ -314,7 +315,10 @@ struct CollisionScene::Impl {
     }
     state = s;
     held = s.held;
-    if (world.fingers) opening = held ? world.holding_opening(*held) : world.fingers->rest_opening;
+    if (s.held && *s.held < world.objects.size() && s.held_grasp >= world.objects[*s.held].grasps.size())
+      throw std::invalid_argument("world state holds object '" + world.objects[*s.held].name + "' with grasp " +
+                                  std::to_string(s.held_grasp) + ", which it does not have");
+    if (world.fingers) opening = held ? world.holding_opening(*held, s.held_grasp) : world.fingers->rest_opening;
     env.clear();
     std::vector<fcl::CollisionObjectd*> objs;
     for (auto& o : obstacle_objs) objs.push_back(o.get());
@@ -391,7 +395,7 @@ struct CollisionScene::Impl {
     const World& p = *world.peers[a.arm];
     OtherArm& oa = other_arm(a.arm);
     p.robot.forward(a.q, oa.frames);
-    const double open = a.held ? p.holding_opening(*a.held) : (p.fingers ? p.fingers->rest_opening : 0.0);
+    const double open = a.held ? p.holding_opening(*a.held, a.held_grasp) : (p.fingers ? p.fingers->rest_opening : 0.0);
     const double shift = p.fingers ? 0.5 * (open - p.fingers->rest_opening) : 0.0;
     for (auto& rs : oa.shapes) {
       if (rs.finger_side != 0)
@@ -405,7 +409,7 @@ struct CollisionScene::Impl {
     if (a.held) {
       auto& obj = *oa.held[*a.held];
       const Eigen::Isometry3d tool = p.base_pose * oa.frames[p.robot.dof()] * p.robot.tool_offset();
-      obj.setTransform(tool * p.held_offset(*a.held) * p.objects[*a.held].shape.pose);
+      obj.setTransform(tool * p.held_offset(*a.held, a.held_grasp) * p.objects[*a.held].shape.pose);
       obj.computeAABB();
       if (objs) objs->push_back(&obj);
     }
@@ -423,6 +427,9 @@ struct CollisionScene::Impl {
     if (a.held && (*a.held >= world.objects.size() || state.placement[*a.held] != WorldState::nowhere ||
                    (held && *held == *a.held)))
       throw std::invalid_argument("world state has arm '" + p.arm_name + "' hold an object that is unknown, resting or held");
+    if (a.held && a.held_grasp >= p.objects[*a.held].grasps.size())
+      throw std::invalid_argument("world state has arm '" + p.arm_name + "' hold object '" + p.objects[*a.held].name +
+                                  "' with a grasp it does not have");
     place_other(a, &objs);
   }
 
@@ -489,7 +496,7 @@ struct CollisionScene::Impl {
     if (held) {
       auto& obj = *held_objs[*held];
       const Eigen::Isometry3d tool = world.base_pose * frames[world.robot.dof()] * world.robot.tool_offset();
-      obj.setTransform(tool * world.held_offset(*held) * world.objects[*held].shape.pose);
+      obj.setTransform(tool * world.held_offset(*held, state.held_grasp) * world.objects[*held].shape.pose);
       obj.computeAABB();
     }
   }

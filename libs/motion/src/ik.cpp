@@ -7,11 +7,12 @@
 namespace ltlmp::motion {
 
 std::optional<Configuration> ik_descend(const RobotModel& robot, const Eigen::Isometry3d& target,
-                                        std::span<const double> start, const IkOptions& o) {
+                                        std::span<const double> start, const IkOptions& o, IkTrace* trace) {
   const std::size_t n = robot.dof();
   const auto ni = static_cast<Eigen::Index>(n);
   Configuration q(start.begin(), start.end());
-  robot.clamp(q);
+  if (o.respect_limits) robot.clamp(q);
+  if (trace) ++trace->descents;
   std::vector<Eigen::Isometry3d> frames(n + 1);
   Eigen::MatrixXd jac(6, ni);
   Eigen::VectorXd err(6);
@@ -24,8 +25,21 @@ std::optional<Configuration> ik_descend(const RobotModel& robot, const Eigen::Is
     err.tail<3>() = rot.angle() * rot.axis();
     const bool pos_ok = err.head<3>().norm() < o.position_tolerance;
     const bool rot_ok = !o.orientation || err.tail<3>().norm() < o.orientation_tolerance;
-    if (pos_ok && rot_ok) return q;
-    if (it == o.max_iterations) break;
+    if (pos_ok && rot_ok) {
+      if (trace) ++trace->converged;
+      return q;
+    }
+    if (it == o.max_iterations) {
+      if (trace) {
+        const double pe = err.head<3>().norm(), oe = o.orientation ? err.tail<3>().norm() : 0.0;
+        if (pe + oe < trace->position_error + trace->orientation_error) {
+          trace->position_error = pe;
+          trace->orientation_error = oe;
+          trace->closest = q;
+        }
+      }
+      break;
+    }
     const auto j = jac.topRows(rows);
     jjt.noalias() = j * j.transpose();
     jjt.diagonal().array() += o.damping * o.damping;
@@ -33,14 +47,14 @@ std::optional<Configuration> ik_descend(const RobotModel& robot, const Eigen::Is
     const double m = dq.cwiseAbs().maxCoeff();
     if (m > o.max_step) dq *= o.max_step / m;
     for (std::size_t k = 0; k < n; ++k) q[k] += dq(static_cast<Eigen::Index>(k));
-    robot.clamp(q);
+    if (o.respect_limits) robot.clamp(q);
   }
   return std::nullopt;
 }
 
 std::vector<Configuration> solve_ik(const RobotModel& robot, const Eigen::Isometry3d& target,
                                     const IkOptions& o, std::span<const double> seed_configuration,
-                                    const std::function<bool(std::span<const double>)>& accept) {
+                                    const std::function<bool(std::span<const double>)>& accept, IkTrace* trace) {
   std::vector<Configuration> out;
   std::mt19937_64 rng(o.seed);
   const std::size_t n = robot.dof();
@@ -62,7 +76,7 @@ std::vector<Configuration> solve_ik(const RobotModel& robot, const Eigen::Isomet
         seed[k] = std::uniform_real_distribution<double>(jt.lower, jt.upper)(rng);
       }
     }
-    auto q = ik_descend(robot, target, seed, o);
+    auto q = ik_descend(robot, target, seed, o, trace);
     if (!q || !distinct(*q)) continue;
     if (accept && !accept(*q)) continue;
     out.push_back(std::move(*q));

@@ -191,6 +191,27 @@ void check_collada(const std::filesystem::path& file) {
   }
 }
 
+// Whether every triangle of m lies on its hull's surface (its centre on one
+// of the hull's planes, within a millionth of the mesh's size).
+bool on_hull(const Mesh& m) {
+  std::vector<std::pair<Eigen::Vector3d, double>> planes;
+  for (const auto& t : m.hull_triangles) {
+    const Eigen::Vector3d& a = m.hull_vertices[t[0]];
+    Eigen::Vector3d n = (m.hull_vertices[t[1]] - a).cross(m.hull_vertices[t[2]] - a);
+    if (n.norm() == 0.0) continue;
+    n.normalize();
+    planes.emplace_back(n, n.dot(a));
+  }
+  const double eps = 1e-6 * std::max(1e-3, m.bounds.diagonal().norm());
+  for (const auto& t : m.triangles) {
+    const Eigen::Vector3d c = (m.vertices[t[0]] + m.vertices[t[1]] + m.vertices[t[2]]) / 3.0;
+    const bool on = std::any_of(planes.begin(), planes.end(),
+                                [&](const auto& p) { return std::abs(p.first.dot(c) - p.second) <= eps; });
+    if (!on) return false;
+  }
+  return true;
+}
+
 std::shared_ptr<Mesh> read_mesh(const std::filesystem::path& file, const std::string& resolved,
                                 const Eigen::Vector3d& scale) {
   check_collada(file);
@@ -235,7 +256,12 @@ std::shared_ptr<Mesh> read_mesh(const std::filesystem::path& file, const std::st
     if (!v.allFinite()) throw GeometryError(quoted(file) + " has a vertex that is not finite");
     mesh->bounds.extend(v);
   }
+  // A mirror (an odd number of negative factors) turns the triangles inside
+  // out: their corners go the other way round to face outwards again.
+  if (factor.x() * factor.y() * factor.z() < 0.0)
+    for (auto& t : mesh->triangles) std::swap(t[1], t[2]);
   convex_hull(mesh->vertices, mesh->hull_vertices, mesh->hull_triangles, quoted(file));
+  mesh->convex = on_hull(*mesh);
   return mesh;
 }
 
@@ -359,10 +385,12 @@ int run_qhull(std::vector<coordT>& coords, std::vector<Eigen::Vector3d>& hull_ve
 namespace {
 // load_mesh's checks before any read; the canonical path, the cache's key.
 std::string checked_path(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
-  if (!scale.allFinite() || (scale.array() <= 0.0).any()) {
+  // A negative factor mirrors the mesh (published descriptions mirror one
+  // arm's meshes for the other: TIAGo++'s scale="1 -1 -1"); zero flattens it.
+  if (!scale.allFinite() || (scale.array() == 0.0).any()) {
     std::ostringstream s;
     s << quoted(file) << ": scale (" << scale.x() << ' ' << scale.y() << ' ' << scale.z()
-      << ") must be finite and positive";
+      << ") must be finite and non-zero";
     throw GeometryError(s.str());
   }
   std::error_code ec;

@@ -25,115 +25,256 @@ double jump(const Configuration& a, const Configuration& b) {
   return d;
 }
 
+// Why a tool line could not be followed: where along it (0 .. 1) and how.
+struct LineFailure {
+  double fraction = 0.0;
+  std::string how;  // "blocked", "no IK", "a joint jumps"
+  std::optional<Contact> contact;
+};
+
 // The tool's straight line from `from` (configuration q0) through the poses
 // pose(t), t = 1/n ... 1, by IK continued from the previous configuration;
 // every configuration (q0 included) must be accepted. Empty when IK fails,
 // the arm jumps (a wrist flip is not a straight tool line) or a
-// configuration is rejected.
-template <class Pose, class Accept>
+// configuration is rejected; `why` then says which, and where.
+template <class Pose>
 std::vector<Configuration> tool_line(const World& w, const Configuration& q0, double length, Pose&& pose,
-                                     Accept&& accept, const IkOptions& near) {
+                                     CollisionScene& scene, const IkOptions& near, LineFailure* why = nullptr) {
   const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(length / 0.01)));
   std::vector<Configuration> line{q0};
-  if (!accept(q0)) return {};
+  auto blocked = [&](const Configuration& q, std::size_t t) {
+    if (!scene.in_collision(q)) return false;
+    if (why) *why = {static_cast<double>(t) / static_cast<double>(n), "blocked", scene.first_contact(q)};
+    return true;
+  };
+  if (blocked(q0, 0)) return {};
   for (std::size_t t = 1; t <= n; ++t) {
     auto q = ik_descend(w.robot, w.to_base(pose(static_cast<double>(t) / static_cast<double>(n))), line.back(), near);
-    if (!q || jump(*q, line.back()) > 0.25 || !accept(*q)) return {};
+    if (!q || jump(*q, line.back()) > 0.25) {
+      if (why) *why = {static_cast<double>(t) / static_cast<double>(n), q ? "a joint jumps" : "no IK", std::nullopt};
+      return {};
+    }
+    if (blocked(*q, t)) return {};
     line.push_back(std::move(*q));
   }
   return line;
 }
-}  // namespace
 
-void compute_images(World& w, const std::string& file, bool every_location) {
-  CollisionScene scene(w);
-  // The controller's approach and lift lines come within millimetres of the
-  // object and its support by design: exact shapes, fingers open.
-  CollisionScene contact(w, 0.0);
+// A record that got further replaces one that got less far.
+void keep_furthest(ReachRecord& best, const ReachRecord& r) {
+  if (static_cast<int>(r.cause) > static_cast<int>(best.cause) || best.cause == ReachCause::none) best = r;
+}
+
+void contact_into(ReachRecord& r, const std::optional<Contact>& c) {
+  if (!c) return;
+  r.first = c->first;
+  r.second = c->second;
+}
+
+// Candidate c of object o at location l: up to `want` distinct pre-images
+// whose approach and lift lines are free, appended to im. With `why`, the
+// furthest cause among the IK solutions that were not kept.
+std::size_t try_candidate(const World& w, ImageScenes& s, std::size_t l, std::size_t o, const GraspCandidate& c,
+                          IkOptions ik, std::size_t want, GraspImages& im, ReachRecord* why) {
   const auto& g = w.grasp;
   const std::size_t n_obj = w.objects.size();
-  w.images.assign(w.locations.size(), std::vector<GraspImages>(n_obj));
-  w.unreachable.clear();
+  ReachRecord rec;
+  rec.yaw = c.yaw;
+  rec.approach = c.approach;
+  auto fail = [&](ReachCause cause) {
+    rec.cause = cause;
+    if (why) keep_furthest(*why, rec);
+    return std::size_t{0};
+  };
+  if (!w.fits(o, c.grasp)) {
+    rec.width = w.object_width(o, c.grasp);
+    rec.opening = w.fingers->max_opening;
+    return fail(ReachCause::too_wide);
+  }
+  // Checked with only this object in the scene: the other objects move,
+  // so a query re-checks its goals against the actual world state.
+  WorldState resting, holding;
+  resting.placement.assign(n_obj, WorldState::nowhere);
+  resting.placement[o] = static_cast<int>(l);
+  holding.placement.assign(n_obj, WorldState::nowhere);
+  holding.held = o;
+  holding.held_grasp = c.grasp;
+  const Eigen::Isometry3d pre = w.to_base(candidate_pose(c, g.pregrasp_distance, 0.0));
+  s.padded.set_state(resting);
+  std::optional<Contact> rejected;
+  IkTrace trace;
+  ik.max_solutions = want;
+  const std::span<const double> seed =
+      im.grasp_pre.empty() ? std::span<const double>(w.home) : std::span<const double>(im.grasp_pre.front());
+  auto pres = solve_ik(
+      w.robot, pre, ik, seed,
+      [&](std::span<const double> q) {
+        if (!s.padded.in_collision(q)) return true;
+        if (why && !rejected) rejected = s.padded.first_contact(q);
+        return false;
+      },
+      why ? &trace : nullptr);
+  if (pres.empty()) {
+    if (!why) return 0;
+    if (rejected) {
+      contact_into(rec, rejected);
+      const bool self = rejected->first.rfind("robot:", 0) == 0 && rejected->second.rfind("robot:", 0) == 0;
+      return fail(self ? ReachCause::self_collision : ReachCause::collision);
+    }
+    // Nothing converged: out of reach, or only out of the limits?
+    IkOptions free = ik;
+    free.respect_limits = false;
+    free.max_solutions = 1;
+    free.restarts = std::min(ik.restarts, 10);
+    const auto outside = solve_ik(w.robot, pre, free, seed);
+    if (!outside.empty()) {
+      for (std::size_t j = 0; j < w.robot.dof(); ++j) {
+        const Joint& jt = w.robot.joints()[j];
+        const double v = outside.front()[j];
+        if (v < jt.lower - 1e-9 || v > jt.upper + 1e-9) rec.limits.push_back({jt.name, v, jt.lower, jt.upper});
+      }
+      if (!rec.limits.empty()) return fail(ReachCause::joint_limits);
+    }
+    rec.position_error = trace.position_error;
+    rec.orientation_error = trace.orientation_error;
+    return fail(ReachCause::ik);
+  }
+  IkOptions near = ik;
+  near.restarts = 0;
+  std::size_t kept = 0;
+  for (auto& q_pre : pres) {
+    bool distinct = true;
+    for (std::size_t i = 0; i < im.grasp_pre.size() && distinct; ++i)
+      distinct = im.grasp[i].grasp != c.grasp || jump(im.grasp_pre[i], q_pre) > g.min_separation;
+    if (!distinct) continue;
+    // The controller: approach along the tool's axis with the fingers
+    // open, close, lift; each a straight tool line that must be free with
+    // exact shapes (a concave gripper's hull would fill its own jaws).
+    LineFailure lf;
+    s.contact.set_state(resting);
+    s.contact.set_opening(w.approach_opening(o, c.grasp));
+    auto approach = tool_line(
+        w, q_pre, g.pregrasp_distance, [&](double t) { return candidate_pose(c, g.pregrasp_distance * (1.0 - t), 0.0); },
+        s.contact, near, why ? &lf : nullptr);
+    if (approach.empty()) {
+      rec.fraction = lf.fraction;
+      rec.how = lf.how;
+      contact_into(rec, lf.contact);
+      fail(ReachCause::approach_line);
+      continue;
+    }
+    s.contact.set_state(holding);
+    auto lift = tool_line(
+        w, approach.back(), g.lift, [&](double t) { return candidate_pose(c, 0.0, g.lift * t); }, s.contact, near,
+        why ? &lf : nullptr);
+    if (lift.empty()) {
+      rec.fraction = lf.fraction;
+      rec.how = lf.how;
+      contact_into(rec, lf.contact);
+      fail(ReachCause::lift_line);
+      continue;
+    }
+    // The post-image (lifted) keeps the padding like every planning state.
+    s.padded.set_state(holding);
+    const bool ok = !s.padded.in_collision(lift.back());
+    if (!ok && why) {
+      rec.fraction = 1.0;
+      rec.how = "padding";
+      contact_into(rec, s.padded.first_contact(lift.back()));
+    }
+    s.padded.set_state(resting);
+    if (!ok) {
+      fail(ReachCause::lift_line);
+      continue;
+    }
+    im.grasp_post.push_back(lift.back());
+    im.grasp_pre.push_back(std::move(q_pre));
+    im.approach.push_back(std::move(approach));
+    im.lift.push_back(std::move(lift));
+    im.grasp.push_back({c.grasp, c.yaw, c.approach});
+    ++kept;
+  }
+  return kept;
+}
+}  // namespace
+
+ImageScenes::ImageScenes(const World& w) : padded(w), contact(w, 0.0, MeshCheck::exact) {}
+
+void images_at(const World& w, ImageScenes& s, std::size_t l, std::size_t o, GraspImages& im,
+               std::vector<ReachRecord>* records) {
+  const auto& g = w.grasp;
+  im = GraspImages{};
   IkOptions ik;
   ik.restarts = g.restarts;
   ik.min_separation = g.min_separation;
-  for (std::size_t l = 0; l < w.locations.size(); ++l) {
-    for (std::size_t o = 0; o < n_obj; ++o) {
-      // Checked with only this object in the scene: the other objects move,
-      // so a query re-checks its goals against the actual world state.
-      WorldState resting, holding;
-      resting.placement.assign(n_obj, WorldState::nowhere);
-      resting.placement[o] = static_cast<int>(l);
-      holding.placement.assign(n_obj, WorldState::nowhere);
-      holding.held = o;
-      GraspImages& im = w.images[l][o];
-      auto distinct = [&](const Configuration& q) {
-        return std::all_of(im.grasp_pre.begin(), im.grasp_pre.end(), [&](const Configuration& s) {
-          double d = 0.0;
-          for (std::size_t k = 0; k < q.size(); ++k) d = std::max(d, std::abs(s[k] - q[k]));
-          return d > g.min_separation;
-        });
-      };
-      // Fingers that cannot open around the object cannot grasp it anywhere.
-      const bool fits = !w.fingers || w.object_width(o) <= w.fingers->max_opening + 1e-12;
-      std::vector<double> yaws_tried;
-      for (std::size_t k = 0; fits && k < g.yaw_offsets.size() && im.grasp_pre.size() < g.max_solutions; ++k) {
-        // A box has few approach directions: several offsets may give the same one.
-        const double yaw = w.approach_yaw(l, o, k);
-        if (std::any_of(yaws_tried.begin(), yaws_tried.end(), [&](double y) { return std::abs(y - yaw) < 1e-9; }))
-          continue;
-        yaws_tried.push_back(yaw);
-        const Eigen::Isometry3d pre = w.to_base(w.grasp_tool_pose(l, o, k, g.pregrasp_distance, 0.0));
-        ik.seed = 1 + 1000 * l + 10 * o + k;  // fixed: the same scene gives the same images
-        ik.max_solutions = g.max_solutions - im.grasp_pre.size();
-        scene.set_state(resting);
-        const std::span<const double> seed =
-            im.grasp_pre.empty() ? std::span<const double>(w.home) : std::span<const double>(im.grasp_pre.front());
-        auto pres = solve_ik(w.robot, pre, ik, seed, [&](std::span<const double> q) { return !scene.in_collision(q); });
-        for (auto& q_pre : pres) {
-          if (!distinct(q_pre)) continue;
-          // The controller: approach along the tool's axis with the fingers
-          // open, close, lift; each a straight tool line that must be free.
-          IkOptions near = ik;
-          near.restarts = 0;
-          contact.set_state(resting);
-          contact.set_opening(w.approach_opening(o));
-          auto approach = tool_line(
-              w, q_pre, g.pregrasp_distance,
-              [&](double t) { return w.grasp_tool_pose(l, o, k, g.pregrasp_distance * (1.0 - t), 0.0); },
-              [&](std::span<const double> q) { return !contact.in_collision(q); }, near);
-          if (approach.empty()) continue;
-          contact.set_state(holding);
-          auto lift = tool_line(
-              w, approach.back(), g.lift, [&](double t) { return w.grasp_tool_pose(l, o, k, 0.0, g.lift * t); },
-              [&](std::span<const double> q) { return !contact.in_collision(q); }, near);
-          if (lift.empty()) continue;
-          // The post-image (lifted) keeps the padding like every planning state.
-          scene.set_state(holding);
-          const bool ok = !scene.in_collision(lift.back());
-          scene.set_state(resting);
-          if (!ok) continue;
-          im.grasp_post.push_back(lift.back());
-          im.grasp_pre.push_back(std::move(q_pre));
-          im.approach.push_back(std::move(approach));
-          im.lift.push_back(std::move(lift));
-        }
-      }
-      if (im.grasp_pre.empty()) w.unreachable.emplace_back(l, o);
+  const auto candidates = grasp_candidates(w, l, o);
+  const std::size_t n_grasps = w.objects[o].grasps.size();
+  std::vector<std::size_t> kept(n_grasps, 0), tried(n_grasps, 0), first(n_grasps, 0);
+  std::vector<ReachRecord> best(n_grasps);
+  std::size_t k_in_grasp = 0;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    const GraspCandidate& c = candidates[k];
+    k_in_grasp = (k > 0 && candidates[k - 1].grasp == c.grasp) ? k_in_grasp + 1 : 0;
+    if (kept[c.grasp] >= g.max_solutions) continue;
+    // Fixed seeds: the same scene gives the same images (the first grasp's
+    // as before grasps had kinds).
+    ik.seed = 1 + 1000 * l + 10 * o + k_in_grasp + 100000 * c.grasp;
+    ++tried[c.grasp];
+    const std::size_t before = im.grasp_pre.size();
+    const std::size_t n = try_candidate(w, s, l, o, c, ik, g.max_solutions - kept[c.grasp], im,
+                                        records ? &best[c.grasp] : nullptr);
+    if (n > 0 && kept[c.grasp] == 0) {
+      first[c.grasp] = before;
+      best[c.grasp] = ReachRecord{};
+      best[c.grasp].yaw = c.yaw;
+      best[c.grasp].approach = c.approach;
     }
-    // One object that cannot be grasped here only removes GRASP/PLACE of it
-    // here (the planner works around that); a location no object can be
-    // grasped at is a mistake in the geometry, so it stays an error.
-    if (every_location && n_obj > 0 && unreachable_for_all(w, l)) {
-      std::string objects;
-      for (std::size_t o = 0; o < n_obj; ++o) objects += (o ? ", '" : "'") + w.objects[o].name + "'";
-      throw GeometryError(file + ": geometry.locations." + w.locations[l].name + ": location '" +
-                          w.locations[l].name + "' is not reachable: no collision-free GRASP pre-image for " +
-                          (n_obj == 1 ? "object " : "any object (") + objects + (n_obj == 1 ? "" : ")"));
-    }
+    kept[c.grasp] += n;
+  }
+  if (!records) return;
+  for (std::size_t gi = 0; gi < n_grasps; ++gi) {
+    ReachRecord r = best[gi];
+    r.location = l;
+    r.object = o;
+    r.grasp = gi;
+    r.arm = w.arm_index;
+    r.candidates = tried[gi];
+    r.images = kept[gi];
+    if (kept[gi] > 0) r.cause = ReachCause::none;
+    records->push_back(std::move(r));
   }
 }
 
+void compute_images(World& w, const std::string& file, bool every_location) {
+  ImageScenes scenes(w);
+  const std::size_t n_obj = w.objects.size();
+  w.images.assign(w.locations.size(), std::vector<GraspImages>(n_obj));
+  w.unreachable.clear();
+  for (std::size_t l = 0; l < w.locations.size(); ++l) {
+    for (std::size_t o = 0; o < n_obj; ++o) {
+      images_at(w, scenes, l, o, w.images[l][o], nullptr);
+      if (w.images[l][o].grasp_pre.empty()) w.unreachable.emplace_back(l, o);
+    }
+    // One object that cannot be grasped here only removes GRASP/PLACE of it
+    // here (the planner works around that); a location no object can be
+    // grasped at is a mistake in the geometry, so it stays an error, which
+    // says what killed the grasps there and which came nearest.
+    if (every_location && n_obj > 0 && unreachable_for_all(w, l)) {
+      std::string objects;
+      for (std::size_t o = 0; o < n_obj; ++o) objects += (o ? ", '" : "'") + w.objects[o].name + "'";
+      std::vector<ReachRecord> records;
+      GraspImages scratch;
+      for (std::size_t o = 0; o < n_obj; ++o) images_at(w, scenes, l, o, scratch, &records);
+      std::string why;
+      if (const auto d = dominant_cause(records))
+        why = ": " + std::to_string(d->count) + " of " + std::to_string(d->failed) + " grasps fail by " +
+              to_string(d->cause) + "; the nearest: " + describe(w, *d->nearest) + " (`ltlmp reach` lists every one)";
+      throw GeometryError(file + ": geometry.locations." + w.locations[l].name + ": location '" +
+                          w.locations[l].name + "' is not reachable: no collision-free GRASP pre-image for " +
+                          (n_obj == 1 ? "object " : "any object (") + objects + (n_obj == 1 ? "" : ")") + why);
+    }
+  }
+}
 
 void compute_handoffs(World& owner, const std::vector<std::shared_ptr<World>>& arms, const std::string& /*file*/) {
   const std::size_t K = arms.size();
@@ -164,10 +305,12 @@ void compute_handoffs(World& owner, const std::vector<std::shared_ptr<World>>& a
           const World& G = *arms[g];
           const World& R = *arms[r];
           HandoffImages& im = owner.handoffs[s][o][g * K + r];
-          if ((G.fingers && G.object_width(o) > G.fingers->max_opening + 1e-12) ||
-              (R.fingers && R.object_width(o) > R.fingers->max_opening + 1e-12))
-            continue;
-          CollisionScene gscene(G), rscene(R), gcontact(G, 0.0), rcontact(R, 0.0);
+          // Both hold it from the side (the giver's tool horizontal, the
+          // receiver's across from it): the side grasp, of the same index in
+          // both arms (the same object, the same spec).
+          const auto sg = G.side_grasp(o);
+          if (!sg || R.side_grasp(o) != sg || !G.fits(o, *sg) || !R.fits(o, *sg)) continue;
+          CollisionScene gscene(G), rscene(R), gcontact(G, 0.0, MeshCheck::exact), rcontact(R, 0.0, MeshCheck::exact);
           const auto& gc = G.grasp;
           IkOptions ik;
           ik.restarts = gc.restarts;
@@ -184,10 +327,11 @@ void compute_handoffs(World& owner, const std::vector<std::shared_ptr<World>>& a
           for (std::size_t k = 0; k < offsets.size() && im.giver.size() < gc.max_solutions; ++k) {
             const double yaw = yaw0 + offsets[k];
             const Eigen::Isometry3d object = owner.handoff_pose(s, o, yaw);
-            const Eigen::Isometry3d gtool = object * G.held_offset(o).inverse();
+            const Eigen::Isometry3d gtool = object * G.held_offset(o, *sg).inverse();
             const Eigen::Vector3d ga = object.linear().col(0);  // the giver's approach: the object's x
             WorldState gholding = none;
             gholding.held = o;
+            gholding.held_grasp = *sg;
             gscene.set_state(gholding);
             ik.seed = 7 + 1000 * s + 10 * o + k + 100000 * (g * K + r);
             ik.max_solutions = 2;
@@ -197,7 +341,7 @@ void compute_handoffs(World& owner, const std::vector<std::shared_ptr<World>>& a
               bool found = false;
               for (std::size_t t = 0; t < turns.size() && !found; ++t) {
                 const Eigen::Isometry3d turned = object * Eigen::AngleAxisd(turns[t], Eigen::Vector3d::UnitZ());
-                const Eigen::Isometry3d rtool = R.held_offset(o).inverse();
+                const Eigen::Isometry3d rtool = R.held_offset(o, *sg).inverse();
                 const Eigen::Vector3d ra = turned.linear().col(0);  // the receiver's approach
                 auto rpose = [&](double back) {
                   Eigen::Isometry3d p = turned * rtool;
@@ -206,7 +350,7 @@ void compute_handoffs(World& owner, const std::vector<std::shared_ptr<World>>& a
                 };
                 // The receiver empty, the giver holding the object at the site.
                 WorldState rstate = none;
-                rstate.others.push_back({g, qg, o});
+                rstate.others.push_back({g, qg, o, *sg});
                 rscene.set_state(rstate);
                 IkOptions rik = ik;
                 rik.max_solutions = 1;
@@ -215,17 +359,16 @@ void compute_handoffs(World& owner, const std::vector<std::shared_ptr<World>>& a
                                     [&](std::span<const double> q) { return !rscene.in_collision(q); });
                 for (const auto& qr : rqs) {
                   rcontact.set_state(rstate);
-                  rcontact.set_opening(R.approach_opening(o));
+                  rcontact.set_opening(R.approach_opening(o, *sg));
                   auto approach = tool_line(
                       R, qr, R.grasp.pregrasp_distance,
-                      [&](double u) { return rpose(R.grasp.pregrasp_distance * (1.0 - u)); },
-                      [&](std::span<const double> q) { return !rcontact.in_collision(q); }, near);
+                      [&](double u) { return rpose(R.grasp.pregrasp_distance * (1.0 - u)); }, rcontact, near);
                   if (approach.empty()) continue;
                   // The giver lets go and backs off, the receiver holding it.
                   WorldState gstate = none;
-                  gstate.others.push_back({r, approach.back(), o});
+                  gstate.others.push_back({r, approach.back(), o, *sg});
                   gcontact.set_state(gstate);
-                  gcontact.set_opening(G.approach_opening(o));
+                  gcontact.set_opening(G.approach_opening(o, *sg));
                   auto retreat = tool_line(
                       G, qg, gc.pregrasp_distance,
                       [&](double u) {
@@ -233,13 +376,14 @@ void compute_handoffs(World& owner, const std::vector<std::shared_ptr<World>>& a
                         p.pretranslate(-gc.pregrasp_distance * u * ga);
                         return p;
                       },
-                      [&](std::span<const double> q) { return !gcontact.in_collision(q); }, near);
+                      gcontact, near);
                   if (retreat.empty()) continue;
                   // Both post-images keep the padding, each with the other where it ends.
                   gscene.set_state(gstate);
                   const bool gfree = !gscene.in_collision(retreat.back());
                   WorldState rhold = none;
                   rhold.held = o;
+                  rhold.held_grasp = *sg;
                   rhold.others.push_back({g, retreat.back(), std::nullopt});
                   rscene.set_state(rhold);
                   const bool rfree = !rscene.in_collision(approach.back());

@@ -4,9 +4,25 @@
 #include <string>
 #include <vector>
 
+#include "ltlmp/motion/collision.hpp"
+#include "ltlmp/motion/reach.hpp"
 #include "ltlmp/motion/world.hpp"
 
 namespace ltlmp::motion::detail {
+
+// The scenes images are checked in: the world's padding and mesh check for
+// the pre- and post-images, exact shapes without padding for the
+// controller's lines (which touch the object by design).
+struct ImageScenes {
+  explicit ImageScenes(const World& w);
+  CollisionScene padded, contact;
+};
+
+// The images of (l, o) into im: up to max_solutions per grasp, candidate by
+// candidate. With `records`, one ReachRecord per grasp of the object is
+// appended (the cause that killed the grasp's furthest candidate).
+void images_at(const World& w, ImageScenes& s, std::size_t l, std::size_t o, GraspImages& im,
+               std::vector<ReachRecord>* records);
 
 // Fills w.images and w.unreachable (the pairs without a collision-free
 // pre-image); throws GeometryError naming the first location that has none

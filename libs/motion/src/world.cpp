@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -14,6 +15,7 @@
 #include "ltlmp/motion/mesh.hpp"
 #include "ltlmp/motion/planning_group.hpp"
 #include "ltlmp/motion/srdf.hpp"
+#include "gripper.hpp"
 #include "preimages.hpp"
 
 namespace ltlmp::motion {
@@ -69,82 +71,41 @@ Eigen::Isometry3d World::resting_pose(std::size_t location, std::size_t object) 
   return p;
 }
 
-namespace {
-// Rotation from the object frame to the tool frame while held: the object's
-// x is the approach axis, its z (up) is approach × closing.
-Eigen::Matrix3d tool_from_object(const GraspConvention& g) {
-  const Eigen::Vector3d a = Eigen::Vector3d::Unit(g.approach_axis);
-  const Eigen::Vector3d c = Eigen::Vector3d::Unit(g.closing_axis);
-  const Eigen::Vector3d up = a.cross(c);
-  Eigen::Matrix3d r;
-  r.col(0) = a;
-  r.col(1) = up.cross(a);
-  r.col(2) = up;
-  return r;
-}
-}  // namespace
-
 Eigen::Vector3d World::grasp_point(std::size_t object) const {
   const ObjectModel& m = objects.at(object);
   const double h = m.shape.height();
   return {0.0, 0.0, (m.grasp_height ? *m.grasp_height - 0.5 * h : 0.0) + grasp_shift};
 }
 
-Eigen::Isometry3d World::held_offset(std::size_t object) const {
-  // The tool point is at the grasp point: the object's centre is below it.
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = tool_from_object(grasp);
-  t.translation() = -(t.linear() * grasp_point(object));
-  return t;
+Eigen::Isometry3d World::held_offset(std::size_t object, std::size_t g) const {
+  return objects.at(object).grasps.at(g).held;
 }
 
-double World::object_width(std::size_t object) const {
-  const Shape& s = objects.at(object).shape;
-  return s.kind == Shape::Kind::box || s.kind == Shape::Kind::mesh ? s.size.y() : 2.0 * s.size.x();
+double World::object_width(std::size_t object, std::size_t g) const {
+  return objects.at(object).grasps.at(g).width;
 }
 
-double World::holding_opening(std::size_t object) const { return object_width(object); }
+double World::holding_opening(std::size_t object, std::size_t g) const { return object_width(object, g); }
 
-double World::approach_opening(std::size_t object) const {
-  const double want = object_width(object) + 2.0 * (fingers ? fingers->approach_margin : 0.0);
+double World::approach_opening(std::size_t object, std::size_t g) const {
+  const double want = object_width(object, g) + 2.0 * (fingers ? fingers->approach_margin : 0.0);
   return fingers ? std::min(want, fingers->max_opening) : want;
 }
 
-double World::approach_yaw(std::size_t location, std::size_t object, std::size_t k) const {
-  const Eigen::Vector3d c = resting_pose(location, object).translation();
-  Eigen::Vector2d d0 = grasp.approach_direction ? *grasp.approach_direction
-                                                : Eigen::Vector2d(c.head<2>() - grasp.approach_from);
-  if (d0.norm() < 1e-9) d0 = Eigen::Vector2d::UnitX();
-  const double offset = k < grasp.yaw_offsets.size() ? grasp.yaw_offsets[k] : 0.0;
-  const double yaw = std::atan2(d0.y(), d0.x()) + offset;
-  const Shape& s = objects.at(object).shape;
-  if (s.kind != Shape::Kind::box && s.kind != Shape::Kind::mesh) return yaw;
-  // A box only along a face normal: its x (the fingers close across its y),
-  // either way; also its y when square, which is then the same box. A mesh
-  // (no symmetry known) only along its x, either way: a mug put down after
-  // a half turn is the mug turned, which the abstraction does not track, so
-  // a mesh object is approached along its x only, never turned.
-  const Eigen::Matrix3d& r = locations.at(location).pose.linear();
-  const double psi = std::atan2(r(1, 0), r(0, 0));
-  if (s.kind == Shape::Kind::mesh) return psi + 2.0 * std::numbers::pi * std::round((yaw - psi) / (2.0 * std::numbers::pi));
-  const double step = std::abs(s.size.x() - s.size.y()) < 1e-9 ? 0.5 * std::numbers::pi : std::numbers::pi;
-  return psi + step * std::round((yaw - psi) / step);
+bool World::fits(std::size_t object, std::size_t g) const {
+  return !fingers || object_width(object, g) <= fingers->max_opening + 1e-12;
 }
 
-Eigen::Isometry3d World::grasp_tool_pose(std::size_t location, std::size_t object, std::size_t k,
-                                         double back, double up) const {
-  const Eigen::Vector3d c = resting_pose(location, object) * grasp_point(object);
-  const double yaw = approach_yaw(location, object, k);
-  const Eigen::Vector3d a(std::cos(yaw), std::sin(yaw), 0.0);
-  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
-  Eigen::Matrix3d world_from_object;
-  world_from_object.col(0) = a;
-  world_from_object.col(1) = z.cross(a);
-  world_from_object.col(2) = z;
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = world_from_object * tool_from_object(grasp).transpose();
-  t.translation() = c - back * a + up * z;
-  return t;
+std::optional<std::size_t> World::side_grasp(std::size_t object) const {
+  const auto& gs = objects.at(object).grasps;
+  for (std::size_t g = 0; g < gs.size(); ++g)
+    if (gs[g].kind == GraspKind::side) return g;
+  return std::nullopt;
+}
+
+std::size_t World::image_grasp(std::size_t location, std::size_t object, std::size_t image) const {
+  const auto& im = images.at(location).at(object);
+  return image < im.grasp.size() ? im.grasp[image].grasp : 0;
 }
 
 const std::vector<Configuration>& World::pre_images(Action a, std::size_t location,
@@ -314,88 +275,38 @@ void read_skip_list(const Reader& r, const YAML::Node& list, const std::string& 
   }
 }
 
-// Half the extent of a shape (pose in the tool frame) along unit direction c.
-double half_extent(const Shape& s, const Eigen::Matrix3d& rot, const Eigen::Vector3d& c) {
-  switch (s.kind) {
-    case Shape::Kind::box: {
-      double h = 0.0;
-      for (int i = 0; i < 3; ++i) h += std::abs(rot.col(i).dot(c)) * 0.5 * s.size[i];
-      return h;
-    }
-    case Shape::Kind::cylinder:
-    case Shape::Kind::capsule: {
-      const double along = std::abs(rot.col(2).dot(c));
-      const double h = along * 0.5 * s.size.y() + s.size.x() * std::sqrt(std::max(0.0, 1.0 - along * along));
-      return s.kind == Shape::Kind::capsule ? h + along * s.size.x() : h;
-    }
-    case Shape::Kind::sphere: return s.size.x();
-    case Shape::Kind::mesh: break;  // read_fingers measures a mesh's hull itself
+// `approach: side | top | any` and `grasps: {side: {angle_step_deg},
+// top: {angle_step_deg, depth}}` of geometry.grasp or of one object, over
+// `spec` (docs/geometry.md "Grasps").
+void read_grasp_spec(const Reader& r, const YAML::Node& n, const std::string& key, GraspSpec& spec) {
+  if (const auto a = n["approach"]) {
+    const auto v = r.string(a, key + ".approach");
+    if (v == "side") spec.approach = Approach::side;
+    else if (v == "top") spec.approach = Approach::top;
+    else if (v == "any") spec.approach = Approach::any;
+    else r.fail(key + ".approach", "expected side, top or any, got '" + v + "'");
   }
-  return 0.0;
-}
-
-// How far a finger can move outwards (along side x the closing axis) from
-// where it is frozen, read from the URDF: the joints between the hand (the
-// last link the finger shares with the tool) and the finger's gripping link
-// must be one joint with limits and joints that mimic it (Panda's and
-// Baxter's prismatic fingers; the PR2's revolute finger and its
-// counter-rotating tip); that joint is run to either limit and the gripping
-// link's displacement along the closing axis measured. Throws GeometryError
-// when the finger moves on no such joint.
-double finger_travel(const Reader& r, const std::string& k, const std::filesystem::path& urdf,
-                     const RobotLoadOptions& ro, const World& w, const std::string& link, int side) {
-  const UrdfInfo info = RobotModel::inspect(urdf);
-  auto ancestors = [&](const std::string& from) {
-    std::vector<std::string> out;
-    for (const UrdfLinkInfo* l = info.link(from); l; l = l->parent_joint.empty() ? nullptr : info.link(info.joint(l->parent_joint)->parent))
-      out.push_back(l->name);
-    return out;
+  const auto gs = n["grasps"];
+  if (!gs) return;
+  const std::string k = key + ".grasps";
+  r.only_keys(gs, k, {"side", "top"});
+  auto step = [&](const YAML::Node& node, const std::string& kk) {
+    const double d = r.positive(node, kk);
+    if (d > 360.0) r.fail(kk, "expected an angle in (0, 360] degrees");
+    return d * std::numbers::pi / 180.0;
   };
-  const auto up = ancestors(link), tool_up = ancestors(w.robot.tool_link());
-  std::string hand;
-  for (const auto& a : up)
-    if (std::find(tool_up.begin(), tool_up.end(), a) != tool_up.end()) {
-      hand = a;
-      break;
+  if (const auto sd = gs["side"]) {
+    r.only_keys(sd, k + ".side", {"angle_step_deg"});
+    if (sd["angle_step_deg"]) {
+      spec.side_step = step(sd["angle_step_deg"], k + ".side.angle_step_deg");
+      spec.side_offsets.clear();
     }
-  const auto path = hand.empty() ? std::nullopt : info.path(hand, link);
-  std::string leader;
-  std::vector<std::string> followers;
-  for (const auto& jn : path.value_or(std::vector<std::string>{})) {
-    const UrdfJointInfo* j = info.joint(jn);
-    if (j->type == "fixed") continue;
-    if (!j->mimic.empty()) followers.push_back(jn);
-    else if (leader.empty()) leader = jn;
-    else leader = "?";
   }
-  // Only mimics on the path (Panda's right finger follows the left one's
-  // joint): their leader drives the finger.
-  if (leader.empty() && !followers.empty()) leader = info.joint(followers.front())->mimic;
-  const UrdfJointInfo* lj = leader.empty() || leader == "?" ? nullptr : info.joint(leader);
-  bool ok = lj && lj->has_limits && lj->type != "continuous";
-  for (const auto& f : followers) ok = ok && info.joint(f)->mimic == leader;
-  if (!ok)
-    r.fail(k + ".max_opening", "missing, and finger '" + link +
-                                   "' does not move on one joint with limits (and joints mimicking it) to read it from");
-  // Everything frozen but the leader's value: mimics follow it (NaN: no
-  // value of their own); the hand's rotation to the tool frame gives the
-  // closing axis in the hand's frame.
-  RobotLoadOptions frozen = ro;
-  frozen.group_joints.reset();
-  frozen.base_joints.clear();
-  for (const auto& f : followers) frozen.fixed_joints[f] = std::numeric_limits<double>::quiet_NaN();
-  auto place = [&](std::optional<double> q) -> Eigen::Vector3d {
-    RobotLoadOptions o = frozen;
-    if (q) o.fixed_joints[leader] = *q;
-    else if (!o.fixed_joints.contains(leader)) o.fixed_joints[leader] = std::numeric_limits<double>::quiet_NaN();
-    const RobotModel m = RobotModel::load(urdf, hand, link, o);
-    return m.tool_offset().translation();
-  };
-  const RobotModel tool = RobotModel::load(urdf, hand, w.robot.tool_link(), frozen);
-  if (tool.dof() != 0) r.fail(k + ".max_opening", "missing, and the tool moves against the fingers' hand '" + hand + "'");
-  const Eigen::Vector3d c = tool.tool_offset().linear() * Eigen::Vector3d::Unit(w.grasp.closing_axis);
-  const double now = side * place(std::nullopt).dot(c);
-  return std::max({0.0, side * place(lj->lower).dot(c) - now, side * place(lj->upper).dot(c) - now});
+  if (const auto tp = gs["top"]) {
+    r.only_keys(tp, k + ".top", {"angle_step_deg", "depth"});
+    if (tp["angle_step_deg"]) spec.top_step = step(tp["angle_step_deg"], k + ".top.angle_step_deg");
+    if (tp["depth"]) spec.top_depth = r.positive(tp["depth"], k + ".top.depth");
+  }
 }
 
 // geometry.robot.fingers: {links: [a, b], max_opening: m, approach_margin: d}.
@@ -415,9 +326,11 @@ void read_fingers(const Reader& r, const YAML::Node& fn, const std::string& key,
     if (f.approach_margin < 0.0) r.fail(k + ".approach_margin", "expected a distance >= 0 (m)");
   }
   const Eigen::Vector3d c = Eigen::Vector3d::Unit(w.grasp.closing_axis);
+  const Eigen::Vector3d ax = Eigen::Vector3d::Unit(w.grasp.approach_axis);
   const Eigen::Isometry3d tool_inv = w.robot.tool_offset().inverse();
-  double gap = 0.0, travel = 0.0;
+  double gap = 0.0;
   int sides[2] = {0, 0};
+  std::array<std::string, 2> tips;
   for (std::size_t i = 0; i < 2; ++i) {
     std::vector<std::string> names;
     if (links[i].IsSequence()) {
@@ -438,17 +351,13 @@ void read_fingers(const Reader& r, const YAML::Node& fn, const std::string& key,
         r.fail(k + ".links", "finger '" + name + "' does not move with the tool (it is on another chain frame)");
       for (const Shape& s : body.shapes) {
         const Eigen::Isometry3d t = tool_inv * s.pose;
-        double centre = t.translation().dot(c), half = half_extent(s, t.linear(), c);
-        if (s.kind == Shape::Kind::mesh) {  // the hull's extent along c, exactly
-          double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-          for (const auto& v : s.mesh->hull_vertices) {
-            const double x = (t * v).dot(c);
-            lo = std::min(lo, x);
-            hi = std::max(hi, x);
-          }
-          centre = 0.5 * (lo + hi);
-          half = 0.5 * (hi - lo);
-        }
+        double lo = 0.0, hi = 0.0;
+        detail::extent_along(s, t, c, lo, hi);
+        const double centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+        // How far behind the tool point the finger reaches (a top grasp's depth).
+        double alo = 0.0, ahi = 0.0;
+        detail::extent_along(s, t, ax, alo, ahi);
+        f.reach = std::max(f.reach, -alo);
         const int sd = centre > 0.0 ? 1 : -1;
         if (side != 0 && sd != side) r.fail(k + ".links", "finger '" + name + "' has shapes on both sides of the closing axis");
         side = sd;
@@ -461,12 +370,21 @@ void read_fingers(const Reader& r, const YAML::Node& fn, const std::string& key,
     while (f.side.size() < f.bodies.size()) f.side.push_back(side);
     sides[i] = side;
     gap += inner;
-    // The gripping link: the last one listed (a finger's tip).
-    if (!fn["max_opening"]) travel += finger_travel(r, k, urdf, ro, w, names.back(), side);
+    tips[i] = names.back();  // the gripping link: the last one listed (a finger's tip)
   }
   if (sides[0] == sides[1]) r.fail(k + ".links", "both fingers are on the same side of the closing axis");
   f.rest_opening = gap;
-  if (!fn["max_opening"]) f.max_opening = gap + travel;
+  if (!fn["max_opening"]) {
+    // Measured at the tips' shapes, at the limits of the joints that drive
+    // them: how much wider than now they open.
+    try {
+      const auto m = detail::measure_opening(urdf, ro, w.robot.tool_link(), tips, {sides[0], sides[1]}, c);
+      f.max_opening = gap + std::max(0.0, m.open - m.rest);
+      f.driving_joints = m.joints;
+    } catch (const GeometryError& e) {
+      r.fail(k + ".max_opening", std::string("missing, and ") + e.what());
+    }
+  }
   if (!(f.max_opening > 0.0)) r.fail(k + ".max_opening", "the fingers cannot open");
   w.fingers = f;
 }
@@ -904,8 +822,8 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
     const std::string k = "geometry.objects." + name;
     const auto n = go[name];
     if (!n) r.fail(k, "missing: every object needs a shape");
-    r.only_keys(n, k, {"box", "cylinder", "sphere", "mesh", "scale", "grasp_height"});
-    ObjectModel om{name, r.shape(n, k), std::nullopt};
+    r.only_keys(n, k, {"box", "cylinder", "sphere", "mesh", "scale", "grasp_height", "approach", "grasps"});
+    ObjectModel om{name, r.shape(n, k), std::nullopt, {}, {}};
     // A mesh object's frame is the centre of its bounds (z up), as for the
     // primitives: resting poses, grasp points and widths all assume it.
     if (om.shape.kind == Shape::Kind::mesh) om.shape.pose.translation() = -om.shape.mesh->bounds.center();
@@ -925,7 +843,7 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
     const std::string k = "geometry.grasp";
     r.only_keys(gr, k, {"approach_axis", "closing_axis", "pregrasp_distance", "lift", "clearance",
                         "yaw_offsets_deg", "approach_from", "approach_direction", "max_solutions",
-                        "restarts", "min_separation"});
+                        "restarts", "min_separation", "approach", "grasps", "contact"});
     auto& gc = w.grasp;
     if (gr["approach_axis"]) gc.approach_axis = r.axis(gr["approach_axis"], k + ".approach_axis");
     if (gr["closing_axis"]) gc.closing_axis = r.axis(gr["closing_axis"], k + ".closing_axis");
@@ -937,7 +855,18 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
       gc.yaw_offsets.clear();
       for (double d : r.numbers(gr["yaw_offsets_deg"], k + ".yaw_offsets_deg", 0)) gc.yaw_offsets.push_back(d * std::numbers::pi / 180.0);
       if (gc.yaw_offsets.empty()) r.fail(k + ".yaw_offsets_deg", "expected at least one angle");
+      // The earlier key: side candidates at exactly these offsets.
+      if (gr["grasps"] && gr["grasps"]["side"] && gr["grasps"]["side"]["angle_step_deg"])
+        r.fail(k + ".yaw_offsets_deg", "give either yaw_offsets_deg or grasps.side.angle_step_deg, not both");
+      gc.spec.side_offsets = gc.yaw_offsets;
     }
+    if (const auto ct = gr["contact"]) {
+      const auto v = r.string(ct, k + ".contact");
+      if (v != "centre" && v != "center" && v != "surface")
+        r.fail(k + ".contact", "expected centre or surface, got '" + v + "'");
+      gc.surface = v == "surface";
+    }
+    read_grasp_spec(r, gr, k, gc.spec);
     if (gr["approach_from"]) {
       auto v = r.numbers(gr["approach_from"], k + ".approach_from", 2);
       gc.approach_from = {v[0], v[1]};
@@ -953,6 +882,12 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
   }
 
   const bool approach_from_given = g["grasp"] && g["grasp"]["approach_from"];
+  // Each object's grasps to try: its own keys over geometry.grasp's.
+  for (std::size_t i = 0; i < w.objects.size(); ++i) {
+    ObjectModel& om = w.objects[i];
+    om.spec = w.grasp.spec;
+    read_grasp_spec(r, go[om.name], "geometry.objects." + om.name, om.spec);
+  }
 
   // Each arm's World: the scene above with the arm's robot, home, fingers
   // and grasp convention.
@@ -983,6 +918,8 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
       }
     }
     if (const auto fn = node["fingers"]) read_fingers(r, fn, key, x, reads[a].urdf, reads[a].ro);
+    // The grasps depend on the arm: its fingers' reach and its grasp_shift.
+    for (std::size_t o = 0; o < x.objects.size(); ++o) x.objects[o].grasps = object_grasps(x, o);
     arms.push_back(std::move(aw));
   }
   if (!specs.empty()) link_arms(r, arms);

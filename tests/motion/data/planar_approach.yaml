@@ -34,4 +34,4 @@ geometry:
   objects:
     box: {box: [0.04, 0.04, 0.04]}
     pebble: {box: [0.02, 0.02, 0.02]}
-  grasp: {approach_axis: x, closing_axis: y, approach_direction: [1, 0], yaw_offsets_deg: [0], pregrasp_distance: 0.10}
+  grasp: {approach: side, approach_axis: x, closing_axis: y, approach_direction: [1, 0], yaw_offsets_deg: [0], pregrasp_distance: 0.10}

@@ -38,4 +38,4 @@ geometry:
   objects:
     box: {box: [0.04, 0.04, 0.04]}
     bottle: {box: [0.04, 0.04, 0.20]}
-  grasp: {approach_axis: x, closing_axis: y, approach_direction: [1, 0], yaw_offsets_deg: [0]}
+  grasp: {approach: side, approach_axis: x, closing_axis: y, approach_direction: [1, 0], yaw_offsets_deg: [0]}

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -24,6 +25,18 @@ struct IkOptions {
   std::size_t max_solutions = 1;
   double min_separation = 0.3;         // rad, max-norm distance between kept solutions
   std::uint64_t seed = 1;              // of the restart generator: same seed, same answers
+  // false: joint limits are not enforced (reachability asks whether a pose
+  // is out of reach or only out of the limits).
+  bool respect_limits = true;
+};
+
+// What the descents of one solve_ik call came to (reachability reports):
+// how many converged, and the pose error of the closest one that did not.
+struct IkTrace {
+  int descents = 0, converged = 0;
+  double position_error = std::numeric_limits<double>::infinity();     // m, of the closest failed descent
+  double orientation_error = std::numeric_limits<double>::infinity();  // rad, of that descent
+  std::vector<double> closest;  // its last configuration
 };
 
 using Configuration = std::vector<double>;
@@ -33,7 +46,7 @@ using Configuration = std::vector<double>;
 [[nodiscard]] std::optional<Configuration> ik_descend(const RobotModel& robot,
                                                       const Eigen::Isometry3d& target,
                                                       std::span<const double> start,
-                                                      const IkOptions& options = {});
+                                                      const IkOptions& options = {}, IkTrace* trace = nullptr);
 
 // Up to max_solutions distinct solutions: first from `seed_configuration`
 // (when given), then from random restarts. `accept` filters solutions (e.g.
@@ -41,6 +54,6 @@ using Configuration = std::vector<double>;
 [[nodiscard]] std::vector<Configuration> solve_ik(
     const RobotModel& robot, const Eigen::Isometry3d& target, const IkOptions& options = {},
     std::span<const double> seed_configuration = {},
-    const std::function<bool(std::span<const double>)>& accept = {});
+    const std::function<bool(std::span<const double>)>& accept = {}, IkTrace* trace = nullptr);
 
 }  // namespace ltlmp::motion

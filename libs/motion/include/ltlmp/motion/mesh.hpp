@@ -28,6 +28,9 @@ struct Mesh {
   std::vector<Eigen::Vector3d> hull_vertices;
   std::vector<std::array<std::uint32_t, 3>> hull_triangles;
   Eigen::AlignedBox3d bounds;  // of `vertices`
+  // Every triangle lies on the hull's surface: the mesh is its hull, so
+  // an exact check may test the hull (faster, the same answer).
+  bool convex = false;
 };
 
 // Reads a mesh file, scale applied per axis on top of the file's own units

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "ltlmp/motion/grasps.hpp"
 #include "ltlmp/motion/ik.hpp"
 #include "ltlmp/motion/robot_model.hpp"
 #include "ltlmp/motion/shapes.hpp"
@@ -29,6 +30,7 @@ struct ArmPose {
   std::size_t arm = 0;  // index in World::arms
   std::vector<double> q;
   std::optional<std::size_t> held;
+  std::size_t held_grasp = 0;  // how it holds it (index in that arm's ObjectModel::grasps)
   friend bool operator==(const ArmPose&, const ArmPose&) = default;
 };
 
@@ -36,6 +38,9 @@ struct WorldState {
   static constexpr int nowhere = -1;
   std::vector<int> placement;
   std::optional<std::size_t> held;
+  // How the held object is held: an index in its ObjectModel::grasps (the
+  // grasp of the GRASP pre-image it was taken with).
+  std::size_t held_grasp = 0;
   std::vector<ArmPose> others;  // several arms: the arms that do not act, where they stand
 
   friend bool operator==(const WorldState&, const WorldState&) = default;
@@ -61,6 +66,8 @@ struct ObjectModel {
   // its height. A short object is held above mid-height so that the wrist
   // clears the surface it stands on.
   std::optional<double> grasp_height;
+  GraspSpec spec;             // which grasps to try (geometry.grasp.grasps, the object's own over it)
+  std::vector<Grasp> grasps;  // the ways it can be held (object_grasps): side first, then top
 };
 
 struct GraspConvention {
@@ -74,9 +81,14 @@ struct GraspConvention {
   // along a fixed world direction when approach_direction is set.
   Eigen::Vector2d approach_from = Eigen::Vector2d::Zero();
   std::optional<Eigen::Vector2d> approach_direction;
-  std::size_t max_solutions = 4;
-  int restarts = 20;  // IK restarts per approach direction
+  std::size_t max_solutions = 4;  // pre-images kept per (location, object, grasp)
+  int restarts = 20;  // IK restarts per candidate
   double min_separation = 0.3;
+  // Where the tool point is in a grasp: on the object's axis (`centre`, a
+  // gripper closing around it) or on the surface facing the tool
+  // (`surface`: a gripper without fingers that holds what it touches).
+  bool surface = false;
+  GraspSpec spec;  // the default of every object's ObjectModel::spec
 };
 
 // The gripper's two fingers (geometry.robot.fingers): links on the tool's
@@ -92,6 +104,10 @@ struct Fingers {
   double rest_opening = 0.0;        // the gap modelled in the URDF (m)
   double max_opening = 0.0;         // the widest gap (m): wider objects cannot be grasped
   double approach_margin = 0.01;    // gap each side of the object while approaching (m)
+  // How far the fingers reach back from the tool point along the approach
+  // axis (m): the deepest a top grasp can hold below an object's top.
+  double reach = 0.0;
+  std::vector<std::string> driving_joints;  // the joints the opening was measured on (none: max_opening given)
 };
 
 enum class Action { grasp, place };
@@ -108,6 +124,10 @@ struct GraspImages {
   // grasp to grasp_post[i] (object held; PLACE lowers along it).
   std::vector<std::vector<Configuration>> approach;
   std::vector<std::vector<Configuration>> lift;
+  // grasp[i]: how image i holds the object (its grasp, the yaw and
+  // approach direction of its candidate). A PLACE pre-image of grasp g
+  // places an object held with grasp g.
+  std::vector<ImageGrasp> grasp;
 };
 
 // A handoff of an object from one arm (the giver) to another (the
@@ -130,6 +150,9 @@ class World {
  public:
   std::string scenario_name;
   std::filesystem::path source;  // the scenario file
+  // What the robot's description had that its readers skipped or read
+  // leniently (docs/robots.md "Warnings"), one line each: commands print them.
+  std::vector<std::string> warnings;
 
   RobotModel robot;
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  // robot base in the world
@@ -193,30 +216,24 @@ class World {
   [[nodiscard]] std::optional<std::size_t> location_index(const std::string& name) const;
   [[nodiscard]] std::optional<std::size_t> object_index(const std::string& name) const;
 
-  // Resting pose of `object` at `location`, and the held object's pose in
-  // the tool frame (the same for every grasp: a side grasp at the object's
-  // grasp point).
+  // Resting pose of `object` at `location`; the held object's pose in the
+  // tool frame when held with grasp g (ObjectModel::grasps; 0: its first).
   [[nodiscard]] Eigen::Isometry3d resting_pose(std::size_t location, std::size_t object) const;
-  [[nodiscard]] Eigen::Isometry3d held_offset(std::size_t object) const;
-  // The object's extent across the closing axis (the gap the fingers close
-  // to): a box's y size, a cylinder's or sphere's diameter.
-  [[nodiscard]] double object_width(std::size_t object) const;
-  // The finger gap: holding `object`, approaching it, or travelling empty.
-  [[nodiscard]] double holding_opening(std::size_t object) const;
-  [[nodiscard]] double approach_opening(std::size_t object) const;
-  // Yaw (world) of the approach direction number k at (location, object): a
-  // box is approached along a face normal, its x axis (or y too when
-  // square), the one nearest the yaw-offset direction, so that it stays at
-  // its location's yaw (up to its symmetry) after every PLACE; a cylinder or
-  // sphere from the yaw-offset direction itself.
-  [[nodiscard]] double approach_yaw(std::size_t location, std::size_t object, std::size_t k) const;
-  // The grasp point in the object's frame (on its axis, at grasp_height).
+  [[nodiscard]] Eigen::Isometry3d held_offset(std::size_t object, std::size_t grasp = 0) const;
+  // The object's extent across the closing axis in grasp g (the gap the
+  // fingers close to).
+  [[nodiscard]] double object_width(std::size_t object, std::size_t grasp = 0) const;
+  // The finger gap: holding `object` with grasp g, or approaching it.
+  [[nodiscard]] double holding_opening(std::size_t object, std::size_t grasp = 0) const;
+  [[nodiscard]] double approach_opening(std::size_t object, std::size_t grasp = 0) const;
+  // Whether grasp g of the object fits between the open fingers.
+  [[nodiscard]] bool fits(std::size_t object, std::size_t grasp) const;
+  // The side grasp point in the object's frame (on its axis, at grasp_height).
   [[nodiscard]] Eigen::Vector3d grasp_point(std::size_t object) const;
-  // Tool pose (world frame) grasping `object` at `location` from approach
-  // direction number `k` (yaw offset), at distance `back` along the approach
-  // and `up` above the grasp.
-  [[nodiscard]] Eigen::Isometry3d grasp_tool_pose(std::size_t location, std::size_t object,
-                                                  std::size_t k, double back, double up) const;
+  // The first side grasp of the object (handoffs hold objects from the side), if any.
+  [[nodiscard]] std::optional<std::size_t> side_grasp(std::size_t object) const;
+  // The grasp of image i at (location, object).
+  [[nodiscard]] std::size_t image_grasp(std::size_t location, std::size_t object, std::size_t image) const;
   // World pose to robot base frame (IK targets are in the base frame).
   [[nodiscard]] Eigen::Isometry3d to_base(const Eigen::Isometry3d& world_pose) const {
     return base_pose.inverse() * world_pose;

@@ -1,0 +1,112 @@
+#include "ltlmp/motion/reach.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "ltlmp/motion/world.hpp"
+#include "preimages.hpp"
+
+namespace ltlmp::motion {
+
+const char* to_string(ReachCause c) {
+  switch (c) {
+    case ReachCause::none: return "none";
+    case ReachCause::too_wide: return "too_wide";
+    case ReachCause::ik: return "ik";
+    case ReachCause::joint_limits: return "joint_limits";
+    case ReachCause::self_collision: return "self_collision";
+    case ReachCause::collision: return "collision";
+    case ReachCause::approach_line: return "approach_line";
+    case ReachCause::lift_line: return "lift_line";
+  }
+  return "?";
+}
+
+namespace {
+double degrees(double rad) { return rad * 180.0 / std::numbers::pi; }
+
+std::string line_text(const World& w, const ReachRecord& r, const char* line) {
+  const int at = static_cast<int>(std::lround(100.0 * r.fraction));
+  if (r.how == "padding")
+    return fmt::format("the lifted post-image is closer than the padding ({:g} m): {} near {}", w.padding, r.first,
+                       r.second);
+  if (r.how == "blocked") return fmt::format("the {} is blocked at {}%: {} touches {}", line, at, r.first, r.second);
+  return fmt::format("the arm cannot follow the {} at {}% ({})", line, at, r.how);
+}
+}  // namespace
+
+std::string describe(const World& w, const ReachRecord& r) {
+  std::string who = fmt::format("{} {} {}", w.locations.at(r.location).name, w.objects.at(r.object).name,
+                                w.objects.at(r.object).grasps.at(r.grasp).name);
+  if (!w.arm_name.empty()) who += " (arm " + w.arm_name + ")";
+  const std::string yaw = fmt::format("yaw {:.0f} deg", degrees(r.yaw));
+  switch (r.cause) {
+    case ReachCause::none:
+      return fmt::format("{}: reachable, {} pre-image{} ({})", who, r.images, r.images == 1 ? "" : "s", yaw);
+    case ReachCause::too_wide:
+      return fmt::format("{}: too_wide: {:.3f} m across the fingers, which open {:.3f} m", who, r.width, r.opening);
+    case ReachCause::ik:
+      if (!std::isfinite(r.position_error)) return fmt::format("{}: ik: no IK solution ({})", who, yaw);
+      return fmt::format("{}: ik: no IK solution; the closest pose is {:.3f} m and {:.0f} deg off ({})", who,
+                         r.position_error, degrees(r.orientation_error), yaw);
+    case ReachCause::joint_limits: {
+      std::string js;
+      for (const auto& l : r.limits)
+        js += fmt::format("{}{} at {:.3f}, limits [{:.3f}, {:.3f}]", js.empty() ? "" : "; ", l.joint, l.value, l.lower,
+                          l.upper);
+      return fmt::format("{}: joint_limits: a solution exists only outside the limits ({}) ({})", who, js, yaw);
+    }
+    case ReachCause::self_collision:
+      return fmt::format("{}: self_collision: {} touches {} ({})", who, r.first, r.second, yaw);
+    case ReachCause::collision: return fmt::format("{}: collision: {} touches {} ({})", who, r.first, r.second, yaw);
+    case ReachCause::approach_line:
+      return fmt::format("{}: approach_line: {} ({})", who, line_text(w, r, "approach line"), yaw);
+    case ReachCause::lift_line: return fmt::format("{}: lift_line: {} ({})", who, line_text(w, r, "lift line"), yaw);
+  }
+  return who;
+}
+
+std::vector<ReachRecord> reach(const World& world, const ReachOptions& options) {
+  std::vector<ReachRecord> out;
+  std::vector<const World*> arms;
+  if (world.arms.empty()) arms.push_back(&world);
+  for (const auto& a : world.arms) arms.push_back(a.get());
+  for (const World* w : arms) {
+    detail::ImageScenes scenes(*w);
+    GraspImages scratch;
+    for (std::size_t l = 0; l < w->locations.size(); ++l) {
+      if (options.location && *options.location != l) continue;
+      for (std::size_t o = 0; o < w->objects.size(); ++o) {
+        if (options.object && *options.object != o) continue;
+        detail::images_at(*w, scenes, l, o, scratch, &out);
+      }
+    }
+  }
+  return out;
+}
+
+std::optional<ReachSummary> dominant_cause(const std::vector<ReachRecord>& records) {
+  std::array<std::size_t, 8> count{};
+  ReachSummary s;
+  for (const auto& r : records) {
+    if (r.cause == ReachCause::none) continue;
+    ++count[static_cast<std::size_t>(r.cause)];
+    ++s.failed;
+    // Further along the checks; for IK, the closest pose.
+    if (!s.nearest || static_cast<int>(r.cause) > static_cast<int>(s.nearest->cause) ||
+        (r.cause == ReachCause::ik && s.nearest->cause == ReachCause::ik &&
+         r.position_error < s.nearest->position_error))
+      s.nearest = &r;
+  }
+  if (s.failed == 0) return std::nullopt;
+  const auto it = std::max_element(count.begin(), count.end());
+  s.cause = static_cast<ReachCause>(it - count.begin());
+  s.count = *it;
+  return s;
+}
+
+}  // namespace ltlmp::motion
