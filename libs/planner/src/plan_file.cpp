@@ -289,6 +289,26 @@ PlanFile read(const json& j) {
         if (mo.with_previous && (i == 0 || mo.arm.empty()))
           throw Bad(w + ".with_previous: only an arm's motion after another one can run with the previous");
       }
+      if (m.contains("grasp")) {
+        const std::string wg = w + ".grasp";
+        const json& gj = m["grasp"];
+        if (!gj.is_object()) throw Bad(wg + ": expected {name, kind, yaw, approach}");
+        PlanGrasp pg;
+        pg.name = r.str(gj, "name", wg);
+        pg.kind = r.str(gj, "kind", wg);
+        if (pg.kind != "side" && pg.kind != "top") throw Bad(wg + ".kind: expected side or top, got '" + pg.kind + "'");
+        const json& yaw = r.at(gj, "yaw", wg);
+        if (!yaw.is_number() || !std::isfinite(yaw.get<double>())) throw Bad(wg + ".yaw: expected a finite number");
+        pg.yaw = yaw.get<double>();
+        const json& ap = r.at(gj, "approach", wg);
+        if (!ap.is_array() || ap.size() != 3) throw Bad(wg + ".approach: expected three numbers");
+        for (std::size_t k = 0; k < 3; ++k) {
+          if (!ap[k].is_number() || !std::isfinite(ap[k].get<double>()))
+            throw Bad(wg + ".approach: expected three finite numbers");
+          pg.approach[k] = ap[k].get<double>();
+        }
+        mo.grasp = std::move(pg);
+      }
       const json& path = r.at(m, "path", w);
       if (!path.is_array()) throw Bad(w + ".path: expected an array of configurations");
       for (std::size_t k = 0; k < path.size(); ++k) {
@@ -363,6 +383,11 @@ std::string to_json(const PlanFile& p) {
                  {"path", m.path}};
       if (!m.arm.empty()) mo["arm"] = m.arm;
       if (m.with_previous) mo["with_previous"] = true;
+      if (m.grasp)
+        mo["grasp"] = {{"name", m.grasp->name},
+                       {"kind", m.grasp->kind},
+                       {"yaw", m.grasp->yaw},
+                       {"approach", m.grasp->approach}};
       motions.push_back(std::move(mo));
     }
     j["motions"] = std::move(motions);

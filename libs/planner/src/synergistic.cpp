@@ -42,7 +42,8 @@ const std::vector<motion::Configuration>& WorldGeometry::post_images(motion::Act
 bool WorldGeometry::controller_free(std::size_t location, std::size_t object, std::size_t image,
                                     const motion::WorldState& state) const {
   if (world_->images.at(location).at(object).approach.size() <= image) return true;  // no lines recorded
-  if (!exact_) exact_ = std::make_shared<motion::CollisionScene>(*world_, 0.0);
+  // Exact meshes, as load_world checked the lines (a concave gripper's hull fills its jaws).
+  if (!exact_) exact_ = std::make_shared<motion::CollisionScene>(*world_, 0.0, motion::MeshCheck::exact);
   return !motion::controller_contact(*exact_, location, object, image, state);
 }
 std::vector<std::size_t> WorldGeometry::objects_touched(const std::vector<motion::Configuration>& path,
@@ -128,7 +129,7 @@ const motion::World& WorldGeometry::arm(std::size_t k) const {
 }
 motion::CollisionScene& WorldGeometry::exact_scene(std::size_t k) const {
   if (arm_exact_.size() <= k) arm_exact_.resize(k + 1);
-  if (!arm_exact_[k]) arm_exact_[k] = std::make_shared<motion::CollisionScene>(arm(k), 0.0);
+  if (!arm_exact_[k]) arm_exact_[k] = std::make_shared<motion::CollisionScene>(arm(k), 0.0, motion::MeshCheck::exact);
   return *arm_exact_[k];
 }
 std::string WorldGeometry::arm_name(std::size_t k) const { return arm(k).arm_name; }
@@ -161,6 +162,26 @@ bool WorldGeometry::handoff_free(const std::string& node, std::size_t object, st
   const motion::HandoffImages* h = handoff(node, object, giver, receiver);
   if (!h || image >= h->giver.size()) return false;
   return !motion::handoff_contact(exact_scene(receiver), exact_scene(giver), *h, object, giver, receiver, image, state);
+}
+
+std::size_t WorldGeometry::arm_image_grasp(std::size_t k, std::size_t location, std::size_t object,
+                                           std::size_t image) const {
+  return arm(k).image_grasp(location, object, image);
+}
+std::optional<PlanGrasp> WorldGeometry::arm_grasp_record(std::size_t k, std::size_t location, std::size_t object,
+                                                         std::size_t image) const {
+  const auto& im = arm(k).images.at(location).at(object);
+  if (image >= im.grasp.size()) return std::nullopt;
+  const motion::ImageGrasp& ig = im.grasp[image];
+  const motion::Grasp& g = arm(k).objects.at(object).grasps.at(ig.grasp);
+  return PlanGrasp{g.name, motion::to_string(g.kind), ig.yaw, {ig.approach.x(), ig.approach.y(), ig.approach.z()}};
+}
+std::size_t WorldGeometry::handoff_grasp(std::size_t object) const { return arm(0).side_grasp(object).value_or(0); }
+std::optional<PlanGrasp> WorldGeometry::handoff_grasp_record(std::size_t object) const {
+  const auto g = arm(0).side_grasp(object);
+  if (!g) return std::nullopt;
+  const motion::Grasp& gr = arm(0).objects.at(object).grasps.at(*g);
+  return PlanGrasp{gr.name, motion::to_string(gr.kind), 0.0, {0.0, 0.0, 0.0}};
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> unreachable_pairs(const Geometry& geometry, std::size_t locations,
@@ -224,9 +245,16 @@ struct QueryKey {
   int role = 0;
   std::size_t image = 0;
   std::vector<double> others = {};
+  // Grasps: how the held object is held, and the grasps the goals may have
+  // (a GRASP's: those the next PLACE of its object can use; a PLACE's: the
+  // held one). Empty: any.
+  std::size_t held_grasp = 0;
+  std::vector<std::size_t> allowed = {};
   friend bool operator<(const QueryKey& a, const QueryKey& b) {
-    return std::tie(a.start, a.action, a.location, a.object, a.placement, a.held, a.arm, a.role, a.image, a.others) <
-           std::tie(b.start, b.action, b.location, b.object, b.placement, b.held, b.arm, b.role, b.image, b.others);
+    return std::tie(a.start, a.action, a.location, a.object, a.placement, a.held, a.arm, a.role, a.image, a.others,
+                    a.held_grasp, a.allowed) <
+           std::tie(b.start, b.action, b.location, b.object, b.placement, b.held, b.arm, b.role, b.image, b.others,
+                    b.held_grasp, b.allowed);
   }
 };
 
@@ -235,6 +263,7 @@ std::vector<double> others_key(const std::vector<motion::ArmPose>& others) {
   for (const auto& a : others) {
     out.push_back(static_cast<double>(a.arm));
     out.push_back(a.held ? static_cast<double>(*a.held + 1) : 0.0);
+    out.push_back(static_cast<double>(a.held_grasp));
     out.insert(out.end(), a.q.begin(), a.q.end());
   }
   return out;
@@ -506,6 +535,7 @@ class Loop {
     const auto cov = cover(g.states, steps.size());
     motion::Configuration start = geo_.start();
     std::optional<std::size_t> from;  // location of the previous GRASP/PLACE
+    std::size_t held_grasp = 0;       // how the held object is held
     for (const auto& seg : segments) {
       const auto& end = steps[seg.end].step;
       const auto& first = steps[seg.first].step;
@@ -524,8 +554,17 @@ class Loop {
       for (auto p : first.objects)
         state.placement.push_back(p < s_.num_locations() ? static_cast<int>(p) : motion::WorldState::nowhere);
       if (first.holding) state.held = *first.holding;
+      // Grasps: a PLACE uses the grasp that holds the object; a GRASP one
+      // that its object's next PLACE in the guide has images for.
+      std::vector<std::size_t> allowed;
+      if (grasp) {
+        if (const auto next = next_place(steps, seg.end, obj)) allowed = place_grasps(0, *next, obj);
+      } else {
+        state.held_grasp = held_grasp;
+        allowed = {held_grasp};
+      }
 
-      QueryKey key{start, action, loc, obj, state.placement, state.held};
+      const QueryKey key{start, action, loc, obj, state.placement, state.held, 0, 0, 0, {}, state.held_grasp, allowed};
       auto [it, fresh] = cache_.try_emplace(key);
       Entry& e = it->second;
       if (fresh) e.resume_key = next_key_++;
@@ -536,9 +575,12 @@ class Loop {
       if (e.solved) {
         ++r.segments_recalled;
       } else {
-        const auto [goals, usable] = goals_in(action, loc, obj, state);
+        const auto [goals, usable] = goals_in(action, loc, obj, state, allowed);
         double spent = opt_.query_time_s;  // charged for a segment that cannot be queried
         bool solved = false;
+        // No goal of the grasp this guide needs (while other grasps have
+        // some): a property of the guide, not of the world — it only fails.
+        const bool wrong_grasp = goals.empty() && !allowed.empty() && !goals_in(action, loc, obj, state, {}).first.empty();
         if (!e.dead && !goals.empty()) {
           const double left = opt_.time_limit_s - since(t0);
           if (left <= 0 || cancelled()) return Outcome::failed;
@@ -567,7 +609,7 @@ class Loop {
             if (res.status == motion::MotionStatus::invalid_goal)
               e.dead_because = fmt::format("every pre-image is in collision ({})", res.message);
           }
-        } else if (!e.dead) {
+        } else if (!e.dead && !wrong_grasp) {
           e.dead = true;
           e.dead_because = "every pre-image's approach or lift line is blocked";
         }
@@ -595,7 +637,7 @@ class Loop {
           // per segment: a motion without them that touches some.
           if (red_ && !e.looked_for_blockers) {
             e.looked_for_blockers = true;
-            readd_ = blockers(start, action, loc, obj, state, segment, r, motion_time, t0);
+            readd_ = blockers(start, action, loc, obj, state, allowed, segment, r, motion_time, t0);
             if (!readd_.empty()) return Outcome::readd;
           }
           return Outcome::failed;
@@ -607,11 +649,32 @@ class Loop {
       m.last_step = seg.last;
       if (first.holding) m.holding = s_.objects()[*first.holding].name;
       m.path = e.path;
+      m.grasp = geo_.arm_grasp_record(0, loc, obj, e.goal_index);
       motions.push_back(std::move(m));
       start = geo_.post_images(action, loc, obj).at(e.goal_index);
+      held_grasp = grasp ? geo_.arm_image_grasp(0, loc, obj, e.goal_index) : 0;
       from = loc;
     }
     return Outcome::solved;
+  }
+
+  // The step of the first PLACE of `obj` after step `after`, if the guide has one.
+  static std::optional<std::size_t> next_place(const std::vector<product::GuideStep>& steps, std::size_t after,
+                                               std::size_t obj) {
+    for (std::size_t j = after + 1; j < steps.size(); ++j) {
+      const auto& st = steps[j].step;
+      if (st.action == abstraction::Action::Place && st.holding && *st.holding == obj) return st.ee;
+    }
+    return std::nullopt;
+  }
+  // The grasps arm k's PLACE of `obj` at `loc` has pre-images of (sorted, distinct).
+  std::vector<std::size_t> place_grasps(std::size_t k, std::size_t loc, std::size_t obj) const {
+    std::vector<std::size_t> out;
+    const auto& images = geo_.arm_pre_images(k, motion::Action::place, loc, obj);
+    for (std::size_t i = 0; i < images.size(); ++i) out.push_back(geo_.arm_image_grasp(k, loc, obj, i));
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
   }
 
   // ---------------------------------------------------------- several arms
@@ -623,7 +686,8 @@ class Loop {
   // links and held objects are obstacles of the query (WorldState::others).
   struct ArmNow {
     motion::Configuration q;
-    std::size_t first = 0;  // the first step of its next segment
+    std::size_t first = 0;       // the first step of its next segment
+    std::size_t held_grasp = 0;  // how it holds what it holds
   };
 
   // Product edges of arm k's segment ending at step e: its own steps from
@@ -643,12 +707,15 @@ class Loop {
     motion::WorldState state;
     for (auto p : before.objects)
       state.placement.push_back(p < s_.num_locations() ? static_cast<int>(p) : motion::WorldState::nowhere);
-    if (before.arms[k].holding) state.held = *before.arms[k].holding;
+    if (before.arms[k].holding) {
+      state.held = *before.arms[k].holding;
+      state.held_grasp = now[k].held_grasp;
+    }
     for (std::size_t j = 0; j < now.size(); ++j)
       if (j != k) {
         std::optional<std::size_t> h;
         if (before.arms[j].holding) h = *before.arms[j].holding;
-        state.others.push_back({j, now[j].q, h});
+        state.others.push_back({j, now[j].q, h, h ? now[j].held_grasp : 0});
       }
     return state;
   }
@@ -662,6 +729,10 @@ class Loop {
     std::vector<std::size_t> usable;  // image index of each goal
     bool objects_only_empty = false;
     std::string why;  // when objects_only_empty
+    // The grasps the goals may have (empty: any), and whether that alone
+    // left none: the guide fails, the world is not to blame.
+    std::vector<std::size_t> allowed;
+    bool wrong_grasp = false;
   };
   std::optional<std::size_t> arm_segment(const product::Guide<S>& g, const std::vector<product::GuideStep>& steps,
                                          std::size_t k, std::size_t e, std::vector<ArmNow>& now, int role,
@@ -671,7 +742,8 @@ class Loop {
                                          bool& interrupted) {
     const abstraction::Step& before = steps[e - 1].step;
     const motion::WorldState state = arm_state(before, k, now);
-    QueryKey key{now[k].q, action, loc, obj, state.placement, state.held, k, role, image, others_key(state.others)};
+    const QueryKey key{now[k].q,    action, loc,   obj, state.placement, state.held, k, role, image, others_key(state.others),
+                       state.held_grasp, goal.allowed};
     auto [it, fresh] = cache_.try_emplace(key);
     Entry& en = it->second;
     if (fresh) en.resume_key = next_key_++;
@@ -713,7 +785,7 @@ class Loop {
           en.dead = true;  // in this world, with the other arms where they are
           backend_.forget(en.resume_key);
         }
-      } else if (!en.dead) {
+      } else if (!en.dead && !goal.wrong_grasp) {
         en.dead = true;
         if (goal.objects_only_empty) en.dead_because = goal.why;
       }
@@ -739,6 +811,7 @@ class Loop {
     m.arm = geo_.arm_name(k);
     if (before.arms[k].holding) m.holding = s_.objects()[*before.arms[k].holding].name;
     m.path = en.path;
+    m.grasp = role == 0 ? geo_.arm_grasp_record(k, loc, obj, en.goal_index) : geo_.handoff_grasp_record(obj);
     motions.push_back(std::move(m));
     return en.goal_index;
   }
@@ -794,19 +867,41 @@ class Loop {
 
   // The goals of arm `a`'s GRASP/PLACE of event `ev` in the objects' world
   // `objects` (no other arms).
-  ArmGoal arm_goal(const ArmEvent& ev, const motion::WorldState& objects) const {
+  ArmGoal arm_goal(const ArmEvent& ev, const motion::WorldState& objects, std::vector<std::size_t> allowed) const {
     const motion::Action action = ev.grasp ? motion::Action::grasp : motion::Action::place;
     ArmGoal goal;
+    goal.allowed = std::move(allowed);
     const auto& images = geo_.arm_pre_images(ev.arm, action, ev.loc, ev.obj);
+    bool any_free = false;
     for (std::size_t i = 0; i < images.size(); ++i)
       if (geo_.arm_controller_free(ev.arm, ev.loc, ev.obj, i, objects)) {
+        any_free = true;
+        if (!grasp_allowed(goal.allowed, geo_.arm_image_grasp(ev.arm, ev.loc, ev.obj, i))) continue;
         goal.goals.push_back(images[i]);
         goal.usable.push_back(i);
       }
-    goal.objects_only_empty = goal.goals.empty();
+    goal.wrong_grasp = goal.goals.empty() && any_free;
+    goal.objects_only_empty = !any_free;
     goal.why = images.empty() ? "the arm has no collision-free pre-image there"
                               : "every pre-image's approach or lift line is blocked";
     return goal;
+  }
+
+  // The grasps event n's goals may have: a PLACE's, the one the arm holds
+  // with; a GRASP's, those the object's next event can continue with (its
+  // next PLACE's images by this arm, a handoff's grasp); empty: any.
+  std::vector<std::size_t> event_grasps(const std::vector<ArmEvent>& events, std::size_t n,
+                                        const std::vector<ArmNow>& now) const {
+    const ArmEvent& ev = events[n];
+    if (!ev.grasp) return {now[ev.arm].held_grasp};
+    for (std::size_t m = n + 1; m < events.size(); ++m) {
+      const ArmEvent& nx = events[m];
+      if (nx.obj != ev.obj) continue;
+      if (nx.giver) return *nx.giver == ev.arm ? std::vector<std::size_t>{geo_.handoff_grasp(ev.obj)} : std::vector<std::size_t>{};
+      if (!nx.grasp && nx.arm == ev.arm) return place_grasps(ev.arm, nx.loc, ev.obj);
+      return {};
+    }
+    return {};
   }
 
   motion::WorldState objects_before(const abstraction::Step& before) const {
@@ -822,14 +917,17 @@ class Loop {
   // each checked with the other arm where it then is. False (nothing
   // changed) when that does not work out: the caller plans them one after
   // the other.
-  bool arm_pair(const product::Guide<S>& g, const std::vector<product::GuideStep>& steps, const ArmEvent& ea,
-                const ArmEvent& eb, std::vector<ArmNow>& now, std::vector<PlanMotion>& motions, SynergisticResult& r,
-                double& motion_time, Clock::time_point t0, bool& interrupted) {
+  bool arm_pair(const product::Guide<S>& g, const std::vector<product::GuideStep>& steps,
+                const std::vector<ArmEvent>& events, std::size_t n, std::vector<ArmNow>& now,
+                std::vector<PlanMotion>& motions, SynergisticResult& r, double& motion_time, Clock::time_point t0,
+                bool& interrupted) {
+    const ArmEvent& ea = events[n];
+    const ArmEvent& eb = events[n + 1];
     const std::size_t a = ea.arm, b = eb.arm;
     const abstraction::Step& before_a = steps[ea.e - 1].step;
     const abstraction::Step& before_b = steps[eb.e - 1].step;
-    const ArmGoal ga = arm_goal(ea, objects_before(before_a));
-    const ArmGoal gb = arm_goal(eb, objects_before(before_b));
+    const ArmGoal ga = arm_goal(ea, objects_before(before_a), event_grasps(events, n, now));
+    const ArmGoal gb = arm_goal(eb, objects_before(before_b), event_grasps(events, n + 1, now));
     if (ga.goals.empty() || gb.goals.empty()) return false;
     const motion::WorldState state = arm_state(before_a, a, now);  // b at its start, holding what it holds
     // Key: the arms, their starts, both events, the world.
@@ -840,8 +938,13 @@ class Loop {
     for (int p : state.placement) key.push_back(p);
     for (int p : objects_before(before_b).placement) key.push_back(p);
     key.push_back(state.held ? static_cast<double>(*state.held) : -1.0);
+    key.push_back(static_cast<double>(state.held_grasp));
     const auto ok = others_key(state.others);
     key.insert(key.end(), ok.begin(), ok.end());
+    // The grasps each may use (a separator between the two lists).
+    for (auto x : ga.allowed) key.push_back(static_cast<double>(x));
+    key.push_back(-1.0);
+    for (auto x : gb.allowed) key.push_back(static_cast<double>(x));
     auto [it, fresh] = pairs_.try_emplace(key);
     PairEntry& pe = it->second;
     if (!fresh && !pe.solved) return false;
@@ -913,11 +1016,13 @@ class Loop {
     ma.arm = geo_.arm_name(a);
     if (before_a.arms[a].holding) ma.holding = s_.objects()[*before_a.arms[a].holding].name;
     ma.path = pe.path_a;
+    ma.grasp = geo_.arm_grasp_record(a, ea.loc, ea.obj, pe.image_a);
     mb.first_step = now[b].first;
     mb.last_step = eb.e - 1;
     mb.arm = geo_.arm_name(b);
     if (before_b.arms[b].holding) mb.holding = s_.objects()[*before_b.arms[b].holding].name;
     mb.path = pe.path_b;
+    mb.grasp = geo_.arm_grasp_record(b, eb.loc, eb.obj, pe.image_b);
     mb.with_previous = true;
     motions.push_back(std::move(ma));
     motions.push_back(std::move(mb));
@@ -925,8 +1030,10 @@ class Loop {
     const motion::Action act_b = eb.grasp ? motion::Action::grasp : motion::Action::place;
     now[a].q = geo_.arm_post_images(a, act_a, ea.loc, ea.obj).at(pe.image_a);
     now[a].first = ea.e + 1;
+    now[a].held_grasp = ea.grasp ? geo_.arm_image_grasp(a, ea.loc, ea.obj, pe.image_a) : 0;
     now[b].q = geo_.arm_post_images(b, act_b, eb.loc, eb.obj).at(pe.image_b);
     now[b].first = eb.e + 1;
+    now[b].held_grasp = eb.grasp ? geo_.arm_image_grasp(b, eb.loc, eb.obj, pe.image_b) : 0;
     return true;
   }
 
@@ -950,13 +1057,16 @@ class Loop {
         const motion::HandoffImages* h = geo_.handoff(node, obj, *ev.giver, a);
         motion::WorldState objects = objects_before(before);
         ArmGoal gg;
-        if (h)
+        // Both arms hold the object with the handoff's grasp: a giver that
+        // holds it otherwise cannot hand it over in this guide.
+        gg.wrong_grasp = now[*ev.giver].held_grasp != geo_.handoff_grasp(obj);
+        if (h && !gg.wrong_grasp)
           for (std::size_t i = 0; i < h->giver.size(); ++i)
             if (geo_.handoff_free(node, obj, *ev.giver, a, i, objects)) {
               gg.goals.push_back(h->giver[i]);
               gg.usable.push_back(i);
             }
-        gg.objects_only_empty = gg.goals.empty();
+        gg.objects_only_empty = gg.goals.empty() && !gg.wrong_grasp;
         gg.why = h ? "every handoff image's approach or retreat line is blocked"
                    : "the geometry has no handoff pose there (geometry.handoffs) or no pair of arm configurations for it";
         const std::string what = fmt::format("the handoff of {} from {} to {} at {}", s_.objects()[obj].name,
@@ -975,6 +1085,7 @@ class Loop {
         now[*ev.giver].q = h->giver_post[*i];
         now[a].q = h->receiver_post[*i];
         now[*ev.giver].first = now[a].first = e;
+        now[a].held_grasp = geo_.handoff_grasp(obj);
         continue;
       }
       // Two arms at once where the next action is another arm's, on another
@@ -982,14 +1093,14 @@ class Loop {
       if (opt_.arms_at_once && n + 1 < events.size()) {
         const ArmEvent& nx = events[n + 1];
         if (!nx.giver && nx.arm != a && nx.loc != ev.loc && nx.obj != ev.obj &&
-            arm_pair(g, steps, ev, nx, now, motions, r, motion_time, t0, interrupted)) {
+            arm_pair(g, steps, events, n, now, motions, r, motion_time, t0, interrupted)) {
           ++n;
           continue;
         }
         if (interrupted) return Outcome::failed;
       }
       const motion::Action action = ev.grasp ? motion::Action::grasp : motion::Action::place;
-      const ArmGoal goal = arm_goal(ev, objects_before(before));
+      const ArmGoal goal = arm_goal(ev, objects_before(before), event_grasps(events, n, now));
       const std::string what = fmt::format("{} of {} at {} by {}", ev.grasp ? "GRASP" : "PLACE", s_.objects()[ev.obj].name,
                                            s_.locations()[ev.loc].name, geo_.arm_name(a));
       const auto i = arm_segment(g, steps, a, e, now, 0, action, ev.loc, ev.obj, 0, goal, what, motions, r,
@@ -997,6 +1108,7 @@ class Loop {
       if (!i) return Outcome::failed;
       now[a].q = geo_.arm_post_images(a, action, ev.loc, ev.obj).at(*i);
       now[a].first = e + 1;
+      now[a].held_grasp = ev.grasp ? geo_.arm_image_grasp(a, ev.loc, ev.obj, *i) : 0;
     }
     return Outcome::solved;
   }
@@ -1005,15 +1117,20 @@ class Loop {
   // (approach, lift) is blocked there are none; usable[k] is goal k's image
   // index.
   std::pair<std::vector<motion::Configuration>, std::vector<std::size_t>> goals_in(
-      motion::Action action, std::size_t loc, std::size_t obj, const motion::WorldState& state) const {
+      motion::Action action, std::size_t loc, std::size_t obj, const motion::WorldState& state,
+      const std::vector<std::size_t>& allowed) const {
     const auto& images = geo_.pre_images(action, loc, obj);
     std::pair<std::vector<motion::Configuration>, std::vector<std::size_t>> out;
     for (std::size_t i = 0; i < images.size(); ++i)
-      if (geo_.controller_free(loc, obj, i, state)) {
+      if (grasp_allowed(allowed, geo_.arm_image_grasp(0, loc, obj, i)) && geo_.controller_free(loc, obj, i, state)) {
         out.first.push_back(images[i]);
         out.second.push_back(i);
       }
     return out;
+  }
+
+  static bool grasp_allowed(const std::vector<std::size_t>& allowed, std::size_t g) {
+    return allowed.empty() || std::find(allowed.begin(), allowed.end(), g) != allowed.end();
   }
 
   motion::StopCondition stop_within(double seconds) const {
@@ -1029,12 +1146,13 @@ class Loop {
   // when no such motion is found in the query time.
   std::vector<std::size_t> blockers(const motion::Configuration& start, motion::Action action, std::size_t loc,
                                     std::size_t obj, const motion::WorldState& state,
+                                    const std::vector<std::size_t>& allowed,
                                     const motion::SegmentLabel& segment, SynergisticResult& r, double& motion_time,
                                     Clock::time_point t0) {
     const std::vector<std::size_t> candidates(red_->dropped.begin(), red_->dropped.end());
     motion::WorldState without = state;
     for (auto d : candidates) without.placement[d] = motion::WorldState::nowhere;
-    const auto [goals, usable] = goals_in(action, loc, obj, without);
+    const auto [goals, usable] = goals_in(action, loc, obj, without, allowed);
     const double left = opt_.time_limit_s - since(t0);
     if (goals.empty() || left <= 0 || cancelled()) return {};
     motion::MotionQuery q;

@@ -121,6 +121,7 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
 
   std::vector<motion::Configuration> now(K);
   for (std::size_t k = 0; k < K; ++k) now[k] = world.arms[k]->home;
+  std::vector<std::size_t> held_grasp(K, 0);  // how each arm holds what it holds
   std::vector<std::optional<motion::CollisionScene>> scenes(K), lines(K), lines2(K);
   auto scene_of = [&](std::vector<std::optional<motion::CollisionScene>>& v, std::size_t k) -> motion::CollisionScene& {
     if (!v[k]) v[k].emplace(*world.arms[k], 0.0, motion::MeshCheck::exact);
@@ -147,8 +148,9 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
       return h ? world.object_index(*h) : std::nullopt;
     };
     state.held = held_by(ev.arm);
+    state.held_grasp = held_grasp[ev.arm];
     for (std::size_t j = 0; j < K; ++j)
-      if (j != ev.arm) state.others.push_back({j, now[j], held_by(j)});
+      if (j != ev.arm) state.others.push_back({j, now[j], held_by(j), held_grasp[j]});
     motion::WorldState end_state = state;  // the world of its controller
     // Two arms at once (with_previous): the partner moves in lockstep, waypoint
     // for waypoint; the world while both move is the one before the earlier
@@ -198,8 +200,10 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
           return h ? world.object_index(*h) : std::nullopt;
         };
         state.held = held_then(ev.arm);
+        state.held_grasp = held_grasp[ev.arm];
         for (std::size_t j = 0; j < K; ++j)
-          if (j != ev.arm) state.others.push_back({j, j == partner_arm ? partner->path.front() : now[j], held_then(j)});
+          if (j != ev.arm)
+            state.others.push_back({j, j == partner_arm ? partner->path.front() : now[j], held_then(j), held_grasp[j]});
       } else {
         for (auto& p : end_state.others)
           if (p.arm == partner_arm) p.q = partner->path.back();  // waiting at its pre-image
@@ -304,12 +308,31 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
         return;
       }
       const auto a = ev.kind == Event::Kind::grasp ? motion::Action::grasp : motion::Action::place;
-      const auto hit = matching(A.pre_images(a, *loc, *obj), m.path.back(), opt.endpoint_tolerance);
+      auto hit = matching(A.pre_images(a, *loc, *obj), m.path.back(), opt.endpoint_tolerance);
       if (hit.empty()) {
         fail(k, fmt::format("does not end at a pre-image of arm {}'s {} of {} at {}", A.arm_name,
                             a == motion::Action::grasp ? "GRASP" : "PLACE", *obj_name, at.arms[ev.arm].ee));
         return;
       }
+      // A PLACE uses the grasp that holds the object; the plan records the image's grasp.
+      const auto& grasps = A.objects[*obj].grasps;
+      if (a == motion::Action::place) {
+        const std::size_t any = hit.front();
+        std::erase_if(hit, [&](std::size_t i) { return A.image_grasp(*loc, *obj, i) != held_grasp[ev.arm]; });
+        if (hit.empty()) {
+          fail(k, fmt::format("ends at arm {}'s PLACE pre-image of {} at {} for grasp '{}', but it holds {} with grasp "
+                              "'{}' (a PLACE uses the grasp that holds the object)",
+                              A.arm_name, *obj_name, at.arms[ev.arm].ee, grasps.at(A.image_grasp(*loc, *obj, any)).name,
+                              *obj_name, grasps.at(held_grasp[ev.arm]).name));
+          return;
+        }
+      }
+      if (m.grasp && std::none_of(hit.begin(), hit.end(), [&](std::size_t i) {
+            return grasps.at(A.image_grasp(*loc, *obj, i)).name == m.grasp->name;
+          }))
+        fail(k, fmt::format("records grasp '{}' but ends at a pre-image of grasp '{}'", m.grasp->name,
+                            grasps.at(A.image_grasp(*loc, *obj, hit.front())).name));
+      if (a == motion::Action::grasp) held_grasp[ev.arm] = A.image_grasp(*loc, *obj, hit.front());
       // One free controller is enough, with the other arms where they stand.
       std::optional<motion::Contact> contact;
       bool free = A.images[*loc][*obj].approach.size() <= hit.front();
@@ -342,6 +365,12 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
         fail(k, fmt::format("does not end at a handoff image of {} giving {} at {}", A.arm_name, *obj_name, node));
         return;
       }
+      const auto side = A.side_grasp(*obj);
+      if (!side || held_grasp[ev.arm] != *side) {
+        fail(k, fmt::format("{} hands {} over at {} holding it with grasp '{}'; a handoff holds it from the side",
+                            A.arm_name, *obj_name, node, A.objects[*obj].grasps.at(held_grasp[ev.arm]).name));
+        return;
+      }
       handoff_image = hit.front();
       now[ev.arm] = m.path.back();
       continue;
@@ -362,6 +391,7 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
                           contact_text(c)));
     now[giver] = h->giver_post[image];
     now[receiver] = h->receiver_post[image];
+    held_grasp[receiver] = world.arms[receiver]->side_grasp(*obj).value_or(0);
     handoff_image = kNone;
   }
 }

@@ -117,8 +117,9 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
       if (!one_per_location(resting)) return;
       holding.placement[obj] = motion::WorldState::nowhere;
       holding.held = obj;
+      holding.held_grasp = world.image_grasp(loc, obj, i);
       controller_scene.set_state(resting);
-      controller_scene.set_opening(world.approach_opening(obj));
+      controller_scene.set_opening(world.approach_opening(obj, holding.held_grasp));
       auto c = line_contact(controller_scene, im.approach[i], opt.resolution);
       std::string line = st.action == "GRASP" ? "approach" : "retreat";
       if (!c) {
@@ -134,6 +135,7 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
                           world.objects[obj].name, world.locations[loc].name, which, contact_text(first)));
   };
   std::optional<std::vector<std::size_t>> paired;   // image indices matched by the previous motion's end
+  std::size_t held_grasp = 0;  // the grasp of the GRASP pre-image the held object was taken at
   for (std::size_t k = 0; k < plan.motions.size(); ++k) {
     const auto& m = plan.motions[k];
     const PlanStep& first = plan.steps[m.first_step];
@@ -219,8 +221,31 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
           fail(k, fmt::format("does not end at a pre-image of step {}'s {} ({} at {}) within {} rad", m.last_step + 1,
                               next.action, *obj_name, next.ee, opt.endpoint_tolerance));
         else {
-          paired = hit;
-          check_controller(k, m.last_step + 1, *loc, *obj, hit);
+          // Grasps: a PLACE pre-image of the grasp that holds the object
+          // (else the object would not come to rest as the location says);
+          // what the plan records is the image's grasp.
+          std::vector<std::size_t> usable = hit;
+          const auto& grasps = world.objects[*obj].grasps;
+          if (a == motion::Action::place) {
+            std::erase_if(usable, [&](std::size_t i) { return world.image_grasp(*loc, *obj, i) != held_grasp; });
+            if (usable.empty())
+              fail(k, fmt::format("ends at a pre-image of step {}'s PLACE of {} at {} for grasp '{}', but {} is held "
+                                  "with grasp '{}' (a PLACE uses the grasp that holds the object)",
+                                  m.last_step + 1, *obj_name, next.ee, grasps.at(world.image_grasp(*loc, *obj, hit.front())).name,
+                                  *obj_name, grasps.at(held_grasp).name));
+          }
+          if (!usable.empty() && m.grasp &&
+              std::none_of(usable.begin(), usable.end(), [&](std::size_t i) {
+                return grasps.at(world.image_grasp(*loc, *obj, i)).name == m.grasp->name;
+              }))
+            fail(k, fmt::format("records grasp '{}' but ends at a pre-image of grasp '{}' (step {}'s {} of {} at {})",
+                                m.grasp->name, grasps.at(world.image_grasp(*loc, *obj, usable.front())).name,
+                                m.last_step + 1, next.action, *obj_name, next.ee));
+          if (!usable.empty()) {
+            paired = usable;
+            check_controller(k, m.last_step + 1, *loc, *obj, usable);
+            if (a == motion::Action::grasp) held_grasp = world.image_grasp(*loc, *obj, usable.front());
+          }
         }
       }
     }
@@ -238,8 +263,12 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
       state.placement[*oi] = static_cast<int>(*li);
     }
     if (state_ok && m.holding) {
-      if (auto h = world.object_index(*m.holding)) state.held = *h;
-      else state_ok = false;
+      if (auto h = world.object_index(*m.holding)) {
+        state.held = *h;
+        state.held_grasp = held_grasp < world.objects[*h].grasps.size() ? held_grasp : 0;
+      } else {
+        state_ok = false;
+      }
     }
     if (!state_ok) {
       fail(k, fmt::format("the objects of step {} do not name the world's objects and locations", m.first_step));

@@ -65,6 +65,9 @@ void add_world_parts(nlohmann::json& sc, const motion::World& w, MeshTable& mesh
   auto& objs = sc["objects"] = nlohmann::json::array();
   for (std::size_t o = 0; o < w.objects.size(); ++o) {
     nlohmann::json jo{{"name", w.objects[o].name}, {"held", pose_json(w.held_offset(o))}};
+    // Its pose in the tool frame for each way of holding it (samples.grasp picks one).
+    auto& grasps = jo["grasps"] = nlohmann::json::array();
+    for (std::size_t g = 0; g < w.objects[o].grasps.size(); ++g) grasps.push_back(pose_json(w.held_offset(o, g)));
     // The shape in the object's frame (a mesh object's is recentred on its
     // bounds' centre by shape.pose).
     auto js = shape_json(w.objects[o].shape, meshes);

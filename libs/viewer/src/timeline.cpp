@@ -50,14 +50,16 @@ struct Sampler {
   const motion::World& w;
   const PageOptions& opt;
   std::vector<double> t;
-  std::vector<int> step, held;
+  std::vector<int> step, held, grasp;
   std::vector<Configuration> q;
+  int grasp_now = 0;  // how the held object is held (its grasp)
 
   void emit(const Configuration& c, double dt, int st, int h) {
     t.push_back(t.empty() ? 0.0 : t.back() + dt);
     q.push_back(c);
     step.push_back(st);
     held.push_back(h);
+    grasp.push_back(h >= 0 ? grasp_now : 0);
   }
   // From the last sample to `to`, in pieces of at most max_sample_step.
   void go(const Configuration& to, int st, int h) {
@@ -123,7 +125,7 @@ Timeline motion_timeline(const motion::World& w, const planner::PlanFile& plan, 
   auto object_of = [&](const std::string& name) { return static_cast<int>(*w.object_index(name)); };
   auto location_of = [&](const std::string& name) { return *w.location_index(name); };
 
-  Sampler s{w, opt, {}, {}, {}, {}};
+  Sampler s{w, opt, {}, {}, {}, {}, {}};
   s.emit(w.home, 0, 0, -1);
   for (std::size_t i = 0; i < n; ++i) {
     const auto& st = plan.steps[i];
@@ -159,17 +161,19 @@ Timeline motion_timeline(const motion::World& w, const planner::PlanFile& plan, 
       }
       const Configuration pre = s.q.back();
       Configuration post = pre;
-      if (i + 1 < n && motion_at[i + 1] && !motion_at[i + 1]->path.empty()) {
-        post = motion_at[i + 1]->path.front();
-      } else if (obj >= 0) {
+      // The image the motion ended at (the nearest pre-image): its post-image,
+      // and for a GRASP the grasp the object is then held with.
+      std::optional<std::size_t> best;
+      if (obj >= 0) {
         const auto a = grasp ? motion::Action::grasp : motion::Action::place;
         const auto& pres = w.pre_images(a, loc, static_cast<std::size_t>(obj));
+        for (std::size_t k = 0; k < pres.size(); ++k)
+          if (!best || joint_distance(pres[k], pre) < joint_distance(pres[*best], pre)) best = k;
         const auto& posts = w.post_images(a, loc, static_cast<std::size_t>(obj));
-        std::size_t best = 0;
-        for (std::size_t k = 1; k < pres.size(); ++k)
-          if (joint_distance(pres[k], pre) < joint_distance(pres[best], pre)) best = k;
-        if (best < posts.size()) post = posts[best];
+        if (best && *best < posts.size()) post = posts[*best];
+        if (grasp && best) s.grasp_now = static_cast<int>(w.image_grasp(loc, static_cast<std::size_t>(obj), *best));
       }
+      if (i + 1 < n && motion_at[i + 1] && !motion_at[i + 1]->path.empty()) post = motion_at[i + 1]->path.front();
       const Configuration mid = contact(w, grasp, pre, post);
       s.go(mid, static_cast<int>(i), grasp ? -1 : obj);
       s.pause(0.15, static_cast<int>(i), grasp ? obj : -1);
@@ -199,6 +203,7 @@ Timeline motion_timeline(const motion::World& w, const planner::PlanFile& plan, 
   list("t", s.t, true);
   list("step", s.step, false);
   list("held", s.held, false);
+  list("grasp", s.grasp, false);
   js += "\"poses\":[";
   auto put = [&](const Eigen::Isometry3d& p, bool& first) {
     const Eigen::Quaterniond q(p.rotation());
@@ -220,7 +225,8 @@ Timeline motion_timeline(const motion::World& w, const planner::PlanFile& plan, 
     return std::nullopt;
   };
   auto opening = [&](std::size_t k) {
-    if (s.held[k] >= 0) return w.holding_opening(static_cast<std::size_t>(s.held[k]));
+    if (s.held[k] >= 0)
+      return w.holding_opening(static_cast<std::size_t>(s.held[k]), static_cast<std::size_t>(s.grasp[k]));
     if (s.step[k] >= 0 && static_cast<std::size_t>(s.step[k]) < plan.steps.size())
       if (const auto o = step_object(plan.steps[static_cast<std::size_t>(s.step[k])])) return w.approach_opening(*o);
     return w.fingers->rest_opening;

@@ -33,11 +33,14 @@ struct ArmSampler {
   std::vector<std::vector<Configuration>> q;    // per sample, per arm
   std::vector<Configuration> now;
   std::vector<int> holding;
+  std::vector<int> grasp_now = {};  // per arm: the grasp it holds with
+  std::vector<int> grasp = {};      // arms per sample
 
   void emit(double dt, int st) {
     t.push_back(t.empty() ? 0.0 : t.back() + dt);
     step.push_back(st);
     held.insert(held.end(), holding.begin(), holding.end());
+    for (std::size_t k = 0; k < holding.size(); ++k) grasp.push_back(holding[k] >= 0 ? grasp_now[k] : 0);
     q.push_back(now);
   }
   // Arm k from where it is to `to`, in pieces of at most max_sample_step.
@@ -126,10 +129,15 @@ Timeline motion_timeline_arms(const motion::World& w, const planner::PlanFile& p
   for (std::size_t o = 0; o < w.objects.size(); ++o) {
     auto& per_arm = sc["objects"][o]["held_arms"] = nlohmann::json::array();
     for (std::size_t k = 0; k < K; ++k) per_arm.push_back(pose_json(w.arms[k]->held_offset(o)));
+    auto& grasps_arms = sc["objects"][o]["grasps_arms"] = nlohmann::json::array();
+    for (std::size_t k = 0; k < K; ++k) {
+      auto& gs = grasps_arms.emplace_back(nlohmann::json::array());
+      for (std::size_t g = 0; g < w.arms[k]->objects[o].grasps.size(); ++g) gs.push_back(pose_json(w.arms[k]->held_offset(o, g)));
+    }
   }
   sc["meshes"] = std::move(meshes.entries);
 
-  ArmSampler s{opt, K, {}, {}, {}, {}, {}, std::vector<int>(K, -1)};
+  ArmSampler s{opt, K, {}, {}, {}, {}, {}, std::vector<int>(K, -1), std::vector<int>(K, 0), {}};
   for (std::size_t k = 0; k < K; ++k) s.now.push_back(w.arms[k]->home);
   s.emit(0, 0);
   auto arm_of = [&](const std::string& name) { return w.arm_index_of(name); };
@@ -203,6 +211,7 @@ Timeline motion_timeline_arms(const motion::World& w, const planner::PlanFile& p
       const Configuration mid = contact(a, ev->grasp, pre, post);
       mark(e);
       s.go(*k, mid, at);
+      if (ev->grasp && best < pres.size()) s.grasp_now[*k] = static_cast<int>(a.image_grasp(ev->location, ev->object, best));
       s.holding[*k] = ev->grasp ? static_cast<int>(ev->object) : -1;
       s.pause(0.15, at);
       s.go(*k, post, at);
@@ -219,6 +228,7 @@ Timeline motion_timeline_arms(const motion::World& w, const planner::PlanFile& p
         if (joint_distance(h->receiver[c], s.now[*k]) < joint_distance(h->receiver[i], s.now[*k])) i = c;
       mark(e);
       for (const auto& c : h->approach[i]) s.go(*k, c, at);
+      s.grasp_now[*k] = static_cast<int>(a.side_grasp(ev->object).value_or(0));
       s.holding[*k] = static_cast<int>(ev->object);
       s.holding[ev->partner] = -1;
       s.pause(0.15, at);
@@ -284,6 +294,7 @@ Timeline motion_timeline_arms(const motion::World& w, const planner::PlanFile& p
   for (std::size_t p = 0; p < s.t.size(); ++p) first_arm.push_back(s.held[p * K]);
   list("held", first_arm);
   list("held_by", s.held);
+  list("grasp_by", s.grasp);
   js += "\"poses\":[";
   bool first = true;
   auto put = [&](const Eigen::Isometry3d& p) {
@@ -303,7 +314,9 @@ Timeline motion_timeline_arms(const motion::World& w, const planner::PlanFile& p
       for (const auto& f : fr) put(a.base_pose * f);
       if (fingers[k] > 0) {
         const int h = s.held[p * K + k];
-        const double open = h >= 0 ? a.holding_opening(static_cast<std::size_t>(h)) : a.fingers->rest_opening;
+        const double open = h >= 0 ? a.holding_opening(static_cast<std::size_t>(h),
+                                                       static_cast<std::size_t>(s.grasp[p * K + k]))
+                                   : a.fingers->rest_opening;
         const double shift = 0.5 * (open - a.fingers->rest_opening);
         const Eigen::Vector3d closing = a.robot.tool_offset().linear() * Eigen::Vector3d::Unit(a.grasp.closing_axis);
         for (std::size_t f = 0; f < fingers[k]; ++f)

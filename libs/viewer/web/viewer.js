@@ -248,7 +248,10 @@
           new THREE.Quaternion(h[3], h[4], h[5], h[6]), new THREE.Vector3(1, 1, 1));
       };
       // Several arms: the object in each arm's tool frame (each grasps at its own height).
-      return { mesh: m, held: matrix(o.held), heldArms: (o.held_arms || []).map(matrix), rest: o.rest };
+      // Each way of holding it (samples.grasp, samples.grasp_by pick one).
+      return { mesh: m, held: matrix(o.held), heldArms: (o.held_arms || []).map(matrix), rest: o.rest,
+               grasps: (o.grasps || []).map(matrix),
+               graspsArms: (o.grasps_arms || []).map(function (g) { return g.map(matrix); }) };
     });
 
     // Ground grid under everything, sized to the scene at the start.
@@ -314,12 +317,15 @@
       shown = objects.map(function (o, n) {
         for (var a = 0; a < A; ++a) {
           if (smp.held_by[k * A + a] !== n) continue;
-          m4.multiplyMatrices(frames[tools[a]].matrixWorld, o.heldArms[a]);
+          var ga = smp.grasp_by ? smp.grasp_by[k * A + a] : 0;
+          m4.multiplyMatrices(frames[tools[a]].matrixWorld,
+                              (o.graspsArms[a] && o.graspsArms[a][ga]) || o.heldArms[a]);
           m4.decompose(o.mesh.position, o.mesh.quaternion, o.mesh.scale);
           return 'gripper';
         }
         if (!A && held === n) {
-          m4.multiplyMatrices(toolMatrix, o.held);
+          var gi = smp.grasp ? smp.grasp[k] : 0;
+          m4.multiplyMatrices(toolMatrix, o.grasps[gi] || o.held);
           m4.decompose(o.mesh.position, o.mesh.quaternion, o.mesh.scale);
           return 'gripper';
         }

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <array>
 #include <optional>
 #include <string>
 #include <utility>
@@ -48,6 +49,18 @@ struct PlanStep {
 // the post-image of its previous one; first_step is the step right after
 // that controller (a GRASP/PLACE step + 1, a handoff step itself). Motions
 // run one at a time in the order listed, the other arms standing still.
+// How the GRASP or PLACE a motion leads to holds its object
+// (docs/plan-format.md "Grasps"): the object's grasp (motion::Grasp), its
+// kind, and the world yaw and approach direction of the pre-image's
+// candidate.
+struct PlanGrasp {
+  std::string name;  // "side", "side-y", "top", "top-x", "side+u", ...
+  std::string kind;  // "side" or "top"
+  double yaw = 0.0;  // rad: of the approach (side) or of the closing axis (top)
+  std::array<double, 3> approach{0.0, 0.0, 0.0};  // unit, world: the way the tool moves to grasp
+  friend bool operator==(const PlanGrasp&, const PlanGrasp&) = default;
+};
+
 struct PlanMotion {
   std::size_t first_step = 0, last_step = 0;
   std::optional<std::string> holding;
@@ -57,6 +70,9 @@ struct PlanMotion {
   // waypoint for waypoint (both paths have as many waypoints); the two
   // GRASPs/PLACEs follow in step order.
   bool with_previous = false;
+  // The grasp of the GRASP/PLACE (or handoff) at step last_step + 1; none
+  // in files written before grasps had kinds.
+  std::optional<PlanGrasp> grasp = {};
   friend bool operator==(const PlanMotion&, const PlanMotion&) = default;
 };
 

@@ -82,6 +82,23 @@ class Geometry {
                                                  std::size_t image, const motion::WorldState& state) const {
     return controller_free(location, object, image, state);
   }
+  // Grasps (docs/planner.md "Grasps"): the grasp image i of arm k at
+  // (location, object) holds the object with (an index into the object's
+  // grasps; a PLACE must use a pre-image of the grasp that holds it), and
+  // what the plan file records of it. Default: one grasp, nothing recorded.
+  [[nodiscard]] virtual std::size_t arm_image_grasp(std::size_t /*arm*/, std::size_t /*location*/,
+                                                    std::size_t /*object*/, std::size_t /*image*/) const {
+    return 0;
+  }
+  [[nodiscard]] virtual std::optional<PlanGrasp> arm_grasp_record(std::size_t /*arm*/, std::size_t /*location*/,
+                                                                  std::size_t /*object*/, std::size_t /*image*/) const {
+    return std::nullopt;
+  }
+  // The grasp both arms hold `object` with in a handoff, and its record.
+  [[nodiscard]] virtual std::size_t handoff_grasp(std::size_t /*object*/) const { return 0; }
+  [[nodiscard]] virtual std::optional<PlanGrasp> handoff_grasp_record(std::size_t /*object*/) const {
+    return std::nullopt;
+  }
   // A handoff of `object` at scenario node `node` (its name) from arm
   // `giver` to arm `receiver`: its paired images, or nullptr when there are
   // none (no handoff pose at that node, or no IK solution).
@@ -133,6 +150,12 @@ class WorldGeometry final : public Geometry {
                                                      std::size_t receiver) const override;
   [[nodiscard]] bool handoff_free(const std::string& node, std::size_t object, std::size_t giver, std::size_t receiver,
                                   std::size_t image, const motion::WorldState& state) const override;
+  [[nodiscard]] std::size_t arm_image_grasp(std::size_t arm, std::size_t location, std::size_t object,
+                                            std::size_t image) const override;
+  [[nodiscard]] std::optional<PlanGrasp> arm_grasp_record(std::size_t arm, std::size_t location, std::size_t object,
+                                                          std::size_t image) const override;
+  [[nodiscard]] std::size_t handoff_grasp(std::size_t object) const override;
+  [[nodiscard]] std::optional<PlanGrasp> handoff_grasp_record(std::size_t object) const override;
 
  private:
   const motion::World& arm(std::size_t k) const;
