@@ -14,6 +14,7 @@
 #include <set>
 
 #include <ltlmp/motion/collision.hpp>
+#include <ltlmp/motion/effector.hpp>
 #include <ltlmp/motion/errors.hpp>
 #include <ltlmp/motion/mesh.hpp>
 #include <ltlmp/motion/planning_group.hpp>
@@ -148,6 +149,40 @@ int run(const Options& opt) {
       if (!state) throw BadInput(fmt::format("--state {}: not a group_state of {}", opt.state, opt.srdf));
     }
 
+    // The arms and their end effectors, as `scene init` would take them.
+    {
+      motion::FindOptions fo;
+      fo.packages = packages;
+      if (state) fo.frozen = state->joints;
+      if (!opt.group.empty()) fo.groups = {opt.group};
+      json arms = json::array();
+      try {
+        for (const auto& a : motion::find_arms(info.file, srdf ? &*srdf : nullptr, fo)) {
+          const auto& e = a.effector;
+          const Eigen::Vector3d xyz = e.tool.translation();
+          const Eigen::Vector3d rpy = e.tool.linear().eulerAngles(2, 1, 0).reverse();
+          json je{{"kind", motion::to_string(e.kind)},
+                  {"palm", e.palm},
+                  {"fingers", json::array({json(e.fingers[0]), json(e.fingers[1])})},
+                  {"links", e.links},
+                  {"joints", e.joints},
+                  {"tool", {{"xyz", {xyz.x(), xyz.y(), xyz.z()}}, {"rpy", {rpy.x(), rpy.y(), rpy.z()}}}},
+                  {"approach", {e.tool.linear()(0, 2), e.tool.linear()(1, 2), e.tool.linear()(2, 2)}},
+                  {"closing", {e.tool.linear()(0, 1), e.tool.linear()(1, 1), e.tool.linear()(2, 1)}},
+                  {"opening", e.opening},
+                  {"max_opening", e.max_opening},
+                  {"driving_joints", e.driving},
+                  {"reach", e.reach},
+                  {"why", e.why}};
+          arms.push_back({{"name", a.name}, {"group", a.group}, {"base", a.base}, {"tip", a.tip},
+                          {"joints", a.joints}, {"state", a.state}, {"notes", a.notes}, {"effector", je}});
+        }
+      } catch (const motion::GeometryError& e) {
+        out["arms_error"] = e.what();
+      }
+      out["arms"] = arms;
+    }
+
     json homes = json::array();
     for (const auto& name : check_groups) {
       const motion::PlanningChain c = motion::planning_chain(*srdf, info, name);
@@ -237,6 +272,31 @@ int run(const Options& opt) {
     std::string names;
     for (const auto& s : out["group_states"]) names += (names.empty() ? "" : ", ") + s["name"].get<std::string>() + " (" + s["group"].get<std::string>() + ")";
     fmt::print("group states: {}\n", names.empty() ? "(none)" : names);
+  }
+  if (!out["arms"].empty()) fmt::print("arms found (what scene init takes):\n");
+  if (out.contains("arms_error")) fmt::print("arms found: none ({})\n", out["arms_error"].get<std::string>());
+  for (const auto& a : out["arms"]) {
+    const auto& e = a["effector"];
+    auto v3 = [](const json& v) { return fmt::format("({:.3f}, {:.3f}, {:.3f})", v[0].get<double>(), v[1].get<double>(), v[2].get<double>()); };
+    fmt::print("  {}{}: {} -> {}, {} joints{}\n", a["name"].get<std::string>(),
+               a["group"].get<std::string>().empty() ? std::string(" (from the URDF)") : " (group " + a["group"].get<std::string>() + ")",
+               a["base"].get<std::string>(), a["tip"].get<std::string>(), a["joints"].size(),
+               a["state"].get<std::string>().empty() ? std::string() : ", home state " + a["state"].get<std::string>());
+    fmt::print("    end effector: {}: {}\n", e["kind"].get<std::string>(), e["why"].get<std::string>());
+    if (e["kind"] == "fingers") {
+      auto names = [](const json& l) { std::string t; for (const auto& n : l) t += (t.empty() ? "" : ", ") + n.get<std::string>(); return t; };
+      fmt::print("    fingers [{}] and [{}]; closing axis {} and approach {} in '{}'\n", names(e["fingers"][0]),
+                 names(e["fingers"][1]), v3(e["closing"]), v3(e["approach"]), e["palm"].get<std::string>());
+      fmt::print("    opening measured at the fingertips: {:.4f} m as frozen, {:.4f} m wide open{}\n",
+                 e["opening"].get<double>(), e["max_opening"].get<double>(),
+                 e["driving_joints"].empty() ? std::string() : " (" + names(e["driving_joints"]) + ")");
+    } else if (e["kind"] == "jaws") {
+      fmt::print("    jaws {:.4f} m apart; closing axis {}, approach {} in '{}'\n", e["opening"].get<double>(),
+                 v3(e["closing"]), v3(e["approach"]), e["palm"].get<std::string>());
+    } else {
+      fmt::print("    approach {} in '{}'\n", v3(e["approach"]), e["palm"].get<std::string>());
+    }
+    fmt::print("    tool point {} in '{}'\n", v3(e["tool"]["xyz"]), e["palm"].get<std::string>());
   }
   for (const auto& h : out["home_self_collision"]) {
     auto text = [&](const json& r) {
