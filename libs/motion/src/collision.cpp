@@ -553,6 +553,25 @@ struct CollisionScene::Impl {
     return std::nullopt;
   }
 
+  std::vector<Contact> self_contacts(std::span<const double> q) {
+    place_robot(q);
+    std::vector<Contact> out;
+    for (auto [i, j] : self_pairs) {
+      auto& a = *moving[i].obj;
+      auto& b = *moving[j].obj;
+      if (!a.getAABB().overlap(b.getAABB())) continue;
+      fcl::CollisionResultd result;
+      if (fcl::collide(&a, &b, request, result) > 0) out.push_back({name(moving[i].entity), name(moving[j].entity)});
+    }
+    for (auto& m : moving)
+      for (auto& f : fixed) {
+        if (skip[m.body][f.body] || !m.obj->getAABB().overlap(f.obj->getAABB())) continue;
+        fcl::CollisionResultd result;
+        if (fcl::collide(m.obj.get(), f.obj.get(), request, result) > 0) out.push_back({name(m.entity), name(f.entity)});
+      }
+    return out;
+  }
+
   std::optional<Clearance> clearance(std::span<const double> q, double horizon) {
     place_robot(q);
     std::optional<Clearance> best;
@@ -601,6 +620,13 @@ void CollisionScene::set_state(const WorldState& state) { impl_->apply(state, tr
 void CollisionScene::move_other(std::size_t arm, std::span<const double> q) { impl_->move_other(arm, q); }
 const WorldState& CollisionScene::state() const { return impl_->state; }
 const World& CollisionScene::world() const { return impl_->world; }
+std::vector<Contact> CollisionScene::self_contacts(std::span<const double> q) {
+  if (q.size() != impl_->world.robot.dof())
+    throw std::invalid_argument("configuration has " + std::to_string(q.size()) + " values, the robot " +
+                                std::to_string(impl_->world.robot.dof()) + " joints");
+  return impl_->self_contacts(q);
+}
+
 void CollisionScene::set_opening(double gap) {
   if (!(gap >= 0.0) || !std::isfinite(gap)) throw std::invalid_argument("finger opening must be >= 0 m");
   impl_->opening = gap;

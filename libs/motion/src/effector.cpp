@@ -157,8 +157,33 @@ Eigen::Vector3d any_perpendicular(const Eigen::Vector3d& a) {
 
 // The end effector below `tip`: its links and joints, then fingers, jaws or
 // a rigid front face.
+// The effector's extent below its tool point in a side grasp: along the
+// tool frame's x (= -(z x y), the object's up is z x y).
+double below_of(const Effector& e, const std::vector<const Shape*>& shapes, const Eigen::Isometry3d& palm_in_tip) {
+  const Eigen::Isometry3d to_tool = (palm_in_tip * e.tool).inverse();
+  double below = 0.0;
+  for (const Shape* s : shapes) {
+    double lo = 0.0, hi = 0.0;
+    detail::extent_along(*s, to_tool * s->pose, Eigen::Vector3d::UnitX(), lo, hi);
+    below = std::max(below, hi);
+  }
+  return below;
+}
+
+Effector analyse_effector_kind(const Tree& tree, const std::filesystem::path& urdf, const std::string& tip,
+                               const FindOptions& opt, Placed& placed_out, Eigen::Isometry3d& palm_out);
+
 Effector analyse_effector(const Tree& tree, const std::filesystem::path& urdf, const std::string& tip,
                           const FindOptions& opt) {
+  Placed placed{RobotModel{}, {}, {}};
+  Eigen::Isometry3d palm = Eigen::Isometry3d::Identity();
+  Effector e = analyse_effector_kind(tree, urdf, tip, opt, placed, palm);
+  e.below = below_of(e, placed.shapes, palm);
+  return e;
+}
+
+Effector analyse_effector_kind(const Tree& tree, const std::filesystem::path& urdf, const std::string& tip,
+                               const FindOptions& opt, Placed& placed_out, Eigen::Isometry3d& palm_out) {
   Effector e;
   e.palm = tip;
   std::vector<std::string> below;
@@ -180,7 +205,11 @@ Effector analyse_effector(const Tree& tree, const std::filesystem::path& urdf, c
     }
     if (topmost) roots.push_back(j);
   }
-  const Placed placed = place_effector(urdf, tip, opt, below);
+  // The tip's own geometry is the effector's too (a flange's face).
+  std::vector<std::string> with_tip = below;
+  with_tip.push_back(tip);
+  placed_out = place_effector(urdf, tip, opt, with_tip);
+  const Placed& placed = placed_out;
   if (placed.shapes.empty()) {
     e.why = "no collision geometry below '" + tip + "': a rigid tool at its origin";
     return e;
@@ -212,6 +241,7 @@ Effector analyse_effector(const Tree& tree, const std::filesystem::path& urdf, c
     ro.fixed_joints = opt.frozen;
     const Eigen::Isometry3d palm = e.palm == tip ? Eigen::Isometry3d::Identity()
                                                  : RobotModel::load(urdf, tip, e.palm, ro).tool_offset();
+    palm_out = palm;
     Eigen::Vector3d c = tipc[1] - tipc[0];
     if (c.norm() < 1e-6) c = palm.linear().col(1);
     c = snap(c.normalized(), palm.linear());
@@ -226,6 +256,24 @@ Effector analyse_effector(const Tree& tree, const std::filesystem::path& urdf, c
     a = (a - a.dot(c) * c).normalized();
     e.tool = palm.inverse() * frame(a, c, mid);
     e.why = "two fingers on joints '" + roots[0]->name + "' and '" + roots[1]->name + "'";
+    // A finger's links whose shapes reach across the closing axis (a
+    // linkage's base) are no part of its gap: only those wholly on its side.
+    for (std::size_t i = 0; i < 2; ++i) {
+      const double side = (tipc[i] - mid).dot(c) > 0.0 ? 1.0 : -1.0;
+      std::vector<std::string> kept;
+      for (std::size_t n = 0; n < e.fingers[i].size(); ++n) {
+        const std::string& l = e.fingers[i][n];
+        bool across = false;
+        for (std::size_t k = 0; k < placed.shapes.size(); ++k) {
+          if (placed.shape_link[k] != l) continue;
+          const Interval x = along(*placed.shapes[k], c);
+          const double m = mid.dot(c);
+          if (side > 0 ? x.lo <= m : x.hi >= m) across = true;
+        }
+        if (!across || n + 1 == e.fingers[i].size()) kept.push_back(l);
+      }
+      e.fingers[i] = std::move(kept);
+    }
     // Measured between the fingertips across the closing axis (y of the tool frame).
     try {
       RobotLoadOptions mo = ro;
@@ -343,6 +391,8 @@ Effector analyse_effector(const Tree& tree, const std::filesystem::path& urdf, c
     return e;
   }
   // Rigid: what the front face touches (on the axis through the geometry's centre).
+  if (tree.with_geometry.contains(tip) && std::find(e.links.begin(), e.links.end(), tip) == e.links.end())
+    e.links.push_back(tip);
   const Eigen::Vector3d p = all + (front - all.dot(a)) * a;
   e.tool = frame(a, any_perpendicular(a), p);
   e.why = roots.size() > 2 ? "a hand of " + std::to_string(roots.size()) + " fingers, held still: its front face"
@@ -401,12 +451,17 @@ std::vector<ArmFound> arms_of_tree(const Tree& tree) {
       const UrdfJointInfo* j = info.joint(path[k]);
       if (tree.movable(*j) && !tree.finger_like(*j)) a.joints.push_back(path[k]);
     }
-    if (a.joints.size() < 3) {
-      a.joints.clear();
-      for (const auto& jn : path)
-        if (tree.movable(*info.joint(jn)) && !tree.finger_like(*info.joint(jn))) a.joints.push_back(jn);
-    }
     if (a.joints.size() < 3) continue;
+    // Legs, heads and wheels are no arms.
+    bool limb = false;
+    for (const auto& n : [&] {
+           std::vector<std::string> v{lower(t)};
+           for (const auto& j : a.joints) v.push_back(lower(j));
+           return v;
+         }())
+      for (const char* w : {"leg", "knee", "ankle", "hip", "foot", "sole", "head", "neck", "wheel", "caster"})
+        if (n.find(w) != std::string::npos) limb = true;
+    if (limb) continue;
     a.base = info.root;
     a.tip = t;
     a.name = arm_name_of(t, a.joints);

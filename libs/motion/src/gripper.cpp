@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <tuple>
 
 #include "ltlmp/motion/errors.hpp"
 #include "ltlmp/motion/mesh.hpp"
@@ -12,35 +13,7 @@
 namespace ltlmp::motion::detail {
 
 void extent_along(const Shape& s, const Eigen::Isometry3d& t, const Eigen::Vector3d& c, double& lo, double& hi) {
-  const Eigen::Matrix3d r = t.linear();
-  const double centre = t.translation().dot(c);
-  double half = 0.0;
-  switch (s.kind) {
-    case Shape::Kind::box:
-      for (int i = 0; i < 3; ++i) half += std::abs(r.col(i).dot(c)) * 0.5 * s.size[i];
-      break;
-    case Shape::Kind::cylinder:
-    case Shape::Kind::capsule: {
-      const double along = std::abs(r.col(2).dot(c));
-      half = along * 0.5 * s.size.y() + s.size.x() * std::sqrt(std::max(0.0, 1.0 - along * along));
-      if (s.kind == Shape::Kind::capsule) half += along * s.size.x();
-      break;
-    }
-    case Shape::Kind::sphere: half = s.size.x(); break;
-    case Shape::Kind::mesh: {
-      lo = std::numeric_limits<double>::infinity();
-      hi = -lo;
-      const auto& vs = s.mesh->hull_vertices.empty() ? s.mesh->vertices : s.mesh->hull_vertices;
-      for (const auto& v : vs) {
-        const double x = (t * v).dot(c);
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
-      }
-      return;
-    }
-  }
-  lo = centre - half;
-  hi = centre + half;
+  std::tie(lo, hi) = motion::extent_along(s, t, c);
 }
 
 namespace {

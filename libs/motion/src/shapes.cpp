@@ -2,6 +2,10 @@
 
 #include "ltlmp/motion/mesh.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace ltlmp::motion {
 
 Shape Shape::box(double x, double y, double z) {
@@ -53,6 +57,36 @@ const char* to_string(Shape::Kind kind) {
     case Shape::Kind::mesh: return "mesh";
   }
   return "?";
+}
+
+std::pair<double, double> extent_along(const Shape& s, const Eigen::Isometry3d& pose, const Eigen::Vector3d& d) {
+  const Eigen::Matrix3d r = pose.linear();
+  const double centre = pose.translation().dot(d);
+  double half = 0.0;
+  switch (s.kind) {
+    case Shape::Kind::box:
+      for (int i = 0; i < 3; ++i) half += std::abs(r.col(i).dot(d)) * 0.5 * s.size[i];
+      break;
+    case Shape::Kind::cylinder:
+    case Shape::Kind::capsule: {
+      const double along = std::abs(r.col(2).dot(d));
+      half = along * 0.5 * s.size.y() + s.size.x() * std::sqrt(std::max(0.0, 1.0 - along * along));
+      if (s.kind == Shape::Kind::capsule) half += along * s.size.x();
+      break;
+    }
+    case Shape::Kind::sphere: half = s.size.x(); break;
+    case Shape::Kind::mesh: {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      const auto& vs = s.mesh->hull_vertices.empty() ? s.mesh->vertices : s.mesh->hull_vertices;
+      for (const auto& v : vs) {
+        const double x = (pose * v).dot(d);
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+      return {lo, hi};
+    }
+  }
+  return {centre - half, centre + half};
 }
 
 const char* to_string(MeshCheck m) { return m == MeshCheck::exact ? "exact" : "convex"; }

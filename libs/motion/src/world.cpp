@@ -927,6 +927,7 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
   // Every start configuration must be free in the initial world (the other
   // arms at theirs).
   for (const auto& aw : arms) {
+    if (!options.check_home) break;
     World& x = *aw;
     const std::string key = specs.empty() ? std::string("geometry.robot") : specs[x.arm_index].key;
     WorldState start = x.initial;

@@ -22,6 +22,7 @@
 #include <span>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "ltlmp/motion/world.hpp"
 
@@ -71,6 +72,11 @@ class CollisionScene {
   [[nodiscard]] std::optional<Contact> first_contact(std::span<const double> q);
   // Joint limits and no collision.
   [[nodiscard]] bool valid(std::span<const double> q);
+
+  // Every pair of the robot's links in contact at q (moving links with each
+  // other and with the static parts, the pairs that are checked): what
+  // MoveIt's Setup Assistant counts to find the pairs to disable.
+  [[nodiscard]] std::vector<Contact> self_contacts(std::span<const double> q);
 
   [[nodiscard]] std::size_t checks() const;  // in_collision calls so far
   [[nodiscard]] double padding() const;

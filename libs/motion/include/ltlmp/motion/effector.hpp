@@ -42,6 +42,10 @@ struct Effector {
   double opening = 0.0, max_opening = 0.0;
   std::vector<std::string> driving;  // fingers: the joints that open them
   double reach = 0.0;    // how far back from the tool point the fingers or jaws reach (m)
+  // How far the effector reaches below the tool point in a side grasp
+  // (along -(approach x closing)): a side grasp holds an object at least
+  // this high, or the effector meets what it stands on.
+  double below = 0.0;
   std::string why;       // how it was identified, one line
 };
 [[nodiscard]] const char* to_string(Effector::Kind k);

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace ltlmp::motion {
 
@@ -27,6 +28,11 @@ struct Shape {
   // Extent of the shape along its local z axis (height of a resting object).
   [[nodiscard]] double height() const;
 };
+
+// The extent [lo, hi] of shape s, placed at `pose`, along the unit
+// direction d (a mesh: of its hull's vertices).
+[[nodiscard]] std::pair<double, double> extent_along(const Shape& s, const Eigen::Isometry3d& pose,
+                                                     const Eigen::Vector3d& d);
 
 // How mesh shapes are checked: their convex hull (the default for planning:
 // fast, and hull-free implies mesh-free) or the triangles themselves (a BVH).

@@ -247,6 +247,9 @@ class World {
 
 struct LoadOptions {
   bool compute_images = true;  // false: skip the IK pre-images (fast, for tools that only inspect)
+  // false: a start configuration in collision is no error (scene init loads
+  // drafts whose home it has yet to move clear).
+  bool check_home = true;
   std::optional<double> padding;  // overrides geometry.padding (m, >= 0)
   std::optional<MeshCheck> collision;  // overrides geometry.collision
   // Folders holding ROS packages (--package-path), searched after
