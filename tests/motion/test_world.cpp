@@ -46,7 +46,9 @@ void check_controller(const World& w, std::size_t l, std::size_t o, std::size_t 
   for (std::size_t t = 0; t < ap.size(); ++t) {
     CHECK_FALSE(exact.in_collision(ap[t]));
     CHECK(off_line(tool_at(ap[t]).translation(), start, grasp_point) < 1e-3);
-    if (t > 0) CHECK(std::ranges::max(std::views::iota(std::size_t{0}, ap[t].size()) | std::views::transform([&](std::size_t j) { return std::abs(ap[t][j] - ap[t - 1][j]); })) <= 0.25);
+    // Continuous: no joint turns more than 0.25 rad between samples, the
+    // short way round (a wrist roll may cross the +-pi seam).
+    if (t > 0) CHECK(w.robot.max_difference(ap[t], ap[t - 1]) <= 0.25);
   }
   CHECK((tool_at(ap.back()).translation() - grasp_point).norm() < 1e-3);
   exact.set_state(holding);

@@ -33,7 +33,7 @@ std::optional<Configuration> ik_descend(const RobotModel& robot, const Eigen::Is
     const double m = dq.cwiseAbs().maxCoeff();
     if (m > o.max_step) dq *= o.max_step / m;
     for (std::size_t k = 0; k < n; ++k) q[k] += dq(static_cast<Eigen::Index>(k));
-    robot.clamp(q);
+    robot.clamp(q);  // bounded joints into their limits, continuous ones wrapped (never clamped)
   }
   return std::nullopt;
 }
@@ -47,9 +47,7 @@ std::vector<Configuration> solve_ik(const RobotModel& robot, const Eigen::Isomet
   Configuration seed(n);
   auto distinct = [&](const Configuration& q) {
     return std::all_of(out.begin(), out.end(), [&](const Configuration& s) {
-      double d = 0.0;
-      for (std::size_t k = 0; k < n; ++k) d = std::max(d, std::abs(s[k] - q[k]));
-      return d > o.min_separation;
+      return robot.max_difference(s, q) > o.min_separation;
     });
   };
   const int tries = o.restarts + (seed_configuration.size() == n ? 1 : 0);
@@ -58,7 +56,7 @@ std::vector<Configuration> solve_ik(const RobotModel& robot, const Eigen::Isomet
       std::copy(seed_configuration.begin(), seed_configuration.end(), seed.begin());
     } else {
       for (std::size_t k = 0; k < n; ++k) {
-        const auto& jt = robot.joints()[k];
+        const auto& jt = robot.joints()[k];  // a continuous joint: [-pi, pi]
         seed[k] = std::uniform_real_distribution<double>(jt.lower, jt.upper)(rng);
       }
     }

@@ -3,7 +3,9 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
@@ -33,6 +35,7 @@
 #include <list>
 #include <map>
 #include <mutex>
+#include <numbers>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -82,14 +85,243 @@ const std::map<std::string, Factory>& factories() {
   return f;
 }
 
-// A uniform sampler with its own seed: a query's samples do not depend on
-// what ran before it in the process.
-class SeededSampler final : public ob::RealVectorStateSampler {
+// A sampler whose generator can be given a seed of its own (SeededSampler,
+// JointSampler): a query's samples do not depend on what ran before it in the
+// process, and the roadmap mode reseeds its sampler per query.
+class LocalSeed {
+ public:
+  virtual ~LocalSeed() = default;
+  virtual void reseed(std::uint32_t seed) = 0;
+};
+
+// A uniform sampler with its own seed, for the plain joint box.
+class SeededSampler final : public ob::RealVectorStateSampler, public LocalSeed {
  public:
   SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : ob::RealVectorStateSampler(space) {
     rng_.setLocalSeed(seed);
   }
-  void reseed(std::uint32_t seed) { rng_.setLocalSeed(seed); }
+  void reseed(std::uint32_t seed) override { rng_.setLocalSeed(seed); }
+};
+
+// Where each joint's value lives in an OMPL state of the joint space: an
+// index into the bounded joints' real vector, or the number of its SO2
+// component. Shared by the space, its sampler and its projection.
+struct JointLayout {
+  std::vector<Joint> joints;
+  bool compound = false;      // some joint is continuous
+  bool has_vector = false;    // compound: component 0 is the bounded joints' RealVectorStateSpace
+  std::vector<unsigned> slot;  // per joint: real vector index, or SO2 component index
+
+  explicit JointLayout(std::vector<Joint> js) : joints(std::move(js)) {
+    compound = std::any_of(joints.begin(), joints.end(), [](const Joint& j) { return j.wraps(); });
+    unsigned bounded = 0;
+    for (const auto& j : joints) bounded += j.wraps() ? 0U : 1U;
+    has_vector = bounded > 0;
+    unsigned r = 0, c = has_vector ? 1U : 0U;
+    for (const auto& j : joints) slot.push_back(!compound || !j.wraps() ? r++ : c++);
+  }
+  [[nodiscard]] std::size_t size() const { return joints.size(); }
+  // The double holding joint i's value in state s.
+  [[nodiscard]] double* value(ob::State* s, std::size_t i) const {
+    if (!compound) return &s->as<ob::RealVectorStateSpace::StateType>()->values[slot[i]];
+    auto* cs = s->as<ob::CompoundState>();
+    if (joints[i].wraps()) return &cs->as<ob::SO2StateSpace::StateType>(slot[i])->value;
+    return &cs->as<ob::RealVectorStateSpace::StateType>(0)->values[slot[i]];
+  }
+  [[nodiscard]] double value(const ob::State* s, std::size_t i) const {
+    return *value(const_cast<ob::State*>(s), i);  // NOLINT: read only
+  }
+};
+
+// Uniform in the bounded joints' box and over every angle of the continuous
+// joints, with its own seed; near and Gaussian samples the short way round.
+class JointSampler final : public ob::StateSampler, public LocalSeed {
+ public:
+  JointSampler(const ob::StateSpace* space, std::shared_ptr<const JointLayout> layout, std::uint32_t seed)
+      : ob::StateSampler(space), layout_(std::move(layout)) {
+    rng_.setLocalSeed(seed);
+  }
+  void reseed(std::uint32_t seed) override { rng_.setLocalSeed(seed); }
+  void sampleUniform(ob::State* s) override {
+    for (std::size_t i = 0; i < layout_->size(); ++i) {
+      const Joint& j = layout_->joints[i];
+      *layout_->value(s, i) = j.wraps() ? rng_.uniformReal(-std::numbers::pi, std::numbers::pi)
+                                        : rng_.uniformReal(j.lower, j.upper);
+    }
+    space_->enforceBounds(s);
+  }
+  void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override {
+    for (std::size_t i = 0; i < layout_->size(); ++i) {
+      const Joint& j = layout_->joints[i];
+      const double c = layout_->value(near, i);
+      *layout_->value(s, i) = j.wraps() ? wrap_angle(c + rng_.uniformReal(-distance, distance))
+                                        : rng_.uniformReal(std::max(j.lower, c - distance), std::min(j.upper, c + distance));
+    }
+    space_->enforceBounds(s);
+  }
+  void sampleGaussian(ob::State* s, const ob::State* mean, double std_dev) override {
+    for (std::size_t i = 0; i < layout_->size(); ++i)
+      *layout_->value(s, i) = layout_->joints[i].clamp(rng_.gaussian(layout_->value(mean, i), std_dev));
+    space_->enforceBounds(s);
+  }
+
+ private:
+  std::shared_ptr<const JointLayout> layout_;
+};
+
+// KPIECE1 and the other projection planners need a default projection: a
+// random linear one of the joint values, as OMPL's RealVectorStateSpace
+// registers (its dimension, its scale by the joints' ranges).
+class JointProjection final : public ob::ProjectionEvaluator {
+ public:
+  JointProjection(const ob::StateSpace* space, std::shared_ptr<const JointLayout> layout)
+      : ob::ProjectionEvaluator(space), layout_(std::move(layout)) {
+    const auto n = static_cast<unsigned>(layout_->size());
+    dim_ = n > 2 ? std::max(2U, static_cast<unsigned>(std::ceil(std::log(static_cast<double>(n))))) : n;
+    std::vector<double> scale;
+    for (const auto& j : layout_->joints) scale.push_back(j.wraps() ? 2.0 * std::numbers::pi : j.upper - j.lower);
+    matrix_ = ob::ProjectionMatrix::ComputeRandom(n, dim_, scale);
+  }
+  [[nodiscard]] unsigned int getDimension() const override { return dim_; }
+  void project(const ob::State* s, Eigen::Ref<Eigen::VectorXd> out) const override {
+    Eigen::VectorXd q(static_cast<Eigen::Index>(layout_->size()));
+    for (std::size_t i = 0; i < layout_->size(); ++i) q(static_cast<Eigen::Index>(i)) = layout_->value(s, i);
+    out = matrix_ * q;
+  }
+
+ private:
+  std::shared_ptr<const JointLayout> layout_;
+  unsigned dim_ = 0;
+  ob::ProjectionMatrix::Matrix matrix_;
+};
+
+class CompoundJointSpace final : public ob::CompoundStateSpace {
+ public:
+  explicit CompoundJointSpace(std::shared_ptr<const JointLayout> layout) : layout_(std::move(layout)) {
+    setName("Joints" + getName());
+  }
+  void registerProjections() override {
+    registerDefaultProjection(std::make_shared<JointProjection>(this, layout_));
+  }
+
+ private:
+  std::shared_ptr<const JointLayout> layout_;
+};
+
+// The joint space OMPL plans in, and the one place where its states and
+// configurations are converted. Without continuous joints it is a
+// RealVectorStateSpace with the joint limits as bounds (as it always was);
+// with some, a compound space of the bounded joints' RealVectorStateSpace
+// and one SO2StateSpace per continuous joint, so that distances, motions
+// and interpolation go the short way round the ±pi seam.
+class JointSpace {
+ public:
+  explicit JointSpace(std::vector<Joint> joints) : layout_(std::make_shared<JointLayout>(std::move(joints))) {
+    const JointLayout& l = *layout_;
+    if (!l.compound) {
+      auto rv = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(l.size()));
+      ob::RealVectorBounds bounds(static_cast<unsigned>(l.size()));
+      for (std::size_t i = 0; i < l.size(); ++i) {
+        bounds.setLow(static_cast<unsigned>(i), l.joints[i].lower);
+        bounds.setHigh(static_cast<unsigned>(i), l.joints[i].upper);
+      }
+      rv->setBounds(bounds);
+      space_ = rv;
+      return;
+    }
+    auto cs = std::make_shared<CompoundJointSpace>(layout_);
+    if (l.has_vector) {
+      std::vector<const Joint*> bounded;
+      for (const auto& j : l.joints)
+        if (!j.wraps()) bounded.push_back(&j);
+      auto rv = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(bounded.size()));
+      ob::RealVectorBounds bounds(static_cast<unsigned>(bounded.size()));
+      for (std::size_t i = 0; i < bounded.size(); ++i) {
+        bounds.setLow(static_cast<unsigned>(i), bounded[i]->lower);
+        bounds.setHigh(static_cast<unsigned>(i), bounded[i]->upper);
+      }
+      rv->setBounds(bounds);
+      cs->addSubspace(rv, 1.0);
+    }
+    for (const auto& j : l.joints)
+      if (j.wraps()) cs->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
+    cs->lock();
+    space_ = cs;
+  }
+
+  [[nodiscard]] const ob::StateSpacePtr& space() const { return space_; }
+  [[nodiscard]] std::size_t dof() const { return layout_->size(); }
+  // The sampler every planner on this space draws from: seeded with `seed`,
+  // and told to `made` when it is allocated (the roadmap mode reseeds it).
+  void seed_samplers(std::function<std::uint32_t()> seed, std::function<void(LocalSeed*)> made = {}) {
+    auto layout = layout_;
+    const bool compound = layout_->compound;
+    space_->setStateSamplerAllocator([layout, compound, seed, made](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+      std::shared_ptr<ob::StateSampler> p;
+      LocalSeed* local = nullptr;
+      if (compound) {
+        auto js = std::make_shared<JointSampler>(s, layout, seed());
+        local = js.get();
+        p = js;
+      } else {
+        auto ss = std::make_shared<SeededSampler>(s, seed());
+        local = ss.get();
+        p = ss;
+      }
+      if (made) made(local);
+      return p;
+    });
+  }
+  void seed_samplers(std::uint32_t seed) {
+    seed_samplers([seed] { return seed; });
+  }
+
+  void to_state(std::span<const double> q, ob::State* s) const {
+    for (std::size_t i = 0; i < layout_->size(); ++i)
+      *layout_->value(s, i) = layout_->joints[i].wraps() ? wrap_angle(q[i]) : q[i];
+    if (layout_->compound) space_->enforceBounds(s);  // SO2's own interval, (-pi, pi]
+  }
+  [[nodiscard]] ob::ScopedState<> state(std::span<const double> q) const {
+    ob::ScopedState<> s(space_);
+    to_state(q, s.get());
+    return s;
+  }
+  [[nodiscard]] Configuration config(const ob::State* s) const {
+    Configuration q(layout_->size());
+    for (std::size_t i = 0; i < q.size(); ++i) q[i] = layout_->value(s, i);
+    return q;
+  }
+  // Calls f(span of joint values) for state s: the state's own array for
+  // the plain joint box (no copy, as the validity checker always did), a
+  // buffer otherwise (one per JointSpace: validity checks run on one thread
+  // per planner).
+  template <class F>
+  decltype(auto) with_values(const ob::State* s, F&& f) const {
+    if (!layout_->compound)
+      return f(std::span<const double>(s->as<ob::RealVectorStateSpace::StateType>()->values, layout_->size()));
+    buffer_->resize(layout_->size());
+    for (std::size_t i = 0; i < layout_->size(); ++i) (*buffer_)[i] = layout_->value(s, i);
+    return f(std::span<const double>(*buffer_));
+  }
+  // b - a joint by joint (the short way round for a continuous joint).
+  [[nodiscard]] double squared_distance(std::span<const double> a, std::span<const double> b) const {
+    double d2 = 0.0;
+    for (std::size_t i = 0; i < layout_->size(); ++i) {
+      const double d = layout_->joints[i].difference(a[i], b[i]);
+      d2 += d * d;
+    }
+    return d2;
+  }
+  // Continuous joints' angles into [-pi, pi) (RobotModel::wrap for these joints).
+  void wrap(Configuration& q) const {
+    for (std::size_t i = 0; i < q.size() && i < layout_->size(); ++i)
+      if (layout_->joints[i].wraps()) q[i] = wrap_angle(q[i]);
+  }
+
+ private:
+  std::shared_ptr<JointLayout> layout_;
+  ob::StateSpacePtr space_;
+  std::shared_ptr<std::vector<double>> buffer_ = std::make_shared<std::vector<double>>();
 };
 
 // LazyPRM with the goal list filled by us: LazyPRM::solve takes one goal
@@ -157,6 +389,7 @@ MotionResult finished(MotionResult& r, MotionStatus s, std::string msg, Clock::t
 struct Context {
   MotionQuery query;
   std::unique_ptr<CollisionScene> scene;
+  std::optional<JointSpace> joints;
   ob::SpaceInformationPtr si;
   ob::ProblemDefinitionPtr pdef;
   ob::PlannerPtr planner;
@@ -170,7 +403,7 @@ struct Context {
 struct Roadmap {
   std::optional<std::size_t> held;
   std::shared_ptr<RoadmapPRM> planner;
-  SeededSampler* sampler = nullptr;  // owned by the planner
+  LocalSeed* sampler = nullptr;  // owned by the planner
   std::optional<WorldState> validated;
   std::size_t rebuilds = 0;
 };
@@ -183,24 +416,10 @@ struct KeptQuery {
   std::uint64_t attempts = 0;
 };
 
-// The joint space with the robot's limits as bounds.
-std::shared_ptr<ob::RealVectorStateSpace> joint_space(const World& world) {
-  const auto& joints = world.robot.joints();
-  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(joints.size()));
-  ob::RealVectorBounds bounds(static_cast<unsigned>(joints.size()));
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    bounds.setLow(static_cast<unsigned>(i), joints[i].lower);
-    bounds.setHigh(static_cast<unsigned>(i), joints[i].upper);
-  }
-  space->setBounds(bounds);
-  return space;
-}
-
-void set_validity(const ob::SpaceInformationPtr& si, const std::shared_ptr<ob::RealVectorStateSpace>& space,
-                  CollisionScene* scene, std::size_t n, double resolution) {
-  si->setStateValidityChecker([scene, n, space](const ob::State* s) {
-    const auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
-    return space->satisfiesBounds(s) && !scene->in_collision(std::span<const double>(v, n));
+void set_validity(const ob::SpaceInformationPtr& si, const JointSpace& js, CollisionScene* scene, double resolution) {
+  si->setStateValidityChecker([scene, js](const ob::State* s) {
+    return js.space()->satisfiesBounds(s) &&
+           js.with_values(s, [scene](std::span<const double> q) { return !scene->in_collision(q); });
   });
   si->setStateValidityCheckingResolution(resolution);
   si->setup();
@@ -225,25 +444,21 @@ struct OmplBackend::Impl {
 
   // Roadmap mode: long-lived space, SpaceInformation and scene; the roadmaps
   // (most recently used first) and the failed queries kept.
-  std::shared_ptr<ob::RealVectorStateSpace> space;
+  std::optional<JointSpace> joints;
   ob::SpaceInformationPtr si;
   std::unique_ptr<CollisionScene> scene;
-  SeededSampler* last_sampler = nullptr;
+  LocalSeed* last_sampler = nullptr;
   std::uint32_t next_seed = 1;  // the seed of the next sampler allocated
   std::list<Roadmap> roadmaps;
   std::list<std::pair<std::uint64_t, KeptQuery>> kept_queries;  // most recent first
 
   void init_roadmap_mode() {
     scene = std::make_unique<CollisionScene>(*world);
-    space = joint_space(*world);
+    joints.emplace(world->robot.joints());
     next_seed = options.seed;
-    space->setStateSamplerAllocator([this](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-      auto p = std::make_shared<SeededSampler>(s, next_seed);
-      last_sampler = p.get();
-      return p;
-    });
-    si = std::make_shared<ob::SpaceInformation>(space);
-    set_validity(si, space, scene.get(), world->robot.dof(), options.resolution);
+    joints->seed_samplers([this] { return next_seed; }, [this](LocalSeed* p) { last_sampler = p; });
+    si = std::make_shared<ob::SpaceInformation>(joints->space());
+    set_validity(si, *joints, scene.get(), options.resolution);
   }
 
   Roadmap& roadmap_for(std::optional<std::size_t> held) {
@@ -269,20 +484,16 @@ struct OmplBackend::Impl {
     c->query = q;
     c->scene = std::make_unique<CollisionScene>(*world);
     c->scene->set_state(q.state);
-    auto js = joint_space(*world);
-    js->setStateSamplerAllocator(
-        [seed](const ob::StateSpace* s) -> ob::StateSamplerPtr { return std::make_shared<SeededSampler>(s, seed); });
-    c->si = std::make_shared<ob::SpaceInformation>(js);
-    const std::size_t n = world->robot.dof();
-    set_validity(c->si, js, c->scene.get(), n, options.resolution);
+    c->joints.emplace(world->robot.joints());
+    const JointSpace& js = *c->joints;
+    c->joints->seed_samplers(seed);
+    c->si = std::make_shared<ob::SpaceInformation>(js.space());
+    set_validity(c->si, js, c->scene.get(), options.resolution);
     c->pdef = std::make_shared<ob::ProblemDefinition>(c->si);
-    ob::ScopedState<ob::RealVectorStateSpace> start(js);
-    for (std::size_t i = 0; i < n; ++i) start[static_cast<unsigned>(i)] = q.start[i];
-    c->pdef->addStartState(start);
+    c->pdef->addStartState(js.state(q.start));
     auto goals = std::make_shared<ob::GoalStates>(c->si);
     for (std::size_t g = 0; g < q.goals.size(); ++g) {
-      ob::ScopedState<ob::RealVectorStateSpace> gs(js);
-      for (std::size_t i = 0; i < n; ++i) gs[static_cast<unsigned>(i)] = q.goals[g][i];
+      const ob::ScopedState<> gs = js.state(q.goals[g]);
       if (!c->si->isValid(gs.get())) continue;  // the planner's own check, bounds included
       goals->addState(gs);
       c->goal_map.push_back(g);
@@ -299,14 +510,11 @@ struct OmplBackend::Impl {
   // motion; deterministic). With `verify` every edge of the result is known
   // valid in the current state: the ones the shortcut did not check are
   // checked, and false is returned when one fails.
-  static bool extract(const ob::SpaceInformationPtr& si, og::PathGeometric& path, std::size_t n, bool simplify,
-                      bool verify, std::vector<Configuration>& out) {
+  static bool extract(const ob::SpaceInformationPtr& si, const JointSpace& js, og::PathGeometric& path,
+                      bool simplify, bool verify, std::vector<Configuration>& out) {
     std::vector<const ob::State*> s(path.getStates().begin(), path.getStates().end());
     out.clear();
-    auto to_conf = [n](const ob::State* st) {
-      const auto* v = st->as<ob::RealVectorStateSpace::StateType>()->values;
-      return Configuration(v, v + n);
-    };
+    auto to_conf = [&js](const ob::State* st) { return js.config(st); };
     if (s.empty()) return !verify;
     if (!simplify) {
       for (std::size_t i = 0; i < s.size(); ++i) {
@@ -328,17 +536,18 @@ struct OmplBackend::Impl {
   }
 
   // Which goal the path reached (the nearest to its end); the path's ends
-  // made exactly the query's start and that goal.
-  static void pin_ends(const MotionQuery& q, const std::vector<std::size_t>& goal_map, MotionResult& r) {
-    const std::size_t n = q.start.size();
+  // made exactly the query's start and that goal, and every continuous
+  // joint's angle wrapped into [-pi, pi) (docs/plan-format.md).
+  static void pin_ends(const MotionQuery& q, const std::vector<std::size_t>& goal_map, const JointSpace& js,
+                       MotionResult& r) {
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t g : goal_map) {
-      double d = 0.0;
-      for (std::size_t i = 0; i < n; ++i) d += (q.goals[g][i] - r.path.back()[i]) * (q.goals[g][i] - r.path.back()[i]);
+      const double d = js.squared_distance(q.goals[g], r.path.back());
       if (d < best) best = d, r.goal_index = g;
     }
     r.path.back() = q.goals[r.goal_index];
     r.path.front() = q.start;
+    for (auto& c : r.path) js.wrap(c);
   }
 };
 
@@ -464,8 +673,8 @@ MotionResult OmplBackend::plan(const MotionQuery& q, const StopCondition& stop) 
   r.total_time_s = ctx->total_time_s;
   if (ctx->pdef->hasExactSolution()) {
     auto path = ctx->pdef->getSolutionPath()->as<og::PathGeometric>();
-    (void)Impl::extract(ctx->si, *path, n, m.options.simplify, false, r.path);
-    Impl::pin_ends(q, ctx->goal_map, r);
+    (void)Impl::extract(ctx->si, *ctx->joints, *path, m.options.simplify, false, r.path);
+    Impl::pin_ends(q, ctx->goal_map, *ctx->joints, r);
     return finish(MotionStatus::solved, {});
   }
   if (q.resume_key) {
@@ -482,7 +691,6 @@ namespace ltlmp::motion {
 MotionResult OmplBackend::Impl::plan_roadmap(const MotionQuery& q, const StopCondition& stop, Clock::time_point t0,
                                              MotionResult r) {
   auto finish = [&](MotionStatus st, std::string msg) { return finished(r, st, std::move(msg), t0); };
-  const std::size_t n = world->robot.dof();
 
   KeptQuery kq;
   if (q.resume_key) {
@@ -507,13 +715,12 @@ MotionResult OmplBackend::Impl::plan_roadmap(const MotionQuery& q, const StopCon
   if (auto c = scene->first_contact(q.start))
     return finish(MotionStatus::invalid_start, "start in collision: " + c->first + " vs " + c->second);
 
-  ob::ScopedState<ob::RealVectorStateSpace> start(space);
-  for (std::size_t i = 0; i < n; ++i) start[static_cast<unsigned>(i)] = q.start[i];
-  std::vector<ob::ScopedState<ob::RealVectorStateSpace>> goal_states;
+  const JointSpace& js = *joints;
+  const ob::ScopedState<> start = js.state(q.start);
+  std::vector<ob::ScopedState<>> goal_states;
   std::vector<std::size_t> goal_map;
   for (std::size_t g = 0; g < q.goals.size(); ++g) {
-    ob::ScopedState<ob::RealVectorStateSpace> gs(space);
-    for (std::size_t i = 0; i < n; ++i) gs[static_cast<unsigned>(i)] = q.goals[g][i];
+    ob::ScopedState<> gs = js.state(q.goals[g]);
     if (!si->isValid(gs.get())) continue;
     goal_states.push_back(gs);
     goal_map.push_back(g);
@@ -579,7 +786,7 @@ MotionResult OmplBackend::Impl::plan_roadmap(const MotionQuery& q, const StopCon
     (void)rm.planner->solve(ptc);
     if (pdef->hasExactSolution()) {
       auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
-      if (extract(si, *path, n, options.simplify, true, r.path)) {
+      if (extract(si, js, *path, options.simplify, true, r.path)) {
         solved = true;
         break;
       }
@@ -605,16 +812,12 @@ MotionResult OmplBackend::Impl::plan_roadmap(const MotionQuery& q, const StopCon
     if (pdef->hasExactSolution()) {
       auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
       std::vector<Configuration> out;
-      if (extract(si, *path, n, options.simplify, true, out)) {
+      if (extract(si, js, *path, options.simplify, true, out)) {
         solved = true;
         r.path = std::move(out);
-        std::vector<ob::ScopedState<ob::RealVectorStateSpace>> kept_states;
+        std::vector<ob::ScopedState<>> kept_states;
         std::vector<const ob::State*> states;
-        for (const auto& c : r.path) {
-          ob::ScopedState<ob::RealVectorStateSpace> st(space);
-          for (std::size_t i = 0; i < n; ++i) st[static_cast<unsigned>(i)] = c[i];
-          kept_states.push_back(st);
-        }
+        for (const auto& c : r.path) kept_states.push_back(js.state(c));
         for (const auto& st : kept_states) states.push_back(st.get());
         if (rm.planner->isSetup() && rm.planner->milestoneCount() + states.size() < cap)
           rm.planner->add_valid_path(states);
@@ -626,7 +829,7 @@ MotionResult OmplBackend::Impl::plan_roadmap(const MotionQuery& q, const StopCon
   kq.total_time_s += spent;
   r.total_time_s = kq.total_time_s;
   if (solved) {
-    pin_ends(q, goal_map, r);
+    pin_ends(q, goal_map, js, r);
     return finish(MotionStatus::solved, {});
   }
   if (q.resume_key) {
@@ -677,38 +880,31 @@ MotionResult OmplBackend::plan_together(const MotionQuery& q, const StopConditio
   } catch (const std::invalid_argument& e) {
     return finish(MotionStatus::invalid_query, e.what());
   }
-  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
-  ob::RealVectorBounds bounds(static_cast<unsigned>(n));
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& j = i < na ? A.robot.joints()[i] : B.robot.joints()[i - na];
-    bounds.setLow(static_cast<unsigned>(i), j.lower);
-    bounds.setHigh(static_cast<unsigned>(i), j.upper);
-  }
-  space->setBounds(bounds);
-  const std::uint32_t seed = mix(impl_->options.seed, (1ULL << 62) + impl_->counter++);
-  space->setStateSamplerAllocator(
-      [seed](const ob::StateSpace* s) -> ob::StateSamplerPtr { return std::make_shared<SeededSampler>(s, seed); });
-  auto si = std::make_shared<ob::SpaceInformation>(space);
+  // The two arms' joints, arm a's first: one joint space (continuous joints
+  // as SO2 components, as for one arm).
+  std::vector<Joint> both = A.robot.joints();
+  both.insert(both.end(), B.robot.joints().begin(), B.robot.joints().end());
+  JointSpace js(std::move(both));
+  js.seed_samplers(mix(impl_->options.seed, (1ULL << 62) + impl_->counter++));
+  auto si = std::make_shared<ob::SpaceInformation>(js.space());
   const std::size_t other = *q.with_arm;
-  auto valid = [sa, sb, space, na, nb, other](const double* v) {
-    sa->move_other(other, std::span<const double>(v + na, nb));
-    return !sa->in_collision(std::span<const double>(v, na)) && !sb->in_collision(std::span<const double>(v + na, nb));
+  auto valid = [sa, sb, na, nb, other](std::span<const double> v) {
+    sa->move_other(other, v.subspan(na, nb));
+    return !sa->in_collision(v.first(na)) && !sb->in_collision(v.subspan(na, nb));
   };
-  si->setStateValidityChecker([valid, space](const ob::State* st) {
-    return space->satisfiesBounds(st) && valid(st->as<ob::RealVectorStateSpace::StateType>()->values);
+  si->setStateValidityChecker([valid, js](const ob::State* st) {
+    return js.space()->satisfiesBounds(st) && js.with_values(st, valid);
   });
   si->setStateValidityCheckingResolution(impl_->options.resolution);
   si->setup();
-  ob::ScopedState<ob::RealVectorStateSpace> start(space);
-  for (std::size_t i = 0; i < n; ++i) start[static_cast<unsigned>(i)] = q.start[i];
+  const ob::ScopedState<> start = js.state(q.start);
   if (!si->isValid(start.get())) return finish(MotionStatus::invalid_start, "the two arms' start is in collision or outside the limits");
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->addStartState(start);
   auto goals = std::make_shared<ob::GoalStates>(si);
   std::vector<std::size_t> goal_map;
   for (std::size_t g = 0; g < q.goals.size(); ++g) {
-    ob::ScopedState<ob::RealVectorStateSpace> gs(space);
-    for (std::size_t i = 0; i < n; ++i) gs[static_cast<unsigned>(i)] = q.goals[g][i];
+    const ob::ScopedState<> gs = js.state(q.goals[g]);
     if (!si->isValid(gs.get())) continue;
     goals->addState(gs);
     goal_map.push_back(g);
@@ -725,8 +921,8 @@ MotionResult OmplBackend::plan_together(const MotionQuery& q, const StopConditio
   if (!pdef->hasExactSolution())
     return finish(MotionStatus::timeout, "no path of the two arms within " + std::to_string(stop.time_limit_s) + " s");
   auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
-  (void)Impl::extract(si, *path, n, impl_->options.simplify, false, r.path);
-  Impl::pin_ends(q, goal_map, r);
+  (void)Impl::extract(si, js, *path, impl_->options.simplify, false, r.path);
+  Impl::pin_ends(q, goal_map, js, r);
   return finish(MotionStatus::solved, {});
 }
 

@@ -18,11 +18,10 @@ bool unreachable_for_all(const World& w, std::size_t l) {
   for (const auto& [loc, obj] : w.unreachable) n += loc == l ? 1 : 0;
   return n == w.objects.size();
 }
-// Largest joint change between two configurations (max norm).
-double jump(const Configuration& a, const Configuration& b) {
-  double d = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
-  return d;
+// Largest joint change between two configurations (max norm; the short way
+// round for a continuous joint).
+double jump(const RobotModel& robot, const Configuration& a, const Configuration& b) {
+  return robot.max_difference(a, b);
 }
 
 // The tool's straight line from `from` (configuration q0) through the poses
@@ -38,7 +37,7 @@ std::vector<Configuration> tool_line(const World& w, const Configuration& q0, do
   if (!accept(q0)) return {};
   for (std::size_t t = 1; t <= n; ++t) {
     auto q = ik_descend(w.robot, w.to_base(pose(static_cast<double>(t) / static_cast<double>(n))), line.back(), near);
-    if (!q || jump(*q, line.back()) > 0.25 || !accept(*q)) return {};
+    if (!q || jump(w.robot, *q, line.back()) > 0.25 || !accept(*q)) return {};
     line.push_back(std::move(*q));
   }
   return line;
@@ -69,9 +68,7 @@ void compute_images(World& w, const std::string& file, bool every_location) {
       GraspImages& im = w.images[l][o];
       auto distinct = [&](const Configuration& q) {
         return std::all_of(im.grasp_pre.begin(), im.grasp_pre.end(), [&](const Configuration& s) {
-          double d = 0.0;
-          for (std::size_t k = 0; k < q.size(); ++k) d = std::max(d, std::abs(s[k] - q[k]));
-          return d > g.min_separation;
+          return w.robot.max_difference(s, q) > g.min_separation;
         });
       };
       // Fingers that cannot open around the object cannot grasp it anywhere.

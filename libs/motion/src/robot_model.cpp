@@ -405,16 +405,70 @@ std::size_t RobotModel::body_index(const std::string& link) const {
   return bodies_.size();
 }
 
+double wrap_angle(double a) {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  double r = std::fmod(a + std::numbers::pi, two_pi);
+  if (r < 0.0) r += two_pi;
+  r -= std::numbers::pi;
+  // fmod's rounding may land on +pi itself.
+  return r >= std::numbers::pi ? -std::numbers::pi : r;
+}
+
+double Joint::clamp(double v) const { return wraps() ? wrap_angle(v) : std::clamp(v, lower, upper); }
+
+double Joint::difference(double a, double b) const {
+  if (!wraps()) return b - a;
+  const double d = wrap_angle(b - a);
+  // -pi and pi are the same half turn; keep the sign of the plain difference.
+  return d == -std::numbers::pi && b > a ? std::numbers::pi : d;
+}
+
+double Joint::interpolate(double a, double b, double t) const {
+  if (!wraps()) return a + t * (b - a);
+  if (t <= 0.0) return a;
+  if (t >= 1.0) return b;
+  return wrap_angle(a + t * difference(a, b));
+}
+
 bool RobotModel::within_limits(std::span<const double> q, double tol) const {
   if (q.size() != joints_.size()) return false;
   for (std::size_t i = 0; i < q.size(); ++i)
-    if (!(q[i] >= joints_[i].lower - tol && q[i] <= joints_[i].upper + tol)) return false;
+    if (!joints_[i].within_limits(q[i], tol)) return false;
   return true;
 }
 
 void RobotModel::clamp(std::span<double> q) const {
+  for (std::size_t i = 0; i < q.size() && i < joints_.size(); ++i) q[i] = joints_[i].clamp(q[i]);
+}
+
+void RobotModel::difference(std::span<const double> a, std::span<const double> b, std::span<double> out) const {
+  for (std::size_t i = 0; i < out.size() && i < joints_.size(); ++i) out[i] = joints_[i].difference(a[i], b[i]);
+}
+
+double RobotModel::max_difference(std::span<const double> a, std::span<const double> b) const {
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.size() && i < b.size() && i < joints_.size(); ++i)
+    d = std::max(d, std::abs(joints_[i].difference(a[i], b[i])));
+  return d;
+}
+
+double RobotModel::distance(std::span<const double> a, std::span<const double> b) const {
+  double sq = 0.0;
+  for (std::size_t i = 0; i < a.size() && i < b.size() && i < joints_.size(); ++i) {
+    const double d = joints_[i].difference(a[i], b[i]);
+    sq += d * d;
+  }
+  return std::sqrt(sq);
+}
+
+void RobotModel::interpolate(std::span<const double> a, std::span<const double> b, double t,
+                             std::span<double> out) const {
+  for (std::size_t i = 0; i < out.size() && i < joints_.size(); ++i) out[i] = joints_[i].interpolate(a[i], b[i], t);
+}
+
+void RobotModel::wrap(std::span<double> q) const {
   for (std::size_t i = 0; i < q.size() && i < joints_.size(); ++i)
-    q[i] = std::clamp(q[i], joints_[i].lower, joints_[i].upper);
+    if (joints_[i].wraps()) q[i] = wrap_angle(q[i]);
 }
 
 void RobotModel::forward(std::span<const double> q, std::span<Eigen::Isometry3d> frames) const {

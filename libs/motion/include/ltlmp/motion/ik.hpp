@@ -1,7 +1,8 @@
 #pragma once
 // Inverse kinematics by damped least squares with seeded random restarts
 // (robots.md: λ 0.05, step ≤ 0.5 rad, tol 1e-4 m / 1e-3 rad, ≤ 300 iterations,
-// limits clamped every iteration).
+// limits clamped every iteration; continuous joints wrapped into [-pi, pi),
+// never clamped).
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
@@ -22,7 +23,7 @@ struct IkOptions {
   bool orientation = true;             // false: position only
   int restarts = 20;                   // random seeds after the given one
   std::size_t max_solutions = 1;
-  double min_separation = 0.3;         // rad, max-norm distance between kept solutions
+  double min_separation = 0.3;         // rad, max-norm distance between kept solutions (the short way round)
   std::uint64_t seed = 1;              // of the restart generator: same seed, same answers
 };
 

@@ -1,6 +1,8 @@
 #pragma once
 // MotionBackend on OMPL's geometric planners, in joint space (continuous
-// joints bounded to [-pi, pi]), validity from a CollisionScene per query.
+// joints as SO2 components: unbounded, the short way round the +-pi seam;
+// returned paths have their angles in [-pi, pi]), validity from a
+// CollisionScene per query.
 //
 // Reproducibility: OMPL's process-wide seed (ompl::RNG::setSeed) can only be
 // set before the first OMPL random generator exists, so the first OmplBackend

@@ -4,6 +4,7 @@
 // frozen, so every link is rigidly attached to one chain frame: frame 0 is
 // the base, frame i+1 follows movable joint i.
 #include <Eigen/Geometry>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -17,14 +18,34 @@
 
 namespace ltlmp::motion {
 
+// An angle wrapped into [-pi, pi).
+[[nodiscard]] double wrap_angle(double a);
+
 struct Joint {
   enum class Type { revolute, continuous, prismatic };
   std::string name;
   Type type = Type::revolute;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // from previous chain frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in the joint frame
-  double lower = 0.0;  // continuous joints get [-pi, pi]
+  // A continuous joint has no limits: [-pi, pi] is only where random values
+  // are drawn (IK restarts, samplers); every angle is valid, and angles
+  // 2 pi apart are one configuration (wraps()).
+  double lower = 0.0;
   double upper = 0.0;
+
+  // Whether the joint turns without limits (continuous): its values are
+  // angles, compared and interpolated the short way round.
+  [[nodiscard]] bool wraps() const { return type == Type::continuous; }
+  [[nodiscard]] bool within_limits(double v, double tol = 1e-9) const {
+    return wraps() ? std::isfinite(v) : v >= lower - tol && v <= upper + tol;
+  }
+  // Into the limits; a continuous joint's angle wrapped into [-pi, pi).
+  [[nodiscard]] double clamp(double v) const;
+  // b - a; for a continuous joint the shortest angle from a to b, in [-pi, pi].
+  [[nodiscard]] double difference(double a, double b) const;
+  // a + t (b - a), the short way round for a continuous joint (wrapped into
+  // [-pi, pi) for 0 < t < 1; t = 0 and t = 1 give a and b themselves).
+  [[nodiscard]] double interpolate(double a, double b, double t) const;
 };
 
 // What a URDF file holds, as names: for checks against an SRDF, choosing a
@@ -112,8 +133,24 @@ class RobotModel {
   [[nodiscard]] std::size_t body_index(const std::string& link) const;
   [[nodiscard]] const Eigen::Isometry3d& tool_offset() const { return tool_offset_; }
 
+  // Every value inside its joint's limits (a continuous joint: any finite angle).
   [[nodiscard]] bool within_limits(std::span<const double> q, double tol = 1e-9) const;
+  // Into the limits; continuous joints' angles wrapped into [-pi, pi).
   void clamp(std::span<double> q) const;
+
+  // Configuration differences and interpolation, the one place that knows
+  // continuous joints go the short way round (Joint::difference,
+  // Joint::interpolate): validate, the viewer, the sweep's metrics and the
+  // planner's checks all measure and interpolate paths with these.
+  // out[i] = b[i] - a[i] (shortest angle for a continuous joint).
+  void difference(std::span<const double> a, std::span<const double> b, std::span<double> out) const;
+  // The largest |difference| over the joints (max norm), and its Euclidean norm.
+  [[nodiscard]] double max_difference(std::span<const double> a, std::span<const double> b) const;
+  [[nodiscard]] double distance(std::span<const double> a, std::span<const double> b) const;
+  // out = a + t (b - a) joint by joint (Joint::interpolate).
+  void interpolate(std::span<const double> a, std::span<const double> b, double t, std::span<double> out) const;
+  // Continuous joints' angles wrapped into [-pi, pi); the others unchanged.
+  void wrap(std::span<double> q) const;
 
   // Forward kinematics, allocation-free: frames.size() must be dof() + 1;
   // frames[0] is the base (identity), frames[i+1] the frame after joint i.
