@@ -49,10 +49,9 @@ std::optional<std::string> name_of(const motion::World& w, const std::optional<s
   return w.locations[*loc].name;
 }
 
-double max_diff(const double* a, const std::vector<double>& b) {
-  double d = 0;
-  for (std::size_t i = 0; i < b.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
-  return d;
+// The largest joint change (the short way round for a continuous joint).
+double max_diff(const motion::RobotModel& robot, const double* a, const std::vector<double>& b) {
+  return robot.max_difference(std::span<const double>(a, b.size()), b);
 }
 
 }  // namespace
@@ -97,18 +96,19 @@ motion::MotionResult PyMotionBackend::plan(const motion::MotionQuery& q, const m
   for (std::size_t i = 0; i < rows * n; ++i)
     if (!std::isfinite(data[i])) throw py::value_error(fmt::format("{}.plan returned a path with a non-finite value", name()));
   constexpr double tol = 1e-6;
-  if (max_diff(data, q.start) > tol)
+  if (max_diff(world->robot, data, q.start) > tol)
     throw py::value_error(fmt::format("{}.plan returned a path that does not begin at query.start", name()));
   const double* last = data + (rows - 1) * n;
   std::size_t goal = q.goals.size();
   for (std::size_t g = 0; g < q.goals.size() && goal == q.goals.size(); ++g)
-    if (max_diff(last, q.goals[g]) <= tol) goal = g;
+    if (max_diff(world->robot, last, q.goals[g]) <= tol) goal = g;
   if (goal == q.goals.size())
     throw py::value_error(fmt::format("{}.plan returned a path that ends at none of query.goals", name()));
   for (std::size_t k = 0; k < rows; ++k) r.path.emplace_back(data + k * n, data + (k + 1) * n);
   r.path.front() = q.start;  // the planner joins segments at exactly these
   if (rows == 1) r.path.push_back(q.goals[goal]);
   else r.path.back() = q.goals[goal];
+  for (auto& c : r.path) world->robot.wrap(c);  // continuous joints' angles into [-pi, pi), as OMPL's paths
   r.goal_index = goal;
   return finish(motion::MotionStatus::solved, {});
 }

@@ -27,19 +27,27 @@ inline std::optional<std::string> object_in(const PlanStep& st, const std::strin
   return std::nullopt;
 }
 
-inline double distance(const std::vector<double>& a, const std::vector<double>& b) {
-  double d = 0;
-  for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
-  return d;
+// The largest joint change from a to b (max norm), the short way round for
+// a continuous joint (motion::RobotModel::max_difference).
+inline double distance(const motion::RobotModel& robot, const std::vector<double>& a, const std::vector<double>& b) {
+  return robot.max_difference(a, b);
 }
 
 // Indices i of `images` with images[i] within tol of q.
-inline std::vector<std::size_t> matching(const std::vector<motion::Configuration>& images, const std::vector<double>& q,
-                                  double tol) {
+inline std::vector<std::size_t> matching(const motion::RobotModel& robot, const std::vector<motion::Configuration>& images,
+                                         const std::vector<double>& q, double tol) {
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < images.size(); ++i)
-    if (images[i].size() == q.size() && distance(images[i], q) <= tol) out.push_back(i);
+    if (images[i].size() == q.size() && distance(robot, images[i], q) <= tol) out.push_back(i);
   return out;
+}
+
+// The configuration f of the way along the edge a -> b (the short way round
+// for a continuous joint), into out.
+inline void along(const motion::RobotModel& robot, const std::vector<double>& a, const std::vector<double>& b, double f,
+                  std::vector<double>& out) {
+  out.resize(a.size());
+  robot.interpolate(a, b, f, out);
 }
 
 inline std::string contact_text(const std::optional<motion::Contact>& c) {
@@ -50,17 +58,17 @@ inline std::string contact_text(const std::optional<motion::Contact>& c) {
 // so that no joint moves more than `resolution` between checks.
 inline std::optional<motion::Contact> line_contact(motion::CollisionScene& scene, const std::vector<motion::Configuration>& line,
                                             double resolution) {
+  const motion::RobotModel& robot = scene.world().robot;
   std::vector<double> q;
   for (std::size_t w = 0; w < line.size(); ++w) {
     if (auto c = scene.first_contact(line[w])) return c;
     if (w + 1 == line.size()) break;
     const auto& a = line[w];
     const auto& b = line[w + 1];
-    const auto n = static_cast<std::size_t>(std::ceil(distance(a, b) / resolution));
-    q.resize(a.size());
+    const auto n = static_cast<std::size_t>(std::ceil(distance(robot, a, b) / resolution));
     for (std::size_t t = 1; t < n; ++t) {
       const double f = static_cast<double>(t) / static_cast<double>(n);
-      for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + f * (b[j] - a[j]);
+      along(robot, a, b, f, q);
       if (auto c = scene.first_contact(q)) return c;
     }
   }

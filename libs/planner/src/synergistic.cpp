@@ -78,13 +78,13 @@ std::vector<std::size_t> WorldGeometry::objects_touched(const std::vector<motion
     if (w + 1 == path.size()) break;
     const auto& a = path[w];
     const auto& b = path[w + 1];
-    double d = 0;
-    for (std::size_t j = 0; j < a.size() && j < b.size(); ++j) d = std::max(d, std::abs(a[j] - b[j]));
+    // The short way round for a continuous joint, as the planner moved it.
+    const double d = world_->robot.max_difference(a, b);
     const auto n = static_cast<std::size_t>(std::ceil(d / kStep));
     q.resize(a.size());
     for (std::size_t t = 1; t < n; ++t) {
       const double f = static_cast<double>(t) / static_cast<double>(n);
-      for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + f * (b[j] - a[j]);
+      world_->robot.interpolate(a, b, f, q);
       look(q);
     }
   }

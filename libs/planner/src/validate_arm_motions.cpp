@@ -205,11 +205,11 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
           if (p.arm == partner_arm) p.q = partner->path.back();  // waiting at its pre-image
       }
     }
+    const motion::RobotModel* partner_robot = partner ? &world.arms[partner_arm]->robot : nullptr;
     auto partner_at = [&](std::size_t w, double f, std::vector<double>& out) {
       const auto& a = partner->path[w];
       const auto& b = partner->path[std::min(w + 1, partner->path.size() - 1)];
-      out.resize(a.size());
-      for (std::size_t j = 0; j < a.size(); ++j) out[j] = a[j] + f * (b[j] - a[j]);
+      along(*partner_robot, a, b, f, out);
     };
     const std::optional<std::string> want = before.arms[ev.arm].holding;
     if (m.holding != want)
@@ -227,13 +227,13 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
       }
       for (std::size_t j = 0; j < q.size(); ++j) {
         const auto& jt = A.robot.joints()[j];
-        if (!std::isfinite(q[j]) || q[j] < jt.lower - opt.limit_tolerance || q[j] > jt.upper + opt.limit_tolerance) {
+        if (!std::isfinite(q[j]) || !jt.within_limits(q[j], opt.limit_tolerance)) {  // continuous: any angle
           fail(k, fmt::format("waypoint {}: joint {} = {} outside its limits [{}, {}]", w, jt.name, q[j], jt.lower, jt.upper));
           return;
         }
       }
     }
-    if (distance(m.path.front(), now[ev.arm]) > opt.endpoint_tolerance)
+    if (distance(A.robot, m.path.front(), now[ev.arm]) > opt.endpoint_tolerance)
       fail(k, ev.first == 0 ? fmt::format("does not start at arm {}'s home configuration", A.arm_name)
                             : fmt::format("does not start where arm {}'s controller before step {} left it (its post-image)",
                                           A.arm_name, ev.first));
@@ -273,13 +273,12 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
     for (std::size_t w = 0; w + 1 < m.path.size() && !stop; ++w) {
       const auto& a = m.path[w];
       const auto& b = m.path[w + 1];
-      double d = distance(a, b);
-      if (partner) d = std::max(d, distance(partner->path[w], partner->path[w + 1]));
+      double d = distance(A.robot, a, b);
+      if (partner) d = std::max(d, distance(*partner_robot, partner->path[w], partner->path[w + 1]));
       const auto n = static_cast<std::size_t>(std::ceil(d / opt.resolution));
-      q.resize(a.size());
       for (std::size_t t = 1; t < n && !stop; ++t) {
         const double f = static_cast<double>(t) / static_cast<double>(n);
-        for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + f * (b[j] - a[j]);
+        along(A.robot, a, b, f, q);
         if (partner) {
           partner_at(w, f, pq);
           scene.move_other(partner_arm, pq);
@@ -304,7 +303,7 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
         return;
       }
       const auto a = ev.kind == Event::Kind::grasp ? motion::Action::grasp : motion::Action::place;
-      const auto hit = matching(A.pre_images(a, *loc, *obj), m.path.back(), opt.endpoint_tolerance);
+      const auto hit = matching(A.robot, A.pre_images(a, *loc, *obj), m.path.back(), opt.endpoint_tolerance);
       if (hit.empty()) {
         fail(k, fmt::format("does not end at a pre-image of arm {}'s {} of {} at {}", A.arm_name,
                             a == motion::Action::grasp ? "GRASP" : "PLACE", *obj_name, at.arms[ev.arm].ee));
@@ -337,7 +336,7 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
       return;
     }
     if (ev.kind == Event::Kind::give) {
-      const auto hit = matching(h->giver, m.path.back(), opt.endpoint_tolerance);
+      const auto hit = matching(A.robot, h->giver, m.path.back(), opt.endpoint_tolerance);
       if (hit.empty()) {
         fail(k, fmt::format("does not end at a handoff image of {} giving {} at {}", A.arm_name, *obj_name, node));
         return;
@@ -348,7 +347,7 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
     }
     // The receiver: the image paired with the giver's, then both controllers' lines.
     const std::size_t image = handoff_image;
-    if (image >= h->receiver.size() || distance(h->receiver[image], m.path.back()) > opt.endpoint_tolerance) {
+    if (image >= h->receiver.size() || distance(A.robot, h->receiver[image], m.path.back()) > opt.endpoint_tolerance) {
       fail(k, image == kNone ? std::string("ends a handoff the giver's motion did not reach")
                             : fmt::format("does not end at the receiver's handoff image paired with the giver's (image {})", image));
       return;

@@ -162,7 +162,7 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
           configs_ok = false;
           break;
         }
-        if (q[j] < jt.lower - opt.limit_tolerance || q[j] > jt.upper + opt.limit_tolerance) {
+        if (!jt.within_limits(q[j], opt.limit_tolerance)) {  // a continuous joint: any angle
           fail(k, fmt::format("waypoint {}: joint {} = {} outside its limits [{}, {}]", w, jt.name, q[j], jt.lower,
                               jt.upper));
           configs_ok = false;
@@ -178,7 +178,7 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
     // Start: the robot's home, or the post-image of the GRASP/PLACE before.
     const auto& q0 = m.path.front();
     if (m.first_step == 0) {
-      if (world.home.size() != q0.size() || distance(world.home, q0) > opt.endpoint_tolerance)
+      if (world.home.size() != q0.size() || distance(robot, world.home, q0) > opt.endpoint_tolerance)
         fail(k, "does not start at the robot's home configuration");
     } else {
       const PlanStep& prev = plan.steps[m.first_step - 1];
@@ -188,7 +188,7 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
       if (loc && obj && (prev.action == "GRASP" || prev.action == "PLACE")) {
         const auto a = prev.action == "GRASP" ? motion::Action::grasp : motion::Action::place;
         const auto& post = world.post_images(a, *loc, *obj);
-        const auto hit = matching(post, q0, opt.endpoint_tolerance);
+        const auto hit = matching(robot, post, q0, opt.endpoint_tolerance);
         if (hit.empty())
           fail(k, fmt::format("does not start at a post-image of step {}'s {} ({} at {})", m.first_step - 1,
                               prev.action, *obj_name, prev.ee));
@@ -210,7 +210,7 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
       if (loc && obj && (next.action == "GRASP" || next.action == "PLACE")) {
         const auto a = next.action == "GRASP" ? motion::Action::grasp : motion::Action::place;
         const auto& pre = world.pre_images(a, *loc, *obj);
-        const auto hit = matching(pre, m.path.back(), opt.endpoint_tolerance);
+        const auto hit = matching(robot, pre, m.path.back(), opt.endpoint_tolerance);
         if (pre.empty())   // World::unreachable: no motion can end there
           fail(k, fmt::format("ends at step {}'s {} of {} at {}, which has no collision-free pre-image (the pair is "
                               "unreachable, docs/geometry.md)",
@@ -274,11 +274,11 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
     for (std::size_t w = 0; w + 1 < m.path.size() && !hit; ++w) {
       const auto& a = m.path[w];
       const auto& b = m.path[w + 1];
-      const auto n = static_cast<std::size_t>(std::ceil(distance(a, b) / opt.resolution));
+      // The short way round for a continuous joint (3.1 -> -3.1 is 0.08 rad).
+      const auto n = static_cast<std::size_t>(std::ceil(distance(robot, a, b) / opt.resolution));
       for (std::size_t t = 1; t < n && !hit; ++t) {
-        q.resize(a.size());
         const double f = static_cast<double>(t) / static_cast<double>(n);
-        for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + f * (b[j] - a[j]);
+        along(robot, a, b, f, q);
         if (auto c = scene.first_contact(q)) {
           fail(k, fmt::format("edge {} -> {} in collision at {:.3f} of the way ({})", w, w + 1, f, contact_text(c)));
           hit = true;

@@ -35,7 +35,8 @@ struct Lengths {
   double joint = 0, tool = 0;
 };
 
-// Joint-space length (sum of Euclidean joint steps over every motion) and
+// Joint-space length (sum of Euclidean joint steps over every motion, the
+// short way round for continuous joints) and
 // the tool point's travel along the motions (edges cut at 0.01 rad).
 Lengths lengths(const motion::World& w, const planner::PlanFile& p) {
   Lengths out;
@@ -46,18 +47,15 @@ Lengths lengths(const motion::World& w, const planner::PlanFile& p) {
     for (std::size_t i = 1; i < m.path.size(); ++i) {
       const auto& a = m.path[i - 1];
       const auto& b = m.path[i];
-      double sq = 0, mx = 0;
-      for (std::size_t j = 0; j < a.size(); ++j) {
-        sq += (b[j] - a[j]) * (b[j] - a[j]);
-        mx = std::max(mx, std::abs(b[j] - a[j]));
-      }
-      out.joint += std::sqrt(sq);
+      // The short way round for a continuous joint, as the arm moves.
+      out.joint += robot.distance(a, b);
+      const double mx = robot.max_difference(a, b);
       const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(mx / 0.01)));
       std::vector<double> q(a.size());
       Eigen::Vector3d prev = robot.tool_pose(a).translation();
       for (std::size_t k = 1; k <= n; ++k) {
         const double s = static_cast<double>(k) / static_cast<double>(n);
-        for (std::size_t j = 0; j < a.size(); ++j) q[j] = a[j] + s * (b[j] - a[j]);
+        robot.interpolate(a, b, s, q);
         const Eigen::Vector3d x = robot.tool_pose(q).translation();
         out.tool += (x - prev).norm();
         prev = x;

@@ -90,7 +90,7 @@ motion::Configuration contact(const motion::World& w, bool grasp, const motion::
   o.restarts = 0;
   if (auto c = motion::ik_descend(w.robot, w.to_base(target), pre, o)) return *c;
   motion::Configuration mid(pre.size());
-  for (std::size_t j = 0; j < mid.size(); ++j) mid[j] = 0.5 * (pre[j] + post[j]);
+  w.robot.interpolate(pre, post, 0.5, mid);  // the short way round for a continuous joint
   return mid;
 }
 

@@ -40,10 +40,10 @@ namespace {
 
 using Configuration = motion::Configuration;
 
-double joint_distance(const Configuration& a, const Configuration& b) {
-  double d = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
-  return d;
+// The largest joint change (max norm), the short way round for a continuous
+// joint: the replay moves the arm as the planner and validate do.
+double joint_distance(const motion::RobotModel& robot, const Configuration& a, const Configuration& b) {
+  return robot.max_difference(a, b);
 }
 
 struct Sampler {
@@ -66,13 +66,13 @@ struct Sampler {
       return;
     }
     const Configuration from = q.back();
-    const double d = joint_distance(from, to);
+    const double d = joint_distance(w.robot, from, to);
     const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(d / opt.max_sample_step)));
     const double dt = d / opt.joint_speed / static_cast<double>(pieces);
     for (std::size_t k = 1; k <= pieces; ++k) {
       Configuration c(from.size());
       const double a = static_cast<double>(k) / static_cast<double>(pieces);
-      for (std::size_t j = 0; j < c.size(); ++j) c[j] = from[j] + a * (to[j] - from[j]);
+      w.robot.interpolate(from, to, a, c);
       if (k == pieces) c = to;  // exact endpoint
       emit(c, dt, st, h);
     }
@@ -167,7 +167,7 @@ Timeline motion_timeline(const motion::World& w, const planner::PlanFile& plan, 
         const auto& posts = w.post_images(a, loc, static_cast<std::size_t>(obj));
         std::size_t best = 0;
         for (std::size_t k = 1; k < pres.size(); ++k)
-          if (joint_distance(pres[k], pre) < joint_distance(pres[best], pre)) best = k;
+          if (joint_distance(w.robot, pres[k], pre) < joint_distance(w.robot, pres[best], pre)) best = k;
         if (best < posts.size()) post = posts[best];
       }
       const Configuration mid = contact(w, grasp, pre, post);

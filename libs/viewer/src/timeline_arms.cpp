@@ -18,15 +18,16 @@ namespace {
 
 using motion::Configuration;
 
-double joint_distance(const Configuration& a, const Configuration& b) {
-  double d = 0;
-  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
-  return d;
+// The largest joint change (max norm), the short way round for a continuous
+// joint of the arm's robot.
+double joint_distance(const motion::RobotModel& robot, const Configuration& a, const Configuration& b) {
+  return robot.max_difference(a, b);
 }
 
 struct ArmSampler {
   const PageOptions& opt;
   std::size_t arms;
+  std::vector<const motion::RobotModel*> robots;  // per arm
   std::vector<double> t;
   std::vector<int> step;
   std::vector<int> held;                        // arms per sample
@@ -43,12 +44,12 @@ struct ArmSampler {
   // Arm k from where it is to `to`, in pieces of at most max_sample_step.
   void go(std::size_t k, const Configuration& to, int st) {
     const Configuration from = now[k];
-    const double d = joint_distance(from, to);
+    const double d = joint_distance(*robots[k], from, to);
     const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(d / opt.max_sample_step)));
     const double dt = d / opt.joint_speed / static_cast<double>(pieces);
     for (std::size_t p = 1; p <= pieces; ++p) {
       const double a = static_cast<double>(p) / static_cast<double>(pieces);
-      for (std::size_t j = 0; j < to.size() && j < from.size(); ++j) now[k][j] = from[j] + a * (to[j] - from[j]);
+      robots[k]->interpolate(from, to, a, now[k]);
       if (p == pieces) now[k] = to;
       emit(dt, st);
     }
@@ -56,13 +57,13 @@ struct ArmSampler {
   // Arms k and j at once to their targets, the slower one setting the pace.
   void go_both(std::size_t k, const Configuration& to_k, std::size_t j, const Configuration& to_j, int st) {
     const Configuration fk = now[k], fj = now[j];
-    const double d = std::max(joint_distance(fk, to_k), joint_distance(fj, to_j));
+    const double d = std::max(joint_distance(*robots[k], fk, to_k), joint_distance(*robots[j], fj, to_j));
     const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(d / opt.max_sample_step)));
     const double dt = d / opt.joint_speed / static_cast<double>(pieces);
     for (std::size_t p = 1; p <= pieces; ++p) {
       const double a = static_cast<double>(p) / static_cast<double>(pieces);
-      for (std::size_t i = 0; i < to_k.size() && i < fk.size(); ++i) now[k][i] = fk[i] + a * (to_k[i] - fk[i]);
-      for (std::size_t i = 0; i < to_j.size() && i < fj.size(); ++i) now[j][i] = fj[i] + a * (to_j[i] - fj[i]);
+      robots[k]->interpolate(fk, to_k, a, now[k]);
+      robots[j]->interpolate(fj, to_j, a, now[j]);
       if (p == pieces) now[k] = to_k, now[j] = to_j;
       emit(dt, st);
     }
@@ -129,8 +130,11 @@ Timeline motion_timeline_arms(const motion::World& w, const planner::PlanFile& p
   }
   sc["meshes"] = std::move(meshes.entries);
 
-  ArmSampler s{opt, K, {}, {}, {}, {}, {}, std::vector<int>(K, -1)};
-  for (std::size_t k = 0; k < K; ++k) s.now.push_back(w.arms[k]->home);
+  ArmSampler s{opt, K, {}, {}, {}, {}, {}, {}, std::vector<int>(K, -1)};
+  for (std::size_t k = 0; k < K; ++k) {
+    s.robots.push_back(&w.arms[k]->robot);
+    s.now.push_back(w.arms[k]->home);
+  }
   s.emit(0, 0);
   auto arm_of = [&](const std::string& name) { return w.arm_index_of(name); };
   auto object_of = [&](const std::optional<std::string>& name) -> std::optional<std::size_t> {
@@ -198,7 +202,7 @@ Timeline motion_timeline_arms(const motion::World& w, const planner::PlanFile& p
       const auto& posts = a.post_images(act, ev->location, ev->object);
       std::size_t best = 0;
       for (std::size_t i = 1; i < pres.size(); ++i)
-        if (joint_distance(pres[i], pre) < joint_distance(pres[best], pre)) best = i;
+        if (joint_distance(a.robot, pres[i], pre) < joint_distance(a.robot, pres[best], pre)) best = i;
       if (best < posts.size()) post = posts[best];
       const Configuration mid = contact(a, ev->grasp, pre, post);
       mark(e);
@@ -216,7 +220,7 @@ Timeline motion_timeline_arms(const motion::World& w, const planner::PlanFile& p
       if (!h) return;
       std::size_t i = 0;
       for (std::size_t c = 1; c < h->receiver.size(); ++c)
-        if (joint_distance(h->receiver[c], s.now[*k]) < joint_distance(h->receiver[i], s.now[*k])) i = c;
+        if (joint_distance(*s.robots[*k], h->receiver[c], s.now[*k]) < joint_distance(*s.robots[*k], h->receiver[i], s.now[*k])) i = c;
       mark(e);
       for (const auto& c : h->approach[i]) s.go(*k, c, at);
       s.holding[*k] = static_cast<int>(ev->object);

@@ -286,7 +286,12 @@
     window.addEventListener('resize', resize);
     resize();
 
-    // Pose of chain frame f at time t: between samples k and k + 1.
+    // Pose of chain frame f at time t: between samples k and k + 1. The page
+    // interpolates poses, never joint values: the samples come from
+    // ltlmp::motion's forward kinematics at most max_sample_step apart along
+    // each edge, cut the short way round for a continuous joint
+    // (RobotModel::interpolate), and a slerp between two nearby frames is
+    // the short way too, so no angle needs wrapping here.
     var T = smp.t, qa = new THREE.Quaternion(), qb = new THREE.Quaternion();
     function sampleAt(t) {
       var lo = 0, hi = T.length - 1;
