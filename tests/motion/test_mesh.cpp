@@ -382,11 +382,18 @@ TEST_CASE("mesh: file errors name the file", "[mesh]") {
   check_error(write_file("triangle.stl", binary_stl({{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}}})), "4 distinct points");
 
   const fs::path tetra = write_file("scale_tetra.stl", ascii_tetrahedron());
-  for (const Eigen::Vector3d& bad :
-       {Eigen::Vector3d(0, 1, 1), Eigen::Vector3d(1, -1, 1), Eigen::Vector3d(1, 1, std::nan("")),
-        Eigen::Vector3d(std::numeric_limits<double>::infinity(), 1, 1)})
-    check_error(tetra, "must be finite and positive", bad);
+  for (const Eigen::Vector3d& bad : {Eigen::Vector3d(0, 1, 1), Eigen::Vector3d(1, 1, std::nan("")),
+                                     Eigen::Vector3d(std::numeric_limits<double>::infinity(), 1, 1)})
+    check_error(tetra, "must be finite and not zero", bad);
   CHECK_NOTHROW(load_mesh(tetra, Eigen::Vector3d(1e-3, 1e-3, 1e-3)));
+  // A negative factor mirrors it (Talos' URDFs draw the right arm's links
+  // with the left arm's meshes at scale "1 -1 1").
+  const auto plain = load_mesh(tetra), mirrored = load_mesh(tetra, Eigen::Vector3d(1, -1, 1));
+  REQUIRE(mirrored->vertices.size() == plain->vertices.size());
+  for (std::size_t i = 0; i < plain->vertices.size(); ++i)
+    CHECK((mirrored->vertices[i] - plain->vertices[i].cwiseProduct(Eigen::Vector3d(1, -1, 1))).norm() < 1e-12);
+  CHECK(mirrored->bounds.min().y() == Approx(-plain->bounds.max().y()));
+  CHECK(mirrored->hull_triangles.size() == plain->hull_triangles.size());
 }
 
 TEST_CASE("convex hull: a cube with interior points", "[mesh]") {

@@ -8,6 +8,7 @@
 
 #include "ltlmp/motion/errors.hpp"
 #include "ltlmp/motion/resources.hpp"
+#include "ltlmp/motion/robot_model.hpp"
 
 using namespace ltlmp::motion;
 namespace fs = std::filesystem;
@@ -83,5 +84,30 @@ TEST_CASE("ROS_PACKAGE_PATH entries are search folders", "[resources]") {
   ::unsetenv("ROS_PACKAGE_PATH");
   REQUIRE(p.search.size() == 2);
   CHECK(resolve_resource("package://robo/f.stl", d / "r.urdf", p) == d / "one" / "robo" / "f.stl");
+  fs::remove_all(d);
+}
+
+TEST_CASE("URDFs as published: a slash too many after package:// is read, with a warning; no link is an error",
+          "[resources]") {
+  const fs::path d = scratch("published");
+  touch(d / "pkgs" / "robo" / "meshes" / "l.stl");
+  PackagePaths p;
+  p.search = {d / "pkgs"};
+  const fs::path urdf = d / "r.urdf";
+  // example-robot-data's talos_full_v2.urdf writes package:///example-robot-data/...,
+  // which Pinocchio reads as package://example-robot-data/...
+  CHECK(resolve_resource("package:///robo/meshes/l.stl", urdf, p) == d / "pkgs" / "robo" / "meshes" / "l.stl");
+  touch(urdf, R"(<robot name="r"><link name="base"/>
+  <link name="arm"><collision><geometry><mesh filename="package:///robo/meshes/l.stl"/></geometry></collision></link>
+  <joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>)");
+  const UrdfInfo info = RobotModel::inspect(urdf);
+  CHECK(info.warnings == std::vector<std::string>{urdf.string() + ": link 'arm': <mesh filename='package:///robo/meshes/"
+                                                                 "l.stl'>: no package name after 'package://'; read as "
+                                                                 "'package://robo/meshes/l.stl' (as Pinocchio reads it)"});
+  // An empty xacro wrapper (example-robot-data's ur3.urdf) holds no robot.
+  touch(d / "empty.urdf", "<?xml version=\"1.0\"?>\n<robot xmlns:xacro=\"http://wiki.ros.org/xacro\">\n</robot>\n");
+  REQUIRE_THROWS_WITH(RobotModel::inspect(d / "empty.urdf"),
+                      "robot URDF '" + (d / "empty.urdf").string() + "' defines no <link>: there is no robot in it");
   fs::remove_all(d);
 }

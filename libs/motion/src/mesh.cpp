@@ -235,6 +235,9 @@ std::shared_ptr<Mesh> read_mesh(const std::filesystem::path& file, const std::st
     if (!v.allFinite()) throw GeometryError(quoted(file) + " has a vertex that is not finite");
     mesh->bounds.extend(v);
   }
+  // A mirror turns the triangles inside out: their corners are swapped back.
+  if (factor.prod() < 0.0)
+    for (auto& t : mesh->triangles) std::swap(t[1], t[2]);
   convex_hull(mesh->vertices, mesh->hull_vertices, mesh->hull_triangles, quoted(file));
   return mesh;
 }
@@ -359,10 +362,12 @@ int run_qhull(std::vector<coordT>& coords, std::vector<Eigen::Vector3d>& hull_ve
 namespace {
 // load_mesh's checks before any read; the canonical path, the cache's key.
 std::string checked_path(const std::filesystem::path& file, const Eigen::Vector3d& scale) {
-  if (!scale.allFinite() || (scale.array() <= 0.0).any()) {
+  // A negative factor mirrors the mesh (URDFs draw a left part with the
+  // right one's mesh at scale "1 -1 1": example-robot-data's Talos).
+  if (!scale.allFinite() || (scale.array() == 0.0).any()) {
     std::ostringstream s;
     s << quoted(file) << ": scale (" << scale.x() << ' ' << scale.y() << ' ' << scale.z()
-      << ") must be finite and positive";
+      << ") must be finite and not zero";
     throw GeometryError(s.str());
   }
   std::error_code ec;

@@ -62,7 +62,12 @@ void PackagePaths::add_ros_package_path() {
 fs::path resolve_resource(const std::string& uri, const fs::path& referrer, const PackagePaths& paths) {
   static constexpr std::string_view package_scheme = "package://", file_scheme = "file://";
   if (uri.rfind(package_scheme, 0) == 0) {
-    const std::string rest = uri.substr(package_scheme.size());
+    // "package:///NAME/..." (a slash too many, in some published URDFs:
+    // example-robot-data's talos_full_v2.urdf) is read as package://NAME/...,
+    // as Pinocchio reads it; RobotModel::inspect warns of it.
+    std::string rest = uri.substr(package_scheme.size());
+    const auto start = rest.find_first_not_of('/');
+    rest = start == std::string::npos ? std::string{} : rest.substr(start);
     const auto slash = rest.find('/');
     const std::string name = rest.substr(0, slash);
     const std::string inside = slash == std::string::npos ? std::string{} : rest.substr(slash + 1);

@@ -306,6 +306,12 @@ UrdfInfo RobotModel::inspect(const std::filesystem::path& urdf_path) {
           const auto& g = dynamic_cast<const urdf::Mesh&>(*c->geometry);
           ci.kind = "mesh";
           ci.uri = g.filename;
+          if (const std::string_view scheme = "package:///"; ci.uri.rfind(scheme, 0) == 0) {
+            const std::string fixed = "package://" + ci.uri.substr(ci.uri.find_first_not_of('/', scheme.size() - 1));
+            info.warnings.push_back(urdf_path.string() + ": link '" + l->name + "': <mesh filename='" + ci.uri +
+                                    "'>: no package name after 'package://'; read as '" + fixed +
+                                    "' (as Pinocchio reads it)");
+          }
           ci.scale = Eigen::Vector3d(g.scale.x, g.scale.y, g.scale.z);
           break;
         }

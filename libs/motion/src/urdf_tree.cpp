@@ -27,6 +27,9 @@ void check_urdf_tree(const std::filesystem::path& file) {
   std::set<std::string> links;
   for (const auto* l = robot->FirstChildElement("link"); l != nullptr; l = l->NextSiblingElement("link"))
     if (const char* n = l->Attribute("name")) links.insert(n);
+  // urdfdom only says "could not be parsed" (an empty xacro wrapper, as
+  // example-robot-data's ur3.urdf is, holds no robot).
+  if (links.empty()) throw GeometryError(name + " defines no <link>: there is no robot in it");
   for (const auto* j = robot->FirstChildElement("joint"); j != nullptr; j = j->NextSiblingElement("joint")) {
     const char* jn = j->Attribute("name");
     const std::string joint = jn ? jn : "";

@@ -33,8 +33,10 @@ struct Mesh {
 // Reads a mesh file, scale applied per axis on top of the file's own units
 // (a Collada <unit meter=...> is honoured; the root node's up-axis rotation
 // that assimp adds is not, as in ROS/MoveIt). Cached: the same canonical
-// path and scale return the same object. Throws GeometryError naming the
-// file when it is missing, unreadable, not a mesh, or has no triangles.
+// path and scale return the same object. A negative factor mirrors the mesh
+// (a URDF's scale="1 -1 1"); zero or not finite is an error. Throws
+// GeometryError naming the file when it is missing, unreadable, not a mesh,
+// or has no triangles.
 [[nodiscard]] std::shared_ptr<const Mesh> load_mesh(const std::filesystem::path& file,
                                                     const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 

@@ -71,6 +71,9 @@ struct UrdfInfo {
   std::string name, root;
   std::vector<UrdfLinkInfo> links;
   std::vector<UrdfJointInfo> joints;
+  // What is read leniently, one line each ("FILE: link 'x': <mesh
+  // filename='package:///...'>: ..."), as World::warnings lists them.
+  std::vector<std::string> warnings;
   [[nodiscard]] const UrdfJointInfo* joint(const std::string& name) const;
   [[nodiscard]] const UrdfLinkInfo* link(const std::string& name) const;
   [[nodiscard]] std::vector<std::string> link_names() const;
