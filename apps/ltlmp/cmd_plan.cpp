@@ -104,6 +104,7 @@ int run(const Options& opt) {
     throw BadInput(fmt::format("--planner {}: {}", opt.planner, e.what()));
   }
   const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  print_warnings("plan", world->warnings);
   // Not an error (docs/geometry.md): the planner works around these pairs,
   // but a task that needs one becomes infeasible, so say which they are.
   for (const auto& [l, o] : planner::unreachable_pairs(planner::WorldGeometry(world), world->locations.size(),

@@ -47,11 +47,18 @@ int run(const Options& opt) {
   try {
     const motion::UrdfInfo info = motion::RobotModel::inspect(opt.urdf);
     std::optional<motion::Srdf> srdf;
+    json warnings = json::array();
+    print_warnings("robot", info.warnings);
+    for (const auto& w : info.warnings) warnings.push_back(w);
     if (!opt.srdf.empty()) {
       srdf = motion::read_srdf(opt.srdf);
-      motion::strip_robot_prefix(*srdf, info.link_names(), info.joint_names());
-      motion::check_srdf(*srdf, info.link_names(), info.joint_names());
+      (void)motion::check_srdf(*srdf, info);
+      // What srdfdom and Pinocchio would skip or read leniently: said, and
+      // the rest goes on (docs/robots.md "SRDF").
+      print_warnings("robot", srdf->warnings);
+      for (const auto& w : srdf->warnings) warnings.push_back(w);
     }
+    out["warnings"] = warnings;
     out["robot"] = info.name;
     out["file"] = info.file.string();
     out["root"] = info.root;
@@ -130,12 +137,20 @@ int run(const Options& opt) {
         }
         groups.push_back(std::move(jg));
       }
+      for (const auto& sk : srdf->skipped)
+        if (sk.kind == motion::SrdfSkipped::Kind::group) {
+          if (opt.group == sk.name) throw BadInput(fmt::format("--group {}: skipped: {}", opt.group, sk.reason));
+          groups.push_back({{"name", sk.name}, {"skipped", sk.reason}});
+        }
       out["groups"] = groups;
       json pairs = json::array();
       for (const auto& p : srdf->disabled) pairs.push_back({p.link1, p.link2, p.reason});
       out["disabled_pairs"] = pairs;
       json states = json::array();
       for (const auto& s : srdf->group_states) states.push_back({{"name", s.name}, {"group", s.group}});
+      for (const auto& sk : srdf->skipped)
+        if (sk.kind == motion::SrdfSkipped::Kind::group_state)
+          states.push_back({{"name", sk.name}, {"skipped", sk.reason}});
       out["group_states"] = states;
       if (!opt.group.empty() && !srdf->group(opt.group))
         throw BadInput(fmt::format("--group {}: not a group of {}", opt.group, opt.srdf));
@@ -145,7 +160,11 @@ int run(const Options& opt) {
     const motion::SrdfGroupState* state = nullptr;
     if (!opt.state.empty()) {
       state = srdf->group_state(opt.state);
-      if (!state) throw BadInput(fmt::format("--state {}: not a group_state of {}", opt.state, opt.srdf));
+      if (!state) {
+        if (const auto* sk = srdf->skipped_element(motion::SrdfSkipped::Kind::group_state, opt.state))
+          throw BadInput(fmt::format("--state {}: skipped: {}", opt.state, sk->reason));
+        throw BadInput(fmt::format("--state {}: not a group_state of {}", opt.state, opt.srdf));
+      }
     }
 
     json homes = json::array();
@@ -154,9 +173,21 @@ int run(const Options& opt) {
       motion::RobotLoadOptions ro;
       ro.packages = packages;
       ro.group_joints = c.joints;
+      // A state value outside its joint's limits is an error, never clamped
+      // (a continuous joint has none).
+      auto check = [&](const std::string& j, double v) {
+        const motion::UrdfJointInfo* ji = info.joint(j);
+        if (ji && ji->has_limits && (ji->type == "revolute" || ji->type == "prismatic") &&
+            !(v >= ji->lower - 1e-9 && v <= ji->upper + 1e-9))
+          throw BadInput(fmt::format("--state {}: group_state '{}' puts joint '{}' at {:g}, outside its limits [{:g}, {:g}]",
+                                     opt.state, opt.state, j, v, ji->lower, ji->upper));
+      };
       if (state)
         for (const auto& [j, v] : state->joints)
-          if (std::find(c.joints.begin(), c.joints.end(), j) == c.joints.end()) ro.fixed_joints[j] = v;
+          if (info.joint(j) && std::find(c.joints.begin(), c.joints.end(), j) == c.joints.end()) {
+            check(j, v);  // a virtual joint (not in the URDF) is left out
+            ro.fixed_joints[j] = v;
+          }
       motion::World w;
       w.robot = motion::RobotModel::load(info.file, info.root, c.tool, ro);
       w.gripper_body.assign(w.robot.bodies().size(), false);
@@ -167,8 +198,11 @@ int run(const Options& opt) {
       for (const auto& j : w.robot.joints()) {
         double v = 0.0;
         if (state)
-          if (auto it = state->joints.find(j.name); it != state->joints.end()) v = it->second;
-        w.home.push_back(std::clamp(v, j.lower, j.upper));
+          if (auto it = state->joints.find(j.name); it != state->joints.end()) {
+            check(j.name, it->second);
+            v = it->second;
+          }
+        w.home.push_back(j.clamp(v));  // by at most the tolerance; a continuous joint's angle wrapped
       }
       json jh{{"group", name}, {"dof", w.robot.dof()}, {"home", w.home}};
       for (auto mode : {motion::MeshCheck::exact, motion::MeshCheck::convex}) {
@@ -197,6 +231,10 @@ int run(const Options& opt) {
   if (out.contains("groups")) {
     fmt::print("SRDF groups:\n");
     for (const auto& g : out["groups"]) {
+      if (g.contains("skipped")) {
+        fmt::print("  {}: skipped ({})\n", g["name"].get<std::string>(), g["skipped"].get<std::string>());
+        continue;
+      }
       if (g.contains("not_a_chain")) {
         fmt::print("  {}: not a planning chain ({})\n", g["name"].get<std::string>(), g["not_a_chain"].get<std::string>());
         continue;
@@ -227,7 +265,8 @@ int run(const Options& opt) {
   fmt::print("movable joints:\n");
   for (const auto& j : out["joints"]) {
     if (!movable(j["type"].get<std::string>())) continue;
-    fmt::print("  {} ({}{}){}\n", j["name"].get<std::string>(), j["type"].get<std::string>(),
+    fmt::print("  {} ({}{}){}\n", j["name"].get<std::string>(),
+               j["type"] == "continuous" ? std::string("continuous, unbounded") : j["type"].get<std::string>(),
                j.contains("mimic") ? ", mimics " + j["mimic"].get<std::string>() : std::string(),
                j.contains("limits") ? fmt::format(" [{:g}, {:g}]", j["limits"][0].get<double>(), j["limits"][1].get<double>())
                                     : std::string());
@@ -235,7 +274,11 @@ int run(const Options& opt) {
   if (out.contains("disabled_pairs")) fmt::print("disabled collision pairs (SRDF): {}\n", out["disabled_pairs"].size());
   if (out.contains("group_states")) {
     std::string names;
-    for (const auto& s : out["group_states"]) names += (names.empty() ? "" : ", ") + s["name"].get<std::string>() + " (" + s["group"].get<std::string>() + ")";
+    for (const auto& s : out["group_states"]) {
+      if (s.contains("skipped")) continue;
+      const std::string group = s["group"].get<std::string>();
+      names += (names.empty() ? "" : ", ") + s["name"].get<std::string>() + " (" + (group.empty() ? "no group" : group) + ")";
+    }
     fmt::print("group states: {}\n", names.empty() ? "(none)" : names);
   }
   for (const auto& h : out["home_self_collision"]) {

@@ -54,6 +54,7 @@ Runner setup(CLI::App& app) {
     const scene::Scenario& s = *in.scenario;
     const planner::PlanFile& plan = in.plan;
     const auto& world = in.world;
+    if (world) print_warnings("validate", world->warnings);
     planner::ValidateOptions vo;
     vo.resolution = opt->resolution;
     if (opt->min_clearance) {

@@ -44,6 +44,7 @@ Runner setup(CLI::App& app) {
     const scene::Scenario& s = *in.scenario;
     const planner::PlanFile& plan = in.plan;
     const auto& world = in.world;
+    if (world) print_warnings("view", world->warnings);
     HtmlOptions ho;
     ho.title = opt->title;
     ho.schematic = opt->schematic;

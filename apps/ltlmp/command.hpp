@@ -10,6 +10,8 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace CLI { class App; }
 
@@ -24,6 +26,11 @@ inline constexpr int kExitBadInput = 2;
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// Prints what was read leniently (motion::World::warnings: the robot
+// description's names its URDF lacks, ...) on stderr, one line each:
+// "ltlmp COMMAND: warning: ...". The command then goes on.
+void print_warnings(std::string_view command, const std::vector<std::string>& warnings);
 
 using Runner = std::function<int()>;
 using Setup = std::function<Runner(CLI::App&)>;

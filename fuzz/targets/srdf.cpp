@@ -1,5 +1,5 @@
 // SRDF files (docs/robots.md) as `ltlmp robot --srdf` and a scenario's
-// `srdf:` read them: parsed, the robot-name prefix stripped, checked against
+// `srdf:` read them: parsed, the robot-name prefix stripped, read against
 // the URDF of the robot the SRDF names (one of the four published robots in
 // data/robots; the Panda when it names none of them), and every group turned
 // into a planning chain.
@@ -41,8 +41,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     motion::Srdf srdf = motion::read_srdf(file);
     auto it = known.find(srdf.robot_name);
     const motion::UrdfInfo& urdf = it != known.end() ? it->second : known.at("panda");
-    motion::strip_robot_prefix(srdf, urdf.link_names(), urdf.joint_names());
-    motion::check_srdf(srdf, urdf.link_names(), urdf.joint_names());
+    // Lenient: what the URDF lacks is skipped with a warning, never thrown.
+    (void)motion::check_srdf(srdf, urdf);
     for (const auto& g : srdf.groups) {
       try {
         (void)motion::planning_chain(srdf, urdf, g.name);

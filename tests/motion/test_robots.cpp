@@ -1,11 +1,16 @@
 // Real robot descriptions (data/robots/example-robot-data: Panda, UR5, PR2,
-// Baxter as published): every URDF loads with its SRDF and meshes, planning
-// chains come from SRDF groups, hulls contain their meshes in collision
-// checks, and every bad description is a GeometryError naming the element.
+// Baxter, Talos' left arm as published): every URDF loads with its SRDF and
+// meshes (every SRDF with every URDF of its robot's folder, with the
+// warnings srdfdom and Pinocchio would give), planning chains come from SRDF
+// groups, hulls contain their meshes in collision checks, what leaves
+// nothing to plan with is a GeometryError naming the element, and a
+// group_state or home outside the joint limits is an error naming the joint.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <numbers>
 #include <fstream>
 #include <random>
 #include <set>
@@ -39,6 +44,7 @@ struct Description {
   const char* urdf;
   const char* srdf;
   std::size_t links, joints, meshes, disabled;
+  std::size_t warnings;  // check_srdf's
   std::vector<std::pair<std::string, std::size_t>> chains;  // SRDF groups that are planning chains, with their dof
 };
 
@@ -46,21 +52,27 @@ struct Description {
 
 TEST_CASE("robots: every example-robot-data URDF loads with its SRDF and meshes", "[robots]") {
   const std::vector<Description> all = {
-      {"panda_description/urdf/panda.urdf", "panda_description/srdf/panda.srdf", 13, 12, 9, 35,
+      {"panda_description/urdf/panda.urdf", "panda_description/srdf/panda.srdf", 13, 12, 9, 35, 0,
        {{"arm", 7}, {"hand", 1}, {"arm_and_hand", 8}}},
-      {"panda_description/urdf/panda_collision.urdf", "panda_description/srdf/panda.srdf", 13, 12, 0, 35,
+      {"panda_description/urdf/panda_collision.urdf", "panda_description/srdf/panda.srdf", 13, 12, 0, 35, 0,
        {{"arm", 7}, {"hand", 1}, {"arm_and_hand", 8}}},
-      {"ur_description/urdf/ur5_robot.urdf", "ur_description/srdf/ur5.srdf", 11, 10, 7, 10, {}},
-      {"ur_description/urdf/ur5_gripper.urdf", "ur_description/srdf/ur5_gripper.srdf", 11, 10, 7, 17, {}},
+      {"ur_description/urdf/ur5_robot.urdf", "ur_description/srdf/ur5.srdf", 11, 10, 7, 10, 0, {}},
+      {"ur_description/urdf/ur5_gripper.urdf", "ur_description/srdf/ur5_gripper.srdf", 11, 10, 7, 17, 0, {}},
       {"ur_description/urdf/ur5_joint_limited_robot.urdf", "ur_description/srdf/ur5_joint_limited_robot.srdf", 11,
-       10, 7, 13, {}},
-      {"pr2_description/urdf/pr2.urdf", "pr2_description/srdf/pr2.srdf", 82, 81, 31, 1163,
+       10, 7, 13, 0, {}},
+      {"pr2_description/urdf/pr2.urdf", "pr2_description/srdf/pr2.srdf", 82, 81, 31, 1163, 0,
        {{"left_arm", 7}, {"left_arm_and_torso", 8}, {"right_arm", 7}, {"right_arm_and_torso", 8}, {"head", 2},
         {"torso", 1}}},
-      {"pr2_description/urdf/pr2.urdf", "pr2_description/srdf/pr2_manipulation.srdf", 82, 81, 31, 1199,
+      {"pr2_description/urdf/pr2.urdf", "pr2_description/srdf/pr2_manipulation.srdf", 82, 81, 31, 1199, 0,
        {{"left_arm", 7}, {"left_arm_and_torso", 8}, {"right_arm", 7}, {"right_arm_and_torso", 8}, {"head", 2},
         {"torso", 1}}},
-      {"baxter_description/urdf/baxter.urdf", "baxter_description/srdf/baxter_manipulation.srdf", 57, 56, 2, 398, {}},
+      // Its SRDF prefixes the joints with "baxter/": one warning for the
+      // group, one for the state.
+      {"baxter_description/urdf/baxter.urdf", "baxter_description/srdf/baxter_manipulation.srdf", 57, 56, 2, 398, 2, {}},
+      // The whole humanoid's SRDF with the left arm's URDF (docs/robots.md).
+      {"talos_data/robots/talos_left_arm.urdf", "talos_data/srdf/talos.srdf", 17, 16, 15,
+       113, 432,
+       {{"l_arm", 6}, {"all", 6}, {"all_arms", 6}, {"all_arms_torso", 6}, {"l_arm_torso", 6}}},
   };
   // Every URDF in the tree is in the list.
   std::set<std::string> listed, found;
@@ -76,8 +88,7 @@ TEST_CASE("robots: every example-robot-data URDF loads with its SRDF and meshes"
     CHECK(info.links.size() == d.links);
     CHECK(info.joints.size() == d.joints);
     Srdf srdf = read_srdf(robots() / d.srdf);
-    strip_robot_prefix(srdf, info.link_names(), info.joint_names());
-    REQUIRE_NOTHROW(check_srdf(srdf, info.link_names(), info.joint_names()));
+    CHECK(check_srdf(srdf, info).size() == d.warnings);
     CHECK(srdf.disabled.size() == d.disabled);
     // Every mesh resolves through the package and reads with its scale.
     std::size_t meshes = 0;
@@ -219,54 +230,159 @@ TEST_CASE("robots: bad meshes and packages name the file, the link and every pla
   CHECK(m.bodies()[m.body_index("hand")].shapes.at(0).kind == Shape::Kind::mesh);
 }
 
-TEST_CASE("robots: SRDF names the URDF lacks, and groups that are no chain, are errors in the scenario", "[robots]") {
+namespace {
+// The published PR2 SRDF (its disabled pairs keep the home free), with
+// `extra` elements before its end, which is on line extra_line().
+struct Pr2Srdf {
+  std::string text;
+  std::size_t end_at = 0;
+  Pr2Srdf() {
+    std::ostringstream published;
+    published << std::ifstream(robots() / "pr2_description/srdf/pr2.srdf").rdbuf();
+    text = published.str();
+    end_at = text.rfind("</robot>");
+  }
+  [[nodiscard]] std::string with(const std::string& extra) const {
+    return text.substr(0, end_at) + extra + text.substr(end_at);
+  }
+  [[nodiscard]] std::string extra_line() const {
+    return "line " + std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(end_at), '\n'));
+  }
+};
+}  // namespace
+
+TEST_CASE("robots: SRDF names the URDF lacks are warnings on the World, and what leaves nothing to plan with is an error",
+          "[robots]") {
   Scratch s("srdf");
   const std::string urdf = robots().string() + "/pr2_description/urdf/pr2.urdf";
   const std::string pkgs = test::source("data/robots").string();
-  auto scenario = [&](const std::string& name, const std::string& srdf_text, const std::string& group) {
+  // A scenario on the PR2 with this SRDF and these robot keys.
+  auto scenario = [&](const std::string& name, const std::string& srdf_text, const std::string& robot_keys) {
     const auto srdf = s.write(name + ".srdf", srdf_text);
     return s.write(name + ".yaml", "name: t\nlocations:\n  - {name: A}\nobjects:\n  - {name: box, at: A}\n"
                                    "geometry:\n  packages: {example-robot-data: " + pkgs +
                                        "/example-robot-data}\n  robot:\n    urdf: " + urdf + "\n    srdf: " +
-                                       srdf.string() + "\n    group: " + group +
-                                       "\n  locations:\n    A: {xyz: [0.0, -1.5, 0.3]}\n"
+                                       srdf.string() + "\n" + robot_keys +
+                                       "  locations:\n    A: {xyz: [0.0, -1.5, 0.3]}\n"
                                        "  objects:\n    box: {box: [0.05, 0.05, 0.1]}\n");
   };
-  auto err = [&](const fs::path& scen) {
-    return error_of([&] {
-      LoadOptions lo;
-      lo.compute_images = false;
-      (void)load_world(scen, lo);
-    });
+  auto grouped = [&](const std::string& name, const std::string& srdf_text, const std::string& group) {
+    return scenario(name, srdf_text, "    group: " + group + "\n");
   };
-  const std::string arm = R"(<group name="arm"><chain base_link="torso_lift_link" tip_link="r_wrist_roll_link"/></group>)";
-  CHECK_THAT(err(scenario("link", "<robot name='pr2'>" + arm +
-                                      "<disable_collisions link1='base_link' link2='r_thumb' reason='Never'/></robot>",
-                          "arm")),
-             Contains("link.srdf") && Contains("<disable_collisions") && Contains("unknown link 'r_thumb'"));
-  CHECK_THAT(err(scenario("joint", "<robot name='pr2'>" + arm +
-                                       "<group_state name='s' group='arm'><joint name='r_elbow' value='0'/></group_state></robot>",
-                          "arm")),
-             Contains("joint.srdf") && Contains("<group_state name='s'") && Contains("unknown joint 'r_elbow'"));
-  CHECK_THAT(err(scenario("group", "<robot name='pr2'>" + arm + "</robot>", "leg")),
-             Contains("geometry.robot.group") && Contains("'leg' is not a group") && Contains("groups: arm"));
-  CHECK_THAT(err(scenario("ee", "<robot name='pr2'>" + arm +
-                                    "<end_effector name='e' parent_link='r_wrist_roll_link' group='grip'/></robot>",
-                          "arm")),
-             Contains("ee.srdf") && Contains("<end_effector name='e'") && Contains("unknown group 'grip'"));
-  CHECK_THAT(err(scenario("chain", R"(<robot name='pr2'><group name="both"><joint name="r_shoulder_pan_joint"/>
-               <joint name="l_shoulder_pan_joint"/></group></robot>)",
-                          "both")),
-             Contains("group 'both'") && Contains("not a chain"));
-  // The right arm as published: loads with the rest of the robot frozen.
-  std::ostringstream published;
-  published << std::ifstream(robots() / "pr2_description/srdf/pr2.srdf").rdbuf();
   LoadOptions lo;
   lo.compute_images = false;
-  const auto w = load_world(scenario("ok", published.str(), "right_arm"), lo);
+  auto err = [&](const fs::path& scen) {
+    return error_of([&] { (void)load_world(scen, lo); });
+  };
+  const Pr2Srdf pr2;
+  const std::string at = pr2.extra_line();
+  const std::string dir = s.dir.string() + "/";
+
+  // Warnings, not errors: on the World, and the world loads.
+  auto link = load_world(grouped("link", pr2.with("<disable_collisions link1='base_link' link2='r_thumb' reason='Never'/>"),
+                                 "right_arm"),
+                         lo);
+  CHECK(link->warnings == std::vector<std::string>{dir + "link.srdf: " + at + ": <disable_collisions link1='base_link' "
+                                                                            "link2='r_thumb'>: unknown link 'r_thumb'; pair skipped"});
+  CHECK(link->robot.dof() == 7);
+  auto joint = load_world(scenario("joint", pr2.with("<group_state name='s' group='right_arm'><joint name='r_elbow' "
+                                                     "value='0'/><joint name='r_elbow_flex_joint' value='-0.5'/>"
+                                                     "</group_state>"),
+                                   "    group: right_arm\n    state: s\n"),
+                          lo);
+  CHECK(joint->warnings == std::vector<std::string>{dir + "joint.srdf: " + at + ": <group_state name='s' group='right_arm'>: "
+                                                                             "<joint name='r_elbow'>: unknown joint 'r_elbow'; skipped"});
+  CHECK(joint->home[3] == Approx(-0.5));  // r_elbow_flex_joint, the state's other joint
+  auto ee = load_world(grouped("ee", pr2.with("<end_effector name='e' parent_link='r_wrist_roll_link' group='grip'/>"),
+                               "right_arm"),
+                       lo);
+  CHECK(ee->warnings == std::vector<std::string>{dir + "ee.srdf: " + at + ": <end_effector name='e' group='grip'>: "
+                                                                         "unknown group 'grip'; end effector skipped"});
+
+  // Errors: a group or state that does not exist or was skipped (saying
+  // why), a group that is no chain, a subgroup cycle in the group used.
+  CHECK_THAT(err(grouped("group", pr2.text, "leg")),
+             Contains("geometry.robot.group") && Contains("'leg' is not a group") && Contains("right_arm"));
+  CHECK_THAT(err(grouped("skipped", pr2.with("<group name='leg'><joint name='knee'/></group>"), "leg")),
+             Contains("geometry.robot.group: 'leg' was skipped: " + dir + "skipped.srdf: " + at +
+                      ": <group name='leg'>: nothing of it is left (see the warnings above); group skipped"));
+  CHECK_THAT(err(scenario("state", pr2.with("<group_state name='s' group='right_arm'><joint name='knee' value='0'/>"
+                                            "</group_state>"),
+                          "    group: right_arm\n    state: s\n")),
+             Contains("geometry.robot.state: 's' was skipped: " + dir + "state.srdf: " + at +
+                      ": <group_state name='s' group='right_arm'>: none of its joints is in the URDF; state skipped"));
+  CHECK_THAT(err(scenario("nostate", pr2.text, "    group: right_arm\n    state: s\n")),
+             Contains("geometry.robot.state: 's' is not a group_state of"));
+  CHECK_THAT(err(grouped("chain", R"(<robot name='pr2'><group name="both"><joint name="r_shoulder_pan_joint"/>
+               <joint name="l_shoulder_pan_joint"/></group></robot>)",
+                         "both")),
+             Contains("group 'both'") && Contains("not a chain"));
+  CHECK_THAT(err(grouped("cycle", pr2.with("<group name='a'><group name='b'/></group>"
+                                           "<group name='b'><group name='a'/><joint name='r_shoulder_pan_joint'/></group>"),
+                         "a")),
+             Contains("geometry.robot.group") && Contains("subgroup cycle 'a' -> 'b' -> 'a'"));
+
+  // The right arm as published: loads with the rest of the robot frozen.
+  const auto w = load_world(grouped("ok", pr2.text, "right_arm"), lo);
   CHECK(w->robot.dof() == 7);
   CHECK(w->robot.tool_link() == "r_wrist_roll_link");
   CHECK(w->robot.body_index("l_forearm_link") < w->robot.bodies().size());  // the other arm is a collision body
+  CHECK(w->warnings.empty());
+}
+
+TEST_CASE("robots: a group_state or home outside the joint limits is an error naming the joint, the value and the limits",
+          "[robots]") {
+  Scratch s("limits");
+  const std::string urdf = robots().string() + "/pr2_description/urdf/pr2.urdf";
+  const std::string pkgs = test::source("data/robots").string();
+  const std::string states = R"(
+  <group_state name="wide" group="right_arm"><joint name="r_shoulder_pan_joint" value="3.2"/></group_state>
+  <group_state name="other_arm" group="right_arm"><joint name="l_shoulder_pan_joint" value="-1"/></group_state>
+  <group_state name="rolled" group="right_arm">
+    <joint name="r_shoulder_pan_joint" value="0"/><joint name="r_shoulder_lift_joint" value="0"/>
+    <joint name="r_upper_arm_roll_joint" value="0"/><joint name="r_elbow_flex_joint" value="-0.5"/>
+    <joint name="r_forearm_roll_joint" value="4.8"/><joint name="r_wrist_flex_joint" value="-0.5"/>
+    <joint name="r_wrist_roll_joint" value="-7"/>
+  </group_state>
+)";
+  const auto srdf = s.write("states.srdf", Pr2Srdf().with(states));
+  auto scenario = [&](const std::string& name, const std::string& robot_keys) {
+    return s.write(name + ".yaml", "name: t\nlocations:\n  - {name: A}\nobjects:\n  - {name: box, at: A}\n"
+                                   "geometry:\n  packages: {example-robot-data: " + pkgs +
+                                       "/example-robot-data}\n  robot:\n    urdf: " + urdf + "\n    srdf: " +
+                                       srdf.string() + "\n    group: right_arm\n" + robot_keys +
+                                       "  locations:\n    A: {xyz: [0.0, -1.5, 0.3]}\n"
+                                       "  objects:\n    box: {box: [0.05, 0.05, 0.1]}\n");
+  };
+  LoadOptions lo;
+  lo.compute_images = false;
+  auto err = [&](const std::string& name, const std::string& keys) {
+    return error_of([&] { (void)load_world(scenario(name, keys), lo); });
+  };
+  // The state's value for a chain joint (the home it starts at), never clamped.
+  CHECK_THAT(err("wide", "    state: wide\n"),
+             Contains("geometry.robot.state: group_state 'wide' puts joint 'r_shoulder_pan_joint' at 3.2, outside its "
+                      "limits [-2.2854, 0.714602]"));
+  // A frozen joint's value (the other arm).
+  CHECK_THAT(err("other", "    state: other_arm\n"),
+             Contains("geometry.robot.state: group_state 'other_arm' puts joint 'l_shoulder_pan_joint' at -1, outside its "
+                      "limits [-0.714602, 2.2854]"));
+  // home: a state's name, or a list.
+  CHECK_THAT(err("home_state", "    home: wide\n"), Contains("geometry.robot.home: group_state 'wide' puts joint"));
+  CHECK_THAT(err("home_list", "    home: [0, 0, 0, -0.5, 0, -0.5, 0, 9]\n"), Contains("expected 7 numbers"));
+  CHECK_THAT(err("home_list", "    home: [0, 0, 0, -2.5, 0, -0.5, 0]\n"),
+             Contains("geometry.robot.home: joint 'r_elbow_flex_joint' at -2.5, outside its limits [-2.3213, 0]"));
+  // Continuous joints (the forearm and wrist rolls) have no limits: a
+  // vendor's 4.8 rad is read as 4.8 - 2 pi.
+  for (const std::string keys : {"    state: rolled\n", "    home: rolled\n", "    home: [0, 0, 0, -0.5, 4.8, -0.5, -7]\n"}) {
+    INFO(keys);
+    const auto w = load_world(scenario("rolled", keys), lo);
+    REQUIRE(w->home.size() == 7);
+    CHECK(w->robot.joints()[4].wraps());
+    CHECK(w->home[4] == Approx(4.8 - 2 * std::numbers::pi));
+    CHECK(w->home[6] == Approx(-7 + 2 * std::numbers::pi));
+    CHECK(w->home[3] == Approx(-0.5));
+  }
 }
 
 TEST_CASE("robots: the PR2's linkage fingers map onto the fingers model, opening from the joint limits", "[robots]") {

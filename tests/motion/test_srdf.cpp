@@ -1,7 +1,10 @@
 // SRDF reading: the published SRDFs of example-robot-data parse to the
-// counts grep finds in them and name only links and joints of their URDFs;
-// malformed or inconsistent files fail with a message that names the file,
-// the line and the element.
+// counts grep finds in them and name only links and joints of their URDFs
+// (Talos' whole-robot SRDF read with its one-arm URDF: with the warnings
+// srdfdom and Pinocchio would give); malformed files fail with a message that
+// names the file, the line and the element; names the URDF lacks are
+// skipped with one warning line each, naming the file, the line and the
+// element.
 #include <unistd.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -13,7 +16,11 @@
 #include <string>
 #include <vector>
 
+#include <regex>
+
 #include "ltlmp/motion/errors.hpp"
+#include "ltlmp/motion/planning_group.hpp"
+#include "ltlmp/motion/robot_model.hpp"
 #include "ltlmp/motion/srdf.hpp"
 
 namespace fs = std::filesystem;
@@ -61,11 +68,25 @@ class TempDir {
   fs::path dir_;
 };
 
-// The panda's names, enough for the bad-name cases below.
-const std::vector<std::string> panda_links = {"panda_link0", "panda_link1", "panda_hand", "panda_leftfinger"};
-const std::vector<std::string> panda_joints = {"panda_joint1", "panda_joint2", "panda_finger_joint1"};
+// The published Panda URDF, for the bad-name cases below.
+const UrdfInfo& panda() {
+  static const UrdfInfo info = RobotModel::inspect(robots() / "panda_description/urdf/panda.urdf");
+  return info;
+}
 
-void check_against_panda(const fs::path& file) { check_srdf(read_srdf(file), panda_links, panda_joints); }
+// The file read and checked against the Panda; its warnings in `warnings`.
+Srdf against_panda(const fs::path& file, std::vector<std::string>& warnings) {
+  Srdf s = read_srdf(file);
+  warnings = check_srdf(s, panda());
+  return s;
+}
+
+// Every line "FILE: line N: <element ...>: ..." with FILE the SRDF's path.
+bool well_formed(const std::vector<std::string>& warnings, const fs::path& file) {
+  const std::regex line("^" + std::regex_replace(file.string(), std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+                        R"(: line [1-9][0-9]*: <[a-z_]+[ >].*)");
+  return std::all_of(warnings.begin(), warnings.end(), [&](const std::string& w) { return std::regex_match(w, line); });
+}
 
 }  // namespace
 
@@ -80,6 +101,7 @@ TEST_CASE("every published SRDF parses to the counts grep finds", "[srdf]") {
       {"panda_description/srdf/panda.srdf", {3, 35, 1}},
       {"pr2_description/srdf/pr2.srdf", {11, 1163, 2}},
       {"pr2_description/srdf/pr2_manipulation.srdf", {11, 1199, 2}},
+      {"talos_data/srdf/talos.srdf", {12, 459, 1}},
       {"ur_description/srdf/ur3_gripper.srdf", {0, 17, 0}},
       {"ur_description/srdf/ur5.srdf", {0, 10, 0}},
       {"ur_description/srdf/ur5_gripper.srdf", {0, 17, 0}},
@@ -102,6 +124,7 @@ TEST_CASE("every published SRDF parses to the counts grep finds", "[srdf]") {
     CHECK(s.groups.size() == counts.groups);
     CHECK(s.disabled.size() == counts.disabled);
     CHECK(s.group_states.size() == counts.group_states);
+    CHECK(s.warnings.empty());  // nothing the file alone shows (no state without a group, no joint twice)
   }
 }
 
@@ -184,8 +207,13 @@ TEST_CASE("published SRDFs name only links and joints of their URDFs", "[srdf]")
   };
   for (const auto& [srdf, urdf] : pairs) {
     INFO(srdf << " against " << urdf);
-    const UrdfNames n = urdf_names(robots() / urdf);
-    CHECK_NOTHROW(check_srdf(read_srdf(robots() / srdf), n.links, n.joints));
+    Srdf s = read_srdf(robots() / srdf);
+    const std::size_t groups = s.groups.size(), pairs_read = s.disabled.size();
+    CHECK(check_srdf(s, RobotModel::inspect(robots() / urdf)).empty());
+    CHECK(s.warnings.empty());
+    CHECK(s.skipped.empty());
+    CHECK(s.groups.size() == groups);
+    CHECK(s.disabled.size() == pairs_read);
   }
 }
 
@@ -194,20 +222,27 @@ TEST_CASE("baxter_manipulation.srdf prefixes its joint names with baxter/ unlike
   // "neutral" name "baxter/head_pan", ..., the URDF "head_pan", .... Its
   // collision pairs do name the URDF's links.
   const UrdfNames n = urdf_names(robots() / "baxter_description/urdf/baxter.urdf");
-  Srdf s = read_srdf(robots() / "baxter_description/srdf/baxter_manipulation.srdf");
-  REQUIRE_THROWS_WITH(check_srdf(s, n.links, n.joints),
-                      Contains("baxter_manipulation.srdf: line 17: <group name='whole_body'>: "
-                               "<joint name='baxter/head_pan'>: unknown joint 'baxter/head_pan'"));
+  const UrdfInfo info = RobotModel::inspect(robots() / "baxter_description/urdf/baxter.urdf");
+  const fs::path file = robots() / "baxter_description/srdf/baxter_manipulation.srdf";
+  const Srdf s = read_srdf(file);
   // strip_robot_prefix reads them as the URDF's names: 19 in the group,
-  // 19 in the state; the links were right already.
+  // 19 in the state; the links were right already. One warning each.
   Srdf fixed = s;
   CHECK(strip_robot_prefix(fixed, n.links, n.joints) == 38);
-  CHECK_NOTHROW(check_srdf(fixed, n.links, n.joints));
+  REQUIRE(fixed.warnings.size() == 2);
+  CHECK_THAT(fixed.warnings[0], Catch::StartsWith(file.string() + ": line 17: <group name='whole_body'>: 19 names written "
+                                                                  "'baxter/NAME' read as the URDF's 'head_pan', 'left_s0'"));
+  CHECK_THAT(fixed.warnings[1], Catch::StartsWith(file.string() + ": line 38: <group_state name='neutral' "
+                                                                  "group='whole_body'>: 19 names written 'baxter/NAME'"));
   CHECK(fixed.expand("whole_body").joints.front() == "head_pan");
   CHECK(fixed.group_state("neutral")->joints.count("right_s0") == 1);
-  s.groups.clear();
-  s.group_states.clear();
-  CHECK_NOTHROW(check_srdf(s, n.links, n.joints));
+  CHECK(fixed.group_state("neutral")->joint_lines.at("right_s0") > 38);
+  // check_srdf does the same itself, and nothing else is wrong.
+  Srdf checked = s;
+  CHECK(check_srdf(checked, info) == fixed.warnings);
+  CHECK(checked.skipped.empty());
+  CHECK(checked.group("whole_body")->joints.size() == 19);
+  CHECK(checked.group_state("neutral")->joints.size() == 19);
 }
 
 TEST_CASE("expand() flattens subgroups", "[srdf]") {
@@ -266,7 +301,15 @@ TEST_CASE("read_srdf accepts what MoveIt accepts", "[srdf]") {
   CHECK(s.end_effectors.at(0).parent_group == "arm");
   REQUIRE(s.disabled.size() == 1);  // enable_collisions records nothing
   CHECK(s.disabled[0].reason.empty());
-  CHECK_NOTHROW(check_srdf(s, {"base", "l1", "l2"}, {"j1"}));  // "world" is the virtual joint
+  // Its names are a URDF's with links base, l1, l2 and joint j1: "world" is
+  // the virtual joint; nothing to warn of.
+  UrdfInfo urdf;
+  urdf.root = "base";
+  urdf.links = {{"base", "", {}}, {"l1", "j1", {}}, {"l2", "", {}}};
+  urdf.joints.push_back({"j1", "revolute", "base", "l1", true, -1.0, 1.0, "", 1.0, 0.0});
+  Srdf checked = s;
+  CHECK(check_srdf(checked, urdf).empty());
+  CHECK(checked.warnings.empty());
 }
 
 TEST_CASE("read_srdf rejects malformed files naming the file and line and element", "[srdf]") {
@@ -331,10 +374,14 @@ TEST_CASE("read_srdf rejects malformed files naming the file and line and elemen
                                              : "<joint name='j'>: value '" + trimmed + "' is not a finite number"));
     }
   }
-  SECTION("duplicate group") {
-    const auto f = tmp.write("dup.srdf", "<robot name='r'>\n<group name='arm'/>\n<group name='arm'/>\n</robot>");
-    REQUIRE_THROWS_WITH(read_srdf(f),
-                        Contains("dup.srdf: line 3: <group name='arm'>: duplicate group (first at line 2)"));
+  SECTION("a second group of a name is a warning (the first is kept)") {
+    const auto f = tmp.write("dup.srdf", "<robot name='r'>\n<group name='arm'><joint name='a'/></group>\n"
+                                         "<group name='arm'/>\n</robot>");
+    const Srdf s = read_srdf(f);
+    CHECK(s.warnings == std::vector<std::string>{f.string() + ": line 3: <group name='arm'>: a second group of this "
+                                                              "name (the first at line 2); this one is skipped"});
+    REQUIRE(s.groups.size() == 1);
+    CHECK(s.groups[0].joints == std::vector<std::string>{"a"});
   }
   SECTION("virtual joint of an unknown type") {
     const auto f = tmp.write("vj.srdf",
@@ -344,103 +391,324 @@ TEST_CASE("read_srdf rejects malformed files naming the file and line and elemen
   }
 }
 
-TEST_CASE("check_srdf names the first unknown link or joint or group", "[srdf]") {
+TEST_CASE("check_srdf skips what the URDF lacks, one warning line each naming the file, the line and the element",
+          "[srdf]") {
   TempDir tmp;
-  SECTION("unknown link in disable_collisions") {
+  std::vector<std::string> w;
+  SECTION("unknown links in disable_collisions") {
     const auto f = tmp.write("pairs.srdf", R"(<robot name="panda">
   <disable_collisions link1="panda_link0" link2="panda_link1" reason="Adjacent"/>
   <disable_collisions link1="panda_hand" link2="nope" reason="Never"/>
+  <disable_collisions link1="nix" link2="nada"/>
 </robot>)");
-    REQUIRE_THROWS_AS(check_against_panda(f), GeometryError);
-    REQUIRE_THROWS_WITH(check_against_panda(f),
-                        Contains("pairs.srdf: line 3: <disable_collisions link1='panda_hand' link2='nope'>: "
-                                 "unknown link 'nope'"));
+    const Srdf s = against_panda(f, w);
+    CHECK(w == std::vector<std::string>{
+                   f.string() + ": line 3: <disable_collisions link1='panda_hand' link2='nope'>: unknown link 'nope'; "
+                                "pair skipped",
+                   f.string() + ": line 4: <disable_collisions link1='nix' link2='nada'>: unknown links 'nix' and "
+                                "'nada'; pair skipped"});
+    CHECK(s.warnings == w);
+    REQUIRE(s.disabled.size() == 1);
+    CHECK(s.disabled[0].link2 == "panda_link1");
   }
-  SECTION("unknown joint in group_state") {
+  SECTION("unknown joints in group_state; a state left with none") {
     const auto f = tmp.write("state.srdf", R"(<robot name="panda">
   <group name="arm"><joint name="panda_joint1"/></group>
   <group_state name="home" group="arm">
     <joint name="panda_joint1" value="0"/>
     <joint name="panda_joint9" value="0"/>
   </group_state>
+  <group_state name="gone" group="arm"><joint name="j9" value="1"/></group_state>
 </robot>)");
-    REQUIRE_THROWS_WITH(check_against_panda(f), Contains("state.srdf: line 3: <group_state name='home' group='arm'>: "
-                                                         "<joint name='panda_joint9'>: unknown joint 'panda_joint9'"));
+    const Srdf s = against_panda(f, w);
+    const std::string gone = f.string() + ": line 7: <group_state name='gone' group='arm'>: none of its joints is in "
+                                          "the URDF; state skipped";
+    CHECK(w == std::vector<std::string>{
+                   f.string() + ": line 5: <group_state name='home' group='arm'>: <joint name='panda_joint9'>: unknown "
+                                "joint 'panda_joint9'; skipped",
+                   f.string() + ": line 7: <group_state name='gone' group='arm'>: <joint name='j9'>: unknown joint "
+                                "'j9'; skipped",
+                   gone});
+    REQUIRE(s.group_state("home") != nullptr);
+    CHECK(s.group_state("home")->joints == std::map<std::string, double>{{"panda_joint1", 0.0}});
+    CHECK(s.group_state("gone") == nullptr);
+    REQUIRE(s.skipped_element(SrdfSkipped::Kind::group_state, "gone") != nullptr);
+    CHECK(s.skipped_element(SrdfSkipped::Kind::group_state, "gone")->reason == gone);
+    CHECK(s.skipped_element(SrdfSkipped::Kind::group, "gone") == nullptr);
   }
-  SECTION("unknown group in group_state") {
-    const auto f = tmp.write("stategroup.srdf", "<robot name='panda'><group_state name='home' group='legs'/></robot>");
-    REQUIRE_THROWS_WITH(check_against_panda(f), Contains("stategroup.srdf: line 1: <group_state name='home' "
-                                                         "group='legs'>: unknown group 'legs'"));
+  SECTION("a group_state of an unknown group is read as a state of no group (as Pinocchio reads it)") {
+    const auto f = tmp.write("stategroup.srdf",
+                             "<robot name='panda'><group_state name='home' group='legs'>"
+                             "<joint name='panda_joint1' value='0.5'/></group_state></robot>");
+    const Srdf s = against_panda(f, w);
+    CHECK(w == std::vector<std::string>{f.string() + ": line 1: <group_state name='home' group='legs'>: unknown group "
+                                                     "'legs'; its joints are read by name (a state of no group)"});
+    REQUIRE(s.group_state("home") != nullptr);
+    CHECK(s.group_state("home")->group.empty());
+    CHECK(s.group_state("home")->joints.at("panda_joint1") == 0.5);
   }
-  SECTION("unknown group and parent link in end_effector") {
+  SECTION("unknown links and groups of end effectors") {
     const auto f = tmp.write("ee.srdf", R"(<robot name="panda">
   <group name="hand"><joint name="panda_finger_joint1"/></group>
   <end_effector name="tool" parent_link="panda_hand" group="gripper"/>
+  <end_effector name="tip" parent_link="panda_hand_tip" group="hand"/>
+  <end_effector name="other" parent_link="panda_hand" group="hand" parent_group="arm"/>
+  <end_effector name="kept" parent_link="panda_hand" group="hand"/>
 </robot>)");
-    REQUIRE_THROWS_WITH(
-        check_against_panda(f),
-        Contains("ee.srdf: line 3: <end_effector name='tool' group='gripper'>: unknown group 'gripper'"));
-    const auto link = tmp.write("eelink.srdf", R"(<robot name="panda">
-  <group name="hand"><joint name="panda_finger_joint1"/></group>
-  <end_effector name="tool" parent_link="panda_hand_tcp" group="hand" parent_group="arm"/>
-</robot>)");
-    REQUIRE_THROWS_WITH(check_against_panda(link), Contains("eelink.srdf: line 3: <end_effector name='tool' "
-                                                            "parent_link='panda_hand_tcp'>: unknown link "
-                                                            "'panda_hand_tcp'"));
-    const auto parent = tmp.write("eeparent.srdf", R"(<robot name="panda">
-  <group name="hand"><joint name="panda_finger_joint1"/></group>
-  <end_effector name="tool" parent_link="panda_hand" group="hand" parent_group="arm"/>
-</robot>)");
-    REQUIRE_THROWS_WITH(check_against_panda(parent), Contains("<end_effector name='tool' parent_group='arm'>: "
-                                                              "unknown group 'arm'"));
+    const Srdf s = against_panda(f, w);
+    CHECK(w == std::vector<std::string>{
+                   f.string() + ": line 3: <end_effector name='tool' group='gripper'>: unknown group 'gripper'; end "
+                                "effector skipped",
+                   f.string() + ": line 4: <end_effector name='tip' parent_link='panda_hand_tip'>: unknown link "
+                                "'panda_hand_tip'; end effector skipped",
+                   f.string() + ": line 5: <end_effector name='other' parent_group='arm'>: unknown group 'arm'; end "
+                                "effector skipped"});
+    REQUIRE(s.end_effectors.size() == 1);
+    CHECK(s.end_effectors[0].name == "kept");
+    CHECK(s.skipped_element(SrdfSkipped::Kind::end_effector, "tip") != nullptr);
   }
-  SECTION("unknown names in groups") {
-    const auto chain = tmp.write("chain.srdf", R"(<robot name="panda">
-  <group name="arm"><chain base_link="panda_link0" tip_link="x"/></group>
+  SECTION("unknown names in groups; a group left with nothing, or with nothing in the file") {
+    const auto f = tmp.write("names.srdf", R"(<robot name="panda">
+  <group name="arm">
+    <joint name="panda_joint1"/>
+    <joint name="j9"/>
+    <link name="l9"/>
+    <chain base_link="panda_link0" tip_link="x"/>
+    <chain base_link="panda_link2" tip_link="panda_link1"/>
+  </group>
+  <group name="ghost"><joint name="j8"/><link name="l8"/></group>
+  <group name="empty"/>
+  <passive_joint name="j9"/>
 </robot>)");
-    REQUIRE_THROWS_WITH(check_against_panda(chain),
-                        Contains("chain.srdf: line 2: <group name='arm'>: <chain tip_link='x'>: unknown link 'x'"));
-    const auto joint =
-        tmp.write("joint.srdf", "<robot name='panda'><group name='arm'><joint name='j9'/></group></robot>");
-    REQUIRE_THROWS_WITH(check_against_panda(joint),
-                        Contains("<group name='arm'>: <joint name='j9'>: unknown joint 'j9'"));
-    const auto link = tmp.write("link.srdf", "<robot name='panda'><group name='arm'><link name='l9'/></group></robot>");
-    REQUIRE_THROWS_WITH(check_against_panda(link), Contains("<group name='arm'>: <link name='l9'>: unknown link 'l9'"));
-    const auto passive = tmp.write("passive.srdf", "<robot name='panda'><passive_joint name='j9'/></robot>");
-    REQUIRE_THROWS_WITH(check_against_panda(passive),
-                        Contains("passive.srdf: <passive_joint name='j9'>: unknown joint 'j9'"));
+    const Srdf s = against_panda(f, w);
+    const std::string ghost = f.string() + ": line 9: <group name='ghost'>: nothing of it is left (see the warnings "
+                                           "above); group skipped";
+    CHECK(w == std::vector<std::string>{
+                   f.string() + ": line 4: <group name='arm'>: <joint name='j9'>: unknown joint 'j9'; skipped",
+                   f.string() + ": line 5: <group name='arm'>: <link name='l9'>: unknown link 'l9'; skipped",
+                   f.string() + ": line 6: <group name='arm'>: <chain base_link='panda_link0' tip_link='x'>: unknown "
+                                "link 'x'; chain skipped",
+                   f.string() + ": line 7: <group name='arm'>: <chain base_link='panda_link2' tip_link='panda_link1'>: "
+                                "'panda_link1' is not below 'panda_link2' in the URDF; chain skipped",
+                   f.string() + ": line 9: <group name='ghost'>: <joint name='j8'>: unknown joint 'j8'; skipped",
+                   f.string() + ": line 9: <group name='ghost'>: <link name='l8'>: unknown link 'l8'; skipped",
+                   ghost,
+                   f.string() + ": line 10: <group name='empty'>: no joint, link, chain or subgroup; group skipped",
+                   f.string() + ": line 11: <passive_joint name='j9'>: unknown joint 'j9'; skipped"});
+    REQUIRE(s.group("arm") != nullptr);
+    CHECK(s.group("arm")->joints == std::vector<std::string>{"panda_joint1"});
+    CHECK(s.group("arm")->joint_lines == std::vector<int>{3});
+    CHECK(s.group("arm")->chains.empty());
+    CHECK(s.group("ghost") == nullptr);
+    CHECK(s.passive_joints.empty());
+    // Using a skipped group says why it was skipped.
+    REQUIRE_THROWS_WITH(s.expand("ghost"), "group 'ghost' was skipped: " + ghost);
+    REQUIRE_THROWS_WITH(planning_chain(s, panda(), "ghost"), "group 'ghost' was skipped: " + ghost);
   }
-  SECTION("unknown subgroup") {
+  SECTION("a joint or link listed twice in a group is kept once") {
+    const auto f = tmp.write("twice.srdf", R"(<robot name="panda">
+  <group name="arm">
+    <joint name="panda_joint1"/>
+    <joint name="panda_joint2"/>
+    <joint name="panda_joint1"/>
+    <link name="panda_link1"/>
+    <link name="panda_link1"/>
+  </group>
+</robot>)");
+    const Srdf s = read_srdf(f);
+    CHECK(s.warnings == std::vector<std::string>{
+                            f.string() + ": line 5: <group name='arm'>: <joint name='panda_joint1'>: listed twice (first "
+                                         "at line 3); kept once",
+                            f.string() + ": line 7: <group name='arm'>: <link name='panda_link1'>: listed twice (first "
+                                         "at line 6); kept once"});
+    CHECK(s.group("arm")->joints == std::vector<std::string>{"panda_joint1", "panda_joint2"});
+    CHECK(s.group("arm")->links == std::vector<std::string>{"panda_link1"});
+  }
+  SECTION("a group_state without a group; a joint listed twice in a state (the last value wins)") {
+    const auto f = tmp.write("nogroup.srdf", R"(<robot name="panda">
+  <group_state name="half_sitting">
+    <joint name="panda_joint1" value="0.25"/>
+    <joint name="panda_joint1" value="0.5"/>
+    <joint name="panda_joint2" value="-0.5"/>
+  </group_state>
+</robot>)");
+    const Srdf s = read_srdf(f);
+    CHECK(s.warnings == std::vector<std::string>{
+                            f.string() + ": line 2: <group_state name='half_sitting'>: no group attribute; its joints "
+                                         "are read by name (a state of no group)",
+                            f.string() + ": line 4: <group_state name='half_sitting'>: <joint name='panda_joint1'>: "
+                                         "listed twice (first at line 3); the last value, 0.5, is used"});
+    REQUIRE(s.group_state("half_sitting") != nullptr);
+    CHECK(s.group_state("half_sitting")->group.empty());
+    CHECK(s.group_state("half_sitting")->joints.at("panda_joint1") == 0.5);
+    CHECK(s.group_state("half_sitting")->joint_lines.at("panda_joint1") == 4);
+    Srdf checked = s;
+    CHECK(check_srdf(checked, panda()).empty());  // nothing more: the state of no group stays
+    CHECK(checked.warnings == s.warnings);
+    CHECK(checked.group_state("half_sitting")->joints.size() == 2);
+  }
+  SECTION("unknown subgroups, and subgroups that were skipped, are left out; a group left with none is skipped") {
     const auto f = tmp.write("sub.srdf", R"(<robot name="panda">
   <group name="arm"><joint name="panda_joint1"/></group>
   <group name="both"><group name="arm"/><group name="hand"/></group>
+  <group name="legs"><joint name="leg_joint"/></group>
+  <group name="walk"><group name="legs"/></group>
+  <group name="all"><group name="walk"/><group name="arm"/></group>
 </robot>)");
-    REQUIRE_THROWS_WITH(check_against_panda(f),
-                        Contains("sub.srdf: line 3: <group name='both'>: <group name='hand'>: unknown group 'hand'"));
-    // expand() finds it too, without the URDF.
+    const Srdf s = against_panda(f, w);
+    CHECK(w == std::vector<std::string>{
+                   f.string() + ": line 4: <group name='legs'>: <joint name='leg_joint'>: unknown joint 'leg_joint'; "
+                                "skipped",
+                   f.string() + ": line 3: <group name='both'>: <group name='hand'>: unknown group 'hand'; skipped",
+                   f.string() + ": line 4: <group name='legs'>: nothing of it is left (see the warnings above); group "
+                                "skipped",
+                   f.string() + ": line 5: <group name='walk'>: <group name='legs'>: group 'legs' was skipped; left out",
+                   f.string() + ": line 5: <group name='walk'>: nothing of it is left (see the warnings above); group "
+                                "skipped",
+                   f.string() + ": line 6: <group name='all'>: <group name='walk'>: group 'walk' was skipped; left "
+                                "out"});
+    CHECK(s.group("both")->subgroups == std::vector<std::string>{"arm"});
+    CHECK(s.group("all")->subgroups == std::vector<std::string>{"arm"});
+    CHECK(s.expand("all").joints == std::vector<std::string>{"panda_joint1"});
+    // expand() without the check still finds the unknown one.
     REQUIRE_THROWS_WITH(read_srdf(f).expand("both"),
                         Contains("sub.srdf: line 3: <group name='both'>: unknown subgroup 'hand'"));
   }
-  SECTION("subgroup cycle") {
+  SECTION("a subgroup cycle is warned of, and an error where the group is used") {
     const auto f = tmp.write("cycle.srdf", R"(<robot name="panda">
   <group name="a"><group name="b"/></group>
   <group name="b"><joint name="panda_joint1"/><group name="c"/></group>
   <group name="c"><group name="a"/></group>
   <group name="self"><group name="self"/></group>
 </robot>)");
-    const Srdf s = read_srdf(f);
+    const Srdf s = against_panda(f, w);
+    REQUIRE(w.size() == 4);
+    CHECK(w[0] == f.string() + ": line 4: <group name='c'>: subgroup cycle 'a' -> 'b' -> 'c' -> 'a'; group 'a' cannot "
+                               "be used");
+    CHECK_THAT(w[1], Contains("subgroup cycle 'b' -> 'c' -> 'a' -> 'b'; group 'b' cannot be used"));
+    CHECK_THAT(w[3], Contains("line 5: <group name='self'>: subgroup cycle 'self' -> 'self'; group 'self' cannot be used"));
     REQUIRE_THROWS_AS(s.expand("a"), GeometryError);
     REQUIRE_THROWS_WITH(s.expand("a"),
                         Contains("cycle.srdf: line 4: <group name='c'>: subgroup cycle 'a' -> 'b' -> 'c' -> 'a'"));
     REQUIRE_THROWS_WITH(s.expand("b"), Contains("subgroup cycle 'b' -> 'c' -> 'a' -> 'b'"));
     REQUIRE_THROWS_WITH(s.expand("self"), Contains("line 5: <group name='self'>: subgroup cycle 'self' -> 'self'"));
-    REQUIRE_THROWS_WITH(check_srdf(s, panda_links, panda_joints), Contains("cycle.srdf: line 4: <group name='c'>"));
   }
   SECTION("a struct built in code has no lines to name") {
     Srdf s;
     s.file = "built.srdf";
     s.disabled.push_back({"panda_link0", "nope", "", 0});
-    REQUIRE_THROWS_WITH(check_srdf(s, panda_links, panda_joints),
-                        "built.srdf: <disable_collisions link1='panda_link0' link2='nope'>: unknown link 'nope'");
+    CHECK(check_srdf(s, panda()) ==
+          std::vector<std::string>{"built.srdf: <disable_collisions link1='panda_link0' link2='nope'>: unknown link "
+                                   "'nope'; pair skipped"});
+    CHECK(s.disabled.empty());
   }
+}
+
+TEST_CASE("check_srdf reads a chain whose base the URDF lacks from the URDF's root, when that moves the same joints",
+          "[srdf]") {
+  TempDir tmp;
+  const UrdfInfo arm = RobotModel::inspect(robots() / "talos_data/robots/talos_left_arm.urdf");
+  REQUIRE(arm.root == "arm_left_1_link");
+  const auto f = tmp.write("chains.srdf", R"(<robot name="talos">
+  <group name="other_joints">
+    <joint name="arm_left_3_joint"/>
+    <chain base_link="torso_2_link" tip_link="wrist_left_ft_tool_link"/>
+  </group>
+  <group name="chain_only"><chain base_link="torso_2_link" tip_link="arm_left_4_link"/></group>
+  <group name="no_joint"><chain base_link="torso_2_link" tip_link="arm_left_1_link"/></group>
+</robot>)");
+  Srdf s = read_srdf(f);
+  const auto w = check_srdf(s, arm);
+  const std::string other = f.string() +
+                            ": line 4: <group name='other_joints'>: <chain base_link='torso_2_link' "
+                            "tip_link='wrist_left_ft_tool_link'>: unknown link 'torso_2_link'; the chain from the "
+                            "URDF's root 'arm_left_1_link' to 'wrist_left_ft_tool_link' moves 'arm_left_2_joint', "
+                            "'arm_left_3_joint', 'arm_left_4_joint', 'arm_left_5_joint', 'arm_left_6_joint', "
+                            "'arm_left_7_joint', not the group's joints 'arm_left_3_joint': group skipped";
+  CHECK(w == std::vector<std::string>{
+                 other,
+                 f.string() + ": line 6: <group name='chain_only'>: <chain base_link='torso_2_link' "
+                              "tip_link='arm_left_4_link'>: unknown link 'torso_2_link'; read from the URDF's root "
+                              "'arm_left_1_link' (the chain from the URDF's root 'arm_left_1_link' to 'arm_left_4_link' "
+                              "moves 'arm_left_2_joint', 'arm_left_3_joint', 'arm_left_4_joint')",
+                 f.string() + ": line 7: <group name='no_joint'>: <chain base_link='torso_2_link' "
+                              "tip_link='arm_left_1_link'>: unknown link 'torso_2_link'; the chain from the URDF's root "
+                              "'arm_left_1_link' to 'arm_left_1_link' moves no joint: group skipped"});
+  CHECK(s.group("other_joints") == nullptr);
+  REQUIRE(s.skipped_element(SrdfSkipped::Kind::group, "other_joints") != nullptr);
+  CHECK(s.skipped_element(SrdfSkipped::Kind::group, "other_joints")->reason == other);
+  using Chain = std::pair<std::string, std::string>;
+  REQUIRE(s.group("chain_only") != nullptr);
+  CHECK(s.group("chain_only")->chains == std::vector<Chain>{{"arm_left_1_link", "arm_left_4_link"}});
+  CHECK(planning_chain(s, arm, "chain_only").joints ==
+        std::vector<std::string>{"arm_left_2_joint", "arm_left_3_joint", "arm_left_4_joint"});
+}
+
+TEST_CASE("talos.srdf, written for the whole humanoid, reads with the URDF of the left arm alone", "[srdf]") {
+  const fs::path file = robots() / "talos_data/srdf/talos.srdf";
+  const UrdfInfo arm = RobotModel::inspect(robots() / "talos_data/robots/talos_left_arm.urdf");
+  Srdf s = read_srdf(file);
+  CHECK(s.warnings.empty());
+  const auto w = check_srdf(s, arm);
+  CHECK(w == s.warnings);
+  CHECK(well_formed(w, file));
+  auto has = [&](const std::string& line) {
+    const bool found = std::find(w.begin(), w.end(), file.string() + ": " + line) != w.end();
+    if (!found) UNSCOPED_INFO("missing: " << line);
+    return found;
+  };
+  // Today's refusal, now a warning: the legs, the torso and the right arm
+  // are not in this URDF.
+  CHECK(has("line 12: <group name='r_leg'>: <chain base_link='base_link' tip_link='right_sole_link'>: unknown links "
+            "'base_link' and 'right_sole_link'; chain skipped"));
+  CHECK(has("line 5: <group name='r_leg'>: <joint name='leg_right_1_joint'>: unknown joint 'leg_right_1_joint'; "
+            "skipped"));
+  CHECK(has("line 4: <group name='r_leg'>: nothing of it is left (see the warnings above); group skipped"));
+  // The left arm: its chain starts at the torso, which this URDF lacks; from
+  // the URDF's root it moves exactly the group's other known joints.
+  CHECK(has("line 37: <group name='l_arm'>: <joint name='arm_left_1_joint'>: unknown joint 'arm_left_1_joint'; "
+            "skipped"));
+  CHECK(has("line 46: <group name='l_arm'>: <chain base_link='torso_2_link' tip_link='wrist_left_ft_tool_link'>: "
+            "unknown link 'torso_2_link'; read from the URDF's root 'arm_left_1_link' (the chain from the URDF's root "
+            "'arm_left_1_link' to 'wrist_left_ft_tool_link' moves 'arm_left_2_joint', 'arm_left_3_joint', "
+            "'arm_left_4_joint', 'arm_left_5_joint', 'arm_left_6_joint', 'arm_left_7_joint', the group's other "
+            "joints)"));
+  CHECK(has("line 59: <group name='all'>: <group name='r_arm'>: group 'r_arm' was skipped; left out"));
+  CHECK(has("line 65: <group name='all_legs'>: nothing of it is left (see the warnings above); group skipped"));
+  CHECK(has("line 104: <group_state name='half_sitting' group='all'>: <joint name='root_joint'>: unknown joint "
+            "'root_joint'; skipped"));
+  CHECK(has("line 101: <passive_joint name='gripper_right_motor_single_joint'>: unknown joint "
+            "'gripper_right_motor_single_joint'; skipped"));
+  CHECK(has("line 196: <disable_collisions link1='arm_left_1_link' link2='arm_right_1_link'>: unknown link "
+            "'arm_right_1_link'; pair skipped"));
+
+  std::vector<std::string> groups, skipped;
+  for (const auto& g : s.groups) groups.push_back(g.name);
+  for (const auto& k : s.skipped)
+    if (k.kind == SrdfSkipped::Kind::group) skipped.push_back(k.name);
+  CHECK(groups == std::vector<std::string>{"l_arm", "all", "all_arms", "all_arms_torso", "l_arm_torso"});
+  CHECK(skipped == std::vector<std::string>{"r_leg", "l_leg", "r_arm", "head", "torso", "all_legs", "r_arm_torso"});
+  // The feet's end effectors name links of the legs.
+  CHECK(s.skipped_element(SrdfSkipped::Kind::end_effector, "r_foot") != nullptr);
+  CHECK(s.end_effectors.empty());
+  const PlanningChain c = planning_chain(s, arm, "l_arm");
+  CHECK(c.base == "arm_left_1_link");
+  CHECK(c.tip == "wrist_left_ft_tool_link");
+  CHECK(c.joints == std::vector<std::string>{"arm_left_2_joint", "arm_left_3_joint", "arm_left_4_joint",
+                                             "arm_left_5_joint", "arm_left_6_joint", "arm_left_7_joint"});
+  for (const char* g : {"all", "all_arms", "all_arms_torso", "l_arm_torso"})
+    CHECK(planning_chain(s, arm, g).joints == c.joints);
+  // The state keeps the arm's joints (Pinocchio reads them by name).
+  REQUIRE(s.group_state("half_sitting") != nullptr);
+  CHECK(s.group_state("half_sitting")->joints.size() == 6);
+  CHECK(s.group_state("half_sitting")->joints.at("arm_left_4_joint") == Approx(-0.525366));
+  CHECK(s.passive_joints.size() == 6);  // the left gripper's
+  for (const auto& p : s.disabled) {
+    CHECK(arm.link(p.link1) != nullptr);
+    CHECK(arm.link(p.link2) != nullptr);
+  }
+  CHECK(s.disabled.size() < 459);
+  CHECK(s.disabled.size() + static_cast<std::size_t>(std::count_if(w.begin(), w.end(), [](const std::string& x) {
+          return x.find("<disable_collisions") != std::string::npos;
+        })) == 459);
 }

@@ -4,6 +4,7 @@
 // the file and the element.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -148,6 +149,61 @@ TEST_CASE("ltlmp robot: chains, groups, meshes, disabled pairs and the home chec
   CHECK(t.out.find("disabled collision pairs (SRDF): 35") != std::string::npos);
 }
 
+TEST_CASE("ltlmp robot: Talos' whole-robot SRDF with its left arm's URDF: every warning, and the arm as a chain",
+          "[cli][robots]") {
+  const std::string urdf = robots + "/talos_data/robots/talos_left_arm.urdf";
+  const std::string srdf = robots + "/talos_data/srdf/talos.srdf";
+  auto r = ltlmp::test::run_ltlmp_split("robot " + urdf + " --srdf " + srdf + " --package-path " + src("data/robots") +
+                                            " --format json",
+                                        tmp("talos.err"));
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  // Every warning on stderr, one line each, and in the JSON.
+  std::vector<std::string> lines;
+  std::istringstream err(r.err);
+  for (std::string line; std::getline(err, line);) lines.push_back(line);
+  REQUIRE(j["warnings"].size() == lines.size());
+  CHECK(lines.size() > 100);
+  for (std::size_t i = 0; i < lines.size(); ++i) CHECK(lines[i] == "ltlmp robot: warning: " + j["warnings"][i].get<std::string>());
+  auto warned = [&](const std::string& text) {
+    return std::find(lines.begin(), lines.end(), "ltlmp robot: warning: " + srdf + ": " + text) != lines.end();
+  };
+  // What `ltlmp robot` refused with before (line 4's group, its chain on line 12).
+  CHECK(warned("line 12: <group name='r_leg'>: <chain base_link='base_link' tip_link='right_sole_link'>: unknown links "
+               "'base_link' and 'right_sole_link'; chain skipped"));
+  CHECK(warned("line 46: <group name='l_arm'>: <chain base_link='torso_2_link' tip_link='wrist_left_ft_tool_link'>: "
+               "unknown link 'torso_2_link'; read from the URDF's root 'arm_left_1_link' (the chain from the URDF's "
+               "root 'arm_left_1_link' to 'wrist_left_ft_tool_link' moves 'arm_left_2_joint', 'arm_left_3_joint', "
+               "'arm_left_4_joint', 'arm_left_5_joint', 'arm_left_6_joint', 'arm_left_7_joint', the group's other "
+               "joints)"));
+  bool l_arm = false, r_leg = false;
+  for (const auto& g : j["groups"]) {
+    if (g["name"] == "l_arm") {
+      l_arm = true;
+      CHECK(g["joints"].size() == 6);
+      CHECK(g["base"] == "arm_left_1_link");
+      CHECK(g["tip"] == "wrist_left_ft_tool_link");
+    }
+    if (g["name"] == "r_leg") {
+      r_leg = true;
+      CHECK_THAT(g["skipped"].get<std::string>(), Catch::Contains("line 4: <group name='r_leg'>: nothing of it is left"));
+    }
+  }
+  CHECK(l_arm);
+  CHECK(r_leg);
+  CHECK(j["meshes"] == 15);
+  // The home of the arm at the state half_sitting, whose group 'all' holds it.
+  r = ltlmp::test::run_ltlmp_split("robot " + urdf + " --srdf " + srdf + " --package-path " + src("data/robots") +
+                                       " --group l_arm --state half_sitting",
+                                   tmp("talos2.err"));
+  INFO(r.out);
+  CHECK(r.rc == 0);
+  CHECK(r.out.find("home of group 'l_arm' (state half_sitting, 6 dof)") != std::string::npos);
+  CHECK(r.out.find("half_sitting (all)") != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == static_cast<std::ptrdiff_t>(lines.size()));
+}
+
 TEST_CASE("bad robot descriptions exit 2 naming the file and the element", "[cli][robots]") {
   // Without a package path, package:// cannot resolve: the link and URI are named.
   auto r = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf");
@@ -167,15 +223,26 @@ TEST_CASE("bad robot descriptions exit 2 naming the file and the element", "[cli
   CHECK(r.out.find("file not found") != std::string::npos);
   CHECK(r.out.find("example-robot-data/robots/none.stl") != std::string::npos);
 
-  // SRDF naming a link the URDF lacks; an unknown group.
+  // SRDF naming a link the URDF lacks: a warning (srdfdom skips it too),
+  // and the rest is read; --group naming the group it emptied says why.
   const std::string srdf = tmp("bad.srdf");
   std::ofstream(srdf) << "<robot name='panda'><group name='arm'><chain base_link='panda_link0' "
                          "tip_link='panda_link9'/></group></robot>";
   r = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf --srdf " + srdf +
                              " --package-path " + src("data/robots"));
+  INFO(r.out);
+  CHECK(r.rc == 0);
+  CHECK(r.out.find("ltlmp robot: warning: " + srdf + ": line 1: <group name='arm'>: <chain base_link='panda_link0' "
+                   "tip_link='panda_link9'>: unknown link 'panda_link9'; chain skipped\n") != std::string::npos);
+  CHECK(r.out.find("ltlmp robot: warning: " + srdf + ": line 1: <group name='arm'>: nothing of it is left") !=
+        std::string::npos);
+  CHECK(r.out.find("  arm: skipped (") != std::string::npos);
+  r = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf --srdf " + srdf +
+                             " --group arm --package-path " + src("data/robots"));
   CHECK(r.rc == 2);
-  CHECK(r.out.find("bad.srdf") != std::string::npos);
-  CHECK(r.out.find("unknown link 'panda_link9'") != std::string::npos);
+  CHECK(r.out.find("--group arm: skipped: " + srdf + ": line 1: <group name='arm'>: nothing of it is left") !=
+        std::string::npos);
+  // An unknown group.
   r = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf --srdf " + robots +
                              "/panda_description/srdf/panda.srdf --group leg --package-path " + src("data/robots"));
   CHECK(r.rc == 2);

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <string_view>
 #include <system_error>
+#include <set>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "ltlmp/motion/errors.hpp"
@@ -27,6 +29,20 @@ std::string where(const std::filesystem::path& file, int line) {
 }
 
 std::string in_quotes(const std::string& s) { return "'" + s + "'"; }
+
+// A joint value as messages write it: shortest round-trip form ("0.25", "-1.5e-05").
+std::string number(double v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
+}
+
+// "'a', 'b', 'c'"
+std::string quoted_list(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + in_quotes(n);
+  return out;
+}
 
 // MoveIt trims every name it reads from an SRDF (boost::trim_copy); so do we,
 // so that a file MoveIt accepts names the same links here.
@@ -59,6 +75,7 @@ class Reader {
         virtual_joint(*e);
       } else if (tag == "passive_joint") {
         out_.passive_joints.push_back(required(*e, "name"));
+        out_.passive_joint_lines.push_back(e->GetLineNum());
       } else if (tag == "disable_collisions") {
         SrdfPair p{required(*e, "link1"), required(*e, "link2"), optional(*e, "reason"), e->GetLineNum()};
         out_.disabled.push_back(std::move(p));
@@ -82,23 +99,43 @@ class Reader {
     SrdfGroup g;
     g.name = required(e, "name");
     g.line = e.GetLineNum();
-    if (const SrdfGroup* first = out_.group(g.name))
-      fail(out_.file, g.line,
-           "<group name=" + in_quotes(g.name) + ">: duplicate group (first at line " + std::to_string(first->line) +
-               ")");
     const std::string context = "<group name=" + in_quotes(g.name) + ">: ";
+    std::unordered_map<std::string, int> joint_at, link_at;
+    // A name listed twice is one entry (srdfdom keeps both, MoveIt's group
+    // has the joint once).
+    auto once = [&](std::unordered_map<std::string, int>& at, const std::string& name, int line, const char* tag) {
+      const auto [it, fresh] = at.emplace(name, line);
+      if (!fresh)
+        warn(line, context + "<" + tag + " name=" + in_quotes(name) + ">: listed twice (first at line " +
+                       std::to_string(it->second) + "); kept once");
+      return fresh;
+    };
     for (const auto* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
       const std::string_view tag = c->Name();
+      const int line = c->GetLineNum();
       if (tag == "chain") {
         std::string base = required(*c, "base_link", context);
         g.chains.emplace_back(std::move(base), required(*c, "tip_link", context));
+        g.chain_lines.push_back(line);
       } else if (tag == "joint") {
-        g.joints.push_back(required(*c, "name", context));
+        std::string name = required(*c, "name", context);
+        if (!once(joint_at, name, line, "joint")) continue;
+        g.joints.push_back(std::move(name));
+        g.joint_lines.push_back(line);
       } else if (tag == "link") {
-        g.links.push_back(required(*c, "name", context));
+        std::string name = required(*c, "name", context);
+        if (!once(link_at, name, line, "link")) continue;
+        g.links.push_back(std::move(name));
+        g.link_lines.push_back(line);
       } else if (tag == "group") {
         g.subgroups.push_back(required(*c, "name", context));
+        g.subgroup_lines.push_back(line);
       }
+    }
+    if (const SrdfGroup* first = out_.group(g.name)) {
+      warn(g.line, context + "a second group of this name (the first at line " + std::to_string(first->line) +
+                       "); this one is skipped");
+      return;
     }
     out_.groups.push_back(std::move(g));
   }
@@ -106,16 +143,23 @@ class Reader {
   void group_state(const tinyxml2::XMLElement& e) {
     SrdfGroupState s;
     s.name = required(e, "name");
-    s.group = required(e, "group");
+    s.group = optional(e, "group");
     s.line = e.GetLineNum();
     const std::string context = "<group_state name=" + in_quotes(s.name) + ">: ";
+    // srdfdom skips such a state; Pinocchio reads its joints by name.
+    if (s.group.empty())
+      warn(s.line, context + "no group attribute; its joints are read by name (a state of no group)");
     for (const auto* j = e.FirstChildElement("joint"); j != nullptr; j = j->NextSiblingElement("joint")) {
       std::string name = required(*j, "name", context);
-      const double value = first_value(required(*j, "value", context), j->GetLineNum(),
-                                       context + "<joint name=" + in_quotes(name) + ">: ");
+      const std::string joint = context + "<joint name=" + in_quotes(name) + ">: ";
+      const double value = first_value(required(*j, "value", context), j->GetLineNum(), joint);
       // A joint named twice keeps its last value, as MoveIt's RobotState
       // would when it applies the values in order.
-      s.joints[std::move(name)] = value;
+      if (const auto it = s.joint_lines.find(name); it != s.joint_lines.end())
+        warn(j->GetLineNum(), joint + "listed twice (first at line " + std::to_string(it->second) + "); the last value, " +
+                                  number(value) + ", is used");
+      s.joints[name] = value;
+      s.joint_lines[std::move(name)] = j->GetLineNum();
     }
     out_.group_states.push_back(std::move(s));
   }
@@ -188,6 +232,8 @@ class Reader {
     return value == nullptr ? std::string() : trim(value);
   }
 
+  void warn(int line, const std::string& what) { out_.warnings.push_back(where(out_.file, line) + what); }
+
   Srdf& out_;
 };
 
@@ -231,12 +277,33 @@ class Expander {
   std::unordered_set<std::string> done_, seen_chains_, seen_joints_, seen_links_;
 };
 
-[[noreturn]] void unknown(const Srdf& srdf, int line, const std::string& element, const char* kind,
-                          const std::string& name) {
-  fail(srdf.file, line, element + ": unknown " + kind + " " + in_quotes(name));
+int line_at(const std::vector<int>& lines, std::size_t i, int fallback) {
+  return i < lines.size() ? lines[i] : fallback;
+}
+
+// Keeps the items (and their lines, filled in from `fallback` where short)
+// for which keep(item, line) is true.
+template <class T, class Keep>
+void keep_if(std::vector<T>& items, std::vector<int>& lines, int fallback, Keep&& keep) {
+  std::vector<T> kept;
+  std::vector<int> kept_lines;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const int line = line_at(lines, i, fallback);
+    if (!keep(items[i], line)) continue;
+    kept.push_back(std::move(items[i]));
+    kept_lines.push_back(line);
+  }
+  items = std::move(kept);
+  lines = std::move(kept_lines);
 }
 
 }  // namespace
+
+const SrdfSkipped* Srdf::skipped_element(SrdfSkipped::Kind kind, const std::string& name) const {
+  const auto it = std::find_if(skipped.begin(), skipped.end(),
+                               [&](const SrdfSkipped& s) { return s.kind == kind && s.name == name; });
+  return it == skipped.end() ? nullptr : &*it;
+}
 
 const SrdfGroup* Srdf::group(const std::string& name) const {
   const auto it = std::find_if(groups.begin(), groups.end(), [&](const SrdfGroup& g) { return g.name == name; });
@@ -253,7 +320,11 @@ const SrdfGroupState* Srdf::group_state(const std::string& name) const {
 
 Srdf::Expanded Srdf::expand(const std::string& name) const {
   const SrdfGroup* g = group(name);
-  if (g == nullptr) throw GeometryError(file.string() + ": no group " + in_quotes(name));
+  if (g == nullptr) {
+    if (const SrdfSkipped* sk = skipped_element(SrdfSkipped::Kind::group, name))
+      throw GeometryError("group " + in_quotes(name) + " was skipped: " + sk->reason);
+    throw GeometryError(file.string() + ": no group " + in_quotes(name));
+  }
   Expander e(*this);
   e.visit(*g);
   return std::move(e.out);
@@ -276,8 +347,10 @@ Srdf read_srdf(const std::filesystem::path& file) {
   return srdf;
 }
 
-void check_srdf(const Srdf& srdf, const std::vector<std::string>& urdf_links,
-                const std::vector<std::string>& urdf_joints) {
+std::vector<std::string> check_srdf(Srdf& srdf, const UrdfInfo& urdf) {
+  const std::size_t first_warning = srdf.warnings.size();
+  (void)strip_robot_prefix(srdf, urdf.link_names(), urdf.joint_names());
+  const std::vector<std::string> urdf_links = urdf.link_names(), urdf_joints = urdf.joint_names();
   const std::unordered_set<std::string> links(urdf_links.begin(), urdf_links.end());
   std::unordered_set<std::string> joints(urdf_joints.begin(), urdf_joints.end());
   // MoveIt adds the virtual joints to the robot's joints: groups, group
@@ -285,46 +358,212 @@ void check_srdf(const Srdf& srdf, const std::vector<std::string>& urdf_links,
   for (const auto& vj : srdf.virtual_joints) joints.insert(vj.first);
   const auto is_link = [&](const std::string& n) { return links.count(n) != 0; };
   const auto is_joint = [&](const std::string& n) { return joints.count(n) != 0; };
-  const auto is_group = [&](const std::string& n) { return srdf.group(n) != nullptr; };
+  const auto movable = [&](const std::string& n) {
+    const UrdfJointInfo* j = urdf.joint(n);
+    return j != nullptr && (j->type == "revolute" || j->type == "continuous" || j->type == "prismatic");
+  };
+  const auto warn = [&](int line, const std::string& what) { srdf.warnings.push_back(where(srdf.file, line) + what); };
+  // Records the element as skipped, the warning just given as the reason.
+  const auto skipped = [&](SrdfSkipped::Kind kind, const std::string& name) {
+    srdf.skipped.push_back({kind, name, srdf.warnings.back()});
+  };
 
-  for (const auto& g : srdf.groups) {
+  // Groups: every entry on its own first; then the subgroups and what is
+  // left of each group, until nothing changes (a group left out empties the
+  // groups that had only it).
+  std::vector<bool> gone(srdf.groups.size(), false);
+  std::vector<bool> empty_as_written(srdf.groups.size(), false);
+  for (std::size_t gi = 0; gi < srdf.groups.size(); ++gi) {
+    SrdfGroup& g = srdf.groups[gi];
+    empty_as_written[gi] = g.chains.empty() && g.joints.empty() && g.links.empty() && g.subgroups.empty();
     const std::string element = "<group name=" + in_quotes(g.name) + ">: ";
-    for (const auto& [base, tip] : g.chains) {
-      if (!is_link(base)) unknown(srdf, g.line, element + "<chain base_link=" + in_quotes(base) + ">", "link", base);
-      if (!is_link(tip)) unknown(srdf, g.line, element + "<chain tip_link=" + in_quotes(tip) + ">", "link", tip);
-    }
+    keep_if(g.joints, g.joint_lines, g.line, [&](const std::string& j, int line) {
+      if (is_joint(j)) return true;
+      warn(line, element + "<joint name=" + in_quotes(j) + ">: unknown joint " + in_quotes(j) + "; skipped");
+      return false;
+    });
+    keep_if(g.links, g.link_lines, g.line, [&](const std::string& l, int line) {
+      if (is_link(l)) return true;
+      warn(line, element + "<link name=" + in_quotes(l) + ">: unknown link " + in_quotes(l) + "; skipped");
+      return false;
+    });
+    // The group's own movable joints: what a chain read from the URDF's root
+    // must move when its base is unknown (an SRDF written for the whole
+    // robot, read with the URDF of one arm).
+    std::vector<std::string> own;
     for (const auto& j : g.joints)
-      if (!is_joint(j)) unknown(srdf, g.line, element + "<joint name=" + in_quotes(j) + ">", "joint", j);
-    for (const auto& l : g.links)
-      if (!is_link(l)) unknown(srdf, g.line, element + "<link name=" + in_quotes(l) + ">", "link", l);
-    for (const auto& s : g.subgroups)
-      if (!is_group(s)) unknown(srdf, g.line, element + "<group name=" + in_quotes(s) + ">", "group", s);
+      if (movable(j)) own.push_back(j);
+    std::sort(own.begin(), own.end());
+    keep_if(g.chains, g.chain_lines, g.line, [&](std::pair<std::string, std::string>& c, int line) {
+      if (gone[gi]) return false;
+      auto& [base, tip] = c;
+      const std::string chain = element + "<chain base_link=" + in_quotes(base) + " tip_link=" + in_quotes(tip) + ">: ";
+      const bool base_known = is_link(base), tip_known = is_link(tip);
+      if (!base_known && !tip_known) {
+        warn(line, chain + "unknown links " + in_quotes(base) + " and " + in_quotes(tip) + "; chain skipped");
+        return false;
+      }
+      if (!tip_known) {
+        warn(line, chain + "unknown link " + in_quotes(tip) + "; chain skipped");
+        return false;
+      }
+      if (!base_known) {
+        std::vector<std::string> moved;
+        for (const auto& j : urdf.path(urdf.root, tip).value_or(std::vector<std::string>{}))
+          if (movable(j)) moved.push_back(j);
+        std::vector<std::string> sorted = moved;
+        std::sort(sorted.begin(), sorted.end());
+        const std::string from_root =
+            "the chain from the URDF's root " + in_quotes(urdf.root) + " to " + in_quotes(tip) + " moves ";
+        if (!moved.empty() && (own.empty() || sorted == own)) {
+          warn(line, chain + "unknown link " + in_quotes(base) + "; read from the URDF's root " + in_quotes(urdf.root) +
+                         " (" + from_root + quoted_list(moved) +
+                         (own.empty() ? std::string(")") : std::string(", the group's other joints)")));
+          base = urdf.root;
+          return true;
+        }
+        warn(line, chain + "unknown link " + in_quotes(base) + "; " + from_root +
+                       (moved.empty() ? std::string("no joint")
+                                      : quoted_list(moved) + ", not the group's joints " + quoted_list(own)) +
+                       ": group skipped");
+        skipped(SrdfSkipped::Kind::group, g.name);
+        gone[gi] = true;
+        return false;
+      }
+      if (!urdf.path(base, tip)) {
+        warn(line, chain + in_quotes(tip) + " is not below " + in_quotes(base) + " in the URDF; chain skipped");
+        return false;
+      }
+      return true;
+    });
   }
-  // Every subgroup is known now; expanding each group finds the cycles.
-  for (const auto& g : srdf.groups) (void)srdf.expand(g.name);
+  const auto group_index = [&](const std::string& name) -> std::optional<std::size_t> {
+    for (std::size_t i = 0; i < srdf.groups.size(); ++i)
+      if (srdf.groups[i].name == name) return i;
+    return std::nullopt;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t gi = 0; gi < srdf.groups.size(); ++gi) {
+      if (gone[gi]) continue;
+      SrdfGroup& g = srdf.groups[gi];
+      const std::string element = "<group name=" + in_quotes(g.name) + ">: ";
+      keep_if(g.subgroups, g.subgroup_lines, g.line, [&](const std::string& sub, int line) {
+        const auto si = group_index(sub);
+        if (si && !gone[*si]) return true;
+        warn(line, element + "<group name=" + in_quotes(sub) + ">: " +
+                       (si ? "group " + in_quotes(sub) + " was skipped; left out"
+                           : "unknown group " + in_quotes(sub) + "; skipped"));
+        return false;
+      });
+      if (!g.chains.empty() || !g.joints.empty() || !g.links.empty() || !g.subgroups.empty()) continue;
+      warn(g.line, element + (empty_as_written[gi] ? std::string("no joint, link, chain or subgroup")
+                                                   : std::string("nothing of it is left (see the warnings above)")) +
+                       "; group skipped");
+      skipped(SrdfSkipped::Kind::group, g.name);
+      gone[gi] = true;
+      changed = true;
+    }
+  }
+  {
+    std::vector<SrdfGroup> kept;
+    for (std::size_t gi = 0; gi < srdf.groups.size(); ++gi)
+      if (!gone[gi]) kept.push_back(std::move(srdf.groups[gi]));
+    srdf.groups = std::move(kept);
+  }
+  // Subgroup cycles: such a group cannot be expanded; it is an error where
+  // it is used (planning_chain), as srdfdom leaves it out.
+  for (const auto& g : srdf.groups) {
+    try {
+      (void)srdf.expand(g.name);
+    } catch (const GeometryError& e) {
+      srdf.warnings.push_back(std::string(e.what()) + "; group " + in_quotes(g.name) + " cannot be used");
+    }
+  }
 
-  for (const auto& s : srdf.group_states) {
-    const std::string element = "<group_state name=" + in_quotes(s.name) + " group=" + in_quotes(s.group) + ">";
-    if (!is_group(s.group)) unknown(srdf, s.line, element, "group", s.group);
-    for (const auto& [j, value] : s.joints)
-      if (!is_joint(j)) unknown(srdf, s.line, element + ": <joint name=" + in_quotes(j) + ">", "joint", j);
-  }
-  for (const auto& ee : srdf.end_effectors) {
-    const std::string element = "<end_effector name=" + in_quotes(ee.name);
-    if (!is_link(ee.parent_link))
-      unknown(srdf, ee.line, element + " parent_link=" + in_quotes(ee.parent_link) + ">", "link", ee.parent_link);
-    if (!is_group(ee.group)) unknown(srdf, ee.line, element + " group=" + in_quotes(ee.group) + ">", "group", ee.group);
-    if (!ee.parent_group.empty() && !is_group(ee.parent_group))
-      unknown(srdf, ee.line, element + " parent_group=" + in_quotes(ee.parent_group) + ">", "group", ee.parent_group);
-  }
-  for (const auto& j : srdf.passive_joints)
-    if (!is_joint(j)) unknown(srdf, 0, "<passive_joint name=" + in_quotes(j) + ">", "joint", j);
-  for (const auto& p : srdf.disabled) {
+  const auto missing_group = [&](const std::string& name) -> std::string {
+    if (srdf.group(name) != nullptr) return {};
+    return srdf.skipped_element(SrdfSkipped::Kind::group, name) ? "group " + in_quotes(name) + " was skipped"
+                                                                : "unknown group " + in_quotes(name);
+  };
+  std::vector<SrdfGroupState> states;
+  for (auto& s : srdf.group_states) {
     const std::string element =
-        "<disable_collisions link1=" + in_quotes(p.link1) + " link2=" + in_quotes(p.link2) + ">";
-    if (!is_link(p.link1)) unknown(srdf, p.line, element, "link", p.link1);
-    if (!is_link(p.link2)) unknown(srdf, p.line, element, "link", p.link2);
+        "<group_state name=" + in_quotes(s.name) + (s.group.empty() ? "" : " group=" + in_quotes(s.group)) + ">";
+    if (!s.group.empty()) {
+      if (const std::string why = missing_group(s.group); !why.empty()) {
+        warn(s.line, element + ": " + why + "; its joints are read by name (a state of no group)");
+        s.group.clear();
+      }
+    }
+    const bool had_joints = !s.joints.empty();
+    // The unknown ones in the file's order (the map is by name).
+    std::vector<std::pair<int, std::string>> unknown_joints;
+    for (const auto& [j, v] : s.joints)
+      if (!is_joint(j)) {
+        const auto at = s.joint_lines.find(j);
+        unknown_joints.emplace_back(at != s.joint_lines.end() ? at->second : s.line, j);
+      }
+    std::stable_sort(unknown_joints.begin(), unknown_joints.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [line, j] : unknown_joints) {
+      warn(line, element + ": <joint name=" + in_quotes(j) + ">: unknown joint " + in_quotes(j) + "; skipped");
+      s.joints.erase(j);
+      s.joint_lines.erase(j);
+    }
+    if (had_joints && s.joints.empty()) {
+      warn(s.line, element + ": none of its joints is in the URDF; state skipped");
+      skipped(SrdfSkipped::Kind::group_state, s.name);
+      continue;
+    }
+    states.push_back(std::move(s));
   }
+  srdf.group_states = std::move(states);
+
+  std::vector<SrdfEndEffector> effectors;
+  for (auto& ee : srdf.end_effectors) {
+    const std::string element = "<end_effector name=" + in_quotes(ee.name);
+    std::string why;
+    if (!is_link(ee.parent_link)) {
+      why = element + " parent_link=" + in_quotes(ee.parent_link) + ">: unknown link " + in_quotes(ee.parent_link);
+    } else if (const std::string g = missing_group(ee.group); !g.empty()) {
+      why = element + " group=" + in_quotes(ee.group) + ">: " + g;
+    } else if (!ee.parent_group.empty()) {
+      if (const std::string pg = missing_group(ee.parent_group); !pg.empty())
+        why = element + " parent_group=" + in_quotes(ee.parent_group) + ">: " + pg;
+    }
+    if (why.empty()) {
+      effectors.push_back(std::move(ee));
+      continue;
+    }
+    warn(ee.line, why + "; end effector skipped");
+    skipped(SrdfSkipped::Kind::end_effector, ee.name);
+  }
+  srdf.end_effectors = std::move(effectors);
+
+  keep_if(srdf.passive_joints, srdf.passive_joint_lines, 0, [&](const std::string& j, int line) {
+    if (is_joint(j)) return true;
+    warn(line, "<passive_joint name=" + in_quotes(j) + ">: unknown joint " + in_quotes(j) + "; skipped");
+    return false;
+  });
+
+  std::vector<SrdfPair> pairs;
+  for (auto& p : srdf.disabled) {
+    const bool k1 = is_link(p.link1), k2 = is_link(p.link2);
+    if (k1 && k2) {
+      pairs.push_back(std::move(p));
+      continue;
+    }
+    const std::string element =
+        "<disable_collisions link1=" + in_quotes(p.link1) + " link2=" + in_quotes(p.link2) + ">: ";
+    warn(p.line, element +
+                     (!k1 && !k2 ? "unknown links " + in_quotes(p.link1) + " and " + in_quotes(p.link2)
+                                 : "unknown link " + in_quotes(k1 ? p.link2 : p.link1)) +
+                     "; pair skipped");
+  }
+  srdf.disabled = std::move(pairs);
+
+  return {srdf.warnings.begin() + static_cast<std::ptrdiff_t>(first_warning), srdf.warnings.end()};
 }
 
 }  // namespace ltlmp::motion
@@ -338,12 +577,22 @@ std::size_t strip_robot_prefix(Srdf& srdf, const std::vector<std::string>& urdf_
   const std::unordered_set<std::string> links(urdf_links.begin(), urdf_links.end());
   const std::unordered_set<std::string> joints(urdf_joints.begin(), urdf_joints.end());
   std::size_t renamed = 0;
+  std::vector<std::string> in_element;  // the bare names renamed in the element at hand
   auto fix = [&](std::string& name, const std::unordered_set<std::string>& known) {
     if (name.rfind(prefix, 0) != 0 || known.count(name) != 0) return;
     std::string bare = name.substr(prefix.size());
     if (known.count(bare) == 0) return;
     name = std::move(bare);
+    in_element.push_back(name);
     ++renamed;
+  };
+  // One warning per element that had such names.
+  auto report = [&](int line, const std::string& element) {
+    if (in_element.empty()) return;
+    srdf.warnings.push_back(where(srdf.file, line) + element + ": " + std::to_string(in_element.size()) +
+                            (in_element.size() == 1 ? " name" : " names") + " written " + in_quotes(prefix + "NAME") +
+                            " read as the URDF's " + quoted_list(in_element));
+    in_element.clear();
   };
   for (auto& g : srdf.groups) {
     for (auto& [base, tip] : g.chains) {
@@ -352,21 +601,35 @@ std::size_t strip_robot_prefix(Srdf& srdf, const std::vector<std::string>& urdf_
     }
     for (auto& j : g.joints) fix(j, joints);
     for (auto& l : g.links) fix(l, links);
+    report(g.line, "<group name=" + in_quotes(g.name) + ">");
   }
   for (auto& s : srdf.group_states) {
     std::map<std::string, double> renamed_joints;
+    std::map<std::string, int> renamed_lines;
     for (const auto& [j, v] : s.joints) {
       std::string name = j;
       fix(name, joints);
+      if (const auto at = s.joint_lines.find(j); at != s.joint_lines.end()) renamed_lines[name] = at->second;
       renamed_joints[name] = v;
     }
     s.joints = std::move(renamed_joints);
+    s.joint_lines = std::move(renamed_lines);
+    report(s.line, "<group_state name=" + in_quotes(s.name) + (s.group.empty() ? "" : " group=" + in_quotes(s.group)) + ">");
   }
-  for (auto& ee : srdf.end_effectors) fix(ee.parent_link, links);
-  for (auto& j : srdf.passive_joints) fix(j, joints);
+  for (auto& ee : srdf.end_effectors) {
+    fix(ee.parent_link, links);
+    report(ee.line, "<end_effector name=" + in_quotes(ee.name) + ">");
+  }
+  for (std::size_t i = 0; i < srdf.passive_joints.size(); ++i) {
+    const std::string written = srdf.passive_joints[i];
+    fix(srdf.passive_joints[i], joints);
+    report(line_at(srdf.passive_joint_lines, i, 0), "<passive_joint name=" + in_quotes(written) + ">");
+  }
   for (auto& p : srdf.disabled) {
+    const std::string element = "<disable_collisions link1=" + in_quotes(p.link1) + " link2=" + in_quotes(p.link2) + ">";
     fix(p.link1, links);
     fix(p.link2, links);
+    report(p.line, element);
   }
   return renamed;
 }

@@ -169,6 +169,10 @@ std::string number_text(double v) {
   return os.str();
 }
 
+// Slack on joint limits for the values a scenario or SRDF gives (home,
+// group_state): rounding, not a way round the limits.
+constexpr double kLimitTolerance = 1e-9;
+
 struct Reader {
   std::string file;  // for messages
   // For mesh: keys: the file they are written in and where packages are.
@@ -485,42 +489,56 @@ RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& k
   RobotLoadOptions ro;
   ro.packages = packages;
   const auto urdf_path = relative_to(gfile, r.string(rb["urdf"], key + ".urdf"));
-  // SRDF: names checked against the URDF, then the planning group gives the
-  // chain, its end effector the tool, a group_state the frozen joints.
+  // SRDF: read against the URDF (what it lacks is skipped, with a warning
+  // on the World), then the planning group gives the chain, its end
+  // effector the tool, a group_state the frozen joints.
   std::optional<Srdf> srdf;
+  std::optional<UrdfInfo> info;
   std::map<std::string, double> state_values;
+  std::string state_name;
   std::string base_link, tool_link;
+  try {
+    info = RobotModel::inspect(urdf_path);
+  } catch (const GeometryError& e) {
+    r.fail(key, e.what());
+  }
+  w.warnings = info->warnings;
   if (const auto sf = rb["srdf"]) {
     try {
       srdf = read_srdf(relative_to(gfile, r.string(sf, key + ".srdf")));
-      const UrdfInfo info = RobotModel::inspect(urdf_path);
-      strip_robot_prefix(*srdf, info.link_names(), info.joint_names());
-      check_srdf(*srdf, info.link_names(), info.joint_names());
-      base_link = info.root;
-      if (const auto gn = rb["group"]) {
-        const auto name = r.string(gn, key + ".group");
-        if (!srdf->group(name)) {
-          std::string names;
-          for (const auto& gr : srdf->groups) names += (names.empty() ? "" : ", ") + gr.name;
-          r.fail(key + ".group", "'" + name + "' is not a group of " + srdf->file.string() + " (groups: " + names + ")");
-        }
-        PlanningChain chain;
-        try {
-          chain = planning_chain(*srdf, info, name);
-        } catch (const GeometryError& e) {
-          r.fail(key + ".group", e.what());
-        }
-        ro.group_joints = chain.joints;
-        tool_link = chain.tool;
-      }
-      if (const auto st = rb["state"]) {
-        const auto name = r.string(st, key + ".state");
-        const auto* gs = srdf->group_state(name);
-        if (!gs) r.fail(key + ".state", "'" + name + "' is not a group_state of " + srdf->file.string());
-        state_values = gs->joints;
-      }
+      (void)check_srdf(*srdf, *info);
     } catch (const GeometryError& e) {
       r.fail(key + ".srdf", e.what());
+    }
+    w.warnings.insert(w.warnings.end(), srdf->warnings.begin(), srdf->warnings.end());
+    base_link = info->root;
+    if (const auto gn = rb["group"]) {
+      const auto name = r.string(gn, key + ".group");
+      if (!srdf->group(name)) {
+        if (const SrdfSkipped* sk = srdf->skipped_element(SrdfSkipped::Kind::group, name))
+          r.fail(key + ".group", "'" + name + "' was skipped: " + sk->reason);
+        std::string names;
+        for (const auto& gr : srdf->groups) names += (names.empty() ? "" : ", ") + gr.name;
+        r.fail(key + ".group", "'" + name + "' is not a group of " + srdf->file.string() + " (groups: " + names + ")");
+      }
+      PlanningChain chain;
+      try {
+        chain = planning_chain(*srdf, *info, name);
+      } catch (const GeometryError& e) {
+        r.fail(key + ".group", e.what());
+      }
+      ro.group_joints = chain.joints;
+      tool_link = chain.tool;
+    }
+    if (const auto st = rb["state"]) {
+      state_name = r.string(st, key + ".state");
+      const auto* gs = srdf->group_state(state_name);
+      if (!gs) {
+        if (const SrdfSkipped* sk = srdf->skipped_element(SrdfSkipped::Kind::group_state, state_name))
+          r.fail(key + ".state", "'" + state_name + "' was skipped: " + sk->reason);
+        r.fail(key + ".state", "'" + state_name + "' is not a group_state of " + srdf->file.string());
+      }
+      state_values = gs->joints;
     }
   } else {
     for (const char* k : {"group", "state"})
@@ -540,18 +558,27 @@ RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& k
   if (rb["base_link"] || base_link.empty()) base_link = r.string(rb["base_link"], key + ".base_link");
   if (rb["tool_link"] || tool_link.empty()) tool_link = r.string(rb["tool_link"], key + ".tool_link");
   // The state freezes the joints that do not move (the other arm, the head,
-  // the torso); those of the moving chain start at its values instead.
+  // the torso); those of the moving chain start at its values instead. A
+  // value outside the joint's limits is an error, never clamped.
   if (!state_values.empty()) {
     std::set<std::string> moving;
     if (ro.group_joints) {
       moving.insert(ro.group_joints->begin(), ro.group_joints->end());
     } else {
-      const UrdfInfo info = RobotModel::inspect(urdf_path);
-      for (const auto& j : info.path(base_link, tool_link).value_or(std::vector<std::string>{}))
+      for (const auto& j : info->path(base_link, tool_link).value_or(std::vector<std::string>{}))
         moving.insert(j);
     }
-    for (const auto& [j, v] : state_values)
-      if (!moving.contains(j) && !ro.fixed_joints.contains(j)) ro.fixed_joints[j] = v;
+    for (const auto& [j, v] : state_values) {
+      const UrdfJointInfo* ji = info->joint(j);
+      // A virtual joint of the SRDF (the PR2's world_joint) is no joint of
+      // the chain's model; the robot's base pose stands for it.
+      if (ji == nullptr || moving.contains(j) || ro.fixed_joints.contains(j)) continue;
+      const bool bounded = ji->has_limits && (ji->type == "revolute" || ji->type == "prismatic");
+      if (bounded && !(v >= ji->lower - kLimitTolerance && v <= ji->upper + kLimitTolerance))
+        r.fail(key + ".state", "group_state '" + state_name + "' puts joint '" + j + "' at " + number_text(v) +
+                                   ", outside its limits [" + number_text(ji->lower) + ", " + number_text(ji->upper) + "]");
+      ro.fixed_joints[j] = bounded ? std::clamp(v, ji->lower, ji->upper) : v;  // by at most the tolerance
+    }
   }
   if (const auto to = rb["tool_offset"]) {
     r.only_keys(to, key + ".tool_offset", {"xyz", "rpy"});
@@ -616,26 +643,43 @@ RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& k
       r.fail(key + ".capsules", "expected true or false");
     w.capsules = cp.Scalar() == "true";
   }
+  // The home: every value inside its joint's limits (a continuous joint's
+  // angle wrapped into [-pi, pi)), or an error naming the joint.
+  auto home_value = [&](const Joint& j, double v, const std::string& k, const std::string& said) {
+    if (j.wraps()) return wrap_angle(v);
+    if (!(v >= j.lower - kLimitTolerance && v <= j.upper + kLimitTolerance))
+      r.fail(k, said + "joint '" + j.name + "' at " + number_text(v) + ", outside its limits [" + number_text(j.lower) +
+                    ", " + number_text(j.upper) + "]");
+    return std::clamp(v, j.lower, j.upper);  // by at most the tolerance
+  };
   if (const auto h = rb["home"]; h && h.IsScalar()) {
     // The name of an SRDF group_state that gives every moving joint.
     const auto name = r.string(h, key + ".home");
     const SrdfGroupState* gs = srdf ? srdf->group_state(name) : nullptr;
-    if (!gs) r.fail(key + ".home", srdf ? "'" + name + "' is not a group_state of " + srdf->file.string()
-                                               : "a list of joint values, or a group_state name with " + key + ".srdf");
+    if (!gs) {
+      if (!srdf) r.fail(key + ".home", "a list of joint values, or a group_state name with " + key + ".srdf");
+      if (const SrdfSkipped* sk = srdf->skipped_element(SrdfSkipped::Kind::group_state, name))
+        r.fail(key + ".home", "'" + name + "' was skipped: " + sk->reason);
+      r.fail(key + ".home", "'" + name + "' is not a group_state of " + srdf->file.string());
+    }
     for (const auto& j : w.robot.joints()) {
       auto it = gs->joints.find(j.name);
       if (it == gs->joints.end()) r.fail(key + ".home", "group_state '" + name + "' gives no value for joint '" + j.name + "'");
-      w.home.push_back(j.type == Joint::Type::continuous ? std::remainder(it->second, 2.0 * std::numbers::pi) : it->second);
+      w.home.push_back(home_value(j, it->second, key + ".home", "group_state '" + name + "' puts "));
     }
-    if (!w.robot.within_limits(w.home)) r.fail(key + ".home", "group_state '" + name + "' is outside the joint limits");
   } else if (h) {
-    w.home = r.numbers(h, key + ".home", w.robot.dof());
-    if (!w.robot.within_limits(w.home)) r.fail(key + ".home", "outside the joint limits");
+    const auto values = r.numbers(h, key + ".home", w.robot.dof());
+    for (std::size_t i = 0; i < values.size(); ++i)
+      w.home.push_back(home_value(w.robot.joints()[i], values[i], key + ".home", ""));
   } else {
-    // A moving joint the state names starts there, the others at 0 clamped.
+    // A moving joint the state names starts there, the others at 0 (clamped
+    // into their limits: no value was given).
     for (const auto& j : w.robot.joints()) {
       auto it = state_values.find(j.name);
-      w.home.push_back(std::clamp(it != state_values.end() ? it->second : 0.0, j.lower, j.upper));
+      if (it != state_values.end())
+        w.home.push_back(home_value(j, it->second, key + ".state", "group_state '" + state_name + "' puts "));
+      else
+        w.home.push_back(j.clamp(0.0));
     }
   }
   return {ro, urdf_path};
@@ -844,6 +888,11 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
   for (std::size_t a = 0; a < arm_robots.size(); ++a)
     reads.push_back(specs.empty() ? read_robot(r, rb, "geometry.robot", gfile, packages, arm_robots[a])
                                   : read_robot(r, specs[a].merged, specs[a].key, gfile, packages, arm_robots[a]));
+
+  // The robot description's warnings, once each (several arms read one SRDF).
+  for (const auto& rob : arm_robots)
+    for (const auto& text : rob.warnings)
+      if (std::find(w.warnings.begin(), w.warnings.end(), text) == w.warnings.end()) w.warnings.push_back(text);
 
   // Obstacles.
   if (const auto obs = g["obstacles"]) {

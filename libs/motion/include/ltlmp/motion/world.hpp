@@ -130,6 +130,12 @@ class World {
  public:
   std::string scenario_name;
   std::filesystem::path source;  // the scenario file
+  // What load_world read leniently or left out of the robot description (the
+  // SRDF's names that the URDF lacks, a group_state without a group, ...;
+  // Srdf::warnings, docs/robots.md "SRDF"), one line each
+  // ("FILE: line N: <element ...>: what; what was done"), each once, in the
+  // order found. Commands print them on stderr and go on.
+  std::vector<std::string> warnings;
 
   RobotModel robot;
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  // robot base in the world
