@@ -178,9 +178,24 @@ class JointProjection final : public ob::ProjectionEvaluator {
       : ob::ProjectionEvaluator(space), layout_(std::move(layout)) {
     const auto n = static_cast<unsigned>(layout_->size());
     dim_ = n > 2 ? std::max(2U, static_cast<unsigned>(std::ceil(std::log(static_cast<double>(n))))) : n;
-    std::vector<double> scale;
-    for (const auto& j : layout_->joints) scale.push_back(j.wraps() ? 2.0 * std::numbers::pi : j.upper - j.lower);
-    matrix_ = ob::ProjectionMatrix::ComputeRandom(n, dim_, scale);
+    // As ob::ProjectionMatrix::ComputeRandom does (Gaussian rows made
+    // orthonormal, columns divided by the joints' ranges), but built here:
+    // that one returns an Eigen matrix allocated inside libompl, which this
+    // class would free with its own build's Eigen allocator (a mismatch
+    // AddressSanitizer reports).
+    ompl::RNG rng;
+    matrix_.resize(dim_, n);
+    for (Eigen::Index r = 0; r < matrix_.rows(); ++r)
+      for (Eigen::Index c = 0; c < matrix_.cols(); ++c) matrix_(r, c) = rng.gaussian01();
+    for (Eigen::Index r = 0; r < matrix_.rows(); ++r) {
+      for (Eigen::Index k = 0; k < r; ++k) matrix_.row(r) -= matrix_.row(r).dot(matrix_.row(k)) * matrix_.row(k);
+      matrix_.row(r).normalize();
+    }
+    for (std::size_t c = 0; c < layout_->size(); ++c) {
+      const Joint& j = layout_->joints[c];
+      const double range = j.wraps() ? 2.0 * std::numbers::pi : j.upper - j.lower;
+      if (range > 1e-12) matrix_.col(static_cast<Eigen::Index>(c)) /= range;
+    }
   }
   [[nodiscard]] unsigned int getDimension() const override { return dim_; }
   void project(const ob::State* s, Eigen::Ref<Eigen::VectorXd> out) const override {
@@ -192,7 +207,7 @@ class JointProjection final : public ob::ProjectionEvaluator {
  private:
   std::shared_ptr<const JointLayout> layout_;
   unsigned dim_ = 0;
-  ob::ProjectionMatrix::Matrix matrix_;
+  Eigen::MatrixXd matrix_;
 };
 
 class CompoundJointSpace final : public ob::CompoundStateSpace {
