@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include <regex>
+#include <cctype>
 
 #include "ltlmp/motion/errors.hpp"
 #include "ltlmp/motion/planning_group.hpp"
@@ -82,10 +82,17 @@ Srdf against_panda(const fs::path& file, std::vector<std::string>& warnings) {
 }
 
 // Every line "FILE: line N: <element ...>: ..." with FILE the SRDF's path.
+// (No std::regex: GCC 12 warns of its insides under the sanitizers.)
 bool well_formed(const std::vector<std::string>& warnings, const fs::path& file) {
-  const std::regex line("^" + std::regex_replace(file.string(), std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
-                        R"(: line [1-9][0-9]*: <[a-z_]+[ >].*)");
-  return std::all_of(warnings.begin(), warnings.end(), [&](const std::string& w) { return std::regex_match(w, line); });
+  const std::string head = file.string() + ": line ";
+  return std::all_of(warnings.begin(), warnings.end(), [&](const std::string& w) {
+    if (w.rfind(head, 0) != 0) return false;
+    std::size_t i = head.size();
+    const std::size_t digits = i;
+    while (i < w.size() && std::isdigit(static_cast<unsigned char>(w[i]))) ++i;
+    return i > digits && w[digits] != '0' && w.compare(i, 3, ": <") == 0 && i + 3 < w.size() &&
+           std::islower(static_cast<unsigned char>(w[i + 3]));
+  });
 }
 
 }  // namespace
