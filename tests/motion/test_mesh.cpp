@@ -407,6 +407,9 @@ TEST_CASE("mesh: file errors name the file", "[mesh]") {
   CHECK(outward(*mirrored));
   // A mirror in one axis only (an odd number) flips too; two (even) rotate.
   CHECK(outward(*load_mesh(tetra, Eigen::Vector3d(-2, 1, 1))));
+  const auto mirrored_y = load_mesh(tetra, Eigen::Vector3d(1, -1, 1));
+  CHECK(mirrored_y->bounds.min().y() == Approx(-plain->bounds.max().y()));
+  CHECK(mirrored_y->hull_triangles.size() == plain->hull_triangles.size());
 }
 
 TEST_CASE("convex hull: a cube with interior points", "[mesh]") {

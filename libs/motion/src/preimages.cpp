@@ -18,11 +18,10 @@ bool unreachable_for_all(const World& w, std::size_t l) {
   for (const auto& [loc, obj] : w.unreachable) n += loc == l ? 1 : 0;
   return n == w.objects.size();
 }
-// Largest joint change between two configurations (max norm).
-double jump(const Configuration& a, const Configuration& b) {
-  double d = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
-  return d;
+// Largest joint change between two configurations (max norm; the short way
+// round for a continuous joint).
+double jump(const RobotModel& robot, const Configuration& a, const Configuration& b) {
+  return robot.max_difference(a, b);
 }
 
 // Why a tool line could not be followed: where along it (0 .. 1) and how.
@@ -50,7 +49,7 @@ std::vector<Configuration> tool_line(const World& w, const Configuration& q0, do
   if (blocked(q0, 0)) return {};
   for (std::size_t t = 1; t <= n; ++t) {
     auto q = ik_descend(w.robot, w.to_base(pose(static_cast<double>(t) / static_cast<double>(n))), line.back(), near);
-    if (!q || jump(*q, line.back()) > 0.25) {
+    if (!q || jump(w.robot, *q, line.back()) > 0.25) {
       if (why) *why = {static_cast<double>(t) / static_cast<double>(n), q ? "a joint jumps" : "no IK", std::nullopt};
       return {};
     }
@@ -145,7 +144,7 @@ std::size_t try_candidate(const World& w, ImageScenes& s, std::size_t l, std::si
   for (auto& q_pre : pres) {
     bool distinct = true;
     for (std::size_t i = 0; i < im.grasp_pre.size() && distinct; ++i)
-      distinct = im.grasp[i].grasp != c.grasp || jump(im.grasp_pre[i], q_pre) > g.min_separation;
+      distinct = im.grasp[i].grasp != c.grasp || jump(w.robot, im.grasp_pre[i], q_pre) > g.min_separation;
     if (!distinct) continue;
     // The controller: approach along the tool's axis with the fingers
     // open, close, lift; each a straight tool line that must be free with

@@ -207,8 +207,7 @@ Result scene_init(const Options& o) {
   if (o.srdf) {
     d.srdf = fs::absolute(*o.srdf);
     srdf = motion::read_srdf(*d.srdf);
-    motion::strip_robot_prefix(*srdf, info.link_names(), info.joint_names());
-    motion::check_srdf(*srdf, info.link_names(), info.joint_names());
+    (void)motion::check_srdf(*srdf, info);  // lenient: its warnings come with the World below
   }
   d.packages = packages_of(info, packages);
   d.name = o.name.empty() ? lower(info.name) + "-table" : o.name;

@@ -150,8 +150,11 @@ class World {
  public:
   std::string scenario_name;
   std::filesystem::path source;  // the scenario file
-  // What the robot's description had that its readers skipped or read
-  // leniently (docs/robots.md "Warnings"), one line each: commands print them.
+  // What load_world read leniently or left out of the robot description (the
+  // SRDF's names that the URDF lacks, a group_state without a group, ...;
+  // Srdf::warnings, docs/robots.md "SRDF"), one line each
+  // ("FILE: line N: <element ...>: what; what was done"), each once, in the
+  // order found. Commands print them on stderr and go on.
   std::vector<std::string> warnings;
 
   RobotModel robot;
