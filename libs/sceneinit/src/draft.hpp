@@ -66,6 +66,9 @@ struct Draft {
   bool surface = false;  // grasps hold what the tool's front face touches
   std::optional<double> top_depth;  // grasps from above hold this far below an object's top
   double top_step_deg = 30.0;       // between grasps from above of a round object
+  // A probe's quicker IK (fewer restarts, fewer pre-images kept per grasp).
+  std::optional<int> restarts;
+  std::optional<int> max_solutions;
   double padding = 0.01;
   std::vector<Box> obstacles;
   std::vector<Spot> locations;

@@ -11,6 +11,8 @@
 #include <numbers>
 #include <map>
 #include <random>
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -178,6 +180,9 @@ namespace {
 // LTLMP_SCENE_INIT_DEBUG=DIR: every draft written there as it is loaded.
 void dump(const Draft& d, const Options& o, const std::string& what) {
   if (const char* dir = std::getenv("LTLMP_SCENE_INIT_DEBUG")) {
+    static const auto t0 = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "scene init: %s at %.2f s\n", what.c_str(),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     std::ofstream f(fs::path(dir) / (what + ".yaml"));
     f << write_yaml(d, fs::absolute(o.output).parent_path());
   }
@@ -339,6 +344,7 @@ Result scene_init(const Options& o) {
   world = load_draft(d, o, false);
 
   tell();
+  dump(d, o, "arms");
   // The workspace and the table: the likeliest placements, each probed
   // (its home moved clear, objects sized, the grid on its top tried by IK);
   // the one that reaches most points is kept.
@@ -377,12 +383,12 @@ Result scene_init(const Options& o) {
     }
     const Thing& probe = t.draft.objects.front();
     t.spacing = std::max(2.2 * probe.width, probe.width + 0.07);
+    // A coarse grid to compare placements; the one kept is probed finer.
     for (std::size_t k = 0; k < t.draft.arms.size(); ++k)
-      for (const auto& p : probe_table(arm_of(*t.world, k), table, probe, t.spacing)) t.probes.push_back(p);
-    std::stable_sort(t.probes.begin(), t.probes.end(),
-                     [](const Probe& x, const Probe& y) { return x.top + x.side > y.top + y.side; });
+      for (const auto& p : probe_table(arm_of(*t.world, k), table, probe, 2.0 * t.spacing)) t.probes.push_back(p);
     tried.push_back(std::move(t));
   }
+  dump(d, o, "probed");
   auto probe_score = [](const Tried& t) {
     std::size_t n = 0;
     for (const auto& p : t.probes) n += static_cast<std::size_t>(p.top + p.side);
@@ -391,7 +397,9 @@ Result scene_init(const Options& o) {
   std::stable_sort(tried.begin(), tried.end(), [&](const Tried& x, const Tried& y) { return probe_score(x) > probe_score(y); });
   if (tried.empty()) throw GeometryError("scene init: no table placement left the arm a collision-free home: " + last_error);
 
-  const std::size_t want = o.objects + 3;
+  // Three free destinations at best; one at least (the later deliveries
+  // then go where the earlier objects started).
+  const std::size_t want = o.objects + 3, least = o.objects + 1;
   const std::size_t n_obj = d.objects.size();
   std::vector<Probe> candidates;
   std::vector<std::size_t> chosen;  // candidate indices, the starts first
@@ -400,15 +408,38 @@ Result scene_init(const Options& o) {
   double spacing = 0.0;
   bool placed = false;
   for (auto& t : tried) {
-    candidates = spread(t.probes, 0.75 * t.spacing, d.arms.size() > 1 ? 36 : 24);
-    if (candidates.size() < want) {
-      last_error = fmt::format("only {} points of the table are within reach ({} needed)", candidates.size(), want);
+    t.probes.clear();
+    for (std::size_t k = 0; k < t.draft.arms.size(); ++k)
+      for (const auto& p : probe_table(arm_of(*t.world, k), t.table, t.draft.objects.front(), t.spacing))
+        t.probes.push_back(p);
+    std::stable_sort(t.probes.begin(), t.probes.end(),
+                     [](const Probe& x, const Probe& y) { return x.top + x.side > y.top + y.side; });
+    candidates = spread(t.probes, 0.75 * t.spacing, d.arms.size() > 1 ? 30 : 24);
+    if (candidates.size() < least) {
+      last_error = fmt::format("only {} points of the table are within reach ({} needed)", candidates.size(), least);
       continue;
     }
     Draft probe_draft = t.draft;
+    probe_draft.restarts = 10;
+    probe_draft.max_solutions = 2;
     probe_draft.locations.clear();
     for (std::size_t i = 0; i < candidates.size(); ++i)
       probe_draft.locations.push_back({fmt::format("C{}", i + 1), "", candidates[i].xyz, t.table.yaw, {}});
+    // One object of each shape: objects alike reach alike.
+    std::vector<std::size_t> shape_of(n_obj);
+    {
+      std::vector<Thing> distinct;
+      for (std::size_t i = 0; i < n_obj; ++i) {
+        const Thing& x = t.draft.objects[i];
+        auto same = std::find_if(distinct.begin(), distinct.end(), [&](const Thing& y) {
+          return y.cylinder == x.cylinder && y.width == x.width && y.depth == x.depth && y.height == x.height &&
+                 y.grasp_height == x.grasp_height;
+        });
+        shape_of[i] = static_cast<std::size_t>(same - distinct.begin());
+        if (same == distinct.end()) distinct.push_back(x);
+      }
+      probe_draft.objects = distinct;
+    }
     for (std::size_t i = 0; i < probe_draft.objects.size(); ++i) probe_draft.objects[i].at = probe_draft.locations[i].name;
     if (d.arms.size() > 1) {
       probe_draft.edges = {{"IL", "H"}, {"H", "IR"}};
@@ -421,7 +452,14 @@ Result scene_init(const Options& o) {
     }
     dump(probe_draft, o, "probe");
     const auto probe_world = load_draft(probe_draft, o, false);
-    const auto grasps = grasps_by_location(*probe_world, d.arms.size());
+    const auto shape_grasps = grasps_by_location(*probe_world, d.arms.size());
+    const std::size_t n_shapes = probe_draft.objects.size();
+    std::vector<std::vector<std::vector<std::size_t>>> grasps(
+        d.arms.size(), std::vector<std::vector<std::size_t>>(candidates.size() * n_obj));
+    for (std::size_t k = 0; k < d.arms.size(); ++k)
+      for (std::size_t l = 0; l < candidates.size(); ++l)
+        for (std::size_t i = 0; i < n_obj; ++i) grasps[k][l * n_obj + i] = shape_grasps[k][l * n_shapes + shape_of[i]];
+    dump(probe_draft, o, "reached");
     std::vector<Eigen::Vector3d> where;
     for (const auto& c : candidates) where.push_back(c.xyz);
     chosen.clear();
@@ -433,9 +471,9 @@ Result scene_init(const Options& o) {
         common.clear();
         chosen = choose_locations(grasps[0], n_obj, where, 0.8 * t.spacing, want, {}, common);
       }
-      if (chosen.size() < want) {
+      if (chosen.size() < least) {
         last_error = fmt::format("only {} locations where every object can be grasped and placed ({} needed)",
-                                 chosen.size(), want);
+                                 chosen.size(), least);
         continue;
       }
     } else {
@@ -461,10 +499,10 @@ Result scene_init(const Options& o) {
       taken.insert(taken.end(), right.begin(), right.end());
       cs = cl;  // a shared location keeps the left arm's common grasps
       const auto shared = choose_locations(masked[2], n_obj, where, t.spacing, 2, taken, cs);
-      if (left.size() < 2 || right.size() < 2 || left.size() + right.size() + shared.size() < want) {
+      if (left.size() < 2 || right.size() < 2 || left.size() + right.size() + shared.size() < least) {
         last_error = fmt::format("the two arms have {} and {} locations of their own and {} shared ({} needed, at "
                                  "least two each)",
-                                 left.size(), right.size(), shared.size(), want);
+                                 left.size(), right.size(), shared.size(), least);
         continue;
       }
       for (auto l : left) chosen.push_back(l), owner.push_back(0);
@@ -513,14 +551,18 @@ Result scene_init(const Options& o) {
     d.locations.push_back(sp);
   }
   for (std::size_t i = 0; i < n_obj; ++i) d.objects[i].at = d.locations[i].name;
-  // Destinations: the first three free locations, labelled.
-  std::vector<std::string> dest;
-  for (std::size_t i = n_obj; i < d.locations.size() && dest.size() < 3; ++i) {
-    dest.push_back(d.locations[i].name);
-    d.locations[i].labels.push_back(fmt::format("dest{}", dest.size()));
-    d.locations[i].comment = fmt::format("free at the start: delivery {}", dest.size());
-  }
+  // Destinations: the first three free locations, labelled; with fewer,
+  // the later deliveries go where the earlier objects started (free by then).
   for (std::size_t i = 0; i < n_obj; ++i) d.locations[i].comment = "where " + d.objects[i].name + " starts";
+  std::vector<std::size_t> dest;
+  for (std::size_t i = n_obj; i < d.locations.size() && dest.size() < 3; ++i) dest.push_back(i);
+  for (std::size_t i = 0; dest.size() < 3; ++i) dest.push_back(i);
+  for (std::size_t k = 0; k < dest.size(); ++k) {
+    auto& l = d.locations[dest[k]];
+    l.labels.push_back(fmt::format("dest{}", k + 1));
+    l.comment = dest[k] >= n_obj ? fmt::format("free at the start: delivery {}", k + 1)
+                                 : fmt::format("{}; delivery {} once it has left", l.comment, k + 1);
+  }
   d.tasks.emplace_back("deliver", fmt::format("F({}@dest1 & F({}@dest2 & F({}@dest3)))", d.objects[0].name,
                                               d.objects[1].name, d.objects[2].name));
   d.tasks.emplace_back("make_room", fmt::format("F({}@{})", d.objects[0].name, d.locations[1].name));

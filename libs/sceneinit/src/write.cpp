@@ -201,6 +201,9 @@ std::string write_yaml(const Draft& draft, const fs::path& dir) {
     out << commented("    approach_from: [" + num(d.arms.front().approach_from->x()) + ", " +
                          num(d.arms.front().approach_from->y()) + "]",
                      "side grasps point away from here (the shoulder)");
+  if (d.restarts) out << commented("    restarts: " + std::to_string(*d.restarts), "IK restarts per candidate");
+  if (d.max_solutions)
+    out << commented("    max_solutions: " + std::to_string(*d.max_solutions), "pre-images kept per grasp");
   out << commented("    pregrasp_distance: 0.1", "the approach starts this far back");
   out << commented("    lift: 0.05", "and lifts the object this far");
   return out.str();

@@ -1,0 +1,113 @@
+// `ltlmp scene init` on every arm of the shipped descriptions
+// (data/robots/example-robot-data, as their authors publish them): the
+// scenario it writes loads, every object has a pre-image at every location,
+// and `ltlmp plan` solves its three sequenced deliveries (and the task that
+// needs an object moved first), each plan valid by `ltlmp validate` with
+// exact meshes — with nothing edited by hand.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include <ltlmp/motion/world.hpp>
+#include <ltlmp/planner/plan_file.hpp>
+#include <ltlmp/planner/synergistic.hpp>
+
+#include "run_cli.hpp"
+#include "seeds.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+std::string src(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/" + f; }
+std::string tmp(const std::string& f) {
+  auto dir = fs::path(LTLMP_BINARY_DIR) / "sceneinit_test";
+  fs::create_directories(dir);
+  return (dir / f).string();
+}
+const std::string robots = src("data/robots/example-robot-data/robots");
+const std::string packages = " --package-path " + src("data/robots");
+
+// scene init, then `seeds` plans of deliver (and one of make_room), each validated.
+void init_and_plan(const std::string& name, const std::string& args, int seeds) {
+  const std::string scene = tmp(name + ".yaml");
+  auto init = ltlmp::test::run_ltlmp("scene init " + args + packages + " -o " + scene);
+  INFO(init.out);
+  REQUIRE(init.rc == 0);
+  CHECK(init.out.find("wrote " + scene) != std::string::npos);
+  // Written as `plan` loads it: every object has pre-images at every location.
+  ltlmp::motion::LoadOptions lo;
+  lo.package_paths = {src("data/robots")};
+  const auto world = ltlmp::motion::load_world(scene, lo);
+  ltlmp::planner::WorldGeometry geo(world);
+  CHECK(ltlmp::planner::unreachable_pairs(geo, world->locations.size(), world->objects.size()).empty());
+  CHECK(world->locations.size() >= 4);
+  CHECK(world->objects.size() == 3);
+  for (int seed = 1; seed <= ltlmp::test::seeds(seeds, 1); ++seed) {
+    for (const char* task : {"deliver", "make_room"}) {
+      if (seed > 1 && std::string(task) == "make_room") continue;
+      INFO(name << " " << task << " seed " << seed);
+      const std::string json = tmp(name + "_" + task + "_" + std::to_string(seed) + ".json");
+      auto plan = ltlmp::test::run_ltlmp("plan " + scene + " --task " + task + " -q --seed " + std::to_string(seed) +
+                                         packages + " --json " + json);
+      INFO(plan.out);
+      REQUIRE(plan.rc == 0);
+      auto v = ltlmp::test::run_ltlmp("validate " + scene + " " + json + packages);
+      INFO(v.out);
+      CHECK(v.rc == 0);
+      const auto p = ltlmp::planner::read_plan_file(json);
+      REQUIRE(p);
+      CHECK(p.plan->status == "solved");
+      // Every GRASP/PLACE records its grasp.
+      for (const auto& m : p.plan->motions) CHECK(m.grasp.has_value());
+    }
+  }
+}
+}  // namespace
+
+TEST_CASE("scene init: the Panda (its SRDF's arm group) plans and validates", "[sceneinit][robots]") {
+  init_and_plan("panda", "--urdf " + robots + "/panda_description/urdf/panda.urdf --srdf " + robots +
+                             "/panda_description/srdf/panda.srdf", 2);
+}
+
+#ifndef LTLMP_SANITIZED
+TEST_CASE("scene init: the UR3 with its rigid two-jaw gripper plans and validates", "[sceneinit][robots]") {
+  init_and_plan("ur3", "--urdf " + robots + "/ur_description/urdf/ur3_gripper.urdf --srdf " + robots +
+                           "/ur_description/srdf/ur3_gripper.srdf", 2);
+}
+
+TEST_CASE("scene init: the UR5 with its rigid two-jaw gripper plans and validates", "[sceneinit][robots]") {
+  init_and_plan("ur5", "--urdf " + robots + "/ur_description/urdf/ur5_gripper.urdf --srdf " + robots +
+                           "/ur_description/srdf/ur5_gripper.srdf", 2);
+}
+
+TEST_CASE("scene init: the UR10 without a gripper (what its flange touches) plans and validates", "[sceneinit][robots]") {
+  init_and_plan("ur10", "--urdf " + robots + "/ur_description/urdf/ur10_robot.urdf", 2);
+}
+
+TEST_CASE("scene init: TIAGo from its URDF alone (no SRDF, a five-finger hand) plans and validates",
+          "[sceneinit][robots]") {
+  init_and_plan("tiago", "--urdf " + robots + "/tiago_description/robots/tiago.urdf", 2);
+}
+
+TEST_CASE("scene init: TIAGo++ with both arms (a side each, a shared middle, a handoff site) plans and validates",
+          "[sceneinit][robots]") {
+  init_and_plan("tiago_dual", "--urdf " + robots + "/tiago_description/robots/tiago_dual.urdf --group left --group right",
+                1);
+}
+
+TEST_CASE("scene init: Talos' left arm with the whole robot's SRDF plans and validates", "[sceneinit][robots]") {
+  init_and_plan("talos", "--urdf " + robots + "/talos_data/robots/talos_left_arm.urdf --srdf " + robots +
+                             "/talos_data/srdf/talos.srdf", 2);
+}
+
+TEST_CASE("scene init: the PR2 (its right_arm group, the left arm tucked) plans and validates", "[sceneinit][robots]") {
+  init_and_plan("pr2", "--urdf " + robots + "/pr2_description/urdf/pr2.urdf --srdf " + robots +
+                           "/pr2_description/srdf/pr2.srdf", 2);
+}
+
+TEST_CASE("scene init: Baxter (arms found in the URDF, the SRDF's disabled pairs) plans and validates",
+          "[sceneinit][robots]") {
+  init_and_plan("baxter", "--urdf " + robots + "/baxter_description/urdf/baxter.urdf --srdf " + robots +
+                              "/baxter_description/srdf/baxter_manipulation.srdf", 2);
+}
+#endif
