@@ -20,7 +20,7 @@ TEST_CASE("Dfa refuses nondeterministic and incomplete edge sets") {
   CHECK_THROWS_AS(automaton::Dfa({"a"}, 3, {false}, {{Edge{Cube{}, 0}}}), std::invalid_argument);
 }
 
-TEST_CASE("minimize merges equivalent states; is_minimal sees them") {
+TEST_CASE("minimize merges equivalent states, is_minimal sees them") {
   // F a with the waiting state duplicated: 0 -!a-> 1 -!a-> 0, a -> 2.
   automaton::Dfa d({"a"}, 0, {false, false, true},
                    {{Edge{Cube{1, 0}, 1}, Edge{Cube{1, 1}, 2}},

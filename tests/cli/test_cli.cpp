@@ -196,7 +196,7 @@ TEST_CASE("translate --format json has the keys of contracts §3", "[cli]") {
   CHECK(json_of("F a & F b & F c")["aps"] == nlohmann::json::array({"a", "b", "c"}));
 }
 
-TEST_CASE("translate --automaton lazy reports the states built; HOA needs the explicit tier", "[cli]") {
+TEST_CASE("translate --automaton lazy reports the states built, HOA needs the explicit tier", "[cli]") {
   std::string f;
   for (int i = 1; i <= 20; ++i) f += (i > 1 ? " & " : "") + std::string("F(p") + std::to_string(i) + ")";
   const nlohmann::json j = json_of(f, {"--automaton", "lazy"});

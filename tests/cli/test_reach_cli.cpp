@@ -42,7 +42,7 @@ TEST_CASE("reach: every cause in the JSON records", "[cli][reach]") {
   CHECK(by.at("OK wide side")["width"].get<double>() > by.at("OK wide side")["opening"].get<double>());
 }
 
-TEST_CASE("reach: text lines and the summary; names narrow it, unknown ones exit 2", "[cli][reach]") {
+TEST_CASE("reach: text lines and the summary, names narrow it, unknown ones exit 2", "[cli][reach]") {
   auto r = ltlmp::test::run_ltlmp("reach " + causes + " --location POST --object can");
   INFO(r.out);
   REQUIRE(r.rc == 0);

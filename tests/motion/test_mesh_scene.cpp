@@ -84,7 +84,7 @@ TEST_CASE("mesh scene: a cube mesh is checked as the box it is, hull or exact, p
   CHECK(padded_only > 10);
 }
 
-TEST_CASE("mesh scene: a concave mesh checked exactly lets the arm into it; its hull does not", "[motion][mesh]") {
+TEST_CASE("mesh scene: a concave mesh checked exactly lets the arm into it, its hull does not", "[motion][mesh]") {
   // A U-shaped bracket open towards the arm: two jaws and a back wall.
   const auto u = test::write_temp(
       "mesh_scene_u.obj", boxes_obj({{Eigen::Vector3d(0.0, 0.0, 0.12), Eigen::Vector3d(0.3, 0.3, 0.04)},

@@ -87,7 +87,7 @@ TEST_CASE("ROS_PACKAGE_PATH entries are search folders", "[resources]") {
   fs::remove_all(d);
 }
 
-TEST_CASE("URDFs as published: a slash too many after package:// is read, with a warning; no link is an error",
+TEST_CASE("URDFs as published: a slash too many after package:// is read, with a warning, no link is an error",
           "[resources]") {
   const fs::path d = scratch("published");
   touch(d / "pkgs" / "robo" / "meshes" / "l.stl");

@@ -85,7 +85,7 @@ TEST_CASE("malformed plan files are refused naming the key", "[plan_file]") {
   CHECK(read_plan_file("/no/such/plan.json").error.find("cannot read") != std::string::npos);
 }
 
-TEST_CASE("plan files with several arms round-trip; a bad arm entry names its key", "[plan_file][multi]") {
+TEST_CASE("plan files with several arms round-trip, a bad arm entry names its key", "[plan_file][multi]") {
   PlanFile p = sample();
   p.abstraction = "multi";
   p.motions.clear();
@@ -138,7 +138,7 @@ TEST_CASE("plan files with several arms round-trip; a bad arm entry names its ke
   }
 }
 
-TEST_CASE("plan files with several arms' motions round-trip; bad arm fields name their key", "[plan_file][multi]") {
+TEST_CASE("plan files with several arms' motions round-trip, bad arm fields name their key", "[plan_file][multi]") {
   PlanFile p = sample();
   p.abstraction = "multi";
   for (auto& s : p.steps) {

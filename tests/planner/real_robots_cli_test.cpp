@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <regex>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -270,4 +271,54 @@ TEST_CASE("bad robot descriptions exit 2 naming the file and the element", "[cli
   CHECK(r.rc == 2);
   CHECK(r.out.find("geometry.robot.group") != std::string::npos);
   CHECK(r.out.find("'hand_and_foot' is not a group") != std::string::npos);
+}
+
+TEST_CASE("panda_trays: only grasps from above reach into the trays, with side grasps alone the scene is refused "
+          "naming why",
+          "[planner][robots]") {
+  const std::string scene = src("data/scenarios/panda_trays.yaml");
+  for (int seed = 1; seed <= seeds(5); ++seed) {
+    INFO("seed " << seed);
+    const std::string json = tmp("trays_" + std::to_string(seed) + ".json");
+    auto r = ltlmp::test::run_ltlmp("plan " + scene + " --task deliver -q --seed " + std::to_string(seed) +
+                                    " --json " + json);
+    INFO(r.out);
+    REQUIRE(r.rc == 0);
+    auto p = ltlmp::planner::read_plan_file(json);
+    REQUIRE(p);
+    REQUIRE(!p.plan->motions.empty());
+    for (const auto& m : p.plan->motions) {
+      REQUIRE(m.grasp);
+      CHECK(m.grasp->kind == "top");
+      CHECK(m.grasp->approach[2] == Approx(-1.0).margin(1e-6));  // straight down
+    }
+    auto v = ltlmp::test::run_ltlmp("validate " + scene + " " + json);
+    INFO(v.out);
+    CHECK(v.rc == 0);
+  }
+  // The same scene with side grasps only: refused, the cause named.
+  std::ifstream g(src("data/scenarios/geometry/panda_trays.geometry.yaml"));
+  std::stringstream gs;
+  gs << g.rdbuf();
+  std::string geometry = gs.str();
+  const auto at = geometry.find("  approach: any");
+  REQUIRE(at != std::string::npos);
+  geometry.replace(at, 15, "  approach: side");
+  const std::string dir = src("data/scenarios/geometry");
+  geometry = std::regex_replace(geometry, std::regex(R"(\.\./\.\./robots)"), src("data/robots"));
+  const std::string side_geometry = tmp("trays_side.geometry.yaml");
+  std::ofstream(side_geometry) << geometry;
+  std::ifstream sc(scene);
+  std::stringstream ss;
+  ss << sc.rdbuf();
+  std::string scenario = ss.str();
+  scenario.replace(scenario.find("geometry/panda_trays.geometry.yaml"), 34, side_geometry);
+  const std::string side_scene = tmp("trays_side.yaml");
+  std::ofstream(side_scene) << scenario;
+  auto r = ltlmp::test::run_ltlmp("plan " + side_scene + " --task deliver -q");
+  INFO(r.out);
+  CHECK(r.rc == 2);
+  CHECK(r.out.find("location 'A1' is not reachable") != std::string::npos);
+  CHECK(r.out.find("fail by approach_line") != std::string::npos);
+  CHECK(r.out.find("touches obstacle:tray_A1") != std::string::npos);
 }

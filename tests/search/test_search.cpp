@@ -42,7 +42,7 @@ struct CountingVisitor {
 };
 }  // namespace
 
-TEST_CASE("Dijkstra finds least costs on random graphs; the path is valid", "[search]") {
+TEST_CASE("Dijkstra finds least costs on random graphs, the path is valid", "[search]") {
   std::mt19937 rng(7);
   for (int trial = 0; trial < 200; ++trial) {
     RandomGraph g = make(rng, 40);

@@ -259,7 +259,7 @@ TEST_CASE("viewer: a mesh above the triangle limit is drawn as its convex hull",
   CHECK(meshes.dump().size() < exact["scene"]["meshes"].dump().size());
 }
 
-TEST_CASE("viewer: mesh obstacles and objects share the table; an object's shape pose recentres its mesh",
+TEST_CASE("viewer: mesh obstacles and objects share the table, an object's shape pose recentres its mesh",
           "[viewer]") {
   const auto p = panda("panda_deliver_objects.json");
   motion::World w = *p.world;
