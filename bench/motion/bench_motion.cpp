@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <optional>
 #include <random>
 
@@ -88,6 +90,61 @@ void BM_LoadWorld(benchmark::State& state, const char* file) {
 }
 BENCHMARK_CAPTURE(BM_LoadWorld, baxter, "baxter.yaml")->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK_CAPTURE(BM_LoadWorld, pr2, "pr2.yaml")->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// The images' cost per grasp candidate (a turn of a grasp tried: IK of its
+// pre-grasp pose, then its controller's lines): issue 32's "no slower than
+// before per candidate" (docs/results.md "Grasps"). Scenes as shipped, and
+// with grasps from above as well.
+void BM_ImagesPerCandidate(benchmark::State& state, const char* file, bool any) {
+  const auto path = std::filesystem::path(LTLMP_SOURCE_DIR) / file;
+  std::string text;
+  {
+    std::ifstream f(path.parent_path() / "geometry" / (path.stem().string() + ".geometry.yaml"));
+    std::stringstream ss;
+    ss << f.rdbuf();
+    text = ss.str();
+  }
+  std::size_t candidates = 0;
+  double seconds = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::shared_ptr<const World> w;
+    if (any) {
+      // The scene's geometry with every kind of grasp, read as if it were
+      // the scenario's own file (relative paths as written).
+      std::ifstream sf(path);
+      std::stringstream ss;
+      ss << sf.rdbuf();
+      std::string scenario = ss.str();
+      scenario = scenario.substr(0, scenario.find("geometry: {include:"));
+      std::string g = text;
+      const auto at = g.find("approach: side");
+      if (at != std::string::npos) g.replace(at, 14, "approach: any ");
+      std::string indented;
+      std::istringstream lines(g);
+      for (std::string line; std::getline(lines, line);) indented += "  " + line + "\n";
+      w = load_world_string(scenario + "geometry:\n" + indented, path.parent_path() / "geometry" / "any.yaml");
+    } else {
+      w = load_world(path);
+    }
+    candidates = w->candidates_tried;
+    benchmark::DoNotOptimize(w);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  state.counters["candidates"] = static_cast<double>(candidates);
+  state.counters["ms_per_candidate"] =
+      1e3 * seconds / (static_cast<double>(candidates) * static_cast<double>(state.iterations()));
+}
+BENCHMARK_CAPTURE(BM_ImagesPerCandidate, panda_side, "data/scenarios/panda_table.yaml", false)
+    ->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ImagesPerCandidate, panda_any, "data/scenarios/panda_table.yaml", true)
+    ->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ImagesPerCandidate, ur5_side, "data/scenarios/ur5_table.yaml", false)
+    ->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ImagesPerCandidate, baxter_real_side, "data/scenarios/baxter_real.yaml", false)
+    ->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ImagesPerCandidate, trays_any, "data/scenarios/panda_trays.yaml", false)
+    ->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_ForwardKinematicsBaxter(benchmark::State& state) {
   const auto& r = baxter()->robot;

@@ -211,7 +211,8 @@ struct CollisionScene::Impl {
   std::vector<NearMesh> near_meshes;
   fcl::DistanceRequestd distance_request;
 
-  Impl(const World& w, double pad, MeshCheck mc) : world(w), padding(pad), meshes(mc), frames(w.robot.dof() + 1) {
+  Impl(const World& w, double pad, MeshCheck mc, bool exact_gripper = false)
+      : world(w), padding(pad), meshes(mc), frames(w.robot.dof() + 1) {
     if (!(pad >= 0.0) || !std::isfinite(pad))
       throw std::invalid_argument("collision padding must be a non-negative number of metres");
     const auto& bodies = w.robot.bodies();
@@ -231,8 +232,9 @@ struct CollisionScene::Impl {
       if (b < w.foreign_body.size() && w.foreign_body[b]) continue;  // another arm's: checked where it stands
       for (Shape s : bodies[b].shapes) {
         if (w.capsules && s.kind == Shape::Kind::cylinder) s.kind = Shape::Kind::capsule;
+        const bool gripper = exact_gripper && b < w.gripper_body.size() && w.gripper_body[b];
         RobotShape rs{b, bodies[b].frame, s.pose,
-                      make_object(make_geometry(s, meshes)),
+                      make_object(make_geometry(s, gripper ? MeshCheck::exact : meshes)),
                       Entity{bodies[b].frame == 0 ? Role::robot_static : Role::robot_moving, b}};
         if (rs.frame == 0) fixed.push_back(std::move(rs));
         else moving.push_back(std::move(rs));
@@ -610,6 +612,10 @@ CollisionScene::CollisionScene(const World& world, double padding)
     : CollisionScene(world, padding, world.collision) {}
 CollisionScene::CollisionScene(const World& world, double padding, MeshCheck meshes)
     : impl_(std::make_unique<Impl>(world, padding, meshes)) {
+  impl_->apply(world.initial, /*validate=*/world.initial.placement.size() == world.objects.size());
+}
+CollisionScene::CollisionScene(const World& world, double padding, MeshCheck meshes, bool exact_gripper)
+    : impl_(std::make_unique<Impl>(world, padding, meshes, exact_gripper)) {
   impl_->apply(world.initial, /*validate=*/world.initial.placement.size() == world.objects.size());
 }
 CollisionScene::~CollisionScene() = default;

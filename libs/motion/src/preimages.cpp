@@ -197,10 +197,13 @@ std::size_t try_candidate(const World& w, ImageScenes& s, std::size_t l, std::si
 }
 }  // namespace
 
-ImageScenes::ImageScenes(const World& w) : padded(w), contact(w, 0.0, MeshCheck::exact) {}
+// The lines: the world's mesh check (hulls by default, as planning checks)
+// but the gripper's own links exact; the planner and validate recheck them
+// exactly everywhere, which only accepts more.
+ImageScenes::ImageScenes(const World& w) : padded(w), contact(w, 0.0, w.collision, true) {}
 
-void images_at(const World& w, ImageScenes& s, std::size_t l, std::size_t o, GraspImages& im,
-               std::vector<ReachRecord>* records) {
+std::size_t images_at(const World& w, ImageScenes& s, std::size_t l, std::size_t o, GraspImages& im,
+                      std::vector<ReachRecord>* records) {
   const auto& g = w.grasp;
   im = GraspImages{};
   IkOptions ik;
@@ -230,7 +233,9 @@ void images_at(const World& w, ImageScenes& s, std::size_t l, std::size_t o, Gra
     }
     kept[c.grasp] += n;
   }
-  if (!records) return;
+  std::size_t n_tried = 0;
+  for (auto t : tried) n_tried += t;
+  if (!records) return n_tried;
   for (std::size_t gi = 0; gi < n_grasps; ++gi) {
     ReachRecord r = best[gi];
     r.location = l;
@@ -242,6 +247,7 @@ void images_at(const World& w, ImageScenes& s, std::size_t l, std::size_t o, Gra
     if (kept[gi] > 0) r.cause = ReachCause::none;
     records->push_back(std::move(r));
   }
+  return n_tried;
 }
 
 void compute_images(World& w, const std::string& file, bool every_location) {
@@ -249,9 +255,10 @@ void compute_images(World& w, const std::string& file, bool every_location) {
   const std::size_t n_obj = w.objects.size();
   w.images.assign(w.locations.size(), std::vector<GraspImages>(n_obj));
   w.unreachable.clear();
+  w.candidates_tried = 0;
   for (std::size_t l = 0; l < w.locations.size(); ++l) {
     for (std::size_t o = 0; o < n_obj; ++o) {
-      images_at(w, scenes, l, o, w.images[l][o], nullptr);
+      w.candidates_tried += images_at(w, scenes, l, o, w.images[l][o], nullptr);
       if (w.images[l][o].grasp_pre.empty()) w.unreachable.emplace_back(l, o);
     }
     // One object that cannot be grasped here only removes GRASP/PLACE of it
@@ -309,7 +316,7 @@ void compute_handoffs(World& owner, const std::vector<std::shared_ptr<World>>& a
           // both arms (the same object, the same spec).
           const auto sg = G.side_grasp(o);
           if (!sg || R.side_grasp(o) != sg || !G.fits(o, *sg) || !R.fits(o, *sg)) continue;
-          CollisionScene gscene(G), rscene(R), gcontact(G, 0.0, MeshCheck::exact), rcontact(R, 0.0, MeshCheck::exact);
+          CollisionScene gscene(G), rscene(R), gcontact(G, 0.0, G.collision, true), rcontact(R, 0.0, R.collision, true);
           const auto& gc = G.grasp;
           IkOptions ik;
           ik.restarts = gc.restarts;

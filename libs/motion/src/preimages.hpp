@@ -21,8 +21,9 @@ struct ImageScenes {
 // The images of (l, o) into im: up to max_solutions per grasp, candidate by
 // candidate. With `records`, one ReachRecord per grasp of the object is
 // appended (the cause that killed the grasp's furthest candidate).
-void images_at(const World& w, ImageScenes& s, std::size_t l, std::size_t o, GraspImages& im,
-               std::vector<ReachRecord>* records);
+// Returns the number of candidates tried.
+std::size_t images_at(const World& w, ImageScenes& s, std::size_t l, std::size_t o, GraspImages& im,
+                      std::vector<ReachRecord>* records);
 
 // Fills w.images and w.unreachable (the pairs without a collision-free
 // pre-image); throws GeometryError naming the first location that has none

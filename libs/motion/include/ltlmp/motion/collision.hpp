@@ -42,6 +42,10 @@ class CollisionScene {
   // ... and meshes checked as their hulls or exactly (World::collision is
   // what the planner uses; validate checks MeshCheck::exact, no padding).
   CollisionScene(const World& world, double padding, MeshCheck meshes);
+  // ... with the gripper's links (World::gripper_body, the fingers) checked
+  // as their exact meshes whatever `meshes` says (a concave gripper's hull
+  // fills its own jaws): the controller's lines at load time.
+  CollisionScene(const World& world, double padding, MeshCheck meshes, bool exact_gripper);
   ~CollisionScene();
   CollisionScene(CollisionScene&&) noexcept;
   CollisionScene& operator=(CollisionScene&&) noexcept;

@@ -187,6 +187,9 @@ class World {
   // impossible (the planner leaves them out of the product). Not an error
   // unless a location has no pre-image for any object.
   std::vector<std::pair<std::size_t, std::size_t>> unreachable;
+  // Grasp candidates (turns of a grasp) the images were sought at: the
+  // unit of their cost (bench_motion's BM_ImagesPerCandidate).
+  std::size_t candidates_tried = 0;
 
   // Several arms (geometry.robot.arms, docs/geometry.md "Arms"). The World
   // load_world returns lists one World per arm in `arms` (robot.arms'
