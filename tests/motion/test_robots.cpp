@@ -73,6 +73,11 @@ TEST_CASE("robots: every example-robot-data URDF loads with its SRDF and meshes"
       {"talos_data/robots/talos_left_arm.urdf", "talos_data/srdf/talos.srdf", 17, 16, 15,
        113, 432,
        {{"l_arm", 6}, {"all", 6}, {"all_arms", 6}, {"all_arms_torso", 6}, {"l_arm_torso", 6}}},
+      {"ur_description/urdf/ur3_gripper.urdf", "ur_description/srdf/ur3_gripper.srdf", 11, 10, 7, 17, 0, {}},
+      // No SRDF published for these (scene init finds their arms in the URDF).
+      {"ur_description/urdf/ur10_robot.urdf", "", 11, 10, 7, 0, 0, {}},
+      {"tiago_description/robots/tiago.urdf", "", 78, 77, 32, 0, 0, {}},
+      {"tiago_description/robots/tiago_dual.urdf", "", 130, 129, 59, 0, 0, {}},
   };
   // Every URDF in the tree is in the list.
   std::set<std::string> listed, found;
@@ -87,9 +92,12 @@ TEST_CASE("robots: every example-robot-data URDF loads with its SRDF and meshes"
     const UrdfInfo info = RobotModel::inspect(robots() / d.urdf);
     CHECK(info.links.size() == d.links);
     CHECK(info.joints.size() == d.joints);
-    Srdf srdf = read_srdf(robots() / d.srdf);
-    CHECK(check_srdf(srdf, info).size() == d.warnings);
-    CHECK(srdf.disabled.size() == d.disabled);
+    Srdf srdf;
+    if (*d.srdf) {
+      srdf = read_srdf(robots() / d.srdf);
+      CHECK(check_srdf(srdf, info).size() == d.warnings);
+      CHECK(srdf.disabled.size() == d.disabled);
+    }
     // Every mesh resolves through the package and reads with its scale.
     std::size_t meshes = 0;
     for (const auto& l : info.links)
