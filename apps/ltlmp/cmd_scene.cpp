@@ -79,7 +79,8 @@ Runner setup(CLI::App& app) {
     o.output = opt->output;
     o.name = opt->name;
     if (!opt->quiet) o.note = [](const std::string& n) { fmt::print(stderr, "ltlmp scene init: {}\n", n); };
-    if (const auto why = planner::check_writable(opt->output); !why.empty()) throw BadInput("init: " + why);
+    if (const auto why = planner::check_writable(opt->output); !why.empty())
+      throw BadInput("init: -o " + opt->output + ": " + why);
     sceneinit::Result r;
     try {
       r = sceneinit::scene_init(o);

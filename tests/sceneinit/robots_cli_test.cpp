@@ -111,3 +111,34 @@ TEST_CASE("scene init: Baxter (arms found in the URDF, the SRDF's disabled pairs
                               "/baxter_description/srdf/baxter_manipulation.srdf", 2);
 }
 #endif
+
+TEST_CASE("scene init: a group that lists the hand's joints plans its chain, the hand grips", "[sceneinit][robots]") {
+  init_and_plan("panda_arm_and_hand", "--urdf " + robots + "/panda_description/urdf/panda.urdf --srdf " + robots +
+                                          "/panda_description/srdf/panda.srdf --group arm_and_hand", 1);
+}
+
+TEST_CASE("scene init: bad input names the problem and exits 2", "[sceneinit][cli]") {
+  const std::string panda = "--urdf " + robots + "/panda_description/urdf/panda.urdf";
+  struct Case {
+    std::string args, says;
+  } cases[] = {
+      {panda + packages + " --group nope -o " + tmp("x.yaml"), "'nope' is no SRDF group and no arm of"},
+      {panda + packages + " --group nope -o " + tmp("x.yaml"), "(arms: arm (panda_link7))"},
+      {"--urdf " + src("data/robots/planar3.urdf") + " -o " + tmp("x.yaml"), "no arm found"},
+      {panda + packages + " --objects 2 -o " + tmp("x.yaml"), "--objects must be at least 3"},
+      {panda + packages + " --table 1,2 -o " + tmp("x.yaml"), "expected three numbers W,D,H"},
+      {panda + packages + " --table a,b,c -o " + tmp("x.yaml"), "expected W,D,H in metres"},
+      {panda + packages + " -o /nonexistent-folder/x.yaml", "/nonexistent-folder"},
+      {panda + packages + " --base-link panda_link0 -o " + tmp("x.yaml"), "--base-link needs --tool-link"},
+      {panda + packages + " --base-link panda_link0 --tool-link nope -o " + tmp("x.yaml"), "tool link 'nope' is not a link"},
+      {"--urdf " + src("no/such.urdf") + " -o " + tmp("x.yaml"), "no/such.urdf"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.args);
+    auto r = ltlmp::test::run_ltlmp("scene init " + c.args);
+    INFO(r.out);
+    CHECK(r.rc == 2);
+    CHECK(r.out.find(c.says) != std::string::npos);
+    CHECK(r.out.find("internal error") == std::string::npos);
+  }
+}

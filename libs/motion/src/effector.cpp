@@ -607,7 +607,9 @@ std::vector<ArmFound> find_arms(const std::filesystem::path& urdf, const Srdf* s
       out = from_tree;
     }
   }
-  if (out.empty()) throw GeometryError(urdf.string() + ": no arm found (no chain of three or more movable joints)");
+  if (out.empty())
+    throw GeometryError(urdf.string() + ": no arm found (no run of four or more movable joints that are not a "
+                                        "gripper's; give --base-link and --tool-link)");
   for (auto& a : out) {
     a.effector = analyse_effector(tree, urdf, a.tip, opt);
     if (srdf) a.state = state_for(*srdf, a);

@@ -19,6 +19,7 @@
 
 #include <ltlmp/motion/collision.hpp>
 #include <ltlmp/motion/errors.hpp>
+#include <ltlmp/motion/planning_group.hpp>
 #include <ltlmp/motion/robot_model.hpp>
 #include <ltlmp/motion/srdf.hpp>
 #include <ltlmp/planner/task_plan.hpp>
@@ -251,7 +252,14 @@ Result scene_init(const Options& o) {
     k.found = a;
     k.name = a.name;
     const auto& e = a.effector;
-    if (!a.group.empty()) {
+    // An SRDF group whose chain is the arm's plans as `group`; one that
+    // lists the hand's joints too (or no chain) as the chain from the root.
+    bool group_is_chain = false;
+    if (!a.group.empty() && srdf) try {
+        group_is_chain = motion::planning_chain(*srdf, info, a.group).joints == a.joints;
+      } catch (const GeometryError&) {
+      }
+    if (group_is_chain) {
       k.group = a.group;
     } else {
       k.base_link = a.base;
