@@ -110,6 +110,41 @@ TEST_CASE("IK round trips FK(IK(pose)) = pose within 1e-4 m", "[motion][ik]") {
   }
 }
 
+TEST_CASE("IK with a free turn reaches a five-joint arm's poses turned about an axis", "[motion][ik]") {
+  // A pose the five-joint arm reaches, turned about a vertical line through
+  // a point near it: the exact IK cannot reach the turned pose (five joints
+  // hold only some turns), the free-turn IK finds a turn it reaches — and
+  // that is the reached pose turned back about the same line.
+  const RobotModel r = RobotModel::load(source("tests/sceneinit/data/five_joint_arm.urdf"), "base", "hand");
+  REQUIRE(r.dof() == 5);
+  std::mt19937_64 rng(5);
+  int exact = 0, turned_ok = 0;
+  const int trials = 30;
+  for (int t = 0; t < trials; ++t) {
+    const auto q = ltlmp::motion::test::random_configuration(r, rng);
+    const Eigen::Isometry3d reached = r.tool_pose(q);
+    const FreeTurn free{reached.translation() + Eigen::Vector3d(0.01, -0.02, 0.0), Eigen::Vector3d::UnitZ()};
+    const Eigen::Isometry3d target = turned(reached, free, 0.7);
+    IkOptions o;
+    o.seed = static_cast<std::uint64_t>(t + 1);
+    o.restarts = 10;
+    if (!solve_ik(r, target, o).empty()) ++exact;
+    const auto sols = solve_ik_turn(r, target, free, o);
+    if (sols.empty()) continue;
+    ++turned_ok;
+    for (const auto& s : sols) {
+      REQUIRE(r.within_limits(s.q));
+      const Eigen::Isometry3d want = turned(target, free, s.turn), got = r.tool_pose(s.q);
+      CHECK((got.translation() - want.translation()).norm() < 1e-4);
+      CHECK(Eigen::AngleAxisd(got.linear() * want.linear().transpose()).angle() < 1e-3);
+      // The turned pose keeps the approach's tilt from the axis (a turn about z).
+      CHECK(std::abs(got.linear().col(0).z() - target.linear().col(0).z()) < 1e-3);
+    }
+  }
+  CHECK(exact <= trials / 10);
+  CHECK(turned_ok >= trials * 8 / 10);
+}
+
 TEST_CASE("Robot loading errors name the problem", "[motion][errors]") {
   auto expect = [](auto&& f, const std::string& needle) {
     try {

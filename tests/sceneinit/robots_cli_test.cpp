@@ -6,6 +6,7 @@
 // exact meshes — with nothing edited by hand.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -111,6 +112,22 @@ TEST_CASE("scene init: Baxter (arms found in the URDF, the SRDF's disabled pairs
                               "/baxter_description/srdf/baxter_manipulation.srdf", 2);
 }
 #endif
+
+TEST_CASE("scene init: a five-joint arm grasps round objects at the turns it reaches", "[sceneinit][robots]") {
+  // Five joints reach a position and an approach but only some turns about
+  // it: no turn of the grid of candidates (15 and 30 degrees) is one, so a
+  // plan exists only when the turn is solved with the joints.
+  init_and_plan("five_joint_arm", "--urdf " + src("tests/sceneinit/data/five_joint_arm.urdf"), 1);
+  const auto p = ltlmp::planner::read_plan_file(tmp("five_joint_arm_deliver_1.json"));
+  REQUIRE(p);
+  std::size_t off_grid = 0;
+  for (const auto& m : p.plan->motions) {
+    REQUIRE(m.grasp.has_value());
+    const double deg = m.grasp->yaw * 180.0 / 3.14159265358979323846;
+    if (std::abs(deg / 15.0 - std::round(deg / 15.0)) > 0.02) ++off_grid;
+  }
+  CHECK(off_grid > 0);
+}
 
 TEST_CASE("scene init: a group that lists the hand's joints plans its chain, the hand grips", "[sceneinit][robots]") {
   init_and_plan("panda_arm_and_hand", "--urdf " + robots + "/panda_description/urdf/panda.urdf --srdf " + robots +

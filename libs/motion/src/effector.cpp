@@ -205,6 +205,22 @@ Effector analyse_effector_kind(const Tree& tree, const std::filesystem::path& ur
     }
     if (topmost) roots.push_back(j);
   }
+  // A linkage's bars (a parallel gripper's second link, turned through a
+  // mimic joint and carrying no joint below) are no fingers of their own:
+  // when exactly two roots carry a further joint, those two are the fingers.
+  if (roots.size() > 2) {
+    std::vector<const UrdfJointInfo*> deep;
+    for (const auto* r : roots) {
+      std::vector<std::string> under;
+      tree.below(r->child, under);
+      for (const auto& l : under)
+        if (const UrdfJointInfo* j = tree.info.joint(tree.info.link(l)->parent_joint); j && tree.movable(*j)) {
+          deep.push_back(r);
+          break;
+        }
+    }
+    if (deep.size() == 2) roots = deep;
+  }
   // The tip's own geometry is the effector's too (a flange's face).
   std::vector<std::string> with_tip = below;
   with_tip.push_back(tip);
@@ -273,6 +289,24 @@ Effector analyse_effector_kind(const Tree& tree, const std::filesystem::path& ur
         if (!across || n + 1 == e.fingers[i].size()) kept.push_back(l);
       }
       e.fingers[i] = std::move(kept);
+    }
+    // The gap is the tips': a link nearer the closing axis than its tip (a
+    // linkage's gear, meshing with the other finger's at the middle) holds
+    // nothing and would close the gap; it stays a link of the hand.
+    for (std::size_t i = 0; i < 2; ++i) {
+      const double side = (tipc[i] - mid).dot(c) > 0.0 ? 1.0 : -1.0;
+      auto inner = [&](const std::string& l) {
+        double in = std::numeric_limits<double>::infinity();
+        for (std::size_t k = 0; k < placed.shapes.size(); ++k)
+          if (placed.shape_link[k] == l) {
+            const Interval x = along(*placed.shapes[k], c);
+            in = std::min(in, side > 0 ? x.lo - mid.dot(c) : mid.dot(c) - x.hi);
+          }
+        return in;
+      };
+      const std::string tip_link = e.fingers[i].back();
+      const double tip_inner = inner(tip_link);
+      std::erase_if(e.fingers[i], [&](const std::string& l) { return l != tip_link && inner(l) < tip_inner - 1e-3; });
     }
     // Measured between the fingertips across the closing axis (y of the tool frame).
     try {

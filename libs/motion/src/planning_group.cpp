@@ -2,6 +2,8 @@
 
 #include "ltlmp/motion/errors.hpp"
 
+#include <algorithm>
+
 namespace ltlmp::motion {
 namespace {
 bool movable(const UrdfJointInfo* j) {
@@ -24,8 +26,14 @@ PlanningChain planning_chain(const Srdf& srdf, const UrdfInfo& urdf, const std::
     c.base = base;
     c.tip = tip;
   } else {
-    for (const auto& j : e.joints)
-      if (movable(urdf.joint(j))) c.joints.push_back(j);
+    // A group's links bring their parent joints (srdfdom's rule), so a
+    // group of a hand's links is its joints, not an empty group.
+    std::vector<std::string> names = e.joints;
+    for (const auto& l : e.links)
+      if (const UrdfLinkInfo* li = urdf.link(l); li && !li->parent_joint.empty()) names.push_back(li->parent_joint);
+    for (const auto& j : names)
+      if (movable(urdf.joint(j)) && std::find(c.joints.begin(), c.joints.end(), j) == c.joints.end())
+        c.joints.push_back(j);
     if (c.joints.empty()) throw GeometryError(what + " has no movable joint");
     std::tie(c.base, c.tip) = urdf.chain_of(c.joints, what);
   }

@@ -35,10 +35,13 @@ struct LineFailure {
 // pose(t), t = 1/n ... 1, by IK continued from the previous configuration;
 // every configuration (q0 included) must be accepted. Empty when IK fails,
 // the arm jumps (a wrist flip is not a straight tool line) or a
-// configuration is rejected; `why` then says which, and where.
+// configuration is rejected; `why` then says which, and where. With `free`
+// (base frame), each pose may turn about that line (an arm of fewer than six
+// joints following a round object's grasp: the turn drifts as it must).
 template <class Pose>
 std::vector<Configuration> tool_line(const World& w, const Configuration& q0, double length, Pose&& pose,
-                                     CollisionScene& scene, const IkOptions& near, LineFailure* why = nullptr) {
+                                     CollisionScene& scene, const IkOptions& near, LineFailure* why = nullptr,
+                                     const FreeTurn* free = nullptr) {
   const auto n = static_cast<std::size_t>(std::max(1.0, std::ceil(length / 0.01)));
   std::vector<Configuration> line{q0};
   auto blocked = [&](const Configuration& q, std::size_t t) {
@@ -47,8 +50,18 @@ std::vector<Configuration> tool_line(const World& w, const Configuration& q0, do
     return true;
   };
   if (blocked(q0, 0)) return {};
+  double turn = 0.0;  // with a free turn: how far the line has turned so far
   for (std::size_t t = 1; t <= n; ++t) {
-    auto q = ik_descend(w.robot, w.to_base(pose(static_cast<double>(t) / static_cast<double>(n))), line.back(), near);
+    const Eigen::Isometry3d target = w.to_base(pose(static_cast<double>(t) / static_cast<double>(n)));
+    std::optional<Configuration> q;
+    if (free) {
+      if (auto s = ik_descend_turn(w.robot, turned(target, *free, turn), *free, line.back(), near)) {
+        turn += s->turn;
+        q = std::move(s->q);
+      }
+    } else {
+      q = ik_descend(w.robot, target, line.back(), near);
+    }
     if (!q || jump(w.robot, *q, line.back()) > 0.25) {
       if (why) *why = {static_cast<double>(t) / static_cast<double>(n), q ? "a joint jumps" : "no IK", std::nullopt};
       return {};
@@ -73,10 +86,45 @@ void contact_into(ReachRecord& r, const std::optional<Contact>& c) {
 // Candidate c of object o at location l: up to `want` distinct pre-images
 // whose approach and lift lines are free, appended to im. With `why`, the
 // furthest cause among the IK solutions that were not kept.
-std::size_t try_candidate(const World& w, ImageScenes& s, std::size_t l, std::size_t o, const GraspCandidate& c,
+// An arm of fewer than six joints reaches a grasp of a body of revolution
+// (one of any turn) only at the turns its kinematics allow, which a grid of
+// turns misses: the candidate is turned to the nearest such turn (IK over
+// the joints and the turn about the object's axis), nothing when none
+// converges. Six joints or more, or a grasp of a few turns: c as it is.
+// The object's axis (base frame) when candidate c may turn about it.
+std::optional<FreeTurn> free_turn(const World& w, std::size_t l, std::size_t o, const GraspCandidate& c) {
+  if (w.robot.dof() >= 6 || !w.objects[o].grasps[c.grasp].turns.empty()) return std::nullopt;
+  const Eigen::Isometry3d rest = w.resting_pose(l, o);
+  const Eigen::Isometry3d to_base = w.base_pose.inverse();
+  return FreeTurn{to_base * rest.translation(), to_base.linear() * rest.linear().col(2)};
+}
+
+GraspCandidate reachable_turn(const World& w, std::size_t l, std::size_t o, const GraspCandidate& c,
+                              const IkOptions& ik, std::span<const double> seed) {
+  const auto free = free_turn(w, l, o, c);
+  if (!free) return c;
+  const Eigen::Isometry3d rest = w.resting_pose(l, o);
+  IkOptions one = ik;
+  one.max_solutions = 1;
+  const auto found = solve_ik_turn(w.robot, w.to_base(candidate_pose(c, w.grasp.pregrasp_distance, 0.0)), *free, one, seed);
+  if (found.empty()) return c;
+  const double d = found.front().turn;
+  const FreeTurn world_free{rest.translation(), rest.linear().col(2)};
+  GraspCandidate t = c;
+  t.turn = std::remainder(c.turn + d, 2.0 * std::numbers::pi);
+  t.tool = turned(c.tool, world_free, d);
+  t.approach = Eigen::AngleAxisd(d, world_free.axis.normalized()) * c.approach;
+  t.yaw = std::remainder(c.yaw + d, 2.0 * std::numbers::pi);
+  return t;
+}
+
+std::size_t try_candidate(const World& w, ImageScenes& s, std::size_t l, std::size_t o, const GraspCandidate& given,
                           IkOptions ik, std::size_t want, GraspImages& im, ReachRecord* why) {
   const auto& g = w.grasp;
   const std::size_t n_obj = w.objects.size();
+  const GraspCandidate c = reachable_turn(
+      w, l, o, given, ik, im.grasp_pre.empty() ? std::span<const double>(w.home) : std::span<const double>(im.grasp_pre.front()));
+  const std::optional<FreeTurn> about = free_turn(w, l, o, c);
   ReachRecord rec;
   rec.yaw = c.yaw;
   rec.approach = c.approach;
@@ -154,7 +202,7 @@ std::size_t try_candidate(const World& w, ImageScenes& s, std::size_t l, std::si
     s.contact.set_opening(w.approach_opening(o, c.grasp));
     auto approach = tool_line(
         w, q_pre, g.pregrasp_distance, [&](double t) { return candidate_pose(c, g.pregrasp_distance * (1.0 - t), 0.0); },
-        s.contact, near, why ? &lf : nullptr);
+        s.contact, near, why ? &lf : nullptr, about ? &*about : nullptr);
     if (approach.empty()) {
       rec.fraction = lf.fraction;
       rec.how = lf.how;
@@ -165,7 +213,7 @@ std::size_t try_candidate(const World& w, ImageScenes& s, std::size_t l, std::si
     s.contact.set_state(holding);
     auto lift = tool_line(
         w, approach.back(), g.lift, [&](double t) { return candidate_pose(c, 0.0, g.lift * t); }, s.contact, near,
-        why ? &lf : nullptr);
+        why ? &lf : nullptr, about ? &*about : nullptr);
     if (lift.empty()) {
       rec.fraction = lf.fraction;
       rec.how = lf.how;

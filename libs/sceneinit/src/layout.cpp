@@ -68,11 +68,16 @@ std::vector<Probe> probe_table(const motion::World& w, const Table& t, const Thi
                                    w.grasp.pregrasp_distance * d;
         pres.push_back(tool(d, z.cross(d), at));
       }
+      // Fewer than six joints: the probe object is round, so any turn about
+      // the vertical through the point will do (as its grasps will).
+      const Eigen::Isometry3d to_base = w.base_pose.inverse();
+      const motion::FreeTurn free{to_base * p.xyz, to_base.linear() * z};
+      auto ok = [&](std::span<const double> c) { return !scene.in_collision(c); };
       for (std::size_t k = 0; k < pres.size(); ++k) {
         ik.seed = ++seed;
-        const auto q = motion::solve_ik(w.robot, w.to_base(pres[k]), ik, w.home,
-                                        [&](std::span<const double> c) { return !scene.in_collision(c); });
-        if (!q.empty()) (k < 2 ? p.top : p.side) += 1;
+        const bool found = w.robot.dof() < 6 ? !motion::solve_ik_turn(w.robot, w.to_base(pres[k]), free, ik, w.home, ok).empty()
+                                             : !motion::solve_ik(w.robot, w.to_base(pres[k]), ik, w.home, ok).empty();
+        if (found) (k < 2 ? p.top : p.side) += 1;
       }
       if (p.top + p.side > 0) out.push_back(p);
     }

@@ -161,17 +161,23 @@ std::vector<Thing> make_objects(const motion::World& w, const motion::Effector& 
   const double grasp_height = std::max(0.5 * height, e.below + w.padding + 0.015);
   if (grasp_height > 0.8 * height) height = std::min(0.3, grasp_height / 0.8);
   static const char* names[] = {"can", "box", "cup", "block", "jar", "brick", "bottle", "tin"};
+  static const char* round_names[] = {"can", "cup", "jar", "bottle", "tin", "mug", "glass", "pot"};
+  // An arm of fewer than six joints holds a box only at the turns its
+  // kinematics allow; a cylinder it grasps at whatever turn it reaches.
+  const bool round_only = w.robot.dof() < 6;
   std::vector<Thing> out;
   for (std::size_t i = 0; i < n; ++i) {
     Thing t;
-    t.name = i < 8 ? names[i] : fmt::format("object{}", i + 1);
-    t.cylinder = i % 2 == 0;
+    t.name = i < 8 ? (round_only ? round_names[i] : names[i]) : fmt::format("object{}", i + 1);
+    t.cylinder = round_only || i % 2 == 0;
     t.width = t.depth = width;
     t.height = t.cylinder ? height : std::max(0.8 * height, grasp_height / 0.85);
     if (grasp_height > 0.5 * t.height + 1e-6) t.grasp_height = grasp_height;
     out.push_back(t);
   }
-  notes.push_back(fmt::format("{} objects {:.3f} m across (cylinders and square boxes), {:.3f} m tall", n, width, height));
+  notes.push_back(fmt::format("{} objects {:.3f} m across ({}), {:.3f} m tall", n, width,
+                              round_only ? "cylinders: the arm has fewer than six joints" : "cylinders and square boxes",
+                              height));
   return out;
 }
 

@@ -57,4 +57,35 @@ using Configuration = std::vector<double>;
     std::span<const double> seed_configuration = {},
     const std::function<bool(std::span<const double>)>& accept = {}, IkTrace* trace = nullptr);
 
+// A turn left free: the target turned by any angle about the line through
+// `point` along unit `axis` (base frame) is as good as the target itself —
+// a grasp of a body of revolution, which an arm of fewer than six joints
+// reaches only at the turns its kinematics allow.
+struct FreeTurn {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+};
+
+// The target turned by `turn` about the free line.
+[[nodiscard]] Eigen::Isometry3d turned(const Eigen::Isometry3d& target, const FreeTurn& free, double turn);
+
+struct TurnSolution {
+  Configuration q;
+  double turn = 0.0;  // rad about FreeTurn::axis, wrapped into [-pi, pi]
+};
+
+// One descent over the joints and the turn from `start` and turn 0.
+[[nodiscard]] std::optional<TurnSolution> ik_descend_turn(const RobotModel& robot, const Eigen::Isometry3d& target,
+                                                          const FreeTurn& free, std::span<const double> start,
+                                                          const IkOptions& options = {}, IkTrace* trace = nullptr);
+
+// Damped least squares over the joints and the turn together (the turn's
+// column of the Jacobian is the motion of the turned target), from `start`
+// and turn 0; then solve_ik's restarts. A solution reaches
+// turned(target, free, turn) within the tolerances.
+[[nodiscard]] std::vector<TurnSolution> solve_ik_turn(
+    const RobotModel& robot, const Eigen::Isometry3d& target, const FreeTurn& free, const IkOptions& options = {},
+    std::span<const double> seed_configuration = {},
+    const std::function<bool(std::span<const double>)>& accept = {}, IkTrace* trace = nullptr);
+
 }  // namespace ltlmp::motion
