@@ -6,10 +6,7 @@
 // bad input (an unknown location or object names the valid ones).
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
-#include <nlohmann/json.hpp>
 
-#include <array>
-#include <cmath>
 #include <map>
 #include <memory>
 
@@ -32,54 +29,6 @@ std::string names_of(const auto& items) {
   std::string out;
   for (const auto& i : items) out += (out.empty() ? "" : ", ") + i.name;
   return out;
-}
-
-// One record as JSON (Python's Scenario.reach() returns the same keys).
-nlohmann::json reach_json(const motion::World& world, const motion::ReachRecord& r) {
-  const motion::World& w = world.arms.empty() ? world : *world.arms.at(r.arm);
-  const motion::Grasp& g = w.objects.at(r.object).grasps.at(r.grasp);
-  nlohmann::json j{{"location", w.locations.at(r.location).name},
-                   {"object", w.objects.at(r.object).name},
-                   {"grasp", g.name},
-                   {"kind", motion::to_string(g.kind)},
-                   {"reachable", r.cause == motion::ReachCause::none},
-                   {"cause", r.cause == motion::ReachCause::none ? nlohmann::json(nullptr)
-                                                                 : nlohmann::json(motion::to_string(r.cause))},
-                   {"images", r.images},
-                   {"candidates", r.candidates},
-                   {"yaw", r.yaw},
-                   {"approach", {r.approach.x(), r.approach.y(), r.approach.z()}},
-                   {"text", motion::describe(w, r)}};
-  if (!w.arm_name.empty()) j["arm"] = w.arm_name;
-  using C = motion::ReachCause;
-  switch (r.cause) {
-    case C::too_wide:
-      j["width"] = r.width;
-      j["opening"] = r.opening;
-      break;
-    case C::ik:
-      if (std::isfinite(r.position_error)) {
-        j["position_error"] = r.position_error;
-        j["orientation_error"] = r.orientation_error;
-      }
-      break;
-    case C::joint_limits: {
-      auto& ls = j["limits"] = nlohmann::json::array();
-      for (const auto& l : r.limits)
-        ls.push_back({{"joint", l.joint}, {"value", l.value}, {"lower", l.lower}, {"upper", l.upper}});
-      break;
-    }
-    case C::self_collision:
-    case C::collision: j["contact"] = {r.first, r.second}; break;
-    case C::approach_line:
-    case C::lift_line:
-      j["fraction"] = r.fraction;
-      j["how"] = r.how;
-      if (!r.first.empty()) j["contact"] = {r.first, r.second};
-      break;
-    case C::none: break;
-  }
-  return j;
 }
 
 Runner setup(CLI::App& app) {
@@ -121,9 +70,8 @@ Runner setup(CLI::App& app) {
     }
     const auto records = motion::reach(*world, ro);
     if (opt->format == "json") {
-      nlohmann::json out = nlohmann::json::array();
-      for (const auto& r : records) out.push_back(reach_json(*world, r));
-      fmt::print("{}\n", out.dump(2));
+      // The keys of motion::reach_json (Python's Scenario.reach() returns the same).
+      fmt::print("{}\n", motion::reach_json(*world, records, 2));
       return kExitOk;
     }
     std::map<std::string, std::size_t> causes;

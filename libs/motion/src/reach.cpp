@@ -1,6 +1,7 @@
 #include "ltlmp/motion/reach.hpp"
 
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
@@ -87,6 +88,61 @@ std::vector<ReachRecord> reach(const World& world, const ReachOptions& options) 
     }
   }
   return out;
+}
+
+namespace {
+// One record as JSON (what `ltlmp reach --format json` prints).
+nlohmann::json record_json(const World& world, const ReachRecord& r) {
+  const World& w = world.arms.empty() ? world : *world.arms.at(r.arm);
+  const Grasp& g = w.objects.at(r.object).grasps.at(r.grasp);
+  nlohmann::json j{{"location", w.locations.at(r.location).name},
+                   {"object", w.objects.at(r.object).name},
+                   {"grasp", g.name},
+                   {"kind", to_string(g.kind)},
+                   {"reachable", r.cause == ReachCause::none},
+                   {"cause", r.cause == ReachCause::none ? nlohmann::json(nullptr) : nlohmann::json(to_string(r.cause))},
+                   {"images", r.images},
+                   {"candidates", r.candidates},
+                   {"yaw", r.yaw},
+                   {"approach", {r.approach.x(), r.approach.y(), r.approach.z()}},
+                   {"text", describe(w, r)}};
+  if (!w.arm_name.empty()) j["arm"] = w.arm_name;
+  using C = ReachCause;
+  switch (r.cause) {
+    case C::too_wide:
+      j["width"] = r.width;
+      j["opening"] = r.opening;
+      break;
+    case C::ik:
+      if (std::isfinite(r.position_error)) {
+        j["position_error"] = r.position_error;
+        j["orientation_error"] = r.orientation_error;
+      }
+      break;
+    case C::joint_limits: {
+      auto& ls = j["limits"] = nlohmann::json::array();
+      for (const auto& l : r.limits)
+        ls.push_back({{"joint", l.joint}, {"value", l.value}, {"lower", l.lower}, {"upper", l.upper}});
+      break;
+    }
+    case C::self_collision:
+    case C::collision: j["contact"] = {r.first, r.second}; break;
+    case C::approach_line:
+    case C::lift_line:
+      j["fraction"] = r.fraction;
+      j["how"] = r.how;
+      if (!r.first.empty()) j["contact"] = {r.first, r.second};
+      break;
+    case C::none: break;
+  }
+  return j;
+}
+}  // namespace
+
+std::string reach_json(const World& world, const std::vector<ReachRecord>& records, int indent) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& r : records) out.push_back(record_json(world, r));
+  return out.dump(indent);
 }
 
 std::optional<ReachSummary> dominant_cause(const std::vector<ReachRecord>& records) {

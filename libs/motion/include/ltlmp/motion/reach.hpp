@@ -73,6 +73,15 @@ struct ReachOptions {
 // does (the world may be loaded with LoadOptions::compute_images = false).
 [[nodiscard]] std::vector<ReachRecord> reach(const World& world, const ReachOptions& options = {});
 
+// The records as a JSON array, one object per record with the keys
+// `ltlmp reach --format json` prints (and Python's Scenario.reach()
+// returns the same): location, object, grasp, kind, reachable, cause (null
+// when reachable), images, candidates, yaw, approach, text, arm (several
+// arms), and per cause width/opening, position_error/orientation_error,
+// limits [{joint, value, lower, upper}], contact [a, b], fraction/how.
+// indent < 0: one line; else nlohmann's dump(indent).
+[[nodiscard]] std::string reach_json(const World& world, const std::vector<ReachRecord>& records, int indent = -1);
+
 // What killed most of `records` (reachable ones left out), and the record
 // that got furthest: what load_world names for a location no object can be
 // grasped at. Nothing when every record is reachable.
