@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <random>
 
 #include "ltlmp/motion/errors.hpp"
@@ -65,6 +66,31 @@ TEST_CASE("Frames and tool pose and Jacobian agree", "[motion][fk]") {
       CHECK((dp - jac.block<3, 1>(0, static_cast<Eigen::Index>(i))).norm() < 1e-4);
     }
   }
+}
+
+TEST_CASE("Every link's frame gives its pose: the tool link's is the tool pose", "[motion][fk]") {
+  // The chain to right_gripper_tool; right_hand is on it (rigid to the last
+  // frame), right_upper_shoulder early on it.
+  const auto r = baxter_to("right_gripper_tool");
+  std::mt19937_64 rng(11);
+  std::vector<Eigen::Isometry3d> frames(r.dof() + 1);
+  for (int t = 0; t < 10; ++t) {
+    const auto q = ltlmp::motion::test::random_configuration(r, rng);
+    r.forward(q, frames);
+    for (const char* link : {"right_gripper_tool", "right_hand", "right_upper_shoulder"}) {
+      const auto lf = r.link_frame(link);
+      REQUIRE(lf);
+      // The same pose as the chain that ends there.
+      const auto to = baxter_to(link);
+      std::vector<double> head(q.begin(), q.begin() + static_cast<std::ptrdiff_t>(to.dof()));
+      CHECK(((frames[lf->frame] * lf->pose).matrix() - to.tool_pose(head).matrix()).norm() < 1e-12);
+    }
+  }
+  CHECK(r.link_frame("base")->frame == 0);
+  CHECK(!r.link_frame("no_such_link"));
+  const auto names = r.link_names();
+  CHECK(std::is_sorted(names.begin(), names.end()));
+  CHECK(std::find(names.begin(), names.end(), "right_hand") != names.end());
 }
 
 TEST_CASE("IK round trips FK(IK(pose)) = pose within 1e-4 m", "[motion][ik]") {

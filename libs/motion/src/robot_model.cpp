@@ -274,12 +274,29 @@ RobotModel RobotModel::load(const std::filesystem::path& urdf_path, const std::s
     }
     if (!b.shapes.empty()) m.bodies_.push_back(std::move(b));
   }
+  for (const auto& l : links) {
+    auto [f, t] = attach(attach, *l);
+    m.link_frames_[l->name] = {f, t};
+  }
   if (!options.base_joints.empty()) {
     const std::size_t n = options.base_joints.size();
     m.joints_.insert(m.joints_.begin(), options.base_joints.begin(), options.base_joints.end());
     for (auto& b : m.bodies_) b.frame += n;
+    for (auto& [name, lf] : m.link_frames_) lf.frame += n;
   }
   return m;
+}
+
+std::optional<RobotModel::LinkFrame> RobotModel::link_frame(const std::string& link) const {
+  const auto it = link_frames_.find(link);
+  if (it == link_frames_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::vector<std::string> RobotModel::link_names() const {
+  std::vector<std::string> out;
+  for (const auto& [name, lf] : link_frames_) out.push_back(name);
+  return out;
 }
 
 UrdfInfo RobotModel::inspect(const std::filesystem::path& urdf_path) {

@@ -135,6 +135,17 @@ class RobotModel {
   // Index of a body by link name, or bodies().size() when there is none.
   [[nodiscard]] std::size_t body_index(const std::string& link) const;
   [[nodiscard]] const Eigen::Isometry3d& tool_offset() const { return tool_offset_; }
+  // Where a link of the URDF is (any link, with or without geometry): the
+  // chain frame it is rigidly attached to (as Body::frame) and its pose in
+  // that frame; nullopt for a name the URDF has no link of. Its pose in the
+  // base frame at q is frames[frame] * pose (forward()).
+  struct LinkFrame {
+    std::size_t frame = 0;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  };
+  [[nodiscard]] std::optional<LinkFrame> link_frame(const std::string& link) const;
+  // Every link's name, sorted (what link_frame knows).
+  [[nodiscard]] std::vector<std::string> link_names() const;
 
   // Every value inside its joint's limits (a continuous joint: any finite angle).
   [[nodiscard]] bool within_limits(std::span<const double> q, double tol = 1e-9) const;
@@ -170,6 +181,7 @@ class RobotModel {
   std::vector<Joint> joints_;
   std::vector<Body> bodies_;
   Eigen::Isometry3d tool_offset_ = Eigen::Isometry3d::Identity();  // from last chain frame
+  std::map<std::string, LinkFrame> link_frames_;
 };
 
 }  // namespace ltlmp::motion
