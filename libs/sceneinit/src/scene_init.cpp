@@ -184,20 +184,12 @@ void dump(const Draft& d, const Options& o, const std::string& what) {
 }
 }  // namespace
 
-Result scene_init(const Options& o) {
-  if (o.objects < 3) throw GeometryError("scene init: --objects must be at least 3 (three deliveries in sequence)");
-  if (o.output.empty()) throw GeometryError("scene init: no output file (-o SCENE.yaml)");
-  for (const auto* v : {&o.table_width, &o.table_depth})
-    if (*v && !(**v > 0.1 && std::isfinite(**v))) throw GeometryError("scene init: --table sizes must be over 0.1 m");
-  if (o.table_height && !(*o.table_height >= 0.0 && std::isfinite(*o.table_height)))
-    throw GeometryError("scene init: --table height must be >= 0 m");
-  Result res;
-  Draft d;
-  std::size_t told = 0;
-  auto tell = [&] {
-    for (; told < d.notes.size(); ++told)
-      if (o.note) o.note(d.notes[told]);
-  };
+namespace {
+// The draft's robot: the arms asked for (else the right one of several),
+// their geometry.robot keys as found and measured, and one location far
+// below (no objects, no obstacles). `state`: an SRDF group_state for the
+// home instead of the one found. Returns the URDF as read.
+motion::UrdfInfo draft_robot(const Options& o, Draft& d, const std::string& state) {
   motion::PackagePaths packages;
   for (const auto& p : o.package_paths) packages.search.push_back(fs::absolute(p));
   packages.add_ros_package_path();
@@ -208,6 +200,17 @@ Result scene_init(const Options& o) {
     d.srdf = fs::absolute(*o.srdf);
     srdf = motion::read_srdf(*d.srdf);
     (void)motion::check_srdf(*srdf, info);  // lenient: its warnings come with the World below
+  }
+  if (!state.empty()) {
+    if (!srdf) throw GeometryError("state '" + state + "': a group_state needs an SRDF");
+    if (!srdf->group_state(state)) {
+      if (const auto* sk = srdf->skipped_element(motion::SrdfSkipped::Kind::group_state, state))
+        throw GeometryError("state '" + state + "' was skipped: " + sk->reason);
+      std::string names;
+      for (const auto& gs : srdf->group_states) names += (names.empty() ? "" : ", ") + gs.name;
+      throw GeometryError("state '" + state + "': not a group_state of " + d.srdf->string() + " (states: " +
+                          (names.empty() ? "none" : names) + ")");
+    }
   }
   d.packages = packages_of(info, packages);
   d.name = o.name.empty() ? lower(info.name) + "-table" : o.name;
@@ -258,7 +261,7 @@ Result scene_init(const Options& o) {
       if (std::none_of(e.fingers.begin(), e.fingers.end(),
                        [&](const auto& f) { return std::find(f.begin(), f.end(), l) != f.end(); }))
         k.gripper_links.push_back(l);
-    k.state = a.state;
+    k.state = state.empty() ? a.state : state;
     // Fingers closed at the state are held half open: the gap the model
     // slides them from must be a gap.
     if (e.kind == motion::Effector::Kind::fingers && e.opening < 0.25 * e.max_opening)
@@ -266,7 +269,7 @@ Result scene_init(const Options& o) {
         if (const auto* j = info.joint(jn); j && j->has_limits) k.fixed[jn] = 0.5 * (j->lower + j->upper);
     // Trunk joints on the way to the arm hold still (at the state's value,
     // else 0 within their limits).
-    const motion::SrdfGroupState* st = (srdf && !a.state.empty()) ? srdf->group_state(a.state) : nullptr;
+    const motion::SrdfGroupState* st = (srdf && !k.state.empty()) ? srdf->group_state(k.state) : nullptr;
     for (const auto& jn : info.path(info.root, e.palm).value_or(std::vector<std::string>{})) {
       const auto* j = info.joint(jn);
       if (!j || (j->type != "revolute" && j->type != "prismatic" && j->type != "continuous")) continue;
@@ -308,6 +311,35 @@ Result scene_init(const Options& o) {
     d.edges = {{"L0", "IL"}, {"IL", "H"}, {"H", "IR"}};
     d.reach = {{"L0", "IL", "H"}, {"IR", "H"}};
   }
+  return info;
+}
+}  // namespace
+
+RobotDraft robot_draft(const Options& o, const std::string& state) {
+  Draft d;
+  (void)draft_robot(o, d, state);
+  RobotDraft r;
+  r.yaml = write_yaml(d, fs::absolute(o.output.empty() ? fs::path("robot.yaml") : o.output).parent_path());
+  for (const auto& k : d.arms) r.arms.push_back(k.found);
+  r.notes = d.notes;
+  return r;
+}
+
+Result scene_init(const Options& o) {
+  if (o.objects < 3) throw GeometryError("scene init: --objects must be at least 3 (three deliveries in sequence)");
+  if (o.output.empty()) throw GeometryError("scene init: no output file (-o SCENE.yaml)");
+  for (const auto* v : {&o.table_width, &o.table_depth})
+    if (*v && !(**v > 0.1 && std::isfinite(**v))) throw GeometryError("scene init: --table sizes must be over 0.1 m");
+  if (o.table_height && !(*o.table_height >= 0.0 && std::isfinite(*o.table_height)))
+    throw GeometryError("scene init: --table height must be >= 0 m");
+  Result res;
+  Draft d;
+  std::size_t told = 0;
+  auto tell = [&] {
+    for (; told < d.notes.size(); ++told)
+      if (o.note) o.note(d.notes[told]);
+  };
+  const motion::UrdfInfo info = draft_robot(o, d, {});
   auto world = load_draft(d, o, false);
   res.warnings = world->warnings;
   tell();

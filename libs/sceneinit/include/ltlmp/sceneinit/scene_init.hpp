@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include <ltlmp/motion/effector.hpp>
+
 namespace ltlmp::sceneinit {
 
 struct Options {
@@ -45,5 +47,22 @@ struct Result {
 // description has no usable arm, or no table placement or set of locations
 // works.
 [[nodiscard]] Result scene_init(const Options& options);
+
+// The robot alone, as scene_init drafts it before it places anything: the
+// arms chosen as it chooses them (options.groups, or base_link/tool_link,
+// else the one found, the right one of several), their geometry.robot keys
+// as found and measured (the tool frame from the end effector, the fingers,
+// the home state, trunk joints held still), and one location far below the
+// robot, with no objects and no obstacles. Loaded with motion::load_world_string
+// (source: options.output, against whose folder its paths are written; empty:
+// the current folder) it is the robot by itself: Python's ltlmp.Robot.
+// `state`: an SRDF group_state for the home instead of the one found. Throws
+// motion::GeometryError as scene_init does (and for an unknown state).
+struct RobotDraft {
+  std::string yaml;                    // the scenario
+  std::vector<motion::ArmFound> arms;  // the arms its geometry.robot has, as found
+  std::vector<std::string> notes;      // what was found and chosen
+};
+[[nodiscard]] RobotDraft robot_draft(const Options& options, const std::string& state = {});
 
 }  // namespace ltlmp::sceneinit
