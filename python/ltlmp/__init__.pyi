@@ -86,6 +86,13 @@ class Scenario:
     @property
     def has_geometry(self) -> bool: ...
     def edges(self) -> list[tuple[str, str]]: ...
+    def reach(
+        self,
+        *,
+        location: Optional[str] = None,
+        object: Optional[str] = None,
+        package_path: Sequence[str] = (),
+    ) -> list[dict[str, Any]]: ...
 
 class Step:
     action: str

@@ -17,6 +17,11 @@
 
 namespace py = pybind11;
 
+namespace ltlmp::motion {
+class World;
+struct LoadOptions;
+}  // namespace ltlmp::motion
+
 namespace ltlmp::python {
 
 // ltlmp.Error and its subclasses (created in module.cpp).
@@ -48,6 +53,11 @@ struct ScenarioHandle {
   std::string source() const { return path.empty() ? "<dict>" : path; }
 };
 
+// The scenario's World (its file, or a dict's YAML against base_dir);
+// GeometryError for a scenario without geometry or geometry that does not
+// load (plan.cpp).
+std::shared_ptr<const motion::World> load_world_for(const ScenarioHandle& h, const motion::LoadOptions& lo);
+
 // Runs `work` on this thread with the GIL released. A SIGINT meanwhile
 // (Ctrl-C, Jupyter's interrupt) sets `cancel`, which the searches and motion
 // queries poll, and once the work has returned raises KeyboardInterrupt with
@@ -61,6 +71,9 @@ void bind_ltl(py::module_& m);
 void bind_scenario(py::module_& m);
 void bind_plan(py::module_& m);
 void bind_backend(py::module_& m);
+// Scenario.reach (reach.cpp), bound in scenario.cpp.
+py::list scenario_reach(const ScenarioHandle& h, const std::optional<std::string>& location,
+                        const std::optional<std::string>& object, const std::vector<std::string>& package_path);
 
 }  // namespace ltlmp::python
 

@@ -219,15 +219,6 @@ struct HeuristicCall {
   }
 };
 
-std::shared_ptr<const motion::World> load_world_for(const ScenarioHandle& h, const motion::LoadOptions& lo) {
-  if (!h.scenario->has_geometry())
-    raise(exceptions().geometry_error,
-          fmt::format("{}: the scenario has no `geometry:` key, so there is nothing to plan motions in "
-                      "(docs/geometry.md; task_plan needs none)",
-                      h.source()));
-  if (!h.path.empty()) return motion::load_world(h.path, lo);
-  return motion::load_world_string(h.yaml, std::filesystem::path(h.base_dir) / "<dict>", lo);
-}
 
 std::vector<std::filesystem::path> package_paths(const std::vector<std::string>& dirs) {
   return {dirs.begin(), dirs.end()};
@@ -458,6 +449,16 @@ std::shared_ptr<PyPlan> parse_plan_text(const std::string& text, const std::stri
 }
 
 }  // namespace
+
+std::shared_ptr<const motion::World> load_world_for(const ScenarioHandle& h, const motion::LoadOptions& lo) {
+  if (!h.scenario->has_geometry())
+    raise(exceptions().geometry_error,
+          fmt::format("{}: the scenario has no `geometry:` key, so there is nothing to plan motions in "
+                      "(docs/geometry.md; task_plan needs none)",
+                      h.source()));
+  if (!h.path.empty()) return motion::load_world(h.path, lo);
+  return motion::load_world_string(h.yaml, std::filesystem::path(h.base_dir) / "<dict>", lo);
+}
 
 void bind_plan(py::module_& m) {
   // Errors of the C++ layers as ltlmp's exceptions, with their messages.

@@ -146,6 +146,16 @@ void bind_scenario(py::module_& m) {
             return out;
           },
           "edges() -> list of (node, node): the location graph")
+      .def("reach", &scenario_reach, py::kw_only(), py::arg("location") = py::none(), py::arg("object") = py::none(),
+           py::arg("package_path") = std::vector<std::string>{},
+           "reach(*, location=None, object=None, package_path=()) -> list of dict\n\n"
+           "Reachability that says why (`ltlmp reach --format json`, the same keys): for every location x object x "
+           "grasp of the geometry (only `location`, only `object` when given), whether it has a GRASP pre-image, "
+           "and otherwise the first cause that kills it. Each dict: location, object, grasp, kind, reachable, cause "
+           "(None when reachable: too_wide, ik, joint_limits, self_collision, collision, approach_line, lift_line), "
+           "images, candidates, yaw, approach, text; per cause width/opening, position_error/orientation_error, "
+           "limits [{joint, value, lower, upper}], contact [a, b], fraction/how; arm with several arms. Raises "
+           "GeometryError without geometry, ScenarioError for an unknown location or object. The GIL is released.")
       .def("__repr__", [](const ScenarioHandle& h) {
         return fmt::format("<ltlmp.Scenario '{}': {} objects, {} locations, {} tasks{}>", h.scenario->name(),
                            h.scenario->num_objects(), h.scenario->num_locations(), h.scenario->tasks().size(),
