@@ -29,7 +29,7 @@ set_target_properties(ltlmp_python PROPERTIES
   OUTPUT_NAME _ltlmp
   LIBRARY_OUTPUT_DIRECTORY ${LTLMP_PYTHON_PACKAGE_DIR}
   CXX_VISIBILITY_PRESET hidden)
-target_link_libraries(ltlmp_python PRIVATE ltlmp::planner ltlmp::motion ltlmp::scene ltlmp::automaton ltlmp::ltl
+target_link_libraries(ltlmp_python PRIVATE ltlmp::planner ltlmp::sceneinit ltlmp::motion ltlmp::scene ltlmp::automaton ltlmp::ltl
                                            ltlmp::product ltlmp::search fmt::fmt ltlmp_warnings)
 if(TARGET ltlmp::viewer)
   target_link_libraries(ltlmp_python PRIVATE ltlmp::viewer)

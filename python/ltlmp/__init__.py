@@ -20,6 +20,7 @@ from ._ltlmp import (  # noqa: F401
     Node,
     Plan,
     PlanError,
+    Robot,
     Scenario,
     ScenarioError,
     Step,
@@ -36,6 +37,6 @@ __version__ = "0.1.0"
 
 __all__ = [
     "Dfa", "Error", "Formula", "FormulaError", "GeometryError", "Motion", "MotionBackend", "MotionQuery",
-    "Node", "Plan", "PlanError", "Scenario", "ScenarioError", "Step", "ValidationReport",
+    "Node", "Plan", "PlanError", "Robot", "Scenario", "ScenarioError", "Step", "ValidationReport",
     "parse", "plan", "task_plan", "translate", "validate", "view",
 ]

@@ -71,6 +71,7 @@ void bind_ltl(py::module_& m);
 void bind_scenario(py::module_& m);
 void bind_plan(py::module_& m);
 void bind_backend(py::module_& m);
+void bind_robot(py::module_& m);
 // Scenario.reach (reach.cpp), bound in scenario.cpp.
 py::list scenario_reach(const ScenarioHandle& h, const std::optional<std::string>& location,
                         const std::optional<std::string>& object, const std::vector<std::string>& package_path);

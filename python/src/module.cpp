@@ -101,4 +101,5 @@ PYBIND11_MODULE(_ltlmp, m) {
   bind_scenario(m);
   bind_backend(m);
   bind_plan(m);
+  bind_robot(m);
 }
