@@ -1,6 +1,8 @@
 // ltlmp.parse, ltlmp.translate, Formula and Dfa (docs/ltl.md, docs/automata.md).
 #include <fmt/core.h>
 
+#include <stdexcept>
+
 #include <ltlmp/automaton/dfa.hpp>
 #include <ltlmp/automaton/io.hpp>
 #include <ltlmp/automaton/translate.hpp>
@@ -57,6 +59,31 @@ py::dict cube_dict(const automaton::Dfa& dfa, const automaton::Cube& c) {
   for (std::size_t i = 0; i < dfa.aps().size(); ++i)
     if ((c.care >> i) & 1U) d[py::str(dfa.aps()[i])] = bool((c.value >> i) & 1U);
   return d;
+}
+
+// DOT text drawn as SVG by graphviz's `dot` (Python's subprocess: the
+// PATH the interpreter sees); RuntimeError naming the problem otherwise.
+std::string dot_to_svg(const std::string& dot, const char* who) {
+  using namespace pybind11::literals;
+  const py::object exe = py::module_::import("shutil").attr("which")("dot");
+  if (exe.is_none())
+    throw std::runtime_error(fmt::format(
+        "{}: graphviz's `dot` is not on PATH (Debian: apt-get install graphviz; scripts/setup-debian.sh)", who));
+  const py::module_ subprocess = py::module_::import("subprocess");
+  py::object r;
+  try {
+    r = subprocess.attr("run")(py::make_tuple(exe, "-Tsvg"), "input"_a = dot, "capture_output"_a = true,
+                               "encoding"_a = "utf-8", "timeout"_a = 60);
+  } catch (py::error_already_set& e) {
+    if (!e.matches(PyExc_OSError) && !e.matches(subprocess.attr("TimeoutExpired"))) throw;
+    throw std::runtime_error(fmt::format("{}: `{} -Tsvg` did not run: {}", who, std::string(py::str(exe)),
+                                         std::string(py::str(e.value()))));
+  }
+  const int rc = r.attr("returncode").cast<int>();
+  if (rc != 0)
+    throw std::runtime_error(fmt::format("{}: `{} -Tsvg` failed (exit status {}): {}", who, std::string(py::str(exe)),
+                                         rc, std::string(py::str(r.attr("stderr").attr("strip")()))));
+  return r.attr("stdout").cast<std::string>();
 }
 
 }  // namespace
@@ -131,6 +158,10 @@ void bind_ltl(py::module_& m) {
       .def(
           "to_dot", [](const automaton::Dfa& d, const std::string& name) { return automaton::to_dot(d, name); },
           py::arg("name") = "", "Graphviz DOT text")
+      .def(
+          "_repr_svg_", [](const automaton::Dfa& d) { return dot_to_svg(automaton::to_dot(d, ""), "Dfa._repr_svg_"); },
+          "the DFA drawn as SVG by graphviz (`dot -Tsvg` of to_dot()): how a notebook shows it. RuntimeError when "
+          "`dot` is not on PATH or fails")
       .def("__repr__", [](const automaton::Dfa& d) {
         return fmt::format("<ltlmp.Dfa {} states, {} accepting, {} propositions{}>", d.num_states(),
                            d.num_accepting(), d.aps().size(), d.on_the_fly() ? ", lazy" : "");

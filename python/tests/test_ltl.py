@@ -80,3 +80,23 @@ def test_unknown_option_values_are_errors():
         ltlmp.translate("F a", semantics="nope")
     with pytest.raises(ValueError, match="automaton='nope'"):
         ltlmp.translate("F a", automaton="nope")
+
+
+def test_dfa_repr_svg_draws_it_with_graphviz():
+    d = ltlmp.translate("F(a & F b)")
+    svg = d._repr_svg_()
+    assert isinstance(svg, str) and "<svg" in svg and svg.rstrip().endswith("</svg>")
+    # Every state is drawn (dot's node titles are the DOT node names).
+    assert all(f"<title>{q}</title>" in svg for q in range(d.num_states))
+
+
+def test_dfa_repr_svg_without_dot_says_so(monkeypatch, tmp_path):
+    monkeypatch.setenv("PATH", str(tmp_path))  # nothing there: no dot
+    with pytest.raises(RuntimeError, match="graphviz's `dot` is not on PATH"):
+        ltlmp.translate("F a")._repr_svg_()
+    # A `dot` that fails: its exit status and message.
+    fake = tmp_path / "dot"
+    fake.write_text("#!/bin/sh\necho 'dot: broken here' >&2\nexit 3\n")
+    fake.chmod(0o755)
+    with pytest.raises(RuntimeError, match=r"-Tsvg` failed \(exit status 3\): dot: broken here"):
+        ltlmp.translate("F a")._repr_svg_()
