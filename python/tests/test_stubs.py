@@ -41,5 +41,8 @@ def test_docstrings_and_signatures():
         doc = getattr(ltlmp, name).__doc__
         assert doc and name + "(" in doc, name
     assert "time_limit" in ltlmp.task_plan.__doc__ and "search" in ltlmp.task_plan.__doc__
-    for cls in [ltlmp.Scenario, ltlmp.Plan, ltlmp.Dfa, ltlmp.MotionBackend, ltlmp.MotionQuery]:
+    for cls in [ltlmp.Scenario, ltlmp.Plan, ltlmp.Dfa, ltlmp.MotionBackend, ltlmp.MotionQuery, ltlmp.Robot]:
         assert cls.__doc__, cls
+    for name in ["fk", "ik", "in_collision", "contacts"]:
+        assert name + "(" in getattr(ltlmp.Robot, name).__doc__, name
+    assert "reach(" in ltlmp.Scenario.reach.__doc__ and "dot" in ltlmp.Dfa._repr_svg_.__doc__
