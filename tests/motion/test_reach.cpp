@@ -107,8 +107,21 @@ TEST_CASE("reach: the summary names the most frequent cause and the nearest cand
   CHECK(s->failed == rs.size());
   CHECK(s->nearest != nullptr);
   // The can is out of reach; the wide box is too wide as well (earlier in the checks).
-  CHECK((s->cause == ReachCause::ik || s->cause == ReachCause::too_wide));
   CHECK(s->nearest->cause == ReachCause::ik);  // further along the checks than too_wide
+  // Every cause is counted; equal counts go to the one further along.
+  std::size_t sum = 0;
+  for (const auto& [c, n] : s->causes) sum += n;
+  CHECK(sum == s->failed);
+  REQUIRE(!s->causes.empty());
+  CHECK(s->causes.front().first == s->cause);
+  for (std::size_t i = 1; i < s->causes.size(); ++i) {
+    CHECK(s->causes[i - 1].second >= s->causes[i].second);
+    if (s->causes[i - 1].second == s->causes[i].second)
+      CHECK(static_cast<int>(s->causes[i - 1].first) > static_cast<int>(s->causes[i].first));
+  }
+  bool wide = false;
+  for (const auto& [c, n] : s->causes) wide = wide || c == ReachCause::too_wide;
+  CHECK(wide);
 }
 
 TEST_CASE("reach: loading a location no object can be grasped at says why", "[motion][reach]") {

@@ -320,9 +320,13 @@ void compute_images(World& w, const std::string& file, bool every_location) {
       GraspImages scratch;
       for (std::size_t o = 0; o < n_obj; ++o) images_at(w, scenes, l, o, scratch, &records);
       std::string why;
-      if (const auto d = dominant_cause(records))
+      if (const auto d = dominant_cause(records)) {
         why = ": " + std::to_string(d->count) + " of " + std::to_string(d->failed) + " grasps fail by " +
-              to_string(d->cause) + "; the nearest: " + describe(w, *d->nearest) + " (`ltlmp reach` lists every one)";
+              to_string(d->cause);
+        for (std::size_t i = 1; i < d->causes.size(); ++i)
+          why += ", " + std::to_string(d->causes[i].second) + " by " + to_string(d->causes[i].first);
+        why += "; the nearest: " + describe(w, *d->nearest) + " (`ltlmp reach` lists every one)";
+      }
       throw GeometryError(file + ": geometry.locations." + w.locations[l].name + ": location '" +
                           w.locations[l].name + "' is not reachable: no collision-free GRASP pre-image for " +
                           (n_obj == 1 ? "object " : "any object (") + objects + (n_obj == 1 ? "" : ")") + why);

@@ -159,9 +159,13 @@ std::optional<ReachSummary> dominant_cause(const std::vector<ReachRecord>& recor
       s.nearest = &r;
   }
   if (s.failed == 0) return std::nullopt;
-  const auto it = std::max_element(count.begin(), count.end());
-  s.cause = static_cast<ReachCause>(it - count.begin());
-  s.count = *it;
+  for (std::size_t c = count.size(); c-- > 1;)
+    if (count[c] > 0) s.causes.emplace_back(static_cast<ReachCause>(c), count[c]);
+  // Stable: among equal counts the later cause (listed first above) stays first.
+  std::stable_sort(s.causes.begin(), s.causes.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  s.cause = s.causes.front().first;
+  s.count = s.causes.front().second;
   return s;
 }
 

@@ -85,10 +85,15 @@ struct ReachOptions {
 // What killed most of `records` (reachable ones left out), and the record
 // that got furthest: what load_world names for a location no object can be
 // grasped at. Nothing when every record is reachable.
+// Ties go to the cause further along the checks: it says more about the
+// location (the arm got that far) than one an earlier check stopped.
 struct ReachSummary {
   ReachCause cause = ReachCause::none;  // the most frequent cause
   std::size_t count = 0, failed = 0;    // records with it, records with any cause
   const ReachRecord* nearest = nullptr; // the one whose candidate got furthest
+  // Every cause met with its count, most frequent first (cause, count above
+  // is the first of these).
+  std::vector<std::pair<ReachCause, std::size_t>> causes;
 };
 [[nodiscard]] std::optional<ReachSummary> dominant_cause(const std::vector<ReachRecord>& records);
 
