@@ -42,6 +42,7 @@ ltlmp_add_library(motion
     src/effector.cpp
     src/preimages.cpp
     src/reach.cpp
+    src/reach_map.cpp
     src/collision.cpp
     src/controller.cpp
     src/ompl_backend.cpp
