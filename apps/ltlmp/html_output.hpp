@@ -3,6 +3,7 @@
 // page (docs/viewer.md), or a clear refusal when ltlmp was built without it.
 #include <string>
 
+#include <ltlmp/motion/reach_map.hpp>
 #include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/scene/scenario.hpp>
@@ -20,5 +21,10 @@ struct HtmlOptions {
 // page's size in bytes.
 std::size_t write_html(const std::string& file, const scene::Scenario& scenario, const planner::PlanFile& plan,
                        const motion::World* world, const HtmlOptions& options = {});
+
+// `ltlmp reach --html FILE`: the reachability map page (docs/viewer.md,
+// "The reachability map"); BadInput as above. Returns the page's size.
+std::size_t write_map_html(const std::string& file, const scene::Scenario& scenario, const motion::World& world,
+                           const motion::ReachMap& map);
 
 }  // namespace ltlmp::cli

@@ -35,13 +35,11 @@ std::string escape_script_json(std::string json) {
   return json;
 }
 
-
 }  // namespace
 
-std::string page_html(const scene::Scenario& s, const planner::PlanFile& plan, const motion::World* world,
-                      const PageOptions& opt) {
-  const std::string data = replay_json(s, plan, world, opt);
-  const std::string title = opt.title.empty() ? s.name() + ": " + plan.formula : opt.title;
+namespace detail {
+
+std::string fill_page(const std::string& title, const std::string& data) {
   std::string page(assets::page_html);
   // Filled in template order; inlined parts are not searched again, so their
   // text may contain anything.
@@ -64,6 +62,15 @@ std::string page_html(const scene::Scenario& s, const planner::PlanFile& plan, c
   }
   out.append(page, from, std::string::npos);
   return out;
+}
+
+}  // namespace detail
+
+std::string page_html(const scene::Scenario& s, const planner::PlanFile& plan, const motion::World* world,
+                      const PageOptions& opt) {
+  const std::string data = replay_json(s, plan, world, opt);
+  const std::string title = opt.title.empty() ? s.name() + ": " + plan.formula : opt.title;
+  return detail::fill_page(title, data);
 }
 
 }  // namespace ltlmp::viewer

@@ -45,6 +45,10 @@ Timeline motion_timeline(const motion::World& world, const planner::PlanFile& pl
 // one at a time (timeline_arms.cpp).
 Timeline motion_timeline_arms(const motion::World& world, const planner::PlanFile& plan, const PageOptions& options);
 
+// The page template with three.js, the viewer's script and style, `title`
+// and the page's JSON `data` filled in (page.cpp).
+std::string fill_page(const std::string& title, const std::string& data);
+
 // "0.123457": fixed 6 decimals, trailing zeros dropped, "-0" as "0".
 void append_number(std::string& out, double x);
 

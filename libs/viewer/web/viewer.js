@@ -56,6 +56,7 @@
   // --- side panel ----------------------------------------------------------
   var guideItems = [], conjunctItems = [];
   function buildPanel() {
+    if (data.map) return buildMapPanel();
     $('title').textContent = data.scenario;
     var cost = data.cost === null ? 'no cost' : 'cost ' + data.cost;
     $('summary').textContent = data.status + ', ' + data.abstraction + ' abstraction, ' + cost + ', ' +
@@ -98,6 +99,65 @@
       }
     }
   }
+  // --- reachability map panel (data.map, `ltlmp reach --html`) ------------
+  var mapClasses = ['both', 'top', 'side', 'neither'];
+  var mapLegend = {
+    both: 'side and top grasps both reach',
+    top: 'only a top grasp reaches',
+    side: 'only a side grasp reaches',
+    neither: 'no grasp reaches (hover: why)'
+  };
+  function kindText(name, k) {
+    if (!k.offered) return name + ': the probe has no grasp of this kind';
+    var text = k.text + (k.allowed ? '' : ' [the object\'s approach: excludes ' + name + ' grasps: the planner does not use them]');
+    return name + (k.reachable ? ' reachable' : ' not reachable (' + k.cause + ')') + ' \u2014 ' + text;
+  }
+  function mapPointText(i) {
+    var mp = data.map, p = mp.points[i], sf = mp.surfaces[p.surface];
+    var lines = [p.name + ' on ' + (sf ? sf.name : '?') + ' at (' + p.xyz.map(function (v) { return v.toFixed(3); }).join(', ') +
+                 '): ' + mapLegend[p['class']]];
+    p.arms.forEach(function (a) {
+      var who = a.arm ? 'arm ' + a.arm + ', ' : '';
+      lines.push(who + kindText('side', a.side));
+      lines.push(who + kindText('top', a.top));
+    });
+    return lines.join('\n');
+  }
+  function buildMapPanel() {
+    var mp = data.map;
+    $('title').textContent = data.scenario + ': reachability map';
+    $('summary').textContent = 'where a location would work: ' + mp.object + ' resting at each point, checked as the planner ' +
+      'checks its pre-images (ltlmp reach), robot at home';
+    ['task-section', 'guide-section'].forEach(function (id) { $(id).hidden = true; });
+    ['prev', 'play', 'next', 'timeline', 'clock', 'speed-label'].forEach(function (id) { if ($(id)) $(id).hidden = true; });
+    $('map-section').hidden = false;
+    var probe = mp.probe, size = probe.kind === 'box' ? probe.size.join(' x ') + ' m'
+      : probe.kind === 'cylinder' ? 'radius ' + probe.size[0] + ' m, height ' + probe.size[1] + ' m' : probe.size.join(' x ');
+    var info = 'probe: ' + mp.object + ' (' + probe.kind + ', ' + size + '), its approach: ' + probe.approach + '. ' +
+      mp.points.length + ' points on ' + mp.surfaces.length + ' surface' + (mp.surfaces.length === 1 ? '' : 's') + ' (' +
+      mp.surfaces.map(function (sf) { return sf.name + ': ' + sf.points + ' at ' + sf.spacing.toFixed(3) + ' m'; }).join('; ') +
+      '), ' + mp.margin.toFixed(3) + ' m from the edges' + (mp.arms.length > 1 ? ', arms ' + mp.arms.join(', ') + ' (any arm counts)' : '') +
+      '; computed in ' + mp.seconds.toFixed(1) + ' s.';
+    (mp.skipped || []).forEach(function (sf) {
+      info += ' Left out: ' + sf.name + ' (the robot stands on it, and none of ' + sf.probed + ' points probed on it is reachable).';
+    });
+    if (probe.approach !== 'any')
+      info += ' The planner uses only ' + probe.approach + ' grasps of ' + mp.object + '; the map shows both kinds.';
+    $('map-summary').textContent = info;
+    var ul = $('map-legend');
+    mapClasses.forEach(function (c) {
+      var li = document.createElement('li');
+      li.dataset.mapClass = c;
+      var sw = document.createElement('span');
+      sw.className = 'swatch';
+      sw.style.background = mp.colours[c];
+      li.appendChild(sw);
+      li.appendChild(document.createTextNode(mapLegend[c] + ': ' + mp.counts[c]));
+      ul.appendChild(li);
+    });
+    $('map-pick').textContent = 'Click a disc for its causes.';
+  }
+
   function updatePanel(i) {
     if (i === now.step) return;
     if (now.step >= 0 && guideItems[now.step]) guideItems[now.step].classList.remove('current');
@@ -234,6 +294,27 @@
       scene.add(s);
       bounds.expandByPoint(new THREE.Vector3(l.pose[0], l.pose[1], l.pose[2]));
     });
+    // The reachability map: a disc per point, in its class's colour, just
+    // above its surface (under the locations' discs).
+    var mapDiscs = [];
+    if (data.map) {
+      var mapMat = {}, mapGeo = {};
+      mapClasses.forEach(function (c) {
+        mapMat[c] = new THREE.MeshBasicMaterial({ color: new THREE.Color(data.map.colours[c]), side: THREE.DoubleSide });
+      });
+      data.map.points.forEach(function (p, i) {
+        var sf = data.map.surfaces[p.surface], r = Math.max(0.004, 0.35 * (sf ? sf.spacing : 0.05)), key = r.toFixed(6);
+        if (!mapGeo[key]) mapGeo[key] = new THREE.CircleBufferGeometry(r, 20);
+        var d = new THREE.Mesh(mapGeo[key], mapMat[p['class']]);
+        d.position.set(p.xyz[0], p.xyz[1], p.xyz[2] + 0.0005);
+        d.userData.mapPoint = i;
+        d.userData.radius = r;
+        d.userData.owner = 'map ' + p.name;
+        scene.add(d);
+        mapDiscs.push(d);
+        bounds.expandByPoint(new THREE.Vector3(p.xyz[0], p.xyz[1], p.xyz[2]));
+      });
+    }
     var objects = scn.objects.map(function (o, i) {
       // The object's frame (a group), its shape placed in it by its pose (a
       // mesh object's recentres the mesh on its bounds' centre).
@@ -339,7 +420,8 @@
           loc = st.ee;
           if (st.arms) st.arms.forEach(function (a) { if (a.holding === n) loc = a.ee; });
         }
-        setPose(o.mesh, o.rest[loc]);
+        o.mesh.visible = !!o.rest[loc];  // resting at an intermediate node: not drawn
+        if (o.rest[loc]) setPose(o.mesh, o.rest[loc]);
         return data.nodes[loc];
       });
       renderer.render(scene, camera);
@@ -386,6 +468,47 @@
       var px = new Uint8Array(w * h * 4);
       gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
       return { width: w, height: h, data: px, background: [244, 245, 247] };
+    };
+
+    // The map's discs: the one under the pointer (the others in the scene
+    // do not hide it), where one is on screen, what was drawn.
+    var ray = new THREE.Raycaster(), ndc = new THREE.Vector2();
+    this.mapPick = function (clientX, clientY) {
+      if (!mapDiscs.length) return -1;
+      var rect = renderer.domElement.getBoundingClientRect();
+      ndc.set((clientX - rect.left) / rect.width * 2 - 1, -(clientY - rect.top) / rect.height * 2 + 1);
+      ray.setFromCamera(ndc, camera);
+      var hits = ray.intersectObjects(mapDiscs, false);
+      return hits.length ? hits[0].object.userData.mapPoint : -1;
+    };
+    this.mapScreen = function (i) {
+      var rect = renderer.domElement.getBoundingClientRect();
+      var v = mapDiscs[i].position.clone().project(camera);
+      return [rect.left + (v.x + 1) / 2 * rect.width, rect.top + (1 - v.y) / 2 * rect.height];
+    };
+    // Per disc also its centre on screen and the colour drawn there (the
+    // canvas as last drawn; null off the canvas).
+    this.mapInfo = function () {
+      if (!data.map) return null;
+      var counts = { both: 0, top: 0, side: 0, neither: 0, other: 0 };
+      var px = this.readPixels(), rect = renderer.domElement.getBoundingClientRect();
+      var sx = px.width / Math.max(rect.width, 1), sy = px.height / Math.max(rect.height, 1);
+      var hex = function (v) { return (v < 16 ? '0' : '') + v.toString(16); };
+      var self = this;
+      var discs = mapDiscs.map(function (d, i) {
+        var colour = '#' + d.material.color.getHexString(), cls = 'other';
+        mapClasses.forEach(function (c) { if (data.map.colours[c] === colour) cls = c; });
+        counts[cls] += 1;
+        var at = self.mapScreen(i), drawn = null;
+        var x = Math.floor((at[0] - rect.left) * sx), y = Math.floor((at[1] - rect.top) * sy);
+        if (x >= 0 && y >= 0 && x < px.width && y < px.height) {
+          var k = ((px.height - 1 - y) * px.width + x) * 4;  // WebGL rows run bottom up
+          drawn = '#' + hex(px.data[k]) + hex(px.data[k + 1]) + hex(px.data[k + 2]);
+        }
+        return { point: d.userData.mapPoint, colour: colour, 'class': cls, radius: d.userData.radius,
+                 position: [d.position.x, d.position.y, d.position.z], screen: at, drawn: drawn };
+      });
+      return { discs: discs, counts: counts };
     };
   }
 
@@ -537,6 +660,35 @@
   }
   buildPanel();
 
+  // The map: hover shows a point's causes next to the pointer, a click
+  // keeps them in the panel.
+  var tipPoint = -1, pickedPoint = -1, downAt = null;
+  function showTip(i, x, y) {
+    var tip = $('map-tip');
+    tipPoint = i;
+    if (i < 0) { tip.hidden = true; return; }
+    var rect = stage.getBoundingClientRect();
+    tip.textContent = mapPointText(i);
+    tip.hidden = false;
+    tip.style.left = Math.min(x - rect.left + 14, Math.max(0, rect.width - 380)) + 'px';
+    tip.style.top = Math.min(y - rect.top + 14, Math.max(0, rect.height - 120)) + 'px';
+  }
+  function pickPoint(i) {
+    pickedPoint = i;
+    $('map-pick').textContent = i >= 0 ? mapPointText(i) : 'Click a disc for its causes.';
+  }
+  if (data.map && view.mapPick) {
+    var surface = view.canvas;
+    surface.addEventListener('mousemove', function (e) { showTip(view.mapPick(e.clientX, e.clientY), e.clientX, e.clientY); });
+    surface.addEventListener('mouseleave', function () { showTip(-1, 0, 0); });
+    surface.addEventListener('mousedown', function (e) { downAt = [e.clientX, e.clientY]; });
+    surface.addEventListener('click', function (e) {
+      // A drag that orbits the camera is no click.
+      if (downAt && Math.abs(e.clientX - downAt[0]) + Math.abs(e.clientY - downAt[1]) > 4) return;
+      pickPoint(view.mapPick(e.clientX, e.clientY));
+    });
+  }
+
   var slider = $('timeline'), playButton = $('play');
   function seek(t) {
     now.time = Math.min(duration, Math.max(0, t));
@@ -624,6 +776,14 @@
     resetView: function () { view.resetView(); renderNow(); },
     renderNow: renderNow,
     meshes: function () { return view.meshes(); },
+    // The reachability map (null on other pages): every disc as drawn (its
+    // point, colour, class by colour, radius, position) and the counts per
+    // class; a disc's centre on screen (CSS pixels); the hover tip and the
+    // clicked point.
+    map: function () { return view.mapInfo ? view.mapInfo() : null; },
+    mapScreen: function (i) { return view.mapScreen(i); },
+    mapTip: function () { return { shown: !$('map-tip').hidden, point: tipPoint, text: $('map-tip').textContent }; },
+    mapPicked: function () { return { point: pickedPoint, text: $('map-pick').textContent }; },
     state: function () {
       var i = stepAt(now.time), st = i >= 0 ? steps[i] : null;
       return {
