@@ -107,19 +107,27 @@
     side: 'only a side grasp reaches',
     neither: 'no grasp reaches (hover: why)'
   };
-  function kindText(name, k) {
+  var mapPhrase = {
+    both: 'side and top grasps reach it', top: 'only a top grasp reaches it',
+    side: 'only a side grasp reaches it', neither: 'no grasp reaches it'
+  };
+  // One kind at one point: its grasp, reachable or not, and the record's
+  // text without the point's and the object's names ("ik: no IK solution ...").
+  function kindText(p, name, k) {
     if (!k.offered) return name + ': the probe has no grasp of this kind';
-    var text = k.text + (k.allowed ? '' : ' [the object\'s approach: excludes ' + name + ' grasps: the planner does not use them]');
-    return name + (k.reachable ? ' reachable' : ' not reachable (' + k.cause + ')') + ' \u2014 ' + text;
+    var prefix = p.name + ' ' + data.map.object + ' ' + k.grasp, text = k.text;
+    if (text.indexOf(prefix) === 0) text = text.slice(prefix.length).replace(/^:\s*/, '');
+    return name + (k.grasp !== name ? ' (' + k.grasp + ')' : '') + (k.reachable ? ' \u2714 ' : ' \u2718 ') + text +
+      (k.allowed ? '' : ' [the planner does not use ' + name + ' grasps of ' + data.map.object + ': its approach]');
   }
   function mapPointText(i) {
     var mp = data.map, p = mp.points[i], sf = mp.surfaces[p.surface];
     var lines = [p.name + ' on ' + (sf ? sf.name : '?') + ' at (' + p.xyz.map(function (v) { return v.toFixed(3); }).join(', ') +
-                 '): ' + mapLegend[p['class']]];
+                 '): ' + mapPhrase[p['class']]];
     p.arms.forEach(function (a) {
       var who = a.arm ? 'arm ' + a.arm + ', ' : '';
-      lines.push(who + kindText('side', a.side));
-      lines.push(who + kindText('top', a.top));
+      lines.push(who + kindText(p, 'side', a.side));
+      lines.push(who + kindText(p, 'top', a.top));
     });
     return lines.join('\n');
   }
@@ -670,8 +678,12 @@
     var rect = stage.getBoundingClientRect();
     tip.textContent = mapPointText(i);
     tip.hidden = false;
-    tip.style.left = Math.min(x - rect.left + 14, Math.max(0, rect.width - 380)) + 'px';
-    tip.style.top = Math.min(y - rect.top + 14, Math.max(0, rect.height - 120)) + 'px';
+    // Below right of the pointer, or above / left of it where it would not fit.
+    var w = tip.offsetWidth, h = tip.offsetHeight, left = x - rect.left + 14, top = y - rect.top + 14;
+    if (left + w > rect.width) left = Math.max(0, x - rect.left - 14 - w);
+    if (top + h > rect.height) top = Math.max(0, y - rect.top - 14 - h);
+    tip.style.left = left + 'px';
+    tip.style.top = top + 'px';
   }
   function pickPoint(i) {
     pickedPoint = i;
