@@ -2,7 +2,7 @@
 # ASan preset leaves them out). Chromium is found at run time: without it the
 # cases print "skipped: chromium not found" and CTest reports them skipped.
 add_executable(test_viewer_browser browser_test.cpp cdp.cpp)
-target_link_libraries(test_viewer_browser PRIVATE ltlmp::motion ltlmp::planner ltlmp::scene
+target_link_libraries(test_viewer_browser PRIVATE ltlmp::motion ltlmp::planner ltlmp::scene ltlmp::viewer
                       nlohmann_json::nlohmann_json Catch2::Catch2WithMain ltlmp_warnings ltlmp_sanitizers)
 target_include_directories(test_viewer_browser PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(test_viewer_browser PRIVATE

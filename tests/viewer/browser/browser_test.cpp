@@ -12,12 +12,15 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include <ltlmp/motion/mesh.hpp>
+#include <ltlmp/motion/reach_map.hpp>
 #include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/scene/load.hpp>
+#include <ltlmp/viewer/map_page.hpp>
 
 #include "../viewer_support.hpp"
 #include "cdp.hpp"
@@ -373,5 +376,105 @@ TEST_CASE("viewer in chromium: two arms moving at once end where the plan leaves
   for (const auto& [object, at] : final_placements(test::viewer_tmp("browser_two_arms_at_once.json")))
     CHECK(end["objects"][object]["at"] == at);
   CHECK(end["accepting"] == true);
+  check_no_errors(tab);
+}
+
+TEST_CASE("viewer in chromium: the Panda table's reachability map, a disc per record in its class's colour, "
+          "the cause on hover and click",
+          "[viewer][browser][map]") {
+  REQUIRE_CHROMIUM(exe);
+  const auto html = test::viewer_tmp("browser_panda_map.html");
+  const auto r = test::run_ltlmp("reach " + scenario_path("panda_table.yaml") + " --html " + html.string());
+  INFO(r.out);
+  REQUIRE(r.rc == 0);
+  std::cout << "Panda table reachability map page: " << std::filesystem::file_size(html) << " bytes" << std::endl;
+  // The records, computed here by the library (the page's are the CLI's).
+  motion::LoadOptions lo;
+  lo.compute_images = false;
+  const auto world = motion::load_world(scenario_path("panda_table.yaml"), lo);
+  const auto map = motion::reach_map(*world);
+  REQUIRE(map.points.size() > 100);
+
+  Session s(exe, "panda_map");
+  test::Tab tab(*s.browser, 1280, 800);
+  open_paused(tab, html);
+  REQUIRE(tab.eval("ltlmpViewer.mode") == "3d");
+  CHECK(tab.eval("ltlmpViewer.steps") == 0);
+  tab.eval("ltlmpViewer.seek(0)");
+  const auto m = tab.eval("ltlmpViewer.map()");
+  REQUIRE(m.is_object());
+  REQUIRE(m["discs"].size() == map.points.size());
+  std::map<std::string, int> want;
+  std::size_t on_screen = 0, as_drawn = 0;
+  for (std::size_t k = 0; k < map.points.size(); ++k) {
+    const auto& d = m["discs"][k];
+    const auto& p = map.points[k];
+    const std::string c = motion::map_class(p);
+    ++want[c];
+    INFO(p.name << ": " << d.dump());
+    CHECK(d["point"] == k);
+    CHECK(d["class"] == c);  // by the colour it is drawn in
+    CHECK(d["colour"] == viewer::map_colour(c));
+    for (int i = 0; i < 3; ++i) CHECK(std::abs(d["position"][i].get<double>() - p.xyz[i]) < 1e-3);
+    if (!d["drawn"].is_null()) {
+      ++on_screen;
+      as_drawn += d["drawn"] == d["colour"];
+    }
+  }
+  for (const char* c : {"both", "top", "side", "neither"}) CHECK(m["counts"][c] == want[c]);
+  CHECK(m["counts"]["other"] == 0);
+  CHECK(want["neither"] > 0);
+  CHECK(want["both"] + want["side"] > 0);
+  // Most discs show their colour where they are (some hide under the robot
+  // or a location's disc).
+  INFO(as_drawn << " of " << on_screen << " discs on screen drawn in their colour");
+  CHECK(on_screen * 10 >= map.points.size() * 9);
+  CHECK(as_drawn * 10 >= on_screen * 6);
+  // The legend counts them.
+  const auto legend = tab.eval("Array.from(document.querySelectorAll('#map-legend li')).map(li => li.textContent)");
+  REQUIRE(legend.size() == 4);
+  CHECK(legend[0].get<std::string>().find(": " + std::to_string(want["both"])) != std::string::npos);
+  CHECK(legend[3].get<std::string>().find(": " + std::to_string(want["neither"])) != std::string::npos);
+  tab.screenshot(artifacts() / "panda_table_reach_map.png");
+
+  // Hovering the farthest disc on the stage (beyond the Panda's reach)
+  // shows its causes next to the pointer; a click keeps them in the panel.
+  std::optional<std::size_t> far;
+  for (std::size_t k = 0; k < map.points.size(); ++k) {
+    const auto& at = m["discs"][k]["screen"];
+    const double x = at[0].get<double>(), y = at[1].get<double>();
+    if (x < 20 || y < 20 || x > 1280 - 320 - 20 || y > 800 - 60) continue;
+    if (!far || map.points[k].xyz.head<2>().norm() > map.points[*far].xyz.head<2>().norm()) far = k;
+  }
+  REQUIRE(far);
+  const auto& fp = map.points[*far];
+  INFO(fp.name << ": " << fp.arms[0].side.text);
+  REQUIRE(fp.arms[0].side.cause == motion::ReachCause::ik);
+  const auto at = m["discs"][*far]["screen"];
+  tab.mouse("mouseMoved", at[0].get<double>(), at[1].get<double>());
+  const auto tip = tab.eval("ltlmpViewer.mapTip()");
+  INFO(tip.dump());
+  CHECK(tip["shown"] == true);
+  CHECK(tip["point"] == *far);
+  const std::string text = tip["text"];
+  CHECK(text.find(fp.name + " on table") == 0);
+  CHECK(text.find("no grasp reaches it") != std::string::npos);
+  // The record's text without the point's and the object's names.
+  const std::string side_text = fp.arms[0].side.text;
+  const std::string prefix = fp.name + " cup side: ";
+  REQUIRE(side_text.rfind(prefix, 0) == 0);
+  CHECK(text.find("\nside \u2718 " + side_text.substr(prefix.size()) + "\n") != std::string::npos);
+  CHECK(text.find("\ntop \u2718 ik: ") != std::string::npos);
+  tab.mouse("mousePressed", at[0].get<double>(), at[1].get<double>());
+  tab.mouse("mouseReleased", at[0].get<double>(), at[1].get<double>());
+  const auto picked = tab.eval("ltlmpViewer.mapPicked()");
+  CHECK(picked["point"] == *far);
+  CHECK(picked["text"] == text);
+  tab.eval("ltlmpViewer.renderNow()");
+  tab.screenshot(artifacts() / "panda_table_reach_map_hover.png");
+  // Off the discs, the tip goes.
+  tab.mouse("mouseMoved", 30, 30);
+  CHECK(tab.eval("ltlmpViewer.mapTip().shown") == false);
+
   check_no_errors(tab);
 }

@@ -197,6 +197,15 @@ void Tab::wait_for(const std::string& condition, double timeout_s) {
   throw std::runtime_error("page: timed out waiting for " + condition);
 }
 
+void Tab::mouse(const std::string& type, double x, double y) {
+  nlohmann::json params{{"type", type}, {"x", x}, {"y", y}};
+  if (type != "mouseMoved") {
+    params["button"] = "left";
+    params["clickCount"] = 1;
+  }
+  browser_.call("Input.dispatchMouseEvent", params, session_);
+}
+
 void Tab::screenshot(const std::filesystem::path& png) {
   const auto r = browser_.call("Page.captureScreenshot", {{"format", "png"}}, session_);
   std::ofstream out(png, std::ios::binary);

@@ -53,6 +53,9 @@ class Tab {
   // Waits until `condition` evaluates truthy.
   void wait_for(const std::string& condition, double timeout_s = 60);
   void screenshot(const std::filesystem::path& png);
+  // A real mouse event at (x, y) in CSS pixels (Input.dispatchMouseEvent):
+  // "mouseMoved", "mousePressed" or "mouseReleased" (the left button).
+  void mouse(const std::string& type, double x, double y);
   // Console errors, uncaught exceptions and error log entries of this tab
   // so far, one line each.
   std::vector<std::string> errors() const;
