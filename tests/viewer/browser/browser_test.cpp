@@ -435,7 +435,6 @@ TEST_CASE("viewer in chromium: the Panda table's reachability map, a disc per re
   REQUIRE(legend.size() == 4);
   CHECK(legend[0].get<std::string>().find(": " + std::to_string(want["both"])) != std::string::npos);
   CHECK(legend[3].get<std::string>().find(": " + std::to_string(want["neither"])) != std::string::npos);
-  tab.screenshot(artifacts() / "panda_table_reach_map.png");
 
   // Hovering the farthest disc on the stage (beyond the Panda's reach)
   // shows its causes next to the pointer; a click keeps them in the panel.
@@ -471,7 +470,7 @@ TEST_CASE("viewer in chromium: the Panda table's reachability map, a disc per re
   CHECK(picked["point"] == *far);
   CHECK(picked["text"] == text);
   tab.eval("ltlmpViewer.renderNow()");
-  tab.screenshot(artifacts() / "panda_table_reach_map_hover.png");
+  tab.screenshot(artifacts() / "panda_table_reach_map.png");  // docs/viewer.md's
   // Off the discs, the tip goes.
   tab.mouse("mouseMoved", 30, 30);
   CHECK(tab.eval("ltlmpViewer.mapTip().shown") == false);

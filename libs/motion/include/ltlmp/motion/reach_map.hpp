@@ -39,9 +39,10 @@
 // Cost: one `ltlmp reach` record per point, arm and grasp. A reachable
 // point stops at its first few pre-images (Panda, the cup, both kinds:
 // 7 to 14 ms on one core); an unreachable one runs every candidate's IK
-// restarts (60 to 80 ms). The Panda table's map (375 points) takes about
-// 7 s on one core. Points are shared among `threads` threads; the result
-// does not depend on how many (a point's IK seeds follow from its index).
+// restarts (60 to 80 ms). The Panda table's map (375 points) takes 6.8 s
+// on one core, 3.8 s on two. Points are shared among `threads` threads;
+// the result does not depend on how many (a point's IK seeds follow from
+// its index).
 #include <Eigen/Core>
 #include <cstddef>
 #include <optional>
