@@ -216,6 +216,10 @@ TEST_CASE("two arms at once: independent deliveries move both arms together, val
     const auto r = validate(s, p, w.get());
     INFO(joined(r));
     CHECK(r.valid());
+    // No parked grasp: both objects end where they were placed, no arm
+    // holding one (tidy_parked_grasps).
+    REQUIRE(!p.steps.empty());
+    for (const auto& a : p.steps.back().arms) CHECK_FALSE(a.holding);
     for (std::size_t k = 1; k < p.motions.size(); ++k)
       if (p.motions[k].with_previous) {
         ++paired;

@@ -308,7 +308,10 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
   if (r) {
     double sum_cost = 0;
     g.states = graph.concretize(r.path, &sum_cost);
-    if constexpr (abstraction::is_multi_arm_v<A>) g.states = tidy_idle_grasps(p, std::move(g.states), sum_cost);
+    if constexpr (abstraction::is_multi_arm_v<A>) {
+      g.states = tidy_idle_grasps(p, std::move(g.states), sum_cost);
+      g.states = tidy_parked_grasps(p, std::move(g.states), sum_cost);
+    }
     g.cost = sum_cost;
     g.steps = explain(p, g.states);
     // With one arm the makespan is the sum of actions (every move opens a

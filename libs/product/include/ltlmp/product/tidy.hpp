@@ -11,6 +11,13 @@
 // result is still a path of the product — every pair an edge, the DFA
 // replayed, the last state accepting — and costs no more under the weights
 // in force. Otherwise the guide stays as it is.
+//
+// tidy_parked_grasps() removes what an arm does at no cost after its last
+// costly step, from an empty MOVE on: a GRASP (and the HOLD it picks up) no
+// later step needs, which the synergistic layer would turn into a real
+// motion and leave the object in the gripper instead of where it was
+// placed. The arm is left standing in MOVE with the object where it rested,
+// again only when the result is still a product path that costs no more.
 
 #include <cstdint>
 #include <optional>
@@ -95,6 +102,57 @@ std::vector<typename Product<abstraction::BasicMultiArm<Node>>::state_type> tidy
           changed = true;
         }
       }
+  }
+  return path;
+}
+
+template <class Node>
+std::vector<typename Product<abstraction::BasicMultiArm<Node>>::state_type> tidy_parked_grasps(
+    const Product<abstraction::BasicMultiArm<Node>>& p,
+    std::vector<typename Product<abstraction::BasicMultiArm<Node>>::state_type> path, double& cost) {
+  using abstraction::Action;
+  const auto& abs = p.abstraction();
+  using N = Node;
+  for (unsigned k = 0; k < abs.num_arms(); ++k) {
+    std::vector<N> nodes;
+    for (const auto& s : path) nodes.push_back(p.node(s));
+    const auto acts = [&](std::size_t m) {
+      return abs.action(nodes[m - 1], k) != abs.action(nodes[m], k) || abs.ee(nodes[m - 1], k) != abs.ee(nodes[m], k) ||
+             abs.holding(nodes[m - 1], k) != abs.holding(nodes[m], k);
+    };
+    // Arm k's trailing changes that cost nothing: GRASP and PLACE and the
+    // transitions into and out of them (MOVE and HOLD steps and handoffs weigh).
+    const auto free_change = [&](std::size_t m) {
+      const Action a = abs.action(nodes[m - 1], k), b = abs.action(nodes[m], k);
+      return abs.ee(nodes[m - 1], k) == abs.ee(nodes[m], k) && a != b &&
+             !(a == Action::Hold && b == Action::Move) && !(a == Action::Move && b == Action::Hold);
+    };
+    std::size_t start = 0;  // the earliest trailing free change from an empty MOVE
+    for (std::size_t m = nodes.size(); m-- > 1;) {
+      if (!acts(m)) continue;
+      if (!free_change(m)) break;
+      if (abs.action(nodes[m - 1], k) == Action::Move && !abs.holding(nodes[m - 1], k)) start = m;
+    }
+    if (start == 0) continue;
+    const N& base = nodes[start - 1];
+    // Objects arm k holds from `start` on go back to where they were at base.
+    std::vector<std::uint32_t> touched;
+    for (std::size_t m = start; m < nodes.size(); ++m)
+      if (const auto h = abs.holding(nodes[m], k)) touched.push_back(*h);
+    std::vector<N> tidy(nodes.begin(), nodes.begin() + static_cast<std::ptrdiff_t>(start));
+    for (std::size_t m = start; m < nodes.size(); ++m) {
+      if (acts(m)) continue;
+      N n = abs.with_action(nodes[m], k, abs.action(base, k));
+      n = abs.with_holding(n, k, std::nullopt);
+      n = abs.with_ee(n, k, abs.ee(base, k));
+      for (const auto i : touched) n = abs.with_object_location(n, i, abs.packing().pos(base, i));
+      tidy.push_back(n);
+    }
+    double c = 0;
+    if (auto q = detail::product_path(p, tidy, c); q && c <= cost + 1e-9) {
+      path = std::move(*q);
+      cost = c;
+    }
   }
   return path;
 }
