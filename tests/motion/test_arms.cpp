@@ -2,6 +2,10 @@
 // other arm checked where it stands, handoff images by IK of both arms.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include <catch2/catch.hpp>
 
@@ -146,4 +150,47 @@ TEST_CASE("moving the other arm in place checks as a fresh state would", "[arms]
   CHECK_THROWS_AS(moved.move_other(0, left.home), std::invalid_argument);
   CHECK_THROWS_AS(moved.move_other(1, Configuration{0.0}), std::invalid_argument);
 }
+
+namespace {
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+void replace_all(std::string& s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
+}
+// The two-arm Baxter scene with `from` replaced by `to` in its geometry;
+// the message load_world throws.
+std::string two_arm_error(const std::string& from, const std::string& to) {
+  std::string geo = read_text(source("data/scenarios/geometry/baxter_two_arms.geometry.yaml"));
+  replace_all(geo, "../../robots", source("data/robots").string());
+  replace_all(geo, from, to);
+  std::string scene = read_text(source("data/scenarios/two_arms/baxter_handoff.yaml"));
+  const auto g = write_temp("two_arm_keys.geometry.yaml", geo);
+  replace_all(scene, "../geometry/baxter_two_arms.geometry.yaml", g.string());
+  try {
+    (void)load_world(write_temp("two_arm_keys.yaml", scene));
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "loaded";
+}
+}  // namespace
+
+TEST_CASE("an arm's error names the key where it is written: the robot's or the arm's", "[arms]") {
+  // The SRDF is given once for the robot: its error is geometry.robot's.
+  const auto srdf = two_arm_error("baxter_manipulation.srdf", "missing.srdf");
+  INFO(srdf);
+  CHECK(srdf.find("geometry.robot.srdf") != std::string::npos);
+  CHECK(srdf.find("arms.left.srdf") == std::string::npos);
+  // A tool link the arm gives is the arm's.
+  const auto tool = two_arm_error("tool_link: left_gripper", "tool_link: no_such_link");
+  INFO(tool);
+  CHECK(tool.find("geometry.robot.arms.left") != std::string::npos);
+  CHECK(tool.find("tool_link 'no_such_link'") != std::string::npos);
+}
+
 }  // namespace ltlmp::motion::test

@@ -402,11 +402,16 @@ struct RobotRead {
   RobotLoadOptions ro;
   std::filesystem::path urdf;
 };
+// `inherited`: the keys an arm takes from geometry.robot (read_arm_specs),
+// named there in errors; the others under `key`.
 RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& key, const std::filesystem::path& gfile,
-                     const PackagePaths& packages, World& w) {
+                     const PackagePaths& packages, World& w, const std::set<std::string>& inherited = {}) {
+  const auto at = [&](const std::string& sub) {
+    return (inherited.count(sub) ? std::string("geometry.robot") : key) + "." + sub;
+  };
   RobotLoadOptions ro;
   ro.packages = packages;
-  const auto urdf_path = relative_to(gfile, r.string(rb["urdf"], key + ".urdf"));
+  const auto urdf_path = relative_to(gfile, r.string(rb["urdf"], at("urdf")));
   // SRDF: read against the URDF (what it lacks is skipped, with a warning
   // on the World), then the planning group gives the chain, its end
   // effector the tool, a group_state the frozen joints.
@@ -423,38 +428,38 @@ RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& k
   w.warnings = info->warnings;
   if (const auto sf = rb["srdf"]) {
     try {
-      srdf = read_srdf(relative_to(gfile, r.string(sf, key + ".srdf")));
+      srdf = read_srdf(relative_to(gfile, r.string(sf, at("srdf"))));
       (void)check_srdf(*srdf, *info);
     } catch (const GeometryError& e) {
-      r.fail(key + ".srdf", e.what());
+      r.fail(at("srdf"), e.what());
     }
     w.warnings.insert(w.warnings.end(), srdf->warnings.begin(), srdf->warnings.end());
     base_link = info->root;
     if (const auto gn = rb["group"]) {
-      const auto name = r.string(gn, key + ".group");
+      const auto name = r.string(gn, at("group"));
       if (!srdf->group(name)) {
         if (const SrdfSkipped* sk = srdf->skipped_element(SrdfSkipped::Kind::group, name))
-          r.fail(key + ".group", "'" + name + "' was skipped: " + sk->reason);
+          r.fail(at("group"), "'" + name + "' was skipped: " + sk->reason);
         std::string names;
         for (const auto& gr : srdf->groups) names += (names.empty() ? "" : ", ") + gr.name;
-        r.fail(key + ".group", "'" + name + "' is not a group of " + srdf->file.string() + " (groups: " + names + ")");
+        r.fail(at("group"), "'" + name + "' is not a group of " + srdf->file.string() + " (groups: " + names + ")");
       }
       PlanningChain chain;
       try {
         chain = planning_chain(*srdf, *info, name);
       } catch (const GeometryError& e) {
-        r.fail(key + ".group", e.what());
+        r.fail(at("group"), e.what());
       }
       ro.group_joints = chain.joints;
       tool_link = chain.tool;
     }
     if (const auto st = rb["state"]) {
-      state_name = r.string(st, key + ".state");
+      state_name = r.string(st, at("state"));
       const auto* gs = srdf->group_state(state_name);
       if (!gs) {
         if (const SrdfSkipped* sk = srdf->skipped_element(SrdfSkipped::Kind::group_state, state_name))
-          r.fail(key + ".state", "'" + state_name + "' was skipped: " + sk->reason);
-        r.fail(key + ".state", "'" + state_name + "' is not a group_state of " + srdf->file.string());
+          r.fail(at("state"), "'" + state_name + "' was skipped: " + sk->reason);
+        r.fail(at("state"), "'" + state_name + "' is not a group_state of " + srdf->file.string());
       }
       state_values = gs->joints;
     }
@@ -463,18 +468,18 @@ RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& k
       if (rb[k]) r.fail(key + "." + k, "needs " + key + ".srdf (a group or state of an SRDF)");
   }
   if (const auto fj = rb["fixed_joints"]) {
-    if (!fj.IsMap()) r.fail(key + ".fixed_joints", "expected a mapping joint: value");
+    if (!fj.IsMap()) r.fail(at("fixed_joints"), "expected a mapping joint: value");
     for (const auto& kv : fj)
       ro.fixed_joints[kv.first.as<std::string>()] =
-          r.number(kv.second, key + ".fixed_joints." + kv.first.as<std::string>());
+          r.number(kv.second, at("fixed_joints") + "." + kv.first.as<std::string>());
   }
   // A group joint keeps moving even when the state gives it a value (that
   // value is its home, below).
   if (ro.group_joints)
     for (const auto& j : *ro.group_joints)
       if (!(rb["fixed_joints"] && rb["fixed_joints"][j])) ro.fixed_joints.erase(j);
-  if (rb["base_link"] || base_link.empty()) base_link = r.string(rb["base_link"], key + ".base_link");
-  if (rb["tool_link"] || tool_link.empty()) tool_link = r.string(rb["tool_link"], key + ".tool_link");
+  if (rb["base_link"] || base_link.empty()) base_link = r.string(rb["base_link"], at("base_link"));
+  if (rb["tool_link"] || tool_link.empty()) tool_link = r.string(rb["tool_link"], at("tool_link"));
   // The state freezes the joints that do not move (the other arm, the head,
   // the torso); those of the moving chain start at its values instead. A
   // value outside the joint's limits is an error, never clamped.
@@ -493,21 +498,21 @@ RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& k
       if (ji == nullptr || moving.contains(j) || ro.fixed_joints.contains(j)) continue;
       const bool bounded = ji->has_limits && (ji->type == "revolute" || ji->type == "prismatic");
       if (bounded && !(v >= ji->lower - kLimitTolerance && v <= ji->upper + kLimitTolerance))
-        r.fail(key + ".state", "group_state '" + state_name + "' puts joint '" + j + "' at " + number_text(v) +
+        r.fail(at("state"), "group_state '" + state_name + "' puts joint '" + j + "' at " + number_text(v) +
                                    ", outside its limits [" + number_text(ji->lower) + ", " + number_text(ji->upper) + "]");
       ro.fixed_joints[j] = bounded ? std::clamp(v, ji->lower, ji->upper) : v;  // by at most the tolerance
     }
   }
   if (const auto to = rb["tool_offset"]) {
-    r.only_keys(to, key + ".tool_offset", {"xyz", "rpy"});
+    r.only_keys(to, at("tool_offset"), {"xyz", "rpy"});
     ro.tool_offset = pose_from_xyz_rpy(
-        to["xyz"] ? r.vec3(to["xyz"], key + ".tool_offset.xyz") : Eigen::Vector3d::Zero(),
-        to["rpy"] ? r.vec3(to["rpy"], key + ".tool_offset.rpy") : Eigen::Vector3d::Zero());
+        to["xyz"] ? r.vec3(to["xyz"], at("tool_offset") + ".xyz") : Eigen::Vector3d::Zero(),
+        to["rpy"] ? r.vec3(to["rpy"], at("tool_offset") + ".rpy") : Eigen::Vector3d::Zero());
   }
   if (const auto rl = rb["rail"]) {
     // A prismatic joint the whole robot slides on (a mobile base on a rail),
     // before the URDF's first joint.
-    const std::string k = key + ".rail";
+    const std::string k = at("rail");
     r.only_keys(rl, k, {"name", "axis", "limits"});
     Joint j;
     j.name = rl["name"] ? r.string(rl["name"], k + ".name") : std::string("rail");
@@ -528,18 +533,18 @@ RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& k
   }
   if (w.robot.dof() == 0) r.fail(key, "the chain from base_link to tool_link has no movable joint");
   if (const auto bp = rb["base_pose"]) {
-    r.only_keys(bp, key + ".base_pose", {"xyz", "rpy"});
-    w.base_pose = pose_from_xyz_rpy(bp["xyz"] ? r.vec3(bp["xyz"], key + ".base_pose.xyz") : Eigen::Vector3d::Zero(),
-                                    bp["rpy"] ? r.vec3(bp["rpy"], key + ".base_pose.rpy") : Eigen::Vector3d::Zero());
+    r.only_keys(bp, at("base_pose"), {"xyz", "rpy"});
+    w.base_pose = pose_from_xyz_rpy(bp["xyz"] ? r.vec3(bp["xyz"], at("base_pose") + ".xyz") : Eigen::Vector3d::Zero(),
+                                    bp["rpy"] ? r.vec3(bp["rpy"], at("base_pose") + ".rpy") : Eigen::Vector3d::Zero());
   }
   w.gripper_body.assign(w.robot.bodies().size(), false);
   if (const auto gl = rb["gripper_links"]) {
-    if (!gl.IsSequence()) r.fail(key + ".gripper_links", "expected a list of link names");
+    if (!gl.IsSequence()) r.fail(at("gripper_links"), "expected a list of link names");
     for (std::size_t i = 0; i < gl.size(); ++i) {
-      const auto name = r.string(gl[i], key + ".gripper_links");
+      const auto name = r.string(gl[i], at("gripper_links"));
       const auto b = w.robot.body_index(name);
       if (b == w.robot.bodies().size())
-        r.fail(key + ".gripper_links", "'" + name + "' is not a link with collision geometry on the robot");
+        r.fail(at("gripper_links"), "'" + name + "' is not a link with collision geometry on the robot");
       w.gripper_body[b] = true;
     }
   }
@@ -548,9 +553,9 @@ RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& k
       const auto ia = w.robot.body_index(p.link1), ib = w.robot.body_index(p.link2);
       if (ia < w.robot.bodies().size() && ib < w.robot.bodies().size()) w.disabled_pairs.emplace_back(ia, ib);
     }
-  if (const auto dc = rb["disable_collisions"]) read_skip_list(r, dc, key + ".disable_collisions", w.robot, w.disabled_pairs);
+  if (const auto dc = rb["disable_collisions"]) read_skip_list(r, dc, at("disable_collisions"), w.robot, w.disabled_pairs);
   if (const auto cs = rb["collision_skip"]) {
-    const auto path = relative_to(gfile, r.string(cs, key + ".collision_skip"));
+    const auto path = relative_to(gfile, r.string(cs, at("collision_skip")));
     YAML::Node skip = load_yaml(path, "collision skip file");
     Reader sr{path.string(), path, nullptr};
     if (!skip.IsMap() || !skip["disable_collisions"]) sr.fail("disable_collisions", "missing");
@@ -558,7 +563,7 @@ RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& k
   }
   if (const auto cp = rb["capsules"]) {
     if (!cp.IsScalar() || (cp.Scalar() != "true" && cp.Scalar() != "false"))
-      r.fail(key + ".capsules", "expected true or false");
+      r.fail(at("capsules"), "expected true or false");
     w.capsules = cp.Scalar() == "true";
   }
   // The home: every value inside its joint's limits (a continuous joint's
@@ -572,30 +577,30 @@ RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& k
   };
   if (const auto h = rb["home"]; h && h.IsScalar()) {
     // The name of an SRDF group_state that gives every moving joint.
-    const auto name = r.string(h, key + ".home");
+    const auto name = r.string(h, at("home"));
     const SrdfGroupState* gs = srdf ? srdf->group_state(name) : nullptr;
     if (!gs) {
-      if (!srdf) r.fail(key + ".home", "a list of joint values, or a group_state name with " + key + ".srdf");
+      if (!srdf) r.fail(at("home"), "a list of joint values, or a group_state name with " + at("srdf"));
       if (const SrdfSkipped* sk = srdf->skipped_element(SrdfSkipped::Kind::group_state, name))
-        r.fail(key + ".home", "'" + name + "' was skipped: " + sk->reason);
-      r.fail(key + ".home", "'" + name + "' is not a group_state of " + srdf->file.string());
+        r.fail(at("home"), "'" + name + "' was skipped: " + sk->reason);
+      r.fail(at("home"), "'" + name + "' is not a group_state of " + srdf->file.string());
     }
     for (const auto& j : w.robot.joints()) {
       auto it = gs->joints.find(j.name);
-      if (it == gs->joints.end()) r.fail(key + ".home", "group_state '" + name + "' gives no value for joint '" + j.name + "'");
-      w.home.push_back(home_value(j, it->second, key + ".home", "group_state '" + name + "' puts "));
+      if (it == gs->joints.end()) r.fail(at("home"), "group_state '" + name + "' gives no value for joint '" + j.name + "'");
+      w.home.push_back(home_value(j, it->second, at("home"), "group_state '" + name + "' puts "));
     }
   } else if (h) {
-    const auto values = r.numbers(h, key + ".home", w.robot.dof());
+    const auto values = r.numbers(h, at("home"), w.robot.dof());
     for (std::size_t i = 0; i < values.size(); ++i)
-      w.home.push_back(home_value(w.robot.joints()[i], values[i], key + ".home", ""));
+      w.home.push_back(home_value(w.robot.joints()[i], values[i], at("home"), ""));
   } else {
     // A moving joint the state names starts there, the others at 0 (clamped
     // into their limits: no value was given).
     for (const auto& j : w.robot.joints()) {
       auto it = state_values.find(j.name);
       if (it != state_values.end())
-        w.home.push_back(home_value(j, it->second, key + ".state", "group_state '" + state_name + "' puts "));
+        w.home.push_back(home_value(j, it->second, at("state"), "group_state '" + state_name + "' puts "));
       else
         w.home.push_back(j.clamp(0.0));
     }
@@ -608,6 +613,7 @@ RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& k
 struct ArmSpec {
   std::string name, key;
   YAML::Node merged;
+  std::set<std::string> inherited;  // merged's keys that only geometry.robot gives
   std::optional<Eigen::Vector2d> approach_from;
   double grasp_shift = 0.0;
 };
@@ -640,9 +646,11 @@ std::vector<ArmSpec> read_arm_specs(const Reader& r, const YAML::Node& rb, const
     spec.key = k + "." + spec.name;
     spec.merged = YAML::Clone(rb);
     spec.merged.remove("arms");
+    for (const auto& kv : spec.merged) spec.inherited.insert(kv.first.as<std::string>());
     for (const auto& kv : a) {
       const auto key = kv.first.as<std::string>();
       if (key == "name" || key == "approach_from" || key == "grasp_shift") continue;
+      spec.inherited.erase(key);
       if (key == "fixed_joints" && rb["fixed_joints"] && rb["fixed_joints"].IsMap() && kv.second.IsMap()) {
         YAML::Node fj = YAML::Clone(rb["fixed_joints"]);
         for (const auto& j : kv.second) fj[j.first.as<std::string>()] = j.second;
@@ -805,7 +813,8 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
   std::vector<World> arm_robots(specs.empty() ? 1 : specs.size());
   for (std::size_t a = 0; a < arm_robots.size(); ++a)
     reads.push_back(specs.empty() ? read_robot(r, rb, "geometry.robot", gfile, packages, arm_robots[a])
-                                  : read_robot(r, specs[a].merged, specs[a].key, gfile, packages, arm_robots[a]));
+                                  : read_robot(r, specs[a].merged, specs[a].key, gfile, packages, arm_robots[a],
+                                               specs[a].inherited));
 
   // The robot description's warnings, once each (several arms read one SRDF).
   for (const auto& rob : arm_robots)
