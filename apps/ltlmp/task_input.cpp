@@ -3,6 +3,7 @@
 #include <chrono>
 #include <fmt/core.h>
 #include <memory>
+#include <string>
 
 #include <ltlmp/automaton/translate.hpp>
 #include <ltlmp/planner/task_plan.hpp>
@@ -60,7 +61,12 @@ search::ProgressFn progress_printer(const std::string& name, bool quiet) {
     const auto now = Clock::now();
     if (now - *last < std::chrono::seconds(1)) return;
     *last = now;
-    fmt::print(stderr, "{}: {} nodes expanded, cost so far {}, {:.1f} s\n", name, r.expanded, r.g,
+    // Three decimals, trailing zeros dropped: the makespan search's
+    // tie-breaks (2^-16 per action, makespan.hpp) are no part of the cost.
+    std::string g = fmt::format("{:.3f}", r.g);
+    while (g.back() == '0') g.pop_back();
+    if (g.back() == '.') g.pop_back();
+    fmt::print(stderr, "{}: {} nodes expanded, cost so far {}, {:.1f} s\n", name, r.expanded, g,
                std::chrono::duration<double>(now - *start).count());
   };
 }
