@@ -32,3 +32,10 @@ endif()
 # Exported (empty for consumers: the options are BUILD_INTERFACE only) so that
 # installed targets may name them in their link interface.
 install(TARGETS ltlmp_warnings ltlmp_sanitizers EXPORT ltlmpTargets)
+
+# Internal header-only helpers shared by the libraries' readers
+# (libs/detail/include: ltlmp/detail/yaml_keys.hpp). Linked as
+# $<BUILD_INTERFACE:ltlmp_detail>, never installed as headers.
+add_library(ltlmp_detail INTERFACE)
+target_include_directories(ltlmp_detail INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}/../libs/detail/include>)
+install(TARGETS ltlmp_detail EXPORT ltlmpTargets)

@@ -49,7 +49,7 @@ ltlmp_add_library(motion
     src/scripted_backend.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS ${LTLMP_OMPL_LINK} fcl urdfdom::urdfdom_model yaml-cpp assimp::assimp Qhull::qhull_r
-               tinyxml2::tinyxml2 fmt::fmt nlohmann_json::nlohmann_json)
+               tinyxml2::tinyxml2 fmt::fmt nlohmann_json::nlohmann_json $<BUILD_INTERFACE:ltlmp_detail>)
 if(NOT TARGET ompl::ompl)
   target_include_directories(ltlmp_motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 endif()

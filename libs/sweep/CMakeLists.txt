@@ -6,5 +6,5 @@ file(GLOB LTLMP_SWEEP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 ltlmp_add_library(sweep
   SOURCES ${LTLMP_SWEEP_SOURCES}
   PUBLIC_DEPS ltlmp::planner nlohmann_json::nlohmann_json
-  PRIVATE_DEPS ltlmp::motion ltlmp::scene yaml-cpp fmt::fmt SQLite::SQLite3)
+  PRIVATE_DEPS ltlmp::motion ltlmp::scene yaml-cpp fmt::fmt SQLite::SQLite3 $<BUILD_INTERFACE:ltlmp_detail>)
 target_compile_definitions(ltlmp_sweep PRIVATE LTLMP_VERSION="${PROJECT_VERSION}")

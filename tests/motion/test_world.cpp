@@ -213,6 +213,13 @@ TEST_CASE("Geometry errors name the key or value or location", "[motion][world][
   // The start configuration must be free.
   CHECK_THAT(error_of(write_temp("home.yaml", planar_scenario(ok_locs, "  obstacles:\n    - {name: wall, box: [0.1, 0.1, 0.1], xyz: [0, 0, 0.4]}\n"))),
              Catch::Contains("obstacle:wall"));
+  // A location given twice: yaml-cpp would keep the first silently.
+  CHECK_THAT(error_of(write_temp("dup_loc.yaml", planar_scenario(ok_locs + "    A: {xyz: [0.3, 0.0, 0.375]}\n"))),
+             Catch::Contains("duplicate key 'geometry.locations.A' (first at line"));
+  // So is a key of a geometry include file.
+  const auto inc = write_temp("dup.geometry.yaml", "robot: {urdf: x.urdf}\nrobot: {urdf: y.urdf}\n");
+  CHECK_THAT(error_of(write_temp("dup_inc.yaml", "locations: [{name: A}]\ngeometry: {include: " + inc.string() + "}\n")),
+             Catch::Contains("dup.geometry.yaml: line 2: duplicate key 'robot' (first at line 1)"));
   // A good one loads, with inline geometry.
   const auto w = load_world(write_temp("good.yaml", planar_scenario(ok_locs)));
   CHECK(w->locations.size() == 2);

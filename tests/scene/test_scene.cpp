@@ -166,3 +166,16 @@ TEST_CASE("bundled scenarios load", "[scene]") {
   auto missing = load_scenario_file("/nonexistent.yaml");
   CHECK(missing.error.find("cannot open") != std::string::npos);
 }
+
+TEST_CASE("a key given twice is refused with its line, at any depth", "[scene]") {
+  // yaml-cpp keeps both and answers the first: the second list of objects
+  // would be dropped without a word.
+  const std::string twice = std::string(kBase) + "objects:\n  - name: cup\n    at: C\n";
+  const auto e = refused(twice);
+  CHECK_THAT(e, Catch::Contains("s.yaml: line 16: duplicate key 'objects' (first at line 9)"));
+  std::string deep = kBase;
+  deep.replace(deep.find("    at: A1"), 10, "    at: A1\n    at: C");
+  CHECK_THAT(refused(deep), Catch::Contains("duplicate key 'objects[0].at'"));
+  // The same key in two mappings is no duplicate.
+  CHECK(load_scenario_string(kBase));
+}

@@ -150,6 +150,11 @@ TEST_CASE("bad sweep files are refused with the file, the key and what is valid"
                                   "tasks: [phi4]}]\n"),
              Catch::Contains("comes twice"));
   CHECK_THAT(error_of("badname", "name: two words\n" + scene), Catch::Contains("a name is one word"));
+  // A key twice: yaml-cpp would answer the first; YAML 1.2 refuses it.
+  CHECK_THAT(error_of("dupkey", "name: x\n" + scene + "planners: [RRTConnect]\nplanners: [KPIECE1]\n"),
+             Catch::Contains("line 5: duplicate key 'planners' (first at line 4)"));
+  CHECK_THAT(error_of("dupdeep", "name: x\n" + scene + "budgets: [{time_limit: 5, time_limit: 9}]\n"),
+             Catch::Contains("duplicate key 'budgets[0].time_limit'"));
   const fs::path list = write_sweep("notamap", "");
   std::ofstream(list) << "- a\n- b\n";
   try {

@@ -10,6 +10,8 @@
 #include <set>
 #include <sstream>
 
+#include <ltlmp/detail/yaml_keys.hpp>
+
 #include "ltlmp/motion/collision.hpp"
 #include "ltlmp/motion/errors.hpp"
 #include "ltlmp/motion/mesh.hpp"
@@ -253,11 +255,14 @@ YAML::Node load_yaml(const std::filesystem::path& path, const std::string& what)
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw GeometryError(what + " '" + path.string() + "' not found");
+  YAML::Node root;
   try {
-    return YAML::LoadFile(path.string());
+    root = YAML::LoadFile(path.string());
   } catch (const YAML::Exception& e) {
     throw GeometryError(path.string() + ": YAML error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
+  if (const auto d = ::ltlmp::detail::find_duplicate_key(root)) throw GeometryError(path.string() + ": " + d->message());
+  return root;
 }
 
 std::filesystem::path relative_to(const std::filesystem::path& file, const std::string& p) {
@@ -406,11 +411,11 @@ struct RobotRead {
 // named there in errors; the others under `key`.
 RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& key, const std::filesystem::path& gfile,
                      const PackagePaths& packages, World& w, const std::set<std::string>& inherited = {}) {
+  RobotLoadOptions ro;
+  ro.packages = packages;
   const auto at = [&](const std::string& sub) {
     return (inherited.count(sub) ? std::string("geometry.robot") : key) + "." + sub;
   };
-  RobotLoadOptions ro;
-  ro.packages = packages;
   const auto urdf_path = relative_to(gfile, r.string(rb["urdf"], at("urdf")));
   // SRDF: read against the URDF (what it lacks is skipped, with a warning
   // on the World), then the planning group gives the chain, its end
@@ -1047,7 +1052,9 @@ std::shared_ptr<const World> load_world(const std::filesystem::path& scenario_fi
 std::shared_ptr<const World> load_world_string(std::string_view yaml, const std::filesystem::path& source,
                                                const LoadOptions& options) {
   try {
-    return load_world_unchecked(YAML::Load(std::string(yaml)), source, options);
+    const YAML::Node root = YAML::Load(std::string(yaml));
+    if (const auto d = ::ltlmp::detail::find_duplicate_key(root)) throw GeometryError(source.string() + ": " + d->message());
+    return load_world_unchecked(root, source, options);
   } catch (const YAML::Exception& e) {
     throw GeometryError(source.string() + ": malformed geometry (line " + std::to_string(e.mark.line + 1) +
                         "): " + e.msg);

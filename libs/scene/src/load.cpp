@@ -9,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <ltlmp/detail/yaml_keys.hpp>
 #include <ltlmp/ltl/parse.hpp>
 
 #include "builder.hpp"
@@ -291,7 +292,7 @@ Scenario build(const YAML::Node& root, const std::filesystem::path& file) {
   Scenario s = b.finish();
   for (const auto& [n, f] : tasks) {
     auto pr = ltl::parse(f);
-    if (!pr) refuse("tasks." + n, "'" + f + "': " + pr.error_line());
+    if (!pr) refuse("tasks." + n, ltl::excerpt(f) + ": " + pr.error_line());
     std::string err = s.check_formula(*pr.formula);
     if (!err.empty()) refuse("tasks." + n, err);
   }
@@ -303,6 +304,7 @@ Scenario build(const YAML::Node& root, const std::filesystem::path& file) {
 LoadResult load_scenario_string(std::string_view yaml, std::string_view source) {
   try {
     const YAML::Node root = YAML::Load(std::string(yaml));
+    if (const auto d = ::ltlmp::detail::find_duplicate_key(root)) return {std::nullopt, std::string(source) + ": " + d->message()};
     const std::filesystem::path p = source == "<string>" ? std::filesystem::path{} : std::filesystem::path(source);
     return {build(root, p), {}};
   } catch (const Refused& r) {

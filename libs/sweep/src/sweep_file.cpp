@@ -8,6 +8,7 @@
 #include <set>
 #include <yaml-cpp/yaml.h>
 
+#include <ltlmp/detail/yaml_keys.hpp>
 #include <ltlmp/motion/ompl_backend.hpp>
 #include <ltlmp/scene/load.hpp>
 
@@ -189,6 +190,8 @@ Sweep load_sweep_file(const std::filesystem::path& file) {
     throw SweepError(fmt::format("{}:{}:{}: not valid YAML: {}", file.string(), e.mark.line + 1, e.mark.column + 1,
                                  e.msg));
   }
+  if (const auto d = ::ltlmp::detail::find_duplicate_key(root))
+    throw SweepError(fmt::format("{}: {}", file.string(), d->message()));
   if (!root.IsMap()) rd.fail("top level", "expected a map with keys name, scenes, ... (docs/benchmarking.md)");
   static const std::set<std::string> top = {"name",   "scenario_dir", "scenes", "abstractions", "searches",
                                             "planners", "reuse",      "budgets", "seeds"};
