@@ -88,7 +88,9 @@ Runner setup(CLI::App& app) {
     }
     const auto sem = opt->semantics == "ltlf" ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe;
     ltl::ParseResult parsed = ltl::parse(text);
-    if (!parsed) throw BadInput(parsed.error_report());
+    // A formula read from a file: its errors name the file.
+    const std::string where = from_file ? opt->file + ": " : "";
+    if (!parsed) throw BadInput(where + parsed.error_report());
     const auto t0 = std::chrono::steady_clock::now();
     automaton::Tier tier = *automaton::parse_tier(opt->automaton);
     const bool whole = opt->format == "hoa" || opt->format == "dot";
@@ -99,7 +101,7 @@ Runner setup(CLI::App& app) {
     if (whole) tier = automaton::Tier::Explicit;
     automaton::TranslateResult r = automaton::translate(*parsed.formula, sem, tier);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    if (!r) throw BadInput(r.error);
+    if (!r) throw BadInput(where + r.error);
     const automaton::Dfa& dfa = *r.dfa;
     const std::string printed = parsed.formula->to_string();
     if (opt->format == "json") {

@@ -292,3 +292,18 @@ TEST_CASE("translate -F reads a task file", "[cli]") {
   const Run file = ltlmp({"translate", "--file", LTLMP_SOURCE_DIR "/data/tasks/phi1.ltl"});
   CHECK(file.status == 0);
 }
+
+TEST_CASE("a formula's syntax error names its file and shows the caret, in translate -F and task-plan", "[cli]") {
+  const std::string bad = LTLMP_BINARY_DIR "/bad_task.ltl";
+  std::ofstream(bad) << "# a task with a stray operator\nF(can@trash) & & F(snack@cus1)\n";
+  const Run t = ltlmp({"translate", "-F", bad});
+  INFO(t.err);
+  CHECK(t.status == 2);
+  CHECK(contains(t.err, bad + ": syntax error at column 16"));
+  CHECK(contains(t.err, "\n                 ^"));
+  const Run p = ltlmp({"task-plan", LTLMP_SOURCE_DIR "/data/scenarios/baxter.yaml", "--formula", "F(can@trash) & & F(snack@cus1)"});
+  INFO(p.err);
+  CHECK(p.status == 2);
+  CHECK(contains(p.err, "syntax error at column 16"));
+  CHECK(contains(p.err, "  F(can@trash) & & F(snack@cus1)\n                 ^"));
+}

@@ -174,3 +174,39 @@ TEST_CASE("too deep nesting is a diagnostic, not a stack overflow", "[parse][dia
   CHECK(r.formula->arity() == 5000);
   CHECK(parse(std::string(999, '(') + "a" + std::string(999, ')')).ok());
 }
+
+TEST_CASE("a long malformed formula is quoted as a window around the error", "[parse][diagnostics]") {
+  // 5 MB of conjuncts with one stray operator in the middle.
+  std::string text;
+  while (text.size() < 5'000'000) text += "F(a) & ";
+  const std::size_t bad = text.size();
+  text += "& F(b) & ";
+  while (text.size() < 10'000'000) text += "F(c) & ";
+  text += "F(d)";
+  const ParseResult r = parse(text);
+  REQUIRE(!r.ok());
+  const std::string report = r.error_report();
+  INFO(report);
+  CHECK(report.size() < 400);
+  CHECK(report.find("column " + std::to_string(bad + 1)) != std::string::npos);
+  // The caret still sits under the stray '&' of the window shown.
+  const auto nl1 = report.find('\n'), nl2 = report.find('\n', nl1 + 1);
+  const std::string shown = report.substr(nl1 + 1, nl2 - nl1 - 1);
+  const std::string caret = report.substr(nl2 + 1);
+  CHECK(shown.substr(0, 5) == "  ...");
+  CHECK(shown.substr(shown.size() - 3) == "...");
+  const auto at = caret.find('^');
+  REQUIRE(at != std::string::npos);
+  REQUIRE(at >= 2);
+  CHECK(shown.substr(at - 2, 3) == "& &");
+  // A huge proposition is quoted by its start and length, not whole.
+  const ParseResult atom = parse("a " + std::string(2'000'000, 'p'));
+  REQUIRE(!atom.ok());
+  CHECK(atom.error_report().size() < 600);
+  CHECK(atom.error_line().find("(2000000 characters)") != std::string::npos);
+}
+
+TEST_CASE("excerpt quotes short text whole and long text by its start", "[parse][diagnostics]") {
+  CHECK(excerpt("F(a)") == "'F(a)'");
+  CHECK(excerpt(std::string(100, 'x'), 10) == "'xxxxxxxxxx...' (100 characters)");
+}

@@ -29,8 +29,8 @@ struct Token {
 std::string describe(const Token& t, std::string_view src) {
   switch (t.kind) {
     case Tok::End: return "end of formula";
-    case Tok::Atom: return "proposition '" + t.text + "'";
-    default: return "'" + std::string(src.substr(t.pos, t.len)) + "'";
+    case Tok::Atom: return "proposition " + excerpt(t.text);
+    default: return excerpt(src.substr(t.pos, t.len));
   }
 }
 
@@ -329,6 +329,11 @@ ParseResult parse(std::string_view text) {
   return r;
 }
 
+std::string excerpt(std::string_view text, std::size_t max_chars) {
+  if (text.size() <= max_chars) return "'" + std::string(text) + "'";
+  return "'" + std::string(text.substr(0, max_chars)) + "...' (" + std::to_string(text.size()) + " characters)";
+}
+
 std::string ParseResult::error_line() const {
   if (diagnostics.empty()) return {};
   const Diagnostic& d = diagnostics.front();
@@ -338,10 +343,23 @@ std::string ParseResult::error_line() const {
 std::string ParseResult::error_report() const {
   if (diagnostics.empty()) return {};
   const Diagnostic& d = diagnostics.front();
-  std::string out = "syntax error at " + error_line() + "\n  " + input + "\n  ";
-  out.append(d.column - 1, ' ');
+  // A long formula (a generated one can be megabytes) is quoted as a window
+  // of kWindow characters around the error, "..." where it is cut, so the
+  // report stays a few lines.
+  constexpr std::size_t kWindow = 80;
+  const std::size_t at = std::min(d.column - 1, input.size());
+  std::size_t begin = 0, end = input.size();
+  if (input.size() > kWindow) {
+    begin = at > kWindow / 2 ? at - kWindow / 2 : 0;
+    end = std::min(input.size(), begin + kWindow);
+    begin = end - std::min(end, kWindow);
+  }
+  const std::string lead = begin > 0 ? "..." : "";
+  const std::string tail = end < input.size() ? "..." : "";
+  std::string out = "syntax error at " + error_line() + "\n  " + lead + input.substr(begin, end - begin) + tail + "\n  ";
+  out.append(lead.size() + (at - begin), ' ');
   out += '^';
-  if (d.length > 1) out.append(std::min(d.length, input.size() + 1 - (d.column - 1)) - 1, '~');
+  if (d.length > 1) out.append(std::min(d.length, end + 1 - at) - 1, '~');
   return out;
 }
 

@@ -1287,7 +1287,7 @@ SynergisticResult plan(const scene::Scenario& scenario, const automaton::Dfa& df
 SynergisticResult plan(const scene::Scenario& scenario, const std::string& formula, const Geometry& geometry,
                        motion::MotionBackend& backend, const SynergisticOptions& options) {
   auto parsed = ltl::parse(formula);
-  if (!parsed) throw std::invalid_argument(fmt::format("formula '{}': {}", formula, parsed.error_line()));
+  if (!parsed) throw std::invalid_argument("formula: " + parsed.error_report());
   if (std::string err = scenario.check_formula(*parsed.formula); !err.empty())
     throw std::invalid_argument(fmt::format("formula '{}': {}", formula, err));
   auto t = automaton::translate(*parsed.formula, options.semantics);

@@ -26,7 +26,7 @@ TaskDfa task_dfa(const scene::Scenario& s, const std::string& source, const std:
     text = *t;
   }
   auto parsed = ltl::parse(text);
-  if (!parsed) throw std::invalid_argument(fmt::format("formula '{}': {}", text, parsed.error_line()));
+  if (!parsed) throw std::invalid_argument("formula: " + parsed.error_report());
   if (std::string err = s.check_formula(*parsed.formula); !err.empty())
     throw std::invalid_argument(fmt::format("formula '{}': {}", text, err));
   auto t = automaton::translate(*parsed.formula, semantics, tier);

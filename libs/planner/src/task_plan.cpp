@@ -139,7 +139,7 @@ PlanExplanation minimise_conjuncts(const std::string& formula, const std::string
                                    const std::function<std::optional<bool>(const ltl::Formula&)>& is_infeasible) {
   PlanExplanation e;
   auto parsed = ltl::parse(formula);
-  if (!parsed) throw std::invalid_argument(fmt::format("formula '{}': {}", formula, parsed.error_line()));
+  if (!parsed) throw std::invalid_argument("formula: " + parsed.error_report());
   std::vector<ltl::Formula> parts;
   if (parsed.formula->op() == ltl::Op::And)
     parts.assign(parsed.formula->operands().begin(), parsed.formula->operands().end());

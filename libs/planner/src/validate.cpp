@@ -462,7 +462,7 @@ void validate_task(const scene::Scenario& s, const PlanFile& plan, ValidationRep
   // The formula.
   std::optional<ltl::Formula> formula;
   if (auto p = ltl::parse(plan.formula); !p) {
-    c.plan(fmt::format("formula '{}': {}", plan.formula, p.error_line()));
+    c.plan(fmt::format("formula {}: {}", ltl::excerpt(plan.formula), p.error_line()));
   } else if (std::string e = s.check_formula(*p.formula); !e.empty()) {
     c.plan(fmt::format("formula '{}': {}", plan.formula, e));
   } else if (auto bad = ltl::non_cosafe_subformula(*p.formula); bad && !ltlf) {

@@ -37,7 +37,7 @@ Progress task_progress(const scene::Scenario& s, const planner::PlanFile& plan,
   Progress p;
   if (plan.formula.empty()) return p;
   const auto parsed = ltl::parse(plan.formula);
-  if (!parsed.ok()) throw PlanMismatch(fmt::format("plan: formula '{}': {}", plan.formula, parsed.error_line()));
+  if (!parsed.ok()) throw PlanMismatch(fmt::format("plan: formula {}: {}", ltl::excerpt(plan.formula), parsed.error_line()));
   const ltl::Formula f = *parsed.formula;
   if (auto e = s.check_formula(f); !e.empty()) throw PlanMismatch(fmt::format("plan: formula: {}", e));
 

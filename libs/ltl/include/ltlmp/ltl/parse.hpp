@@ -32,4 +32,9 @@ struct ParseResult {
 
 ParseResult parse(std::string_view text);
 
+// `text` quoted for a message: whole when at most max_chars long, else its
+// first max_chars characters, "...", and the length ("'F(a & ...' (5242880
+// characters)"): a generated formula of megabytes is never echoed whole.
+std::string excerpt(std::string_view text, std::size_t max_chars = 80);
+
 }  // namespace ltlmp::ltl
