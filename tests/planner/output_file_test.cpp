@@ -103,3 +103,27 @@ TEST_CASE("a writer killed at any moment leaves the old file or the whole new on
   CHECK(old_seen > 0);
   CHECK(new_seen > 0);
 }
+
+TEST_CASE("a killed writer's temporary is removed by the next write of the same target", "[planner][output]") {
+  const fs::path d = scratch("stale");
+  const fs::path f = d / "plan.json";
+  // A pid that ran and is gone: a child that has exited and been reaped.
+  const pid_t dead = fork();
+  REQUIRE(dead >= 0);
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);
+  const fs::path stale = d / (".plan.json.tmp-" + std::to_string(dead) + "-AbC123");
+  const fs::path live = d / (".plan.json.tmp-" + std::to_string(getppid()) + "-XyZ789");  // a running process's
+  const fs::path other = d / (".other.json.tmp-" + std::to_string(dead) + "-QwE456");    // another target's
+  for (const auto& p : {stale, live, other}) std::ofstream(p) << "a whole temporary\n";
+  ltlmp::planner::write_file_whole(f, "new\n");
+  CHECK(slurp(f) == "new\n");
+  CHECK_FALSE(fs::exists(stale));
+  CHECK(fs::exists(live));
+  CHECK(fs::exists(other));
+  // The write leaves no temporary of its own.
+  std::size_t temps = 0;
+  for (const auto& e : fs::directory_iterator(d))
+    temps += e.path().filename().string().rfind(".plan.json.tmp-", 0) == 0;
+  CHECK(temps == 1);  // the live writer's
+}
