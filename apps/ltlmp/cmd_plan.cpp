@@ -150,8 +150,12 @@ int run(const Options& opt) {
     fmt::print("plan {}: {} ({} abstraction, {} search, {} motion planner, seed {})\n", s.name(), pf.status,
                abstraction, opt.search,
                reuse == motion::MotionReuse::roadmap ? "roadmap+" + opt.planner : opt.planner, opt.seed);
-    fmt::print("iterations {}; segment queries {} ({} solved, {} failed), {} recalled\n", pf.stats.iterations,
-               r.queries, r.segments_solved, r.segments_failed, r.segments_recalled);
+    // Segments found dead without a query (no goal in this world state, or
+    // dead before) are no failed queries: counted apart, so the numbers add up.
+    fmt::print("iterations {}; segment queries {} ({} solved, {} failed{}), {} dead without a query, {} recalled\n",
+               pf.stats.iterations, r.queries, r.segments_solved, r.segments_failed,
+               r.relevance_probes ? fmt::format(", {} relevance probes", r.relevance_probes) : std::string(),
+               r.segments_dead, r.segments_recalled);
     if (pf.stats.left_out_objects || !pf.stats.readded_objects.empty()) {
       std::string taken;
       for (const auto& o : pf.stats.readded_objects) taken += (taken.empty() ? "" : ", ") + o;

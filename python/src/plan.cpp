@@ -110,6 +110,8 @@ py::dict stats_dict(const PyPlan& p) {
     st["queries"] = p.run->queries;
     st["segments_solved"] = p.run->segments_solved;
     st["segments_failed"] = p.run->segments_failed;
+    st["segments_dead"] = p.run->segments_dead;
+    st["relevance_probes"] = p.run->relevance_probes;
     st["segments_recalled"] = p.run->segments_recalled;
     st["time_s"] = p.run->time_s;
   }

@@ -199,6 +199,10 @@ TEST_CASE("blocker_fixed: an unmovable blocker makes the task infeasible in a fe
     INFO(r.out);
     CHECK(r.rc == 1);
     CHECK(r.out.find("infeasible: no guide remains") != std::string::npos);
+    // The dead PLACE is found without a query: counted apart from the
+    // failed queries, so the summary adds up (one solved, one probe).
+    CHECK(r.out.find("segment queries 2 (1 solved, 0 failed, 1 relevance probes), 1 dead without a query") !=
+          std::string::npos);
     auto p = ltlmp::planner::read_plan_file(json);
     REQUIRE(p);
     CHECK(p.plan->status == "infeasible");

@@ -3,6 +3,8 @@
 // timeout, infeasible), and end to end on Baxter with OMPL.
 #include <catch2/catch.hpp>
 
+#include <atomic>
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -219,6 +221,7 @@ TEST_CASE("synergistic: impossible motion everywhere times out within the limit"
   opt.query_time_s = 0.05;
   auto r = planner::plan(s, *s.task("trash_can"), geo, backend, opt);
   CHECK(r.plan.status == "timeout");
+  CHECK(r.plan.stats.stopped_at == std::optional<std::string>("the time limit (0.3 s)"));
   CHECK(r.time_s < 1.0);
   CHECK(r.plan.stats.iterations >= 2);
   CHECK(r.plan.motions.empty());
@@ -330,5 +333,27 @@ TEST_CASE("synergistic: Baxter with OMPL RRTConnect solves trash_can and phi4", 
     for (const auto& m : r.plan.motions)
       for (const auto& q : m.path) CHECK(q.size() == world->robot.dof());
     CHECK(r.plan.motions.front().path.front() == world->home);
+  }
+}
+
+TEST_CASE("synergistic: a stopped run names its budget in stats.stopped_at", "[planner]") {
+  const auto s = load("baxter.yaml");
+  FakeGeometry geo(s.num_locations(), s.num_objects());
+  motion::ScriptedBackend backend([](const motion::MotionQuery&, std::size_t) { return motion::ScriptedOutcome{false, 0.01}; });
+  planner::SynergisticOptions opt;
+  opt.query_time_s = 0.01;
+  SECTION("an interrupt") {
+    std::atomic<bool> cancel{true};
+    opt.cancel = &cancel;
+    const auto r = planner::plan(s, *s.task("trash_can"), geo, backend, opt);
+    CHECK(r.plan.status == "stopped");
+    CHECK(r.plan.stats.stopped_at == std::optional<std::string>("an interrupt"));
+  }
+  SECTION("the iteration limit") {
+    opt.max_iterations = 2;
+    const auto r = planner::plan(s, *s.task("trash_can"), geo, backend, opt);
+    CHECK(r.plan.status == "stopped");
+    CHECK(r.plan.stats.iterations == 2);
+    CHECK(r.plan.stats.stopped_at == std::optional<std::string>("the iteration limit (2)"));
   }
 }

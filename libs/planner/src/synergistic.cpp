@@ -312,10 +312,27 @@ class Loop {
     for (const auto& [l, o] : unreachable_)
       pf.stats.unreachable.emplace_back(s_.locations()[l].name, s_.objects()[o].name);
     pf.status = "timeout";
+    // The budget a run that stops names in stats.stopped_at (cli.md).
+    search::StopCondition whole;
+    whole.time_limit_s = opt_.time_limit_s;
+    whole.max_memory_bytes = opt_.max_memory_bytes;
+    whole.max_stored = opt_.max_stored;
+    const auto interrupted = [&] {
+      pf.status = "stopped";
+      pf.stats.stopped_at = search::describe(search::StopReason::Interrupted, whole);
+    };
     while (true) {
-      if (cancelled()) { pf.status = "stopped"; break; }
+      if (cancelled()) { interrupted(); break; }
       const double left = opt_.time_limit_s - since(t0);
-      if (left <= 0 || (opt_.max_iterations != 0 && pf.stats.iterations >= opt_.max_iterations)) break;
+      if (left <= 0) {
+        pf.stats.stopped_at = search::describe(search::StopReason::Time, whole);
+        break;
+      }
+      if (opt_.max_iterations != 0 && pf.stats.iterations >= opt_.max_iterations) {
+        pf.status = "stopped";
+        pf.stats.stopped_at = "the iteration limit (" + std::to_string(opt_.max_iterations) + ")";
+        break;
+      }
       // The reduction's bet is that a left-out object found in the way is
       // found by the probe (blockers()); a geometry that cannot tell (no
       // shapes) or a blocker no probe motion touches would keep the loop in
@@ -377,9 +394,10 @@ class Loop {
       }
       if (!g) {  // stopped: out of time, or another budget
         pf.status = search::to_string(g.status, g.stats.stop_reason);
+        pf.stats.stopped_at = search::describe(cancelled() ? search::StopReason::Interrupted : g.stats.stop_reason, whole);
         break;
       }
-      if (cancelled()) { pf.status = "stopped"; break; }
+      if (cancelled()) { interrupted(); break; }
       // The guide in the whole scene's terms: the left-out objects where
       // they stand. Geometry, motions and the plan file speak only these.
       std::vector<product::GuideStep> steps = g.steps;
@@ -390,12 +408,13 @@ class Loop {
       const Outcome out = realize(g, steps, motions, r, pf.stats.motion_time_s, t0);
       if (opt_.progress)
         opt_.progress(fmt::format("iteration {}: guide cost {:g} ({} steps), {}; {} queries ({} solved, {} failed), "
-                                  "{} recalled, {:.2f} s",
+                                  "{} dead without a query, {} recalled, {:.2f} s",
                                   pf.stats.iterations, g.cost, g.steps.size(),
                                   out == Outcome::solved ? "all segments solved"
                                   : out == Outcome::readd ? "left-out objects in the way: " + names(readd_)
                                                           : std::string("a segment failed"),
-                                  r.queries, r.segments_solved, r.segments_failed, r.segments_recalled, since(t0)));
+                                  r.queries, r.segments_solved, r.segments_failed, r.segments_dead,
+                                  r.segments_recalled, since(t0)));
       if (out == Outcome::readd) {
         for (auto o : readd_) {
           kept_.push_back(static_cast<std::uint32_t>(o));
@@ -577,7 +596,7 @@ class Loop {
       } else {
         const auto [goals, usable] = goals_in(action, loc, obj, state, allowed);
         double spent = opt_.query_time_s;  // charged for a segment that cannot be queried
-        bool solved = false;
+        bool solved = false, queried = false;
         // No goal of the grasp this guide needs (while other grasps have
         // some): a property of the guide, not of the world — it only fails.
         const bool wrong_grasp = goals.empty() && !allowed.empty() && !goals_in(action, loc, obj, state, {}).first.empty();
@@ -592,6 +611,7 @@ class Loop {
           q.segment = segment;
           const auto res = backend_.plan(q, stop_within(std::min(opt_.query_time_s, left)));
           ++r.queries;
+          queried = true;
           // An interrupted query says nothing about the segment: no weight
           // change, no cache entry beyond its kept exploration.
           if (cancelled() && !res) return Outcome::failed;
@@ -616,7 +636,7 @@ class Loop {
         if (solved) {
           ++r.segments_solved;
         } else {
-          ++r.segments_failed;
+          ++(queried ? r.segments_failed : r.segments_dead);
           if (e.dead_because && !trans.empty()) {
             // No goal of this GRASP/PLACE exists in this world state, from
             // any start: the transition into it is removed, not re-weighted
@@ -752,7 +772,7 @@ class Loop {
       ++r.segments_recalled;
     } else {
       double spent = opt_.query_time_s;
-      bool solved = false;
+      bool solved = false, queried = false;
       if (!en.dead && !goal.goals.empty()) {
         const double left = opt_.time_limit_s - since(t0);
         if (left <= 0 || cancelled()) {
@@ -769,6 +789,7 @@ class Loop {
                                          state.held};
         const auto res = backend_.plan(q, stop_within(std::min(opt_.query_time_s, left)));
         ++r.queries;
+        queried = true;
         if (cancelled() && !res) {
           interrupted = true;
           return std::nullopt;
@@ -790,7 +811,7 @@ class Loop {
         if (goal.objects_only_empty) en.dead_because = goal.why;
       }
       if (!solved) {
-        ++r.segments_failed;
+        ++(queried ? r.segments_failed : r.segments_dead);
         if (en.dead_because && !trans.empty()) {
           prod_->remove_transition(trans.back().first, trans.back().second);
           remember_removed(trans.back().first, trans.back().second);
@@ -1162,6 +1183,7 @@ class Loop {
     q.segment = segment;  // no resume key: nothing of it is kept
     const auto res = backend_.plan(q, stop_within(std::min(opt_.query_time_s, left)));
     ++r.queries;
+    ++r.relevance_probes;
     motion_time += res.time_s;
     if (!res) return {};
     auto found = geo_.objects_touched(res.path, state, candidates);

@@ -231,7 +231,11 @@ struct SynergisticResult {
   std::size_t queries = 0;            // motion planner calls
   std::size_t segments_solved = 0;    // queries that found a path
   std::size_t segments_recalled = 0;  // segments taken from the cache instead of a query
-  std::size_t segments_failed = 0;    // queries that did not
+  std::size_t segments_failed = 0;    // queries that did not (or whose controller lines were blocked)
+  std::size_t segments_dead = 0;      // segments known impossible without a query (no goal, or dead before)
+  std::size_t relevance_probes = 0;   // queries asking which left-out objects are in the way
+  // queries == segments_solved + segments_failed + relevance_probes (an
+  // interrupted query aside: it says nothing about its segment)
   double time_s = 0;                  // wall clock of the whole run
   [[nodiscard]] bool solved() const { return plan.status == "solved"; }
 };
