@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <regex>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -305,7 +304,10 @@ TEST_CASE("panda_trays: only grasps from above reach into the trays, with side g
   REQUIRE(at != std::string::npos);
   geometry.replace(at, 15, "  approach: side");
   const std::string dir = src("data/scenarios/geometry");
-  geometry = std::regex_replace(geometry, std::regex(R"(\.\./\.\./robots)"), src("data/robots"));
+  // (No std::regex: GCC 12 warns of its insides under the sanitizers.)
+  const std::string robots = src("data/robots");
+  for (auto p = geometry.find("../../robots"); p != std::string::npos; p = geometry.find("../../robots", p + robots.size()))
+    geometry.replace(p, 12, robots);
   const std::string side_geometry = tmp("trays_side.geometry.yaml");
   std::ofstream(side_geometry) << geometry;
   std::ifstream sc(scene);
