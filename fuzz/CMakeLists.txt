@@ -16,7 +16,8 @@ add_library(ltlmp_fuzz_planner STATIC
   ${planner_src}/task_dfa.cpp ${PROJECT_SOURCE_DIR}/libs/product/src/schedule.cpp
   ${PROJECT_SOURCE_DIR}/libs/sweep/src/sweep_file.cpp)
 target_include_directories(ltlmp_fuzz_planner PUBLIC ${PROJECT_SOURCE_DIR}/libs/planner/include
-                           ${PROJECT_SOURCE_DIR}/libs/product/include ${PROJECT_SOURCE_DIR}/libs/sweep/include)
+                           ${PROJECT_SOURCE_DIR}/libs/product/include ${PROJECT_SOURCE_DIR}/libs/sweep/include
+                           ${PROJECT_SOURCE_DIR}/libs/detail/include)
 target_link_libraries(ltlmp_fuzz_planner PUBLIC ltlmp::motion ltlmp::scene ltlmp::abstraction ltlmp::automaton
                       ltlmp::search ltlmp::bgl PRIVATE ltlmp_warnings ltlmp_sanitizers nlohmann_json::nlohmann_json
                       fmt::fmt yaml-cpp)
