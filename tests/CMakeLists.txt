@@ -20,7 +20,9 @@ function(ltlmp_add_test name)
   if(LTLMP_SANITIZE)
     target_compile_definitions(${name} PRIVATE LTLMP_SANITIZED=1)
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " DISCOVERY_TIMEOUT 60)
+  # --warn NoTests: a test whose name Catch2 cannot match as a filter (a ';'
+  # splits it in CTest) fails instead of passing with no test run.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " DISCOVERY_TIMEOUT 60 EXTRA_ARGS --warn NoTests)
   # Catch2 v2's catch_discover_tests flattens a list-valued property, so the
   # labels go on the calling directory, whose tests all inherit them.
   set_property(DIRECTORY APPEND PROPERTY LABELS unit ${ARG_LABELS})

@@ -21,10 +21,25 @@ std::shared_ptr<const World> panda_table() {
   return w;
 }
 
+// Under the sanitizers (every IK descent 20-30x slower) the map is a
+// coarser grid of the same surface; the counts below scale with it.
+#ifdef LTLMP_SANITIZED
+constexpr std::size_t kMapPoints = 120;
+#else
+constexpr std::size_t kMapPoints = 400;
+#endif
+
 const ReachMap& panda_map() {
-  static const ReachMap m = reach_map(*panda_table());
+  static const ReachMap m = [] {
+    ReachMapOptions o;
+    o.max_points = kMapPoints;
+    return reach_map(*panda_table(), o);
+  }();
   return m;
 }
+
+// n of the full map's 400 points, in this map's.
+std::size_t scaled(std::size_t n) { return n * kMapPoints / 400; }
 
 double planar(const Eigen::Vector3d& p) { return p.head<2>().norm(); }
 
@@ -44,10 +59,10 @@ TEST_CASE("reach map: the Panda table's surface is the table top, sampled within
   CHECK(map.object == 0);
   CHECK(w.objects[map.object].name == "cup");
   CHECK(std::abs(map.margin - 0.03) < 1e-12);  // the cup's radius
-  // 1.0 x 1.6 m at 0.05 m would be 19 x 31 points: coarsened to fit 400.
+  // 1.0 x 1.6 m at 0.05 m would be 19 x 31 points: coarsened to fit the cap.
   CHECK(s.spacing > 0.05);
-  CHECK(s.points <= 400);
-  CHECK(s.points > 250);
+  CHECK(s.points <= kMapPoints);
+  CHECK(s.points > scaled(250));
   CHECK(s.points == map.points.size());
   INFO("spacing " << s.spacing << ", " << s.points << " points, " << map.seconds << " s");
   for (const auto& p : map.points) {
@@ -117,9 +132,9 @@ TEST_CASE("reach map: Panda table: near the robot reachable, beyond its reach no
     }
   }
   INFO(near << " near, " << near_side << " of them by a side grasp; " << far << " far, " << far_ik << " of them ik");
-  REQUIRE(near > 20);
+  REQUIRE(near > scaled(20));
   CHECK(near_side >= near * 8 / 10);
-  CHECK(far >= 15);
+  CHECK(far >= scaled(15));
   CHECK(far_ik > 0);
   CHECK(both > 0);
 
@@ -139,7 +154,7 @@ TEST_CASE("reach map: Panda table: near the robot reachable, beyond its reach no
   CHECK(agree >= 7);
 }
 
-TEST_CASE("reach map: a point 1.5 m away says ik; the same point twice, any thread count, the same answer",
+TEST_CASE("reach map: a point 1.5 m away says ik, the same point twice, any thread count, the same answer",
           "[reach_map]") {
   const World& w = *panda_table();
   const std::vector<Eigen::Vector3d> at{{1.5, 0.0, 0.0}, {0.5, 0.0, 0.0}, {0.45, -0.26, 0.0}, {1.5, 0.0, 0.0}};

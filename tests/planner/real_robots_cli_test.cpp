@@ -38,7 +38,7 @@ TEST_CASE("panda_table: the published Panda plans three sequenced deliveries, va
     INFO("seed " << seed);
     const std::string json = tmp("panda_" + std::to_string(seed) + ".json");
     auto r = ltlmp::test::run_ltlmp("plan " + scene + " --task deliver -q --seed " + std::to_string(seed) +
-                                    " --json " + json);
+                                    ltlmp::test::solving_budgets() + " --json " + json);
     INFO(r.out);
     REQUIRE(r.rc == 0);
     auto p = ltlmp::planner::read_plan_file(json);
@@ -70,7 +70,8 @@ TEST_CASE("panda_table: the published Panda plans three sequenced deliveries, va
   }
   // Exact meshes for planning too: recorded, and validate loads its images.
   const std::string json = tmp("panda_exact.json");
-  auto r = ltlmp::test::run_ltlmp("plan " + scene + " --task serve -q --collision exact --json " + json);
+  auto r = ltlmp::test::run_ltlmp("plan " + scene + " --task serve -q --collision exact" +
+                                  ltlmp::test::solving_budgets() + " --json " + json);
   INFO(r.out);
   REQUIRE(r.rc == 0);
   auto p = ltlmp::planner::read_plan_file(json);
@@ -88,7 +89,7 @@ void plan_seeds(const std::string& scene, const std::string& task, int n, int sa
     INFO(scene << " " << task << " seed " << seed);
     const std::string json = tmp(fs::path(scene).stem().string() + "_" + task + "_" + std::to_string(seed) + ".json");
     auto r = ltlmp::test::run_ltlmp("plan " + src("data/scenarios/" + scene) + " --task " + task + " -q --seed " +
-                                    std::to_string(seed) + " --json " + json);
+                                    std::to_string(seed) + ltlmp::test::solving_budgets() + " --json " + json);
     INFO(r.out);
     REQUIRE(r.rc == 0);
     auto v = ltlmp::test::run_ltlmp("validate " + src("data/scenarios/" + scene) + " " + json);
@@ -280,7 +281,7 @@ TEST_CASE("panda_trays: only grasps from above reach into the trays, with side g
     INFO("seed " << seed);
     const std::string json = tmp("trays_" + std::to_string(seed) + ".json");
     auto r = ltlmp::test::run_ltlmp("plan " + scene + " --task deliver -q --seed " + std::to_string(seed) +
-                                    " --json " + json);
+                                    ltlmp::test::solving_budgets() + " --json " + json);
     INFO(r.out);
     REQUIRE(r.rc == 0);
     auto p = ltlmp::planner::read_plan_file(json);

@@ -22,6 +22,7 @@
 #include "helpers.hpp"
 #include "multi_arm_model.hpp"
 #include "random_tasks.hpp"
+#include "seeds.hpp"
 
 using namespace ltlmp;
 using namespace ltlmp::product;
@@ -181,7 +182,9 @@ TEST_CASE("makespan: Dijkstra = A* = Boost.Graph A* = anytime = the independent 
           "[product][multi][makespan]") {
   std::mt19937 rng(20261225);
   int solved = 0, shorter = 0, gave_up = 0;
-  for_each_two_arm_case(rng, 100, [&](const scene::Scenario& s, const std::string& f, const automaton::Dfa& dfa) {
+  // 100 random scenes; 30 under the sanitizers (each search 20x slower).
+  const int cases = ltlmp::test::seeds(100, 30);
+  for_each_two_arm_case(rng, cases, [&](const scene::Scenario& s, const std::string& f, const automaton::Dfa& dfa) {
     const MultiArm abs(s);
     if (MultiArm::words_needed(s, dfa_state_bits(dfa) + makespan_round_bits(2)) > 1) return;
     const Product<MultiArm> p(abs, dfa, s, kMaxStateBits, makespan_round_bits(2));
@@ -223,7 +226,7 @@ TEST_CASE("makespan: Dijkstra = A* = Boost.Graph A* = anytime = the independent 
                                                             &chains)(mg.initial()) <= d.cost);
     CHECK(chains.object_chain(p.initial()) <= d.cost);
   });
-  CHECK(solved > 50);
+  CHECK(solved > cases / 2);
   CHECK(gave_up < 5);
   CHECK(shorter > 0);
   WARN("makespan: " << solved << " solved, " << shorter << " shorter than the sum-optimal guide's, " << gave_up

@@ -46,10 +46,14 @@ void init_and_plan(const std::string& name, const std::string& args, int seeds) 
   for (int seed = 1; seed <= ltlmp::test::seeds(seeds, 1); ++seed) {
     for (const char* task : {"deliver", "make_room"}) {
       if (seed > 1 && std::string(task) == "make_room") continue;
+#ifdef LTLMP_SANITIZED
+      // One plan under the sanitizers, where each loads its images 20-30x slower.
+      if (std::string(task) == "make_room") continue;
+#endif
       INFO(name << " " << task << " seed " << seed);
       const std::string json = tmp(name + "_" + task + "_" + std::to_string(seed) + ".json");
       auto plan = ltlmp::test::run_ltlmp("plan " + scene + " --task " + task + " -q --seed " + std::to_string(seed) +
-                                         packages + " --json " + json);
+                                         packages + ltlmp::test::solving_budgets() + " --json " + json);
       INFO(plan.out);
       REQUIRE(plan.rc == 0);
       auto v = ltlmp::test::run_ltlmp("validate " + scene + " " + json + packages);
@@ -113,6 +117,9 @@ TEST_CASE("scene init: Baxter (arms found in the URDF, the SRDF's disabled pairs
 }
 #endif
 
+// Release only as well: under the sanitizers the Panda's scene init above is
+// the one that runs (solve_ik_turn has its own test in tests/motion).
+#ifndef LTLMP_SANITIZED
 TEST_CASE("scene init: a five-joint arm grasps round objects at the turns it reaches", "[sceneinit][robots]") {
   // Five joints reach a position and an approach but only some turns about
   // it: no turn of the grid of candidates (15 and 30 degrees) is one, so a
@@ -133,6 +140,7 @@ TEST_CASE("scene init: a group that lists the hand's joints plans its chain, the
   init_and_plan("panda_arm_and_hand", "--urdf " + robots + "/panda_description/urdf/panda.urdf --srdf " + robots +
                                           "/panda_description/srdf/panda.srdf --group arm_and_hand", 1);
 }
+#endif
 
 TEST_CASE("scene init: bad input names the problem and exits 2", "[sceneinit][cli]") {
   const std::string panda = "--urdf " + robots + "/panda_description/urdf/panda.urdf";

@@ -115,6 +115,16 @@ TEST_CASE("map page: the data is the map's records, the robot at home, no plan",
   CHECK_THROWS_AS(viewer::reach_map_json(*baxter.scenario, *world, map), viewer::PlanMismatch);
 }
 
+// The map's grid: coarser under the sanitizers, where every IK descent is
+// 20-30x slower (this checks the command, not the map).
+#ifdef LTLMP_SANITIZED
+const std::string map_spacing = "0.25";
+constexpr std::size_t kMinPoints = 20;
+#else
+const std::string map_spacing = "0.1";
+constexpr std::size_t kMinPoints = 50;
+#endif
+
 TEST_CASE("ltlmp reach --html writes the map page and prints the records as without it", "[viewer][map][cli]") {
   const std::string scen = scenario_path("panda_table.yaml");
   const auto html = test::viewer_tmp("reach_map.html");
@@ -122,7 +132,7 @@ TEST_CASE("ltlmp reach --html writes the map page and prints the records as with
   const auto plain = test::run_ltlmp("reach " + scen);
   REQUIRE(plain.rc == 0);
   CHECK(plain.out.find("reach map") == std::string::npos);
-  const auto r = test::run_ltlmp("reach " + scen + " --html " + html.string() + " --map-spacing 0.1");
+  const auto r = test::run_ltlmp("reach " + scen + " --html " + html.string() + " --map-spacing " + map_spacing);
   INFO(r.out);
   REQUIRE(r.rc == 0);
   // The text report first, as without --html, then one line for the map.
@@ -132,16 +142,16 @@ TEST_CASE("ltlmp reach --html writes the map page and prints the records as with
   REQUIRE(std::filesystem::exists(html));
   const auto data = page_data(slurp(html));
   CHECK(data["map"]["object"] == "cup");
-  CHECK(data["map"]["surfaces"][0]["spacing"].get<double>() >= 0.1);
+  CHECK(data["map"]["surfaces"][0]["spacing"].get<double>() >= std::stod(map_spacing));
   const std::size_t n = data["map"]["points"].size();
-  CHECK(n > 50);
+  CHECK(n > kMinPoints);
   CHECK(r.out.find("(" + std::to_string(n) + " points on 1 surface for cup: ") != std::string::npos);
 
   // --format json: stdout is the same JSON array; the map's line on stderr.
   const auto html2 = test::viewer_tmp("reach_map_json.html");
   const auto json_plain = test::run_ltlmp_split("reach " + scen + " --format json", test::viewer_tmp("reach_err0.txt"));
   const auto json_map = test::run_ltlmp_split(
-      "reach " + scen + " --format json --html " + html2.string() + " --map-spacing 0.1 --map-object juice",
+      "reach " + scen + " --format json --html " + html2.string() + " --map-spacing " + map_spacing + " --map-object juice",
       test::viewer_tmp("reach_err1.txt"));
   REQUIRE(json_plain.rc == 0);
   REQUIRE(json_map.rc == 0);

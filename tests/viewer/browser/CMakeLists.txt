@@ -9,6 +9,6 @@ target_compile_definitions(test_viewer_browser PRIVATE
   LTLMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LTLMP_BINARY_DIR="${PROJECT_BINARY_DIR}"
   LTLMP_EXE="$<TARGET_FILE:ltlmp>")
 add_dependencies(test_viewer_browser ltlmp)
-catch_discover_tests(test_viewer_browser TEST_PREFIX "test_viewer_browser: " DISCOVERY_TIMEOUT 60
+catch_discover_tests(test_viewer_browser TEST_PREFIX "test_viewer_browser: " DISCOVERY_TIMEOUT 60 EXTRA_ARGS --warn NoTests
                      PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: chromium not found" TIMEOUT 300)
 set_property(DIRECTORY APPEND PROPERTY LABELS viewer browser)
