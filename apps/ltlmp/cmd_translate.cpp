@@ -11,6 +11,7 @@
 #include <ltlmp/ltl/task_file.hpp>
 
 #include "command.hpp"
+#include "task_input.hpp"
 
 namespace ltlmp::cli {
 namespace {
@@ -21,6 +22,8 @@ struct Options {
   std::string semantics = "cosafe";
   std::string format = "text";
   std::string automaton = "explicit";
+  std::size_t max_states = automaton::TranslateBudget{}.max_states;
+  std::string max_memory;
 };
 
 // The on-the-fly tier has no whole automaton to print: what is known of the
@@ -76,7 +79,15 @@ Runner setup(CLI::App& app) {
                  "explicit (default: the whole minimal DFA), lazy (the on-the-fly tier: nothing is explored "
                  "beyond the initial state) or auto (explicit when small)")
       ->check(CLI::IsMember({"explicit", "lazy", "auto"}));
+  app.add_option("--max-states", opt->max_states,
+                 "budget of the explicit automaton: states before minimisation (default 1048576; past it exit 1)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--max-memory", opt->max_memory,
+                 "budget of the explicit automaton's tables, e.g. 512M or 2G (default 1G; past it exit 1)");
   return [opt, formula, file]() -> int {
+    automaton::TranslateBudget budget;
+    budget.max_states = opt->max_states;
+    if (!opt->max_memory.empty()) budget.max_memory = parse_memory(opt->max_memory);
     const bool given = formula->count() > 0, from_file = file->count() > 0;
     if (given == from_file)
       throw BadInput(given ? "give either a FORMULA or --file, not both" : "give a FORMULA or --file FILE");
@@ -99,8 +110,23 @@ Runner setup(CLI::App& app) {
                                  "(lazy builds states only as a search reaches them)",
                                  opt->format));
     if (whole) tier = automaton::Tier::Explicit;
-    automaton::TranslateResult r = automaton::translate(*parsed.formula, sem, tier);
+    automaton::TranslateResult r = automaton::translate(*parsed.formula, sem, tier, budget);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (!r && !r.budget.empty()) {
+      // A budget, not bad input: exit 1 as a search that runs out of its budget.
+      fmt::print(stderr, "ltlmp translate: stopped after {:.1f} s: {}\n", ms / 1000.0,
+                 r.budget == "states"
+                     ? fmt::format("the explicit automaton needs more than --max-states {} states before "
+                                   "minimisation",
+                                   budget.max_states)
+                     : fmt::format("the explicit automaton needs more than --max-memory {}",
+                                   format_bytes(budget.max_memory)));
+      fmt::print(stderr, "{}", whole ? fmt::format("(--format {} prints the whole automaton: raise the budget)\n",
+                                                   opt->format)
+                                     : std::string("(--automaton auto builds an automaton this large on the fly, "
+                                                   "or raise the budget)\n"));
+      return kExitNoPlan;
+    }
     if (!r) throw BadInput(where + r.error);
     const automaton::Dfa& dfa = *r.dfa;
     const std::string printed = parsed.formula->to_string();

@@ -9,6 +9,7 @@ The compiled core is ltlmp._ltlmp; everything is re-exported here.
 docs/python.md has the whole API.
 """
 from ._ltlmp import (  # noqa: F401
+    BudgetError,
     Dfa,
     Error,
     Formula,
@@ -36,7 +37,7 @@ from ._ltlmp import (  # noqa: F401
 __version__ = "0.1.0"
 
 __all__ = [
-    "Dfa", "Error", "Formula", "FormulaError", "GeometryError", "Motion", "MotionBackend", "MotionQuery",
+    "BudgetError", "Dfa", "Error", "Formula", "FormulaError", "GeometryError", "Motion", "MotionBackend", "MotionQuery",
     "Node", "Plan", "PlanError", "Robot", "Scenario", "ScenarioError", "Step", "ValidationReport",
     "parse", "plan", "task_plan", "translate", "validate", "view",
 ]

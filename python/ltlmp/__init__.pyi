@@ -20,6 +20,9 @@ class ScenarioError(Error, ValueError): ...
 class GeometryError(Error, ValueError): ...
 class PlanError(Error, ValueError): ...
 
+class BudgetError(Error, RuntimeError):
+    budget: str
+
 class Formula:
     @property
     def text(self) -> str: ...
@@ -55,6 +58,8 @@ def translate(
     formula: Union[str, Formula],
     semantics: Literal["cosafe", "ltlf"] = "cosafe",
     automaton: Literal["explicit", "lazy", "auto"] = "explicit",
+    max_states: Optional[int] = None,
+    max_memory: Memory = None,
 ) -> Dfa: ...
 
 class Scenario:

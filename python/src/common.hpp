@@ -26,7 +26,7 @@ namespace ltlmp::python {
 
 // ltlmp.Error and its subclasses (created in module.cpp).
 struct Exceptions {
-  py::object error, formula_error, scenario_error, geometry_error, plan_error;
+  py::object error, formula_error, scenario_error, geometry_error, plan_error, budget_error;
 };
 Exceptions& exceptions();
 
@@ -37,8 +37,17 @@ Exceptions& exceptions();
 automaton::Semantics semantics_arg(const std::string& name);
 automaton::Tier tier_arg(const std::string& name);
 product::Strategy strategy_arg(const std::string& name);
-// An int (bytes) or a size text ("512M", "2G"); none: the default budget.
+// An int (bytes) or a size text with its unit ("512M", "2G": a text without
+// one is refused, so that 100 and "100" never mean different sizes); none:
+// the default budget. Wrong types are TypeErrors naming max_memory.
 std::uint64_t memory_arg(const py::object& value);
+// A positive int (max_states=, max_nodes=); none: `fallback`. TypeError for
+// another type, ValueError for zero or less, both naming the keyword.
+std::uint64_t count_arg(const py::object& value, const char* keyword, std::uint64_t fallback);
+// A str or os.PathLike; TypeError naming `where` (e.g. "Scenario.load") otherwise.
+std::string path_arg(const py::object& value, const char* where);
+// "int", "list", ...: the Python type's name, for messages.
+std::string type_name(const py::handle& value);
 // True/False or "on"/"off" (symmetry=, relevance=); errors name the keyword.
 bool symmetry_arg(const py::object& value, const char* keyword = "symmetry");
 

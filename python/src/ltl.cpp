@@ -31,6 +31,13 @@ PyFormula parse_or_raise(const std::string& text) {
   return {*r.formula, text};
 }
 
+// A formula argument: text (parsed) or a Formula; TypeError naming `where` otherwise.
+PyFormula formula_arg(const py::object& formula, const char* where) {
+  if (py::isinstance<PyFormula>(formula)) return formula.cast<PyFormula>();
+  if (py::isinstance<py::str>(formula)) return parse_or_raise(formula.cast<std::string>());
+  throw py::type_error(fmt::format("{}: formula must be a str or an ltlmp.Formula, not {}", where, type_name(formula)));
+}
+
 // Letters as the names of the propositions that hold.
 automaton::Letter letter_of(const automaton::Dfa& dfa, const py::iterable& letters) {
   automaton::Letter l = 0;
@@ -169,15 +176,26 @@ void bind_ltl(py::module_& m) {
 
   m.def(
       "translate",
-      [](const py::object& formula, const std::string& semantics, const std::string& automaton) {
-        PyFormula f = py::isinstance<PyFormula>(formula) ? formula.cast<PyFormula>()
-                                                         : parse_or_raise(py::cast<std::string>(formula));
+      [](const py::object& formula, const std::string& semantics, const std::string& automaton,
+         const py::object& max_states, const py::object& max_memory) {
+        const PyFormula f = formula_arg(formula, "translate");
         const auto sem = semantics_arg(semantics);
         const auto tier = tier_arg(automaton);
+        automaton::TranslateBudget budget;
+        budget.max_states = static_cast<std::size_t>(count_arg(max_states, "max_states", budget.max_states));
+        if (!max_memory.is_none()) budget.max_memory = static_cast<std::size_t>(memory_arg(max_memory));
         automaton::TranslateResult t;
         {
           py::gil_scoped_release release;
-          t = automaton::translate(f.formula, sem, tier);
+          t = automaton::translate(f.formula, sem, tier, budget);
+        }
+        if (!t && !t.budget.empty()) {
+          py::dict attrs;
+          attrs["budget"] = t.budget;
+          raise(exceptions().budget_error,
+                fmt::format("formula '{}': {} (max_states={}, max_memory={})", f.text, t.error, budget.max_states,
+                            budget.max_memory),
+                attrs);
         }
         if (!t) {
           py::dict attrs;
@@ -189,9 +207,13 @@ void bind_ltl(py::module_& m) {
         return std::make_shared<automaton::Dfa>(std::move(*t.dfa));
       },
       py::arg("formula"), py::arg("semantics") = "cosafe", py::arg("automaton") = "explicit",
-      "translate(formula, semantics='cosafe', automaton='explicit') -> Dfa\n\nThe formula (text or Formula) as a "
-      "DFA: the minimal one ('explicit'), built on the fly ('lazy'), or chosen by size ('auto'). semantics "
-      "'cosafe' (good prefixes) or 'ltlf' (finite traces). Raises FormulaError.");
+      py::arg("max_states") = py::none(), py::arg("max_memory") = py::none(),
+      "translate(formula, semantics='cosafe', automaton='explicit', max_states=None, max_memory=None) -> Dfa\n\n"
+      "The formula (text or Formula) as a DFA: the minimal one ('explicit'), built on the fly ('lazy'), or chosen "
+      "by size ('auto'). semantics 'cosafe' (good prefixes) or 'ltlf' (finite traces). The explicit automaton's "
+      "budget: max_states states before minimisation (default 1048576) and max_memory (bytes as an int, or a "
+      "size such as '512M'; default 1 GiB). Raises FormulaError, BudgetError past the budget (automaton='auto' "
+      "builds a large automaton on the fly).");
 }
 
 }  // namespace ltlmp::python

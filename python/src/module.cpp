@@ -2,7 +2,9 @@
 // ltlmp/__init__.py re-exports.
 #include "common.hpp"
 
+#include <cctype>
 #include <fmt/core.h>
+#include <limits>
 
 #include <ltlmp/search/memory.hpp>
 
@@ -49,11 +51,42 @@ std::uint64_t memory_arg(const py::object& value) {
   }
   if (py::isinstance<py::str>(value)) {
     const auto text = value.cast<std::string>();
+    if (!text.empty() && (std::isdigit(static_cast<unsigned char>(text.back())) || text.back() == '.'))
+      throw py::value_error(fmt::format("max_memory='{}': a size text needs its unit ('{}M' is MiB, '{}G' GiB); "
+                                        "an int is bytes",
+                                        text, text, text));
     if (auto b = search::parse_memory_size(text)) return *b;
     throw py::value_error(fmt::format(
         "max_memory='{}': expected a positive size such as '512M', '4G' or '1.5G' (a plain number is MiB)", text));
   }
-  throw py::type_error("max_memory: expected bytes (int) or a size such as '2G'");
+  throw py::type_error(
+      fmt::format("max_memory: expected bytes (int) or a size such as '2G', not {}", type_name(value)));
+}
+
+std::string type_name(const py::handle& value) {
+  return py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
+}
+
+std::uint64_t count_arg(const py::object& value, const char* keyword, std::uint64_t fallback) {
+  if (value.is_none()) return fallback;
+  if (py::isinstance<py::bool_>(value) || !py::isinstance<py::int_>(value))
+    throw py::type_error(fmt::format("{}: expected a positive int, not {}", keyword, type_name(value)));
+  // Python ints are unbounded: compare as Python does before converting.
+  if (value.attr("__le__")(0).cast<bool>())
+    throw py::value_error(fmt::format("{}={}: must be a positive int", keyword, py::str(value).cast<std::string>()));
+  if (value.attr("__gt__")(py::int_(std::numeric_limits<std::uint64_t>::max())).cast<bool>())
+    throw py::value_error(fmt::format("{}={}: too large", keyword, py::str(value).cast<std::string>()));
+  return value.cast<std::uint64_t>();
+}
+
+std::string path_arg(const py::object& value, const char* where) {
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  const py::module_ os = py::module_::import("os");
+  if (py::isinstance(value, os.attr("PathLike"))) {
+    const py::object p = os.attr("fspath")(value);
+    if (py::isinstance<py::str>(p)) return p.cast<std::string>();
+  }
+  throw py::type_error(fmt::format("{}: path must be a str or os.PathLike, not {}", where, type_name(value)));
 }
 
 bool symmetry_arg(const py::object& value, const char* keyword) {
@@ -77,7 +110,8 @@ PYBIND11_MODULE(_ltlmp, m) {
       "plans with motions (plan), validate and view them. docs/python.md.";
   Exceptions& e = exceptions();
   e.error = py::reinterpret_steal<py::object>(
-      PyErr_NewExceptionWithDoc("ltlmp.Error", "Base class of ltlmp's errors: bad input, with the CLI's message.",
+      PyErr_NewExceptionWithDoc("ltlmp.Error",
+                                "Base class of ltlmp's errors: bad input, with the CLI's message, and budgets passed.",
                                 PyExc_Exception, nullptr));
   auto sub = [&](const char* name, const char* doc) {
     py::tuple bases = py::make_tuple(e.error, py::handle(PyExc_ValueError));
@@ -91,7 +125,16 @@ PYBIND11_MODULE(_ltlmp, m) {
   e.geometry_error = sub("ltlmp.GeometryError",
                          "Geometry that cannot be loaded: robot description, meshes, packages, unreachable poses.");
   e.plan_error = sub("ltlmp.PlanError", "A plan file that cannot be read, or that does not belong to the scenario.");
+  {
+    py::tuple bases = py::make_tuple(e.error, py::handle(PyExc_RuntimeError));
+    e.budget_error = py::reinterpret_steal<py::object>(PyErr_NewExceptionWithDoc(
+        "ltlmp.BudgetError",
+        "A computation stopped at its budget (the input is fine): the message names the budget and what to do. "
+        ".budget: which ('states', 'memory').",
+        bases.ptr(), nullptr));
+  }
   m.attr("Error") = e.error;
+  m.attr("BudgetError") = e.budget_error;
   m.attr("FormulaError") = e.formula_error;
   m.attr("ScenarioError") = e.scenario_error;
   m.attr("GeometryError") = e.geometry_error;

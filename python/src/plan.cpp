@@ -152,7 +152,7 @@ planner::TaskDfa task_of(const ScenarioHandle& h, const std::optional<std::strin
 
 // One guide search's options from the keyword arguments (the CLI's names).
 product::GuideOptions guide_options(const std::string& search, double weight, const std::optional<double>& time_limit,
-                                    const py::object& max_memory, const std::optional<std::uint64_t>& max_nodes,
+                                    const py::object& max_memory, const py::object& max_nodes,
                                     const py::object& symmetry) {
   product::GuideOptions go;
   go.strategy = strategy_arg(search);
@@ -163,10 +163,7 @@ product::GuideOptions guide_options(const std::string& search, double weight, co
     go.stop.time_limit_s = *time_limit;
   }
   go.stop.max_memory_bytes = memory_arg(max_memory);
-  if (max_nodes) {
-    if (*max_nodes == 0) throw py::value_error("max_nodes=0: must be positive");
-    go.stop.max_stored = *max_nodes;
-  }
+  if (!max_nodes.is_none()) go.stop.max_stored = count_arg(max_nodes, "max_nodes", 0);
   go.symmetry = symmetry_arg(symmetry);
   return go;
 }
@@ -231,7 +228,7 @@ std::shared_ptr<PyPlan> task_plan(const ScenarioHandle& h, const std::optional<s
                                   const std::optional<std::string>& abstraction_arg, double weight,
                                   const std::string& semantics, const std::string& automaton,
                                   const std::optional<double>& time_limit,
-                                  const py::object& max_memory, const std::optional<std::uint64_t>& max_nodes,
+                                  const py::object& max_memory, const py::object& max_nodes,
                                   const py::object& symmetry, bool product_size, const py::object& heuristic,
                                   bool admissible, const py::object& relevance, const std::string& cost) {
   if (cost != "sum" && cost != "makespan")
@@ -284,7 +281,7 @@ std::shared_ptr<PyPlan> plan(const ScenarioHandle& h, const std::optional<std::s
                              const std::vector<std::string>& package_path,
                              const std::optional<std::string>& abstraction_arg, const std::string& search,
                              double weight, const py::object& max_memory,
-                             const std::optional<std::uint64_t>& max_nodes, const py::object& symmetry,
+                             const py::object& max_nodes, const py::object& symmetry,
                              const std::string& automaton, const std::string& semantics, const py::object& heuristic,
                              bool admissible, const py::object& relevance, bool arms_at_once) {
   if (!(time_limit > 0)) throw py::value_error(fmt::format("time_limit={}: must be positive", time_limit));
@@ -596,7 +593,7 @@ void bind_plan(py::module_& m) {
           "to_dot", [](const PyPlan& p) { return planner::guide_dot(p.file.steps, p.file.formula, p.file.status == "solved"); },
           "the guide through the product as Graphviz DOT")
       .def(
-          "save", [](const PyPlan& p, const py::object& path) { write_whole(py::str(path), planner::to_json(p.file)); },
+          "save", [](const PyPlan& p, const py::object& path) { write_whole(path_arg(path, "Plan.save"), planner::to_json(p.file)); },
           py::arg("path"), "writes the plan file, whole or not at all")
       .def_static(
           "from_json", [](const std::string& text) { return parse_plan_text(text, "<string>"); }, py::arg("text"),
@@ -604,7 +601,7 @@ void bind_plan(py::module_& m) {
       .def_static(
           "load",
           [](const py::object& path) {
-            auto r = planner::read_plan_file(std::string(py::str(path)));
+            auto r = planner::read_plan_file(path_arg(path, "Plan.load"));
             if (!r) raise(exceptions().plan_error, r.error);
             return make_plan(std::move(*r.plan));
           },

@@ -26,7 +26,7 @@ void bind_scenario(py::module_& m) {
       .def_static(
           "load",
           [](const py::object& path) {
-            const std::string p = py::str(path);
+            const std::string p = path_arg(path, "Scenario.load");
             scene::LoadResult r;
             {
               py::gil_scoped_release release;

@@ -100,3 +100,26 @@ def test_dfa_repr_svg_without_dot_says_so(monkeypatch, tmp_path):
     fake.chmod(0o755)
     with pytest.raises(RuntimeError, match=r"-Tsvg` failed \(exit status 3\): dot: broken here"):
         ltlmp.translate("F a")._repr_svg_()
+
+
+def test_translate_budget_raises_budget_error_naming_it():
+    many = " & ".join(f"F(p{i})" for i in range(40))
+    with pytest.raises(ltlmp.BudgetError, match="memory budget of 64 MiB") as e:
+        ltlmp.translate(many, max_memory="64M")
+    assert e.value.budget == "memory"
+    assert isinstance(e.value, ltlmp.Error) and isinstance(e.value, RuntimeError)
+    # 5 states before minimisation (the formula, then one per subset seen), 4 after.
+    with pytest.raises(ltlmp.BudgetError, match="budget of 4 states") as e:
+        ltlmp.translate("F a & F b", max_states=4)
+    assert e.value.budget == "states"
+    assert ltlmp.translate("F a & F b", max_states=5).num_states == 4
+    assert ltlmp.translate(many, automaton="auto", max_memory=64 << 20).lazy
+
+
+def test_translate_wrong_types_are_type_errors_naming_the_argument():
+    with pytest.raises(TypeError, match=r"^translate: formula must be a str or an ltlmp.Formula, not int$"):
+        ltlmp.translate(42)
+    with pytest.raises(ValueError, match=r"^max_states=0: must be a positive int$"):
+        ltlmp.translate("F a", max_states=0)
+    with pytest.raises(TypeError, match=r"^max_states: expected a positive int, not float$"):
+        ltlmp.translate("F a", max_states=2.5)

@@ -128,6 +128,18 @@ def test_argument_errors(pr2_2):
         ltlmp.task_plan(pr2_2, formula="F(snack@nowhere)")
     with pytest.raises(ValueError, match="max_memory='lots'"):
         ltlmp.task_plan(pr2_2, task="phi3", max_memory="lots")
+    # One convention for sizes: an int is bytes, a text carries its unit.
+    with pytest.raises(ValueError, match=r"max_memory='100': a size text needs its unit"):
+        ltlmp.task_plan(pr2_2, task="phi3", max_memory="100")
+    with pytest.raises(TypeError, match="max_memory: expected bytes .* not list"):
+        ltlmp.task_plan(pr2_2, task="phi3", max_memory=[100])
+    # Wrong values and types name the argument (not pybind's whole signature).
+    with pytest.raises(ValueError, match=r"^max_nodes=-1: must be a positive int$"):
+        ltlmp.task_plan(pr2_2, task="phi3", max_nodes=-1)
+    with pytest.raises(TypeError, match=r"^max_nodes: expected a positive int, not str$"):
+        ltlmp.task_plan(pr2_2, task="phi3", max_nodes="50")
+    with pytest.raises(TypeError, match=r"^Scenario.load: path must be a str or os.PathLike, not int$"):
+        ltlmp.Scenario.load(42)
     with pytest.raises(ValueError, match="weight="):
         ltlmp.task_plan(pr2_2, task="phi3", search="wastar", weight=0.5)
     with pytest.raises(ValueError, match="heuristic= is used by"):

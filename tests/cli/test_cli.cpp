@@ -218,6 +218,30 @@ TEST_CASE("translate --automaton lazy reports the states built, HOA needs the ex
   CHECK(translate("F a", {"--automaton", "auto", "--format", "hoa"}).status == 0);
 }
 
+TEST_CASE("translate: the explicit automaton's budget is exit 1 naming it, auto answers on the fly", "[cli]") {
+  std::string f;
+  for (int i = 0; i < 40; ++i) f += (i ? " & " : "") + std::string("F(p") + std::to_string(i) + ")";
+  // 2^40 states: once this ran on past 30 s and 1.8 GB with no message.
+  const Run mem = translate(f, {"--max-memory", "64M"});
+  CHECK(mem.status == 1);
+  CHECK(contains(mem.err, "stopped after"));
+  CHECK(contains(mem.err, "needs more than --max-memory 64.0 MiB"));
+  CHECK(contains(mem.err, "--automaton auto builds an automaton this large on the fly"));
+  CHECK(mem.out.empty());
+  // 9 progression states (the formula, then one per subset seen).
+  const Run states = translate("F a & F b & F c", {"--max-states", "8", "--format", "hoa"});
+  CHECK(states.status == 1);
+  CHECK(contains(states.err, "needs more than --max-states 8 states before minimisation"));
+  CHECK(contains(states.err, "--format hoa prints the whole automaton: raise the budget"));
+  CHECK(translate("F a & F b & F c", {"--max-states", "9", "--format", "hoa"}).status == 0);
+  CHECK(json_of(f, {"--automaton", "auto", "--max-memory", "64M"})["automaton"] == "lazy");
+  // Bad budgets are bad input.
+  CHECK(translate("F a", {"--max-states", "0"}).status == 2);
+  const Run bad = translate("F a", {"--max-memory", "lots"});
+  CHECK(bad.status == 2);
+  CHECK(contains(bad.err, "--max-memory lots"));
+}
+
 TEST_CASE("translate --format hoa", "[cli]") {
   const Run r = translate("a U b", {"--format", "hoa"});
   INFO(r.out << r.err);

@@ -23,8 +23,11 @@ inline constexpr Ref kFalse = leaf(0);
 inline constexpr Ref kTrue = leaf(1);
 inline constexpr std::uint32_t kLeafVar = 0xFFFFFFFFu;
 
-// Thrown by a diagram past its limit (set_limit), caught by translate().
-struct TooLarge {};
+// Thrown by a diagram past its limit (set_limit) and by a progression past
+// its budget (Progression::set_budget), caught by translate(): which budget.
+struct TooLarge {
+  enum class What : std::uint8_t { Memory, States } what = What::Memory;
+};
 
 class Diagram {
  public:
@@ -40,6 +43,9 @@ class Diagram {
   }
   // mk() throws TooLarge once `n` nodes exist.
   void set_limit(std::size_t n) { limit_ = n; }
+  // Bytes one node costs with its share of the hash table and the operation
+  // cache at their fullest (both double with the nodes).
+  static constexpr std::size_t kBytesPerNode = 2 * (sizeof(std::uint32_t) + 2 * sizeof(Ref)) + 4 * sizeof(Ref) + 32;
 
   // BDD operations (leaves kFalse / kTrue only).
   Ref bdd_var(std::uint32_t v) { return mk(v, kFalse, kTrue); }

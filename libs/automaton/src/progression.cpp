@@ -16,6 +16,7 @@ Progression::Progression(ltl::Formula f, Semantics sem) : sem_(sem) {
 }
 
 State Progression::state_of(Ref r) {
+  if (states_.size() >= max_states_ && !state_id_.contains(r)) throw TooLarge{TooLarge::What::States};
   auto [it, fresh] = state_id_.emplace(r, static_cast<State>(states_.size()));
   if (fresh) {
     states_.push_back(r);
@@ -43,6 +44,10 @@ const std::vector<Edge>& Progression::edges(State s) {
 void Progression::cut(Ref r, Cube cube, std::vector<Edge>& out) {
   if (dd_.var(r) >= n_) {
     out.push_back({cube, state_of(r)});
+    // One state's edges can be exponential in the propositions
+    // (F p0 & ... & F p39): the budget is checked as they are cut.
+    if ((out.size() & 1023) == 0 && bytes() + out.size() * sizeof(Edge) > max_bytes_)
+      throw TooLarge{TooLarge::What::Memory};
     return;
   }
   const Letter bit = Letter{1} << dd_.var(r);

@@ -74,6 +74,14 @@ class Progression {
   // Refuse (throw TooLarge) once the diagram holds `n` nodes: how the
   // automatic tier choice stops an explicit translation that would be huge.
   void limit_diagram(std::size_t n) noexcept { dd_.set_limit(n); }
+  // The explicit tier's budget: throw TooLarge (States) before the
+  // `max_states`+1st state is made, TooLarge (Memory) once the tables
+  // (bytes()) and the edges of the state being expanded pass `max_bytes`.
+  void set_budget(std::size_t max_states, std::size_t max_bytes) noexcept {
+    max_states_ = max_states;
+    max_bytes_ = max_bytes;
+    dd_.set_limit(max_bytes / Diagram::kBytesPerNode);
+  }
 
   // --- on-the-fly tier ------------------------------------------------------
   // The successor of s for one letter, computed for that letter alone: every
@@ -129,6 +137,7 @@ class Progression {
   std::vector<std::vector<Edge>> edges_;
   std::vector<std::uint8_t> expanded_;
   std::size_t num_edges_ = 0;               // over the expanded states
+  std::size_t max_states_ = ~std::size_t{0}, max_bytes_ = ~std::size_t{0};  // set_budget()
   std::vector<std::uint8_t> good_;          // 0 unknown, 1 good, 2 not good
   std::unordered_map<Ref, Letter> mandatory_memo_, possible_memo_;
   std::unordered_map<std::uint32_t, Letter> formula_mandatory_, formula_positive_, formula_aps_;

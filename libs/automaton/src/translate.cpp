@@ -94,6 +94,13 @@ double estimate_states(ltl::Formula f) {
   }
 }
 
+// 1073741824 -> "1 GiB", 536870912 -> "512 MiB", else bytes.
+std::string bytes_text(std::size_t b) {
+  if (b >= (std::size_t{1} << 30) && b % (std::size_t{1} << 30) == 0) return std::to_string(b >> 30) + " GiB";
+  if (b >= (std::size_t{1} << 20) && b % (std::size_t{1} << 20) == 0) return std::to_string(b >> 20) + " MiB";
+  return std::to_string(b) + " bytes";
+}
+
 std::optional<std::string> refuse(ltl::Formula f, Semantics semantics) {
   if (semantics == Semantics::CoSafe) {
     if (auto bad = ltl::non_cosafe_subformula(f))
@@ -124,15 +131,25 @@ std::optional<Tier> parse_tier(std::string_view name) noexcept {
   return std::nullopt;
 }
 
-TranslateResult translate(ltl::Formula f, Semantics semantics, Tier tier) {
+TranslateResult translate(ltl::Formula f, Semantics semantics, Tier tier, const TranslateBudget& budget) {
   TranslateResult r;
   if (auto why = refuse(f, semantics)) {
     r.error = *why;
     return r;
   }
   if (tier == Tier::Explicit) {
-    detail::Progression prog(f, semantics);
-    r.dfa = detail::minimize_raw(*explore(prog, ~std::size_t{0}, ~std::size_t{0}));
+    try {
+      detail::Progression prog(f, semantics);
+      prog.set_budget(budget.max_states, budget.max_memory);
+      r.dfa = detail::minimize_raw(*explore(prog, ~std::size_t{0}, ~std::size_t{0}));
+    } catch (const detail::TooLarge& e) {
+      const bool states = e.what == detail::TooLarge::What::States;
+      r.budget = states ? "states" : "memory";
+      r.error = states ? "the explicit automaton passed its budget of " + std::to_string(budget.max_states) +
+                             " states before minimisation"
+                       : "the explicit automaton passed its memory budget of " + bytes_text(budget.max_memory);
+      r.error += "; the automatic tier builds an automaton this large on the fly";
+    }
     return r;
   }
   if (tier == Tier::Auto && estimate_states(ltl::nnf(f)) <= static_cast<double>(kAutoMaxStates)) {
@@ -153,14 +170,14 @@ TranslateResult translate(ltl::Formula f, Semantics semantics, Tier tier) {
 
 TranslateResult translate(ltl::Formula f, Semantics semantics) { return translate(f, semantics, Tier::Explicit); }
 
-TranslateResult translate(std::string_view formula, Semantics semantics, Tier tier) {
+TranslateResult translate(std::string_view formula, Semantics semantics, Tier tier, const TranslateBudget& budget) {
   ltl::ParseResult p = ltl::parse(formula);
   if (!p) {
     TranslateResult r;
     r.error = p.error_report();
     return r;
   }
-  return translate(*p.formula, semantics, tier);
+  return translate(*p.formula, semantics, tier, budget);
 }
 
 TranslateResult translate(std::string_view formula, Semantics semantics) {

@@ -1312,7 +1312,7 @@ SynergisticResult plan(const scene::Scenario& scenario, const std::string& formu
   if (!parsed) throw std::invalid_argument("formula: " + parsed.error_report());
   if (std::string err = scenario.check_formula(*parsed.formula); !err.empty())
     throw std::invalid_argument(fmt::format("formula '{}': {}", formula, err));
-  auto t = automaton::translate(*parsed.formula, options.semantics);
+  auto t = automaton::translate(*parsed.formula, options.semantics, automaton::Tier::Auto);
   if (!t) throw std::invalid_argument(fmt::format("formula '{}': {}", formula, t.error));
   return plan(scenario, *t.dfa, formula, geometry, backend, options);
 }

@@ -17,15 +17,29 @@
 
 namespace ltlmp::automaton {
 
+// What the explicit tier may build before it stops (the other tiers do not
+// stop: auto falls back to the on-the-fly tier at its own, smaller limits,
+// and the on-the-fly tier builds states as a search reaches them). States
+// are counted before minimisation; memory is the progression's tables (its
+// states, their edges and the decision diagram), in bytes.
+struct TranslateBudget {
+  std::size_t max_states = std::size_t{1} << 20;
+  std::size_t max_memory = std::size_t{1} << 30;
+};
+
 struct TranslateResult {
   std::optional<Dfa> dfa;
-  std::string error;   // set when dfa is empty: what is wrong with the formula
+  std::string error;   // set when dfa is empty: what is wrong with the formula, or the budget passed
+  // Set when the explicit translation stopped at its budget (the formula is
+  // fine): "states" or "memory"; error then says which limit and what to do.
+  std::string budget;
   explicit operator bool() const noexcept { return dfa.has_value(); }
 };
 
 // Refuses (with an error naming the offending sub-formula) a formula that is
 // not syntactically co-safe under Semantics::CoSafe, and formulas with more
-// than kMaxAps propositions. Never throws for bad input.
+// than kMaxAps propositions; stops (TranslateResult::budget) past the
+// default TranslateBudget. Never throws for bad input.
 TranslateResult translate(ltl::Formula f, Semantics semantics = Semantics::CoSafe);
 
 // Parses then translates: the error carries the parser's report.
@@ -48,7 +62,9 @@ std::string_view to_string(Tier t) noexcept;
 // "explicit", "lazy", "auto"; std::nullopt for anything else.
 std::optional<Tier> parse_tier(std::string_view name) noexcept;
 
-TranslateResult translate(ltl::Formula f, Semantics semantics, Tier tier);
-TranslateResult translate(std::string_view formula, Semantics semantics, Tier tier);
+// The two-argument forms are the explicit tier under the default budget.
+TranslateResult translate(ltl::Formula f, Semantics semantics, Tier tier, const TranslateBudget& budget = {});
+TranslateResult translate(std::string_view formula, Semantics semantics, Tier tier,
+                          const TranslateBudget& budget = {});
 
 }  // namespace ltlmp::automaton

@@ -247,9 +247,10 @@ SynergisticResult plan(const scene::Scenario& scenario, const automaton::Dfa& df
                        const Geometry& geometry, motion::MotionBackend& backend,
                        const SynergisticOptions& options = {});
 
-// The same for a formula (co-safe LTL, docs/ltl.md); throws
-// std::invalid_argument when it does not parse, names no proposition of the
-// scenario or cannot be translated.
+// The same for a formula (co-safe LTL, docs/ltl.md), translated as `ltlmp
+// plan` does (the automatic tier: a large automaton is built on the fly);
+// throws std::invalid_argument when it does not parse, names no proposition
+// of the scenario or cannot be translated.
 SynergisticResult plan(const scene::Scenario& scenario, const std::string& formula, const Geometry& geometry,
                        motion::MotionBackend& backend, const SynergisticOptions& options = {});
 
