@@ -179,8 +179,10 @@ int run(const Options& opt) {
       fmt::print("interrupted ({}): no plan with motions yet\n", interrupt.signal() == SIGINT ? "SIGINT" : "SIGTERM");
     else if (pf.status == "infeasible") {
       fmt::print("infeasible: {}\n", pf.explanation ? pf.explanation->text : "the product was exhausted");
-      if (pf.explanation)
+      if (pf.explanation) {
+        for (const auto& c : pf.explanation->causes) fmt::print("  root cause: {}\n", c);
         for (const auto& f : pf.explanation->facts) fmt::print("  because {}\n", f);
+      }
     }
     else if (pf.status == "timeout")
       fmt::print("no plan within the time limit ({} s)\n", opt.time_limit);

@@ -583,9 +583,10 @@ void bind_plan(py::module_& m) {
             d["conjuncts"] = p.file.explanation->conjuncts;
             d["facts"] = p.file.explanation->facts;
             d["minimal"] = p.file.explanation->minimal;
+            d["causes"] = p.file.explanation->causes;
             return d;
           },
-          "status 'infeasible': why ({text, conjuncts, facts, minimal}; docs/planner.md), else None")
+          "status 'infeasible': why ({text, conjuncts, facts, minimal, causes}; docs/planner.md), else None")
       .def_property_readonly("stats", &stats_dict,
                              "the plan file's stats, and for ltlmp.plan the motion queries and wall time")
       .def("to_json", [](const PyPlan& p) { return planner::to_json(p.file); }, "the plan file (docs/plan-format.md)")

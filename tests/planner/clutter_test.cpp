@@ -198,7 +198,10 @@ TEST_CASE("blocker_fixed: an unmovable blocker makes the task infeasible in a fe
                                     std::to_string(seed) + " --json " + json);
     INFO(r.out);
     CHECK(r.rc == 1);
-    CHECK(r.out.find("infeasible: no guide remains") != std::string::npos);
+    // Led by the root cause: the bottle cannot be moved.
+    CHECK(r.out.find("infeasible: bottle cannot be moved from F, so no guide remains") != std::string::npos);
+    CHECK(r.out.find("  root cause: bottle cannot be moved from F: no grasp of it there has a pre-image") !=
+          std::string::npos);
     // The dead PLACE is found without a query: counted apart from the
     // failed queries, so the summary adds up (one solved, one probe).
     CHECK(r.out.find("segment queries 2 (1 solved, 0 failed, 1 relevance probes), 1 dead without a query") !=
@@ -213,6 +216,10 @@ TEST_CASE("blocker_fixed: an unmovable blocker makes the task infeasible in a fe
     REQUIRE(p.plan->explanation->facts.size() == 1);
     const std::string& fact = p.plan->explanation->facts.front();
     CHECK(fact.find("PLACE of snack at T is impossible while bottle rests at F") != std::string::npos);
+    CHECK(fact.find("wherever") == std::string::npos);  // one arrangement: nothing folded
+    CHECK(p.plan->explanation->causes ==
+          std::vector<std::string>{"bottle cannot be moved from F: no grasp of it there has a pre-image "
+                                   "(stats.unreachable)"});
     // The bottle itself cannot be grasped anywhere: recorded as unreachable.
     CHECK(std::count_if(p.plan->stats.unreachable.begin(), p.plan->stats.unreachable.end(),
                         [](const auto& u) { return u.second == "bottle"; }) == 4);
@@ -232,4 +239,36 @@ TEST_CASE("blocker_fixed: an unmovable blocker makes the task infeasible in a fe
   CHECK(r.out.find("F snack@serve alone has no guide") != std::string::npos);
   // Elsewhere the same scene plans as usual.
   for (int seed = 1; seed <= 3; ++seed) plan_and_validate("blocker_fixed.yaml", "serve_P", seed);
+}
+
+TEST_CASE("blocker_crowd: one fact per arrangement of objects that do not matter is folded into one, led by the "
+          "root cause",
+          "[planner][clutter][infeasible]") {
+  // The cup and the can can be anywhere: the search meets the dead PLACE at
+  // T once per arrangement of them (12), which once made 12 near-identical
+  // facts with the bottle, the reason, last.
+  const std::string scene = std::string(LTLMP_SOURCE_DIR) + "/tests/planner/data/blocker_crowd.yaml";
+  const std::string json = tmp("crowd.json");
+  auto r = ltlmp::test::run_ltlmp("plan " + scene + " --task serve --json " + json);
+  INFO(r.out);
+  CHECK(r.rc == 1);
+  CHECK(r.out.find("infeasible: bottle cannot be moved from F, so no guide remains once the ") != std::string::npos);
+  auto p = ltlmp::planner::read_plan_file(json);
+  REQUIRE(p);
+  REQUIRE(p.plan->explanation);
+  const auto& e = *p.plan->explanation;
+  REQUIRE(e.facts.size() == 1);
+  CHECK(e.facts[0].rfind("PLACE of snack at T is impossible while bottle rests at F, snack is held, wherever cup "
+                         "and can rest (",
+                         0) == 0);
+  CHECK(e.facts[0].find(" arrangements): every pre-image's approach or lift line is blocked") != std::string::npos);
+  REQUIRE(e.causes.size() == 1);
+  CHECK(e.causes[0].rfind("bottle cannot be moved from F", 0) == 0);
+  // The CLI's lines: the root cause first, then the one fact.
+  const auto cause_at = r.out.find("  root cause: bottle cannot be moved from F");
+  const auto fact_at = r.out.find("  because PLACE of snack at T");
+  CHECK(cause_at != std::string::npos);
+  CHECK(fact_at != std::string::npos);
+  CHECK(cause_at < fact_at);
+  CHECK(r.out.find("  because ", fact_at + 1) == std::string::npos);
 }

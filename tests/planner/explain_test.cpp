@@ -127,7 +127,7 @@ TEST_CASE("an explanation is written to the plan file and read back", "[planner]
   planner::PlanFile p;
   p.status = "infeasible";
   p.formula = "F(a@L1) & F(b@L1)";
-  p.explanation = planner::PlanExplanation{"x", {"F(a@L1)", "F(b@L1)"}, {"fact"}, false};
+  p.explanation = planner::PlanExplanation{"x", {"F(a@L1)", "F(b@L1)"}, {"fact"}, false, {"cause"}};
   const auto back = planner::parse_plan(planner::to_json(p));
   REQUIRE(back);
   REQUIRE(back.plan->explanation);

@@ -335,7 +335,7 @@ TEST_CASE("replay: an infeasible plan's explanation reaches the panel's data", "
   p.formula = "F(snack@cus1 & tipjar@cus1 & drink1@cus1)";
   p.cost.reset();
   p.explanation = planner::PlanExplanation{"F(snack@cus1 & tipjar@cus1 & drink1@cus1) cannot be achieved",
-                                          {"F(snack@cus1 & tipjar@cus1 & drink1@cus1)"}, {"a fact"}, true};
+                                          {"F(snack@cus1 & tipjar@cus1 & drink1@cus1)"}, {"a fact"}, true, {}};
   const auto j = nlohmann::json::parse(viewer::replay_json(*loaded.scenario, p, nullptr));
   CHECK(j["status"] == "infeasible");
   REQUIRE(j.contains("explanation"));

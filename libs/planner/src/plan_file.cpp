@@ -228,12 +228,15 @@ PlanFile read(const json& j) {
     if (!it->is_object()) throw Bad("explanation: expected an object");
     PlanExplanation e;
     e.text = r.str(*it, "text", "explanation");
-    for (const char* key : {"conjuncts", "facts"}) {
+    for (const char* key : {"conjuncts", "facts", "causes"}) {
       if (auto l = it->find(key); l != it->end()) {
         if (!l->is_array()) throw Bad(std::string("explanation.") + key + ": expected an array of strings");
         for (const auto& x : *l) {
           if (!x.is_string()) throw Bad(std::string("explanation.") + key + ": expected strings");
-          (std::string(key) == "conjuncts" ? e.conjuncts : e.facts).push_back(x.get<std::string>());
+          (std::string(key) == "conjuncts" ? e.conjuncts
+           : std::string(key) == "facts" ? e.facts
+                                         : e.causes)
+              .push_back(x.get<std::string>());
         }
       }
     }
@@ -366,6 +369,8 @@ std::string to_json(const PlanFile& p) {
                         {"conjuncts", p.explanation->conjuncts},
                         {"facts", p.explanation->facts},
                         {"minimal", p.explanation->minimal}};
+  // Only where there are some: plan files of before keep their bytes.
+  if (p.explanation && !p.explanation->causes.empty()) j["explanation"]["causes"] = p.explanation->causes;
   if (p.padding) j["padding"] = *p.padding;
   if (p.collision) j["collision"] = *p.collision;
   if (!p.joints.empty() || !p.motions.empty()) {

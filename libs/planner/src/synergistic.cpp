@@ -23,6 +23,8 @@
 #include <ltlmp/product/product.hpp>
 #include <ltlmp/scene/relevance.hpp>
 
+#include "dead_facts.hpp"
+
 namespace ltlmp::planner {
 
 // ------------------------------------------------------------ geometry
@@ -377,7 +379,11 @@ class Loop {
         pf.status = "infeasible";
         r.guide.clear();
         PlanExplanation e = conjuncts_without_guide(formula, t0);
-        e.facts = facts_;
+        // One fact per action and cause, the arrangements of objects that
+        // do not matter folded; led by what cannot be moved.
+        detail::FoldedFacts folded = detail::fold_facts(facts_, s_, unreachable_);
+        e.facts = std::move(folded.facts);
+        e.causes = std::move(folded.causes);
         if (facts_.empty()) {
           e.text = "no guide exists in the " + pf.abstraction + " abstraction";
           if (!unreachable_.empty()) e.text += " without the grasps and places that have no pre-image (stats.unreachable)";
@@ -389,6 +395,11 @@ class Loop {
         }
         if (e.conjuncts.size() > 1 || (e.conjuncts.size() == 1 && e.conjuncts.front() != formula))
           e.text += "; " + minimal_text(e);
+        if (!e.causes.empty()) {
+          std::string lead;
+          for (const auto& c : e.causes) lead += (lead.empty() ? "" : "; ") + c.substr(0, c.find(':'));
+          e.text = lead + ", so " + e.text;
+        }
         pf.explanation = std::move(e);
         break;
       }
@@ -645,10 +656,9 @@ class Loop {
             // removed again; its fact is listed once.)
             prod_->remove_transition(trans.back().first, trans.back().second);
             remember_removed(trans.back().first, trans.back().second);
-            auto fact = fmt::format("{} of {} at {} is impossible while {}: {}", grasp ? "GRASP" : "PLACE",
-                                    s_.objects()[obj].name, s_.locations()[loc].name, describe(state),
-                                    *e.dead_because);
-            if (std::find(facts_.begin(), facts_.end(), fact) == facts_.end()) facts_.push_back(std::move(fact));
+            remember_fact(fmt::format("{} of {} at {}", grasp ? "GRASP" : "PLACE", s_.objects()[obj].name,
+                                      s_.locations()[loc].name),
+                          state, *e.dead_because);
           } else {
             const double amount = opt_.weight_increase * std::max(spent, 1e-3);
             for (const auto& [a, b] : trans) prod_->raise_weight(a, b, amount);
@@ -815,8 +825,7 @@ class Loop {
         if (en.dead_because && !trans.empty()) {
           prod_->remove_transition(trans.back().first, trans.back().second);
           remember_removed(trans.back().first, trans.back().second);
-          auto fact = fmt::format("{} is impossible while {}: {}", what, describe(state), *en.dead_because);
-          if (std::find(facts_.begin(), facts_.end(), fact) == facts_.end()) facts_.push_back(std::move(fact));
+          remember_fact(what, state, *en.dead_because);
         } else {
           const double amount = opt_.weight_increase * std::max(spent, 1e-3);
           for (const auto& [a, b] : trans) prod_->raise_weight(a, b, amount);
@@ -1237,21 +1246,11 @@ class Loop {
     return e.conjuncts.size() == 1 ? joined + " alone has no guide" : "these conjuncts together have none: " + joined;
   }
 
-  // "bottle rests at F, snack is held" (at most 8 objects named).
-  std::string describe(const motion::WorldState& state) const {
-    std::string out;
-    std::size_t named = 0, resting = 0;
-    for (std::size_t i = 0; i < state.placement.size(); ++i) {
-      if (state.placement[i] < 0) continue;
-      ++resting;
-      if (named == 8) continue;
-      out += fmt::format("{}{} rests at {}", out.empty() ? "" : ", ", s_.objects()[i].name,
-                         s_.locations()[static_cast<std::size_t>(state.placement[i])].name);
-      ++named;
-    }
-    if (resting > named) out += fmt::format(" and {} more", resting - named);
-    if (state.held) out += fmt::format("{}{} is held", out.empty() ? "" : ", ", s_.objects()[*state.held].name);
-    return out.empty() ? "nothing rests anywhere" : out;
+  // A removed transition's fact, once (a dead entry met again after the
+  // search was rebuilt is removed again).
+  void remember_fact(std::string action, const motion::WorldState& state, const std::string& because) {
+    detail::DeadFact f{std::move(action), state.placement, state.held, because};
+    if (std::find(facts_.begin(), facts_.end(), f) == facts_.end()) facts_.push_back(std::move(f));
   }
 
   const scene::Scenario& s_;   // the whole scene
@@ -1276,7 +1275,7 @@ class Loop {
     std::size_t image_a = 0, image_b = 0;
   };
   std::map<std::vector<double>, PairEntry> pairs_;
-  std::vector<std::string> facts_;   // why each removed transition was removed
+  std::vector<detail::DeadFact> facts_;   // why each removed transition was removed
   std::uint64_t next_key_ = 1;
 };
 

@@ -45,7 +45,8 @@ std::string replay_json(const scene::Scenario& s, const planner::PlanFile& plan,
   if (plan.explanation)
     j["explanation"] = {{"text", plan.explanation->text},
                         {"conjuncts", plan.explanation->conjuncts},
-                        {"facts", plan.explanation->facts}};
+                        {"facts", plan.explanation->facts},
+                        {"causes", plan.explanation->causes}};
   j["mode"] = three_d ? "3d" : "schematic";
   auto& nodes = j["nodes"] = nlohmann::json::array();
   for (std::uint32_t n = 0; n < s.num_nodes(); ++n) nodes.push_back(s.node_name(n));

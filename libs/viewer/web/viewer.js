@@ -89,7 +89,8 @@
         why.id = 'why';
         why.textContent = 'why: ' + data.explanation.text;
         var facts = document.createElement('ul');
-        data.explanation.facts.forEach(function (f) {
+        // The root causes first (plan files of before have none).
+        (data.explanation.causes || []).concat(data.explanation.facts).forEach(function (f) {
           var li = document.createElement('li');
           li.textContent = f;
           facts.appendChild(li);

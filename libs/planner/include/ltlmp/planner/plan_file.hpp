@@ -114,12 +114,19 @@ struct PlanExplanation {
   // The smallest set of the formula's top-level conjuncts that is infeasible
   // on its own (1-minimal: dropping any one of them makes the rest feasible).
   std::vector<std::string> conjuncts;
-  // `plan`: the facts of the geometry behind it, one per removed transition
-  // ("PLACE of snack at T is impossible while bottle rests at F: ...").
+  // `plan`: the facts of the geometry behind it, one per action the
+  // geometry rules out and its cause, the arrangements of objects that do not
+  // matter folded ("PLACE of snack at T is impossible while bottle rests at
+  // F, snack is held, wherever cup and can rest (12 arrangements): ...").
   std::vector<std::string> facts;
   // False when a search of the minimisation ran out of budget: the set is
   // infeasible but may not be minimal.
   bool minimal = true;
+  // `plan`: the root causes the text leads with: objects that rest where
+  // every fact needs them gone and that cannot be moved ("bottle cannot be
+  // moved from F: no grasp of it there has a pre-image (stats.unreachable)").
+  // (Last, so that aggregate initialisations of the fields above still hold.)
+  std::vector<std::string> causes;
   friend bool operator==(const PlanExplanation&, const PlanExplanation&) = default;
 };
 
