@@ -37,6 +37,7 @@ struct Options {
   std::string sweep, shard = "1/1", out, ompl_logs, db;
   std::vector<std::string> inputs;
   bool quiet = false;
+  bool allow_mixed = false;  // merge: records of several provenances
 };
 
 sweep::Sweep load(const std::string& file) {
@@ -147,7 +148,9 @@ int merge(const Options& opt) {
   std::vector<std::filesystem::path> files(opt.inputs.begin(), opt.inputs.end());
   sweep::MergeResult m;
   try {
-    m = sweep::merge_records(sw, files);
+    sweep::MergeOptions mo;
+    mo.allow_mixed = opt.allow_mixed;
+    m = sweep::merge_records(sw, files, mo);
   } catch (const sweep::RecordError& e) {
     throw BadInput(e.what());
   }
@@ -222,6 +225,8 @@ Runner setup(CLI::App& app) {
   m->add_option("--ompl-logs", opt->ompl_logs, "folder for the OMPL benchmark logs, one per experiment");
   m->add_option("--db", opt->db, "SQLite database for Planner Arena (ompl_benchmark_statistics.py's schema)");
   m->add_flag("-q,--quiet", opt->quiet, "print nothing on stdout");
+  m->add_flag("--allow-mixed", opt->allow_mixed,
+              "merge records of different provenance (another ltlmp revision, edited scenario or geometry files)");
   auto* d = app.add_subcommand("ompl-db", "read OMPL benchmark logs into Planner Arena's SQLite database");
   d->add_option("logs", opt->inputs, "OMPL benchmark log files")->required();
   d->add_option("--db", opt->db, "the database to write (replaced whole)")->required();

@@ -417,6 +417,7 @@ RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& k
     return (inherited.count(sub) ? std::string("geometry.robot") : key) + "." + sub;
   };
   const auto urdf_path = relative_to(gfile, r.string(rb["urdf"], at("urdf")));
+  w.inputs.push_back(urdf_path);
   // SRDF: read against the URDF (what it lacks is skipped, with a warning
   // on the World), then the planning group gives the chain, its end
   // effector the tool, a group_state the frozen joints.
@@ -433,7 +434,8 @@ RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& k
   w.warnings = info->warnings;
   if (const auto sf = rb["srdf"]) {
     try {
-      srdf = read_srdf(relative_to(gfile, r.string(sf, at("srdf"))));
+      w.inputs.push_back(relative_to(gfile, r.string(sf, at("srdf"))));
+      srdf = read_srdf(w.inputs.back());
       (void)check_srdf(*srdf, *info);
     } catch (const GeometryError& e) {
       r.fail(at("srdf"), e.what());
@@ -821,6 +823,12 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
                                   : read_robot(r, specs[a].merged, specs[a].key, gfile, packages, arm_robots[a],
                                                specs[a].inherited));
 
+  // The files read, once each (several arms read one URDF).
+  w.inputs = {scenario_file};
+  if (gfile != scenario_file) w.inputs.push_back(gfile);
+  for (const auto& rob : arm_robots)
+    for (const auto& f : rob.inputs)
+      if (std::find(w.inputs.begin(), w.inputs.end(), f) == w.inputs.end()) w.inputs.push_back(f);
   // The robot description's warnings, once each (several arms read one SRDF).
   for (const auto& rob : arm_robots)
     for (const auto& text : rob.warnings)

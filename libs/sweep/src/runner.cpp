@@ -19,6 +19,7 @@
 #include <ltlmp/planner/task_plan.hpp>
 #include <ltlmp/planner/validate.hpp>
 #include <ltlmp/scene/load.hpp>
+#include <ltlmp/sweep/provenance.hpp>
 
 namespace ltlmp::sweep {
 namespace {
@@ -206,7 +207,8 @@ nlohmann::json Runner::run(const Sweep& sweep, const Run& run, const std::atomic
                    {"expanded", plan.stats.expanded},
                    {"joint_length", run.motions() && solved ? nlohmann::json(len.joint) : nlohmann::json(nullptr)},
                    {"tool_distance", run.motions() && solved ? nlohmann::json(len.tool) : nlohmann::json(nullptr)},
-                   {"started", started}};
+                   {"started", started},
+                   {"provenance", provenance(run, run.motions() ? l.world.get() : nullptr)}};
   if (solved && !report.valid()) j["problems"] = report.lines();
   return j;
 }

@@ -150,6 +150,10 @@ class World {
  public:
   std::string scenario_name;
   std::filesystem::path source;  // the scenario file
+  // The files the world was read from, each once in the order read: the
+  // scenario, its geometry include, each arm's URDF and SRDF (a sweep
+  // record's provenance hashes them; meshes are not listed).
+  std::vector<std::filesystem::path> inputs;
   // What load_world read leniently or left out of the robot description (the
   // SRDF's names that the URDF lacks, a group_state without a group, ...;
   // Srdf::warnings, docs/robots.md "SRDF"), one line each

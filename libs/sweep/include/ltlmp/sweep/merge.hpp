@@ -3,7 +3,9 @@
 // exactly once over all the files (matched by the record's "id"). Torn last
 // lines (a shard killed mid-write and never resumed) are skipped and
 // counted; a record of a run the sweep does not have, or of another sweep,
-// is an error, as is a run found twice or not at all.
+// is an error, as is a run found twice or not at all, and records of
+// different provenance (provenance.hpp: another ltlmp revision, an edited
+// scenario or geometry file) unless MergeOptions::allow_mixed.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -19,15 +21,25 @@ struct MergeResult {
   std::vector<std::string> missing;      // run ids with no record
   std::vector<std::string> duplicated;   // run ids with more than one
   std::vector<std::string> foreign;      // "FILE:LINE: why" for records not of this sweep
+  // Records of more than one provenance: one line per key whose value
+  // differs ("inputs.panda_table.yaml: sha256:ab12… (14 runs, e.g. 'ID'),
+  // sha256:cd34… (6 runs, e.g. 'ID')"); empty when all agree or allowed.
+  std::vector<std::string> mixed;
   std::size_t torn_lines = 0;
-  [[nodiscard]] bool complete() const { return missing.empty() && duplicated.empty() && foreign.empty(); }
+  [[nodiscard]] bool complete() const {
+    return missing.empty() && duplicated.empty() && foreign.empty() && mixed.empty();
+  }
   // One paragraph for the user: what is wrong, with the first few ids.
   [[nodiscard]] std::string describe() const;
 };
 
 // Throws RecordError for a file that cannot be read or a line that is not
 // JSON.
-MergeResult merge_records(const Sweep& sweep, const std::vector<std::filesystem::path>& files);
+struct MergeOptions {
+  bool allow_mixed = false;  // records of several provenances are one experiment (`sweep merge --allow-mixed`)
+};
+MergeResult merge_records(const Sweep& sweep, const std::vector<std::filesystem::path>& files,
+                          const MergeOptions& options = {});
 
 // The records as JSON lines (one per line, newline-terminated).
 std::string to_json_lines(const std::vector<nlohmann::json>& records);
