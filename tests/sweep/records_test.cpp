@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 
 #include <ltlmp/sweep/merge.hpp>
 #include <ltlmp/sweep/record_log.hpp>
@@ -106,4 +107,23 @@ TEST_CASE("merge finds every run once, or says which are missing and which twice
   CHECK_THAT(m.foreign[1], Catch::Contains("d.jsonl:2: run 'nope' is not in"));
 
   CHECK_THROWS_AS(ltlmp::sweep::merge_records(sw, {d / "absent.jsonl"}), ltlmp::sweep::RecordError);
+}
+
+TEST_CASE("a record file has one writer: a second is refused naming the first one's pid, the lock goes with it",
+          "[sweep][records]") {
+  const fs::path f = scratch("lock") / "shard.jsonl";
+  {
+    ltlmp::sweep::RecordLog first(f);
+    first.append({{"id", "a"}});
+    try {
+      ltlmp::sweep::RecordLog second(f);  // another open file: flock conflicts within one process too
+      FAIL("two writers of one record file");
+    } catch (const ltlmp::sweep::RecordError& e) {
+      CHECK_THAT(e.what(), Catch::Contains("shard.jsonl' is being written by another ltlmp (pid " +
+                                           std::to_string(::getpid()) + ")"));
+    }
+    CHECK(slurp(f) == "{\"id\":\"a\"}\n");  // untouched by the refused writer
+  }
+  ltlmp::sweep::RecordLog again(f);  // the first closed: free
+  CHECK(again.existing().size() == 1);
 }

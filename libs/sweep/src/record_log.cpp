@@ -4,13 +4,34 @@
 #include <cstring>
 #include <fcntl.h>
 #include <fmt/core.h>
+#include <fstream>
+#include <sstream>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 namespace ltlmp::sweep {
 namespace {
 
 std::string errno_text() { return std::strerror(errno); }
+
+// The process holding a flock(2) on the open file `fd`, from /proc/locks
+// ("1: FLOCK  ADVISORY  WRITE 4242 08:01:1234 0 EOF"); 0 when not found.
+long flock_holder(int fd) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return 0;
+  const std::string want = fmt::format("{:02x}:{:02x}:{}", major(st.st_dev), minor(st.st_dev), st.st_ino);
+  std::ifstream locks("/proc/locks");
+  std::string line;
+  while (std::getline(locks, line)) {
+    std::istringstream in(line);
+    std::string id, kind, mode, access, dev;
+    long pid = 0;
+    if (in >> id >> kind >> mode >> access >> pid >> dev && kind == "FLOCK" && dev == want) return pid;
+  }
+  return 0;
+}
 
 }  // namespace
 
@@ -55,11 +76,32 @@ RecordFile read_records(const std::filesystem::path& path) {
 }
 
 RecordLog::RecordLog(const std::filesystem::path& path) : path_(path) {
-  RecordFile f = read_records(path);
-  existing_ = std::move(f.records);
-  torn_ = f.torn_bytes;
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0666);
   if (fd_ < 0) throw RecordError(fmt::format("cannot write '{}': {}", path.string(), errno_text()));
+  // One writer per record file: two shards appending to one file would run
+  // and record the same runs twice. The lock goes with the open file (a
+  // killed writer's goes with it, kill -9 included).
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const bool busy = errno == EWOULDBLOCK;
+    const std::string why = errno_text();
+    const long pid = busy ? flock_holder(fd_) : 0;
+    ::close(fd_);
+    fd_ = -1;
+    if (!busy) throw RecordError(fmt::format("cannot lock '{}': {}", path.string(), why));
+    throw RecordError(fmt::format("'{}' is being written by another ltlmp ({}): one record file has one writer, "
+                                  "or runs would be recorded twice; wait for it to finish or stop it",
+                                  path.string(), pid > 0 ? fmt::format("pid {}", pid) : std::string("pid unknown")));
+  }
+  RecordFile f;
+  try {
+    f = read_records(path);
+  } catch (...) {
+    ::close(fd_);
+    fd_ = -1;
+    throw;
+  }
+  existing_ = std::move(f.records);
+  torn_ = f.torn_bytes;
   if (torn_ > 0 && (::ftruncate(fd_, static_cast<off_t>(f.valid_bytes)) != 0 || ::fsync(fd_) != 0)) {
     const std::string why = errno_text();
     ::close(fd_);

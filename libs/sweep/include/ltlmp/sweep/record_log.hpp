@@ -31,8 +31,10 @@ RecordFile read_records(const std::filesystem::path& path);
 
 class RecordLog {
  public:
-  // Creates `path` (and nothing above it) or opens it for appending; a torn
-  // last line is truncated away (torn_bytes() says how much).
+  // Creates `path` (and nothing above it) or opens it for appending, locked
+  // (flock) while this log lives: a second writer of the same file is a
+  // RecordError naming the first one's pid. A torn last line is truncated
+  // away (torn_bytes() says how much).
   explicit RecordLog(const std::filesystem::path& path);
   ~RecordLog();
   RecordLog(const RecordLog&) = delete;
