@@ -47,21 +47,51 @@ jobs=${jobs:-$(nproc)}
 shards=${shards:-$jobs}
 case "$shards$jobs" in *[!0-9]*|"") echo "parallel.sh: --shards and --jobs take whole numbers" >&2; exit 2 ;; esac
 [ "$shards" -ge 1 ] || { echo "parallel.sh: --shards must be at least 1" >&2; exit 2; }
+# A signal before parallel starts stops here too (see below).
+pid="" signalled=""
+stop() { signalled=$1; if [ -n "$pid" ]; then kill -INT "$pid" 2>/dev/null || true; fi; }
+trap 'stop 143' TERM
+trap 'stop 130' INT
 # The sweep file is checked once here (exit 2 with its message) before any shard starts.
 "$ltlmp" sweep list "$sweep" >/dev/null
 mkdir -p "$out/ompl"
+if [ -n "$signalled" ]; then echo "parallel.sh: stopped by a signal before any shard started" >&2; exit "$signalled"; fi
 
 q() { printf '%q' "$1"; }
 args=(--jobs "$jobs" --joblog "$out/joblog.txt")
 [ -n "$sshlogin" ] && args+=(--sshlogin "$sshlogin")
 echo "parallel.sh: $shards shards of $(basename "$sweep"), $jobs at a time${sshlogin:+ on $sshlogin}, into $out" >&2
 # Each shard's records go to its own file; its progress to its own log.
-rc=0
+# parallel runs in the background so that a signal to this script reaches
+# it: SIGTERM or SIGINT here is SIGINT to parallel, which stops its shards
+# (SIGTERM to each, then KILL: --termseq; a shard stops the run in progress,
+# unrecorded) and exits; this script waits for it, so that nothing is left
+# running when it exits and an immediate resume cannot meet a live shard
+# (which `sweep run` refuses anyway: one writer per record file).
+rm -f "$out/joblog.txt"
 parallel "${args[@]}" \
   "$(q "$ltlmp") sweep run $(q "$sweep") --shard {}/$shards --out $(q "$out")/shard-{}-of-$shards.jsonl 2>$(q "$out")/shard-{}-of-$shards.log" \
-  ::: $(seq 1 "$shards") || rc=$?
-if [ "$rc" -ne 0 ]; then
-  echo "parallel.sh: $rc shards failed (their logs: $out/shard-*-of-$shards.log); run again to resume" >&2
+  ::: $(seq 1 "$shards") &
+pid=$!
+rc=0
+while kill -0 "$pid" 2>/dev/null; do
+  wait "$pid" && rc=0 || rc=$?
+done
+trap - TERM INT
+# Failed shards from the joblog (parallel's exit status is capped and counts
+# the jobs it never started after a signal as failed).
+# (The shards parallel stops on a signal are not in it.)
+failed=0 finished=0
+if [ -f "$out/joblog.txt" ]; then
+  failed=$(awk -F'\t' 'NR > 1 && ($7 != 0 || $8 != 0) { n++ } END { print n + 0 }' "$out/joblog.txt")
+  finished=$(awk -F'\t' 'NR > 1 && $7 == 0 && $8 == 0 { n++ } END { print n + 0 }' "$out/joblog.txt")
+fi
+if [ -n "$signalled" ]; then
+  echo "parallel.sh: stopped by a signal: $finished of $shards shards had finished and $failed failed, the others were stopped or never started; run the same command again to resume" >&2
+  exit "$signalled"
+fi
+if [ "$failed" -gt 0 ] || [ "$rc" -ne 0 ]; then
+  echo "parallel.sh: $failed of $shards shards failed (their logs: $out/shard-*-of-$shards.log); run again to resume" >&2
 fi
 files=()
 for i in $(seq 1 "$shards"); do

@@ -8,7 +8,9 @@
 #     no run twice;
 #  3. bench/plot's table and plot from the merged records;
 #  4. the OMPL logs read by OMPL's own ompl_benchmark_statistics (Debian's
-#     ompl-demos) give the same database as `ltlmp sweep ompl-db`.
+#     ompl-demos) give the same database as `ltlmp sweep ompl-db`;
+#  5. SIGTERM to parallel.sh mid-sweep: exit 143, no shard nor parallel left
+#     running, and the immediate resume records every run exactly once.
 #
 #   parallel_test.sh LTLMP WORKDIR
 set -euo pipefail
@@ -121,4 +123,23 @@ assert objects(merged) == objects(b)
 assert n == 30, n
 print(f"OMPL's script and ltlmp sweep ompl-db: same tables, columns and rows ({n} runs)")
 PY
+echo "== SIGTERM to parallel.sh: parallel and its shards stop with it, an immediate resume records every run once"
+printf '%s\n' "name: slow" "scenario_dir: $src/data/scenarios" "scenes:" \
+  "  - {name: cabinet, file: cabinet.yaml, tasks: [stow]}" "budgets: [{query_time: 1, time_limit: 60}]" \
+  "seeds: {from: 1, to: 8}" > "$work/slow.yaml"
+rc=0
+bash "$src/bench/sweep/parallel.sh" --ltlmp "$ltlmp" --shards 4 --jobs 2 "$work/slow.yaml" "$work/slow" 2> "$work/slow.err" &
+driver=$!
+sleep 3
+kill -TERM "$driver"
+wait "$driver" || rc=$?
+[ "$rc" -eq 143 ] || { cat "$work/slow.err"; fail "parallel.sh exit $rc after SIGTERM, expected 143"; }
+grep -q "stopped by a signal" "$work/slow.err" || { cat "$work/slow.err"; fail "no 'stopped by a signal' line"; }
+! pgrep -f "sweep run $work/slow.yaml" > /dev/null || fail "shards still running after parallel.sh exited"
+! pgrep -f "joblog $work/slow/joblog" > /dev/null || fail "GNU parallel still running after parallel.sh exited"
+bash "$src/bench/sweep/parallel.sh" --ltlmp "$ltlmp" --shards 4 --jobs 2 "$work/slow.yaml" "$work/slow" 2> "$work/slow2.err" ||
+  { cat "$work/slow2.err"; fail "the resume did not complete"; }
+n=$(cat "$work/slow/"shard-*-of-4.jsonl | wc -l)
+[ "$n" -eq 8 ] || fail "$n records after the resume, expected 8 (each run once)"
+
 echo "sweep_parallel: passed in $SECONDS s"
