@@ -38,6 +38,7 @@ struct Options {
   std::vector<std::string> inputs;
   bool quiet = false;
   bool allow_mixed = false;  // merge: records of several provenances
+  bool dedupe = false;       // merge: a run's first record, the others dropped
 };
 
 sweep::Sweep load(const std::string& file) {
@@ -150,6 +151,7 @@ int merge(const Options& opt) {
   try {
     sweep::MergeOptions mo;
     mo.allow_mixed = opt.allow_mixed;
+    mo.dedupe = opt.dedupe;
     m = sweep::merge_records(sw, files, mo);
   } catch (const sweep::RecordError& e) {
     throw BadInput(e.what());
@@ -187,7 +189,9 @@ int merge(const Options& opt) {
     if (!tmpdir.empty()) std::filesystem::remove_all(tmpdir);
   }
   if (!opt.quiet)
-    fmt::print("sweep {}: {} runs, each recorded once{}{}\n", sw.name, m.records.size(), opt.ompl_logs.empty() ? "" : fmt::format("; {} OMPL logs in {}", logs.size(), opt.ompl_logs),
+    fmt::print("sweep {}: {} runs, each recorded once{}{}{}\n", sw.name, m.records.size(),
+               m.dropped ? fmt::format(" ({} later records of them dropped: --dedupe)", m.dropped) : std::string(),
+               opt.ompl_logs.empty() ? "" : fmt::format("; {} OMPL logs in {}", logs.size(), opt.ompl_logs),
                opt.db.empty() ? "" : fmt::format("; database {}", opt.db));
   return kExitOk;
 }
@@ -227,6 +231,8 @@ Runner setup(CLI::App& app) {
   m->add_flag("-q,--quiet", opt->quiet, "print nothing on stdout");
   m->add_flag("--allow-mixed", opt->allow_mixed,
               "merge records of different provenance (another ltlmp revision, edited scenario or geometry files)");
+  m->add_flag("--dedupe", opt->dedupe,
+              "keep the first record of a run recorded more than once (shards written twice by an interrupted resume)");
   auto* d = app.add_subcommand("ompl-db", "read OMPL benchmark logs into Planner Arena's SQLite database");
   d->add_option("logs", opt->inputs, "OMPL benchmark log files")->required();
   d->add_option("--db", opt->db, "the database to write (replaced whole)")->required();

@@ -98,6 +98,15 @@ TEST_CASE("merge finds every run once, or says which are missing and which twice
   CHECK(m.duplicated.size() == 1);
   CHECK(m.duplicated[0] == sw.runs[0].id);
   CHECK_THAT(m.describe(), Catch::Contains("1 runs recorded more than once"));
+  // --dedupe: the run's first record kept (c.jsonl's, the third file's, is
+  // dropped), complete.
+  ltlmp::sweep::MergeOptions dd;
+  dd.dedupe = true;
+  m = ltlmp::sweep::merge_records(sw, {d / "a.jsonl", d / "b.jsonl", d / "c.jsonl"}, dd);
+  CHECK(m.complete());
+  CHECK(m.dropped == 1);
+  CHECK(m.records.size() == sw.runs.size());
+  CHECK_THAT(m.describe(), Catch::Contains("1 records of runs recorded before dropped"));
 
   std::ofstream(d / "d.jsonl") << json{{"sweep", "other"}, {"id", sw.runs[0].id}}.dump() << "\n"
                                << json{{"sweep", "tiny"}, {"id", "nope"}}.dump() << "\n";

@@ -101,6 +101,7 @@ std::string MergeResult::describe() const {
     out += ". ";
   }
   if (out.empty()) out = fmt::format("complete: {} runs. ", records.size());
+  if (dropped > 0) out += fmt::format("({} records of runs recorded before dropped: --dedupe.) ", dropped);
   if (torn_lines > 0) out += fmt::format("({} torn last lines skipped.)", torn_lines);
   while (!out.empty() && out.back() == ' ') out.pop_back();
   return out;
@@ -138,7 +139,8 @@ MergeResult merge_records(const Sweep& sweep, const std::vector<std::filesystem:
                                           sweep.file.string()));
         continue;
       }
-      if (++count[it->second] == 2) out.duplicated.push_back(it->first);
+      if (++count[it->second] == 2 && !options.dedupe) out.duplicated.push_back(it->first);
+      if (count[it->second] >= 2 && options.dedupe) ++out.dropped;
       if (!found[it->second]) found[it->second] = std::move(rec);
     }
   }

@@ -26,6 +26,7 @@ struct MergeResult {
   // sha256:cd34… (6 runs, e.g. 'ID')"); empty when all agree or allowed.
   std::vector<std::string> mixed;
   std::size_t torn_lines = 0;
+  std::size_t dropped = 0;               // MergeOptions::dedupe: records of runs recorded before, left out
   [[nodiscard]] bool complete() const {
     return missing.empty() && duplicated.empty() && foreign.empty() && mixed.empty();
   }
@@ -37,6 +38,10 @@ struct MergeResult {
 // JSON.
 struct MergeOptions {
   bool allow_mixed = false;  // records of several provenances are one experiment (`sweep merge --allow-mixed`)
+  // A run recorded more than once keeps its first record (in the order of
+  // the files and their lines) instead of failing the merge (`sweep merge
+  // --dedupe`: shard files written twice by an old interrupted resume).
+  bool dedupe = false;
 };
 MergeResult merge_records(const Sweep& sweep, const std::vector<std::filesystem::path>& files,
                           const MergeOptions& options = {});
