@@ -14,18 +14,28 @@
 # array's task count; give it when resubmitting only some tasks, e.g.
 # --array=3,7 with SHARDS=8). Array task I runs shard I/N: the array must be
 # 1-based (--array=1-N). A task that is resubmitted, or requeued after a
-# node failure, resumes its shard: runs already recorded are skipped.
+# node failure, resumes its shard: runs already recorded are skipped, and
+# its log is appended to (--open-mode=append), not overwritten. Without
+# SHARDS an array that is not 1-N (a resubmission of some tasks) is refused:
+# its task count is not the sweep's shard count.
 #SBATCH --job-name=ltlmp-sweep
 #SBATCH --ntasks=1
 #SBATCH --cpus-per-task=1
 #SBATCH --output=ltlmp-sweep-%A_%a.out
+#SBATCH --open-mode=append
 #SBATCH --requeue
 set -euo pipefail
 : "${SWEEP:?slurm.sbatch: set SWEEP to the sweep file (sbatch --export=ALL,SWEEP=...,OUT=...)}"
 : "${OUT:?slurm.sbatch: set OUT to a shared results folder}"
 : "${SLURM_ARRAY_TASK_ID:?slurm.sbatch: submit it as a job array (sbatch --array=1-N)}"
 ltlmp=${LTLMP:-ltlmp}
-shards=${SHARDS:-${SLURM_ARRAY_TASK_COUNT:?}}
+if [ -z "${SHARDS:-}" ] && { [ "${SLURM_ARRAY_TASK_MIN:-1}" != 1 ] ||
+     [ "${SLURM_ARRAY_TASK_MAX:-${SLURM_ARRAY_TASK_COUNT:?}}" != "${SLURM_ARRAY_TASK_COUNT:?}" ]; }; then
+  echo "slurm.sbatch: the array is ${SLURM_ARRAY_TASK_MIN}-${SLURM_ARRAY_TASK_MAX} with ${SLURM_ARRAY_TASK_COUNT} tasks," \
+       "not 1-N: set SHARDS to the sweep's shard count when resubmitting some tasks (--export=ALL,SHARDS=N,...)" >&2
+  exit 2
+fi
+shards=${SHARDS:-$SLURM_ARRAY_TASK_COUNT}
 mkdir -p "$OUT"
 echo "ltlmp sweep: job ${SLURM_ARRAY_JOB_ID:-?} task $SLURM_ARRAY_TASK_ID: shard $SLURM_ARRAY_TASK_ID/$shards on $(hostname)" >&2
 exec "$ltlmp" sweep run "$SWEEP" --shard "$SLURM_ARRAY_TASK_ID/$shards" \

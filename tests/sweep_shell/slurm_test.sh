@@ -114,8 +114,23 @@ tasks = {r["machine"]["slurm_array_task"] for r in recs}
 assert tasks == {"1", "2", "3", "4"}, tasks
 assert {r["shard"] for r in recs} == {f"{i}/4" for i in range(1, 5)}
 assert all(r["machine"].get("slurm_job") for r in recs)
+assert all(r["machine"].get("slurm_array_job") == job for r in recs), {r["machine"].get("slurm_array_job") for r in recs}
 n = sqlite3.connect(f"{out}/benchmark.db").execute("SELECT COUNT(*) FROM runs").fetchone()[0]
 assert n == 30, n
 print(f"slurm array {job}: 4 tasks, 30 runs merged once each, database of {n} runs")
 PY
+# Resubmitting some tasks: refused without SHARDS (the array's task count is
+# not the sweep's shard count), resumed with it, the task's log appended to.
+if sbatch --wait --parsable --array=2-3 --chdir="$work" --output="$work/re-%a.out" \
+     --export=ALL,SWEEP="$tiny",OUT="$out",LTLMP="$ltlmp" "$src/bench/sweep/slurm.sbatch" >/dev/null 2>&1; then
+  fail "a resubmission of tasks 2-3 without SHARDS was not refused"
+fi
+grep -q "set SHARDS to the sweep's shard count" "$work/re-2.out" || { cat "$work/re-2.out"; fail "no SHARDS message"; }
+sbatch --wait --parsable --array=2-3 --chdir="$work" --output="$work/task-%a.out" \
+  --export=ALL,SWEEP="$tiny",OUT="$out",LTLMP="$ltlmp",SHARDS=4 "$src/bench/sweep/slurm.sbatch" >/dev/null ||
+  { cat "$work/task-2.out"; fail "the resubmission with SHARDS=4 failed"; }
+[ "$(grep -c '^ltlmp sweep: job' "$work/task-2.out")" -eq 2 ] || { cat "$work/task-2.out"; fail "task 2's log was not appended to"; }
+"$ltlmp" sweep merge "$tiny" $files -q || fail "runs recorded twice after the resubmission"
+echo "resubmitted tasks 2-3: refused without SHARDS; with SHARDS=4 resumed (nothing left to run), logs appended"
+
 echo "sweep_slurm: passed in $SECONDS s"

@@ -101,6 +101,8 @@ nlohmann::json machine_info() {
                    {"kernel", kernel}};
   if (const char* job = std::getenv("SLURM_JOB_ID")) m["slurm_job"] = job;
   if (const char* task = std::getenv("SLURM_ARRAY_TASK_ID")) m["slurm_array_task"] = task;
+  // The array's own id (SLURM_JOB_ID is each task's): what sacct and scancel name.
+  if (const char* array = std::getenv("SLURM_ARRAY_JOB_ID")) m["slurm_array_job"] = array;
   return m;
 }
 
