@@ -1,13 +1,17 @@
 // ltlmp sweep: benchmark campaigns (docs/benchmarking.md).
 //
 //   ltlmp sweep list  SWEEP.yaml [--shard I/N]            the runs, one id a line
-//   ltlmp sweep run   SWEEP.yaml --out FILE [--shard I/N]  run one shard, resumable
+//   ltlmp sweep run   SWEEP.yaml --out FILE [--shard I/N] [--isolate [--memory-limit MIB] [--cpu-limit S]]
+//                                                          run one shard, resumable
 //   ltlmp sweep merge SWEEP.yaml SHARD.jsonl... --out FILE [--ompl-logs DIR] [--db FILE]
 //   ltlmp sweep ompl-db LOG... --db FILE                  OMPL logs -> Planner Arena's SQLite
 //
 // `run` appends one fsync'd record per finished run to FILE and skips runs
 // already there, so a shard that was killed is simply started again; SIGINT
 // or SIGTERM stops the run in progress (not recorded) and exits 130 / 143.
+// `--isolate` runs each run in a process of its own under rlimits, so that a
+// crash, an allocation past the memory limit or a kill is recorded with its
+// cause (status crashed / out_of_memory / killed) and the shard goes on.
 // `merge` exits 1 when a run is missing or recorded twice.
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -39,6 +43,9 @@ struct Options {
   bool quiet = false;
   bool allow_mixed = false;  // merge: records of several provenances
   bool dedupe = false;       // merge: a run's first record, the others dropped
+  bool isolate = false;      // run: each run in a process of its own
+  std::size_t memory_limit_mib = 0;  // run --isolate: RLIMIT_AS of each run's process
+  double cpu_limit_s = -1;           // run --isolate: RLIMIT_CPU; < 0: 2 x the run's time limit + 30 s
 };
 
 sweep::Sweep load(const std::string& file) {
@@ -94,6 +101,9 @@ int run(const Options& opt) {
                                  opt.out, line, id, rec.value("sweep", std::string("?")), opt.sweep));
     done.insert(id);
   }
+  if (!opt.isolate && (opt.memory_limit_mib > 0 || opt.cpu_limit_s >= 0))
+    throw BadInput("--memory-limit and --cpu-limit are limits of each run's own process: they need --isolate");
+  if (opt.cpu_limit_s == 0) throw BadInput("--cpu-limit: expected a positive number of seconds, not 0");
   const auto runs = sweep::shard_runs(sw, shard);
   std::size_t todo = 0;
   for (const auto* r : runs) todo += done.contains(r->id) ? 0 : 1;
@@ -109,7 +119,15 @@ int run(const Options& opt) {
     ++n;
     nlohmann::json rec;
     try {
-      rec = runner.run(sw, *r, interrupt.flag());
+      if (opt.isolate) {
+        sweep::IsolationLimits limits;
+        limits.memory_mib = opt.memory_limit_mib;
+        // A run that ignores its cooperative time limit is killed at twice it.
+        limits.cpu_s = opt.cpu_limit_s > 0 ? opt.cpu_limit_s : 2 * r->budget.time_limit_s + 30;
+        rec = runner.run_isolated(sw, *r, limits, interrupt.flag());
+      } else {
+        rec = runner.run(sw, *r, interrupt.flag());
+      }
     } catch (const sweep::SweepError& e) {
       throw BadInput(e.what());
     } catch (const std::length_error& e) {  // a product state wider than any node type (as `plan` says it)
@@ -128,8 +146,9 @@ int run(const Options& opt) {
       throw BadInput(e.what());
     }
     if (!opt.quiet)
-      fmt::print(stderr, "sweep {} {}: {}/{} {}: {}{} {:.3f} s\n", sw.name, shard.str(), n, todo, r->id,
+      fmt::print(stderr, "sweep {} {}: {}/{} {}: {}{}{} {:.3f} s\n", sw.name, shard.str(), n, todo, r->id,
                  rec["status"].get<std::string>(), rec["valid"].get<bool>() ? ", valid" : "",
+                 rec.contains("signal") ? " (" + rec["signal"].get<std::string>() + ")" : std::string(),
                  rec["wall"].get<double>());
   }
   return kExitOk;
@@ -221,6 +240,15 @@ Runner setup(CLI::App& app) {
   r->add_option("--out", opt->out, "the shard's record file (JSON lines); runs already in it are skipped")
       ->required();
   r->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
+  r->add_flag("--isolate", opt->isolate,
+              "run each run in a process of its own: a crash, an allocation past --memory-limit or a kill "
+              "is recorded (status crashed, out_of_memory, killed) and the shard goes on");
+  r->add_option("--memory-limit", opt->memory_limit_mib,
+                "with --isolate: each run's address space in MiB (RLIMIT_AS; includes the scene loaded before it)")
+      ->check(CLI::PositiveNumber);
+  r->add_option("--cpu-limit", opt->cpu_limit_s,
+                "with --isolate: each run's CPU seconds (RLIMIT_CPU; default twice its time limit + 30)")
+      ->check(CLI::NonNegativeNumber);
   auto* m = app.add_subcommand("merge", "check that every run is recorded once; write the merged records, "
                                          "OMPL benchmark logs and Planner Arena's database");
   m->add_option("sweep", opt->sweep, "sweep file (YAML)")->required();

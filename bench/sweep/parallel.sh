@@ -4,7 +4,8 @@
 # recorded once and writes the merged records, one OMPL benchmark log per
 # experiment and Planner Arena's SQLite database.
 #
-#   bench/sweep/parallel.sh [--shards N] [--jobs J] [--sshlogin LOGINS] [--ltlmp EXE] SWEEP.yaml OUTDIR
+#   bench/sweep/parallel.sh [--shards N] [--jobs J] [--sshlogin LOGINS] [--ltlmp EXE]
+#                           [--isolate [--memory-limit MIB]] SWEEP.yaml OUTDIR
 #
 #   --shards N          shards (default: the number of jobs)
 #   --jobs J            shards at a time on each host (default: this machine's cores)
@@ -12,6 +13,8 @@
 #                       OUTDIR, SWEEP, the scenarios and EXE must be at the same path on every host
 #                       (a shared file system)
 #   --ltlmp EXE         the ltlmp executable (default: build/release/apps/ltlmp, else ltlmp on PATH)
+#   --isolate           each run in a process of its own (`sweep run --isolate`): crashes, kills and
+#                       allocations past --memory-limit MIB are recorded with their cause
 #
 # OUTDIR gets shard-I-of-N.jsonl (the records), shard-I-of-N.log (each
 # shard's progress), merged.jsonl, ompl/*.log and benchmark.db. Running the
@@ -20,14 +23,16 @@
 # input.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-usage() { sed -n '7,14p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
-shards="" jobs="" sshlogin="" ltlmp=""
+usage() { sed -n '7,18p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+shards="" jobs="" sshlogin="" ltlmp="" isolate=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --shards) shards=${2:?--shards needs N}; shift 2 ;;
     --jobs) jobs=${2:?--jobs needs J}; shift 2 ;;
     --sshlogin) sshlogin=${2:?--sshlogin needs LOGINS}; shift 2 ;;
     --ltlmp) ltlmp=${2:?--ltlmp needs EXE}; shift 2 ;;
+    --isolate) isolate+=" --isolate"; shift ;;
+    --memory-limit) isolate+=" --memory-limit $(printf '%q' "${2:?--memory-limit needs MIB}")"; shift 2 ;;
     -h|--help) usage ;;
     --*) echo "parallel.sh: unknown option $1" >&2; usage ;;
     *) break ;;
@@ -70,7 +75,7 @@ echo "parallel.sh: $shards shards of $(basename "$sweep"), $jobs at a time${sshl
 # (which `sweep run` refuses anyway: one writer per record file).
 rm -f "$out/joblog.txt"
 parallel "${args[@]}" \
-  "$(q "$ltlmp") sweep run $(q "$sweep") --shard {}/$shards --out $(q "$out")/shard-{}-of-$shards.jsonl 2>$(q "$out")/shard-{}-of-$shards.log" \
+  "$(q "$ltlmp") sweep run $(q "$sweep") --shard {}/$shards --out $(q "$out")/shard-{}-of-$shards.jsonl$isolate 2>$(q "$out")/shard-{}-of-$shards.log" \
   ::: $(seq 1 "$shards") &
 pid=$!
 rc=0

@@ -36,7 +36,7 @@ std::vector<json> fake_records(const ltlmp::sweep::Sweep& sw) {
                    {"query_time", r.budget.query_time_s}, {"time_limit", r.budget.time_limit_s}, {"seed", r.seed},
                    {"status", solved ? "solved" : "timeout"}, {"valid", solved}, {"t_task", 0.25}, {"t_motion", 0.5},
                    {"wall", 0.75 + r.seed}, {"iterations", 1}, {"queries", 4}, {"cost", solved ? json(7.0) : json()},
-                   {"steps", 12}, {"product_nodes", 100}, {"expanded", 50},
+                   {"steps", 12}, {"product_nodes", 100}, {"expanded", 50}, {"peak_rss_mib", 30.5 + r.seed},
                    {"joint_length", r.motions() && solved ? json(3.5) : json()}, {"tool_distance", json()},
                    {"started", "2026-12-17T05:39:05Z"},
                    {"machine", {{"host", "node1"}, {"cpu", "CPU"}, {"cores", 2}, {"memory_mib", 1024}, {"kernel", "Linux"}}}});
@@ -83,12 +83,14 @@ TEST_CASE("one OMPL log per experiment, in the format ompl::tools::Benchmark wri
   CHECK_THAT(t, Catch::Contains("\nRunning on node1\nStarting at 2026-12-17 05:39:05\n<<<|\n"));
   CHECK_THAT(t, Catch::Contains("|>>>\n<<<|\nnode1: CPU, 2 cores, 1024 MiB, Linux\n|>>>\n1 is the random seed\n"
                                 "60 seconds per run\n0 MB per run\n3 runs per planner\n"));
-  CHECK_THAT(t, Catch::Contains("1 enum type\nplan_status|solved|infeasible|timeout|stopped\n2 planners\n"
+  CHECK_THAT(t, Catch::Contains("1 enum type\nplan_status|solved|infeasible|timeout|stopped|crashed|out_of_memory|"
+                                "killed\n2 planners\n"
                                 "manipulation/dijkstra/RRTConnect\n4 common properties\nabstraction = manipulation\n"));
-  CHECK_THAT(t, Catch::Contains("14 properties for each run\ncorrect solution BOOLEAN\ncost REAL\n"));
+  CHECK_THAT(t, Catch::Contains("15 properties for each run\ncorrect solution BOOLEAN\ncost REAL\n"
+                                "iterations INTEGER\nmemory REAL\nmotion time REAL\n"));
   // Seed 2 timed out: solved 0, no cost and no path length (empty = NULL).
-  CHECK_THAT(t, Catch::Contains("3 runs\n1; 7; 1; 0.5; 0; 100; 4; 1; 3.5; 1; 12; 0.25; 1.75; ; \n"
-                                "0; ; 1; 0.5; 2; 100; 4; 2; ; 0; 12; 0.25; 2.75; ; \n"));
+  CHECK_THAT(t, Catch::Contains("3 runs\n1; 7; 1; 31.5; 0.5; 0; 100; 4; 1; 3.5; 1; 12; 0.25; 1.75; ; \n"
+                                "0; ; 1; 32.5; 0.5; 2; 100; 4; 2; ; 0; 12; 0.25; 2.75; ; \n"));
   CHECK(t.substr(t.size() - 2) == ".\n");
 }
 
@@ -125,7 +127,8 @@ TEST_CASE("the logs convert into Planner Arena's SQLite database", "[sweep][ompl
   CHECK(db.rows("SELECT version, hostname, runcount FROM experiments WHERE name = 'tiny:blocker:serve:q=1:t=60'") ==
         std::vector<std::vector<std::string>>{{"ltlmp 0.1.0", "node1", "3"}});
   CHECK(db.rows("SELECT description FROM enums WHERE name = 'plan_status' ORDER BY value") ==
-        std::vector<std::vector<std::string>>{{"solved"}, {"infeasible"}, {"timeout"}, {"stopped"}});
+        std::vector<std::vector<std::string>>{
+            {"solved"}, {"infeasible"}, {"timeout"}, {"stopped"}, {"crashed"}, {"out_of_memory"}, {"killed"}});
   // Typed as the script's ALTER TABLE makes them; NULL where the log is empty.
   CHECK(db.rows("SELECT typeof(time), typeof(solved), typeof(cost) FROM runs WHERE seed = 2 LIMIT 1") ==
         std::vector<std::vector<std::string>>{{"real", "integer", "null"}});

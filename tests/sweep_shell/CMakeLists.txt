@@ -13,3 +13,13 @@ add_test(NAME sweep_slurm
          COMMAND ${LTLMP_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:ltlmp>
                  ${CMAKE_CURRENT_BINARY_DIR}/slurm-work)
 set_tests_properties(sweep_slurm PROPERTIES LABELS "sweep;slurm" TIMEOUT 300 SKIP_RETURN_CODE 77 RUN_SERIAL ON)
+add_test(NAME sweep_isolate
+         COMMAND ${LTLMP_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/isolate_test.sh $<TARGET_FILE:ltlmp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/isolate-work)
+set_tests_properties(sweep_isolate PROPERTIES LABELS "sweep;isolate" TIMEOUT 300)
+# Random SIGTERM and SIGKILL to the driver, GNU parallel, shards and isolated
+# runs over 24 rounds, then the documented resume: every run once.
+add_test(NAME sweep_chaos
+         COMMAND ${LTLMP_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/chaos_test.sh $<TARGET_FILE:ltlmp>
+                 ${CMAKE_CURRENT_BINARY_DIR}/chaos-work)
+set_tests_properties(sweep_chaos PROPERTIES LABELS "sweep;parallel;chaos" TIMEOUT 240 RUN_SERIAL ON)

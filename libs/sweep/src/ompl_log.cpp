@@ -22,7 +22,8 @@ struct Property {
 const std::vector<Property> kProperties = [] {
   std::vector<Property> p = {
       {"correct solution BOOLEAN", "valid"},     {"cost REAL", "cost"},
-      {"iterations INTEGER", "iterations"},      {"motion time REAL", "t_motion"},
+      {"iterations INTEGER", "iterations"},      {"memory REAL", "peak_rss_mib"},
+      {"motion time REAL", "t_motion"},
       {"plan status ENUM", "status"},            {"product nodes INTEGER", "product_nodes"},
       {"queries INTEGER", "queries"},            {"seed INTEGER", "seed"},
       {"solution length REAL", "joint_length"},  {"solved BOOLEAN", "solved"},
@@ -32,7 +33,9 @@ const std::vector<Property> kProperties = [] {
   std::sort(p.begin(), p.end(), [](const Property& a, const Property& b) { return std::string(a.name) < b.name; });
   return p;
 }();
-const std::vector<std::string> kStatuses = {"solved", "infeasible", "timeout", "stopped"};
+// The plan's statuses, then what ended an isolated run without one.
+const std::vector<std::string> kStatuses = {"solved", "infeasible", "timeout",      "stopped",
+                                            "crashed", "out_of_memory", "killed"};
 
 std::string word(std::string s) {
   for (char& c : s)
@@ -131,6 +134,7 @@ std::vector<OmplLog> ompl_logs(const Sweep& sweep, const std::vector<nlohmann::j
     double total = 0;
     std::size_t max_runs = 0;
     long long first_seed = -1;
+    double memory_limit = 0;  // MiB, of isolated runs (`sweep run --isolate --memory-limit`)
     std::string formula;
     for (const auto& p : e.planners) {
       max_runs = std::max(max_runs, e.runs.at(p).size());
@@ -143,6 +147,8 @@ std::vector<OmplLog> ompl_logs(const Sweep& sweep, const std::vector<nlohmann::j
           if (hosts.insert(m->value("host", "unknown")).second) machines.push_back(machine_line(*m));
         }
         if (formula.empty()) formula = r->value("formula", "");
+        if (auto iso = r->find("isolated"); iso != r->end() && iso->is_object())
+          memory_limit = std::max(memory_limit, iso->value("memory_mib", 0.0));
       }
     }
     std::string host_list;
@@ -169,7 +175,7 @@ std::vector<OmplLog> ompl_logs(const Sweep& sweep, const std::vector<nlohmann::j
     o << "|>>>\n";
     o << (first_seed < 0 ? 0 : first_seed) << " is the random seed\n";
     o << fmt::format("{}", e.time_limit) << " seconds per run\n";
-    o << "0 MB per run\n";
+    o << fmt::format("{}", memory_limit) << " MB per run\n";
     o << max_runs << " runs per planner\n";
     o << fmt::format("{}", total) << " seconds spent to collect the data\n";
     o << "1 enum type\n";

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <ctime>
 #include <fmt/core.h>
 #include <fstream>
 #include <optional>
+#include <system_error>
 #include <sys/utsname.h>
 #include <thread>
 #include <unistd.h>
@@ -19,6 +21,7 @@
 #include <ltlmp/planner/task_plan.hpp>
 #include <ltlmp/planner/validate.hpp>
 #include <ltlmp/scene/load.hpp>
+#include <ltlmp/sweep/isolate.hpp>
 #include <ltlmp/sweep/provenance.hpp>
 
 namespace ltlmp::sweep {
@@ -134,22 +137,49 @@ Runner::Loaded& Runner::load(const Run& run) {
   return *slot;
 }
 
-nlohmann::json Runner::run(const Sweep& sweep, const Run& run, const std::atomic<bool>* cancel) {
-  Loaded& l = load(run);
-  const scene::Scenario& s = l.scenario;
-  auto dfa_it = l.dfas.find(run.task);
-  if (dfa_it == l.dfas.end()) {
+const planner::TaskDfa& Runner::dfa(Loaded& l, const Run& run) {
+  auto it = l.dfas.find(run.task);
+  if (it == l.dfas.end()) {
     try {
-      dfa_it = l.dfas
-                   .emplace(run.task, planner::task_dfa(s, run.scenario.string(), run.task, "",
-                                                        automaton::Semantics::CoSafe))
-                   .first;
+      it = l.dfas
+               .emplace(run.task, planner::task_dfa(l.scenario, run.scenario.string(), run.task, "",
+                                                    automaton::Semantics::CoSafe))
+               .first;
     } catch (const std::invalid_argument& e) {
       throw SweepError(e.what());
     }
   }
-  const planner::TaskDfa& task = dfa_it->second;
+  return it->second;
+}
+
+void Runner::prepare(const Run& run) { dfa(load(run), run); }
+
+// The run's parameters and where its inputs came from: every record has
+// them, whatever ended the run.
+nlohmann::json Runner::parameters(const Sweep& sweep, const Run& run) {
+  Loaded& l = load(run);
+  return {{"sweep", sweep.name},
+          {"run", run.index},
+          {"id", run.id},
+          {"scene", run.scene},
+          {"scenario", run.scenario.filename().string()},
+          {"task", run.task},
+          {"formula", dfa(l, run).formula},
+          {"abstraction", run.abstraction},
+          {"search", run.search},
+          {"planner", run.planner},
+          {"reuse", run.reuse},
+          {"query_time", run.budget.query_time_s},
+          {"time_limit", run.budget.time_limit_s},
+          {"seed", run.seed}};
+}
+
+nlohmann::json Runner::run(const Sweep& sweep, const Run& run, const std::atomic<bool>* cancel) {
+  Loaded& l = load(run);
+  const scene::Scenario& s = l.scenario;
+  const planner::TaskDfa& task = dfa(l, run);
   const std::string started = now_utc();
+  reset_peak_rss();
 
   planner::PlanFile plan;
   std::size_t queries = 0;
@@ -182,36 +212,78 @@ nlohmann::json Runner::run(const Sweep& sweep, const Run& run, const std::atomic
   const bool solved = plan.status == "solved";
   const auto report = planner::validate(s, plan, run.motions() ? l.world.get() : nullptr);
   const Lengths len = solved && run.motions() ? lengths(*l.world, plan) : Lengths{};
-  nlohmann::json j{{"sweep", sweep.name},
-                   {"run", run.index},
-                   {"id", run.id},
-                   {"scene", run.scene},
-                   {"scenario", run.scenario.filename().string()},
-                   {"task", run.task},
-                   {"formula", task.formula},
-                   {"abstraction", run.abstraction},
-                   {"search", run.search},
-                   {"planner", run.planner},
-                   {"reuse", run.reuse},
-                   {"query_time", run.budget.query_time_s},
-                   {"time_limit", run.budget.time_limit_s},
-                   {"seed", run.seed},
-                   {"status", plan.status},
-                   {"valid", solved && report.valid()},
-                   {"t_task", plan.stats.task_time_s},
-                   {"t_motion", plan.stats.motion_time_s},
-                   {"wall", wall},
-                   {"iterations", plan.stats.iterations},
-                   {"queries", queries},
-                   {"cost", plan.cost ? nlohmann::json(*plan.cost) : nlohmann::json(nullptr)},
-                   {"steps", plan.steps.size()},
-                   {"product_nodes", plan.stats.product_nodes},
-                   {"expanded", plan.stats.expanded},
-                   {"joint_length", run.motions() && solved ? nlohmann::json(len.joint) : nlohmann::json(nullptr)},
-                   {"tool_distance", run.motions() && solved ? nlohmann::json(len.tool) : nlohmann::json(nullptr)},
-                   {"started", started},
-                   {"provenance", provenance(run, run.motions() ? l.world.get() : nullptr)}};
+  nlohmann::json j = parameters(sweep, run);
+  j.update({{"status", plan.status},
+            {"valid", solved && report.valid()},
+            {"t_task", plan.stats.task_time_s},
+            {"t_motion", plan.stats.motion_time_s},
+            {"wall", wall},
+            {"iterations", plan.stats.iterations},
+            {"queries", queries},
+            {"cost", plan.cost ? nlohmann::json(*plan.cost) : nlohmann::json(nullptr)},
+            {"steps", plan.steps.size()},
+            {"product_nodes", plan.stats.product_nodes},
+            {"expanded", plan.stats.expanded},
+            {"joint_length", run.motions() && solved ? nlohmann::json(len.joint) : nlohmann::json(nullptr)},
+            {"tool_distance", run.motions() && solved ? nlohmann::json(len.tool) : nlohmann::json(nullptr)},
+            {"peak_rss_mib", std::round(peak_rss_mib() * 10) / 10},
+            {"started", started},
+            {"provenance", provenance(run, run.motions() ? l.world.get() : nullptr)}});
   if (solved && !report.valid()) j["problems"] = report.lines();
+  return j;
+}
+
+nlohmann::json Runner::run_isolated(const Sweep& sweep, const Run& run, const IsolationLimits& limits,
+                                    const std::atomic<bool>* cancel) {
+  // Everything the runs share is loaded here, before the fork: each child
+  // inherits it instead of loading it again.
+  prepare(run);
+  const std::string started = now_utc();
+  ChildResult c;
+  try {
+    c = run_in_child(
+        [&] {
+          try {
+            return this->run(sweep, run, cancel);
+          } catch (const SweepError& e) {
+            throw Rejected(e.what());
+          } catch (const std::length_error& e) {  // a product state wider than any node type
+            throw Rejected(fmt::format("run '{}': {}", run.id, e.what()));
+          }
+        },
+        limits, cancel);
+  } catch (const std::system_error& e) {
+    throw SweepError(fmt::format("run '{}': cannot start its process: {}", run.id, e.what()));
+  }
+  if (c.rejected) throw SweepError(c.error);
+  nlohmann::json j;
+  if (c.record) {
+    j = std::move(*c.record);
+  } else {
+    // What ended the run, in place of its outcome: no plan, not valid.
+    Loaded& l = load(run);
+    j = parameters(sweep, run);
+    j.update({{"status", c.status},
+              {"valid", false},
+              {"wall", c.wall_s},
+              {"peak_rss_mib", std::round(c.peak_rss_mib * 10) / 10},
+              {"started", started},
+              {"provenance", provenance(run, run.motions() ? l.world.get() : nullptr)}});
+    if (c.signal != 0) j["signal"] = signal_name(c.signal);
+    if (c.signal == 0 && c.exit_code != 0) j["exit_code"] = c.exit_code;
+    if (!c.error.empty()) j["error"] = c.error;
+    if (c.status == "out_of_memory" && c.error.empty())
+      j["error"] = limits.memory_mib > 0
+                       ? fmt::format("an allocation failed: past its memory limit ({} MiB of address space)",
+                                     limits.memory_mib)
+                       : std::string("an allocation failed");
+    if (c.signal == SIGXCPU) j["error"] = fmt::format("its CPU time limit ({:g} s)", limits.cpu_s);
+  }
+  j["cpu"] = std::round(c.cpu_s * 1000) / 1000;
+  nlohmann::json lim = nlohmann::json::object();
+  if (limits.memory_mib > 0) lim["memory_mib"] = limits.memory_mib;
+  if (limits.cpu_s > 0) lim["cpu_s"] = limits.cpu_s;
+  j["isolated"] = lim;
   return j;
 }
 

@@ -9,7 +9,8 @@
 // reuse, query_time, time_limit, seed), its outcome (status, valid,
 // problems when not valid), its figures (t_task, t_motion, wall,
 // iterations, queries, cost, steps, joint_length, tool_distance), when and
-// where it ran (started, machine) and the shard that ran it.
+// where it ran (started, machine), its peak memory (peak_rss_mib) and the
+// shard that ran it.
 #include <atomic>
 #include <map>
 #include <memory>
@@ -17,7 +18,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <ltlmp/sweep/isolate.hpp>
 #include <ltlmp/sweep/sweep_file.hpp>
+
+namespace ltlmp::planner {
+struct TaskDfa;
+}
 
 namespace ltlmp::sweep {
 
@@ -37,10 +43,26 @@ class Runner {
   // SweepError when the scenario's geometry cannot be loaded.
   nlohmann::json run(const Sweep& sweep, const Run& run, const std::atomic<bool>* cancel = nullptr);
 
+  // The same in a process of its own under the limits (isolate.hpp): what
+  // the run shares with others is loaded first, here, and inherited. A run
+  // that crashes, runs out of memory or is killed gives a record with
+  // status "crashed", "out_of_memory" or "killed" (and "signal", "error"
+  // where known), its parameters and peak memory. Every record also has
+  // "cpu" (the child's CPU seconds) and "isolated" (the limits). Throws
+  // SweepError as run() does.
+  nlohmann::json run_isolated(const Sweep& sweep, const Run& run, const IsolationLimits& limits,
+                              const std::atomic<bool>* cancel = nullptr);
+
+  // Loads the run's scenario, its world when it plans motions, and its
+  // task's DFA, unless loaded before. Throws SweepError.
+  void prepare(const Run& run);
+
  private:
   struct Loaded;
   std::map<std::string, std::unique_ptr<Loaded>> loaded_;  // by scenario file
   Loaded& load(const Run& run);
+  static const planner::TaskDfa& dfa(Loaded& l, const Run& run);
+  nlohmann::json parameters(const Sweep& sweep, const Run& run);
 };
 
 }  // namespace ltlmp::sweep
