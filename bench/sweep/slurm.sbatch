@@ -17,7 +17,10 @@
 # node failure, resumes its shard: runs already recorded are skipped, and
 # its log is appended to (--open-mode=append), not overwritten. Without
 # SHARDS an array that is not 1-N (a resubmission of some tasks) is refused:
-# its task count is not the sweep's shard count.
+# its task count is not the sweep's shard count. ISOLATE=1 runs each run in
+# a process of its own (`sweep run --isolate`), MEMORY_LIMIT=MIB limits it.
+# bench/sweep/slurm_submit.sh submits this with --time and --mem from the
+# sweep's budgets, the logs under OUT and the merge.
 #SBATCH --job-name=ltlmp-sweep
 #SBATCH --ntasks=1
 #SBATCH --cpus-per-task=1
@@ -38,5 +41,8 @@ fi
 shards=${SHARDS:-$SLURM_ARRAY_TASK_COUNT}
 mkdir -p "$OUT"
 echo "ltlmp sweep: job ${SLURM_ARRAY_JOB_ID:-?} task $SLURM_ARRAY_TASK_ID: shard $SLURM_ARRAY_TASK_ID/$shards on $(hostname)" >&2
+isolate=()
+[ "${ISOLATE:-0}" = 1 ] && isolate=(--isolate)
+[ -n "${MEMORY_LIMIT:-}" ] && isolate+=(--memory-limit "$MEMORY_LIMIT")
 exec "$ltlmp" sweep run "$SWEEP" --shard "$SLURM_ARRAY_TASK_ID/$shards" \
-  --out "$OUT/shard-$SLURM_ARRAY_TASK_ID-of-$shards.jsonl"
+  --out "$OUT/shard-$SLURM_ARRAY_TASK_ID-of-$shards.jsonl" "${isolate[@]}"

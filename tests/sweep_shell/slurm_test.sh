@@ -75,6 +75,8 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
+JobCompType=jobcomp/filetxt
+JobCompLoc=$T/jobcomp.txt
 MpiDefault=none
 ReturnToService=2
 SchedulerType=sched/builtin
@@ -132,5 +134,30 @@ sbatch --wait --parsable --array=2-3 --chdir="$work" --output="$work/task-%a.out
 [ "$(grep -c '^ltlmp sweep: job' "$work/task-2.out")" -eq 2 ] || { cat "$work/task-2.out"; fail "task 2's log was not appended to"; }
 "$ltlmp" sweep merge "$tiny" $files -q || fail "runs recorded twice after the resubmission"
 echo "resubmitted tasks 2-3: refused without SHARDS; with SHARDS=4 resumed (nothing left to run), logs appended"
+
+# sacct without a database: the job completion log (JobCompType=jobcomp/filetxt).
+sacct -c -n -P -o JobID,State,ExitCode > "$work/sacct.txt" 2>&1 || { cat "$work/sacct.txt"; fail "sacct -c failed"; }
+[ "$(grep -c '|COMPLETED|0:0' "$work/sacct.txt")" -ge 5 ] || { cat "$work/sacct.txt"; fail "sacct -c lists fewer than 5 completed jobs"; }
+echo "sacct -c: $(grep -c '|COMPLETED|' "$work/sacct.txt") completed jobs, $(grep -c '|FAILED|' "$work/sacct.txt") failed (the refused resubmission)"
+
+# bench/sweep/slurm_submit.sh: --time from the budgets, --mem from the
+# memory limit, task logs under OUT/logs, isolated runs, the merge after.
+sub=$work/submitted
+"$src/bench/sweep/slurm_submit.sh" --ltlmp "$ltlmp" --shards 2 --isolate --memory-limit 1000 --wait \
+  "$src/tests/sweep/data/kill.yaml" "$sub" -- --chdir="$work" > "$work/submit.out" 2>&1 ||
+  { cat "$work/submit.out" "$sub"/logs/*.out 2>/dev/null; fail "slurm_submit.sh: the array or its merge failed"; }
+array_job=$(awk '/^array / { print $2 }' "$work/submit.out")
+scontrol show job "$array_job" > "$work/array-job.txt"
+grep -q "TimeLimit=00:09:00" "$work/array-job.txt" || { cat "$work/array-job.txt"; fail "the array's --time is not 9 minutes (2 runs x (60 + 15) s x 1.25 + 300 s)"; }
+grep -q "MinMemoryNode=1512M" "$work/array-job.txt" || { cat "$work/array-job.txt"; fail "the array's --mem is not 1512M"; }
+for i in 1 2; do grep -q "shard $i/2" "$sub/logs/task-$i.out" || fail "no task log $sub/logs/task-$i.out"; done
+grep -q "4 runs, each recorded once" "$sub/logs/merge.out" || { cat "$sub/logs/merge.out"; fail "the merge job's log"; }
+/usr/bin/python3 - "$sub/merged.jsonl" <<'PY'
+import json, sys
+recs = [json.loads(l) for l in open(sys.argv[1])]
+assert len(recs) == 4 and all(r["status"] == "solved" and r["valid"] for r in recs), recs
+assert all(r["isolated"] == {"memory_mib": 1000, "cpu_s": 150.0} for r in recs), [r["isolated"] for r in recs]
+print("slurm_submit.sh: --time=00:09:00, --mem=1512M, logs under OUT/logs, 4 isolated runs merged")
+PY
 
 echo "sweep_slurm: passed in $SECONDS s"
