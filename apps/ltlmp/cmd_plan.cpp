@@ -36,7 +36,7 @@ struct Options {
   double query_time = 1.0;
   double weight_increase = 10.0;
   std::uint32_t seed = 42;
-  double resolution = 0.0005;
+  double resolution = motion::OmplOptions{}.resolution;
   std::optional<double> padding;
   std::string motion_reuse = "fresh";
   std::string collision;  // empty: the scenario's geometry.collision
@@ -211,8 +211,10 @@ Runner setup(CLI::App& app) {
                  "weight added per second of motion planning on a failed segment (default 10)");
   app.add_option("--seed", opt->seed, "seed of the motion planner (default 42)");
   app.add_option("--resolution", opt->resolution,
-                 "motion-check step as a fraction of the joint space's extent (default 0.0005, finer than "
-                 "OMPL's usual 0.01 so that `ltlmp validate`'s 0.01 rad edge check agrees)");
+                 fmt::format("motion-check step as a fraction of the joint space's extent (default {}, the "
+                             "library's; finer than OMPL's usual 0.01 so that `ltlmp validate`'s 0.01 rad edge "
+                             "check agrees)",
+                             motion::OmplOptions{}.resolution));
   app.add_option("--padding", opt->padding,
                  "safety padding in metres: motions keep at least this far from obstacles and resting objects "
                  "(default: the scenario's geometry.padding, else 0.01; docs/geometry.md)");
@@ -234,7 +236,7 @@ Runner setup(CLI::App& app) {
   app.add_option("--search", opt->search,
                  "guide searches: auto (default: greedy's guide, improved for at most a twentieth of the time limit "
                  "per search), dijkstra (the thesis'), astar, wastar, greedy, anytime, bgl-dijkstra or bgl-astar")
-      ->check(CLI::IsMember({"auto", "dijkstra", "astar", "wastar", "greedy", "anytime", "bgl-dijkstra", "bgl-astar"}));
+      ->check(CLI::IsMember(strategy_choices()));
   app.add_option("--weight", opt->weight, "weight w >= 1 of weighted A* (default 2)");
   app.add_option("--max-memory", opt->max_memory,
                  "memory budget of each guide search, e.g. 2G (default: half of the physical memory; status "

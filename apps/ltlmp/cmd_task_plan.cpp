@@ -133,7 +133,7 @@ Runner setup(CLI::App& app) {
                  "auto (default: a guide fast by greedy search, then improved and proven optimal within the time "
                  "limit, as anytime), dijkstra (the thesis'), astar, wastar (weighted A*), greedy, anytime, or "
                  "bgl-dijkstra / bgl-astar (Boost.Graph's, for comparison)")
-      ->check(CLI::IsMember({"auto", "dijkstra", "astar", "wastar", "greedy", "anytime", "bgl-dijkstra", "bgl-astar"}));
+      ->check(CLI::IsMember(strategy_choices()));
   app.add_option("--cost", opt->cost,
                  "sum (default: the number of moves, the thesis') or makespan (the arms acting at once: the guide "
                  "that ends first; docs/search.md \"Makespan\")")

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <fmt/core.h>
+#include <fmt/format.h>
 #include <memory>
 #include <string>
 
@@ -29,14 +30,12 @@ std::string describe_dfa(const automaton::Dfa& dfa) {
 }
 
 product::Strategy parse_strategy(const std::string& name) {
-  if (name == "astar") return product::Strategy::AStar;
-  if (name == "wastar") return product::Strategy::WeightedAStar;
-  if (name == "greedy") return product::Strategy::Greedy;
-  if (name == "anytime") return product::Strategy::Anytime;
-  if (name == "auto") return product::Strategy::Auto;
-  if (name == "bgl-dijkstra") return product::Strategy::BglDijkstra;
-  if (name == "bgl-astar") return product::Strategy::BglAStar;
-  return product::Strategy::Dijkstra;
+  if (auto s = product::parse_strategy(name)) return *s;
+  throw BadInput(fmt::format("--search {}: expected one of {}", name, fmt::join(product::strategy_names(), ", ")));
+}
+
+std::vector<std::string> strategy_choices() {
+  return {product::strategy_names().begin(), product::strategy_names().end()};
 }
 
 }  // namespace ltlmp::cli

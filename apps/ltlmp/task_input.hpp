@@ -29,6 +29,8 @@ std::string describe_dfa(const automaton::Dfa& dfa);
 // auto, dijkstra, astar, wastar, greedy, anytime, bgl-dijkstra, bgl-astar (the CLI
 // checks membership).
 product::Strategy parse_strategy(const std::string& name);
+// The names --search takes (product::strategy_names()), for CLI::IsMember.
+std::vector<std::string> strategy_choices();
 
 // --max-memory: "SIZE" with a unit K, M, G or T (binary; "KiB", "MB" and the
 // like are read the same), or a plain number of MiB. Throws BadInput.

@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <fmt/core.h>
+#include <fmt/format.h>
 #include <limits>
 
 #include <ltlmp/search/memory.hpp>
@@ -34,11 +35,9 @@ automaton::Tier tier_arg(const std::string& name) {
 }
 
 product::Strategy strategy_arg(const std::string& name) {
-  using S = product::Strategy;
-  for (S s : {S::Auto, S::Dijkstra, S::AStar, S::WeightedAStar, S::Greedy, S::Anytime, S::BglDijkstra, S::BglAStar})
-    if (product::to_string(s) == name) return s;
-  throw py::value_error(fmt::format(
-      "search='{}': expected one of auto, dijkstra, astar, wastar, greedy, anytime, bgl-dijkstra, bgl-astar", name));
+  if (auto s = product::parse_strategy(name)) return *s;
+  throw py::value_error(
+      fmt::format("search='{}': expected one of {}", name, fmt::join(product::strategy_names(), ", ")));
 }
 
 std::uint64_t memory_arg(const py::object& value) {

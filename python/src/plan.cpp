@@ -667,7 +667,7 @@ void bind_plan(py::module_& m) {
   m.def("plan", &plan, py::arg("scenario"), py::arg("task") = py::none(), py::arg("formula") = py::none(), py::kw_only(),
         py::arg("planner") = "RRTConnect", py::arg("backend") = py::none(), py::arg("seed") = 42,
         py::arg("time_limit") = 60.0, py::arg("query_time") = 1.0, py::arg("weight_increase") = 10.0,
-        py::arg("resolution") = 0.0005, py::arg("padding") = py::none(), py::arg("motion_reuse") = "fresh",
+        py::arg("resolution") = motion::OmplOptions{}.resolution, py::arg("padding") = py::none(), py::arg("motion_reuse") = "fresh",
         py::arg("collision") = py::none(), py::arg("package_path") = std::vector<std::string>{},
         py::arg("abstraction") = py::none(), py::arg("search") = "auto", py::arg("weight") = 2.0,
         py::arg("max_memory") = py::none(), py::arg("max_nodes") = py::none(), py::arg("symmetry") = true,

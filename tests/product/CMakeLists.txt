@@ -1,5 +1,6 @@
 ltlmp_add_test(test_product LABELS product
   SOURCES test_product.cpp test_admissible.cpp test_anchor.cpp test_scale.cpp test_lazy.cpp test_forbidden.cpp
+          test_strategy_names.cpp
           test_capacity.cpp test_multi_arm.cpp test_makespan.cpp
   LIBS ltlmp::product)
 

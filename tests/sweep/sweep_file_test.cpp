@@ -128,7 +128,7 @@ TEST_CASE("bad sweep files are refused with the file, the key and what is valid"
   CHECK_THAT(error_of("planner", "name: x\n" + scene + "planners: [RRTconnect]\n"),
              Catch::Contains("planners: unknown value 'RRTconnect' (valid: none, ") && Catch::Contains("RRTConnect"));
   CHECK_THAT(error_of("search", "name: x\n" + scene + "searches: [bfs]\n"),
-             Catch::Contains("searches: unknown value 'bfs' (valid: dijkstra, astar"));
+             Catch::Contains("searches: unknown value 'bfs' (valid: auto, dijkstra, astar"));
   CHECK_THAT(error_of("abstraction", "name: x\n" + scene + "abstractions: [symbolic]\n"),
              Catch::Contains("abstractions: unknown value 'symbolic' (valid: manipulation, naive, multi)"));
   CHECK_THAT(error_of("reuse", "name: x\n" + scene + "reuse: [always]\n"),

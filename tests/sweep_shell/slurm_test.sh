@@ -139,6 +139,7 @@ echo "resubmitted tasks 2-3: refused without SHARDS; with SHARDS=4 resumed (noth
 sacct -c -n -P -o JobID,State,ExitCode > "$work/sacct.txt" 2>&1 || { cat "$work/sacct.txt"; fail "sacct -c failed"; }
 [ "$(grep -c '|COMPLETED|0:0' "$work/sacct.txt")" -ge 5 ] || { cat "$work/sacct.txt"; fail "sacct -c lists fewer than 5 completed jobs"; }
 echo "sacct -c: $(grep -c '|COMPLETED|' "$work/sacct.txt") completed jobs, $(grep -c '|FAILED|' "$work/sacct.txt") failed (the refused resubmission)"
+grep -q "|FAILED|" "$work/sacct.txt" || { cat "$work/sacct.txt"; fail "sacct -c does not list the refused resubmission as FAILED"; }
 
 # bench/sweep/slurm_submit.sh: --time from the budgets, --mem from the
 # memory limit, task logs under OUT/logs, isolated runs, the merge after.

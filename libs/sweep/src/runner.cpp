@@ -28,11 +28,8 @@ namespace ltlmp::sweep {
 namespace {
 
 product::Strategy strategy(const std::string& name) {
-  for (auto s : {product::Strategy::Dijkstra, product::Strategy::AStar, product::Strategy::WeightedAStar,
-                 product::Strategy::Greedy, product::Strategy::Anytime, product::Strategy::Auto,
-                 product::Strategy::BglDijkstra, product::Strategy::BglAStar})
-    if (product::to_string(s) == name) return s;
-  throw SweepError(fmt::format("unknown search '{}'", name));
+  if (auto s = product::parse_strategy(name)) return *s;
+  throw SweepError(fmt::format("unknown search '{}'", name));  // load_sweep_file checked it: not reached
 }
 
 struct Lengths {
@@ -189,7 +186,6 @@ nlohmann::json Runner::run(const Sweep& sweep, const Run& run, const std::atomic
     oo.planner = run.planner;
     oo.reuse = motion::parse_motion_reuse(run.reuse);
     oo.seed = run.seed;
-    oo.resolution = 0.0005;  // `ltlmp plan`'s default
     motion::OmplBackend backend(l.world, oo);
     planner::SynergisticOptions so;
     so.abstraction = run.abstraction;

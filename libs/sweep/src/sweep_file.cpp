@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <ltlmp/detail/yaml_keys.hpp>
+#include <ltlmp/product/strategy.hpp>
 #include <ltlmp/motion/ompl_backend.hpp>
 #include <ltlmp/scene/load.hpp>
 
@@ -169,8 +170,7 @@ std::uint64_t fnv1a(const std::string& s) {
 }  // namespace
 
 const std::vector<std::string>& search_names() {
-  static const std::vector<std::string> names = {"dijkstra", "astar",   "wastar",       "greedy",
-                                                 "anytime",  "auto",    "bgl-dijkstra", "bgl-astar"};
+  static const std::vector<std::string> names(product::strategy_names().begin(), product::strategy_names().end());
   return names;
 }
 

@@ -51,7 +51,10 @@ struct OmplOptions {
   std::string planner = "RRTConnect";  // any of OmplBackend::planner_names()
   std::uint32_t seed = 42;
   bool simplify = true;
-  double resolution = 0.005;  // motion check step, fraction of the space's extent
+  // Motion check step, a fraction of the space's extent: the CLI's, Python's
+  // and the sweep's default too (0.005 would be about 6 cm at a 1 m reach
+  // on a seven-joint arm; docs/motion.md).
+  double resolution = 0.0005;
   double range = 0.0;         // planner range; 0: OMPL's default
   std::size_t max_kept = 64;  // failed queries kept for resumption
   // How queries share work. With roadmap, a query first searches the kept

@@ -18,26 +18,11 @@
 #include <ltlmp/abstraction/multi_arm.hpp>
 #include <ltlmp/abstraction/naive.hpp>
 #include <ltlmp/product/product.hpp>
+#include <ltlmp/product/strategy.hpp>
 #include <ltlmp/search/progress.hpp>
 #include <ltlmp/search/stop.hpp>
 
 namespace ltlmp::product {
-
-// Dijkstra (the thesis' choice) and A* are optimal; weighted A* returns at
-// most w times the optimum; greedy is fast with no bound; anytime returns
-// greedy's guide first and improves it with restarting weighted A* (w = 5,
-// 3, 2, 1.5, as Fast Downward's LAMA configuration does), ending with A*, so
-// that when it finishes its guide is optimal (docs/search.md). BglDijkstra
-// and BglAStar run Boost.Graph's algorithms on the same graph with the same
-// heuristic (ltlmp::bgl), for comparison.
-// Auto, the CLI's default: A* for GuideOptions::auto_astar_time_s (the
-// optimum at once on small scenes), then the anytime schedule, whose first
-// guide comes from greedy search (a plan fast on any scene the
-// representation holds) and whose last round proves it optimal when the
-// budget allows; GuideOptions::improve_time_s caps the improvement after
-// the first guide.
-enum class Strategy : std::uint8_t { Dijkstra, AStar, WeightedAStar, Greedy, Anytime, BglDijkstra, BglAStar, Auto };
-std::string_view to_string(Strategy s) noexcept;
 
 // What a guide's cost is: the sum of its actions' weights (the thesis'), or
 // its makespan with the arms acting at once (makespan.hpp; the initial
@@ -160,20 +145,6 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, Strategy 
   o.weight = weight;
   o.stop = stop;
   return find_guide(p, o);
-}
-
-inline std::string_view to_string(Strategy s) noexcept {
-  switch (s) {
-    case Strategy::Dijkstra: return "dijkstra";
-    case Strategy::AStar: return "astar";
-    case Strategy::WeightedAStar: return "wastar";
-    case Strategy::Greedy: return "greedy";
-    case Strategy::Anytime: return "anytime";
-    case Strategy::Auto: return "auto";
-    case Strategy::BglDijkstra: return "bgl-dijkstra";
-    case Strategy::BglAStar: return "bgl-astar";
-  }
-  return "?";
 }
 
 inline std::string_view to_string(Cost c) noexcept { return c == Cost::Makespan ? "makespan" : "sum"; }
