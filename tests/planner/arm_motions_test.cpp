@@ -3,6 +3,7 @@
 // reaches, to the right end, which only its right arm reaches. Planned with
 // OMPL over 20 seeds, each plan checked by the independent replay of
 // validate_arm_motions and against the formula; tampered copies are caught.
+#include "seeds.hpp"
 #include "validate_support.hpp"
 
 #include <ltlmp/automaton/translate.hpp>
@@ -39,7 +40,11 @@ PlanFile plan_in(const scene::Scenario& s, const std::shared_ptr<const motion::W
   WorldGeometry geo(w);
   SynergisticOptions so;
   so.abstraction = "multi";
-  so.time_limit_s = time_limit;
+  // Under the sanitizers motion checks (at the CLI's resolution) are 20-30x
+  // slower: queries that solve in the release build would time out.
+  const auto budget = ltlmp::test::solving_budget(so.query_time_s, time_limit);
+  so.query_time_s = budget.query_time_s;
+  so.time_limit_s = budget.time_limit_s;
   so.arms_at_once = arms_at_once;
   return plan(s, task_formula(s, task), geo, backend, so).plan;
 }

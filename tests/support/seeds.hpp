@@ -22,4 +22,20 @@ inline const char* solving_budgets() {
   return "";
 #endif
 }
+
+// The same for a library call that must solve (SynergisticOptions'
+// query_time_s and time_limit_s): the release build's values, or 10 s a
+// query and 900 s in all under the sanitizers.
+struct SolvingBudget {
+  double query_time_s, time_limit_s;
+};
+inline SolvingBudget solving_budget(double query_time_s, double time_limit_s) {
+#ifdef LTLMP_SANITIZED
+  (void)query_time_s;
+  (void)time_limit_s;
+  return {10, 900};
+#else
+  return {query_time_s, time_limit_s};
+#endif
+}
 }  // namespace ltlmp::test

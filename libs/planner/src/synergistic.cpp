@@ -24,264 +24,19 @@
 #include <ltlmp/scene/relevance.hpp>
 
 #include "dead_facts.hpp"
+#include "segment_query.hpp"
 
 namespace ltlmp::planner {
-
-// ------------------------------------------------------------ geometry
-
-WorldGeometry::WorldGeometry(std::shared_ptr<const motion::World> world) : world_(std::move(world)) {
-  if (!world_) throw std::invalid_argument("WorldGeometry: no world");
-}
-motion::Configuration WorldGeometry::start() const { return world_->home; }
-const std::vector<motion::Configuration>& WorldGeometry::pre_images(motion::Action a, std::size_t location,
-                                                                    std::size_t object) const {
-  return world_->pre_images(a, location, object);
-}
-const std::vector<motion::Configuration>& WorldGeometry::post_images(motion::Action a, std::size_t location,
-                                                                     std::size_t object) const {
-  return world_->post_images(a, location, object);
-}
-bool WorldGeometry::controller_free(std::size_t location, std::size_t object, std::size_t image,
-                                    const motion::WorldState& state) const {
-  if (world_->images.at(location).at(object).approach.size() <= image) return true;  // no lines recorded
-  // Exact meshes, as load_world checked the lines (a concave gripper's hull fills its jaws).
-  if (!exact_) exact_ = std::make_shared<motion::CollisionScene>(*world_, 0.0, motion::MeshCheck::exact);
-  return !motion::controller_contact(*exact_, location, object, image, state);
-}
-std::vector<std::size_t> WorldGeometry::objects_touched(const std::vector<motion::Configuration>& path,
-                                                       const motion::WorldState& state,
-                                                       const std::vector<std::size_t>& candidates) const {
-  std::vector<std::size_t> found;
-  if (path.empty() || candidates.empty()) return found;
-  if (!planner_) planner_ = std::make_shared<motion::CollisionScene>(*world_, world_->padding, world_->collision);
-  auto candidate = [&](const std::string& who) -> std::optional<std::size_t> {
-    if (who.rfind("object:", 0) != 0) return std::nullopt;
-    const auto o = world_->object_index(who.substr(7));
-    if (!o || std::find(candidates.begin(), candidates.end(), *o) == candidates.end()) return std::nullopt;
-    return o;
-  };
-  // Every configuration along the path, no joint moving more than 0.01 rad
-  // between two; a colliding one names its first contact. When that is not
-  // a candidate (a touch the planner's own check tolerated), the candidates
-  // are tried one by one on it below.
-  constexpr double kStep = 0.01;
-  constexpr std::size_t kAmbiguous = 64;
-  std::vector<motion::Configuration> ambiguous;
-  planner_->set_state(state);
-  auto look = [&](const motion::Configuration& q) {
-    if (!planner_->in_collision(q)) return;
-    const auto c = planner_->first_contact(q);
-    if (!c) return;
-    if (auto o = candidate(c->second)) found.push_back(*o);
-    else if (ambiguous.size() < kAmbiguous) ambiguous.push_back(q);
-  };
-  motion::Configuration q;
-  for (std::size_t w = 0; w < path.size(); ++w) {
-    look(path[w]);
-    if (w + 1 == path.size()) break;
-    const auto& a = path[w];
-    const auto& b = path[w + 1];
-    // The short way round for a continuous joint, as the planner moved it.
-    const double d = world_->robot.max_difference(a, b);
-    const auto n = static_cast<std::size_t>(std::ceil(d / kStep));
-    q.resize(a.size());
-    for (std::size_t t = 1; t < n; ++t) {
-      const double f = static_cast<double>(t) / static_cast<double>(n);
-      world_->robot.interpolate(a, b, f, q);
-      look(q);
-    }
-  }
-  std::sort(found.begin(), found.end());
-  found.erase(std::unique(found.begin(), found.end()), found.end());
-  if (!ambiguous.empty()) {
-    // Those free with every candidate taken away collide with candidates
-    // only; each candidate alone then says whether it is one of them.
-    motion::WorldState none = state;
-    for (auto e : candidates)
-      if (e < none.placement.size()) none.placement[e] = motion::WorldState::nowhere;
-    planner_->set_state(none);
-    std::erase_if(ambiguous, [&](const motion::Configuration& a) { return planner_->in_collision(a); });
-    for (auto d : candidates) {
-      if (ambiguous.empty()) break;
-      if (std::binary_search(found.begin(), found.end(), d) || d >= state.placement.size()) continue;
-      motion::WorldState only = none;
-      only.placement[d] = state.placement[d];
-      planner_->set_state(only);
-      if (std::any_of(ambiguous.begin(), ambiguous.end(), [&](const auto& a) { return planner_->in_collision(a); }))
-        found.push_back(d);
-    }
-    std::sort(found.begin(), found.end());
-  }
-  return found;
-}
-
-std::vector<std::string> WorldGeometry::joint_names() const {
-  std::vector<std::string> out;
-  for (const auto& j : world_->robot.joints()) out.push_back(j.name);
-  return out;
-}
-
-std::size_t WorldGeometry::num_arms() const { return world_->arms.empty() ? 1 : world_->arms.size(); }
-const motion::World& WorldGeometry::arm(std::size_t k) const {
-  if (world_->arms.empty()) {
-    if (k != 0) throw std::out_of_range("WorldGeometry: the robot has one arm");
-    return *world_;
-  }
-  return *world_->arms.at(k);
-}
-motion::CollisionScene& WorldGeometry::exact_scene(std::size_t k) const {
-  if (arm_exact_.size() <= k) arm_exact_.resize(k + 1);
-  if (!arm_exact_[k]) arm_exact_[k] = std::make_shared<motion::CollisionScene>(arm(k), 0.0, motion::MeshCheck::exact);
-  return *arm_exact_[k];
-}
-std::string WorldGeometry::arm_name(std::size_t k) const { return arm(k).arm_name; }
-motion::Configuration WorldGeometry::arm_start(std::size_t k) const { return arm(k).home; }
-const std::vector<motion::Configuration>& WorldGeometry::arm_pre_images(std::size_t k, motion::Action a,
-                                                                        std::size_t location, std::size_t object) const {
-  return arm(k).pre_images(a, location, object);
-}
-const std::vector<motion::Configuration>& WorldGeometry::arm_post_images(std::size_t k, motion::Action a,
-                                                                         std::size_t location, std::size_t object) const {
-  return arm(k).post_images(a, location, object);
-}
-std::vector<std::string> WorldGeometry::arm_joint_names(std::size_t k) const {
-  std::vector<std::string> out;
-  for (const auto& j : arm(k).robot.joints()) out.push_back(j.name);
-  return out;
-}
-bool WorldGeometry::arm_controller_free(std::size_t k, std::size_t location, std::size_t object, std::size_t image,
-                                        const motion::WorldState& state) const {
-  if (arm(k).images.at(location).at(object).approach.size() <= image) return true;  // no lines recorded
-  return !motion::controller_contact(exact_scene(k), location, object, image, state);
-}
-const motion::HandoffImages* WorldGeometry::handoff(const std::string& node, std::size_t object, std::size_t giver,
-                                                    std::size_t receiver) const {
-  const auto site = world_->handoff_site(node);
-  return site ? world_->handoff(*site, object, giver, receiver) : nullptr;
-}
-bool WorldGeometry::handoff_free(const std::string& node, std::size_t object, std::size_t giver, std::size_t receiver,
-                                 std::size_t image, const motion::WorldState& state) const {
-  const motion::HandoffImages* h = handoff(node, object, giver, receiver);
-  if (!h || image >= h->giver.size()) return false;
-  return !motion::handoff_contact(exact_scene(receiver), exact_scene(giver), *h, object, giver, receiver, image, state);
-}
-
-std::size_t WorldGeometry::arm_image_grasp(std::size_t k, std::size_t location, std::size_t object,
-                                           std::size_t image) const {
-  return arm(k).image_grasp(location, object, image);
-}
-std::optional<PlanGrasp> WorldGeometry::arm_grasp_record(std::size_t k, std::size_t location, std::size_t object,
-                                                         std::size_t image) const {
-  const auto& im = arm(k).images.at(location).at(object);
-  if (image >= im.grasp.size()) return std::nullopt;
-  const motion::ImageGrasp& ig = im.grasp[image];
-  const motion::Grasp& g = arm(k).objects.at(object).grasps.at(ig.grasp);
-  return PlanGrasp{g.name, motion::to_string(g.kind), ig.yaw, {ig.approach.x(), ig.approach.y(), ig.approach.z()}};
-}
-std::size_t WorldGeometry::handoff_grasp(std::size_t object) const { return arm(0).side_grasp(object).value_or(0); }
-std::optional<PlanGrasp> WorldGeometry::handoff_grasp_record(std::size_t object) const {
-  const auto g = arm(0).side_grasp(object);
-  if (!g) return std::nullopt;
-  const motion::Grasp& gr = arm(0).objects.at(object).grasps.at(*g);
-  return PlanGrasp{gr.name, motion::to_string(gr.kind), 0.0, {0.0, 0.0, 0.0}};
-}
-
-std::vector<std::pair<std::size_t, std::size_t>> unreachable_pairs(const Geometry& geometry, std::size_t locations,
-                                                                   std::size_t objects) {
-  std::vector<std::pair<std::size_t, std::size_t>> out;
-  for (std::size_t l = 0; l < locations; ++l)
-    for (std::size_t o = 0; o < objects; ++o) {
-      bool none = true;  // several arms: no arm has one
-      for (std::size_t k = 0; k < geometry.num_arms() && none; ++k)
-        none = geometry.arm_pre_images(k, motion::Action::grasp, l, o).empty();
-      if (none) out.emplace_back(l, o);
-    }
-  return out;
-}
-
-// ------------------------------------------------------------ segments
-
-namespace {
-bool free_motion(abstraction::Action a) { return a == abstraction::Action::Move || a == abstraction::Action::Hold; }
-}  // namespace
-
-std::vector<Segment> split_segments(const std::vector<abstraction::Step>& steps) {
-  std::vector<Segment> out;
-  std::size_t i = 0;
-  while (i < steps.size()) {
-    if (!free_motion(steps[i].action)) { ++i; continue; }
-    std::size_t j = i;
-    while (j + 1 < steps.size() && free_motion(steps[j + 1].action)) ++j;
-    if (j + 1 < steps.size()) out.push_back({i, j, j + 1});
-    i = j + 1;
-  }
-  return out;
-}
-
-std::vector<Segment> split_segments(const std::vector<product::GuideStep>& steps) {
-  std::vector<abstraction::Step> s;
-  s.reserve(steps.size());
-  for (const auto& g : steps) s.push_back(g.step);
-  return split_segments(s);
-}
 
 // ------------------------------------------------------------ the loop
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using detail::Clock;
+using detail::Entry;
+using detail::QueryKey;
+using detail::RunContext;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// A query's identity: a solved one recalled under this key is exactly valid
-// (same start, same goals, same obstacles).
-struct QueryKey {
-  motion::Configuration start;
-  motion::Action action;
-  std::size_t location, object;
-  std::vector<int> placement;
-  std::optional<std::size_t> held;
-  // Several arms: the arm, what its segment ends at (0 GRASP/PLACE, 1 the
-  // giver's and 2 the receiver's side of a handoff, with its image), and
-  // the other arms where they stand (arm, held + 1, joints...).
-  std::size_t arm = 0;
-  int role = 0;
-  std::size_t image = 0;
-  std::vector<double> others = {};
-  // Grasps: how the held object is held, and the grasps the goals may have
-  // (a GRASP's: those the next PLACE of its object can use; a PLACE's: the
-  // held one). Empty: any.
-  std::size_t held_grasp = 0;
-  std::vector<std::size_t> allowed = {};
-  friend bool operator<(const QueryKey& a, const QueryKey& b) {
-    return std::tie(a.start, a.action, a.location, a.object, a.placement, a.held, a.arm, a.role, a.image, a.others,
-                    a.held_grasp, a.allowed) <
-           std::tie(b.start, b.action, b.location, b.object, b.placement, b.held, b.arm, b.role, b.image, b.others,
-                    b.held_grasp, b.allowed);
-  }
-};
-
-std::vector<double> others_key(const std::vector<motion::ArmPose>& others) {
-  std::vector<double> out;
-  for (const auto& a : others) {
-    out.push_back(static_cast<double>(a.arm));
-    out.push_back(a.held ? static_cast<double>(*a.held + 1) : 0.0);
-    out.push_back(static_cast<double>(a.held_grasp));
-    out.insert(out.end(), a.q.begin(), a.q.end());
-  }
-  return out;
-}
-
-struct Entry {
-  std::uint64_t resume_key = 0;
-  bool solved = false;
-  bool dead = false;  // failed for a reason more time will not cure (invalid start/goal, no goals)
-  // Why, when the reason is the world state alone: the transition into the
-  // segment's GRASP/PLACE is removed wherever a guide reaches this entry.
-  std::optional<std::string> dead_because;
-  bool looked_for_blockers = false;  // relevance: planned once without the left-out objects
-  std::vector<motion::Configuration> path;
-  std::size_t goal_index = 0;
-};
 
 enum class Outcome { solved, failed, readd };
 
@@ -319,6 +74,7 @@ class Loop {
     whole.time_limit_s = opt_.time_limit_s;
     whole.max_memory_bytes = opt_.max_memory_bytes;
     whole.max_stored = opt_.max_stored;
+    RunContext run{opt_, backend_, r, t0};
     const auto interrupted = [&] {
       pf.status = "stopped";
       pf.stats.stopped_at = search::describe(search::StopReason::Interrupted, whole);
@@ -416,7 +172,7 @@ class Loop {
         for (auto& st : steps) st.step = lift(*red_, s_, st.step);
       r.guide = readable_guide(s_, steps);
       std::vector<PlanMotion> motions;
-      const Outcome out = realize(g, steps, motions, r, pf.stats.motion_time_s, t0);
+      const Outcome out = realize(g, steps, motions, run);
       if (opt_.progress)
         opt_.progress(fmt::format("iteration {}: guide cost {:g} ({} steps), {}; {} queries ({} solved, {} failed), "
                                   "{} dead without a query, {} recalled, {:.2f} s",
@@ -559,8 +315,8 @@ class Loop {
 
   // `steps`: the guide's steps in the whole scene's terms (lifted).
   Outcome realize(const product::Guide<S>& g, const std::vector<product::GuideStep>& steps,
-                  std::vector<PlanMotion>& motions, SynergisticResult& r, double& motion_time, Clock::time_point t0) {
-    if constexpr (kArms) return realize_arms(g, steps, motions, r, motion_time, t0);
+                  std::vector<PlanMotion>& motions, RunContext& run) {
+    if constexpr (kArms) return realize_arms(g, steps, motions, run);
     const auto segments = split_segments(steps);
     const auto cov = cover(g.states, steps.size());
     motion::Configuration start = geo_.start();
@@ -594,85 +350,41 @@ class Loop {
         allowed = {held_grasp};
       }
 
-      const QueryKey key{start, action, loc, obj, state.placement, state.held, 0, 0, 0, {}, state.held_grasp, allowed};
-      auto [it, fresh] = cache_.try_emplace(key);
-      Entry& e = it->second;
-      if (fresh) e.resume_key = next_key_++;
-      const auto trans = transitions(g.states, cov, seg);
+      detail::SegmentAsk ask;
+      ask.key = QueryKey{start, action, loc, obj, state.placement, state.held, 0, 0, 0, {}, state.held_grasp, allowed};
       const motion::SegmentLabel segment{from, loc,
                                         first.holding ? std::optional<std::size_t>(*first.holding) : std::nullopt};
-
-      if (e.solved) {
-        ++r.segments_recalled;
-      } else {
-        const auto [goals, usable] = goals_in(action, loc, obj, state, allowed);
-        double spent = opt_.query_time_s;  // charged for a segment that cannot be queried
-        bool solved = false, queried = false;
+      if (!cache_.entry(ask.key).solved) {  // the goals' controller checks only for a segment to ask
+        auto [goals, usable] = goals_in(action, loc, obj, state, allowed);
         // No goal of the grasp this guide needs (while other grasps have
         // some): a property of the guide, not of the world — it only fails.
-        const bool wrong_grasp = goals.empty() && !allowed.empty() && !goals_in(action, loc, obj, state, {}).first.empty();
-        if (!e.dead && !goals.empty()) {
-          const double left = opt_.time_limit_s - since(t0);
-          if (left <= 0 || cancelled()) return Outcome::failed;
-          motion::MotionQuery q;
-          q.start = start;
-          q.goals = goals;
-          q.state = state;
-          q.resume_key = e.resume_key;
-          q.segment = segment;
-          const auto res = backend_.plan(q, stop_within(std::min(opt_.query_time_s, left)));
-          ++r.queries;
-          queried = true;
-          // An interrupted query says nothing about the segment: no weight
-          // change, no cache entry beyond its kept exploration.
-          if (cancelled() && !res) return Outcome::failed;
-          motion_time += res.time_s;
-          if (res) {
-            solved = true;
-            e.solved = true;
-            e.path = res.path;
-            e.goal_index = usable.at(res.goal_index);
-          } else if (res.status == motion::MotionStatus::timeout) {
-            spent = res.time_s;
-          } else {
-            e.dead = true;
-            backend_.forget(e.resume_key);
-            if (res.status == motion::MotionStatus::invalid_goal)
-              e.dead_because = fmt::format("every pre-image is in collision ({})", res.message);
-          }
-        } else if (!e.dead && !wrong_grasp) {
-          e.dead = true;
-          e.dead_because = "every pre-image's approach or lift line is blocked";
-        }
-        if (solved) {
-          ++r.segments_solved;
-        } else {
-          ++(queried ? r.segments_failed : r.segments_dead);
-          if (e.dead_because && !trans.empty()) {
-            // No goal of this GRASP/PLACE exists in this world state, from
-            // any start: the transition into it is removed, not re-weighted
-            // (docs/planner.md, "Dead transitions").
-            // (A dead entry met again after the search was rebuilt is
-            // removed again; its fact is listed once.)
-            prod_->remove_transition(trans.back().first, trans.back().second);
-            remember_removed(trans.back().first, trans.back().second);
-            remember_fact(fmt::format("{} of {} at {}", grasp ? "GRASP" : "PLACE", s_.objects()[obj].name,
-                                      s_.locations()[loc].name),
-                          state, *e.dead_because);
-          } else {
-            const double amount = opt_.weight_increase * std::max(spent, 1e-3);
-            for (const auto& [a, b] : trans) prod_->raise_weight(a, b, amount);
-          }
-          // Relevance: is a left-out object what stands in the way? Once
-          // per segment: a motion without them that touches some.
-          if (red_ && !e.looked_for_blockers) {
-            e.looked_for_blockers = true;
-            readd_ = blockers(start, action, loc, obj, state, allowed, segment, r, motion_time, t0);
-            if (!readd_.empty()) return Outcome::readd;
-          }
-          return Outcome::failed;
-        }
+        ask.wrong_grasp = goals.empty() && !allowed.empty() && !goals_in(action, loc, obj, state, {}).first.empty();
+        ask.dead_without_goals = "every pre-image's approach or lift line is blocked";
+        ask.collision_is_fact = true;
+        ask.query.start = start;
+        ask.query.goals = std::move(goals);
+        ask.query.state = state;
+        ask.query.segment = segment;
+        ask.usable = std::move(usable);
       }
+      const auto trans = transitions(g.states, cov, seg);
+      const auto answer = cache_.ask(ask, run);
+      if (answer.answer == detail::SegmentAnswer::interrupted) return Outcome::failed;
+      if (!answer.ok()) {
+        charge(answer, trans,
+               fmt::format("{} of {} at {}", grasp ? "GRASP" : "PLACE", s_.objects()[obj].name, s_.locations()[loc].name),
+               state);
+        // Relevance: is a left-out object what stands in the way? Once
+        // per segment: a motion without them that touches some.
+        Entry& e = cache_.entry(ask.key);
+        if (red_ && !e.looked_for_blockers) {
+          e.looked_for_blockers = true;
+          readd_ = blockers(start, action, loc, obj, state, allowed, segment, run);
+          if (!readd_.empty()) return Outcome::readd;
+        }
+        return Outcome::failed;
+      }
+      const Entry& e = *answer.entry;
       for (const auto& [a, b] : trans) prod_->zero_weight(a, b);
       PlanMotion m;
       m.first_step = seg.first;
@@ -686,6 +398,23 @@ class Loop {
       from = loc;
     }
     return Outcome::solved;
+  }
+
+  // A failed segment's edit of the product: the transition into its
+  // GRASP/PLACE removed when no goal exists in this world state from any
+  // start (docs/planner.md, "Dead transitions"; a dead entry met again after
+  // the search was rebuilt is removed again, its fact listed once), else its
+  // edges re-weighted by the time spent on it.
+  void charge(const detail::SegmentResult& a, const std::vector<std::pair<typename A::node_type, typename A::node_type>>& trans,
+              const std::string& what, const motion::WorldState& state) {
+    if (a.entry->dead_because && !trans.empty()) {
+      prod_->remove_transition(trans.back().first, trans.back().second);
+      remember_removed(trans.back().first, trans.back().second);
+      remember_fact(what, state, *a.entry->dead_because);
+    } else {
+      const double amount = opt_.weight_increase * std::max(a.spent, 1e-3);
+      for (const auto& [x, y] : trans) prod_->raise_weight(x, y, amount);
+    }
   }
 
   // The step of the first PLACE of `obj` after step `after`, if the guide has one.
@@ -768,72 +497,34 @@ class Loop {
                                          std::size_t k, std::size_t e, std::vector<ArmNow>& now, int role,
                                          motion::Action action, std::size_t loc, std::size_t obj, std::size_t image,
                                          const ArmGoal& goal, const std::string& what, std::vector<PlanMotion>& motions,
-                                         SynergisticResult& r, double& motion_time, Clock::time_point t0,
-                                         bool& interrupted) {
+                                         RunContext& run, bool& interrupted) {
     const abstraction::Step& before = steps[e - 1].step;
     const motion::WorldState state = arm_state(before, k, now);
-    const QueryKey key{now[k].q,    action, loc,   obj, state.placement, state.held, k, role, image, others_key(state.others),
+    detail::SegmentAsk ask;
+    ask.key = QueryKey{now[k].q,    action, loc,   obj, state.placement, state.held, k, role, image, detail::others_key(state.others),
                        state.held_grasp, goal.allowed};
-    auto [it, fresh] = cache_.try_emplace(key);
-    Entry& en = it->second;
-    if (fresh) en.resume_key = next_key_++;
+    ask.query.start = now[k].q;
+    ask.query.goals = goal.goals;
+    ask.query.state = state;
+    ask.query.arm = k;
+    ask.query.segment = motion::SegmentLabel{
+        std::nullopt, loc < s_.num_locations() ? std::optional<std::size_t>(loc) : std::nullopt, state.held};
+    ask.usable = goal.usable;
+    ask.wrong_grasp = goal.wrong_grasp;
+    // A failed query is dead in this world with the other arms where they
+    // are: not a fact about the objects alone.
+    if (goal.objects_only_empty) ask.dead_without_goals = goal.why;
     const auto trans = arm_transitions(g.states, steps, now[k].first, e, k);
-    if (en.solved) {
-      ++r.segments_recalled;
-    } else {
-      double spent = opt_.query_time_s;
-      bool solved = false, queried = false;
-      if (!en.dead && !goal.goals.empty()) {
-        const double left = opt_.time_limit_s - since(t0);
-        if (left <= 0 || cancelled()) {
-          interrupted = true;
-          return std::nullopt;
-        }
-        motion::MotionQuery q;
-        q.start = now[k].q;
-        q.goals = goal.goals;
-        q.state = state;
-        q.resume_key = en.resume_key;
-        q.arm = k;
-        q.segment = motion::SegmentLabel{std::nullopt, loc < s_.num_locations() ? std::optional<std::size_t>(loc) : std::nullopt,
-                                         state.held};
-        const auto res = backend_.plan(q, stop_within(std::min(opt_.query_time_s, left)));
-        ++r.queries;
-        queried = true;
-        if (cancelled() && !res) {
-          interrupted = true;
-          return std::nullopt;
-        }
-        motion_time += res.time_s;
-        if (res) {
-          solved = true;
-          en.solved = true;
-          en.path = res.path;
-          en.goal_index = goal.usable.at(res.goal_index);
-        } else if (res.status == motion::MotionStatus::timeout) {
-          spent = res.time_s;
-        } else {
-          en.dead = true;  // in this world, with the other arms where they are
-          backend_.forget(en.resume_key);
-        }
-      } else if (!en.dead && !goal.wrong_grasp) {
-        en.dead = true;
-        if (goal.objects_only_empty) en.dead_because = goal.why;
-      }
-      if (!solved) {
-        ++(queried ? r.segments_failed : r.segments_dead);
-        if (en.dead_because && !trans.empty()) {
-          prod_->remove_transition(trans.back().first, trans.back().second);
-          remember_removed(trans.back().first, trans.back().second);
-          remember_fact(what, state, *en.dead_because);
-        } else {
-          const double amount = opt_.weight_increase * std::max(spent, 1e-3);
-          for (const auto& [a, b] : trans) prod_->raise_weight(a, b, amount);
-        }
-        return std::nullopt;
-      }
-      ++r.segments_solved;
+    const auto answer = cache_.ask(ask, run);
+    if (answer.answer == detail::SegmentAnswer::interrupted) {
+      interrupted = true;
+      return std::nullopt;
     }
+    if (!answer.ok()) {
+      charge(answer, trans, what, state);
+      return std::nullopt;
+    }
+    const Entry& en = *answer.entry;
     for (const auto& [a, b] : trans) prod_->zero_weight(a, b);
     PlanMotion m;
     m.first_step = now[k].first;
@@ -949,8 +640,7 @@ class Loop {
   // the other.
   bool arm_pair(const product::Guide<S>& g, const std::vector<product::GuideStep>& steps,
                 const std::vector<ArmEvent>& events, std::size_t n, std::vector<ArmNow>& now,
-                std::vector<PlanMotion>& motions, SynergisticResult& r, double& motion_time, Clock::time_point t0,
-                bool& interrupted) {
+                std::vector<PlanMotion>& motions, RunContext& run, bool& interrupted) {
     const ArmEvent& ea = events[n];
     const ArmEvent& eb = events[n + 1];
     const std::size_t a = ea.arm, b = eb.arm;
@@ -969,7 +659,7 @@ class Loop {
     for (int p : objects_before(before_b).placement) key.push_back(p);
     key.push_back(state.held ? static_cast<double>(*state.held) : -1.0);
     key.push_back(static_cast<double>(state.held_grasp));
-    const auto ok = others_key(state.others);
+    const auto ok = detail::others_key(state.others);
     key.insert(key.end(), ok.begin(), ok.end());
     // The grasps each may use (a separator between the two lists).
     for (auto x : ga.allowed) key.push_back(static_cast<double>(x));
@@ -979,7 +669,7 @@ class Loop {
     PairEntry& pe = it->second;
     if (!fresh && !pe.solved) return false;
     if (fresh) {
-      const double left = opt_.time_limit_s - since(t0);
+      const double left = run.left();
       if (left <= 0 || cancelled()) {
         interrupted = true;
         return false;
@@ -998,15 +688,13 @@ class Loop {
           combo.emplace_back(ga.usable[i], gb.usable[j]);
         }
       q.state = state;
-      const auto res = backend_.plan(q, stop_within(std::min(opt_.query_time_s, left)));
-      ++r.queries;
-      motion_time += res.time_s;
+      const auto res = run.plan(q, left);
       if (cancelled() && !res) {
         interrupted = true;
         return false;
       }
       if (!res) {  // pe stays unsolved: these two go one after the other
-        ++r.segments_failed;
+        ++run.result.segments_failed;
         return false;
       }
       const std::size_t na = now[a].q.size();
@@ -1031,12 +719,12 @@ class Loop {
       pe.solved = geo_.arm_controller_free(a, ea.loc, ea.obj, pe.image_a, wa) &&
                   geo_.arm_controller_free(b, eb.loc, eb.obj, pe.image_b, wb);
       if (!pe.solved) {
-        ++r.segments_failed;
+        ++run.result.segments_failed;
         return false;
       }
-      ++r.segments_solved;
+      ++run.result.segments_solved;
     } else {
-      ++r.segments_recalled;
+      ++run.result.segments_recalled;
     }
     for (const auto& [x, y] : arm_transitions(g.states, steps, now[a].first, ea.e, a)) prod_->zero_weight(x, y);
     for (const auto& [x, y] : arm_transitions(g.states, steps, now[b].first, eb.e, b)) prod_->zero_weight(x, y);
@@ -1068,8 +756,7 @@ class Loop {
   }
 
   Outcome realize_arms(const product::Guide<S>& g, const std::vector<product::GuideStep>& steps,
-                       std::vector<PlanMotion>& motions, SynergisticResult& r, double& motion_time,
-                       Clock::time_point t0) {
+                       std::vector<PlanMotion>& motions, RunContext& run) {
     const std::size_t K = geo_.num_arms();
     std::vector<ArmNow> now(K);
     for (std::size_t k = 0; k < K; ++k) now[k].q = geo_.arm_start(k);
@@ -1102,7 +789,7 @@ class Loop {
         const std::string what = fmt::format("the handoff of {} from {} to {} at {}", s_.objects()[obj].name,
                                              geo_.arm_name(*ev.giver), geo_.arm_name(a), node);
         const auto i = arm_segment(g, steps, *ev.giver, e, now, 1, motion::Action::place, ev.loc, obj, 0, gg, what,
-                                   motions, r, motion_time, t0, interrupted);
+                                   motions, run, interrupted);
         if (!i) return Outcome::failed;
         // The giver waits at its image, holding the object, while the receiver comes.
         now[*ev.giver].q = h->giver[*i];
@@ -1110,7 +797,7 @@ class Loop {
         rg.goals.push_back(h->receiver[*i]);
         rg.usable.push_back(*i);
         const auto j = arm_segment(g, steps, a, e, now, 2, motion::Action::grasp, ev.loc, obj, *i, rg, what,
-                                   motions, r, motion_time, t0, interrupted);
+                                   motions, run, interrupted);
         if (!j) return Outcome::failed;
         now[*ev.giver].q = h->giver_post[*i];
         now[a].q = h->receiver_post[*i];
@@ -1123,7 +810,7 @@ class Loop {
       if (opt_.arms_at_once && n + 1 < events.size()) {
         const ArmEvent& nx = events[n + 1];
         if (!nx.giver && nx.arm != a && nx.loc != ev.loc && nx.obj != ev.obj &&
-            arm_pair(g, steps, events, n, now, motions, r, motion_time, t0, interrupted)) {
+            arm_pair(g, steps, events, n, now, motions, run, interrupted)) {
           ++n;
           continue;
         }
@@ -1133,8 +820,8 @@ class Loop {
       const ArmGoal goal = arm_goal(ev, objects_before(before), event_grasps(events, n, now));
       const std::string what = fmt::format("{} of {} at {} by {}", ev.grasp ? "GRASP" : "PLACE", s_.objects()[ev.obj].name,
                                            s_.locations()[ev.loc].name, geo_.arm_name(a));
-      const auto i = arm_segment(g, steps, a, e, now, 0, action, ev.loc, ev.obj, 0, goal, what, motions, r,
-                                 motion_time, t0, interrupted);
+      const auto i = arm_segment(g, steps, a, e, now, 0, action, ev.loc, ev.obj, 0, goal, what, motions, run,
+                                 interrupted);
       if (!i) return Outcome::failed;
       now[a].q = geo_.arm_post_images(a, action, ev.loc, ev.obj).at(*i);
       now[a].first = e + 1;
@@ -1163,12 +850,6 @@ class Loop {
     return allowed.empty() || std::find(allowed.begin(), allowed.end(), g) != allowed.end();
   }
 
-  motion::StopCondition stop_within(double seconds) const {
-    auto stop = motion::StopCondition::within(seconds);
-    if (opt_.cancel) stop.cancel = [flag = opt_.cancel] { return flag->load(std::memory_order_relaxed); };
-    return stop;
-  }
-
   // The left-out objects in the way of a failed segment: it is planned once
   // more with them taken away (a query of its own, its exploration not
   // kept); those the motion found touches, or whose absence alone freed the
@@ -1177,23 +858,20 @@ class Loop {
   std::vector<std::size_t> blockers(const motion::Configuration& start, motion::Action action, std::size_t loc,
                                     std::size_t obj, const motion::WorldState& state,
                                     const std::vector<std::size_t>& allowed,
-                                    const motion::SegmentLabel& segment, SynergisticResult& r, double& motion_time,
-                                    Clock::time_point t0) {
+                                    const motion::SegmentLabel& segment, RunContext& run) {
     const std::vector<std::size_t> candidates(red_->dropped.begin(), red_->dropped.end());
     motion::WorldState without = state;
     for (auto d : candidates) without.placement[d] = motion::WorldState::nowhere;
     const auto [goals, usable] = goals_in(action, loc, obj, without, allowed);
-    const double left = opt_.time_limit_s - since(t0);
+    const double left = run.left();
     if (goals.empty() || left <= 0 || cancelled()) return {};
     motion::MotionQuery q;
     q.start = start;
     q.goals = goals;
     q.state = without;
     q.segment = segment;  // no resume key: nothing of it is kept
-    const auto res = backend_.plan(q, stop_within(std::min(opt_.query_time_s, left)));
-    ++r.queries;
-    ++r.relevance_probes;
-    motion_time += res.time_s;
+    const auto res = run.plan(q, left);
+    ++run.result.relevance_probes;
     if (!res) return {};
     auto found = geo_.objects_touched(res.path, state, candidates);
     const std::size_t image = usable.at(res.goal_index);
@@ -1266,7 +944,7 @@ class Loop {
   std::vector<std::pair<abstraction::Step, abstraction::Step>> removed_;
   std::unique_ptr<A> abs_;                // on scene()
   std::unique_ptr<P> prod_;
-  std::map<QueryKey, Entry> cache_;
+  detail::SegmentCache cache_;            // one arm's and each arm's segments
   // Two arms at once (arm_pair): a solved pair's two paths and images; an
   // unsolved entry means those two go one after the other.
   struct PairEntry {
@@ -1276,7 +954,6 @@ class Loop {
   };
   std::map<std::vector<double>, PairEntry> pairs_;
   std::vector<detail::DeadFact> facts_;   // why each removed transition was removed
-  std::uint64_t next_key_ = 1;
 };
 
 }  // namespace

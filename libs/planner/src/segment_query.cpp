@@ -1,0 +1,90 @@
+#include "segment_query.hpp"
+
+#include <algorithm>
+#include <fmt/core.h>
+
+namespace ltlmp::planner::detail {
+
+motion::StopCondition RunContext::stop_within(double seconds) const {
+  auto stop = motion::StopCondition::within(seconds);
+  if (opt.cancel) stop.cancel = [flag = opt.cancel] { return flag->load(std::memory_order_relaxed); };
+  return stop;
+}
+
+motion::MotionResult RunContext::plan(const motion::MotionQuery& q, double left_s) {
+  auto res = backend.plan(q, stop_within(std::min(opt.query_time_s, left_s)));
+  ++result.queries;
+  result.plan.stats.motion_time_s += res.time_s;
+  return res;
+}
+
+std::vector<double> others_key(const std::vector<motion::ArmPose>& others) {
+  std::vector<double> out;
+  for (const auto& a : others) {
+    out.push_back(static_cast<double>(a.arm));
+    out.push_back(a.held ? static_cast<double>(*a.held + 1) : 0.0);
+    out.push_back(static_cast<double>(a.held_grasp));
+    out.insert(out.end(), a.q.begin(), a.q.end());
+  }
+  return out;
+}
+
+Entry& SegmentCache::entry(const QueryKey& key) {
+  auto [it, fresh] = entries_.try_emplace(key);
+  if (fresh) it->second.resume_key = next_key_++;
+  return it->second;
+}
+
+SegmentResult SegmentCache::ask(const SegmentAsk& ask, RunContext& run) {
+  Entry& e = entry(ask.key);
+  SegmentResult out;
+  out.entry = &e;
+  if (e.solved) {
+    ++run.result.segments_recalled;
+    out.answer = SegmentAnswer::recalled;
+    return out;
+  }
+  out.spent = run.opt.query_time_s;  // charged for a segment that cannot be queried
+  bool queried = false;
+  if (!e.dead && !ask.query.goals.empty()) {
+    const double left = run.left();
+    if (left <= 0 || run.cancelled()) {
+      out.answer = SegmentAnswer::interrupted;
+      return out;
+    }
+    motion::MotionQuery q = ask.query;
+    q.resume_key = e.resume_key;
+    const auto res = run.plan(q, left);
+    queried = true;
+    // An interrupted query says nothing about the segment: no weight
+    // change, no cache entry beyond its kept exploration.
+    if (run.cancelled() && !res) {
+      out.answer = SegmentAnswer::interrupted;
+      return out;
+    }
+    if (res) {
+      e.solved = true;
+      e.path = res.path;
+      e.goal_index = ask.usable.at(res.goal_index);
+      ++run.result.segments_solved;
+      out.answer = SegmentAnswer::solved;
+      return out;
+    }
+    if (res.status == motion::MotionStatus::timeout) {
+      out.spent = res.time_s;
+    } else {
+      e.dead = true;
+      run.backend.forget(e.resume_key);
+      if (ask.collision_is_fact && res.status == motion::MotionStatus::invalid_goal)
+        e.dead_because = fmt::format("every pre-image is in collision ({})", res.message);
+    }
+  } else if (!e.dead && !ask.wrong_grasp) {
+    e.dead = true;
+    e.dead_because = ask.dead_without_goals;
+  }
+  ++(queried ? run.result.segments_failed : run.result.segments_dead);
+  out.answer = SegmentAnswer::failed;
+  return out;
+}
+
+}  // namespace ltlmp::planner::detail
