@@ -75,4 +75,42 @@ FoldedFacts fold_facts(const std::vector<DeadFact>& facts, const scene::Scenario
   return out;
 }
 
+void add_fact(std::vector<DeadFact>& facts, DeadFact fact) {
+  if (std::find(facts.begin(), facts.end(), fact) == facts.end()) facts.push_back(std::move(fact));
+}
+
+namespace {
+std::string minimal_text(const PlanExplanation& e) {
+  std::string joined;
+  for (const auto& c : e.conjuncts) joined += (joined.empty() ? "" : " & ") + c;
+  return e.conjuncts.size() == 1 ? joined + " alone has no guide" : "these conjuncts together have none: " + joined;
+}
+}  // namespace
+
+void explain_infeasible(PlanExplanation& e, const std::vector<DeadFact>& facts, const scene::Scenario& s,
+                        const std::vector<std::pair<std::size_t, std::size_t>>& unreachable,
+                        const std::string& abstraction, const std::string& formula) {
+  // One fact per action and cause, the arrangements of objects that do not
+  // matter folded; led by what cannot be moved.
+  FoldedFacts folded = fold_facts(facts, s, unreachable);
+  e.facts = std::move(folded.facts);
+  e.causes = std::move(folded.causes);
+  if (facts.empty()) {
+    e.text = "no guide exists in the " + abstraction + " abstraction";
+    if (!unreachable.empty()) e.text += " without the grasps and places that have no pre-image (stats.unreachable)";
+  } else {
+    e.text = facts.size() == 1
+                 ? std::string("no guide remains once the transition that the geometry rules out is removed")
+                 : fmt::format("no guide remains once the {} transitions that the geometry rules out are removed",
+                               facts.size());
+  }
+  if (e.conjuncts.size() > 1 || (e.conjuncts.size() == 1 && e.conjuncts.front() != formula))
+    e.text += "; " + minimal_text(e);
+  if (!e.causes.empty()) {
+    std::string lead;
+    for (const auto& c : e.causes) lead += (lead.empty() ? "" : "; ") + c.substr(0, c.find(':'));
+    e.text = lead + ", so " + e.text;
+  }
+}
+
 }  // namespace ltlmp::planner::detail

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/scene/scenario.hpp>
 
 namespace ltlmp::planner::detail {
@@ -37,5 +38,17 @@ struct FoldedFacts {
 // arm (stats.unreachable).
 FoldedFacts fold_facts(const std::vector<DeadFact>& facts, const scene::Scenario& s,
                        const std::vector<std::pair<std::size_t, std::size_t>>& unreachable);
+
+// A removed transition's fact, once (a dead entry met again after the
+// search was rebuilt is removed again).
+void add_fact(std::vector<DeadFact>& facts, DeadFact fact);
+
+// The explanation of an infeasible run: `e`, with the conjuncts that alone
+// have no guide (minimise_conjuncts), gets the folded facts, their root
+// causes and its text, led by what cannot be moved ("blocker cannot be
+// grasped at F1, so no guide remains once the 12 transitions ...").
+void explain_infeasible(PlanExplanation& e, const std::vector<DeadFact>& facts, const scene::Scenario& s,
+                        const std::vector<std::pair<std::size_t, std::size_t>>& unreachable,
+                        const std::string& abstraction, const std::string& formula);
 
 }  // namespace ltlmp::planner::detail

@@ -24,6 +24,7 @@
 #include <ltlmp/scene/relevance.hpp>
 
 #include "dead_facts.hpp"
+#include "guide_world.hpp"
 #include "segment_query.hpp"
 
 namespace ltlmp::planner {
@@ -32,6 +33,9 @@ namespace ltlmp::planner {
 
 namespace {
 
+using detail::ArmEvent;
+using detail::ArmGoal;
+using detail::ArmNow;
 using detail::Clock;
 using detail::Entry;
 using detail::QueryKey;
@@ -45,11 +49,12 @@ class Loop {
  public:
   using P = product::Product<A>;
   using S = typename P::state_type;
+  using Edges = std::vector<std::pair<typename A::node_type, typename A::node_type>>;  // abstraction transitions
 
   Loop(const scene::Scenario& s, const automaton::Dfa& dfa, const Geometry& geo, motion::MotionBackend& backend,
        const SynergisticOptions& opt)
       : s_(s), dfa_(dfa), geo_(geo), backend_(backend), opt_(opt),
-        unreachable_(unreachable_pairs(geo, s.num_locations(), s.num_objects())) {
+        unreachable_(unreachable_pairs(geo, s.num_locations(), s.num_objects())), world_(s, geo) {
     // Several arms: no relevance reduction (its probe for left-out blockers
     // plans one arm's segment; docs/planner.md "Several arms").
     if (opt_.relevance && !opt_.heuristic && !kArms) red_ = scene::reduce_irrelevant(s_, dfa_.aps());
@@ -135,27 +140,7 @@ class Loop {
         pf.status = "infeasible";
         r.guide.clear();
         PlanExplanation e = conjuncts_without_guide(formula, t0);
-        // One fact per action and cause, the arrangements of objects that
-        // do not matter folded; led by what cannot be moved.
-        detail::FoldedFacts folded = detail::fold_facts(facts_, s_, unreachable_);
-        e.facts = std::move(folded.facts);
-        e.causes = std::move(folded.causes);
-        if (facts_.empty()) {
-          e.text = "no guide exists in the " + pf.abstraction + " abstraction";
-          if (!unreachable_.empty()) e.text += " without the grasps and places that have no pre-image (stats.unreachable)";
-        } else {
-          e.text = facts_.size() == 1
-                       ? std::string("no guide remains once the transition that the geometry rules out is removed")
-                       : fmt::format("no guide remains once the {} transitions that the geometry rules out are removed",
-                                     facts_.size());
-        }
-        if (e.conjuncts.size() > 1 || (e.conjuncts.size() == 1 && e.conjuncts.front() != formula))
-          e.text += "; " + minimal_text(e);
-        if (!e.causes.empty()) {
-          std::string lead;
-          for (const auto& c : e.causes) lead += (lead.empty() ? "" : "; ") + c.substr(0, c.find(':'));
-          e.text = lead + ", so " + e.text;
-        }
+        detail::explain_infeasible(e, facts_, s_, unreachable_, pf.abstraction, formula);
         pf.explanation = std::move(e);
         break;
       }
@@ -303,9 +288,8 @@ class Loop {
 
   // The abstraction transitions of a segment: those making steps first+1 .. end
   // (its MOVE/HOLD edges and the edge into its GRASP/PLACE).
-  std::vector<std::pair<typename A::node_type, typename A::node_type>> transitions(
-      const std::vector<S>& states, const std::vector<std::size_t>& cov, const Segment& seg) const {
-    std::vector<std::pair<typename A::node_type, typename A::node_type>> out;
+  Edges transitions(const std::vector<S>& states, const std::vector<std::size_t>& cov, const Segment& seg) const {
+    Edges out;
     for (std::size_t k = 0; k + 1 < states.size(); ++k) {
       const std::size_t lo = cov[k] + 1, hi = cov[k + 1];
       if (hi >= seg.first + 1 && lo <= seg.end) out.emplace_back(prod_->node(states[k]), prod_->node(states[k + 1]));
@@ -344,7 +328,7 @@ class Loop {
       // that its object's next PLACE in the guide has images for.
       std::vector<std::size_t> allowed;
       if (grasp) {
-        if (const auto next = next_place(steps, seg.end, obj)) allowed = place_grasps(0, *next, obj);
+        if (const auto next = world_.next_place(steps, seg.end, obj)) allowed = world_.place_grasps(0, *next, obj);
       } else {
         state.held_grasp = held_grasp;
         allowed = {held_grasp};
@@ -355,10 +339,10 @@ class Loop {
       const motion::SegmentLabel segment{from, loc,
                                         first.holding ? std::optional<std::size_t>(*first.holding) : std::nullopt};
       if (!cache_.entry(ask.key).solved) {  // the goals' controller checks only for a segment to ask
-        auto [goals, usable] = goals_in(action, loc, obj, state, allowed);
+        auto [goals, usable] = world_.goals_in(action, loc, obj, state, allowed);
         // No goal of the grasp this guide needs (while other grasps have
         // some): a property of the guide, not of the world — it only fails.
-        ask.wrong_grasp = goals.empty() && !allowed.empty() && !goals_in(action, loc, obj, state, {}).first.empty();
+        ask.wrong_grasp = goals.empty() && !allowed.empty() && !world_.goals_in(action, loc, obj, state, {}).first.empty();
         ask.dead_without_goals = "every pre-image's approach or lift line is blocked";
         ask.collision_is_fact = true;
         ask.query.start = start;
@@ -379,20 +363,16 @@ class Loop {
         Entry& e = cache_.entry(ask.key);
         if (red_ && !e.looked_for_blockers) {
           e.looked_for_blockers = true;
-          readd_ = blockers(start, action, loc, obj, state, allowed, segment, run);
+          readd_ = world_.blockers({red_->dropped.begin(), red_->dropped.end()}, start, action, loc, obj, state,
+                                   allowed, segment, run);
           if (!readd_.empty()) return Outcome::readd;
         }
         return Outcome::failed;
       }
       const Entry& e = *answer.entry;
       for (const auto& [a, b] : trans) prod_->zero_weight(a, b);
-      PlanMotion m;
-      m.first_step = seg.first;
-      m.last_step = seg.last;
-      if (first.holding) m.holding = s_.objects()[*first.holding].name;
-      m.path = e.path;
-      m.grasp = geo_.arm_grasp_record(0, loc, obj, e.goal_index);
-      motions.push_back(std::move(m));
+      motions.push_back(world_.plan_motion(seg.first, seg.last, "", first.holding, e.path,
+                                          geo_.arm_grasp_record(0, loc, obj, e.goal_index)));
       start = geo_.post_images(action, loc, obj).at(e.goal_index);
       held_grasp = grasp ? geo_.arm_image_grasp(0, loc, obj, e.goal_index) : 0;
       from = loc;
@@ -405,101 +385,38 @@ class Loop {
   // start (docs/planner.md, "Dead transitions"; a dead entry met again after
   // the search was rebuilt is removed again, its fact listed once), else its
   // edges re-weighted by the time spent on it.
-  void charge(const detail::SegmentResult& a, const std::vector<std::pair<typename A::node_type, typename A::node_type>>& trans,
-              const std::string& what, const motion::WorldState& state) {
+  void charge(const detail::SegmentResult& a, const Edges& trans, const std::string& what,
+              const motion::WorldState& state) {
     if (a.entry->dead_because && !trans.empty()) {
       prod_->remove_transition(trans.back().first, trans.back().second);
       remember_removed(trans.back().first, trans.back().second);
-      remember_fact(what, state, *a.entry->dead_because);
+      detail::add_fact(facts_, {what, state.placement, state.held, *a.entry->dead_because});
     } else {
       const double amount = opt_.weight_increase * std::max(a.spent, 1e-3);
       for (const auto& [x, y] : trans) prod_->raise_weight(x, y, amount);
     }
   }
 
-  // The step of the first PLACE of `obj` after step `after`, if the guide has one.
-  static std::optional<std::size_t> next_place(const std::vector<product::GuideStep>& steps, std::size_t after,
-                                               std::size_t obj) {
-    for (std::size_t j = after + 1; j < steps.size(); ++j) {
-      const auto& st = steps[j].step;
-      if (st.action == abstraction::Action::Place && st.holding && *st.holding == obj) return st.ee;
-    }
-    return std::nullopt;
-  }
-  // The grasps arm k's PLACE of `obj` at `loc` has pre-images of (sorted, distinct).
-  std::vector<std::size_t> place_grasps(std::size_t k, std::size_t loc, std::size_t obj) const {
-    std::vector<std::size_t> out;
-    const auto& images = geo_.arm_pre_images(k, motion::Action::place, loc, obj);
-    for (std::size_t i = 0; i < images.size(); ++i) out.push_back(geo_.arm_image_grasp(k, loc, obj, i));
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
-  }
-
   // ---------------------------------------------------------- several arms
-  //
-  // The guide's steps executed one at a time in its order (docs/planner.md,
-  // "Several arms"): before each GRASP, PLACE or handoff, the arm (both, for
-  // a handoff: the giver first) moves from where its previous controller
-  // left it to a pre-image, the other arms standing where they are; their
-  // links and held objects are obstacles of the query (WorldState::others).
-  struct ArmNow {
-    motion::Configuration q;
-    std::size_t first = 0;       // the first step of its next segment
-    std::size_t held_grasp = 0;  // how it holds what it holds
-  };
+  // (executed one event at a time, in the guide's order: guide_world.hpp)
 
   // Product edges of arm k's segment ending at step e: its own steps from
   // `first` on and the edge into e (a handoff's is the receiver's step).
-  std::vector<std::pair<typename A::node_type, typename A::node_type>> arm_transitions(
-      const std::vector<S>& states, const std::vector<product::GuideStep>& steps, std::size_t first, std::size_t e,
-      std::size_t k) const {
-    std::vector<std::pair<typename A::node_type, typename A::node_type>> out;
+  Edges arm_transitions(const std::vector<S>& states, const std::vector<product::GuideStep>& steps, std::size_t first,
+                        std::size_t e, std::size_t k) const {
+    Edges out;
     for (std::size_t j = first + 1; j <= e && j < states.size(); ++j)
       if (j == e || steps[j].step.arm == k) out.emplace_back(prod_->node(states[j - 1]), prod_->node(states[j]));
     return out;
   }
 
-  // The world before step e: resting objects, arm k's held object, the
-  // other arms where `now` has them with what they hold.
-  motion::WorldState arm_state(const abstraction::Step& before, std::size_t k, const std::vector<ArmNow>& now) const {
-    motion::WorldState state;
-    for (auto p : before.objects)
-      state.placement.push_back(p < s_.num_locations() ? static_cast<int>(p) : motion::WorldState::nowhere);
-    if (before.arms[k].holding) {
-      state.held = *before.arms[k].holding;
-      state.held_grasp = now[k].held_grasp;
-    }
-    for (std::size_t j = 0; j < now.size(); ++j)
-      if (j != k) {
-        std::optional<std::size_t> h;
-        if (before.arms[j].holding) h = *before.arms[j].holding;
-        state.others.push_back({j, now[j].q, h, h ? now[j].held_grasp : 0});
-      }
-    return state;
-  }
-
-  // One arm's segment query (cached like one arm's). `objects_only`: the
-  // goals that remain with the other arms taken away; none of them is a fact
-  // about the world (the transition into e is removed), while goals the
-  // other arms block only make this guide fail.
-  struct ArmGoal {
-    std::vector<motion::Configuration> goals;
-    std::vector<std::size_t> usable;  // image index of each goal
-    bool objects_only_empty = false;
-    std::string why;  // when objects_only_empty
-    // The grasps the goals may have (empty: any), and whether that alone
-    // left none: the guide fails, the world is not to blame.
-    std::vector<std::size_t> allowed;
-    bool wrong_grasp = false;
-  };
   std::optional<std::size_t> arm_segment(const product::Guide<S>& g, const std::vector<product::GuideStep>& steps,
                                          std::size_t k, std::size_t e, std::vector<ArmNow>& now, int role,
                                          motion::Action action, std::size_t loc, std::size_t obj, std::size_t image,
                                          const ArmGoal& goal, const std::string& what, std::vector<PlanMotion>& motions,
                                          RunContext& run, bool& interrupted) {
     const abstraction::Step& before = steps[e - 1].step;
-    const motion::WorldState state = arm_state(before, k, now);
+    const motion::WorldState state = world_.arm_state(before, k, now);
     detail::SegmentAsk ask;
     ask.key = QueryKey{now[k].q,    action, loc,   obj, state.placement, state.held, k, role, image, detail::others_key(state.others),
                        state.held_grasp, goal.allowed};
@@ -526,110 +443,10 @@ class Loop {
     }
     const Entry& en = *answer.entry;
     for (const auto& [a, b] : trans) prod_->zero_weight(a, b);
-    PlanMotion m;
-    m.first_step = now[k].first;
-    m.last_step = e - 1;
-    m.arm = geo_.arm_name(k);
-    if (before.arms[k].holding) m.holding = s_.objects()[*before.arms[k].holding].name;
-    m.path = en.path;
-    m.grasp = role == 0 ? geo_.arm_grasp_record(k, loc, obj, en.goal_index) : geo_.handoff_grasp_record(obj);
-    motions.push_back(std::move(m));
+    motions.push_back(world_.plan_motion(
+        now[k].first, e - 1, geo_.arm_name(k), before.arms[k].holding, en.path,
+        role == 0 ? geo_.arm_grasp_record(k, loc, obj, en.goal_index) : geo_.handoff_grasp_record(obj)));
     return en.goal_index;
-  }
-
-  // A GRASP, PLACE or handoff at step e (a handoff: `arm` the receiver).
-  struct ArmEvent {
-    std::size_t e = 0, arm = 0;
-    std::optional<std::size_t> giver;  // a handoff
-    bool grasp = false;
-    std::size_t loc = 0, obj = 0;
-  };
-  std::vector<ArmEvent> arm_events(const std::vector<product::GuideStep>& steps) const {
-    using abstraction::Action;
-    std::vector<ArmEvent> out;
-    const std::size_t K = geo_.num_arms();
-    for (std::size_t e = 1; e < steps.size(); ++e) {
-      const abstraction::Step& st = steps[e].step;
-      const abstraction::Step& before = steps[e - 1].step;
-      ArmEvent ev;
-      ev.e = e;
-      ev.arm = st.arm;
-      for (std::size_t k = 0; k < K; ++k)
-        if (k != ev.arm && before.arms[k].action == Action::Hold && st.arms[k].action == Action::Move &&
-            before.arms[k].holding && !st.arms[k].holding)
-          ev.giver = k;
-      if (ev.giver) {
-        ev.obj = *before.arms[*ev.giver].holding;
-        ev.loc = st.arms[ev.arm].ee;
-        out.push_back(ev);
-        continue;
-      }
-      const auto& now = st.arms[ev.arm];
-      if (before.arms[ev.arm].action == now.action || (now.action != Action::Grasp && now.action != Action::Place))
-        continue;
-      ev.grasp = now.action == Action::Grasp;
-      ev.loc = now.ee;
-      if (ev.grasp) {
-        // An arm may go into GRASP where nothing rests and stay there to the
-        // guide's end (the other arms finish the task; the abstraction has
-        // that edge for every arm): no action, no motion.
-        const auto it = std::find(st.objects.begin(), st.objects.end(), now.ee);
-        if (it == st.objects.end()) continue;
-        ev.obj = static_cast<std::size_t>(it - st.objects.begin());
-      } else {
-        // Likewise a PLACE where another object rests.
-        if (std::find(st.objects.begin(), st.objects.end(), now.ee) != st.objects.end()) continue;
-        ev.obj = *now.holding;
-      }
-      out.push_back(ev);
-    }
-    return out;
-  }
-
-  // The goals of arm `a`'s GRASP/PLACE of event `ev` in the objects' world
-  // `objects` (no other arms).
-  ArmGoal arm_goal(const ArmEvent& ev, const motion::WorldState& objects, std::vector<std::size_t> allowed) const {
-    const motion::Action action = ev.grasp ? motion::Action::grasp : motion::Action::place;
-    ArmGoal goal;
-    goal.allowed = std::move(allowed);
-    const auto& images = geo_.arm_pre_images(ev.arm, action, ev.loc, ev.obj);
-    bool any_free = false;
-    for (std::size_t i = 0; i < images.size(); ++i)
-      if (geo_.arm_controller_free(ev.arm, ev.loc, ev.obj, i, objects)) {
-        any_free = true;
-        if (!grasp_allowed(goal.allowed, geo_.arm_image_grasp(ev.arm, ev.loc, ev.obj, i))) continue;
-        goal.goals.push_back(images[i]);
-        goal.usable.push_back(i);
-      }
-    goal.wrong_grasp = goal.goals.empty() && any_free;
-    goal.objects_only_empty = !any_free;
-    goal.why = images.empty() ? "the arm has no collision-free pre-image there"
-                              : "every pre-image's approach or lift line is blocked";
-    return goal;
-  }
-
-  // The grasps event n's goals may have: a PLACE's, the one the arm holds
-  // with; a GRASP's, those the object's next event can continue with (its
-  // next PLACE's images by this arm, a handoff's grasp); empty: any.
-  std::vector<std::size_t> event_grasps(const std::vector<ArmEvent>& events, std::size_t n,
-                                        const std::vector<ArmNow>& now) const {
-    const ArmEvent& ev = events[n];
-    if (!ev.grasp) return {now[ev.arm].held_grasp};
-    for (std::size_t m = n + 1; m < events.size(); ++m) {
-      const ArmEvent& nx = events[m];
-      if (nx.obj != ev.obj) continue;
-      if (nx.giver) return *nx.giver == ev.arm ? std::vector<std::size_t>{geo_.handoff_grasp(ev.obj)} : std::vector<std::size_t>{};
-      if (!nx.grasp && nx.arm == ev.arm) return place_grasps(ev.arm, nx.loc, ev.obj);
-      return {};
-    }
-    return {};
-  }
-
-  motion::WorldState objects_before(const abstraction::Step& before) const {
-    motion::WorldState state;
-    for (auto p : before.objects)
-      state.placement.push_back(p < s_.num_locations() ? static_cast<int>(p) : motion::WorldState::nowhere);
-    return state;
   }
 
   // Two consecutive GRASPs/PLACEs of different arms, on different objects at
@@ -646,27 +463,13 @@ class Loop {
     const std::size_t a = ea.arm, b = eb.arm;
     const abstraction::Step& before_a = steps[ea.e - 1].step;
     const abstraction::Step& before_b = steps[eb.e - 1].step;
-    const ArmGoal ga = arm_goal(ea, objects_before(before_a), event_grasps(events, n, now));
-    const ArmGoal gb = arm_goal(eb, objects_before(before_b), event_grasps(events, n + 1, now));
+    const ArmGoal ga = world_.arm_goal(ea, world_.objects_before(before_a), world_.event_grasps(events, n, now));
+    const ArmGoal gb = world_.arm_goal(eb, world_.objects_before(before_b), world_.event_grasps(events, n + 1, now));
     if (ga.goals.empty() || gb.goals.empty()) return false;
-    const motion::WorldState state = arm_state(before_a, a, now);  // b at its start, holding what it holds
-    // Key: the arms, their starts, both events, the world.
-    std::vector<double> key{static_cast<double>(a), static_cast<double>(b), static_cast<double>(ea.loc),
-                            static_cast<double>(ea.obj), ea.grasp ? 1.0 : 0.0, static_cast<double>(eb.loc),
-                            static_cast<double>(eb.obj), eb.grasp ? 1.0 : 0.0};
-    key.insert(key.end(), now[a].q.begin(), now[a].q.end());
-    for (int p : state.placement) key.push_back(p);
-    for (int p : objects_before(before_b).placement) key.push_back(p);
-    key.push_back(state.held ? static_cast<double>(*state.held) : -1.0);
-    key.push_back(static_cast<double>(state.held_grasp));
-    const auto ok = detail::others_key(state.others);
-    key.insert(key.end(), ok.begin(), ok.end());
-    // The grasps each may use (a separator between the two lists).
-    for (auto x : ga.allowed) key.push_back(static_cast<double>(x));
-    key.push_back(-1.0);
-    for (auto x : gb.allowed) key.push_back(static_cast<double>(x));
+    const motion::WorldState state = world_.arm_state(before_a, a, now);  // b at its start, holding what it holds
+    const auto key = world_.pair_key(ea, eb, now[a].q, state, ga, gb, world_.objects_before(before_b));
     auto [it, fresh] = pairs_.try_emplace(key);
-    PairEntry& pe = it->second;
+    detail::PairEntry& pe = it->second;
     if (!fresh && !pe.solved) return false;
     if (fresh) {
       const double left = run.left();
@@ -708,12 +511,12 @@ class Loop {
       // pre-image, b's with a at its post-image.
       const motion::Action act_a = ea.grasp ? motion::Action::grasp : motion::Action::place;
       const auto post_a = geo_.arm_post_images(a, act_a, ea.loc, ea.obj).at(pe.image_a);
-      motion::WorldState wa = objects_before(before_a);
+      motion::WorldState wa = world_.objects_before(before_a);
       wa.others = state.others;
       for (auto& p : wa.others)
         if (p.arm == b) p.q = pe.path_b.back();
-      motion::WorldState wb = objects_before(before_b);
-      wb.others = arm_state(before_b, b, now).others;
+      motion::WorldState wb = world_.objects_before(before_b);
+      wb.others = world_.arm_state(before_b, b, now).others;
       for (auto& p : wb.others)
         if (p.arm == a) p.q = post_a;
       pe.solved = geo_.arm_controller_free(a, ea.loc, ea.obj, pe.image_a, wa) &&
@@ -728,22 +531,11 @@ class Loop {
     }
     for (const auto& [x, y] : arm_transitions(g.states, steps, now[a].first, ea.e, a)) prod_->zero_weight(x, y);
     for (const auto& [x, y] : arm_transitions(g.states, steps, now[b].first, eb.e, b)) prod_->zero_weight(x, y);
-    PlanMotion ma, mb;
-    ma.first_step = now[a].first;
-    ma.last_step = ea.e - 1;
-    ma.arm = geo_.arm_name(a);
-    if (before_a.arms[a].holding) ma.holding = s_.objects()[*before_a.arms[a].holding].name;
-    ma.path = pe.path_a;
-    ma.grasp = geo_.arm_grasp_record(a, ea.loc, ea.obj, pe.image_a);
-    mb.first_step = now[b].first;
-    mb.last_step = eb.e - 1;
-    mb.arm = geo_.arm_name(b);
-    if (before_b.arms[b].holding) mb.holding = s_.objects()[*before_b.arms[b].holding].name;
-    mb.path = pe.path_b;
-    mb.grasp = geo_.arm_grasp_record(b, eb.loc, eb.obj, pe.image_b);
-    mb.with_previous = true;
-    motions.push_back(std::move(ma));
-    motions.push_back(std::move(mb));
+    motions.push_back(world_.plan_motion(now[a].first, ea.e - 1, geo_.arm_name(a), before_a.arms[a].holding, pe.path_a,
+                                        geo_.arm_grasp_record(a, ea.loc, ea.obj, pe.image_a)));
+    motions.push_back(world_.plan_motion(now[b].first, eb.e - 1, geo_.arm_name(b), before_b.arms[b].holding, pe.path_b,
+                                        geo_.arm_grasp_record(b, eb.loc, eb.obj, pe.image_b)));
+    motions.back().with_previous = true;
     const motion::Action act_a = ea.grasp ? motion::Action::grasp : motion::Action::place;
     const motion::Action act_b = eb.grasp ? motion::Action::grasp : motion::Action::place;
     now[a].q = geo_.arm_post_images(a, act_a, ea.loc, ea.obj).at(pe.image_a);
@@ -761,7 +553,7 @@ class Loop {
     std::vector<ArmNow> now(K);
     for (std::size_t k = 0; k < K; ++k) now[k].q = geo_.arm_start(k);
     bool interrupted = false;
-    const auto events = arm_events(steps);
+    const auto events = world_.arm_events(steps);
     for (std::size_t n = 0; n < events.size(); ++n) {
       const ArmEvent& ev = events[n];
       const std::size_t e = ev.e, a = ev.arm;
@@ -772,20 +564,7 @@ class Loop {
         const std::size_t obj = ev.obj;
         const std::string& node = s_.node_name(static_cast<std::uint32_t>(ev.loc));
         const motion::HandoffImages* h = geo_.handoff(node, obj, *ev.giver, a);
-        motion::WorldState objects = objects_before(before);
-        ArmGoal gg;
-        // Both arms hold the object with the handoff's grasp: a giver that
-        // holds it otherwise cannot hand it over in this guide.
-        gg.wrong_grasp = now[*ev.giver].held_grasp != geo_.handoff_grasp(obj);
-        if (h && !gg.wrong_grasp)
-          for (std::size_t i = 0; i < h->giver.size(); ++i)
-            if (geo_.handoff_free(node, obj, *ev.giver, a, i, objects)) {
-              gg.goals.push_back(h->giver[i]);
-              gg.usable.push_back(i);
-            }
-        gg.objects_only_empty = gg.goals.empty() && !gg.wrong_grasp;
-        gg.why = h ? "every handoff image's approach or retreat line is blocked"
-                   : "the geometry has no handoff pose there (geometry.handoffs) or no pair of arm configurations for it";
+        const ArmGoal gg = world_.handoff_goal(ev, h, node, world_.objects_before(before), now);
         const std::string what = fmt::format("the handoff of {} from {} to {} at {}", s_.objects()[obj].name,
                                              geo_.arm_name(*ev.giver), geo_.arm_name(a), node);
         const auto i = arm_segment(g, steps, *ev.giver, e, now, 1, motion::Action::place, ev.loc, obj, 0, gg, what,
@@ -817,7 +596,7 @@ class Loop {
         if (interrupted) return Outcome::failed;
       }
       const motion::Action action = ev.grasp ? motion::Action::grasp : motion::Action::place;
-      const ArmGoal goal = arm_goal(ev, objects_before(before), event_grasps(events, n, now));
+      const ArmGoal goal = world_.arm_goal(ev, world_.objects_before(before), world_.event_grasps(events, n, now));
       const std::string what = fmt::format("{} of {} at {} by {}", ev.grasp ? "GRASP" : "PLACE", s_.objects()[ev.obj].name,
                                            s_.locations()[ev.loc].name, geo_.arm_name(a));
       const auto i = arm_segment(g, steps, a, e, now, 0, action, ev.loc, ev.obj, 0, goal, what, motions, run,
@@ -828,62 +607,6 @@ class Loop {
       now[a].held_grasp = ev.grasp ? geo_.arm_image_grasp(a, ev.loc, ev.obj, *i) : 0;
     }
     return Outcome::solved;
-  }
-
-  // The goals of a GRASP/PLACE in `state`: pre-images whose controller
-  // (approach, lift) is blocked there are none; usable[k] is goal k's image
-  // index.
-  std::pair<std::vector<motion::Configuration>, std::vector<std::size_t>> goals_in(
-      motion::Action action, std::size_t loc, std::size_t obj, const motion::WorldState& state,
-      const std::vector<std::size_t>& allowed) const {
-    const auto& images = geo_.pre_images(action, loc, obj);
-    std::pair<std::vector<motion::Configuration>, std::vector<std::size_t>> out;
-    for (std::size_t i = 0; i < images.size(); ++i)
-      if (grasp_allowed(allowed, geo_.arm_image_grasp(0, loc, obj, i)) && geo_.controller_free(loc, obj, i, state)) {
-        out.first.push_back(images[i]);
-        out.second.push_back(i);
-      }
-    return out;
-  }
-
-  static bool grasp_allowed(const std::vector<std::size_t>& allowed, std::size_t g) {
-    return allowed.empty() || std::find(allowed.begin(), allowed.end(), g) != allowed.end();
-  }
-
-  // The left-out objects in the way of a failed segment: it is planned once
-  // more with them taken away (a query of its own, its exploration not
-  // kept); those the motion found touches, or whose absence alone freed the
-  // approach or lift line of the pre-image it reached, are the answer. None
-  // when no such motion is found in the query time.
-  std::vector<std::size_t> blockers(const motion::Configuration& start, motion::Action action, std::size_t loc,
-                                    std::size_t obj, const motion::WorldState& state,
-                                    const std::vector<std::size_t>& allowed,
-                                    const motion::SegmentLabel& segment, RunContext& run) {
-    const std::vector<std::size_t> candidates(red_->dropped.begin(), red_->dropped.end());
-    motion::WorldState without = state;
-    for (auto d : candidates) without.placement[d] = motion::WorldState::nowhere;
-    const auto [goals, usable] = goals_in(action, loc, obj, without, allowed);
-    const double left = run.left();
-    if (goals.empty() || left <= 0 || cancelled()) return {};
-    motion::MotionQuery q;
-    q.start = start;
-    q.goals = goals;
-    q.state = without;
-    q.segment = segment;  // no resume key: nothing of it is kept
-    const auto res = run.plan(q, left);
-    ++run.result.relevance_probes;
-    if (!res) return {};
-    auto found = geo_.objects_touched(res.path, state, candidates);
-    const std::size_t image = usable.at(res.goal_index);
-    if (!geo_.controller_free(loc, obj, image, state))
-      for (auto d : candidates) {
-        motion::WorldState w = without;
-        w.placement[d] = state.placement[d];
-        if (!geo_.controller_free(loc, obj, image, w)) found.push_back(d);
-      }
-    std::sort(found.begin(), found.end());
-    found.erase(std::unique(found.begin(), found.end()), found.end());
-    return found;
   }
 
   bool cancelled() const { return opt_.cancel && opt_.cancel->load(std::memory_order_relaxed); }
@@ -918,25 +641,13 @@ class Loop {
     };
     return minimise_conjuncts(formula, std::string(abs_->name()), infeasible);
   }
-  static std::string minimal_text(const PlanExplanation& e) {
-    std::string joined;
-    for (const auto& c : e.conjuncts) joined += (joined.empty() ? "" : " & ") + c;
-    return e.conjuncts.size() == 1 ? joined + " alone has no guide" : "these conjuncts together have none: " + joined;
-  }
-
-  // A removed transition's fact, once (a dead entry met again after the
-  // search was rebuilt is removed again).
-  void remember_fact(std::string action, const motion::WorldState& state, const std::string& because) {
-    detail::DeadFact f{std::move(action), state.placement, state.held, because};
-    if (std::find(facts_.begin(), facts_.end(), f) == facts_.end()) facts_.push_back(std::move(f));
-  }
-
   const scene::Scenario& s_;   // the whole scene
   const automaton::Dfa& dfa_;
   const Geometry& geo_;
   motion::MotionBackend& backend_;
   const SynergisticOptions& opt_;
   const std::vector<std::pair<std::size_t, std::size_t>> unreachable_;   // (location, object) without images
+  detail::GuideWorld world_;              // the guide's steps in the world's terms
   std::optional<scene::Reduction> red_;   // relevance: what the guide searches leave out
   std::vector<std::uint32_t> kept_;       // left-out objects found in the way, kept from then on
   std::vector<std::size_t> readd_;        // the last realize()'s finds
@@ -945,14 +656,7 @@ class Loop {
   std::unique_ptr<A> abs_;                // on scene()
   std::unique_ptr<P> prod_;
   detail::SegmentCache cache_;            // one arm's and each arm's segments
-  // Two arms at once (arm_pair): a solved pair's two paths and images; an
-  // unsolved entry means those two go one after the other.
-  struct PairEntry {
-    bool solved = false;
-    std::vector<motion::Configuration> path_a, path_b;
-    std::size_t image_a = 0, image_b = 0;
-  };
-  std::map<std::vector<double>, PairEntry> pairs_;
+  std::map<std::vector<double>, detail::PairEntry> pairs_;  // two arms at once (arm_pair)
   std::vector<detail::DeadFact> facts_;   // why each removed transition was removed
 };
 
