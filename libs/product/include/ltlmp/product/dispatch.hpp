@@ -1,8 +1,9 @@
 #pragma once
 // Choosing the state width at run time: the smallest node type (one to
-// four 64-bit words, then 8 and 16: abstraction::kNodeWidths) that holds a
-// product state of the scene with the task's DFA, so that small scenes keep
-// the one-word state and its speed while large ones still fit.
+// four 64-bit words, then 8 and 16: abstraction::kNodeWidths; 1, 2, 4 and
+// 16 for the naive and multi-arm abstractions) that holds a product state
+// of the scene with the task's DFA, so that small scenes keep the one-word
+// state and its speed while large ones still fit.
 //
 //   with_abstraction("manipulation", scene, dfa, [&]<class A>() { A abs(scene); ... });
 
@@ -49,16 +50,20 @@ decltype(auto) with_width(unsigned words, F&& f) {
     default: return f.template operator()<Abs<NodeWords<16>>>();
   }
 }
-// The multi-arm abstraction is built at fewer widths (each is a full
-// instantiation of the searches): 3 words run on 4, 5 to 16 on 16.
-template <class F>
-decltype(auto) with_multi_arm_width(unsigned words, F&& f) {
+// The multi-arm and naive abstractions are built at fewer widths (each is
+// a full instantiation of the searches and of the synergistic loop): 3
+// words run on 4, 5 to 16 on 16. The naive abstraction is the comparison
+// the thesis makes (its search is exhaustive: a scene that needs more than
+// four words is far beyond what it finishes), the multi-arm one rarely
+// needs more than four.
+template <template <class> class Abs, class F>
+decltype(auto) with_few_widths(unsigned words, F&& f) {
   using abstraction::NodeWords;
   switch (words) {
-    case 1: return f.template operator()<abstraction::BasicMultiArm<NodeWords<1>>>();
-    case 2: return f.template operator()<abstraction::BasicMultiArm<NodeWords<2>>>();
-    case 3: case 4: return f.template operator()<abstraction::BasicMultiArm<NodeWords<4>>>();
-    default: return f.template operator()<abstraction::BasicMultiArm<NodeWords<16>>>();
+    case 1: return f.template operator()<Abs<NodeWords<1>>>();
+    case 2: return f.template operator()<Abs<NodeWords<2>>>();
+    case 3: case 4: return f.template operator()<Abs<NodeWords<4>>>();
+    default: return f.template operator()<Abs<NodeWords<16>>>();
   }
 }
 }  // namespace detail
@@ -95,7 +100,7 @@ decltype(auto) with_abstraction(std::string_view name, const scene::Scenario& s,
       if (width == 0)
         throw std::length_error(too_wide_message(s, dfa, abstraction::MultiArm::kActionBits,
                                                  static_cast<unsigned>(s.num_arms())));
-      return detail::with_multi_arm_width(width, f);
+      return detail::with_few_widths<abstraction::BasicMultiArm>(width, f);
     }
   }
   if (const std::string why = s.one_arm_error(); !why.empty())
@@ -105,7 +110,7 @@ decltype(auto) with_abstraction(std::string_view name, const scene::Scenario& s,
   const unsigned width = abstraction::node_width(words);
   if (width == 0) throw std::length_error(too_wide_message(s, dfa, bits));
   if (manip) return detail::with_width<abstraction::BasicManipulation>(width, f);
-  return detail::with_width<abstraction::BasicNaive>(width, f);
+  return detail::with_few_widths<abstraction::BasicNaive>(width, f);
 }
 
 }  // namespace ltlmp::product

@@ -15,6 +15,7 @@
 
 #include <ltlmp/abstraction/abstraction.hpp>
 #include <ltlmp/product/product.hpp>
+#include <ltlmp/product/task_tables.hpp>
 
 namespace ltlmp::product {
 
@@ -49,14 +50,6 @@ struct MoveTables {
   std::vector<double> d_in;                 // by location
 };
 
-namespace detail {
-inline void floyd_warshall(std::vector<double>& m, std::uint32_t n) {
-  for (std::uint32_t k = 0; k < n; ++k)
-    for (std::uint32_t i = 0; i < n; ++i)
-      for (std::uint32_t j = 0; j < n; ++j) m[i * n + j] = std::min(m[i * n + j], m[i * n + k] + m[k * n + j]);
-}
-}  // namespace detail
-
 template <abstraction::Abstraction A>
 MoveTables move_tables(const Product<A>& p) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -83,7 +76,7 @@ MoveTables move_tables(const Product<A>& p) {
   p.weights().for_each_changed([&](const auto& from, const auto& to, double w) {
     if (auto m = abs.moved(from, to)) t.move[m->first * N + m->second] = std::min(t.move[m->first * N + m->second], w);
   });
-  detail::floyd_warshall(t.move, N);
+  floyd_warshall(t.move.data(), N);
   t.d_in.assign(L, 0);
   for (std::uint32_t l = 0; l < L; ++l) {
     double m = kInf;
@@ -95,7 +88,7 @@ MoveTables move_tables(const Product<A>& p) {
       if (scene.is_handoff(h)) m = std::min(m, t.move[h * N + l]);
     t.d_in[l] = m == kInf ? 0 : m;   // no other location: no trip to count
   }
-  for (auto& m : t.carry) detail::floyd_warshall(m, N);
+  for (auto& m : t.carry) floyd_warshall(m.data(), N);
   return t;
 }
 

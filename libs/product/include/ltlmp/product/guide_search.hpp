@@ -23,6 +23,7 @@
 #include <ltlmp/product/tidy.hpp>
 #include <ltlmp/search/best_first.hpp>
 #include <ltlmp/search/greedy_search.hpp>
+#include <ltlmp/search/heuristic_ref.hpp>
 
 namespace ltlmp::product {
 
@@ -196,23 +197,26 @@ struct MakespanHeuristics {
 template <class S, class Graph, class Hs, class Visitor>
 search::Result<S> run_strategy(const Graph& graph, const Hs& hs, const GuideOptions& o, Visitor& visitor,
                                bool& optimal) {
+  // Each heuristic reaches the engines through a HeuristicRef: one
+  // instantiation of each engine per graph and priority, not per heuristic.
+  using Ref = search::HeuristicRef<typename Graph::state_type>;
   auto astar = [&](const search::StopCondition& stop) {
-    return hs.admissible([&](const auto& h) { return search::best_first(graph, h, search::AStarReopening{}, stop, visitor); });
+    return hs.admissible([&](const auto& h) { return search::best_first(graph, Ref(h), search::AStarReopening{}, stop, visitor); });
   };
   auto run_anytime = [&](const GuideOptions& go) {
     return hs.anytime([&](const auto& first, const auto& bound) {
-      return anytime<S>(graph, first, bound, search::AStarReopening{}, go, visitor, optimal);
+      return anytime<S>(graph, Ref(first), Ref(bound), search::AStarReopening{}, go, visitor, optimal);
     });
   };
   if (o.heuristic) {
     if (o.strategy == Strategy::AStar) {
       optimal = o.heuristic_admissible;
       return hs.caller(o.heuristic, [&](const auto& h) {
-        return search::best_first(graph, h, search::AStarReopening{}, o.stop, visitor);
+        return search::best_first(graph, Ref(h), search::AStarReopening{}, o.stop, visitor);
       });
     }
     if (o.strategy == Strategy::Greedy)
-      return hs.caller(o.heuristic, [&](const auto& h) { return search::greedy_search(graph, h, o.stop, visitor); });
+      return hs.caller(o.heuristic, [&](const auto& h) { return search::greedy_search(graph, Ref(h), o.stop, visitor); });
     throw std::invalid_argument("a heuristic of the caller's is used by the astar and greedy searches, not by " +
                                 std::string(to_string(o.strategy)));
   }
@@ -226,10 +230,10 @@ search::Result<S> run_strategy(const Graph& graph, const Hs& hs, const GuideOpti
       return astar(o.stop);
     case Strategy::WeightedAStar:
       return hs.consistent([&](const auto& h) {
-        return search::best_first(graph, h, search::WeightedAStar{o.weight}, o.stop, visitor);
+        return search::best_first(graph, Ref(h), search::WeightedAStar{o.weight}, o.stop, visitor);
       });
     case Strategy::Greedy:
-      return hs.greedy([&](const auto& h) { return search::greedy_search(graph, h, o.stop, visitor); });
+      return hs.greedy([&](const auto& h) { return search::greedy_search(graph, Ref(h), o.stop, visitor); });
     case Strategy::Anytime:
       return run_anytime(o);
     case Strategy::Auto: {
@@ -259,7 +263,7 @@ search::Result<S> run_strategy(const Graph& graph, const Hs& hs, const GuideOpti
       return bgl::dijkstra(graph, o.stop, visitor);
     case Strategy::BglAStar:
       optimal = true;
-      return hs.consistent([&](const auto& h) { return bgl::astar(graph, h, o.stop, visitor); });
+      return hs.consistent([&](const auto& h) { return bgl::astar(graph, Ref(h), o.stop, visitor); });
   }
   return r;
 }
@@ -278,9 +282,14 @@ Guide<typename Product<A>::state_type> find_guide(const Product<A>& p, const Gui
   const detail::SumHeuristics<A> sum{p, p.dfa().on_the_fly()};
   p.clear_automaton_full();
   search::Result<S> r;
-  if (o.cost == Cost::Makespan) {
-    if (!p.weights().all_initial())
-      throw std::invalid_argument("the makespan is searched with the initial weights (a task-level cost)");
+  if (o.cost == Cost::Makespan && !p.weights().all_initial())
+    throw std::invalid_argument("the makespan is searched with the initial weights (a task-level cost)");
+  // With one arm every move opens a round and the makespan is the sum of
+  // actions (makespan.hpp): the one-arm abstractions search the product
+  // itself, and only the multi-arm one instantiates the makespan graph.
+  bool rounds = false;
+  if constexpr (abstraction::is_multi_arm_v<A>) rounds = o.cost == Cost::Makespan;
+  if (rounds) {
     const MakespanGraph<A> mg(p, sym);
     std::optional<CarryHeuristic<A>> chains;
     if (!sum.lazy) {

@@ -107,6 +107,8 @@ class Product {
   }
   // Mask of the propositions about object i at location loc.
   Letter mask(std::uint32_t i, std::uint32_t loc) const noexcept { return masks_[i * num_locations_ + loc]; }
+  // All of them, [i * locations + loc] (task_tables.hpp reads them).
+  const std::vector<Letter>& masks() const noexcept { return masks_; }
 
   state_type initial() const noexcept { return initial_; }
   // All edge costs are integers (the initial weights are 0/1).

@@ -56,6 +56,7 @@
 #include <ltlmp/abstraction/abstraction.hpp>
 #include <ltlmp/abstraction/manipulation.hpp>
 #include <ltlmp/product/product.hpp>
+#include <ltlmp/product/task_tables.hpp>
 #include <ltlmp/search/state_registry.hpp>
 
 namespace ltlmp::product {
@@ -68,7 +69,7 @@ class RolloutHeuristic {
   // location to clear to): large, but finite, so that the state is kept.
   static constexpr double kStuck = 1e6;
 
-  explicit RolloutHeuristic(const Product<A>& p) : p_(&p) { refresh(); }
+  explicit RolloutHeuristic(const Product<A>& p) : p_(&p), task_(task_tables(p)) { refresh(); }
   void refresh();
 
   double operator()(const typename Product<A>::state_type& s) const;
@@ -154,6 +155,7 @@ class RolloutHeuristic {
   }
 
   const Product<A>* p_;
+  TaskTables task_;   // the task's letters per object (task_tables.hpp)
   std::uint32_t N_ = 0, L_ = 0, O_ = 0, words_ = 0;
   std::vector<double> dmove_;                 // all pairs of nodes
   std::vector<double> carry_;                 // shared table first, then per object when weights differ
@@ -193,12 +195,7 @@ void RolloutHeuristic<A>::refresh() {
   O_ = static_cast<std::uint32_t>(abs.num_objects());
   words_ = (L_ + 63) / 64;
   const std::size_t NN = std::size_t{N_} * N_;
-  auto floyd = [&](double* d) {
-    for (std::uint32_t k = 0; k < N_; ++k)
-      for (std::uint32_t i = 0; i < N_; ++i)
-        for (std::uint32_t j = 0; j < N_; ++j)
-          d[i * N_ + j] = std::min(d[i * N_ + j], d[i * N_ + k] + d[k * N_ + j]);
-  };
+  auto floyd = [&](double* d) { floyd_warshall(d, N_); };
   auto base = [&](const std::vector<abstraction::CarryEdge>& edges, double* d) {
     for (std::size_t i = 0; i < NN; ++i) d[i] = kInf;
     for (std::uint32_t a = 0; a < N_; ++a) d[a * N_ + a] = 0;
@@ -301,12 +298,7 @@ void RolloutHeuristic<A>::refresh() {
     const std::uint32_t l = abs.object_location(v0, o);
     start[o] = l == abstraction::kGripper ? abs.ee(v0) : l;
   }
-  std::vector<Letter> obits(O_, 0);
-  for (std::uint32_t o = 0; o < O_; ++o)
-    for (std::uint32_t l = 0; l < L_; ++l) obits[o] |= p_->mask(o, l);
-  auto agrees = [&](std::uint32_t o, const automaton::Cube& c, std::uint32_t l) {
-    return (p_->mask(o, l) & c.care & obits[o]) == (c.value & obits[o]);
-  };
+  auto agrees = [&](std::uint32_t o, const automaton::Cube& c, std::uint32_t l) { return task_.allowed(o, c, l); };
   std::vector<std::vector<std::pair<State, double>>> into(Q);
   for (State q = 0; q < Q; ++q) {
     if (dfa.is_sink(q) || dfa.accepting(q)) continue;
@@ -314,7 +306,7 @@ void RolloutHeuristic<A>::refresh() {
       if (e.target == q || dfa.is_sink(e.target)) continue;
       double est = 0;
       for (std::uint32_t o = 0; o < O_ && est < kInf; ++o) {
-        if ((e.cube.value & obits[o]) == 0) continue;
+        if (!task_.needs(o, e.cube)) continue;
         double best = kInf;
         for (std::uint32_t l = 0; l < L_; ++l)
           if (agrees(o, e.cube, l)) best = std::min(best, carry(o, start[o], l));
@@ -384,9 +376,6 @@ template <abstraction::Abstraction A>
 void RolloutHeuristic<A>::build_exits(State q) const {
   const automaton::Dfa& dfa = p_->dfa();
   exits_begin_[q] = static_cast<std::int64_t>(exits_.size());
-  std::vector<Letter> obits(O_, 0);
-  for (std::uint32_t o = 0; o < O_; ++o)
-    for (std::uint32_t l = 0; l < L_; ++l) obits[o] |= p_->mask(o, l);
   if (!dfa.is_sink(q) && !dfa.accepting(q))
     for (const auto& e : dfa.edges(q)) {
       if (e.target == q || dfa.is_sink(e.target) || H_[e.target] == kInf) continue;
@@ -395,13 +384,13 @@ void RolloutHeuristic<A>::build_exits(State q) const {
       allowed_.resize(area + words_, 0);
       bool possible = true;
       for (std::uint32_t o = 0; o < O_ && possible; ++o) {
-        if ((e.cube.care & obits[o]) == 0) continue;
-        const bool positive = (e.cube.value & obits[o]) != 0;
+        if (!task_.constrains(o, e.cube)) continue;
+        const bool positive = task_.needs(o, e.cube);
         const std::size_t off = allowed_.size();
         allowed_.resize(off + words_, 0);
         bool any = false;
         for (std::uint32_t l = 0; l < L_; ++l)
-          if ((p_->mask(o, l) & e.cube.care & obits[o]) == (e.cube.value & obits[o])) {
+          if (task_.allowed(o, e.cube, l)) {
             allowed_[off + (l >> 6)] |= std::uint64_t{1} << (l & 63);
             if (positive) allowed_[area + (l >> 6)] |= std::uint64_t{1} << (l & 63);
             any = true;
