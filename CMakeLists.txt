@@ -48,7 +48,7 @@ find_package(SQLite3 REQUIRED)   # ltlmp::sweep: Planner Arena's database
 
 # Libraries, bottom up (no arrow points up): each directory defines one
 # target ltlmp::NAME. A library directory that does not exist yet is skipped.
-set(LTLMP_LIBRARIES ltl automaton search bgl scene abstraction product motion planner sceneinit sweep)
+set(LTLMP_LIBRARIES ltl automaton search bgl scene abstraction product motion plan_file planner sceneinit sweep)
 if(LTLMP_BUILD_VIEWER)
   list(APPEND LTLMP_LIBRARIES viewer)
 endif()

@@ -11,11 +11,12 @@
 # targets need and nothing else.
 set(planner_src ${PROJECT_SOURCE_DIR}/libs/planner/src)
 add_library(ltlmp_fuzz_planner STATIC
-  ${planner_src}/plan_file.cpp ${planner_src}/validate.cpp ${planner_src}/validate_arms.cpp ${planner_src}/validate_motion.cpp
+  ${PROJECT_SOURCE_DIR}/libs/plan_file/src/plan_file.cpp ${planner_src}/validate.cpp ${planner_src}/validate_arms.cpp ${planner_src}/validate_motion.cpp
   ${planner_src}/validate_arm_motions.cpp
   ${planner_src}/task_dfa.cpp ${PROJECT_SOURCE_DIR}/libs/product/src/schedule.cpp
   ${PROJECT_SOURCE_DIR}/libs/sweep/src/sweep_file.cpp)
 target_include_directories(ltlmp_fuzz_planner PUBLIC ${PROJECT_SOURCE_DIR}/libs/planner/include
+                           ${PROJECT_SOURCE_DIR}/libs/plan_file/include
                            ${PROJECT_SOURCE_DIR}/libs/product/include ${PROJECT_SOURCE_DIR}/libs/sweep/include
                            ${PROJECT_SOURCE_DIR}/libs/detail/include)
 target_link_libraries(ltlmp_fuzz_planner PUBLIC ltlmp::motion ltlmp::scene ltlmp::abstraction ltlmp::automaton

@@ -38,7 +38,7 @@ add_custom_command(OUTPUT ${assets_cpp}
 file(GLOB LTLMP_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 ltlmp_add_library(viewer
   SOURCES ${LTLMP_VIEWER_SOURCES} ${assets_cpp}
-  PUBLIC_DEPS ltlmp::planner ltlmp::motion ltlmp::scene
+  PUBLIC_DEPS ltlmp::plan_file ltlmp::motion ltlmp::scene
   PRIVATE_DEPS ltlmp::automaton ltlmp::ltl nlohmann_json::nlohmann_json fmt::fmt)
 target_include_directories(ltlmp_viewer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The generated literals are far longer than ISO C's 4095 characters (GCC
