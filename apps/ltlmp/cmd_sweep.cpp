@@ -38,7 +38,7 @@ namespace ltlmp::cli {
 namespace {
 
 struct Options {
-  std::string sweep, shard = "1/1", out, ompl_logs, db;
+  std::string sweep, shard = "1/1", out, ompl_logs, db, plans;
   std::vector<std::string> inputs;
   bool quiet = false;
   bool allow_mixed = false;  // merge: records of several provenances
@@ -112,6 +112,12 @@ int run(const Options& opt) {
                runs.size(), runs.size() - todo, opt.out, todo);
   const nlohmann::json machine = sweep::machine_info();
   sweep::Runner runner;
+  if (!opt.plans.empty()) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(opt.plans, ec))
+      throw BadInput(fmt::format("--plans {}: not a folder (create it first)", opt.plans));
+    runner.keep_plans(opt.plans);
+  }
   const InterruptScope interrupt;
   std::size_t n = 0;
   for (const auto* r : runs) {
@@ -240,6 +246,9 @@ Runner setup(CLI::App& app) {
   r->add_option("--out", opt->out, "the shard's record file (JSON lines); runs already in it are skipped")
       ->required();
   r->add_flag("-q,--quiet", opt->quiet, "no progress on stderr");
+  r->add_option("--plans", opt->plans,
+                "folder to keep each run's plan file in (docs/plan-format.md), named INDEX_ID.json; the record's "
+                "plan_file names it");
   r->add_flag("--isolate", opt->isolate,
               "run each run in a process of its own: a crash, an allocation past --memory-limit or a kill "
               "is recorded (status crashed, out_of_memory, killed) and the shard goes on");

@@ -17,8 +17,7 @@ namespace ltlmp::cli {
 TaskInput read_task(const scene::Scenario& s, const std::string& scenario_path, const std::string& task,
                     const std::string& formula, automaton::Semantics semantics, automaton::Tier tier) {
   try {
-    auto t = planner::task_dfa(s, scenario_path, task, formula, semantics, tier);
-    return {std::move(t.formula), std::move(t.dfa)};
+    return planner::task_dfa(s, scenario_path, task, formula, semantics, tier);
   } catch (const std::invalid_argument& e) {
     throw BadInput(e.what());
   }

@@ -7,15 +7,15 @@
 
 #include <ltlmp/automaton/dfa.hpp>
 #include <ltlmp/automaton/translate.hpp>
+#include <ltlmp/planner/task_plan.hpp>
 #include <ltlmp/product/guide.hpp>
 #include <ltlmp/scene/scenario.hpp>
 
 namespace ltlmp::cli {
 
-struct TaskInput {
-  std::string formula;   // the formula's text as the user or the scenario wrote it
-  automaton::Dfa dfa;
-};
+// The formula's text as the user or the scenario wrote it, and its DFA:
+// what the planner's front door takes (planner/request.hpp).
+using TaskInput = planner::TaskDfa;
 
 // Exactly one of `task` and `formula` must be non-empty. `scenario_path`
 // only names the file in messages.

@@ -3,6 +3,7 @@
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fmt/core.h>
@@ -17,6 +18,7 @@
 #include <ltlmp/product/dispatch.hpp>
 #include <ltlmp/planner/output_file.hpp>
 #include <ltlmp/planner/plan_file.hpp>
+#include <ltlmp/planner/request.hpp>
 #include <ltlmp/planner/synergistic.hpp>
 #include <ltlmp/planner/task_plan.hpp>
 #include <ltlmp/planner/validate.hpp>
@@ -310,7 +312,10 @@ std::shared_ptr<PyPlan> plan(const ScenarioHandle& h, const std::optional<std::s
   const auto t = task_of(h, task, formula, sem, tier_arg(automaton));
   if (!h.scenario->has_geometry()) load_world_for(h, {});  // raises with the message
 
-  planner::SynergisticOptions so;
+  // The front door's request (planner::PlanRequest: `ltlmp plan`'s
+  // defaults) with this call's arguments.
+  planner::PlanRequest rq;
+  planner::SynergisticOptions& so = rq.options;
   so.abstraction = abstraction;
   so.semantics = sem;
   const auto go = guide_options(search, weight, std::nullopt, max_memory, max_nodes, symmetry);
@@ -335,38 +340,31 @@ std::shared_ptr<PyPlan> plan(const ScenarioHandle& h, const std::optional<std::s
     so.heuristic = *hc;
     so.heuristic_admissible = admissible;
   }
-  motion::LoadOptions lo;
-  lo.padding = padding;
-  if (collision) lo.collision = *collision == "exact" ? motion::MeshCheck::exact : motion::MeshCheck::convex;
-  lo.package_paths = package_paths(package_path);
+  rq.load.padding = padding;
+  if (collision) rq.load.collision = *collision == "exact" ? motion::MeshCheck::exact : motion::MeshCheck::convex;
+  rq.load.package_paths = package_paths(package_path);
+  rq.motion.planner = planner_name;
+  rq.motion.seed = seed;
+  rq.motion.resolution = resolution;
+  rq.motion.reuse = reuse;
 
   auto work = [&]() -> PlanRun {
     PlanRun run;
-    run.world = load_world_for(h, lo);
-    std::unique_ptr<motion::OmplBackend> ompl;
-    motion::MotionBackend* b = py_backend;
+    const auto t0 = std::chrono::steady_clock::now();
+    run.world = load_world_for(h, rq.load);
+    const planner::PlanWorld pw =
+        planner::plan_world(run.world, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     if (py_backend) {
       if (!run.world->arms.empty())
         throw std::invalid_argument("backend=: a Python motion backend plans for one arm; this robot has " +
                                     std::to_string(run.world->arms.size()) + " (use planner=)");
       py_backend->world = run.world;
-    } else {
-      motion::OmplOptions oo;
-      oo.planner = planner_name;
-      oo.seed = seed;
-      oo.resolution = resolution;
-      oo.reuse = reuse;
-      try {
-        ompl = std::make_unique<motion::OmplBackend>(run.world, oo);
-      } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(fmt::format("planner='{}': {}", planner_name, e.what()));
-      }
-      b = ompl.get();
     }
-    planner::WorldGeometry geometry(run.world);
-    run.result = planner::plan(*h.scenario, t.dfa, t.formula, geometry, *b, so);
-    run.result.plan.padding = run.world->padding;
-    run.result.plan.collision = motion::to_string(run.world->collision);
+    try {
+      run.result = planner::plan_request(*h.scenario, t, pw, rq, py_backend);
+    } catch (const planner::RequestError& e) {
+      throw std::invalid_argument(fmt::format("{}='{}': {}", e.option, e.value, e.why));
+    }
     return run;
   };
   auto to_plan = [&](PlanRun& run) {
@@ -664,15 +662,20 @@ void bind_plan(py::module_& m) {
         "(exact; docs/search.md). cost: 'sum' (the number of moves) or 'makespan' (several arms acting at once: "
         "the guide that ends first, its makespan in .stats['makespan']). The GIL is released; Ctrl-C raises "
         "KeyboardInterrupt with the plan so far as its .plan.");
+  // The defaults are the front door's (planner::PlanRequest{}), which are
+  // `ltlmp plan`'s.
+  const planner::PlanRequest d;
   m.def("plan", &plan, py::arg("scenario"), py::arg("task") = py::none(), py::arg("formula") = py::none(), py::kw_only(),
-        py::arg("planner") = "RRTConnect", py::arg("backend") = py::none(), py::arg("seed") = 42,
-        py::arg("time_limit") = 60.0, py::arg("query_time") = 1.0, py::arg("weight_increase") = 10.0,
-        py::arg("resolution") = motion::OmplOptions{}.resolution, py::arg("padding") = py::none(), py::arg("motion_reuse") = "fresh",
+        py::arg("planner") = d.motion.planner, py::arg("backend") = py::none(), py::arg("seed") = d.motion.seed,
+        py::arg("time_limit") = d.options.time_limit_s, py::arg("query_time") = d.options.query_time_s,
+        py::arg("weight_increase") = d.options.weight_increase, py::arg("resolution") = d.motion.resolution,
+        py::arg("padding") = py::none(), py::arg("motion_reuse") = std::string(motion::to_string(d.motion.reuse)),
         py::arg("collision") = py::none(), py::arg("package_path") = std::vector<std::string>{},
-        py::arg("abstraction") = py::none(), py::arg("search") = "auto", py::arg("weight") = 2.0,
-        py::arg("max_memory") = py::none(), py::arg("max_nodes") = py::none(), py::arg("symmetry") = true,
-        py::arg("automaton") = "auto", py::arg("semantics") = "cosafe", py::arg("heuristic") = py::none(),
-        py::arg("admissible") = false, py::arg("relevance") = true, py::arg("arms_at_once") = true,
+        py::arg("abstraction") = py::none(), py::arg("search") = std::string(product::to_string(d.options.search)),
+        py::arg("weight") = d.options.weight, py::arg("max_memory") = py::none(), py::arg("max_nodes") = py::none(),
+        py::arg("symmetry") = d.options.symmetry, py::arg("automaton") = "auto", py::arg("semantics") = "cosafe",
+        py::arg("heuristic") = py::none(), py::arg("admissible") = d.options.heuristic_admissible,
+        py::arg("relevance") = d.options.relevance, py::arg("arms_at_once") = d.options.arms_at_once,
         "plan(scenario, task=None, formula=None, *, planner='RRTConnect', backend=None, seed=42, time_limit=60, "
         "...) -> Plan\n\nThe synergistic planner (`ltlmp plan`): a guide whose every segment has a "
         "collision-free joint path. backend: an ltlmp.MotionBackend subclass instance instead of OMPL's `planner`. "

@@ -388,3 +388,30 @@ def test_two_arms_plan_motions_with_a_handoff(scenarios):
     assert report.valid, report.problems
     with pytest.raises(ValueError, match="abstraction='manipulation'"):
         ltlmp.plan(s, task="deliver", abstraction="manipulation")
+
+
+def _untimed(text):
+    j = json.loads(text)
+    for k in ("task_time_s", "motion_time_s"):
+        j["stats"].pop(k, None)
+    return j
+
+
+@pytest.mark.parametrize("file,task", [("baxter.yaml", "phi4"), ("two_arms/baxter_handoff.yaml", "there_and_back")])
+def test_plan_gives_the_cli_plan_file(scenarios, tmp_path, file, task):
+    """plan() and `ltlmp plan` go through one front door (planner::PlanRequest):
+    with the same seed and their defaults, the same plan file."""
+    import os
+    import pathlib
+    import subprocess
+    from conftest import ROOT
+    exe = os.environ.get("LTLMP_CLI") or str(ROOT / "build" / "release" / "apps" / "ltlmp")
+    if not pathlib.Path(exe).exists():
+        pytest.skip(f"no ltlmp CLI at {exe} (CTest sets LTLMP_CLI)")
+    out = tmp_path / "cli.json"
+    run = subprocess.run([exe, "plan", str(scenarios / file), "--task", task, "--seed", "3", "-q", "--json", str(out)],
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout + run.stderr
+    p = ltlmp.plan(ltlmp.Scenario.load(scenarios / file), task=task, seed=3)
+    assert p.status == "solved"
+    assert _untimed(p.to_json()) == _untimed(out.read_text())

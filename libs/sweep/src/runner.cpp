@@ -1,6 +1,7 @@
 #include <ltlmp/sweep/runner.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -17,7 +18,8 @@
 #include <ltlmp/motion/errors.hpp>
 #include <ltlmp/motion/ompl_backend.hpp>
 #include <ltlmp/motion/world.hpp>
-#include <ltlmp/planner/synergistic.hpp>
+#include <ltlmp/planner/output_file.hpp>
+#include <ltlmp/planner/request.hpp>
 #include <ltlmp/planner/task_plan.hpp>
 #include <ltlmp/planner/validate.hpp>
 #include <ltlmp/scene/load.hpp>
@@ -108,8 +110,7 @@ nlohmann::json machine_info() {
 
 struct Runner::Loaded {
   scene::Scenario scenario;
-  std::shared_ptr<const motion::World> world;  // loaded at the first motion run
-  std::unique_ptr<planner::WorldGeometry> geometry;
+  std::optional<planner::PlanWorld> world;  // loaded at the first motion run (a request's default load options)
   std::map<std::string, planner::TaskDfa> dfas;  // by task name
 };
 
@@ -121,15 +122,16 @@ Runner::Loaded& Runner::load(const Run& run) {
   if (!slot) {
     auto l = scene::load_scenario_file(run.scenario);
     if (!l) throw SweepError(l.error);
-    slot = std::make_unique<Loaded>(Loaded{std::move(*l.scenario), nullptr, nullptr, {}});
+    slot = std::make_unique<Loaded>(Loaded{std::move(*l.scenario), std::nullopt, {}});
   }
   if (run.motions() && !slot->world) {
     try {
-      slot->world = motion::load_world(run.scenario);
+      slot->world = planner::load_plan_world(slot->scenario, run.scenario, planner::PlanRequest{}.load);
     } catch (const motion::GeometryError& e) {
       throw SweepError(e.what());
+    } catch (const planner::RequestError& e) {
+      throw SweepError(e.what());
     }
-    slot->geometry = std::make_unique<planner::WorldGeometry>(slot->world);
   }
   return *slot;
 }
@@ -182,18 +184,23 @@ nlohmann::json Runner::run(const Sweep& sweep, const Run& run, const std::atomic
   std::size_t queries = 0;
   const auto t0 = std::chrono::steady_clock::now();
   if (run.motions()) {
-    motion::OmplOptions oo;
-    oo.planner = run.planner;
-    oo.reuse = motion::parse_motion_reuse(run.reuse);
-    oo.seed = run.seed;
-    motion::OmplBackend backend(l.world, oo);
-    planner::SynergisticOptions so;
-    so.abstraction = run.abstraction;
-    so.search = strategy(run.search);
-    so.query_time_s = run.budget.query_time_s;
-    so.time_limit_s = run.budget.time_limit_s;
-    so.cancel = cancel;
-    auto r = planner::plan(s, task.dfa, task.formula, *l.geometry, backend, so);
+    // `ltlmp plan`'s request (planner::PlanRequest's defaults) with the
+    // run's parameters.
+    planner::PlanRequest rq;
+    rq.motion.planner = run.planner;
+    rq.motion.reuse = motion::parse_motion_reuse(run.reuse);
+    rq.motion.seed = run.seed;
+    rq.options.abstraction = run.abstraction;
+    rq.options.search = strategy(run.search);
+    rq.options.query_time_s = run.budget.query_time_s;
+    rq.options.time_limit_s = run.budget.time_limit_s;
+    rq.options.cancel = cancel;
+    planner::SynergisticResult r;
+    try {
+      r = planner::plan_request(s, task, *l.world, rq);
+    } catch (const planner::RequestError& e) {
+      throw SweepError(fmt::format("run '{}': {}", run.id, e.what()));
+    }
     plan = std::move(r.plan);
     queries = r.queries;
   } else {
@@ -206,8 +213,9 @@ nlohmann::json Runner::run(const Sweep& sweep, const Run& run, const std::atomic
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const bool solved = plan.status == "solved";
-  const auto report = planner::validate(s, plan, run.motions() ? l.world.get() : nullptr);
-  const Lengths len = solved && run.motions() ? lengths(*l.world, plan) : Lengths{};
+  const motion::World* world = run.motions() ? l.world->world.get() : nullptr;
+  const auto report = planner::validate(s, plan, world);
+  const Lengths len = solved && world ? lengths(*world, plan) : Lengths{};
   nlohmann::json j = parameters(sweep, run);
   j.update({{"status", plan.status},
             {"valid", solved && report.valid()},
@@ -224,9 +232,25 @@ nlohmann::json Runner::run(const Sweep& sweep, const Run& run, const std::atomic
             {"tool_distance", run.motions() && solved ? nlohmann::json(len.tool) : nlohmann::json(nullptr)},
             {"peak_rss_mib", std::round(peak_rss_mib() * 10) / 10},
             {"started", started},
-            {"provenance", provenance(run, run.motions() ? l.world.get() : nullptr)}});
+            {"provenance", provenance(run, world)}});
   if (solved && !report.valid()) j["problems"] = report.lines();
+  if (!plans_.empty()) {
+    const std::string name = plan_file_name(run);
+    try {
+      planner::write_file_whole(plans_ / name, planner::to_json(plan));
+    } catch (const std::runtime_error& e) {
+      throw SweepError(fmt::format("run '{}': {}", run.id, e.what()));
+    }
+    j["plan_file"] = name;
+  }
   return j;
+}
+
+std::string Runner::plan_file_name(const Run& run) {
+  std::string id = run.id;
+  for (char& c : id)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
+  return fmt::format("{}_{}.json", run.index, id);
 }
 
 nlohmann::json Runner::run_isolated(const Sweep& sweep, const Run& run, const IsolationLimits& limits,
@@ -264,7 +288,7 @@ nlohmann::json Runner::run_isolated(const Sweep& sweep, const Run& run, const Is
               {"wall", c.wall_s},
               {"peak_rss_mib", std::round(c.peak_rss_mib * 10) / 10},
               {"started", started},
-              {"provenance", provenance(run, run.motions() ? l.world.get() : nullptr)}});
+              {"provenance", provenance(run, run.motions() && l.world ? l.world->world.get() : nullptr)}});
     if (c.signal != 0) j["signal"] = signal_name(c.signal);
     if (c.signal == 0 && c.exit_code != 0) j["exit_code"] = c.exit_code;
     if (!c.error.empty()) j["error"] = c.error;

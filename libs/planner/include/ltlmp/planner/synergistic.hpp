@@ -27,6 +27,7 @@
 #include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/product/guide.hpp>
 #include <ltlmp/scene/scenario.hpp>
+#include <ltlmp/search/memory.hpp>
 
 namespace ltlmp::planner {
 
@@ -183,12 +184,18 @@ struct Segment {
 std::vector<Segment> split_segments(const std::vector<abstraction::Step>& steps);
 std::vector<Segment> split_segments(const std::vector<product::GuideStep>& steps);
 
+// The defaults are `ltlmp plan`'s (tests/planner/defaults_test.cpp holds
+// them to it).
 struct SynergisticOptions {
-  std::string abstraction = "manipulation";  // or "naive"
+  // "manipulation", "naive" or "multi"; empty: the scene's default (multi
+  // when it declares robot.arms, else manipulation).
+  std::string abstraction;
   // The semantics the DFA was translated under; written into the plan file
   // (the translate-for-you overload of plan() uses it too).
   automaton::Semantics semantics = automaton::Semantics::CoSafe;
-  product::Strategy search = product::Strategy::Dijkstra;
+  // Auto: A* for a moment, then the anytime schedule (guide_search.hpp);
+  // Dijkstra is the thesis' search.
+  product::Strategy search = product::Strategy::Auto;
   double weight = 2.0;           // of weighted A*
   double query_time_s = 1.0;     // motion planning budget per segment query
   double time_limit_s = 60.0;    // the whole run (task search + motion planning)
@@ -198,7 +205,8 @@ struct SynergisticOptions {
   std::size_t max_iterations = 0;  // 0: no limit
   // Budget of each guide search (stop.hpp); reaching it ends the run with
   // status "stopped".
-  std::uint64_t max_memory_bytes = std::numeric_limits<std::uint64_t>::max();
+  // Default: half of this machine's physical memory (search::default_memory_budget).
+  std::uint64_t max_memory_bytes = search::default_memory_budget();
   std::uint64_t max_stored = std::numeric_limits<std::uint64_t>::max();   // stored product nodes
   bool symmetry = true;            // guide searches on the product's quotient (exact)
   // Called after every iteration with a one-line summary (progress reports).

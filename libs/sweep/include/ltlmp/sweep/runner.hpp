@@ -12,6 +12,7 @@
 // where it ran (started, machine), its peak memory (peak_rss_mib) and the
 // shard that ran it.
 #include <atomic>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -57,9 +58,17 @@ class Runner {
   // task's DFA, unless loaded before. Throws SweepError.
   void prepare(const Run& run);
 
+  // Keep each run's plan file (contracts §5) in `dir` (an existing folder),
+  // named plan_file_name(run); its record then has "plan_file": that name.
+  void keep_plans(std::filesystem::path dir) { plans_ = std::move(dir); }
+  // "INDEX_ID.json", the run id's characters other than letters, digits,
+  // '.', '-' and '_' as '_' (the index keeps the names apart).
+  static std::string plan_file_name(const Run& run);
+
  private:
   struct Loaded;
   std::map<std::string, std::unique_ptr<Loaded>> loaded_;  // by scenario file
+  std::filesystem::path plans_;                             // keep_plans(); empty: none kept
   Loaded& load(const Run& run);
   static const planner::TaskDfa& dfa(Loaded& l, const Run& run);
   nlohmann::json parameters(const Sweep& sweep, const Run& run);
