@@ -18,6 +18,14 @@ motion::MotionResult RunContext::plan(const motion::MotionQuery& q, double left_
   return res;
 }
 
+std::optional<motion::MotionResult> RunContext::query(const motion::MotionQuery& q) {
+  const double l = left();
+  if (l <= 0 || cancelled()) return std::nullopt;
+  auto res = plan(q, l);
+  if (cancelled() && !res) return std::nullopt;
+  return res;
+}
+
 std::vector<double> others_key(const std::vector<motion::ArmPose>& others) {
   std::vector<double> out;
   for (const auto& a : others) {
@@ -47,21 +55,17 @@ SegmentResult SegmentCache::ask(const SegmentAsk& ask, RunContext& run) {
   out.spent = run.opt.query_time_s;  // charged for a segment that cannot be queried
   bool queried = false;
   if (!e.dead && !ask.query.goals.empty()) {
-    const double left = run.left();
-    if (left <= 0 || run.cancelled()) {
-      out.answer = SegmentAnswer::interrupted;
-      return out;
-    }
     motion::MotionQuery q = ask.query;
     q.resume_key = e.resume_key;
-    const auto res = run.plan(q, left);
-    queried = true;
-    // An interrupted query says nothing about the segment: no weight
-    // change, no cache entry beyond its kept exploration.
-    if (run.cancelled() && !res) {
+    // Out of time or interrupted: no weight change, no cache entry beyond
+    // the query's kept exploration.
+    const auto answer = run.query(q);
+    if (!answer) {
       out.answer = SegmentAnswer::interrupted;
       return out;
     }
+    const motion::MotionResult& res = *answer;
+    queried = true;
     if (res) {
       e.solved = true;
       e.path = res.path;

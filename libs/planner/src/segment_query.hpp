@@ -39,6 +39,11 @@ struct RunContext {
   // backend.plan(q) under min(query time, what is left), counted in
   // result.queries and motion time.
   motion::MotionResult plan(const motion::MotionQuery& q, double left_s);
+  // The same under what is left of the run: nullopt when nothing is left
+  // or the run is interrupted, before the query or during it (an
+  // interrupted query says nothing about its segment). Every query of the
+  // loop goes through here.
+  std::optional<motion::MotionResult> query(const motion::MotionQuery& q);
 };
 
 // A query's identity: a solved one recalled under this key is exactly valid

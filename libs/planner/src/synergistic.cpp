@@ -472,11 +472,6 @@ class Loop {
     detail::PairEntry& pe = it->second;
     if (!fresh && !pe.solved) return false;
     if (fresh) {
-      const double left = run.left();
-      if (left <= 0 || cancelled()) {
-        interrupted = true;
-        return false;
-      }
       motion::MotionQuery q;
       q.arm = a;
       q.with_arm = b;
@@ -491,11 +486,13 @@ class Loop {
           combo.emplace_back(ga.usable[i], gb.usable[j]);
         }
       q.state = state;
-      const auto res = run.plan(q, left);
-      if (cancelled() && !res) {
+      const auto answer = run.query(q);
+      if (!answer) {
+        pairs_.erase(it);   // asked again when the run goes on
         interrupted = true;
         return false;
       }
+      const motion::MotionResult& res = *answer;
       if (!res) {  // pe stays unsolved: these two go one after the other
         ++run.result.segments_failed;
         return false;
@@ -665,10 +662,13 @@ class Loop {
 SynergisticResult plan(const scene::Scenario& scenario, const automaton::Dfa& dfa, const std::string& formula,
                        const Geometry& geometry, motion::MotionBackend& backend, const SynergisticOptions& options) {
   if (!(options.query_time_s > 0)) throw std::invalid_argument("query time must be positive");
+  // Empty: the scene's default (multi for robot.arms, else manipulation).
+  const std::string abstraction =
+      options.abstraction.empty() ? std::string(product::default_abstraction(scenario)) : options.abstraction;
   if (scenario.declares_arms()) {
-    if (options.abstraction != "multi" && !scenario.one_arm_error().empty())
+    if (abstraction != "multi" && !scenario.one_arm_error().empty())
       throw std::invalid_argument("the scene's robot.arms need the multi abstraction (" + scenario.one_arm_error() + ")");
-    if (options.abstraction == "multi") {
+    if (abstraction == "multi") {
       if (geometry.num_arms() != scenario.num_arms())
         throw std::invalid_argument(fmt::format("the scene has {} arms (robot.arms) but the geometry {}",
                                                 scenario.num_arms(), geometry.num_arms()));
@@ -681,7 +681,7 @@ SynergisticResult plan(const scene::Scenario& scenario, const automaton::Dfa& df
     throw std::invalid_argument(fmt::format("the geometry has {} arms (geometry.robot.arms) but the scene none "
                                             "(robot.arms)", geometry.num_arms()));
   }
-  return product::with_abstraction(options.abstraction, scenario, dfa, [&]<class A>() {
+  return product::with_abstraction(abstraction, scenario, dfa, [&]<class A>() {
     return Loop<A>(scenario, dfa, geometry, backend, options).run(formula);
   });
 }

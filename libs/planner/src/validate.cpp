@@ -366,14 +366,7 @@ void check_one_arm_steps(Ctx& c, const PlanFile& plan, std::vector<Node>& nodes)
     bool rules_ok = r.problems.size() == before;
     if ((a.action == Act::Grasp && !object_at(a, a.ee)) || (a.action == Act::Place && object_at(a, a.ee)))
       rules_ok = false;   // a dead end, reported at step i - 1
-    if (abs) {
-      const auto from = abs->encode(to_step(a)), to = abs->encode(to_step(b));
-      bool edge = false;
-      abs->for_each_successor(from, [&](const Wide::node_type& n, abstraction::Rule) { edge |= n == to; });
-      if (edge != rules_ok)
-        c.internal(fmt::format("step {} -> {}: the rule check says {} but the manipulation abstraction {}", i - 1, i,
-                               rules_ok ? "edge" : "no edge", edge ? "has the edge" : "has no such edge"));
-    }
+    if (abs) cross_check_edge(c, i, *abs, to_step(a), to_step(b), rules_ok, "manipulation");
   }
 
   // Cost under the initial weights.

@@ -27,6 +27,26 @@ struct Event {
   std::size_t partner = 0;                   // give / receive: the other arm
 };
 
+// The world of arm `arm` at step `st` (several arms): the objects as the
+// step has them, what each arm holds then and with which grasp, every other
+// arm at `where(j)`. Nullopt when the step names what the world lacks.
+template <class Where>
+std::optional<motion::WorldState> arm_world(const motion::World& world, const PlanStep& st, std::size_t arm,
+                                            const std::vector<std::size_t>& held_grasp, Where&& where) {
+  auto state = state_of(world, st);
+  if (!state) return std::nullopt;
+  state->held.reset();
+  auto held_by = [&](std::size_t j) -> std::optional<std::size_t> {
+    const auto& h = st.arms[j].holding;
+    return h ? world.object_index(*h) : std::nullopt;
+  };
+  state->held = held_by(arm);
+  state->held_grasp = held_grasp[arm];
+  for (std::size_t j = 0; j < held_grasp.size(); ++j)
+    if (j != arm) state->others.push_back({j, where(j), held_by(j), held_grasp[j]});
+  return state;
+}
+
 }  // namespace
 
 void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const motion::World& world,
@@ -136,21 +156,12 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
     const PlanStep& before = plan.steps[ev.step - 1];
     const PlanStep& at = plan.steps[ev.step];
     // The world of the motion: the objects before its step, every other arm where it stands.
-    auto base = state_of(world, before);
+    auto base = arm_world(world, before, ev.arm, held_grasp, [&](std::size_t j) { return now[j]; });
     if (!base) {
       fail(k, fmt::format("the objects of step {} do not name the world's objects and locations", ev.step - 1));
       return;
     }
-    motion::WorldState state = *base;
-    state.held.reset();
-    auto held_by = [&](std::size_t arm) -> std::optional<std::size_t> {
-      const auto& h = before.arms[arm].holding;
-      return h ? world.object_index(*h) : std::nullopt;
-    };
-    state.held = held_by(ev.arm);
-    state.held_grasp = held_grasp[ev.arm];
-    for (std::size_t j = 0; j < K; ++j)
-      if (j != ev.arm) state.others.push_back({j, now[j], held_by(j), held_grasp[j]});
+    motion::WorldState state = std::move(*base);
     motion::WorldState end_state = state;  // the world of its controller
     // Two arms at once (with_previous): the partner moves in lockstep, waypoint
     // for waypoint; the world while both move is the one before the earlier
@@ -191,19 +202,10 @@ void validate_arm_motions(const scene::Scenario& s, const PlanFile& plan, const 
       }
       if (m.with_previous) {
         const PlanStep& earlier = plan.steps[events[k - 1].step - 1];
-        auto objects = state_of(world, earlier);
-        if (!objects) return;
-        state = *objects;
-        state.held.reset();
-        auto held_then = [&](std::size_t arm) -> std::optional<std::size_t> {
-          const auto& h = earlier.arms[arm].holding;
-          return h ? world.object_index(*h) : std::nullopt;
-        };
-        state.held = held_then(ev.arm);
-        state.held_grasp = held_grasp[ev.arm];
-        for (std::size_t j = 0; j < K; ++j)
-          if (j != ev.arm)
-            state.others.push_back({j, j == partner_arm ? partner->path.front() : now[j], held_then(j), held_grasp[j]});
+        auto then = arm_world(world, earlier, ev.arm, held_grasp,
+                              [&](std::size_t j) { return j == partner_arm ? partner->path.front() : now[j]; });
+        if (!then) return;
+        state = std::move(*then);
       } else {
         for (auto& p : end_state.others)
           if (p.arm == partner_arm) p.q = partner->path.back();  // waiting at its pre-image

@@ -246,14 +246,7 @@ ArmSteps check_arm_steps(Ctx& c, const PlanFile& plan) {
     for (std::size_t k = 0; k < a.arms.size(); ++k) changed += same_arm(a.arms[k], b.arms[k]) ? 0 : 1;
     const Node &x = a.arms[b.arm], &y = b.arms[b.arm];
     if (changed == 2 || (changed == 1 && x.action == y.action && (x.action == Act::Move || x.action == Act::Hold))) cost += 1;
-    if (abs) {
-      const auto from = abs->encode(to_step(a)), to = abs->encode(to_step(b));
-      bool edge = false;
-      abs->for_each_successor(from, [&](const Wide::node_type& n, abstraction::Rule) { edge |= n == to; });
-      if (edge != rules_ok)
-        c.internal(fmt::format("step {} -> {}: the rule check says {} but the multi-arm abstraction {}", i - 1, i,
-                               rules_ok ? "edge" : "no edge", edge ? "has the edge" : "has no such edge"));
-    }
+    if (abs) cross_check_edge(c, i, *abs, to_step(a), to_step(b), rules_ok, "multi-arm");
   }
   if (!plan.cost) c.plan(fmt::format("cost is null; the steps cost {} under the initial weights", cost));
   else if (std::abs(*plan.cost - cost) > 1e-9)

@@ -45,6 +45,26 @@ bool one_per_location(const motion::WorldState& state) {
   return std::adjacent_find(at.begin(), at.end()) == at.end();
 }
 
+// A GRASP or PLACE step's site in the world: where, which object (the one
+// resting there for a GRASP, the held one for a PLACE) and the action;
+// known() when the step is one and the world has both.
+struct Site {
+  std::optional<std::size_t> loc, obj;
+  std::optional<std::string> name;   // the object's
+  motion::Action action = motion::Action::grasp;
+  bool event = false;                // a GRASP or a PLACE
+  [[nodiscard]] bool known() const { return event && loc && obj; }
+};
+Site site_of(const motion::World& world, const PlanStep& s) {
+  Site out;
+  out.event = s.action == "GRASP" || s.action == "PLACE";
+  out.action = s.action == "GRASP" ? motion::Action::grasp : motion::Action::place;
+  out.loc = world.location_index(s.ee);
+  out.name = s.action == "GRASP" ? object_in(s, s.ee) : s.holding;
+  out.obj = out.name ? world.object_index(*out.name) : std::nullopt;
+  return out;
+}
+
 }  // namespace
 
 void validate_motions(const scene::Scenario& s, const PlanFile& plan, const motion::World& world,
@@ -184,12 +204,10 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
         fail(k, "does not start at the robot's home configuration");
     } else {
       const PlanStep& prev = plan.steps[m.first_step - 1];
-      const auto loc = world.location_index(prev.ee);
-      const auto obj_name = prev.action == "GRASP" ? object_in(prev, prev.ee) : prev.holding;
-      const auto obj = obj_name ? world.object_index(*obj_name) : std::nullopt;
-      if (loc && obj && (prev.action == "GRASP" || prev.action == "PLACE")) {
-        const auto a = prev.action == "GRASP" ? motion::Action::grasp : motion::Action::place;
-        const auto& post = world.post_images(a, *loc, *obj);
+      const Site site = site_of(world, prev);
+      const auto& obj_name = site.name;
+      if (site.known()) {
+        const auto& post = world.post_images(site.action, *site.loc, *site.obj);
         const auto hit = matching(robot, post, q0, opt.endpoint_tolerance);
         if (hit.empty())
           fail(k, fmt::format("does not start at a post-image of step {}'s {} ({} at {})", m.first_step - 1,
@@ -206,11 +224,11 @@ void validate_motions(const scene::Scenario& s, const PlanFile& plan, const moti
     // End: a pre-image of the GRASP/PLACE that follows.
     if (m.last_step + 1 < plan.steps.size()) {
       const PlanStep& next = plan.steps[m.last_step + 1];
-      const auto loc = world.location_index(next.ee);
-      const auto obj_name = next.action == "GRASP" ? object_in(next, next.ee) : next.holding;
-      const auto obj = obj_name ? world.object_index(*obj_name) : std::nullopt;
-      if (loc && obj && (next.action == "GRASP" || next.action == "PLACE")) {
-        const auto a = next.action == "GRASP" ? motion::Action::grasp : motion::Action::place;
+      const Site site = site_of(world, next);
+      const auto &loc = site.loc, &obj = site.obj;
+      const auto& obj_name = site.name;
+      const auto a = site.action;
+      if (site.known()) {
         const auto& pre = world.pre_images(a, *loc, *obj);
         const auto hit = matching(robot, pre, m.path.back(), opt.endpoint_tolerance);
         if (pre.empty())   // World::unreachable: no motion can end there

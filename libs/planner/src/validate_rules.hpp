@@ -79,4 +79,18 @@ struct ArmSteps {
 };
 ArmSteps check_arm_steps(Ctx& c, const PlanFile& plan);
 
+// The abstraction's own word on the edge from step a to step b (the rule
+// check's independent witness): an internal problem when it disagrees with
+// `rules_ok`. `which` names the abstraction in the message.
+template <class Abs>
+void cross_check_edge(Ctx& c, std::size_t i, const Abs& abs, const abstraction::Step& a, const abstraction::Step& b,
+                      bool rules_ok, const char* which) {
+  const auto from = abs.encode(a), to = abs.encode(b);
+  bool edge = false;
+  abs.for_each_successor(from, [&](const typename Abs::node_type& n, abstraction::Rule) { edge |= n == to; });
+  if (edge != rules_ok)
+    c.internal(fmt::format("step {} -> {}: the rule check says {} but the {} abstraction {}", i - 1, i,
+                           rules_ok ? "edge" : "no edge", which, edge ? "has the edge" : "has no such edge"));
+}
+
 }  // namespace ltlmp::planner::rules
