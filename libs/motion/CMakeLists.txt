@@ -37,6 +37,7 @@ ltlmp_add_library(motion
     src/ik.cpp
     src/shapes.cpp
     src/world.cpp
+    src/world_reader.cpp
     src/grasps.cpp
     src/gripper.cpp
     src/effector.cpp

@@ -10,9 +10,8 @@
 #include <filesystem>
 #include <string>
 
-#include <ltlmp/motion/world.hpp>
 #include <ltlmp/planner/plan_file.hpp>
-#include <ltlmp/planner/synergistic.hpp>
+#include <ltlmp/scene/load.hpp>
 
 #include "run_cli.hpp"
 #include "seeds.hpp"
@@ -35,14 +34,12 @@ void init_and_plan(const std::string& name, const std::string& args, int seeds) 
   INFO(init.out);
   REQUIRE(init.rc == 0);
   CHECK(init.out.find("wrote " + scene) != std::string::npos);
-  // Written as `plan` loads it: every object has pre-images at every location.
-  ltlmp::motion::LoadOptions lo;
-  lo.package_paths = {src("data/robots")};
-  const auto world = ltlmp::motion::load_world(scene, lo);
-  ltlmp::planner::WorldGeometry geo(world);
-  CHECK(ltlmp::planner::unreachable_pairs(geo, world->locations.size(), world->objects.size()).empty());
-  CHECK(world->locations.size() >= 4);
-  CHECK(world->objects.size() == 3);
+  // Its locations and objects (the scenario alone: the pre-images are
+  // `plan`'s to load, which says so for every pair without one).
+  const auto loaded = ltlmp::scene::load_scenario_file(scene);
+  REQUIRE(loaded);
+  CHECK(loaded.scenario->num_locations() >= 4);
+  CHECK(loaded.scenario->num_objects() == 3);
   for (int seed = 1; seed <= ltlmp::test::seeds(seeds, 1); ++seed) {
     for (const char* task : {"deliver", "make_room"}) {
       if (seed > 1 && std::string(task) == "make_room") continue;
@@ -56,6 +53,9 @@ void init_and_plan(const std::string& name, const std::string& args, int seeds) 
                                          packages + ltlmp::test::solving_budgets() + " --json " + json);
       INFO(plan.out);
       REQUIRE(plan.rc == 0);
+      // Written as `plan` loads it: every object has pre-images at every
+      // location (planner::unreachable_pairs, one line each otherwise).
+      CHECK(plan.out.find("no collision-free grasp") == std::string::npos);
       auto v = ltlmp::test::run_ltlmp("validate " + scene + " " + json + packages);
       INFO(v.out);
       CHECK(v.rc == 0);
