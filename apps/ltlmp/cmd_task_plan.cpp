@@ -1,6 +1,7 @@
 // ltlmp task-plan: a guide for a scenario's task on the product of an
 // abstraction with the task's DFA (contracts §3, §5; docs/plan-format.md).
 #include <CLI/CLI.hpp>
+#include <limits>
 #include <csignal>
 #include <fmt/core.h>
 #include <memory>
@@ -22,15 +23,17 @@
 namespace ltlmp::cli {
 namespace {
 
+// The defaults are the library's (planner::TaskPlanOptions{}), which are
+// `ltlmp task-plan`'s by definition: tests/planner/front_door_test.cpp.
 struct Options {
   std::string scenario, task, formula, json, dot, html;
-  std::string abstraction;   // empty: the scene's default
-  std::string search = "auto";
-  std::string cost = "sum";
+  std::string abstraction = planner::TaskPlanOptions{}.abstraction;   // empty: the scene's default
+  std::string search = std::string(product::to_string(planner::TaskPlanOptions{}.guide.strategy));
+  std::string cost = std::string(product::to_string(planner::TaskPlanOptions{}.guide.cost));
   std::string semantics = "cosafe";
   std::string automaton = "auto";
-  double weight = 2.0;
-  double time_limit = 60.0;  // 0: none
+  double weight = planner::TaskPlanOptions{}.guide.weight;
+  double time_limit = planner::TaskPlanOptions{}.guide.stop.time_limit_s;  // 0: none
   std::string max_memory;
   std::uint64_t max_nodes = 0;
   std::string symmetry = "on";
@@ -52,7 +55,7 @@ int run(const Options& opt, const scene::Scenario& s, const automaton::Dfa& dfa,
   go.cost = opt.cost == "makespan" ? product::Cost::Makespan : product::Cost::Sum;
   go.weight = opt.weight;
   if (!(opt.time_limit >= 0)) throw BadInput(fmt::format("--time-limit {}: must be >= 0 (0: no limit)", opt.time_limit));
-  if (opt.time_limit > 0) go.stop.time_limit_s = opt.time_limit;
+  go.stop.time_limit_s = opt.time_limit > 0 ? opt.time_limit : std::numeric_limits<double>::infinity();
   go.stop.max_memory_bytes = opt.max_memory.empty() ? default_memory_budget() : parse_memory(opt.max_memory);
   if (opt.max_nodes > 0) go.stop.max_stored = opt.max_nodes;
   go.symmetry = opt.symmetry == "on";

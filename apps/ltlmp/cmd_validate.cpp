@@ -19,7 +19,7 @@ namespace {
 
 struct Options {
   std::string scenario, plan;
-  double resolution = 0.01;
+  double resolution = planner::ValidateOptions{}.resolution;   // the library's, 0.01 rad
   std::optional<double> min_clearance;
   std::vector<std::string> package_paths;
 };

@@ -149,6 +149,41 @@ TEST_CASE("front door: the library's options have ltlmp plan's defaults", "[plan
   CHECK(help.out.find("(default 2)") != std::string::npos);
 }
 
+TEST_CASE("front door: task-plan's and validate's library options have the CLI's defaults", "[planner][front_door]") {
+  // ltlmp task-plan takes its defaults from TaskPlanOptions{}, ltlmp
+  // validate from ValidateOptions{} (apps/ltlmp/cmd_task_plan.cpp,
+  // cmd_validate.cpp); docs/cli.md states these.
+  const planner::TaskPlanOptions to;
+  CHECK(to.abstraction.empty());
+  CHECK(to.semantics == automaton::Semantics::CoSafe);
+  CHECK(to.guide.strategy == product::Strategy::Auto);
+  CHECK(to.guide.cost == product::Cost::Sum);
+  CHECK(to.guide.weight == 2.0);
+  CHECK(to.guide.stop.time_limit_s == 60.0);
+  CHECK(to.guide.stop.max_memory_bytes == search::default_memory_budget());
+  CHECK(to.guide.stop.max_stored == std::numeric_limits<std::uint64_t>::max());
+  CHECK(to.guide.symmetry);
+  CHECK(to.relevance);
+  CHECK_FALSE(to.product_size);
+  const planner::ValidateOptions vo;
+  CHECK(vo.resolution == 0.01);
+  CHECK_FALSE(vo.min_clearance.has_value());
+  // The library's plan of a task is the CLI's with no options.
+  const std::string file = scenario("baxter.yaml");
+  const fs::path dir = scratch("task_plan");
+  const auto cli = test::run_ltlmp("task-plan " + file + " --task phi4 -q --json " + (dir / "cli.json").string());
+  REQUIRE(cli.rc == 0);
+  auto loaded = scene::load_scenario_file(file);
+  REQUIRE(loaded);
+  const auto dfa = planner::task_dfa(*loaded.scenario, file, "phi4", "", to.semantics);
+  const auto r = planner::task_plan(*loaded.scenario, dfa.dfa, dfa.formula, to);
+  REQUIRE(r.solved());
+  auto a = untimed(slurp(dir / "cli.json")), b = untimed(planner::to_json(r.plan));
+  for (auto* j : {&a, &b})
+    for (const char* k : {"peak_bytes", "bytes_per_node"}) (*j)["stats"].erase(k);
+  CHECK(a == b);
+}
+
 TEST_CASE("front door: a request the scene cannot take names its option", "[planner][front_door]") {
   const std::string file = scenario("baxter.yaml");
   auto loaded = scene::load_scenario_file(file);

@@ -14,6 +14,7 @@
 #include <ltlmp/planner/plan_file.hpp>
 #include <ltlmp/product/guide.hpp>
 #include <ltlmp/scene/scenario.hpp>
+#include <ltlmp/search/memory.hpp>
 
 namespace ltlmp::planner {
 
@@ -32,6 +33,18 @@ TaskDfa task_dfa(const scene::Scenario& scenario, const std::string& source, con
                  const std::string& formula, automaton::Semantics semantics,
                  automaton::Tier tier = automaton::Tier::Auto);
 
+// `ltlmp task-plan`'s guide search: auto, 60 s, half the physical memory
+// (product::GuideOptions{} itself is the search library's: Dijkstra, no
+// budget).
+inline product::GuideOptions task_plan_guide() {
+  product::GuideOptions g;
+  g.strategy = product::Strategy::Auto;
+  g.stop.time_limit_s = 60.0;
+  g.stop.max_memory_bytes = search::default_memory_budget();
+  return g;
+}
+
+// The defaults are `ltlmp task-plan`'s (tests/planner/front_door_test.cpp).
 struct TaskPlanOptions {
   // "manipulation", "naive" or "multi"; empty: the scene's default ("multi"
   // when it declares robot.arms, else "manipulation").
@@ -39,7 +52,7 @@ struct TaskPlanOptions {
   automaton::Semantics semantics = automaton::Semantics::CoSafe;  // recorded in the plan file
   // Strategy, weight, budgets (stop: time, memory, stored nodes, cancel),
   // symmetry, progress, a caller's heuristic.
-  product::GuideOptions guide;
+  product::GuideOptions guide = task_plan_guide();
   // Also explore the whole reachable product (the thesis' |P|) within the
   // same memory budget.
   bool product_size = false;
