@@ -647,10 +647,13 @@ void bind_plan(py::module_& m) {
                          : fmt::format("<ValidationReport invalid: {} problems>", r.problems.size());
       });
 
+  // `ltlmp task-plan`'s defaults, which are the library's (TaskPlanOptions{}).
+  const planner::TaskPlanOptions td;
   m.def("task_plan", &task_plan, py::arg("scenario"), py::arg("task") = py::none(), py::arg("formula") = py::none(),
-        py::kw_only(), py::arg("search") = "auto", py::arg("abstraction") = py::none(),
-        py::arg("weight") = 2.0, py::arg("semantics") = "cosafe", py::arg("automaton") = "auto",
-        py::arg("time_limit") = 60.0, py::arg("max_memory") = py::none(), py::arg("max_nodes") = py::none(),
+        py::kw_only(), py::arg("search") = std::string(product::to_string(td.guide.strategy)),
+        py::arg("abstraction") = py::none(), py::arg("weight") = td.guide.weight, py::arg("semantics") = "cosafe",
+        py::arg("automaton") = "auto", py::arg("time_limit") = td.guide.stop.time_limit_s,
+        py::arg("max_memory") = py::none(), py::arg("max_nodes") = py::none(),
         py::arg("symmetry") = true, py::arg("product_size") = false, py::arg("heuristic") = py::none(),
         py::arg("admissible") = false, py::arg("relevance") = true, py::arg("cost") = "sum",
         "task_plan(scenario, task=None, formula=None, *, search='auto', abstraction=None, ...) -> Plan\n\n"
