@@ -4,4 +4,4 @@
 # its place, <ltlmp/planner/plan_file.hpp>, and its namespace, planner::.
 ltlmp_add_library(plan_file
   SOURCES src/plan_file.cpp
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json $<BUILD_INTERFACE:ltlmp_detail>)

@@ -1,5 +1,7 @@
 #include <ltlmp/ltl/task_file.hpp>
 
+#include <ltlmp/detail/read_file.hpp>
+
 #include <fstream>
 #include <sstream>
 
@@ -26,15 +28,13 @@ TaskFile task_text(std::string_view text, std::string_view source) {
 }
 
 TaskFile read_task_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  const auto text = ltlmp::detail::read_file(path);
+  if (!text) {
     TaskFile r;
     r.error = "cannot read formula file '" + path.string() + "'";
     return r;
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return task_text(buffer.str(), path.string());
+  return task_text(*text, path.string());
 }
 
 }  // namespace ltlmp::ltl

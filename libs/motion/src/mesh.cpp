@@ -1,6 +1,8 @@
 // Mesh files (assimp) and convex hulls (qhull, reentrant C API).
 #include "ltlmp/motion/mesh.hpp"
 
+#include <ltlmp/detail/read_file.hpp>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -97,10 +99,7 @@ void collect(const aiScene& scene, const aiNode& node, const Eigen::Affine3d& to
 // array it names, and no count or index exceeds the file's size in bytes (no
 // array of the file can have more elements than that).
 void check_collada(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = std::move(buffer).str();
+  const std::string text = ltlmp::detail::read_file(file).value_or(std::string());
   const auto start = text.find_first_not_of(" \t\r\n");
   if (start == std::string::npos || text[start] != '<') return;
   tinyxml2::XMLDocument doc;

@@ -1,5 +1,7 @@
 #include "ltlmp/motion/resources.hpp"
 
+#include <ltlmp/detail/read_file.hpp>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -23,11 +25,9 @@ bool is_file(const fs::path& p) {
 
 // The <name> of a package.xml, or "" (a crude read: the first <name>...</name>).
 std::string package_name(const fs::path& manifest) {
-  std::ifstream in(manifest);
-  if (!in) return {};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const auto read = ltlmp::detail::read_file(manifest);
+  if (!read) return {};
+  const std::string& text = *read;
   const auto a = text.find("<name>");
   if (a == std::string::npos) return {};
   const auto b = text.find("</name>", a);

@@ -2,6 +2,8 @@
 // key.
 #include <ltlmp/planner/plan_file.hpp>
 
+#include <ltlmp/detail/read_file.hpp>
+
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -425,15 +427,13 @@ PlanFileResult parse_plan(std::string_view text, std::string_view source) {
 }
 
 PlanFileResult read_plan_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) {
+  const auto text = ltlmp::detail::read_file(path);
+  if (!text) {
     PlanFileResult r;
     r.error = "cannot read plan file '" + path.string() + "'";
     return r;
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_plan(buffer.str(), path.string());
+  return parse_plan(*text, path.string());
 }
 
 }  // namespace ltlmp::planner

@@ -3,6 +3,8 @@
 // refused file changes nothing.
 #include <ltlmp/scene/load.hpp>
 
+#include <ltlmp/detail/read_file.hpp>
+
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -316,11 +318,9 @@ LoadResult load_scenario_string(std::string_view yaml, std::string_view source) 
 }
 
 LoadResult load_scenario_file(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) return {std::nullopt, file.string() + ": cannot open file"};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return load_scenario_string(ss.str(), file.string());
+  const auto text = ltlmp::detail::read_file(file);
+  if (!text) return {std::nullopt, file.string() + ": cannot open file"};
+  return load_scenario_string(*text, file.string());
 }
 
 }  // namespace ltlmp::scene

@@ -1,5 +1,7 @@
 #include <ltlmp/sweep/provenance.hpp>
 
+#include <ltlmp/detail/read_file.hpp>
+
 #include <array>
 #include <cstdint>
 #include <fmt/core.h>
@@ -95,11 +97,9 @@ std::string sha256(std::string_view bytes) {
 }
 
 std::string sha256_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot read it to hash it");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return sha256(ss.str());
+  const auto text = ltlmp::detail::read_file(file);
+  if (!text) throw std::runtime_error(file.string() + ": cannot read it to hash it");
+  return sha256(*text);
 }
 
 nlohmann::json provenance(const Run& run, const motion::World* world) {
