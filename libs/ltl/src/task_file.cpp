@@ -28,13 +28,8 @@ TaskFile task_text(std::string_view text, std::string_view source) {
 }
 
 TaskFile read_task_file(const std::filesystem::path& path) {
-  const auto text = ltlmp::detail::read_file(path);
-  if (!text) {
-    TaskFile r;
-    r.error = "cannot read formula file '" + path.string() + "'";
-    return r;
-  }
-  return task_text(*text, path.string());
+  return ltlmp::detail::parse_file<TaskFile>(
+      path, "formula file", [](const std::string& text, const std::string& source) { return task_text(text, source); });
 }
 
 }  // namespace ltlmp::ltl

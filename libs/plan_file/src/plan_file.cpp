@@ -427,13 +427,8 @@ PlanFileResult parse_plan(std::string_view text, std::string_view source) {
 }
 
 PlanFileResult read_plan_file(const std::filesystem::path& path) {
-  const auto text = ltlmp::detail::read_file(path);
-  if (!text) {
-    PlanFileResult r;
-    r.error = "cannot read plan file '" + path.string() + "'";
-    return r;
-  }
-  return parse_plan(*text, path.string());
+  return ltlmp::detail::parse_file<PlanFileResult>(
+      path, "plan file", [](const std::string& text, const std::string& source) { return parse_plan(text, source); });
 }
 
 }  // namespace ltlmp::planner

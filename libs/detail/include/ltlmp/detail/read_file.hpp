@@ -22,4 +22,15 @@ inline std::optional<std::string> read_file(const std::filesystem::path& path) {
   return std::move(buffer).str();
 }
 
+// parse(text, path) of the file's text, or a result R whose `error` says
+// "cannot read WHAT 'PATH'" (the readers whose results carry an error
+// string: plan files, formula files).
+template <class R, class Parse>
+R parse_file(const std::filesystem::path& path, const char* what, Parse&& parse) {
+  if (auto text = read_file(path)) return parse(*text, path.string());
+  R r;
+  r.error = std::string("cannot read ") + what + " '" + path.string() + "'";
+  return r;
+}
+
 }  // namespace ltlmp::detail
