@@ -11,6 +11,21 @@ motion::StopCondition RunContext::stop_within(double seconds) const {
   return stop;
 }
 
+search::StopCondition RunContext::budgets() const {
+  search::StopCondition c;
+  c.time_limit_s = opt.time_limit_s;
+  c.max_memory_bytes = opt.max_memory_bytes;
+  c.max_stored = opt.max_stored;
+  c.cancel = opt.cancel;
+  return c;
+}
+
+search::StopCondition RunContext::remaining() const {
+  search::StopCondition c = budgets();
+  c.time_limit_s = std::max(0.0, left());
+  return c;
+}
+
 motion::MotionResult RunContext::plan(const motion::MotionQuery& q, double left_s) {
   auto res = backend.plan(q, stop_within(std::min(opt.query_time_s, left_s)));
   ++result.queries;

@@ -18,6 +18,7 @@
 
 #include <ltlmp/motion/backend.hpp>
 #include <ltlmp/planner/synergistic.hpp>
+#include <ltlmp/search/stop.hpp>
 
 namespace ltlmp::planner::detail {
 
@@ -34,6 +35,11 @@ struct RunContext {
   [[nodiscard]] double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0).count(); }
   [[nodiscard]] double left() const { return opt.time_limit_s - elapsed(); }
   [[nodiscard]] bool cancelled() const { return opt.cancel && opt.cancel->load(std::memory_order_relaxed); }
+  // The run's termination condition (time limit, memory, stored nodes,
+  // interrupt) as the options give it: what a stop is described against.
+  [[nodiscard]] search::StopCondition budgets() const;
+  // The same with what is left of the time: every search inside the run.
+  [[nodiscard]] search::StopCondition remaining() const;
   // The stop condition of a query of at most `seconds`, interruptible.
   [[nodiscard]] motion::StopCondition stop_within(double seconds) const;
   // backend.plan(q) under min(query time, what is left), counted in
