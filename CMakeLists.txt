@@ -18,6 +18,12 @@ option(LTLMP_BUILD_VIEWER "Build ltlmp::viewer (needs three.js: Debian's libjs-t
 option(LTLMP_TSAN "Build with ThreadSanitizer (the tsan preset: tests/concurrency only)" OFF)
 option(LTLMP_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; the fuzz preset)" OFF)
 option(LTLMP_WERROR "Treat warnings in ltlmp's own code as errors" ON)
+# Unity batches for the tests, the CLI and the Python module (docs/building.md,
+# "Build time"): their files share Catch2, CLI11, pybind11 and the libraries'
+# headers, parsed once per batch instead of once per file. The libraries
+# themselves are built file by file (their files are what users embed).
+option(LTLMP_UNITY "Build tests, CLI and Python module in unity batches" ON)
+set(LTLMP_UNITY_BATCH 8 CACHE STRING "Source files per unity translation unit")
 # On by default; skipped with a message when pybind11 or the Python headers
 # are missing (python/CMakeLists.txt), and in sanitizer builds (an ASan
 # module needs libasan preloaded into the interpreter).

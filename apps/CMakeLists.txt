@@ -14,6 +14,8 @@ add_executable(ltlmp ltlmp/main.cpp ltlmp/command.cpp ltlmp/task_input.cpp ltlmp
                ltlmp/output.cpp ltlmp/interrupt.cpp
                ${LTLMP_COMMAND_SOURCES})
 target_compile_definitions(ltlmp PRIVATE LTLMP_HAVE_VIEWER=${have_viewer})
+# Unity batches (LTLMP_UNITY): the commands share CLI11 and the libraries' headers.
+set_target_properties(ltlmp PROPERTIES UNITY_BUILD ${LTLMP_UNITY} UNITY_BUILD_BATCH_SIZE ${LTLMP_UNITY_BATCH})
 target_link_libraries(ltlmp PRIVATE ltlmp_warnings ltlmp_sanitizers CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json)
 foreach(lib IN LISTS LTLMP_LIBRARIES)

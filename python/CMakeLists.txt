@@ -25,6 +25,8 @@ message(STATUS "ltlmp: Python module for ${Python_EXECUTABLE} (${Python_VERSION}
 set(LTLMP_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/ltlmp)
 file(GLOB LTLMP_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(ltlmp_python MODULE ${LTLMP_PYTHON_SOURCES})
+# Unity batches (LTLMP_UNITY): the bindings share pybind11's headers.
+set_target_properties(ltlmp_python PROPERTIES UNITY_BUILD ${LTLMP_UNITY} UNITY_BUILD_BATCH_SIZE ${LTLMP_UNITY_BATCH})
 set_target_properties(ltlmp_python PROPERTIES
   OUTPUT_NAME _ltlmp
   LIBRARY_OUTPUT_DIRECTORY ${LTLMP_PYTHON_PACKAGE_DIR}

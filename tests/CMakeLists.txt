@@ -12,6 +12,11 @@ function(ltlmp_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} Catch2::Catch2WithMain
                         ltlmp_warnings ltlmp_sanitizers)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
+  # Unity batches (LTLMP_UNITY): Catch2 v2 is one 17,000-line header that
+  # every test file parses, beside fmt and the libraries' headers. Helpers
+  # in a test file's anonymous namespace share a batch with the others':
+  # give them names of their own.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${LTLMP_UNITY} UNITY_BUILD_BATCH_SIZE ${LTLMP_UNITY_BATCH})
   target_compile_definitions(${name} PRIVATE
     LTLMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LTLMP_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -23,7 +23,8 @@
 #include "output.hpp"
 #include "task_input.hpp"
 
-namespace ltlmp::cli {
+// Its own namespace: unity batches (LTLMP_UNITY) put commands in one file.
+namespace ltlmp::cli::cmd_plan {
 namespace {
 
 std::string on_off(bool b) { return b ? "on" : "off"; }
@@ -246,4 +247,4 @@ Runner setup(CLI::App& app) {
 const Registration reg{"plan", "plan a task and its motions with the synergistic planner (thesis Ch. 4)", setup};
 
 }  // namespace
-}  // namespace ltlmp::cli
+}  // namespace ltlmp::cli::cmd_plan

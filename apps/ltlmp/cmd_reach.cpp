@@ -25,7 +25,8 @@
 #include "html_output.hpp"
 #include "output.hpp"
 
-namespace ltlmp::cli {
+// Its own namespace: unity batches (LTLMP_UNITY) put commands in one file.
+namespace ltlmp::cli::cmd_reach {
 namespace {
 
 struct Options {
@@ -146,4 +147,4 @@ const Registration reg{"reach", "for every location x object x grasp: reachable,
                        setup};
 
 }  // namespace
-}  // namespace ltlmp::cli
+}  // namespace ltlmp::cli::cmd_reach

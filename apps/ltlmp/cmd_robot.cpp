@@ -25,7 +25,8 @@
 
 #include "command.hpp"
 
-namespace ltlmp::cli {
+// Its own namespace: unity batches (LTLMP_UNITY) put commands in one file.
+namespace ltlmp::cli::cmd_robot {
 namespace {
 
 namespace fs = std::filesystem;
@@ -369,4 +370,4 @@ Runner setup(CLI::App& app) {
 const Registration reg{"robot", "show what ltlmp reads of a robot description (URDF, SRDF, meshes)", setup};
 
 }  // namespace
-}  // namespace ltlmp::cli
+}  // namespace ltlmp::cli::cmd_robot

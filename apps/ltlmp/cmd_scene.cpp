@@ -14,7 +14,8 @@
 
 #include "command.hpp"
 
-namespace ltlmp::cli {
+// Its own namespace: unity batches (LTLMP_UNITY) put commands in one file.
+namespace ltlmp::cli::cmd_scene {
 namespace {
 
 struct Options {
@@ -97,4 +98,4 @@ Runner setup(CLI::App& app) {
 const Registration reg{"scene", "scenes for a robot: `scene init` writes one that plans as written", setup};
 
 }  // namespace
-}  // namespace ltlmp::cli
+}  // namespace ltlmp::cli::cmd_scene

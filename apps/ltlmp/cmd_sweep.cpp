@@ -34,7 +34,8 @@
 #include "interrupt.hpp"
 #include "output.hpp"
 
-namespace ltlmp::cli {
+// Its own namespace: unity batches (LTLMP_UNITY) put commands in one file.
+namespace ltlmp::cli::cmd_sweep {
 namespace {
 
 struct Options {
@@ -286,4 +287,4 @@ Runner setup(CLI::App& app) {
 const Registration reg{"sweep", "benchmark sweeps: shards, records, OMPL logs (docs/benchmarking.md)", setup};
 
 }  // namespace
-}  // namespace ltlmp::cli
+}  // namespace ltlmp::cli::cmd_sweep

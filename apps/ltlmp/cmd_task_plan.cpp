@@ -20,7 +20,8 @@
 #include "output.hpp"
 #include "task_input.hpp"
 
-namespace ltlmp::cli {
+// Its own namespace: unity batches (LTLMP_UNITY) put commands in one file.
+namespace ltlmp::cli::cmd_task_plan {
 namespace {
 
 // The defaults are the library's (planner::TaskPlanOptions{}), which are
@@ -185,4 +186,4 @@ Runner setup(CLI::App& app) {
 const Registration reg{"task-plan", "plan a guide for a scenario's task on the abstraction x DFA product", setup};
 
 }  // namespace
-}  // namespace ltlmp::cli
+}  // namespace ltlmp::cli::cmd_task_plan

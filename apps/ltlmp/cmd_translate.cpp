@@ -13,7 +13,8 @@
 #include "command.hpp"
 #include "task_input.hpp"
 
-namespace ltlmp::cli {
+// Its own namespace: unity batches (LTLMP_UNITY) put commands in one file.
+namespace ltlmp::cli::cmd_translate {
 namespace {
 
 struct Options {
@@ -169,4 +170,4 @@ Runner setup(CLI::App& app) {
 const Registration reg{"translate", "Translate an LTL formula into its minimal DFA", setup};
 
 }  // namespace
-}  // namespace ltlmp::cli
+}  // namespace ltlmp::cli::cmd_translate

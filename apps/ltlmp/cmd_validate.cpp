@@ -14,7 +14,8 @@
 #include "command.hpp"
 #include "plan_input.hpp"
 
-namespace ltlmp::cli {
+// Its own namespace: unity batches (LTLMP_UNITY) put commands in one file.
+namespace ltlmp::cli::cmd_validate {
 namespace {
 
 struct Options {
@@ -81,4 +82,4 @@ Runner setup(CLI::App& app) {
 const Registration reg{"validate", "check a plan file against a scenario (steps, word, motions)", setup};
 
 }  // namespace
-}  // namespace ltlmp::cli
+}  // namespace ltlmp::cli::cmd_validate

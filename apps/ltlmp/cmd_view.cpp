@@ -14,7 +14,8 @@
 #include "html_output.hpp"
 #include "output.hpp"
 
-namespace ltlmp::cli {
+// Its own namespace: unity batches (LTLMP_UNITY) put commands in one file.
+namespace ltlmp::cli::cmd_view {
 namespace {
 
 struct Options {
@@ -61,4 +62,4 @@ const Registration reg{"view", "write a plan as a self-contained HTML replay (3D
                        setup};
 
 }  // namespace
-}  // namespace ltlmp::cli
+}  // namespace ltlmp::cli::cmd_view

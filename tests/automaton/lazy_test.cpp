@@ -15,7 +15,7 @@ using automaton::Tier;
 
 namespace {
 
-test::Word random_word(std::mt19937& rng, unsigned props, std::size_t len) {
+test::Word lazy_random_word(std::mt19937& rng, unsigned props, std::size_t len) {
   std::uniform_int_distribution<std::uint64_t> letter(0, (std::uint64_t{1} << props) - 1);
   test::Word w(len);
   for (auto& l : w) l = letter(rng);
@@ -57,7 +57,7 @@ TEST_CASE("lazy and explicit DFAs agree on acceptance, sink and mandatory propos
       REQUIRE(lz.on_the_fly());
       REQUIRE(lz.aps() == ex.aps());
       for (int i = 0; i < 20; ++i, ++words) {
-        const test::Word w = random_word(rng, props, rng() % 7);
+        const test::Word w = lazy_random_word(rng, props, rng() % 7);
         const automaton::State se = run(ex, w), sl = run(lz, w);
         const bool acc = ex.accepting(se);
         accepted += acc;
@@ -88,11 +88,11 @@ TEST_CASE("explicit mandatory propositions occur in every accepted continuation"
     REQUIRE(ex.dfa);
     const automaton::Dfa& d = *ex.dfa;
     for (int i = 0; i < 10; ++i) {
-      const test::Word u = random_word(rng, props, rng() % 4);
+      const test::Word u = lazy_random_word(rng, props, rng() % 4);
       const automaton::State s = run(d, u);
       const Letter m = d.mandatory(s);
       for (int k = 0; k < 30; ++k) {
-        const test::Word v = random_word(rng, props, 1 + rng() % 5);
+        const test::Word v = lazy_random_word(rng, props, 1 + rng() % 5);
         automaton::State t = s;
         Letter seen = 0;
         for (std::uint64_t l : v) {
@@ -186,7 +186,7 @@ TEST_CASE("lazy landmark clauses: every accepted continuation makes one of each 
       const ltl::Formula f = test::random_formula(rng, props, 4, sem == Semantics::CoSafe);
       const auto [ex, lz] = both_tiers(f, sem);
       for (int i = 0; i < 8; ++i) {
-        const test::Word u = random_word(rng, props, rng() % 4);
+        const test::Word u = lazy_random_word(rng, props, rng() % 4);
         const automaton::State sl = run(lz, u), se = run(ex, u);
         const std::vector<Letter> cs = lz.clauses(sl);
         for (Letter c : cs) multi += std::popcount(c) > 1;
@@ -201,7 +201,7 @@ TEST_CASE("lazy landmark clauses: every accepted continuation makes one of each 
         }
         if (!dead) CHECK((lz.mandatory(sl) & ~units) == 0);
         for (int k = 0; k < 30; ++k) {
-          const test::Word v = random_word(rng, props, 1 + rng() % 5);
+          const test::Word v = lazy_random_word(rng, props, 1 + rng() % 5);
           automaton::State t = se;
           Letter seen = 0;
           for (std::uint64_t l : v) {

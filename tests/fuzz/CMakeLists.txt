@@ -7,8 +7,11 @@ if(NOT TARGET ltlmp::sweep)
   return()   # LTLMP_ONLY builds without the planner and sweeps
 endif()
 set(fuzz_targets formula hoa scenario geometry urdf srdf mesh plan sweep)
+# The replay driver compiled once for all nine.
+add_library(ltlmp_fuzz_replay_main OBJECT replay_main.cpp)
+target_link_libraries(ltlmp_fuzz_replay_main PRIVATE ltlmp_warnings ltlmp_sanitizers)
 foreach(t IN LISTS fuzz_targets)
-  add_executable(replay_${t} replay_main.cpp ${PROJECT_SOURCE_DIR}/fuzz/targets/${t}.cpp)
+  add_executable(replay_${t} $<TARGET_OBJECTS:ltlmp_fuzz_replay_main> ${PROJECT_SOURCE_DIR}/fuzz/targets/${t}.cpp)
   target_compile_definitions(replay_${t} PRIVATE LTLMP_FUZZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(replay_${t} PRIVATE ltlmp_warnings ltlmp_sanitizers ltlmp::planner ltlmp::sweep)
   set(inputs ${PROJECT_SOURCE_DIR}/fuzz/corpus/${t})

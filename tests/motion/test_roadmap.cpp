@@ -38,7 +38,7 @@ bool path_collides(const World& w, const WorldState& state, const std::vector<Co
   return false;
 }
 
-void check_path(const World& w, const MotionQuery& q, const MotionResult& r) {
+void roadmap_check_path(const World& w, const MotionQuery& q, const MotionResult& r) {
   REQUIRE(r.path.size() >= 2);
   CHECK(r.path.front() == q.start);
   REQUIRE(r.goal_index < q.goals.size());
@@ -121,7 +121,7 @@ TEST_CASE("Roadmap reuse never trusts validity marks from another world state", 
     r = backend.plan(candidate, StopCondition::within(10.0));
     INFO(r.message);
     REQUIRE(r);
-    check_path(*w, candidate, r);
+    roadmap_check_path(*w, candidate, r);
     blocked = blocking_state(*w, candidate, r.path);
     if (blocked) {
       q = candidate;
@@ -140,14 +140,14 @@ TEST_CASE("Roadmap reuse never trusts validity marks from another world state", 
   const auto r2 = backend.plan(q2, StopCondition::within(10.0));
   INFO(r2.message);
   REQUIRE(r2);
-  check_path(*w, q2, r2);
+  roadmap_check_path(*w, q2, r2);
   CHECK(r2.path != r.path);
 
   // And back: the marks made in the new state are not trusted in the old one.
   const auto r3 = backend.plan(*q, StopCondition::within(10.0));
   INFO(r3.message);
   REQUIRE(r3);
-  check_path(*w, *q, r3);
+  roadmap_check_path(*w, *q, r3);
 }
 
 TEST_CASE("Roadmap reuse after a change of held object", "[motion][ompl][roadmap]") {
@@ -162,13 +162,13 @@ TEST_CASE("Roadmap reuse after a change of held object", "[motion][ompl][roadmap
     const auto r = backend.plan(move, StopCondition::within(10.0));
     INFO(r.message);
     REQUIRE(r);
-    check_path(*w, move, r);
+    roadmap_check_path(*w, move, r);
 
     const MotionQuery hold = ltlmp::motion::test::carry(*w, l3, l2, can, r.goal_index);
     const auto h = backend.plan(hold, StopCondition::within(10.0));
     INFO(h.message);
     REQUIRE(h);
-    check_path(*w, hold, h);  // the held can included
+    roadmap_check_path(*w, hold, h);  // the held can included
     CHECK(backend.roadmap_size(can) > 0);
 
     WorldState after = w->initial;
@@ -180,7 +180,7 @@ TEST_CASE("Roadmap reuse after a change of held object", "[motion][ompl][roadmap
     const auto n = backend.plan(next, StopCondition::within(10.0));
     INFO(n.message);
     REQUIRE(n);
-    check_path(*w, next, n);
+    roadmap_check_path(*w, next, n);
   }
   CHECK(backend.roadmaps() == 2);
   CHECK(backend.roadmap_size(std::nullopt) > 0);
@@ -234,7 +234,7 @@ TEST_CASE("Roadmap query that fails resumes and the roadmap stays under its cap"
   INFO(s.message);
   REQUIRE(s);
   CHECK(!s.resumed);
-  check_path(*w, other, s);
+  roadmap_check_path(*w, other, s);
   CHECK(backend.kept() == 0);
 
   CHECK(backend.plan(q, StopCondition::within(0.05)).status == MotionStatus::timeout);
@@ -268,7 +268,7 @@ TEST_CASE("Roadmap mode reports bad queries like fresh mode", "[motion][ompl][ro
   INFO(ok.message);
   REQUIRE(ok);
   CHECK(ok.goal_index == 1);
-  check_path(*w, q, ok);
+  roadmap_check_path(*w, q, ok);
 }
 
 TEST_CASE("Motion reuse names are parsed and a bad one is rejected by name", "[motion][roadmap]") {

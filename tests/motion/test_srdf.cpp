@@ -29,13 +29,13 @@ using Catch::Contains;
 
 namespace {
 
-fs::path robots() { return fs::path(LTLMP_SOURCE_DIR) / "data/robots/example-robot-data/robots"; }
+fs::path srdf_robots() { return fs::path(LTLMP_SOURCE_DIR) / "data/robots/example-robot-data/robots"; }
 
 struct UrdfNames {
   std::vector<std::string> links, joints;
 };
 
-UrdfNames urdf_names(const fs::path& urdf) {
+UrdfNames srdf_urdf_names(const fs::path& urdf) {
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf.string());
   REQUIRE(model);
   UrdfNames n;
@@ -70,7 +70,7 @@ class TempDir {
 
 // The published Panda URDF, for the bad-name cases below.
 const UrdfInfo& panda() {
-  static const UrdfInfo info = RobotModel::inspect(robots() / "panda_description/urdf/panda.urdf");
+  static const UrdfInfo info = RobotModel::inspect(srdf_robots() / "panda_description/urdf/panda.urdf");
   return info;
 }
 
@@ -114,10 +114,10 @@ TEST_CASE("every published SRDF parses to the counts grep finds", "[srdf]") {
       {"ur_description/srdf/ur5_gripper.srdf", {0, 17, 0}},
       {"ur_description/srdf/ur5_joint_limited_robot.srdf", {0, 13, 0}},
   };
-  REQUIRE(fs::is_directory(robots()));
+  REQUIRE(fs::is_directory(srdf_robots()));
   std::vector<std::string> found;
-  for (const auto& e : fs::recursive_directory_iterator(robots()))
-    if (e.path().extension() == ".srdf") found.push_back(fs::relative(e.path(), robots()).generic_string());
+  for (const auto& e : fs::recursive_directory_iterator(srdf_robots()))
+    if (e.path().extension() == ".srdf") found.push_back(fs::relative(e.path(), srdf_robots()).generic_string());
   std::sort(found.begin(), found.end());
   std::vector<std::string> listed;
   for (const auto& [rel, counts] : expected) listed.push_back(rel);
@@ -126,8 +126,8 @@ TEST_CASE("every published SRDF parses to the counts grep finds", "[srdf]") {
 
   for (const auto& [rel, counts] : expected) {
     INFO(rel);
-    const Srdf s = read_srdf(robots() / rel);
-    CHECK(s.file == robots() / rel);
+    const Srdf s = read_srdf(srdf_robots() / rel);
+    CHECK(s.file == srdf_robots() / rel);
     CHECK(s.groups.size() == counts.groups);
     CHECK(s.disabled.size() == counts.disabled);
     CHECK(s.group_states.size() == counts.group_states);
@@ -136,7 +136,7 @@ TEST_CASE("every published SRDF parses to the counts grep finds", "[srdf]") {
 }
 
 TEST_CASE("panda.srdf: groups and default state and end effector and disabled pairs", "[srdf]") {
-  const Srdf s = read_srdf(robots() / "panda_description/srdf/panda.srdf");
+  const Srdf s = read_srdf(srdf_robots() / "panda_description/srdf/panda.srdf");
   CHECK(s.robot_name == "panda");
 
   REQUIRE(s.group("arm") != nullptr);
@@ -178,7 +178,7 @@ TEST_CASE("panda.srdf: groups and default state and end effector and disabled pa
 }
 
 TEST_CASE("pr2.srdf: chains and virtual and passive joints and end effectors", "[srdf]") {
-  const Srdf s = read_srdf(robots() / "pr2_description/srdf/pr2.srdf");
+  const Srdf s = read_srdf(srdf_robots() / "pr2_description/srdf/pr2.srdf");
   CHECK(s.robot_name == "pr2");
   REQUIRE(s.group("left_arm") != nullptr);
   using Chain = std::pair<std::string, std::string>;
@@ -214,9 +214,9 @@ TEST_CASE("published SRDFs name only links and joints of their URDFs", "[srdf]")
   };
   for (const auto& [srdf, urdf] : pairs) {
     INFO(srdf << " against " << urdf);
-    Srdf s = read_srdf(robots() / srdf);
+    Srdf s = read_srdf(srdf_robots() / srdf);
     const std::size_t groups = s.groups.size(), pairs_read = s.disabled.size();
-    CHECK(check_srdf(s, RobotModel::inspect(robots() / urdf)).empty());
+    CHECK(check_srdf(s, RobotModel::inspect(srdf_robots() / urdf)).empty());
     CHECK(s.warnings.empty());
     CHECK(s.skipped.empty());
     CHECK(s.groups.size() == groups);
@@ -228,9 +228,9 @@ TEST_CASE("baxter_manipulation.srdf prefixes its joint names with baxter/ unlike
   // The published pair disagrees: the SRDF's group "whole_body" and state
   // "neutral" name "baxter/head_pan", ..., the URDF "head_pan", .... Its
   // collision pairs do name the URDF's links.
-  const UrdfNames n = urdf_names(robots() / "baxter_description/urdf/baxter.urdf");
-  const UrdfInfo info = RobotModel::inspect(robots() / "baxter_description/urdf/baxter.urdf");
-  const fs::path file = robots() / "baxter_description/srdf/baxter_manipulation.srdf";
+  const UrdfNames n = srdf_urdf_names(srdf_robots() / "baxter_description/urdf/baxter.urdf");
+  const UrdfInfo info = RobotModel::inspect(srdf_robots() / "baxter_description/urdf/baxter.urdf");
+  const fs::path file = srdf_robots() / "baxter_description/srdf/baxter_manipulation.srdf";
   const Srdf s = read_srdf(file);
   // strip_robot_prefix reads them as the URDF's names: 19 in the group,
   // 19 in the state; the links were right already. One warning each.
@@ -253,7 +253,7 @@ TEST_CASE("baxter_manipulation.srdf prefixes its joint names with baxter/ unlike
 }
 
 TEST_CASE("expand() flattens subgroups", "[srdf]") {
-  const Srdf s = read_srdf(robots() / "panda_description/srdf/panda.srdf");
+  const Srdf s = read_srdf(srdf_robots() / "panda_description/srdf/panda.srdf");
   const Srdf::Expanded e = s.expand("arm_and_hand");
   CHECK(e.joints == std::vector<std::string>{"panda_joint1", "panda_joint2", "panda_joint3", "panda_joint4",
                                              "panda_joint5", "panda_joint6", "panda_joint7", "panda_finger_joint1"});
@@ -614,7 +614,7 @@ TEST_CASE("check_srdf skips what the URDF lacks, one warning line each naming th
 TEST_CASE("check_srdf reads a chain whose base the URDF lacks from the URDF's root, when that moves the same joints",
           "[srdf]") {
   TempDir tmp;
-  const UrdfInfo arm = RobotModel::inspect(robots() / "talos_data/robots/talos_left_arm.urdf");
+  const UrdfInfo arm = RobotModel::inspect(srdf_robots() / "talos_data/robots/talos_left_arm.urdf");
   REQUIRE(arm.root == "arm_left_1_link");
   const auto f = tmp.write("chains.srdf", R"(<robot name="talos">
   <group name="other_joints">
@@ -652,8 +652,8 @@ TEST_CASE("check_srdf reads a chain whose base the URDF lacks from the URDF's ro
 }
 
 TEST_CASE("talos.srdf, written for the whole humanoid, reads with the URDF of the left arm alone", "[srdf]") {
-  const fs::path file = robots() / "talos_data/srdf/talos.srdf";
-  const UrdfInfo arm = RobotModel::inspect(robots() / "talos_data/robots/talos_left_arm.urdf");
+  const fs::path file = srdf_robots() / "talos_data/srdf/talos.srdf";
+  const UrdfInfo arm = RobotModel::inspect(srdf_robots() / "talos_data/robots/talos_left_arm.urdf");
   Srdf s = read_srdf(file);
   CHECK(s.warnings.empty());
   const auto w = check_srdf(s, arm);

@@ -3,6 +3,8 @@
 // reaches, to the right end, which only its right arm reaches. Planned with
 // OMPL over 20 seeds, each plan checked by the independent replay of
 // validate_arm_motions and against the formula; tampered copies are caught.
+#include <algorithm>
+
 #include "seeds.hpp"
 #include "validate_support.hpp"
 
@@ -253,7 +255,13 @@ TEST_CASE("two arms at once: validate checks the pair in lockstep", "[arms][moti
   REQUIRE(k < good.motions.size());
   SECTION("paths of different lengths") {
     PlanFile p = good;
-    p.motions[k].path.insert(p.motions[k].path.begin() + 1, p.motions[k].path.front());
+    // The first configuration twice (built whole: GCC 12's -Warray-bounds
+    // misreads a self-insert's reallocation once inlined in a unity batch).
+    auto& path = p.motions[k].path;
+    std::vector<std::vector<double>> longer(path.size() + 1);
+    std::copy(path.begin(), path.end(), longer.begin() + 1);
+    longer.front() = path.front();
+    path = std::move(longer);
     CHECK(mentions(validate(s, p, w.get()), "their paths differ in length"));
   }
   SECTION("the first motion cannot run with a previous one") {

@@ -21,7 +21,7 @@
 namespace {
 using ltlmp::test::first_grasp;
 int seeds(int n) { return ltlmp::test::seeds(n, 3); }
-std::string data(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
+std::string clutter_data(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
 std::string tmp(const std::string& f) {
   auto dir = std::filesystem::path(LTLMP_BINARY_DIR) / "clutter_test";
   std::filesystem::create_directories(dir);
@@ -31,11 +31,11 @@ std::string tmp(const std::string& f) {
 ltlmp::planner::PlanFile plan_and_validate(const std::string& scene, const std::string& task, int seed,
                                            const std::string& extra = "") {
   const std::string json = tmp(task + "_" + std::to_string(seed) + ".json");
-  auto r = ltlmp::test::run_ltlmp("plan " + data(scene) + " --task " + task + " --seed " + std::to_string(seed) +
+  auto r = ltlmp::test::run_ltlmp("plan " + clutter_data(scene) + " --task " + task + " --seed " + std::to_string(seed) +
                                   " -q --json " + json + extra);
   INFO(r.out);
   REQUIRE(r.rc == 0);
-  auto v = ltlmp::test::run_ltlmp("validate " + data(scene) + " " + json);
+  auto v = ltlmp::test::run_ltlmp("validate " + clutter_data(scene) + " " + json);
   INFO(v.out);
   CHECK(v.rc == 0);
   auto p = ltlmp::planner::read_plan_file(json);
@@ -49,7 +49,7 @@ TEST_CASE("blocker: the first guide fails at T and the plan moves the bottle awa
           "[planner][clutter]") {
   // At task level nothing is in the way: the optimal guide carries the snack
   // straight to T (cost 3) and never touches the bottle.
-  auto t = ltlmp::test::run_ltlmp("task-plan " + data("blocker.yaml") + " --task serve");
+  auto t = ltlmp::test::run_ltlmp("task-plan " + clutter_data("blocker.yaml") + " --task serve");
   INFO(t.out);
   REQUIRE(t.rc == 0);
   CHECK(t.out.find("cost 3 under the initial weights") != std::string::npos);
@@ -73,7 +73,7 @@ TEST_CASE("blocker: the first guide fails at T and the plan moves the bottle awa
 }
 
 TEST_CASE("shelf: both levels are served and the motions are not straight lines (50 seeds)", "[planner][clutter]") {
-  const auto world = ltlmp::motion::load_world(data("shelf.yaml"));
+  const auto world = ltlmp::motion::load_world(clutter_data("shelf.yaml"));
   ltlmp::motion::CollisionScene scene(*world);
   std::size_t bent = 0, total = 0;
   for (int seed = 1; seed <= seeds(50); ++seed) {
@@ -127,7 +127,7 @@ TEST_CASE("cabinet: MOVE segments reach W but no HOLD segment takes the ball thr
   // high in every orientation and the cabinet is otherwise closed, so no
   // path exists for the held ball; the empty gripper's goals at W are in
   // front of the doorway and are reached.
-  const auto world = ltlmp::motion::load_world(data("cabinet.yaml"));
+  const auto world = ltlmp::motion::load_world(clutter_data("cabinet.yaml"));
   const std::size_t ball = *world->object_index("ball"), w = *world->location_index("W"),
                     b = *world->location_index("B");
   CHECK(world->object_width(ball) > 0.095);
@@ -161,7 +161,7 @@ TEST_CASE("cabinet: the first guide stows the ball in the cabinet and the plan p
           "[planner][clutter]") {
   // At task level W is the cheaper destination (cost 3; V needs the cup
   // moved first: cost 7).
-  auto t = ltlmp::test::run_ltlmp("task-plan " + data("cabinet.yaml") + " --task stow");
+  auto t = ltlmp::test::run_ltlmp("task-plan " + clutter_data("cabinet.yaml") + " --task stow");
   INFO(t.out);
   REQUIRE(t.rc == 0);
   CHECK(t.out.find("cost 3 under the initial weights") != std::string::npos);
@@ -183,7 +183,7 @@ TEST_CASE("cabinet: the first guide stows the ball in the cabinet and the plan p
 
 TEST_CASE("cabinet: carrying the ball into the cabinet has no motions and the planner runs out of time",
           "[planner][clutter]") {
-  auto r = ltlmp::test::run_ltlmp("plan " + data("cabinet.yaml") + " --task ball_in --time-limit 2 --query-time 0.5");
+  auto r = ltlmp::test::run_ltlmp("plan " + clutter_data("cabinet.yaml") + " --task ball_in --time-limit 2 --query-time 0.5");
   INFO(r.out);
   CHECK(r.rc == 1);
   CHECK(r.out.find("plan cabinet: timeout") != std::string::npos);
@@ -194,7 +194,7 @@ TEST_CASE("blocker_fixed: an unmovable blocker makes the task infeasible in a fe
   for (int seed = 1; seed <= seeds(10); ++seed) {
     INFO("seed " << seed);
     const std::string json = tmp("fixed_" + std::to_string(seed) + ".json");
-    auto r = ltlmp::test::run_ltlmp("plan " + data("blocker_fixed.yaml") + " --task serve --seed " +
+    auto r = ltlmp::test::run_ltlmp("plan " + clutter_data("blocker_fixed.yaml") + " --task serve --seed " +
                                     std::to_string(seed) + " --json " + json);
     INFO(r.out);
     CHECK(r.rc == 1);
@@ -227,7 +227,7 @@ TEST_CASE("blocker_fixed: an unmovable blocker makes the task infeasible in a fe
   // With a feasible conjunct beside it, the explanation names the one that
   // has no guide once the geometry's fact is known.
   const std::string json = tmp("fixed_two.json");
-  auto r = ltlmp::test::run_ltlmp("plan " + data("blocker_fixed.yaml") + " --formula 'F(snack@P) & F(snack@serve)' --json " +
+  auto r = ltlmp::test::run_ltlmp("plan " + clutter_data("blocker_fixed.yaml") + " --formula 'F(snack@P) & F(snack@serve)' --json " +
                                   json);
   INFO(r.out);
   CHECK(r.rc == 1);

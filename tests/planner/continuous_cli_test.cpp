@@ -18,7 +18,7 @@
 namespace {
 namespace fs = std::filesystem;
 std::string src(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/" + f; }
-fs::path tmp(const std::string& f) {
+fs::path continuous_tmp(const std::string& f) {
   auto dir = fs::path(LTLMP_BINARY_DIR) / "continuous_cli_test";
   fs::create_directories(dir);
   return dir / f;
@@ -32,7 +32,7 @@ std::size_t count(const std::string& text, const std::string& what) {
 
 TEST_CASE("the turntable plans across the seam, and its plan validates and views", "[planner][cli][continuous]") {
   const std::string scene = src("tests/motion/data/turntable.yaml");
-  const std::string json = tmp("turntable.json").string();
+  const std::string json = continuous_tmp("turntable.json").string();
   auto r = ltlmp::test::run_ltlmp("plan " + scene + " --task to_C -q --seed 3 --json " + json);
   INFO(r.out);
   REQUIRE(r.rc == 0);
@@ -49,7 +49,7 @@ TEST_CASE("the turntable plans across the seam, and its plan validates and views
   auto v = ltlmp::test::run_ltlmp("validate " + scene + " " + json);
   INFO(v.out);
   CHECK(v.rc == 0);
-  auto h = ltlmp::test::run_ltlmp("view " + scene + " " + json + " -q -o " + tmp("turntable.html").string());
+  auto h = ltlmp::test::run_ltlmp("view " + scene + " " + json + " -q -o " + continuous_tmp("turntable.html").string());
   INFO(h.out);
   CHECK(h.rc == 0);
 }
@@ -61,26 +61,26 @@ TEST_CASE("plan, validate and view print the description's warnings once and go 
   yaml << std::ifstream(src("tests/motion/data/turntable.yaml")).rdbuf();
   std::string s = srdf.str(), y = yaml.str();
   s.replace(s.find("</robot>"), 8, "  <disable_collisions link1=\"link1\" link2=\"camera\" reason=\"Never\"/>\n</robot>\n");
-  const fs::path srdf_file = tmp("lax.srdf");
+  const fs::path srdf_file = continuous_tmp("lax.srdf");
   std::ofstream(srdf_file) << s;
   y.replace(y.find("urdf: turntable.urdf"), 20, "urdf: " + src("tests/motion/data/turntable.urdf"));
   y.replace(y.find("srdf: turntable.srdf"), 20, "srdf: " + srdf_file.string());
-  const fs::path scene = tmp("lax.yaml");
+  const fs::path scene = continuous_tmp("lax.yaml");
   std::ofstream(scene) << y;
   const std::string line = srdf_file.string() + ": line 21: <disable_collisions link1='link1' link2='camera'>: unknown "
                                                 "link 'camera'; pair skipped\n";
-  const std::string json = tmp("lax.json").string();
-  auto r = ltlmp::test::run_ltlmp_split("plan " + scene.string() + " --task to_A -q --json " + json, tmp("plan.err"));
+  const std::string json = continuous_tmp("lax.json").string();
+  auto r = ltlmp::test::run_ltlmp_split("plan " + scene.string() + " --task to_A -q --json " + json, continuous_tmp("plan.err"));
   INFO(r.err);
   REQUIRE(r.rc == 0);
   CHECK(count(r.err, "ltlmp plan: warning: " + line) == 1);
   CHECK(count(r.err, "warning") == 1);
-  auto v = ltlmp::test::run_ltlmp_split("validate " + scene.string() + " " + json, tmp("validate.err"));
+  auto v = ltlmp::test::run_ltlmp_split("validate " + scene.string() + " " + json, continuous_tmp("validate.err"));
   INFO(v.err);
   CHECK(v.rc == 0);
   CHECK(v.err == "ltlmp validate: warning: " + line);
-  auto h = ltlmp::test::run_ltlmp_split("view " + scene.string() + " " + json + " -q -o " + tmp("lax.html").string(),
-                                        tmp("view.err"));
+  auto h = ltlmp::test::run_ltlmp_split("view " + scene.string() + " " + json + " -q -o " + continuous_tmp("lax.html").string(),
+                                        continuous_tmp("view.err"));
   INFO(h.err);
   CHECK(h.rc == 0);
   CHECK(h.err == "ltlmp view: warning: " + line);

@@ -17,7 +17,7 @@
 namespace {
 ltlmp::test::CliRun run(const std::string& args) { return ltlmp::test::run_ltlmp(args); }
 const std::string kScene = std::string(LTLMP_SOURCE_DIR) + "/tests/motion/data/planar_approach.yaml";
-std::string tmp(const std::string& f) {
+std::string controller_tmp(const std::string& f) {
   auto dir = std::filesystem::path(LTLMP_BINARY_DIR) / "controller_cli_test";
   std::filesystem::create_directories(dir);
   return (dir / f).string();
@@ -34,7 +34,7 @@ void replace_all(std::string& s, const std::string& a, const std::string& b) {
 }  // namespace
 
 TEST_CASE("ltlmp plan: a blocked approach line makes the planner clear it first", "[planner][cli]") {
-  const auto json = tmp("box_dest.json");
+  const auto json = controller_tmp("box_dest.json");
   auto r = run("plan " + kScene + " --task box_dest --json " + json);
   INFO(r.out);
   REQUIRE(r.rc == 0);
@@ -64,15 +64,15 @@ TEST_CASE("ltlmp validate: a grasp whose approach line hits another object is a 
   std::string scene = slurp(kScene);
   replace_all(scene, "../../../data/robots/planar3.urdf", std::string(LTLMP_SOURCE_DIR) + "/data/robots/planar3.urdf");
   replace_all(scene, "  - {name: pebble, at: B}", "  - {name: pebble, at: D}");
-  const auto elsewhere = tmp("pebble_on_D.yaml");
+  const auto elsewhere = controller_tmp("pebble_on_D.yaml");
   std::ofstream(elsewhere) << scene;
-  const auto json = tmp("grasp_at_once.json");
+  const auto json = controller_tmp("grasp_at_once.json");
   auto r = run("plan " + elsewhere + " --task box_dest --json " + json);
   INFO(r.out);
   REQUIRE(r.rc == 0);
   std::string plan = slurp(json);
   replace_all(plan, "\"pebble\": \"D\"", "\"pebble\": \"B\"");
-  const auto moved = tmp("grasp_at_once_pebble_on_B.json");
+  const auto moved = controller_tmp("grasp_at_once_pebble_on_B.json");
   std::ofstream(moved) << plan;
   auto ok = run("validate " + elsewhere + " " + json);
   CHECK(ok.rc == 0);

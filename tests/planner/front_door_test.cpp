@@ -33,7 +33,7 @@ fs::path scratch(const std::string& name) {
   fs::create_directories(dir);
   return dir;
 }
-std::string scenario(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
+std::string front_door_scenario(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
 
 // A plan file without what depends on the clock (the run's times).
 nlohmann::json untimed(const std::string& text) {
@@ -79,9 +79,9 @@ TEST_CASE("front door: ltlmp plan, PlanRequest{} and sweep run give one plan fil
       for (char& ch : name)
         if (ch == '/' || ch == '.') ch = '_';
       const fs::path dir = scratch(name);
-      const std::string file = scenario(c.file);
+      const std::string file = front_door_scenario(c.file);
 
-      const auto cli = test::run_ltlmp("plan " + file + " --task " + c.task + " --seed 3 -q --json " +
+      const auto cli = ltlmp::test::run_ltlmp("plan " + file + " --task " + c.task + " --seed 3 -q --json " +
                                        (dir / "cli.json").string());
       INFO(cli.out);
       REQUIRE(cli.rc == 0);
@@ -93,7 +93,7 @@ TEST_CASE("front door: ltlmp plan, PlanRequest{} and sweep run give one plan fil
                                         << "abstractions: [" << c.abstraction << "]\n"
                                         << "searches: [auto]\nplanners: [RRTConnect]\nseeds: [3]\n";
       fs::create_directories(dir / "plans");
-      const auto sw = test::run_ltlmp("sweep run " + (dir / "sweep.yaml").string() + " -q --out " +
+      const auto sw = ltlmp::test::run_ltlmp("sweep run " + (dir / "sweep.yaml").string() + " -q --out " +
                                       (dir / "records.jsonl").string() + " --plans " + (dir / "plans").string());
       INFO(sw.out);
       REQUIRE(sw.rc == 0);
@@ -138,7 +138,7 @@ TEST_CASE("front door: the library's options have ltlmp plan's defaults", "[plan
   CHECK_FALSE(rq.load.collision.has_value());  // the scenario's geometry.collision
   CHECK(rq.load.compute_images);
   // And the CLI says so in its help, from the same values.
-  const auto help = test::run_ltlmp("plan --help");
+  const auto help = ltlmp::test::run_ltlmp("plan --help");
   REQUIRE(help.rc == 0);
   CHECK(help.out.find("default RRTConnect") != std::string::npos);
   CHECK(help.out.find("default 60;") != std::string::npos);
@@ -169,9 +169,9 @@ TEST_CASE("front door: task-plan's and validate's library options have the CLI's
   CHECK(vo.resolution == 0.01);
   CHECK_FALSE(vo.min_clearance.has_value());
   // The library's plan of a task is the CLI's with no options.
-  const std::string file = scenario("baxter.yaml");
+  const std::string file = front_door_scenario("baxter.yaml");
   const fs::path dir = scratch("task_plan");
-  const auto cli = test::run_ltlmp("task-plan " + file + " --task phi4 -q --json " + (dir / "cli.json").string());
+  const auto cli = ltlmp::test::run_ltlmp("task-plan " + file + " --task phi4 -q --json " + (dir / "cli.json").string());
   REQUIRE(cli.rc == 0);
   auto loaded = scene::load_scenario_file(file);
   REQUIRE(loaded);
@@ -185,7 +185,7 @@ TEST_CASE("front door: task-plan's and validate's library options have the CLI's
 }
 
 TEST_CASE("front door: a request the scene cannot take names its option", "[planner][front_door]") {
-  const std::string file = scenario("baxter.yaml");
+  const std::string file = front_door_scenario("baxter.yaml");
   auto loaded = scene::load_scenario_file(file);
   REQUIRE(loaded);
   planner::PlanRequest rq;

@@ -21,17 +21,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) { return ltlmp::test::scratch_dir("test-output-file", name); }
-
-using ltlmp::test::slurp;
+fs::path output_scratch(const std::string& name) { return ltlmp::test::scratch_dir("test-output-file", name); }
 
 }  // namespace
 
 TEST_CASE("write_file_whole writes, replaces, and keeps or sets permissions", "[planner][output]") {
-  const fs::path d = scratch("basic");
+  const fs::path d = output_scratch("basic");
   const fs::path f = d / "out.json";
   ltlmp::planner::write_file_whole(f, "first\n");
-  CHECK(slurp(f) == "first\n");
+  CHECK(ltlmp::test::slurp(f) == "first\n");
   const mode_t mask = umask(022);
   ltlmp::planner::write_file_whole(d / "new.txt", "x");
   CHECK((fs::status(d / "new.txt").permissions() & fs::perms::all) ==
@@ -39,16 +37,16 @@ TEST_CASE("write_file_whole writes, replaces, and keeps or sets permissions", "[
   umask(mask);
   fs::permissions(f, fs::perms::owner_read | fs::perms::owner_write);
   ltlmp::planner::write_file_whole(f, "second\n");
-  CHECK(slurp(f) == "second\n");
+  CHECK(ltlmp::test::slurp(f) == "second\n");
   CHECK((fs::status(f).permissions() & fs::perms::all) == (fs::perms::owner_read | fs::perms::owner_write));
   ltlmp::planner::write_file_whole(f, "");
-  CHECK(slurp(f).empty());
+  CHECK(ltlmp::test::slurp(f).empty());
   // Nothing but the two files is left in the folder.
   CHECK(std::distance(fs::directory_iterator(d), fs::directory_iterator()) == 2);
 }
 
 TEST_CASE("write_file_whole and check_writable name what is wrong", "[planner][output]") {
-  const fs::path d = scratch("errors");
+  const fs::path d = output_scratch("errors");
   CHECK(ltlmp::planner::check_writable(d / "ok.json").empty());
   CHECK_FALSE(fs::exists(d / "ok.json"));
   CHECK(ltlmp::planner::check_writable(d / "missing" / "x.json") == "No such file or directory");
@@ -59,7 +57,7 @@ TEST_CASE("write_file_whole and check_writable name what is wrong", "[planner][o
 }
 
 TEST_CASE("a writer killed at any moment leaves the old file or the whole new one", "[planner][output]") {
-  const fs::path d = scratch("killed");
+  const fs::path d = output_scratch("killed");
   const fs::path f = d / "big.bin";
   const std::string old = "old contents\n";
   // Large enough that writing it takes a while (tens of milliseconds).
@@ -89,7 +87,7 @@ TEST_CASE("a writer killed at any moment leaves the old file or the whole new on
     kill(pid, SIGKILL);
     int status = 0;
     waitpid(pid, &status, 0);
-    const std::string now = slurp(f);
+    const std::string now = ltlmp::test::slurp(f);
     INFO("killed after " << delay.count() << " s of a " << full << " s write");
     CHECK((now == old || now == whole));
     (now == old ? old_seen : new_seen)++;
@@ -105,7 +103,7 @@ TEST_CASE("a writer killed at any moment leaves the old file or the whole new on
 }
 
 TEST_CASE("a killed writer's temporary is removed by the next write of the same target", "[planner][output]") {
-  const fs::path d = scratch("stale");
+  const fs::path d = output_scratch("stale");
   const fs::path f = d / "plan.json";
   // A pid that ran and is gone: a child that has exited and been reaped.
   const pid_t dead = fork();
@@ -117,7 +115,7 @@ TEST_CASE("a killed writer's temporary is removed by the next write of the same 
   const fs::path other = d / (".other.json.tmp-" + std::to_string(dead) + "-QwE456");    // another target's
   for (const auto& p : {stale, live, other}) std::ofstream(p) << "a whole temporary\n";
   ltlmp::planner::write_file_whole(f, "new\n");
-  CHECK(slurp(f) == "new\n");
+  CHECK(ltlmp::test::slurp(f) == "new\n");
   CHECK_FALSE(fs::exists(stale));
   CHECK(fs::exists(live));
   CHECK(fs::exists(other));

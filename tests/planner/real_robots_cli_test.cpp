@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 // real-robot plan with its exact-mesh validation takes 5-10 s there.
 int seeds(int n) { return ltlmp::test::seeds(n, 1); }
 std::string src(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/" + f; }
-std::string tmp(const std::string& f) {
+std::string robots_tmp(const std::string& f) {
   auto dir = fs::path(LTLMP_BINARY_DIR) / "real_robots_test";
   fs::create_directories(dir);
   return (dir / f).string();
@@ -36,7 +36,7 @@ TEST_CASE("panda_table: the published Panda plans three sequenced deliveries, va
   const std::string scene = src("data/scenarios/panda_table.yaml");
   for (int seed = 1; seed <= seeds(20); ++seed) {
     INFO("seed " << seed);
-    const std::string json = tmp("panda_" + std::to_string(seed) + ".json");
+    const std::string json = robots_tmp("panda_" + std::to_string(seed) + ".json");
     auto r = ltlmp::test::run_ltlmp("plan " + scene + " --task deliver -q --seed " + std::to_string(seed) +
                                     ltlmp::test::solving_budgets() + " --json " + json);
     INFO(r.out);
@@ -69,7 +69,7 @@ TEST_CASE("panda_table: the published Panda plans three sequenced deliveries, va
     CHECK(v.out.find("valid:") != std::string::npos);
   }
   // Exact meshes for planning too: recorded, and validate loads its images.
-  const std::string json = tmp("panda_exact.json");
+  const std::string json = robots_tmp("panda_exact.json");
   auto r = ltlmp::test::run_ltlmp("plan " + scene + " --task serve -q --collision exact" +
                                   ltlmp::test::solving_budgets() + " --json " + json);
   INFO(r.out);
@@ -87,7 +87,7 @@ namespace {
 void plan_seeds(const std::string& scene, const std::string& task, int n, int sanitized = 1) {
   for (int seed = 1; seed <= ltlmp::test::seeds(n, sanitized); ++seed) {
     INFO(scene << " " << task << " seed " << seed);
-    const std::string json = tmp(fs::path(scene).stem().string() + "_" + task + "_" + std::to_string(seed) + ".json");
+    const std::string json = robots_tmp(fs::path(scene).stem().string() + "_" + task + "_" + std::to_string(seed) + ".json");
     auto r = ltlmp::test::run_ltlmp("plan " + src("data/scenarios/" + scene) + " --task " + task + " -q --seed " +
                                     std::to_string(seed) + ltlmp::test::solving_budgets() + " --json " + json);
     INFO(r.out);
@@ -156,7 +156,7 @@ TEST_CASE("ltlmp robot: Talos' whole-robot SRDF with its left arm's URDF: every 
   const std::string srdf = robots + "/talos_data/srdf/talos.srdf";
   auto r = ltlmp::test::run_ltlmp_split("robot " + urdf + " --srdf " + srdf + " --package-path " + src("data/robots") +
                                             " --format json",
-                                        tmp("talos.err"));
+                                        robots_tmp("talos.err"));
   INFO(r.err);
   REQUIRE(r.rc == 0);
   const auto j = nlohmann::json::parse(r.out);
@@ -197,7 +197,7 @@ TEST_CASE("ltlmp robot: Talos' whole-robot SRDF with its left arm's URDF: every 
   // The home of the arm at the state half_sitting, whose group 'all' holds it.
   r = ltlmp::test::run_ltlmp_split("robot " + urdf + " --srdf " + srdf + " --package-path " + src("data/robots") +
                                        " --group l_arm --state half_sitting",
-                                   tmp("talos2.err"));
+                                   robots_tmp("talos2.err"));
   INFO(r.out);
   CHECK(r.rc == 0);
   CHECK(r.out.find("home of group 'l_arm' (state half_sitting, 6 dof)") != std::string::npos);
@@ -213,7 +213,7 @@ TEST_CASE("bad robot descriptions exit 2 naming the file and the element", "[cli
   CHECK(r.out.find("unknown package 'example-robot-data'") != std::string::npos);
 
   // A mesh that is missing in the package.
-  const std::string urdf = tmp("missing_mesh.urdf");
+  const std::string urdf = robots_tmp("missing_mesh.urdf");
   std::ofstream(urdf) << R"(<robot name="m"><link name="base"/>
   <link name="arm"><collision><geometry><mesh filename="package://example-robot-data/robots/none.stl"/></geometry></collision></link>
   <joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
@@ -226,7 +226,7 @@ TEST_CASE("bad robot descriptions exit 2 naming the file and the element", "[cli
 
   // SRDF naming a link the URDF lacks: a warning (srdfdom skips it too),
   // and the rest is read; --group naming the group it emptied says why.
-  const std::string srdf = tmp("bad.srdf");
+  const std::string srdf = robots_tmp("bad.srdf");
   std::ofstream(srdf) << "<robot name='panda'><group name='arm'><chain base_link='panda_link0' "
                          "tip_link='panda_link9'/></group></robot>";
   r = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf --srdf " + srdf +
@@ -250,7 +250,7 @@ TEST_CASE("bad robot descriptions exit 2 naming the file and the element", "[cli
   CHECK(r.out.find("--group leg") != std::string::npos);
 
   // plan names the scenario key the problem is under.
-  const std::string scen = tmp("panda_bad_group.yaml");
+  const std::string scen = robots_tmp("panda_bad_group.yaml");
   std::ostringstream text;
   text << std::ifstream(src("data/scenarios/geometry/panda_table.geometry.yaml")).rdbuf();
   std::string geometry = text.str();
@@ -260,7 +260,7 @@ TEST_CASE("bad robot descriptions exit 2 naming the file and the element", "[cli
   // Paths in the geometry are relative to its own folder: made absolute.
   for (std::size_t k; (k = geometry.find("../../robots")) != std::string::npos;)
     geometry.replace(k, 12, src("data/robots"));
-  const std::string gfile = tmp("bad_group.geometry.yaml");
+  const std::string gfile = robots_tmp("bad_group.geometry.yaml");
   std::ofstream(gfile) << geometry;
   std::ofstream(scen) << "name: t\nlocations:\n  - {name: T1}\n  - {name: T2}\n  - {name: T3}\n  - {name: T4}\n"
                          "  - {name: T5}\n  - {name: U1}\n  - {name: U2}\n  - {name: U3}\n  - {name: U4}\n"
@@ -279,7 +279,7 @@ TEST_CASE("panda_trays: only grasps from above reach into the trays, with side g
   const std::string scene = src("data/scenarios/panda_trays.yaml");
   for (int seed = 1; seed <= seeds(5); ++seed) {
     INFO("seed " << seed);
-    const std::string json = tmp("trays_" + std::to_string(seed) + ".json");
+    const std::string json = robots_tmp("trays_" + std::to_string(seed) + ".json");
     auto r = ltlmp::test::run_ltlmp("plan " + scene + " --task deliver -q --seed " + std::to_string(seed) +
                                     ltlmp::test::solving_budgets() + " --json " + json);
     INFO(r.out);
@@ -309,14 +309,14 @@ TEST_CASE("panda_trays: only grasps from above reach into the trays, with side g
   const std::string robots = src("data/robots");
   for (auto p = geometry.find("../../robots"); p != std::string::npos; p = geometry.find("../../robots", p + robots.size()))
     geometry.replace(p, 12, robots);
-  const std::string side_geometry = tmp("trays_side.geometry.yaml");
+  const std::string side_geometry = robots_tmp("trays_side.geometry.yaml");
   std::ofstream(side_geometry) << geometry;
   std::ifstream sc(scene);
   std::stringstream ss;
   ss << sc.rdbuf();
   std::string scenario = ss.str();
   scenario.replace(scenario.find("geometry/panda_trays.geometry.yaml"), 34, side_geometry);
-  const std::string side_scene = tmp("trays_side.yaml");
+  const std::string side_scene = robots_tmp("trays_side.yaml");
   std::ofstream(side_scene) << scenario;
   auto r = ltlmp::test::run_ltlmp("plan " + side_scene + " --task deliver -q");
   INFO(r.out);

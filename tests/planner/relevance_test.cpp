@@ -17,7 +17,7 @@ using namespace ltlmp;
 
 namespace {
 
-scene::Scenario load(const std::string& yaml) {
+scene::Scenario relevance_load(const std::string& yaml) {
   auto r = scene::load_scenario_string(yaml);
   REQUIRE(r.scenario);
   return std::move(*r.scenario);
@@ -122,13 +122,13 @@ TEST_CASE("relevance leaves nothing out when the twins are too few or the spot i
   const std::string base =
       "locations:\n  - {name: A, labels: [a]}\n  - {name: S1}\n  - {name: S2}\n  - {name: S3}\n"
       "objects:\n  - {name: o, at: S1}\n  - {name: p, at: S2}\n  - {name: x, at: S3}\n";
-  const auto s = load(base);
+  const auto s = relevance_load(base);
   const auto t = planner::task_dfa(s, "t", "", "F(o@a) & F(p@a)", automaton::Semantics::CoSafe);
   auto r = scene::reduce_irrelevant(s, t.dfa.aps());
   REQUIRE(r);   // |T| = 3 >= 3 objects
   CHECK(r->dropped.size() == 1);
   // One twin fewer: S3 alone cannot stand in for everything o and p might park.
-  const auto s2 = load("locations:\n  - {name: A, labels: [a]}\n  - {name: S1}\n  - {name: S2}\n"
+  const auto s2 = relevance_load("locations:\n  - {name: A, labels: [a]}\n  - {name: S1}\n  - {name: S2}\n"
                        "objects:\n  - {name: o, at: S1}\n  - {name: p, at: A}\n  - {name: x, at: S2}\n");
   const auto t2 = planner::task_dfa(s2, "t", "", "F(o@a) & F(p@a)", automaton::Semantics::CoSafe);
   CHECK_FALSE(scene::reduce_irrelevant(s2, t2.dfa.aps()));
@@ -156,7 +156,7 @@ TEST_CASE("the reduced search's optimum is the whole scene's on random scenes", 
   for (int i = 0; i < 150; ++i) {
     int named = 0;
     const std::string yaml = random_scene(rng, named);
-    const auto s = load(yaml);
+    const auto s = relevance_load(yaml);
     const std::string f = random_task(rng, named);
     const bool naive = i % 3 == 2;
     const auto sem = i % 4 == 3 ? automaton::Semantics::Ltlf : automaton::Semantics::CoSafe;
@@ -226,7 +226,7 @@ TEST_CASE("relevance stays exact with two arms (twins must be reached by the sam
     yaml += "robot:\n  arms:\n";
     for (int k = 0; k < 2; ++k)
       yaml += "    - {name: a" + std::to_string(k) + ", at: " + (graph ? (k ? "N" : "M") : "I") + ", reach: [" + reach[k] + "]}\n";
-    const auto s = load(yaml);
+    const auto s = relevance_load(yaml);
     const std::string f = random_task(rng, named);
     INFO(yaml << "task: " << f);
     // A* (optimal); two arms without symmetry reduction make large products:

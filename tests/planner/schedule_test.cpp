@@ -16,7 +16,7 @@
 using namespace ltlmp;
 
 namespace {
-scene::Scenario load(const std::string& name) {
+scene::Scenario schedule_load(const std::string& name) {
   auto r = scene::load_scenario_file(std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + name);
   INFO(r.error);
   REQUIRE(r);
@@ -38,7 +38,7 @@ product::Guide<typename A::node_type> guide(const scene::Scenario& s, const std:
 }  // namespace
 
 TEST_CASE("schedule: one arm's makespan is its cost", "[planner][multi]") {
-  const auto s = load("baxter.yaml");
+  const auto s = schedule_load("baxter.yaml");
   const auto g = guide<abstraction::Manipulation>(s, "phi4");
   const auto sch = planner::schedule(g.steps);
   CHECK(sch.makespan == g.initial_cost);
@@ -50,7 +50,7 @@ TEST_CASE("schedule: two arms overlap where nothing orders their steps", "[plann
   // (1, at the same time), the handoff (1), right carries it to B (2): 6 of
   // the 7 actions' time.
   {
-    const auto s = load("two_arms/handoff.yaml");
+    const auto s = schedule_load("two_arms/handoff.yaml");
     const auto g = guide<abstraction::MultiArm>(s, "deliver");
     const auto sch = planner::schedule(g.steps);
     CHECK(g.initial_cost == 7);
@@ -60,7 +60,7 @@ TEST_CASE("schedule: two arms overlap where nothing orders their steps", "[plann
   // Independent deliveries on both sides (drink1 to customer 2 on the left,
   // the snack to customer 4 on the right) overlap.
   {
-    const auto s = load("two_arms/pr2_2_k4.yaml");
+    const auto s = schedule_load("two_arms/pr2_2_k4.yaml");
     const auto g = guide<abstraction::MultiArm>(s, "deliveries");
     const auto sch = planner::schedule(g.steps);
     INFO("sum " << g.initial_cost << ", makespan " << sch.makespan);
@@ -80,14 +80,14 @@ TEST_CASE("schedule: two arms overlap where nothing orders their steps", "[plann
   }
   // task-plan writes it for several arms only.
   {
-    const auto s = load("two_arms/handoff.yaml");
+    const auto s = schedule_load("two_arms/handoff.yaml");
     auto t = automaton::translate(*s.task("deliver"));
     planner::TaskPlanOptions o;
     o.guide.strategy = product::Strategy::AStar;
     const auto r = planner::task_plan(s, *t.dfa, *s.task("deliver"), o);
     REQUIRE(r.plan.stats.makespan);
     CHECK(*r.plan.stats.makespan == 6);
-    const auto one = load("baxter.yaml");
+    const auto one = schedule_load("baxter.yaml");
     auto t1 = automaton::translate(*one.task("phi4"));
     CHECK_FALSE(planner::task_plan(one, *t1.dfa, *one.task("phi4"), o).plan.stats.makespan);
   }

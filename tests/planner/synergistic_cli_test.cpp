@@ -12,8 +12,8 @@
 namespace {
 using Run = ltlmp::test::CliRun;
 Run run(const std::string& args) { return ltlmp::test::run_ltlmp(args); }
-std::string data(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
-std::string tmp(const std::string& f) {
+std::string cli_data(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
+std::string cli_tmp(const std::string& f) {
   auto dir = std::filesystem::path(LTLMP_BINARY_DIR) / "synergistic_cli_test";
   std::filesystem::create_directories(dir);
   return (dir / f).string();
@@ -21,8 +21,8 @@ std::string tmp(const std::string& f) {
 }  // namespace
 
 TEST_CASE("ltlmp plan: Baxter trash_can solved, summary and plan JSON", "[planner][cli]") {
-  const auto json = tmp("trash_can.json");
-  auto r = run("plan " + data("baxter.yaml") + " --task trash_can --time-limit 20 --json " + json);
+  const auto json = cli_tmp("trash_can.json");
+  auto r = run("plan " + cli_data("baxter.yaml") + " --task trash_can --time-limit 20 --json " + json);
   INFO(r.out);
   REQUIRE(r.rc == 0);
   CHECK(r.out.find("plan baxter: solved") != std::string::npos);
@@ -38,27 +38,27 @@ TEST_CASE("ltlmp plan: Baxter trash_can solved, summary and plan JSON", "[planne
 }
 
 TEST_CASE("ltlmp plan: infeasible exits 1, bad input exits 2", "[planner][cli]") {
-  auto inf = run("plan " + data("baxter.yaml") + " --formula 'F(can@cus1 & snack@cus1)' --json " + tmp("inf.json"));
+  auto inf = run("plan " + cli_data("baxter.yaml") + " --formula 'F(can@cus1 & snack@cus1)' --json " + cli_tmp("inf.json"));
   CHECK(inf.rc == 1);
   CHECK(inf.out.find("infeasible") != std::string::npos);
-  auto p = ltlmp::planner::read_plan_file(tmp("inf.json"));
+  auto p = ltlmp::planner::read_plan_file(cli_tmp("inf.json"));
   REQUIRE(p);
   CHECK(p.plan->status == "infeasible");
   CHECK_FALSE(p.plan->cost.has_value());
 
   for (const std::string& args :
-       {"plan " + data("baxter.yaml"), "plan " + data("baxter.yaml") + " --task nope",
-        "plan " + data("baxter.yaml") + " --task phi4 --planner NoSuchPlanner",
-        "plan " + data("baxter.yaml") + " --task phi4 --time-limit 0",
-        "plan " + data("baxter.yaml") + " --task phi4 --motion-reuse bogus",
-        "plan " + data("baxter.yaml") + " --formula 'F(ghost@cus1)'"}) {
+       {"plan " + cli_data("baxter.yaml"), "plan " + cli_data("baxter.yaml") + " --task nope",
+        "plan " + cli_data("baxter.yaml") + " --task phi4 --planner NoSuchPlanner",
+        "plan " + cli_data("baxter.yaml") + " --task phi4 --time-limit 0",
+        "plan " + cli_data("baxter.yaml") + " --task phi4 --motion-reuse bogus",
+        "plan " + cli_data("baxter.yaml") + " --formula 'F(ghost@cus1)'"}) {
     auto r = run(args);
     INFO(args << "\n" << r.out);
     CHECK(r.rc == 2);
     CHECK(r.out.find("ltlmp plan") != std::string::npos);
   }
   // a scenario without geometry: a clear error
-  const std::string s = tmp("nogeo.yaml");
+  const std::string s = cli_tmp("nogeo.yaml");
   {
     std::FILE* f = std::fopen(s.c_str(), "w");
     REQUIRE(f);
@@ -74,8 +74,8 @@ TEST_CASE("ltlmp plan: infeasible exits 1, bad input exits 2", "[planner][cli]")
 TEST_CASE("ltlmp plan --semantics ltlf: a finite task with G plans with motions and validates", "[planner][cli]") {
   // The co-safe phi1 guide parks the snack on B1 (cus2) to free A1; "never on
   // a cus2 location" makes the planner put it elsewhere.
-  const auto json = tmp("ltlf.json");
-  auto r = run("plan " + data("pr2_1.yaml") + " --semantics ltlf --formula 'F(drink1@cus1) & G(!snack@cus2)' --json " +
+  const auto json = cli_tmp("ltlf.json");
+  auto r = run("plan " + cli_data("pr2_1.yaml") + " --semantics ltlf --formula 'F(drink1@cus1) & G(!snack@cus2)' --json " +
                json);
   INFO(r.out);
   REQUIRE(r.rc == 0);
@@ -86,25 +86,25 @@ TEST_CASE("ltlmp plan --semantics ltlf: a finite task with G plans with motions 
   for (const auto& st : p.plan->steps)
     for (const auto& [o, at] : st.objects)
       if (o == "snack") CHECK((at != "B1" && at != "B2"));
-  auto v = run("validate " + data("pr2_1.yaml") + " " + json);
+  auto v = run("validate " + cli_data("pr2_1.yaml") + " " + json);
   INFO(v.out);
   CHECK(v.rc == 0);
   // The same formula is refused as co-safe (G is not co-safe), exit 2.
-  auto c = run("plan " + data("pr2_1.yaml") + " --formula 'F(drink1@cus1) & G(!snack@cus2)'");
+  auto c = run("plan " + cli_data("pr2_1.yaml") + " --formula 'F(drink1@cus1) & G(!snack@cus2)'");
   CHECK(c.rc == 2);
 }
 
 TEST_CASE("ltlmp plan --motion-reuse roadmap: solved and the plan validates", "[planner][cli]") {
-  const auto json = tmp("roadmap.json");
-  auto r = run("plan " + data("blocker.yaml") + " --task serve --motion-reuse roadmap --json " + json);
+  const auto json = cli_tmp("roadmap.json");
+  auto r = run("plan " + cli_data("blocker.yaml") + " --task serve --motion-reuse roadmap --json " + json);
   INFO(r.out);
   REQUIRE(r.rc == 0);
   CHECK(r.out.find("roadmap+RRTConnect motion planner") != std::string::npos);
-  auto v = run("validate " + data("blocker.yaml") + " " + json);
+  auto v = run("validate " + cli_data("blocker.yaml") + " " + json);
   INFO(v.out);
   CHECK(v.rc == 0);
   // A bad mode is named in the message, exit 2.
-  auto bad = run("plan " + data("blocker.yaml") + " --task serve --motion-reuse lazy");
+  auto bad = run("plan " + cli_data("blocker.yaml") + " --task serve --motion-reuse lazy");
   INFO(bad.out);
   CHECK(bad.rc == 2);
   CHECK(bad.out.find("--motion-reuse lazy") != std::string::npos);

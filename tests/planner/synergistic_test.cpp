@@ -29,7 +29,7 @@ using motion::Configuration;
 
 std::string scenario_path(const std::string& f) { return std::string(LTLMP_SOURCE_DIR) + "/data/scenarios/" + f; }
 
-scene::Scenario load(const std::string& f) {
+scene::Scenario synergistic_load(const std::string& f) {
   auto r = scene::load_scenario_file(scenario_path(f));
   REQUIRE(r);
   return std::move(*r.scenario);
@@ -143,7 +143,7 @@ TEST_CASE("split_segments: maximal MOVE/HOLD runs before a GRASP or PLACE", "[pl
 }
 
 TEST_CASE("synergistic: scripted segments, all solved on the first guide", "[planner]") {
-  const auto s = load("baxter.yaml");
+  const auto s = synergistic_load("baxter.yaml");
   FakeGeometry geo(s.num_locations(), s.num_objects());
   motion::ScriptedBackend backend = motion::ScriptedBackend::forbidding({});
   for (const char* abs : {"manipulation", "naive"}) {
@@ -162,7 +162,7 @@ TEST_CASE("synergistic: scripted segments, all solved on the first guide", "[pla
 }
 
 TEST_CASE("synergistic: a segment that always fails is routed around", "[planner]") {
-  const auto s = load("baxter.yaml");
+  const auto s = synergistic_load("baxter.yaml");
   FakeGeometry geo(s.num_locations(), s.num_objects());
   const std::size_t L2 = *s.node_index("L2"), L4 = *s.node_index("L4"), can = *s.object_index("can");
   const motion::SegmentLabel bad{L2, L4, can};   // carry the can from L2 straight to the trash spot L4
@@ -189,7 +189,7 @@ TEST_CASE("synergistic: a segment that always fails is routed around", "[planner
 }
 
 TEST_CASE("synergistic: solved segments are recalled, a failed one resumed", "[planner]") {
-  const auto s = load("baxter.yaml");
+  const auto s = synergistic_load("baxter.yaml");
   FakeGeometry geo(s.num_locations(), s.num_objects());
   const std::size_t L2 = *s.node_index("L2"), L4 = *s.node_index("L4"), can = *s.object_index("can");
   const motion::SegmentLabel carry{L2, L4, can};
@@ -213,7 +213,7 @@ TEST_CASE("synergistic: solved segments are recalled, a failed one resumed", "[p
 }
 
 TEST_CASE("synergistic: impossible motion everywhere times out within the limit", "[planner]") {
-  const auto s = load("baxter.yaml");
+  const auto s = synergistic_load("baxter.yaml");
   FakeGeometry geo(s.num_locations(), s.num_objects());
   motion::ScriptedBackend backend([](const motion::MotionQuery&, std::size_t) { return motion::ScriptedOutcome{false, 0.05}; });
   planner::SynergisticOptions opt;
@@ -231,7 +231,7 @@ TEST_CASE("synergistic: impossible motion everywhere times out within the limit"
 }
 
 TEST_CASE("synergistic: a task infeasible in the abstraction is infeasible at once", "[planner]") {
-  const auto s = load("baxter.yaml");
+  const auto s = synergistic_load("baxter.yaml");
   FakeGeometry geo(s.num_locations(), s.num_objects());
   auto backend = motion::ScriptedBackend::forbidding({});
   // area A has a single spot: two objects cannot both be there
@@ -250,7 +250,7 @@ TEST_CASE("synergistic: a pair without pre-images is left out of the product fro
   // for (L4, can) the first guide already clears L5 or L6 for it instead:
   // one iteration, no failed segment, on every strategy and both
   // abstractions, with and without the symmetry reduction.
-  const auto s = load("baxter.yaml");
+  const auto s = synergistic_load("baxter.yaml");
   const std::size_t L4 = *s.node_index("L4"), can = *s.object_index("can");
   FakeGeometry geo(s.num_locations(), s.num_objects());
   geo.drop(L4, can);
@@ -293,7 +293,7 @@ TEST_CASE("synergistic: a pair without pre-images is left out of the product fro
 }
 
 TEST_CASE("synergistic: a task that needs a pair without pre-images is infeasible at once", "[planner]") {
-  const auto s = load("baxter.yaml");
+  const auto s = synergistic_load("baxter.yaml");
   const std::size_t L2 = *s.node_index("L2"), L4 = *s.node_index("L4"), can = *s.object_index("can");
   FakeGeometry geo(s.num_locations(), s.num_objects());
   geo.drop(L4, can);
@@ -318,7 +318,7 @@ TEST_CASE("synergistic: a task that needs a pair without pre-images is infeasibl
 }
 
 TEST_CASE("synergistic: Baxter with OMPL RRTConnect solves trash_can and phi4", "[planner][ompl]") {
-  const auto s = load("baxter.yaml");
+  const auto s = synergistic_load("baxter.yaml");
   auto world = motion::load_world(scenario_path("baxter.yaml"));
   planner::WorldGeometry geo(world);
   for (const char* task : {"trash_can", "phi4"}) {
@@ -337,7 +337,7 @@ TEST_CASE("synergistic: Baxter with OMPL RRTConnect solves trash_can and phi4", 
 }
 
 TEST_CASE("synergistic: a stopped run names its budget in stats.stopped_at", "[planner]") {
-  const auto s = load("baxter.yaml");
+  const auto s = synergistic_load("baxter.yaml");
   FakeGeometry geo(s.num_locations(), s.num_objects());
   motion::ScriptedBackend backend([](const motion::MotionQuery&, std::size_t) { return motion::ScriptedOutcome{false, 0.01}; });
   planner::SynergisticOptions opt;

@@ -14,11 +14,11 @@ using namespace ltlmp::planner::test;
 
 namespace {
 
-const std::string kShelf = std::string(LTLMP_SOURCE_DIR) + "/tests/motion/data/planar_shelf.yaml";
+const std::string kShelfScene = std::string(LTLMP_SOURCE_DIR) + "/tests/motion/data/planar_shelf.yaml";
 
 const scene::Scenario& shelf_scene() {
   static const scene::Scenario s = [] {
-    auto r = scene::load_scenario_file(kShelf);
+    auto r = scene::load_scenario_file(kShelfScene);
     INFO(r.error);
     REQUIRE(r);
     return *r.scenario;
@@ -26,7 +26,7 @@ const scene::Scenario& shelf_scene() {
   return s;
 }
 std::shared_ptr<const motion::World> shelf_world() {
-  static auto w = motion::load_world(kShelf);
+  static auto w = motion::load_world(kShelfScene);
   return w;
 }
 

@@ -60,7 +60,7 @@ const PlanFile& motion_plan() {
   return plan;
 }
 
-ValidationReport check(const PlanFile& p) { return validate(scenario("baxter.yaml"), p, baxter_world().get()); }
+ValidationReport check_motion_plan(const PlanFile& p) { return validate(scenario("baxter.yaml"), p, baxter_world().get()); }
 
 // A configuration within limits where the robot touches the table (seeded search).
 motion::Configuration into_table() {
@@ -82,7 +82,7 @@ motion::Configuration into_table() {
 
 TEST_CASE("validate motions: a planned Baxter plan is valid", "[validate][motion]") {
   const PlanFile& p = motion_plan();
-  auto r = check(p);
+  auto r = check_motion_plan(p);
   INFO(joined(r));
   CHECK(r.valid());
   CHECK(r.motions_checked);
@@ -90,7 +90,7 @@ TEST_CASE("validate motions: a planned Baxter plan is valid", "[validate][motion
   // Through JSON (the CLI's route) too.
   auto back = parse_plan(to_json(p));
   REQUIRE(back);
-  CHECK(check(*back.plan).valid());
+  CHECK(check_motion_plan(*back.plan).valid());
   // Without a world only the task level is checked.
   r = validate(scenario("baxter.yaml"), p, nullptr);
   CHECK(r.valid());
@@ -101,7 +101,7 @@ TEST_CASE("validate motions: a waypoint in the table is reported with the contac
   PlanFile p = motion_plan();
   auto& path = p.motions[0].path;
   path.insert(path.begin() + 1, into_table());
-  const auto r = check(p);
+  const auto r = check_motion_plan(p);
   INFO(joined(r));
   CHECK(mentions(r, "motion 0: waypoint 1 in collision (robot:"));
   CHECK(mentions(r, "with obstacle:table)"));
@@ -133,7 +133,7 @@ TEST_CASE("validate motions: an edge through an obstacle is reported", "[validat
   }
   REQUIRE(found);
   path.insert(path.begin() + 1, {*found, a});
-  const auto r = check(p);
+  const auto r = check_motion_plan(p);
   INFO(joined(r));
   CHECK(mentions(r, "motion 0: edge 0 -> 1 in collision at "));
   CHECK(r.problems.size() == 1);
@@ -146,18 +146,18 @@ TEST_CASE("validate motions: an edge through an obstacle is reported", "[validat
 TEST_CASE("validate motions: wrong endpoints and pairing", "[validate][motion]") {
   PlanFile p = motion_plan();
   p.motions[0].path.back()[0] += 0.01;
-  auto r = check(p);
+  auto r = check_motion_plan(p);
   INFO(joined(r));
   CHECK(mentions(r, "motion 0: does not end at a pre-image of step 2's GRASP (can at L2)"));
   p = motion_plan();
   p.motions[0].path.front()[1] += 0.01;
-  CHECK(mentions(check(p), "motion 0: does not start at the robot's home configuration"));
+  CHECK(mentions(check_motion_plan(p), "motion 0: does not start at the robot's home configuration"));
   p = motion_plan();
   p.motions[1].path.front()[2] += 0.01;
-  CHECK(mentions(check(p), "motion 1: does not start at a post-image of step 2's GRASP (can at L2)"));
+  CHECK(mentions(check_motion_plan(p), "motion 1: does not start at a post-image of step 2's GRASP (can at L2)"));
   p = motion_plan();
   p.motions[1].path.back()[3] -= 0.01;
-  CHECK(mentions(check(p), "motion 1: does not end at a pre-image of step 6's PLACE (can at L4)"));
+  CHECK(mentions(check_motion_plan(p), "motion 1: does not end at a pre-image of step 6's PLACE (can at L4)"));
 }
 
 TEST_CASE("validate motions: out-of-limit and non-finite joints", "[validate][motion]") {
@@ -166,13 +166,13 @@ TEST_CASE("validate motions: out-of-limit and non-finite joints", "[validate][mo
   auto& q = p.motions[0].path.front();
   const auto& j0 = w->robot.joints()[0];
   q[0] = j0.upper + 0.5;
-  auto r = check(p);
+  auto r = check_motion_plan(p);
   INFO(joined(r));
   CHECK(mentions(r, "motion 0: waypoint 0: joint " + j0.name + " = "));
   CHECK(mentions(r, "outside its limits"));
   p = motion_plan();
   p.motions[1].path.back()[2] = std::numeric_limits<double>::quiet_NaN();
-  CHECK(mentions(check(p), "motion 1: waypoint " + std::to_string(p.motions[1].path.size() - 1) + ": joint " +
+  CHECK(mentions(check_motion_plan(p), "motion 1: waypoint " + std::to_string(p.motions[1].path.size() - 1) + ": joint " +
                                w->robot.joints()[2].name + " is not finite"));
 }
 
@@ -180,31 +180,31 @@ TEST_CASE("validate motions: wrong joint count", "[validate][motion]") {
   const auto w = baxter_world();
   PlanFile p = motion_plan();
   p.joints.pop_back();
-  auto r = check(p);
+  auto r = check_motion_plan(p);
   INFO(joined(r));
   CHECK(mentions(r, "plan: joints ["));
   CHECK(mentions(r, "are not the robot's"));
   p = motion_plan();
   p.motions[1].path[0].pop_back();
-  CHECK(mentions(check(p), "motion 1: waypoint 0 has " + std::to_string(w->robot.dof() - 1) +
+  CHECK(mentions(check_motion_plan(p), "motion 1: waypoint 0 has " + std::to_string(w->robot.dof() - 1) +
                                " joint values, the robot has " + std::to_string(w->robot.dof()) + " joints"));
 }
 
 TEST_CASE("validate motions: coverage and holding", "[validate][motion]") {
   PlanFile p = motion_plan();
   p.motions[1].first_step = 4;
-  auto r = check(p);
+  auto r = check_motion_plan(p);
   INFO(joined(r));
   CHECK(mentions(r, "motion 1: covers steps 4..5, but segment 1 is steps 3..5"));
   p = motion_plan();
   p.motions.pop_back();
-  CHECK(mentions(check(p), "plan: 1 motions, but the steps have 2 MOVE/HOLD segments ending at a GRASP or PLACE"));
+  CHECK(mentions(check_motion_plan(p), "plan: 1 motions, but the steps have 2 MOVE/HOLD segments ending at a GRASP or PLACE"));
   p = motion_plan();
   p.motions[1].holding.reset();
-  CHECK(mentions(check(p), "motion 1: holding nothing but steps 3..5 hold can"));
+  CHECK(mentions(check_motion_plan(p), "motion 1: holding nothing but steps 3..5 hold can"));
   p = motion_plan();
   p.motions[0].path.clear();
-  CHECK(mentions(check(p), "motion 0: empty path"));
+  CHECK(mentions(check_motion_plan(p), "motion 0: empty path"));
 }
 
 TEST_CASE("validate motions: pre-image i pairs with post-image i", "[validate][motion]") {
@@ -223,7 +223,7 @@ TEST_CASE("validate motions: pre-image i pairs with post-image i", "[validate][m
   REQUIRE(i < pre.size());
   const std::size_t j = (i + 1) % post.size();
   p.motions[1].path.front() = post[j];
-  const auto r = check(p);
+  const auto r = check_motion_plan(p);
   INFO(joined(r));
   CHECK(mentions(r, "motion 1: starts at GRASP post-image " + std::to_string(j) + " but motion 0 ended at pre-image " +
                         std::to_string(i) + " (pre-image i pairs with post-image i)"));

@@ -19,7 +19,7 @@
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
-const fs::path kTiny = fs::path(LTLMP_SOURCE_DIR) / "tests/sweep/data/tiny.yaml";
+const fs::path kProvenanceTiny = fs::path(LTLMP_SOURCE_DIR) / "tests/sweep/data/tiny.yaml";
 }  // namespace
 
 TEST_CASE("sha256 agrees with FIPS 180-2's examples, across block boundaries", "[sweep][provenance]") {
@@ -37,7 +37,7 @@ TEST_CASE("sha256 agrees with FIPS 180-2's examples, across block boundaries", "
 }
 
 TEST_CASE("a run's provenance: the ltlmp that ran it and a hash of every file of its world", "[sweep][provenance]") {
-  const auto sw = ltlmp::sweep::load_sweep_file(kTiny);
+  const auto sw = ltlmp::sweep::load_sweep_file(kProvenanceTiny);
   const auto blocker = std::find_if(sw.runs.begin(), sw.runs.end(), [](const auto& r) { return r.scene == "blocker"; });
   REQUIRE(blocker != sw.runs.end());
   ltlmp::motion::LoadOptions lo;
@@ -68,7 +68,7 @@ TEST_CASE("a run's provenance: the ltlmp that ran it and a hash of every file of
 
 TEST_CASE("merge refuses records of different provenance, naming what differs, unless allowed",
           "[sweep][provenance]") {
-  const auto sw = ltlmp::sweep::load_sweep_file(kTiny);
+  const auto sw = ltlmp::sweep::load_sweep_file(kProvenanceTiny);
   const fs::path d = ltlmp::test::scratch_dir("test-sweep", "mixed");
   // Each scene's records name its own files: those differ between scenes
   // and are compared within a scene; the ltlmp that ran them over all.

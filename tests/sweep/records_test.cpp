@@ -19,18 +19,18 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-fs::path scratch(const std::string& name) { return ltlmp::test::scratch_dir("test-sweep", name); }
+fs::path records_scratch(const std::string& name) { return ltlmp::test::scratch_dir("test-sweep", name); }
 
 using ltlmp::test::slurp;
 
-const fs::path kTiny = fs::path(LTLMP_SOURCE_DIR) / "tests/sweep/data/tiny.yaml";
+const fs::path kRecordsTiny = fs::path(LTLMP_SOURCE_DIR) / "tests/sweep/data/tiny.yaml";
 
 json record(const ltlmp::sweep::Run& r) { return {{"sweep", "tiny"}, {"id", r.id}, {"status", "solved"}}; }
 
 }  // namespace
 
 TEST_CASE("records are appended one line each and read back", "[sweep][records]") {
-  const fs::path f = scratch("append") / "shard.jsonl";
+  const fs::path f = records_scratch("append") / "shard.jsonl";
   {
     ltlmp::sweep::RecordLog log(f);
     CHECK(log.existing().empty());
@@ -45,7 +45,7 @@ TEST_CASE("records are appended one line each and read back", "[sweep][records]"
 }
 
 TEST_CASE("a torn last line (a kill mid-write) is cut on resume, and nothing else", "[sweep][records]") {
-  const fs::path f = scratch("torn") / "shard.jsonl";
+  const fs::path f = records_scratch("torn") / "shard.jsonl";
   std::ofstream(f) << "{\"id\":\"a\"}\n{\"id\":\"b\",\"stat";
   const auto read = ltlmp::sweep::read_records(f);
   CHECK(read.records.size() == 1);
@@ -60,7 +60,7 @@ TEST_CASE("a torn last line (a kill mid-write) is cut on resume, and nothing els
 }
 
 TEST_CASE("a complete line that is not a JSON object is refused, naming file and line", "[sweep][records]") {
-  const fs::path f = scratch("corrupt") / "shard.jsonl";
+  const fs::path f = records_scratch("corrupt") / "shard.jsonl";
   std::ofstream(f) << "{\"id\":\"a\"}\nnot json\n{\"id\":\"c\"}\n";
   try {
     ltlmp::sweep::RecordLog log(f);
@@ -72,8 +72,8 @@ TEST_CASE("a complete line that is not a JSON object is refused, naming file and
 }
 
 TEST_CASE("merge finds every run once, or says which are missing and which twice", "[sweep][records]") {
-  const auto sw = ltlmp::sweep::load_sweep_file(kTiny);
-  const fs::path d = scratch("merge");
+  const auto sw = ltlmp::sweep::load_sweep_file(kRecordsTiny);
+  const fs::path d = records_scratch("merge");
   {
     ltlmp::sweep::RecordLog a(d / "a.jsonl"), b(d / "b.jsonl");
     for (const auto& r : sw.runs) (r.index % 2 ? a : b).append(record(r));
@@ -120,7 +120,7 @@ TEST_CASE("merge finds every run once, or says which are missing and which twice
 
 TEST_CASE("a record file has one writer: a second is refused naming the first one's pid, the lock goes with it",
           "[sweep][records]") {
-  const fs::path f = scratch("lock") / "shard.jsonl";
+  const fs::path f = records_scratch("lock") / "shard.jsonl";
   {
     ltlmp::sweep::RecordLog first(f);
     first.append({{"id", "a"}});

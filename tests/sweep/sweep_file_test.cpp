@@ -13,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 using ltlmp::sweep::SweepError;
 
-const fs::path kTiny = fs::path(LTLMP_SOURCE_DIR) / "tests/sweep/data/tiny.yaml";
+const fs::path kSweepFileTiny = fs::path(LTLMP_SOURCE_DIR) / "tests/sweep/data/tiny.yaml";
 
 fs::path write_sweep(const std::string& name, const std::string& body) {
   const fs::path d = fs::path(LTLMP_BINARY_DIR) / "test-sweep" / "files";
@@ -35,7 +35,7 @@ std::string error_of(const std::string& name, const std::string& body) {
 }  // namespace
 
 TEST_CASE("a sweep file expands into runs in a fixed order, seeds alternating configurations", "[sweep]") {
-  const auto sw = ltlmp::sweep::load_sweep_file(kTiny);
+  const auto sw = ltlmp::sweep::load_sweep_file(kSweepFileTiny);
   CHECK(sw.name == "tiny");
   // Baxter and PR2-1: 2 abstractions x 3 seeds x 2 searches; blocker: 2 x 3.
   REQUIRE(sw.runs.size() == 30);
@@ -54,7 +54,7 @@ TEST_CASE("a sweep file expands into runs in a fixed order, seeds alternating co
 }
 
 TEST_CASE("shards partition the runs, deterministically and evenly", "[sweep]") {
-  const auto sw = ltlmp::sweep::load_sweep_file(kTiny);
+  const auto sw = ltlmp::sweep::load_sweep_file(kSweepFileTiny);
   for (std::size_t n : {1u, 2u, 4u, 7u, 30u, 31u}) {
     std::multiset<std::string> seen;
     for (std::size_t i = 1; i <= n; ++i) {
@@ -75,7 +75,7 @@ TEST_CASE("shards partition the runs, deterministically and evenly", "[sweep]") 
   REQUIRE(a.size() == 8);
   for (std::size_t i = 1; i < a.size(); ++i) CHECK(a[i - 1]->index < a[i]->index);
   // The same file, the same shards.
-  const auto again = ltlmp::sweep::load_sweep_file(kTiny);
+  const auto again = ltlmp::sweep::load_sweep_file(kSweepFileTiny);
   for (std::size_t i = 0; i < sw.runs.size(); ++i) CHECK(again.runs[i].slot == sw.runs[i].slot);
 }
 

@@ -1,6 +1,6 @@
 // Mesh collision geometry on the page: the base64 encoder, and the scene's
 // mesh table (each Mesh once, exact triangles or the convex hull by size)
-// for the Panda, whose links are STL meshes.
+// for the MeshPanda, whose links are STL meshes.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
@@ -112,14 +112,14 @@ void check_entry(const nlohmann::json& entry, const std::vector<Eigen::Vector3d>
   CHECK(mismatched == 0);
 }
 
-struct Panda {
+struct MeshPanda {
   std::unique_ptr<scene::Scenario> scenario;
   planner::PlanFile plan;
   std::shared_ptr<const motion::World> world;
 };
 
-Panda panda(const std::string& plan_name) {
-  Panda p;
+MeshPanda panda(const std::string& plan_name) {
+  MeshPanda p;
   const auto file = make_plan(plan_name, "plan " + scenario_path("panda_table.yaml") + " --task deliver");
   auto s = scene::load_scenario_file(scenario_path("panda_table.yaml"));
   REQUIRE(s);
@@ -165,7 +165,7 @@ TEST_CASE("viewer: base64 is RFC 4648's", "[viewer]") {
   CHECK(le == std::vector<std::uint8_t>{0x00, 0x00, 0x80, 0x3f, 0x34, 0x12, 0xef, 0xcd, 0xab, 0x89});
 }
 
-TEST_CASE("viewer: the Panda's page carries each link mesh once and exactly in a table its shapes index", "[viewer]") {
+TEST_CASE("viewer: the MeshPanda's page carries each link mesh once and exactly in a table its shapes index", "[viewer]") {
   const auto p = panda("panda_deliver_mesh.json");
   REQUIRE(p.plan.status == "solved");
   const auto& w = *p.world;
