@@ -150,7 +150,11 @@ TEST_CASE("a run past its CPU limit, or interrupted, is killed with the signal",
 
 TEST_CASE("an isolated run gives the record an in-process run gives", "[sweep][isolate]") {
   const auto sw = ltlmp::sweep::load_sweep_file(fs::path(LTLMP_SOURCE_DIR) / "tests/sweep/data/kill.yaml");
-  const auto& run = sw.runs.front();
+  // The cabinet's HOLD segment has no path: it always spends its whole query
+  // time. The others must never do, or the two runs' guides part ways: at
+  // kill.yaml's 0.3 s a loaded sanitizer build timed one out in one run only.
+  auto run = sw.runs.front();
+  run.budget.query_time_s = 2.0;
   ltlmp::sweep::Runner runner;
   const json in = runner.run(sw, run);
   IsolationLimits limits;

@@ -52,6 +52,7 @@ struct Realization {
   std::vector<PlanMotion> motions;  // solved: the plan's motions, in step order
   std::vector<ProductEdit> edits;   // in the order the segments were answered
   std::vector<std::size_t> readd;   // readd: the left-out objects in the way (whole-scene indices)
+  std::string failure;              // failed: the segment and why, for the progress lines
 };
 
 // What realisations share across the loop's iterations: the segment cache,

@@ -23,6 +23,7 @@ void Realizer::charge(Realization& r, const SegmentResult& a, ProductEdit edit, 
     edit.kind = ProductEdit::Kind::raise;
   }
   r.edits.push_back(edit);
+  r.failure = what + ": " + a.why;
 }
 
 Realization Realizer::one_arm(const std::vector<product::GuideStep>& steps, const std::vector<std::size_t>* left_out,

@@ -91,15 +91,22 @@ SegmentResult SegmentCache::ask(const SegmentAsk& ask, RunContext& run) {
     }
     if (res.status == motion::MotionStatus::timeout) {
       out.spent = res.time_s;
+      out.why = fmt::format("no motion within {:.2g} s", res.time_s);
     } else {
       e.dead = true;
       run.backend.forget(e.resume_key);
       if (ask.collision_is_fact && res.status == motion::MotionStatus::invalid_goal)
         e.dead_because = fmt::format("every pre-image is in collision ({})", res.message);
+      out.why = res.message.empty() ? "the motion planner gave up" : res.message;
     }
-  } else if (!e.dead && !ask.wrong_grasp) {
+  } else if (e.dead) {
+    out.why = e.dead_because ? *e.dead_because : "failed for good before";
+  } else if (ask.wrong_grasp) {
+    out.why = "no pre-image with the grasp this guide needs";
+  } else {
     e.dead = true;
     e.dead_because = ask.dead_without_goals;
+    out.why = ask.dead_without_goals ? *ask.dead_without_goals : "no pre-image free here";
   }
   ++(queried ? run.result.segments_failed : run.result.segments_dead);
   out.answer = SegmentAnswer::failed;

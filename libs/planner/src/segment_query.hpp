@@ -117,6 +117,7 @@ struct SegmentResult {
   SegmentAnswer answer = SegmentAnswer::failed;
   double spent = 0;           // failed: the time to charge it (the query time when it could not be asked)
   const Entry* entry = nullptr;
+  std::string why;            // failed: in words, for the progress lines ("no motion within 1 s")
   [[nodiscard]] bool ok() const { return answer == SegmentAnswer::recalled || answer == SegmentAnswer::solved; }
 };
 

@@ -155,7 +155,8 @@ class Loop {
                                   pf.stats.iterations, g.cost, g.steps.size(),
                                   out == Outcome::solved ? "all segments solved"
                                   : out == Outcome::readd ? "left-out objects in the way: " + names(real.readd)
-                                                          : std::string("a segment failed"),
+                                                          : real.failure.empty() ? std::string("a segment failed")
+                                                                          : "failed: " + real.failure,
                                   r.queries, r.segments_solved, r.segments_failed, r.segments_dead,
                                   r.segments_recalled, run.elapsed()));
       if (out == Outcome::readd) {
