@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 
@@ -20,6 +21,7 @@
 #include <ltlmp/motion/planning_group.hpp>
 #include <ltlmp/motion/resources.hpp>
 #include <ltlmp/motion/robot_model.hpp>
+#include <ltlmp/motion/spheres.hpp>
 #include <ltlmp/motion/srdf.hpp>
 #include <ltlmp/motion/world.hpp>
 
@@ -35,7 +37,24 @@ using nlohmann::json;
 struct Options {
   std::string urdf, srdf, group, state, format = "text";
   std::vector<std::string> package_paths;
+  bool spheres = false;
+  motion::SphereOptions sphere;
 };
+
+// A collision element's sphere set (docs/spheres.md), in the element's own
+// frame (the URDF <origin> not applied): its count, overshoot and spheres.
+json sphere_json(const motion::UrdfCollisionInfo& c, const std::shared_ptr<const motion::Mesh>& mesh,
+                 const motion::SphereOptions& o) {
+  motion::Shape shape;
+  if (c.kind == "box") shape = motion::Shape::box(c.size.x(), c.size.y(), c.size.z());
+  else if (c.kind == "cylinder") shape = motion::Shape::cylinder(c.size.x(), c.size.y());
+  else if (c.kind == "sphere") shape = motion::Shape::sphere(c.size.x());
+  else shape = motion::Shape::from_mesh(mesh);
+  const motion::SphereSet set = motion::sphere_set(shape, o);
+  json list = json::array();
+  for (const auto& sp : set.spheres) list.push_back({sp.center.x(), sp.center.y(), sp.center.z(), sp.radius});
+  return {{"count", set.spheres.size()}, {"overshoot", set.overshoot}, {"spheres", list}};
+}
 
 bool movable(const std::string& type) { return type == "revolute" || type == "continuous" || type == "prismatic"; }
 
@@ -86,10 +105,11 @@ int run(const Options& opt) {
       json jl{{"name", l.name}, {"collision", json::array()}};
       for (const auto& c : l.collisions) {
         json jc{{"kind", c.kind}};
+        std::shared_ptr<const motion::Mesh> mesh;
         if (c.kind == "mesh") {
           try {
             const auto file = motion::resolve_resource(c.uri, info.file, packages);
-            const auto mesh = motion::load_mesh(file, c.scale);
+            mesh = motion::load_mesh(file, c.scale);
             jc["uri"] = c.uri;
             jc["file"] = file.string();
             jc["vertices"] = mesh->vertices.size();
@@ -104,6 +124,7 @@ int run(const Options& opt) {
             throw motion::GeometryError(info.file.string() + ": link '" + l.name + "': mesh " + e.what());
           }
         }
+        if (opt.spheres) jc["sphere_set"] = sphere_json(c, mesh, opt.sphere);
         jl["collision"].push_back(std::move(jc));
       }
       links.push_back(std::move(jl));
@@ -281,6 +302,8 @@ int run(const Options& opt) {
                  g["tip"].get<std::string>(), g["tool"].get<std::string>(), js);
     }
   }
+  std::size_t sphere_count = 0, sphere_elements = 0;
+  double worst_overshoot = 0;
   fmt::print("links with collision geometry:\n");
   for (const auto& l : out["links"]) {
     if (l["collision"].empty()) continue;
@@ -288,16 +311,29 @@ int run(const Options& opt) {
     for (const auto& c : l["collision"]) {
       if (c["kind"] != "mesh") {
         fmt::print("    {}\n", c["kind"].get<std::string>());
-        continue;
+      } else {
+        const auto& b = c["bounds"];
+        fmt::print("    mesh {} ({}): {} vertices, {} triangles; hull {} vertices, {} triangles; bounds {} m\n",
+                   c["uri"].get<std::string>(), c["file"].get<std::string>(), c["vertices"].get<std::size_t>(),
+                   c["triangles"].get<std::size_t>(), c["hull_vertices"].get<std::size_t>(),
+                   c["hull_triangles"].get<std::size_t>(),
+                   vec_text({b[0].get<double>(), b[1].get<double>(), b[2].get<double>()}));
       }
-      const auto& b = c["bounds"];
-      fmt::print("    mesh {} ({}): {} vertices, {} triangles; hull {} vertices, {} triangles; bounds {} m\n",
-                 c["uri"].get<std::string>(), c["file"].get<std::string>(), c["vertices"].get<std::size_t>(),
-                 c["triangles"].get<std::size_t>(), c["hull_vertices"].get<std::size_t>(),
-                 c["hull_triangles"].get<std::size_t>(),
-                 vec_text({b[0].get<double>(), b[1].get<double>(), b[2].get<double>()}));
+      if (c.contains("sphere_set")) {
+        const auto& ss = c["sphere_set"];
+        ++sphere_elements;
+        sphere_count += ss["count"].get<std::size_t>();
+        worst_overshoot = std::max(worst_overshoot, ss["overshoot"].get<double>());
+        fmt::print("      {} spheres, overshoot {:.1f} mm\n", ss["count"].get<std::size_t>(),
+                   1000 * ss["overshoot"].get<double>());
+      }
     }
   }
+  if (opt.spheres)
+    fmt::print("sphere sets: {} spheres for {} collision elements, largest overshoot {:.1f} mm (at most {:.1f} mm "
+               "asked, {} spheres each at most)\n",
+               sphere_count, sphere_elements, 1000 * worst_overshoot, 1000 * opt.sphere.max_overshoot,
+               opt.sphere.max_spheres);
   fmt::print("movable joints:\n");
   for (const auto& j : out["joints"]) {
     if (!movable(j["type"].get<std::string>())) continue;
@@ -364,6 +400,13 @@ Runner setup(CLI::App& app) {
   app.add_option("--package-path", opt->package_paths,
                  "folder holding ROS packages, for package:// URIs (repeatable; then ROS_PACKAGE_PATH)");
   app.add_option("--format", opt->format, "text (default) or json")->check(CLI::IsMember({"text", "json"}));
+  app.add_flag("--spheres", opt->spheres,
+               "each collision element's conservative sphere set: count and overshoot (json: the spheres)");
+  app.add_option("--sphere-overshoot", opt->sphere.max_overshoot,
+                 "split a sphere set's pieces while a sphere overshoots its piece by more (m, default 0.01)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--max-spheres", opt->sphere.max_spheres, "at most this many spheres per element (default 32)")
+      ->check(CLI::PositiveNumber);
   return [opt]() -> int { return run(*opt); };
 }
 

@@ -36,6 +36,7 @@ ltlmp_add_library(motion
     src/urdf_tree.cpp
     src/ik.cpp
     src/shapes.cpp
+    src/spheres.cpp
     src/world.cpp
     src/world_reader.cpp
     src/grasps.cpp

@@ -205,6 +205,35 @@ TEST_CASE("ltlmp robot: Talos' whole-robot SRDF with its left arm's URDF: every 
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == static_cast<std::ptrdiff_t>(lines.size()));
 }
 
+TEST_CASE("ltlmp robot with spheres: every collision element gets its sphere set within the cap", "[cli][robots]") {
+  auto r = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf --spheres --max-spheres 16 "
+                                  "--format json --package-path " + src("data/robots"));
+  REQUIRE(r.rc == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  std::size_t elements = 0;
+  for (const auto& l : j["links"])
+    for (const auto& c : l["collision"]) {
+      INFO(l["name"] << " " << c["kind"]);
+      REQUIRE(c.contains("sphere_set"));
+      const auto& ss = c["sphere_set"];
+      CHECK(ss["count"].get<std::size_t>() >= 1);
+      CHECK(ss["count"].get<std::size_t>() <= 16);
+      CHECK(ss["spheres"].size() == ss["count"].get<std::size_t>());
+      CHECK(ss["overshoot"].get<double>() >= 0);
+      for (const auto& sp : ss["spheres"]) CHECK(sp[3].get<double>() > 0);
+      ++elements;
+    }
+  CHECK(elements == 17);
+  auto t = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf --spheres --package-path " +
+                                  src("data/robots"));
+  REQUIRE(t.rc == 0);
+  CHECK(t.out.find("sphere sets: ") != std::string::npos);
+  auto bad = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf --spheres "
+                                    "--sphere-overshoot 0 --package-path " + src("data/robots"));
+  CHECK(bad.rc == 2);
+  CHECK(bad.out.find("--sphere-overshoot") != std::string::npos);
+}
+
 TEST_CASE("bad robot descriptions exit 2 naming the file and the element", "[cli][robots]") {
   // Without a package path, package:// cannot resolve: the link and URI are named.
   auto r = ltlmp::test::run_ltlmp("robot " + robots + "/panda_description/urdf/panda.urdf");

@@ -316,9 +316,22 @@ UrdfInfo RobotModel::inspect(const std::filesystem::path& urdf_path) {
       if (!c || !c->geometry) continue;
       UrdfCollisionInfo ci;
       switch (c->geometry->type) {
-        case urdf::Geometry::BOX: ci.kind = "box"; break;
-        case urdf::Geometry::CYLINDER: ci.kind = "cylinder"; break;
-        case urdf::Geometry::SPHERE: ci.kind = "sphere"; break;
+        case urdf::Geometry::BOX: {
+          const auto& g = dynamic_cast<const urdf::Box&>(*c->geometry);
+          ci.kind = "box";
+          ci.size = Eigen::Vector3d(g.dim.x, g.dim.y, g.dim.z);
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& g = dynamic_cast<const urdf::Cylinder&>(*c->geometry);
+          ci.kind = "cylinder";
+          ci.size = Eigen::Vector3d(g.radius, g.length, 0);
+          break;
+        }
+        case urdf::Geometry::SPHERE:
+          ci.kind = "sphere";
+          ci.size = Eigen::Vector3d(dynamic_cast<const urdf::Sphere&>(*c->geometry).radius, 0, 0);
+          break;
         case urdf::Geometry::MESH: {
           const auto& g = dynamic_cast<const urdf::Mesh&>(*c->geometry);
           ci.kind = "mesh";

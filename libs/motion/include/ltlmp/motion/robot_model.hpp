@@ -61,6 +61,8 @@ struct UrdfCollisionInfo {
   std::string kind;    // box, cylinder, sphere, mesh
   std::string uri;     // mesh only: as written
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+  // Primitives: as Shape::size (box extents; cylinder radius, length; sphere radius).
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
 };
 struct UrdfLinkInfo {
   std::string name, parent_joint;  // parent_joint empty for the root
