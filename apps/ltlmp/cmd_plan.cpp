@@ -79,7 +79,7 @@ int run(Options opt) {
   so.relevance = opt.relevance == "on";
   so.arms_at_once = opt.arms_at_once == "on";
   rq.load.padding = opt.padding;
-  if (!opt.collision.empty()) rq.load.collision = opt.collision == "exact" ? motion::MeshCheck::exact : motion::MeshCheck::convex;
+  if (!opt.collision.empty()) rq.load.collision = motion::parse_mesh_check(opt.collision);
   for (const auto& d : opt.package_paths) rq.load.package_paths.emplace_back(d);
   // The option's own spelling in messages: --abstraction X, --planner X.
   auto bad = [](const planner::RequestError& e) {
@@ -198,9 +198,10 @@ Runner setup(CLI::App& app) {
                  "safety padding in metres: motions keep at least this far from obstacles and resting objects "
                  "(default: the scenario's geometry.padding, else 0.01; docs/geometry.md)");
   app.add_option("--collision", opt->collision,
-                 "convex (default: each mesh checked as its convex hull, conservative and fast) or exact (the "
-                 "triangle meshes); default: the scenario's geometry.collision. validate always checks exact meshes")
-      ->check(CLI::IsMember({"convex", "exact"}));
+                 "convex (default: each mesh checked as its convex hull, conservative and fast), exact (the "
+                 "triangle meshes) or spheres (the robot as conservative sphere sets, the fastest; docs/spheres.md); "
+                 "default: the scenario's geometry.collision. validate always checks exact meshes")
+      ->check(CLI::IsMember({"convex", "exact", "spheres"}));
   app.add_option("--package-path", opt->package_paths,
                  "folder holding ROS packages, for package:// URIs in robot descriptions and meshes (repeatable; "
                  "searched after geometry.packages, before ROS_PACKAGE_PATH)");

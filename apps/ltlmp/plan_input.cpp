@@ -26,7 +26,7 @@ PlanInput read_plan_input(const std::string& scenario_path, const std::string& p
     // The pre-images depend on the padding: load them as the planner did.
     motion::LoadOptions lo;
     lo.padding = in.plan.padding.value_or(0.0);
-    lo.collision = in.plan.collision == "exact" ? motion::MeshCheck::exact : motion::MeshCheck::convex;
+    lo.collision = motion::parse_mesh_check(in.plan.collision.value_or("convex")).value_or(motion::MeshCheck::convex);
     for (const auto& d : package_paths) lo.package_paths.emplace_back(d);
     in.world = motion::load_world(scenario_path, lo);
   } catch (const motion::GeometryError& e) {

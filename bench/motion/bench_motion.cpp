@@ -84,6 +84,37 @@ BENCHMARK(BM_ValidityPandaConvex);
 BENCHMARK(BM_ValidityPandaExact);
 BENCHMARK(BM_ValidityPandaConvexHolding);
 
+// collision: spheres (docs/spheres.md): the whole check (spheres, and FCL's
+// hulls where they touch something), and the sphere sets alone, on the same
+// 4096 configurations as the rows above.
+void sphere_layer(benchmark::State& state, const World& w, bool holding) {
+  CollisionScene scene(w, w.padding, MeshCheck::spheres);
+  WorldState s = w.initial;
+  if (holding) {
+    s.placement[0] = WorldState::nowhere;
+    s.held = 0;
+  }
+  scene.set_state(s);
+  const auto qs = random_configurations(w.robot, 4096);
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) hits += *scene.sphere_free(qs[i++ & 4095]) ? 0 : 1;
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.counters["colliding_%"] = 100.0 * static_cast<double>(hits) / static_cast<double>(state.iterations());
+  state.counters["spheres"] = static_cast<double>(scene.sphere_count());
+}
+void BM_ValidityPandaSpheres(benchmark::State& s) { validity(s, *panda(), false, MeshCheck::spheres); }
+void BM_ValidityPandaSpheresHolding(benchmark::State& s) { validity(s, *panda(), true, MeshCheck::spheres); }
+void BM_SphereLayerPanda(benchmark::State& s) { sphere_layer(s, *panda(), false); }
+void BM_SphereLayerPandaHolding(benchmark::State& s) { sphere_layer(s, *panda(), true); }
+void BM_ValidityBaxterSpheres(benchmark::State& s) { validity(s, *baxter(), false, MeshCheck::spheres); }
+void BM_SphereLayerBaxter(benchmark::State& s) { sphere_layer(s, *baxter(), false); }
+BENCHMARK(BM_ValidityPandaSpheres);
+BENCHMARK(BM_ValidityPandaSpheresHolding);
+BENCHMARK(BM_SphereLayerPanda);
+BENCHMARK(BM_SphereLayerPandaHolding);
+BENCHMARK(BM_ValidityBaxterSpheres);
+BENCHMARK(BM_SphereLayerBaxter);
+
 // Loading a scenario: URDF, geometry and every pre-image by IK.
 void BM_LoadWorld(benchmark::State& state, const char* file) {
   for (auto _ : state) benchmark::DoNotOptimize(world(file));

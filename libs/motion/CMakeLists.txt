@@ -37,6 +37,7 @@ ltlmp_add_library(motion
     src/ik.cpp
     src/shapes.cpp
     src/spheres.cpp
+    src/sphere_scene.cpp
     src/world.cpp
     src/world_reader.cpp
     src/grasps.cpp
@@ -55,3 +56,6 @@ ltlmp_add_library(motion
 if(NOT TARGET ompl::ompl)
   target_include_directories(ltlmp_motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 endif()
+# The sphere checks' loops take square roots: without errno to set, GCC
+# vectorizes them (docs/spheres.md "Checks").
+set_source_files_properties(src/sphere_scene.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

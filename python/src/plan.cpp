@@ -292,8 +292,8 @@ std::shared_ptr<PyPlan> plan(const ScenarioHandle& h, const std::optional<std::s
     throw py::value_error(fmt::format("padding={}: must be a distance in metres, >= 0 and below 1", *padding));
   if (!(weight_increase >= 0)) throw py::value_error(fmt::format("weight_increase={}: must be >= 0", weight_increase));
   if (!(resolution > 0)) throw py::value_error(fmt::format("resolution={}: must be positive", resolution));
-  if (collision && *collision != "convex" && *collision != "exact")
-    throw py::value_error(fmt::format("collision='{}': expected 'convex' or 'exact'", *collision));
+  if (collision && !motion::parse_mesh_check(*collision))
+    throw py::value_error(fmt::format("collision='{}': expected 'convex', 'exact' or 'spheres'", *collision));
   const std::string abstraction = abstraction_of(h, abstraction_arg);
   motion::MotionReuse reuse{};
   try {
@@ -341,7 +341,7 @@ std::shared_ptr<PyPlan> plan(const ScenarioHandle& h, const std::optional<std::s
     so.heuristic_admissible = admissible;
   }
   rq.load.padding = padding;
-  if (collision) rq.load.collision = *collision == "exact" ? motion::MeshCheck::exact : motion::MeshCheck::convex;
+  if (collision) rq.load.collision = motion::parse_mesh_check(*collision);
   rq.load.package_paths = package_paths(package_path);
   rq.motion.planner = planner_name;
   rq.motion.seed = seed;
@@ -392,7 +392,7 @@ std::shared_ptr<const motion::World> world_of(const ScenarioHandle& h, const PyP
           fmt::format("{}: the plan has motions but the scenario has no geometry: key", h.source()));
   motion::LoadOptions lo;
   lo.padding = p.file.padding.value_or(0.0);
-  lo.collision = p.file.collision == "exact" ? motion::MeshCheck::exact : motion::MeshCheck::convex;
+  lo.collision = motion::parse_mesh_check(p.file.collision.value_or("convex")).value_or(motion::MeshCheck::convex);
   lo.package_paths = package_paths(package_path);
   py::gil_scoped_release release;
   return load_world_for(h, lo);

@@ -110,12 +110,12 @@ std::shared_ptr<PyRobot> make_robot(const py::object& urdf, const py::object& sr
                                     const std::string& collision) {
   if (group && tool_link) throw py::value_error("give group= or tool_link= (with base_link=), not both");
   if (base_link && !tool_link) throw py::value_error("base_link= needs tool_link= (the chain from one to the other)");
-  if (collision != "convex" && collision != "exact")
-    throw py::value_error(fmt::format("collision='{}': expected 'convex' or 'exact'", collision));
+  if (!motion::parse_mesh_check(collision))
+    throw py::value_error(fmt::format("collision='{}': expected 'convex', 'exact' or 'spheres'", collision));
   auto r = std::make_shared<PyRobot>();
   r->urdf = py::str(urdf);
   if (!srdf.is_none()) r->srdf = py::str(srdf);
-  r->meshes = collision == "exact" ? motion::MeshCheck::exact : motion::MeshCheck::convex;
+  r->meshes = *motion::parse_mesh_check(collision);
   sceneinit::Options o;
   o.urdf = r->urdf;
   if (!r->srdf.empty()) o.srdf = r->srdf;
@@ -223,7 +223,8 @@ void bind_robot(py::module_& m) {
       "from the end effector found (z the approach, y the closing axis, at the grasp point). group: an SRDF group, "
       "or an arm found in the URDF ('left', 'right', 'arm', or its tip link); base_link/tool_link: the chain "
       "between two links. state: an SRDF group_state for the home. package_path: folders holding ROS packages "
-      "(package:// URIs). collision: meshes as their convex hulls (what the planner checks) or 'exact'. Poses are "
+      "(package:// URIs). collision: meshes as their convex hulls (what the planner checks), 'exact', or 'spheres' "
+      "(the conservative sphere sets of docs/spheres.md). Poses are "
       "4x4 numpy arrays in the base link's frame. Raises GeometryError (a ValueError) with the loader's message.")
       .def(py::init(&make_robot), py::arg("urdf"), py::arg("srdf") = py::none(), py::kw_only(),
            py::arg("group") = py::none(), py::arg("base_link") = py::none(), py::arg("tool_link") = py::none(),

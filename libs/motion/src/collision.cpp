@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "ltlmp/motion/mesh.hpp"
+#include "sphere_scene.hpp"
 
 namespace ltlmp::motion {
 namespace {
@@ -150,7 +151,16 @@ struct Entity {
 struct CollisionScene::Impl {
   const World& world;
   double padding;
-  MeshCheck meshes;
+  MeshCheck meshes;  // as asked; FCL's own geometry is the hulls in spheres mode
+  // collision: spheres: in_collision and first_contact answer from the
+  // sphere sets; FCL (hulls) still answers self_contacts and clearance.
+  std::unique_ptr<detail::SphereScene> spheres;
+  // Spheres mode's confirmation of a pair by FCL: the robot's shapes by
+  // body, placed on demand (frames once per check).
+  std::vector<std::vector<std::size_t>> moving_of_body, fixed_of_body;
+  std::vector<char> body_placed;
+  bool frames_ready = false, held_placed = false;
+  std::span<const double> confirming;  // the configuration being checked
   WorldState state;
   std::size_t check_count = 0;
 
@@ -211,10 +221,12 @@ struct CollisionScene::Impl {
   std::vector<NearMesh> near_meshes;
   fcl::DistanceRequestd distance_request;
 
-  Impl(const World& w, double pad, MeshCheck mc, bool exact_gripper = false)
-      : world(w), padding(pad), meshes(mc), frames(w.robot.dof() + 1) {
+  Impl(const World& w, double pad, MeshCheck asked, bool exact_gripper = false)
+      : world(w), padding(pad), meshes(asked), frames(w.robot.dof() + 1) {
     if (!(pad >= 0.0) || !std::isfinite(pad))
       throw std::invalid_argument("collision padding must be a non-negative number of metres");
+    if (asked == MeshCheck::spheres) spheres = std::make_unique<detail::SphereScene>(w, pad, exact_gripper);
+    const MeshCheck mc = asked == MeshCheck::spheres ? MeshCheck::convex : asked;
     const auto& bodies = w.robot.bodies();
     const std::size_t nb = bodies.size();
     skip.assign(nb, std::vector<bool>(nb, false));
@@ -234,7 +246,7 @@ struct CollisionScene::Impl {
         if (w.capsules && s.kind == Shape::Kind::cylinder) s.kind = Shape::Kind::capsule;
         const bool gripper = exact_gripper && b < w.gripper_body.size() && w.gripper_body[b];
         RobotShape rs{b, bodies[b].frame, s.pose,
-                      make_object(make_geometry(s, gripper ? MeshCheck::exact : meshes)),
+                      make_object(make_geometry(s, gripper ? MeshCheck::exact : mc)),
                       Entity{bodies[b].frame == 0 ? Role::robot_static : Role::robot_moving, b}};
         if (rs.frame == 0) fixed.push_back(std::move(rs));
         else moving.push_back(std::move(rs));
@@ -256,6 +268,11 @@ struct CollisionScene::Impl {
     for (std::size_t i = 0; i < moving.size(); ++i)
       for (std::size_t j = i + 1; j < moving.size(); ++j)
         if (!skip[moving[i].body][moving[j].body]) self_pairs.emplace_back(i, j);
+    moving_of_body.resize(nb);
+    fixed_of_body.resize(nb);
+    body_placed.assign(nb, 0);
+    for (std::size_t i = 0; i < moving.size(); ++i) moving_of_body[moving[i].body].push_back(i);
+    for (std::size_t i = 0; i < fixed.size(); ++i) fixed_of_body[fixed[i].body].push_back(i);
     for (std::size_t i = 0; i < moving.size(); ++i)
       if (!w.gripper_body[moving[i].body]) held_vs_moving.push_back(i);
 
@@ -265,7 +282,7 @@ struct CollisionScene::Impl {
       const Shape& shape = w.obstacles[i].shape;
       // An obstacle's own padding (a floor: 0) applies whenever the scene pads at all.
       const double pad_i = padding > 0.0 ? w.obstacles[i].padding.value_or(padding) : 0.0;
-      auto o = make_object(padded_geometry(shape, pad_i, meshes), shape.pose);
+      auto o = make_object(padded_geometry(shape, pad_i, mc), shape.pose);
       o->computeAABB();
       obstacle_objs.push_back(std::move(o));
       auto e = make_object(make_geometry(shape), shape.pose);
@@ -275,19 +292,19 @@ struct CollisionScene::Impl {
     for (std::size_t i = 0; i < obstacle_objs.size(); ++i) {
       obstacle_objs[i]->setUserData(&obstacle_entities[i]);
       const double pad_i = padding > 0.0 ? w.obstacles[i].padding.value_or(padding) : 0.0;
-      if (meshes == MeshCheck::exact && pad_i > 0.0 && w.obstacles[i].shape.kind == Shape::Kind::mesh)
+      if (mc == MeshCheck::exact && pad_i > 0.0 && w.obstacles[i].shape.kind == Shape::Kind::mesh)
         near_meshes.push_back({obstacle_objs[i].get(), pad_i, &obstacle_entities[i]});
     }
     object_entities.reserve(w.objects.size());
     for (std::size_t i = 0; i < w.objects.size(); ++i) {
       object_entities.push_back({Role::object, i});
-      object_objs.push_back(make_object(padded_geometry(w.objects[i].shape, padding, meshes)));
+      object_objs.push_back(make_object(padded_geometry(w.objects[i].shape, padding, mc)));
       exact_objects.push_back(make_object(make_geometry(w.objects[i].shape)));
-      held_objs.push_back(make_object(make_geometry(w.objects[i].shape, meshes)));
+      held_objs.push_back(make_object(make_geometry(w.objects[i].shape, mc)));
     }
     for (std::size_t i = 0; i < object_objs.size(); ++i) {
       object_objs[i]->setUserData(&object_entities[i]);
-      if (meshes == MeshCheck::exact && padding > 0.0 && w.objects[i].shape.kind == Shape::Kind::mesh)
+      if (mc == MeshCheck::exact && padding > 0.0 && w.objects[i].shape.kind == Shape::Kind::mesh)
         near_meshes.push_back({object_objs[i].get(), padding, &object_entities[i], i});
     }
     WorldState none;
@@ -339,6 +356,7 @@ struct CollisionScene::Impl {
     for (const ArmPose& a : s.others) pose_other(a, objs);
     env.registerObjects(objs);
     env.setup();
+    if (spheres) spheres->set_state(s);
   }
 
   OtherArm& other_arm(std::size_t k) {
@@ -354,7 +372,7 @@ struct CollisionScene::Impl {
       if (bodies[b].frame == 0 || (b < p.foreign_body.size() && p.foreign_body[b])) continue;
       for (Shape sh : bodies[b].shapes) {
         if (p.capsules && sh.kind == Shape::Kind::cylinder) sh.kind = Shape::Kind::capsule;
-        RobotShape rs{b, bodies[b].frame, sh.pose, make_object(make_geometry(sh, meshes)),
+        RobotShape rs{b, bodies[b].frame, sh.pose, make_object(make_geometry(sh, fcl_meshes())),
                       Entity{Role::other_arm, b, k}};
         if (p.fingers)
           for (std::size_t f = 0; f < p.fingers->bodies.size(); ++f)
@@ -366,7 +384,7 @@ struct CollisionScene::Impl {
     oa->held_entities.reserve(p.objects.size());
     for (std::size_t i = 0; i < p.objects.size(); ++i) {
       oa->held_entities.push_back({Role::other_held, i, k});
-      oa->held.push_back(make_object(make_geometry(p.objects[i].shape, meshes)));
+      oa->held.push_back(make_object(make_geometry(p.objects[i].shape, fcl_meshes())));
     }
     for (std::size_t i = 0; i < oa->held.size(); ++i) oa->held[i]->setUserData(&oa->held_entities[i]);
     oa->frames.resize(p.robot.dof() + 1);
@@ -389,6 +407,7 @@ struct CollisionScene::Impl {
     it->q.assign(q.begin(), q.end());
     place_other(*it, nullptr);
     env.update();
+    if (spheres) spheres->move_other(*it);
   }
 
   // Forward kinematics of another arm into its shapes (fingers at what it
@@ -485,26 +504,112 @@ struct CollisionScene::Impl {
       throw std::invalid_argument("configuration has " + std::to_string(q.size()) + " joints, robot has " +
                                   std::to_string(world.robot.dof()));
     world.robot.forward(q, frames);
-    // Each finger slides outwards by half the difference to the URDF's gap.
-    const double shift = world.fingers ? 0.5 * (opening - world.fingers->rest_opening) : 0.0;
-    for (auto& rs : moving) {
-      if (rs.finger_side != 0)
-        rs.obj->setTransform(world.base_pose * frames[rs.frame] *
-                             Eigen::Translation3d(rs.finger_side * shift * closing_dir) * rs.local);
-      else
-        rs.obj->setTransform(world.base_pose * frames[rs.frame] * rs.local);
-      rs.obj->computeAABB();
-    }
-    if (held) {
-      auto& obj = *held_objs[*held];
-      const Eigen::Isometry3d tool = world.base_pose * frames[world.robot.dof()] * world.robot.tool_offset();
-      obj.setTransform(tool * world.held_offset(*held, state.held_grasp) * world.objects[*held].shape.pose);
-      obj.computeAABB();
-    }
+    for (auto& rs : moving) place_shape(rs);
+    if (held) place_held();
   }
+
+  // A moving shape where frames put it; each finger slides outwards by half
+  // the difference to the URDF's gap.
+  void place_shape(RobotShape& rs) {
+    if (rs.finger_side != 0) {
+      const double shift = world.fingers ? 0.5 * (opening - world.fingers->rest_opening) : 0.0;
+      rs.obj->setTransform(world.base_pose * frames[rs.frame] *
+                           Eigen::Translation3d(rs.finger_side * shift * closing_dir) * rs.local);
+    } else {
+      rs.obj->setTransform(world.base_pose * frames[rs.frame] * rs.local);
+    }
+    rs.obj->computeAABB();
+  }
+  void place_held() {
+    auto& obj = *held_objs[*held];
+    const Eigen::Isometry3d tool = world.base_pose * frames[world.robot.dof()] * world.robot.tool_offset();
+    obj.setTransform(tool * world.held_offset(*held, state.held_grasp) * world.objects[*held].shape.pose);
+    obj.computeAABB();
+  }
+
+  // Spheres mode: whether FCL (hulls, padded obstacles and objects) finds
+  // the pair the spheres found in contact touching, as the whole check
+  // would; the robot's shapes are placed when first asked for.
+  static bool confirm_pair(void* self, const detail::Who& mine, const detail::Who& other) {
+    return static_cast<Impl*>(self)->confirm(mine, other);
+  }
+  std::vector<fcl::CollisionObjectd*> fcl_of(const detail::Who& w) {
+    using detail::Role;
+    if (!frames_ready && (w.role == Role::robot || w.role == Role::held)) {
+      world.robot.forward(confirming, frames);
+      frames_ready = true;
+    }
+    std::vector<fcl::CollisionObjectd*> out;
+    switch (w.role) {
+      case Role::robot:
+        if (world.robot.bodies()[w.index].frame == 0) {
+          for (std::size_t i : fixed_of_body[w.index]) out.push_back(fixed[i].obj.get());
+        } else {
+          if (!body_placed[w.index]) {
+            for (std::size_t i : moving_of_body[w.index]) place_shape(moving[i]);
+            body_placed[w.index] = 1;
+          }
+          for (std::size_t i : moving_of_body[w.index]) out.push_back(moving[i].obj.get());
+        }
+        break;
+      case Role::held:
+        if (!held_placed) {
+          place_held();
+          held_placed = true;
+        }
+        out.push_back(held_objs[w.index].get());
+        break;
+      case Role::obstacle: out.push_back(obstacle_objs[w.index].get()); break;
+      case Role::object: out.push_back(object_objs[w.index].get()); break;
+      case Role::other_arm:
+        for (auto& rs : others[w.arm]->shapes)
+          if (rs.body == w.index) out.push_back(rs.obj.get());
+        break;
+      case Role::other_held: out.push_back(others[w.arm]->held[w.index].get()); break;
+    }
+    return out;
+  }
+  bool confirm(const detail::Who& mine, const detail::Who& other) {
+    const auto a = fcl_of(mine);
+    const auto b = fcl_of(other);
+    for (auto* x : a)
+      for (auto* y : b) {
+        if (!x->getAABB().overlap(y->getAABB())) continue;
+        fcl::CollisionResultd result;
+        if (fcl::collide(x, y, request, result) > 0) return true;
+      }
+    return false;
+  }
+
+  bool sphere_hit(std::span<const double> q) {
+    if (q.size() != world.robot.dof())
+      throw std::invalid_argument("configuration has " + std::to_string(q.size()) + " joints, robot has " +
+                                  std::to_string(world.robot.dof()));
+    return spheres->check(q, opening).has_value();
+  }
+
+  // What FCL checks meshes as (the hulls in spheres mode).
+  MeshCheck fcl_meshes() const { return meshes == MeshCheck::spheres ? MeshCheck::convex : meshes; }
 
   std::optional<Contact> check(std::span<const double> q, bool want_names) {
     ++check_count;
+    // Spheres mode: what the spheres call free is free (they hold the
+    // robot's hulls, the obstacles are themselves), and each pair they find
+    // touching FCL decides, so that sphere overshoot never refuses a
+    // configuration the hulls allow; the search goes on past a pair FCL
+    // finds apart.
+    if (spheres) {
+      if (q.size() != world.robot.dof())
+        throw std::invalid_argument("configuration has " + std::to_string(q.size()) + " joints, robot has " +
+                                    std::to_string(world.robot.dof()));
+      frames_ready = held_placed = false;
+      std::fill(body_placed.begin(), body_placed.end(), 0);
+      confirming = q;
+      const auto c = spheres->check(q, opening, &Impl::confirm_pair, this);
+      if (!c) return std::nullopt;
+      if (!want_names) return Contact{};
+      return Contact{spheres->name(c->first), spheres->name(c->second)};
+    }
     place_robot(q);
     auto hit = [&](const Entity& a, const Entity& b) -> std::optional<Contact> {
       if (!want_names) return Contact{};
@@ -650,6 +755,22 @@ std::optional<Contact> CollisionScene::first_contact(std::span<const double> q) 
 bool CollisionScene::valid(std::span<const double> q) {
   return impl_->world.robot.within_limits(q) && !in_collision(q);
 }
+
+std::optional<bool> CollisionScene::sphere_free(std::span<const double> q) {
+  if (!impl_->spheres) return std::nullopt;
+  return !impl_->sphere_hit(q);
+}
+
+std::optional<Contact> CollisionScene::sphere_contact(std::span<const double> q) {
+  if (!impl_->spheres) return std::nullopt;
+  impl_->sphere_hit(q);  // checks the joint count
+  const auto c = impl_->spheres->check(q, impl_->opening);
+  if (!c) return std::nullopt;
+  return Contact{impl_->spheres->name(c->first), impl_->spheres->name(c->second)};
+}
+
+std::size_t CollisionScene::sphere_count() const { return impl_->spheres ? impl_->spheres->robot_spheres() : 0; }
+double CollisionScene::sphere_overshoot() const { return impl_->spheres ? impl_->spheres->overshoot() : 0.0; }
 
 std::size_t CollisionScene::checks() const { return impl_->check_count; }
 double CollisionScene::padding() const { return impl_->padding; }

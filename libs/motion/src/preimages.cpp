@@ -248,7 +248,7 @@ std::size_t try_candidate(const World& w, ImageScenes& s, std::size_t l, std::si
 // The lines: the world's mesh check (hulls by default, as planning checks)
 // but the gripper's own links exact; the planner and validate recheck them
 // exactly everywhere, which only accepts more.
-ImageScenes::ImageScenes(const World& w) : padded(w), contact(w, 0.0, w.collision, true) {}
+ImageScenes::ImageScenes(const World& w) : padded(w), contact(w, 0.0, line_check(w.collision), true) {}
 
 std::size_t images_at(const World& w, ImageScenes& s, std::size_t l, std::size_t o, GraspImages& im,
                       std::vector<ReachRecord>* records) {
@@ -368,7 +368,8 @@ void compute_handoffs(World& owner, const std::vector<std::shared_ptr<World>>& a
           // both arms (the same object, the same spec).
           const auto sg = G.side_grasp(o);
           if (!sg || R.side_grasp(o) != sg || !G.fits(o, *sg) || !R.fits(o, *sg)) continue;
-          CollisionScene gscene(G), rscene(R), gcontact(G, 0.0, G.collision, true), rcontact(R, 0.0, R.collision, true);
+          CollisionScene gscene(G), rscene(R), gcontact(G, 0.0, line_check(G.collision), true),
+              rcontact(R, 0.0, line_check(R.collision), true);
           const auto& gc = G.grasp;
           IkOptions ik;
           ik.restarts = gc.restarts;

@@ -89,7 +89,20 @@ std::pair<double, double> extent_along(const Shape& s, const Eigen::Isometry3d& 
   return {centre - half, centre + half};
 }
 
-const char* to_string(MeshCheck m) { return m == MeshCheck::exact ? "exact" : "convex"; }
+const char* to_string(MeshCheck m) {
+  switch (m) {
+    case MeshCheck::convex: return "convex";
+    case MeshCheck::exact: return "exact";
+    case MeshCheck::spheres: return "spheres";
+  }
+  return "?";
+}
+
+std::optional<MeshCheck> parse_mesh_check(std::string_view text) {
+  for (auto m : {MeshCheck::convex, MeshCheck::exact, MeshCheck::spheres})
+    if (text == to_string(m)) return m;
+  return std::nullopt;
+}
 
 Eigen::Isometry3d pose_from_xyz_rpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();

@@ -28,6 +28,11 @@ struct Piece {
   std::vector<Polygon> polygons;  // surface pieces only
   Sphere sphere;
   double overshoot = 0;
+  // A solid's piece: the whole solid's points (its hull is the whole). What
+  // a sphere reaches beyond the whole is its overshoot; what it reaches into
+  // the neighbouring pieces is inside the shape and costs nothing.
+  const Points* whole = nullptr;
+  const std::vector<double>* whole_support = nullptr;  // its support in directions()
 };
 
 // 256 directions spread over the unit sphere (a Fibonacci lattice).
@@ -109,23 +114,35 @@ double descend(Eigen::Vector3d& x, F&& f, double step, double min_step, P&& proj
 // difference), sampled over 256 directions and refined around the best by
 // hill-climbing (a box's worst direction is an axis, which no lattice point
 // is).
-double overshoot_of(const Sphere& s, const Points& ps) {
+// The points' support in each of directions().
+std::vector<double> support(const Points& ps) {
+  const auto& dirs = directions();
+  std::vector<double> h(dirs.size(), -std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < dirs.size(); ++i)
+    for (const auto& p : ps) h[i] = std::max(h[i], p.dot(dirs[i]));
+  return h;
+}
+
+double overshoot_of(const Sphere& s, const Points& ps, const std::vector<double>& h_lattice) {
   auto gap = [&](const Eigen::Vector3d& u) {
     double h = -std::numeric_limits<double>::infinity();
     for (const auto& p : ps) h = std::max(h, p.dot(u));
     return s.center.dot(u) + s.radius - h;
   };
-  // Climb from the eight best lattice directions (a piece off its
+  // Climb from the four best lattice directions (a piece off its
   // enclosing sphere's centre has several local maxima).
+  const auto& dirs = directions();
   std::vector<std::pair<double, Eigen::Vector3d>> starts;
-  for (const auto& u : directions()) starts.emplace_back(gap(u), u);
-  std::partial_sort(starts.begin(), starts.begin() + 8, starts.end(),
+  starts.reserve(dirs.size());
+  for (std::size_t i = 0; i < dirs.size(); ++i)
+    starts.emplace_back(s.center.dot(dirs[i]) + s.radius - h_lattice[i], dirs[i]);
+  std::partial_sort(starts.begin(), starts.begin() + 4, starts.end(),
                     [](const auto& a, const auto& b) { return a.first > b.first; });
   double worst = 0;
-  for (std::size_t k = 0; k < 8; ++k) {
+  for (std::size_t k = 0; k < 4; ++k) {
     Eigen::Vector3d u = starts[k].second;
     worst = std::max(worst, -descend(
-                                u, [&](const Eigen::Vector3d& v) { return -gap(v); }, 0.2, 1e-4,
+                                u, [&](const Eigen::Vector3d& v) { return -gap(v); }, 0.1, 1e-3,
                                 [](Eigen::Vector3d& v) { v.normalize(); }));
   }
   return worst;
@@ -137,24 +154,29 @@ double overshoot_of(const Sphere& s, const Points& ps) {
 // that still holds every point, bulges less. Overshoot at c is R(c) +
 // max_u (c.u - h(u)), h the piece's support in the sampled directions; a
 // pattern search from the enclosing sphere's centre.
-Sphere least_overshoot(const Points& ps, Sphere start) {
+// The bulge is measured against `outer` (the whole solid for a solid's
+// piece, the piece itself for a surface piece): a centre deep inside a long
+// link covers a thin slab of it with little beyond its surface.
+Sphere least_overshoot(const Points& ps, const std::vector<double>& h, Sphere start) {
   const auto& dirs = directions();
-  std::vector<double> h(dirs.size(), -std::numeric_limits<double>::infinity());
-  for (std::size_t i = 0; i < dirs.size(); ++i)
-    for (const auto& p : ps) h[i] = std::max(h[i], p.dot(dirs[i]));
   auto cost = [&](const Eigen::Vector3d& c) {
     double bulge = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < dirs.size(); ++i) bulge = std::max(bulge, c.dot(dirs[i]) - h[i]);
     return farthest(ps, c) + bulge;
   };
   Eigen::Vector3d c = start.center;
-  descend(c, cost, std::max(start.radius / 2, 1e-6), 1e-5, [](Eigen::Vector3d&) {});
+  descend(c, cost, std::max(start.radius / 2, 1e-6), 1e-4, [](Eigen::Vector3d&) {});
   return {c, farthest(ps, c)};
 }
 
 void finish(Piece& p) {
-  p.sphere = least_overshoot(p.points, bounding_sphere(p.points));
-  p.overshoot = overshoot_of(p.sphere, p.points);
+  const bool in_whole = p.solid && p.whole && p.whole_support;
+  const Points& outer = in_whole ? *p.whole : p.points;
+  std::vector<double> own;
+  if (!in_whole) own = support(p.points);
+  const std::vector<double>& h = in_whole ? *p.whole_support : own;
+  p.sphere = least_overshoot(p.points, h, bounding_sphere(p.points));
+  p.overshoot = std::max(0.0, overshoot_of(p.sphere, outer, h));
 }
 
 // The crossing of segment a-b (a[axis] < m < b[axis] or the reverse) with x[axis] = m.
@@ -185,8 +207,8 @@ bool split_at(const Piece& p, int axis, Piece& lo, Piece& hi) {
   for (const auto& q : p.points) box.extend(q);
   if (box.sizes()[axis] < 1e-6) return false;
   const double m = box.center()[axis];
-  lo = Piece{p.solid, {}, {}, {}, 0};
-  hi = Piece{p.solid, {}, {}, {}, 0};
+  lo = Piece{p.solid, {}, {}, {}, 0, p.whole, p.whole_support};
+  hi = Piece{p.solid, {}, {}, {}, 0, p.whole, p.whole_support};
   if (p.solid) {
     // A convex polytope cut by a plane: its vertices on each side and its
     // edges' crossings (the hull's triangles give every edge, and diagonals
@@ -229,7 +251,8 @@ bool split_at(const Piece& p, int axis, Piece& lo, Piece& hi) {
 }
 
 // At the middle of the longest extent (trying every axis and keeping the
-// best halves gained nothing on the Panda's links, at three times the cost).
+// halves that overshoot least gained little on the Panda's links, at three
+// times the cost).
 bool split(const Piece& p, Piece& lo, Piece& hi) {
   Eigen::AlignedBox3d box;
   for (const auto& q : p.points) box.extend(q);
@@ -241,6 +264,12 @@ bool split(const Piece& p, Piece& lo, Piece& hi) {
 // Best-first: the piece that overshoots most is split, until none
 // overshoots by more than the options allow or there are max_spheres.
 SphereSet cover(Piece whole, const SphereOptions& o) {
+  const Points outline = whole.points;  // the solid's hull, which every piece's sphere is measured against
+  const std::vector<double> outline_support = support(outline);
+  if (whole.solid) {
+    whole.whole = &outline;
+    whole.whole_support = &outline_support;
+  }
   finish(whole);
   auto worse = [](const Piece& a, const Piece& b) { return a.overshoot < b.overshoot; };
   std::priority_queue<Piece, std::vector<Piece>, decltype(worse)> open(worse);

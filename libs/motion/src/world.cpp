@@ -183,8 +183,9 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
   r.packages = &packages;
   if (const auto cm = g["collision"]) {
     const auto v = r.string(cm, "geometry.collision");
-    if (v != "convex" && v != "exact") r.fail("geometry.collision", "expected convex or exact, got '" + v + "'");
-    w.collision = v == "exact" ? MeshCheck::exact : MeshCheck::convex;
+    const auto mode = parse_mesh_check(v);
+    if (!mode) r.fail("geometry.collision", "expected convex, exact or spheres, got '" + v + "'");
+    w.collision = *mode;
   }
   if (options.collision) w.collision = *options.collision;
   if (const auto pd = g["padding"]) {
@@ -400,8 +401,10 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
     if (auto c = padded.first_contact(x.home)) {
       const bool self = c->second.rfind("robot:", 0) == 0;
       if (self)  // only the hulls touch: the exact meshes do not (checked above)
-        r.fail(key + ".home", "the start configuration is in collision as convex hulls (" + c->first + " vs " +
-                                  c->second + "): disable the pair (SRDF disable_collisions) or use collision: exact");
+        r.fail(key + ".home", std::string("the start configuration is in collision as ") +
+                                  (x.collision == MeshCheck::spheres ? "sphere sets" : "convex hulls") + " (" +
+                                  c->first + " vs " + c->second +
+                                  "): disable the pair (SRDF disable_collisions) or use collision: exact");
       r.fail(key + ".home", "the start configuration is closer than the padding (" + number_text(x.padding) +
                                 " m) to an obstacle (" + c->first + " vs " + c->second +
                                 "): move it or lower geometry.padding");

@@ -119,7 +119,8 @@ PlanFile read(const json& j) {
     p.padding = it->get<double>();
   }
   if (auto it = j.find("collision"); it != j.end()) {
-    if (!it->is_string() || (*it != "convex" && *it != "exact")) throw Bad("collision: expected \"convex\" or \"exact\"");
+    if (!it->is_string() || (*it != "convex" && *it != "exact" && *it != "spheres"))
+      throw Bad("collision: expected \"convex\", \"exact\" or \"spheres\"");
     p.collision = it->get<std::string>();
   }
   const json& steps = r.at(j, "steps", "");

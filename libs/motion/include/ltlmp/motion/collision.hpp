@@ -17,6 +17,15 @@
 // everything within the padding) or as triangle BVHs (MeshCheck::exact; a
 // padded mesh obstacle or object is then also checked by an exact distance
 // query against the padding). FCL geometry is built once per mesh and shared.
+//
+// MeshCheck::spheres: the robot's and the held object's conservative sphere
+// sets are checked first, against the obstacles and resting objects as they
+// are (boxes, cylinders, ...; a mesh as its hull), every padded one grown by
+// its padding exactly (docs/spheres.md). What they call free is free (for
+// FCL with hulls or exact meshes, at least the padding from every padded
+// obstacle and object); what they call blocked, FCL with the hulls decides,
+// so spheres mode refuses no configuration that convex mode allows and
+// costs an FCL check only near contact. self_contacts and clearance are FCL's.
 #include <memory>
 #include <optional>
 #include <span>
@@ -27,6 +36,14 @@
 #include "ltlmp/motion/world.hpp"
 
 namespace ltlmp::motion {
+
+// How the controller's straight lines (approach, lift, handoff) are checked
+// when the planner checks with `planning`: the same, but FCL's hulls for
+// spheres, whose overshoot would block an object lifted off its surface or
+// fingers closing around it (the lines run in contact by design).
+[[nodiscard]] inline MeshCheck line_check(MeshCheck planning) {
+  return planning == MeshCheck::spheres ? MeshCheck::convex : planning;
+}
 
 struct Contact {
   std::string first;   // "robot:<link>", "held:<object>"
@@ -81,6 +98,15 @@ class CollisionScene {
   // other and with the static parts, the pairs that are checked): what
   // MoveIt's Setup Assistant counts to find the pairs to disable.
   [[nodiscard]] std::vector<Contact> self_contacts(std::span<const double> q);
+
+  // Spheres mode only (nullopt otherwise): whether the sphere sets alone
+  // call q free (no FCL; a free answer is a proof, a blocked one may be the
+  // spheres' overshoot), the first pair they find in contact, and how many
+  // spheres cover the robot's links and their largest overshoot (m).
+  [[nodiscard]] std::optional<bool> sphere_free(std::span<const double> q);
+  [[nodiscard]] std::optional<Contact> sphere_contact(std::span<const double> q);
+  [[nodiscard]] std::size_t sphere_count() const;
+  [[nodiscard]] double sphere_overshoot() const;
 
   [[nodiscard]] std::size_t checks() const;  // in_collision calls so far
   [[nodiscard]] double padding() const;

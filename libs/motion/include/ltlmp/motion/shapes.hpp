@@ -2,7 +2,9 @@
 // Collision primitives shared by robot links, obstacles and objects.
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace ltlmp::motion {
@@ -34,10 +36,16 @@ struct Shape {
 [[nodiscard]] std::pair<double, double> extent_along(const Shape& s, const Eigen::Isometry3d& pose,
                                                      const Eigen::Vector3d& d);
 
-// How mesh shapes are checked: their convex hull (the default for planning:
-// fast, and hull-free implies mesh-free) or the triangles themselves (a BVH).
-enum class MeshCheck { convex, exact };
+// How the planner checks collisions (geometry key `collision`, plan
+// --collision): FCL with meshes as their convex hull (the default: fast, and
+// hull-free implies mesh-free) or as the triangles themselves (a BVH), or
+// the robot and the held object as conservative sphere sets against the
+// obstacles and objects themselves (docs/spheres.md: spheres-free implies
+// free for FCL with exact meshes; the fastest).
+enum class MeshCheck { convex, exact, spheres };
 [[nodiscard]] const char* to_string(MeshCheck m);
+// "convex", "exact" or "spheres"; nullopt for anything else.
+[[nodiscard]] std::optional<MeshCheck> parse_mesh_check(std::string_view text);
 
 [[nodiscard]] const char* to_string(Shape::Kind kind);
 

@@ -143,8 +143,9 @@ struct PlanFile {
   // (World::padding). Absent in older files: read as 0 by validate and view,
   // whose pre-images must be the planner's.
   std::optional<double> padding;
-  // `plan` only: how meshes were checked ("convex" or "exact"; absent:
-  // convex), so that validate and view compute the planner's pre-images.
+  // `plan` only: how collisions were checked ("convex", "exact" or
+  // "spheres"; absent: convex), so that validate and view compute the
+  // planner's pre-images.
   std::optional<std::string> collision;
   std::optional<PlanExplanation> explanation;  // status infeasible: why
   std::vector<std::string> joints;      // `plan` only (several arms: every arm's, in arm order)
