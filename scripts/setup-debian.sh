@@ -9,6 +9,7 @@ PACKAGES=(
   libeigen3-dev
   libboost-dev                                 # Boost.Heap (header-only)
   libompl-dev libfcl-dev
+  liboctomap-dev                               # point-cloud obstacles as FCL octrees (docs/point-clouds.md)
   liburdfdom-dev
   libassimp-dev libqhull-dev libtinyxml2-dev   # robot descriptions: meshes, convex hulls, SRDF
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev

@@ -108,6 +108,48 @@ void BM_SphereLayerPanda(benchmark::State& s) { sphere_layer(s, *panda(), false)
 void BM_SphereLayerPandaHolding(benchmark::State& s) { sphere_layer(s, *panda(), true); }
 void BM_ValidityBaxterSpheres(benchmark::State& s) { validity(s, *baxter(), false, MeshCheck::spheres); }
 void BM_SphereLayerBaxter(benchmark::State& s) { sphere_layer(s, *baxter(), false); }
+// The sphere sets' conservativeness on a million random configurations of
+// a real robot in its scene (issue 34): every configuration they call free
+// is checked with FCL and the exact meshes at padding 0 and must be free
+// (`violations`, which must be 0); `false_blocked_%` is the share of the
+// configurations FCL's hulls (with the padding) call free that the spheres
+// call blocked, what the mode then asks FCL about.
+void sphere_conservative(benchmark::State& state, const char* file) {
+  LoadOptions o;
+  o.compute_images = false;
+  const auto w = load_world(std::filesystem::path(LTLMP_SOURCE_DIR) / "data/scenarios" / file, o);
+  CollisionScene spheres(*w, w->padding, MeshCheck::spheres), exact(*w, 0.0, MeshCheck::exact),
+      hulls(*w, w->padding, MeshCheck::convex);
+  const std::size_t n = 1000000;
+  std::mt19937_64 rng(7);
+  std::size_t free = 0, violations = 0, hull_free = 0, false_blocked = 0;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) {
+      Configuration q;
+      for (const auto& j : w->robot.joints()) q.push_back(std::uniform_real_distribution<double>(j.lower, j.upper)(rng));
+      const bool sf = *spheres.sphere_free(q);
+      const bool hf = !hulls.in_collision(q);
+      if (sf) {
+        ++free;
+        if (exact.in_collision(q)) ++violations;
+      }
+      if (hf) {
+        ++hull_free;
+        if (!sf) ++false_blocked;
+      }
+    }
+  }
+  state.counters["configurations"] = static_cast<double>(n);
+  state.counters["sphere_free"] = static_cast<double>(free);
+  state.counters["violations"] = static_cast<double>(violations);
+  state.counters["false_blocked_%"] = 100.0 * static_cast<double>(false_blocked) / static_cast<double>(hull_free);
+  state.counters["spheres"] = static_cast<double>(spheres.sphere_count());
+  state.counters["overshoot_mm"] = 1000.0 * spheres.sphere_overshoot();
+}
+BENCHMARK_CAPTURE(sphere_conservative, panda, "panda_table.yaml")->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(sphere_conservative, baxter, "baxter_real.yaml")->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK_CAPTURE(sphere_conservative, ur5, "ur5_table.yaml")->Iterations(1)->Unit(benchmark::kSecond);
+
 BENCHMARK(BM_ValidityPandaSpheres);
 BENCHMARK(BM_ValidityPandaSpheresHolding);
 BENCHMARK(BM_SphereLayerPanda);

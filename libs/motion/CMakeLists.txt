@@ -3,6 +3,7 @@
 # private: no public header names their types.
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
+find_package(octomap REQUIRED)  # point-cloud obstacles: FCL's octrees are octomap's
 find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)     # mesh files: STL, Collada, OBJ
 find_package(Qhull REQUIRED)      # convex hulls of meshes (reentrant qhull_r)
@@ -38,6 +39,8 @@ ltlmp_add_library(motion
     src/shapes.cpp
     src/spheres.cpp
     src/sphere_scene.cpp
+    src/point_cloud.cpp
+    src/depth_camera.cpp
     src/world.cpp
     src/world_reader.cpp
     src/grasps.cpp
@@ -51,7 +54,7 @@ ltlmp_add_library(motion
     src/ompl_backend.cpp
     src/scripted_backend.cpp
   PUBLIC_DEPS Eigen3::Eigen
-  PRIVATE_DEPS ${LTLMP_OMPL_LINK} fcl urdfdom::urdfdom_model yaml-cpp assimp::assimp Qhull::qhull_r
+  PRIVATE_DEPS ${LTLMP_OMPL_LINK} fcl octomap urdfdom::urdfdom_model yaml-cpp assimp::assimp Qhull::qhull_r
                tinyxml2::tinyxml2 fmt::fmt nlohmann_json::nlohmann_json $<BUILD_INTERFACE:ltlmp_detail>)
 if(NOT TARGET ompl::ompl)
   target_include_directories(ltlmp_motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -7,10 +7,13 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include <ltlmp/motion/collision.hpp>
+#include <ltlmp/motion/errors.hpp>
 #include <ltlmp/motion/world.hpp>
 
 using namespace ltlmp::motion;
@@ -147,4 +150,35 @@ TEST_CASE("collision: spheres is a scenario and option value, and bad ones say w
   CollisionScene hulls(*w, w->padding, MeshCheck::convex);
   CHECK_FALSE(hulls.sphere_free(w->home));
   CHECK_THROWS_AS(s.in_collision(Configuration(3, 0.0)), std::invalid_argument);
+}
+
+TEST_CASE("geometry.collision: spheres is read, and a bad value names the three", "[motion][spheres]") {
+  const std::filesystem::path file = std::filesystem::path(LTLMP_SOURCE_DIR) / "tests/motion/data/planar_pocket.yaml";
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string yaml = text.str();
+  const auto at = yaml.find("  obstacles:");
+  REQUIRE(at != std::string::npos);
+  auto with = [&](const std::string& value) {
+    return yaml.substr(0, at) + "  collision: " + value + "\n" + yaml.substr(at);
+  };
+  LoadOptions o;
+  o.compute_images = false;
+  const auto w = load_world_string(with("spheres"), file, o);
+  CHECK(w->collision == MeshCheck::spheres);
+  // The planar arm beside its posts: the home is free, the first link
+  // through a post (30 degrees up or down) is not.
+  CollisionScene s(*w);
+  CHECK_FALSE(s.in_collision(w->home));
+  CHECK(s.in_collision(Configuration{0.5236, 0.0, 0.0}));
+  CHECK(s.in_collision(Configuration{-0.5236, 0.0, 0.0}));
+  CHECK_FALSE(s.in_collision(Configuration{0.0, 0.0, 0.0}));  // in the pocket between them
+  try {
+    (void)load_world_string(with("balls"), file, o);
+    FAIL("no error");
+  } catch (const GeometryError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("geometry.collision") && Catch::Contains("convex, exact or spheres") &&
+                             Catch::Contains("'balls'"));
+  }
 }

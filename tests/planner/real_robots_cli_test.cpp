@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -103,6 +105,73 @@ TEST_CASE("the thesis case studies on the published Baxter and PR2 plan and vali
   plan_seeds("baxter_real.yaml", "phi4", 20);
   plan_seeds("pr2_1_real.yaml", "phi1", 20);
   plan_seeds("pr2_1_real.yaml", "phi2", 5);
+}
+
+TEST_CASE("collision: spheres plans the real robots' scenes, every plan valid with exact meshes", "[planner][robots]") {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"panda_table.yaml", "deliver"}, {"ur5_table.yaml", "ordered"}, {"baxter_real.yaml", "phi4"},
+      {"pr2_1_real.yaml", "phi1"}};
+  for (const auto& [scene, task] : cases)
+    for (int seed = 1; seed <= seeds(3); ++seed) {
+      INFO(scene << " " << task << " seed " << seed);
+      const std::string json =
+          robots_tmp(fs::path(scene).stem().string() + "_spheres_" + std::to_string(seed) + ".json");
+      auto r = ltlmp::test::run_ltlmp("plan " + src("data/scenarios/" + scene) + " --task " + task +
+                                      " -q --collision spheres --seed " + std::to_string(seed) +
+                                      ltlmp::test::solving_budgets() + " --json " + json);
+      INFO(r.out);
+      REQUIRE(r.rc == 0);
+      auto p = ltlmp::planner::read_plan_file(json);
+      REQUIRE(p);
+      CHECK(p.plan->collision == "spheres");  // validate loads the images the planner had
+      auto v = ltlmp::test::run_ltlmp("validate " + src("data/scenarios/" + scene) + " " + json);
+      INFO(v.out);
+      CHECK(v.rc == 0);
+    }
+  auto bad = ltlmp::test::run_ltlmp("plan " + src("data/scenarios/panda_table.yaml") +
+                                    " --task deliver -q --collision balls");
+  CHECK(bad.rc == 2);
+  CHECK_THAT(bad.out, Catch::Contains("spheres"));
+}
+
+TEST_CASE("panda_scan: point clouds plan with spheres and validate with FCL's octree", "[planner][robots][points]") {
+  const std::string scene = src("data/scenarios/panda_scan.yaml");
+  const std::string json = robots_tmp("panda_scan.json");
+  auto r = ltlmp::test::run_ltlmp("plan " + scene + " --task deliver -q --collision spheres" +
+                                  ltlmp::test::solving_budgets() + " --json " + json);
+  INFO(r.out);
+  REQUIRE(r.rc == 0);
+  auto v = ltlmp::test::run_ltlmp("validate " + scene + " " + json);
+  INFO(v.out);
+  CHECK(v.rc == 0);
+
+  // The clouds are what `scene scan` makes of panda_clutter.yaml
+  // (data/scenarios/generate_scan.sh): the same bytes again.
+  const std::string cams = " --camera 1.6,0.0,1.1 --look-at 0.45,0.0,0.0 --camera 0.5,1.5,1.0 --look-at 0.45,0.0,0.0"
+                           " --camera 0.5,-1.5,1.0 --look-at 0.45,0.0,0.0 --width 240 --height 180 --fov 70 -q";
+  const std::string clutter = src("data/scenarios/panda_clutter.yaml");
+  const std::string ply = robots_tmp("table.ply");
+  auto s = ltlmp::test::run_ltlmp("scene scan " + clutter + cams + " --obstacle table -o " + ply);
+  INFO(s.out);
+  REQUIRE(s.rc == 0);
+  auto bytes = [](const std::string& f) {
+    std::ifstream in(f, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  CHECK(bytes(ply) == bytes(src("data/scenarios/scans/panda_table.ply")));
+
+  auto bad = [&](const std::string& args, const std::string& says) {
+    auto b = ltlmp::test::run_ltlmp("scene scan " + clutter + " " + args);
+    INFO(args << ": " << b.out);
+    CHECK(b.rc == 2);
+    CHECK_THAT(b.out, Catch::Contains(says));
+  };
+  bad("--camera 1,0 --look-at 0,0,0 -o " + ply, "three numbers");
+  bad("--camera 1,0,1 --look-at 1,0,1 -o " + ply, "looks at its own position");
+  bad("--camera 1,0,1 --look-at 0,0,0 --obstacle nope -o " + ply, "nope");
+  bad("--camera 1,0,1 --camera 2,0,1 --look-at 0,0,0 -o " + ply, "one --look-at per camera");
 }
 
 TEST_CASE("the UR5 scenes plan and validate", "[planner][robots]") {

@@ -2,6 +2,7 @@
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/octree/octree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -12,15 +13,18 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <mutex>
 #include <stdexcept>
 #include <tuple>
+#include <unordered_set>
 #include <vector>
 
 #include "ltlmp/motion/mesh.hpp"
+#include "ltlmp/motion/point_cloud.hpp"
 #include "sphere_scene.hpp"
 
 namespace ltlmp::motion {
@@ -107,6 +111,49 @@ Geometry mesh_geometry(const std::shared_ptr<const Mesh>& mesh, MeshCheck check,
   return g;
 }
 
+// A point cloud's voxels as an FCL octree of the same cells (octomap's grid
+// is the cloud's: cell k spans [k, k + 1) x resolution), grown by `pad`:
+// every cell whose centre is within pad + the cell's diagonal of an
+// occupied one's, which covers every point within pad of the voxels. Once
+// per (cloud, padding) for the process, as meshes are.
+Geometry cloud_geometry(const std::shared_ptr<const PointCloud>& cloud, double pad) {
+  static std::mutex mutex;
+  static std::map<std::pair<const PointCloud*, double>, std::pair<std::weak_ptr<const PointCloud>, Geometry>> cache;
+  const auto key = std::make_pair(cloud.get(), pad);
+  std::lock_guard lock(mutex);
+  if (auto it = cache.find(key); it != cache.end())
+    if (auto c = it->second.first.lock(); c == cloud) return it->second.second;
+  const double res = cloud->resolution;
+  auto tree = std::make_shared<octomap::OcTree>(res);
+  struct KeyHash {
+    std::size_t operator()(const std::array<std::int64_t, 3>& k) const {
+      return std::hash<std::int64_t>()(k[0] * 73856093 ^ k[1] * 19349663 ^ k[2] * 83492791);
+    }
+  };
+  std::unordered_set<std::array<std::int64_t, 3>, KeyHash> cells;
+  const double reach = pad > 0.0 ? pad + std::sqrt(3.0) * res : 0.0;
+  const auto r = static_cast<std::int64_t>(std::ceil(reach / res));
+  for (const auto& v : cloud->voxels) {
+    const std::array<std::int64_t, 3> k{static_cast<std::int64_t>(std::floor(v.x() / res)),
+                                        static_cast<std::int64_t>(std::floor(v.y() / res)),
+                                        static_cast<std::int64_t>(std::floor(v.z() / res))};
+    for (std::int64_t i = -r; i <= r; ++i)
+      for (std::int64_t j = -r; j <= r; ++j)
+        for (std::int64_t l = -r; l <= r; ++l)
+          if (static_cast<double>(i * i + j * j + l * l) * res * res <= reach * reach + 1e-12)
+            cells.insert({k[0] + i, k[1] + j, k[2] + l});
+  }
+  for (const auto& k : cells)
+    tree->updateNode(octomap::point3d(static_cast<float>((static_cast<double>(k[0]) + 0.5) * res),
+                                      static_cast<float>((static_cast<double>(k[1]) + 0.5) * res),
+                                      static_cast<float>((static_cast<double>(k[2]) + 0.5) * res)),
+                     true);
+  Geometry g = std::make_shared<fcl::OcTreed>(std::shared_ptr<const octomap::OcTree>(tree));
+  g->computeLocalAABB();
+  cache[key] = {cloud, g};
+  return g;
+}
+
 Geometry make_geometry(const Shape& s, MeshCheck check = MeshCheck::exact, double pad = 0.0) {
   switch (s.kind) {
     case Shape::Kind::box: return std::make_shared<fcl::Boxd>(s.size.x(), s.size.y(), s.size.z());
@@ -114,6 +161,7 @@ Geometry make_geometry(const Shape& s, MeshCheck check = MeshCheck::exact, doubl
     case Shape::Kind::capsule: return std::make_shared<fcl::Capsuled>(s.size.x(), s.size.y());
     case Shape::Kind::sphere: return std::make_shared<fcl::Sphered>(s.size.x());
     case Shape::Kind::mesh: return mesh_geometry(s.mesh, check, pad);
+    case Shape::Kind::points: return cloud_geometry(s.cloud, pad);
   }
   throw std::logic_error("unknown shape kind");
 }
@@ -126,14 +174,15 @@ Shape inflated(Shape s, double p) {
     case Shape::Kind::cylinder: s.size.x() += p; s.size.y() += 2.0 * p; break;
     case Shape::Kind::capsule: s.size.x() += p; break;
     case Shape::Kind::sphere: s.size.x() += p; break;
-    case Shape::Kind::mesh: break;  // grown by mesh_geometry
+    case Shape::Kind::mesh:
+    case Shape::Kind::points: break;  // grown by mesh_geometry, cloud_geometry
   }
   return s;
 }
 
 // The FCL geometry a scene checks for a padded obstacle or object.
 Geometry padded_geometry(const Shape& s, double pad, MeshCheck check) {
-  if (s.kind == Shape::Kind::mesh) return make_geometry(s, check, pad);
+  if (s.kind == Shape::Kind::mesh || s.kind == Shape::Kind::points) return make_geometry(s, check, pad);
   return make_geometry(inflated(s, pad));
 }
 
@@ -697,7 +746,10 @@ struct CollisionScene::Impl {
     };
     auto against_world = [&](fcl::CollisionObjectd& a, const Entity& ea, std::optional<std::size_t> skip_object) {
       for (std::size_t i = 0; i < exact_obstacles.size(); ++i)
-        if (world.obstacles[i].padding.value_or(1.0) > 0.0)  // padding 0: a support, contact allowed
+        // Padding 0: a support, contact allowed. A point cloud: FCL's
+        // distance to an octree takes seconds a query (its collision check
+        // stays exact); clearance leaves clouds out.
+        if (world.obstacles[i].padding.value_or(1.0) > 0.0 && world.obstacles[i].shape.kind != Shape::Kind::points)
           probe(a, ea, *exact_obstacles[i], obstacle_entities[i]);
       for (std::size_t o = 0; o < state.placement.size(); ++o)
         if (state.placement[o] >= 0 && !(held && *held == o) && skip_object != o)

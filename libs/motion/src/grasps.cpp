@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "ltlmp/motion/mesh.hpp"
+#include "ltlmp/motion/point_cloud.hpp"
 #include "ltlmp/motion/world.hpp"
 
 namespace ltlmp::motion {
@@ -55,6 +56,13 @@ double support(const Shape& s, const Eigen::Vector3d& d) {
       return at + h;
     }
     case Shape::Kind::sphere: return at + s.size.x();
+    case Shape::Kind::points: {
+      // Its voxels' bounding box (an obstacle's: objects are never clouds).
+      const Eigen::AlignedBox3d& b = s.cloud->bounds;
+      double h = (s.pose * b.center()).dot(d);
+      for (int i = 0; i < 3; ++i) h += std::abs(r.col(i).dot(d)) * 0.5 * b.sizes()[i];
+      return h;
+    }
     case Shape::Kind::mesh: {
       double best = -std::numeric_limits<double>::infinity();
       const auto& vs = s.mesh->hull_vertices.empty() ? s.mesh->vertices : s.mesh->hull_vertices;
@@ -167,6 +175,7 @@ std::vector<Grasp> object_grasps(const World& w, std::size_t o) {
       if (side_ok) out.push_back(make("side", GraspKind::side, x, z.cross(x), {}));
       if (top_ok) out.push_back(make("top", GraspKind::top, -z, y, {}));
       break;
+    case Shape::Kind::points: break;  // an obstacle only: never grasped
     case Shape::Kind::mesh: {
       // No symmetry is known: the object is never turned, and each
       // direction along a principal axis is its own grasp.

@@ -63,7 +63,8 @@ std::vector<const World*> arm_worlds(const World& w) {
 double footprint(const Shape& s) {
   switch (s.kind) {
     case Shape::Kind::box:
-    case Shape::Kind::mesh: return 0.5 * std::hypot(s.size.x(), s.size.y());
+    case Shape::Kind::mesh:
+    case Shape::Kind::points: return 0.5 * std::hypot(s.size.x(), s.size.y());
     case Shape::Kind::cylinder:
     case Shape::Kind::capsule:
     case Shape::Kind::sphere: return s.size.x();

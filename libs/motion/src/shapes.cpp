@@ -1,6 +1,7 @@
 #include "ltlmp/motion/shapes.hpp"
 
 #include "ltlmp/motion/mesh.hpp"
+#include "ltlmp/motion/point_cloud.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,13 +38,22 @@ Shape Shape::from_mesh(std::shared_ptr<const Mesh> mesh) {
   return s;
 }
 
+Shape Shape::from_cloud(std::shared_ptr<const PointCloud> cloud) {
+  Shape s;
+  s.kind = Kind::points;
+  s.size = cloud->bounds.sizes();
+  s.cloud = std::move(cloud);
+  return s;
+}
+
 double Shape::height() const {
   switch (kind) {
     case Kind::box: return size.z();
     case Kind::cylinder: return size.y();
     case Kind::capsule: return size.y() + 2.0 * size.x();
     case Kind::sphere: return 2.0 * size.x();
-    case Kind::mesh: return size.z();
+    case Kind::mesh:
+    case Kind::points: return size.z();
   }
   return 0.0;
 }
@@ -55,6 +65,7 @@ const char* to_string(Shape::Kind kind) {
     case Shape::Kind::sphere: return "sphere";
     case Shape::Kind::capsule: return "capsule";
     case Shape::Kind::mesh: return "mesh";
+    case Shape::Kind::points: return "points";
   }
   return "?";
 }
@@ -75,6 +86,14 @@ std::pair<double, double> extent_along(const Shape& s, const Eigen::Isometry3d& 
       break;
     }
     case Shape::Kind::sphere: half = s.size.x(); break;
+    case Shape::Kind::points: {
+      // Its voxels' bounding box, placed: the box's extent.
+      const Eigen::AlignedBox3d& b = s.cloud->bounds;
+      const Eigen::Vector3d c = pose * b.center();
+      double h = 0.0;
+      for (int i = 0; i < 3; ++i) h += std::abs(r.col(i).dot(d)) * 0.5 * b.sizes()[i];
+      return {c.dot(d) - h, c.dot(d) + h};
+    }
     case Shape::Kind::mesh: {
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
       const auto& vs = s.mesh->hull_vertices.empty() ? s.mesh->vertices : s.mesh->hull_vertices;

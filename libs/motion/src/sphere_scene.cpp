@@ -9,17 +9,18 @@
 #include <tuple>
 
 #include "ltlmp/motion/mesh.hpp"
+#include "ltlmp/motion/point_cloud.hpp"
 #include "ltlmp/motion/spheres.hpp"
 
 namespace ltlmp::motion::detail {
 namespace {
 
 // How finely links and held objects are covered: a piece is split while its
-// sphere reaches more than 1 cm beyond it, up to 64 spheres per shape (the
+// sphere reaches more than 1 cm beyond it, up to 32 spheres per shape (the
 // bounding sphere of a link is what most checks look at, so the count costs
 // little; the overshoot is what makes spheres call free space blocked).
 constexpr double kOvershoot = 0.01;
-constexpr std::size_t kMaxSpheres = 64;
+constexpr std::size_t kMaxSpheres = 32;
 // Radii grown by a micrometre: rounding in the transforms never makes a
 // covered point fall outside.
 constexpr double kSlack = 1e-6;
@@ -217,6 +218,7 @@ struct Prim {
   Pose3f to_local;
   float hx = 0, hy = 0, hz = 0;  // box: half extents; cylinder, capsule: radius, half length; sphere: radius
   std::vector<Eigen::Vector4f> planes;  // mesh: its hull's faces (unit normal, offset), local frame
+  const DistanceField* field = nullptr;  // points: the cloud's, in its local frame
   Ball4 bound;                          // holds the primitive (not its padding)
   float pad = 0;
   Who who;
@@ -248,6 +250,13 @@ Prim make_prim(const Shape& s, const Eigen::Isometry3d& world_pose, double pad, 
       p.hx = static_cast<float>(s.size.x());
       bound = s.size.x();
       break;
+    case Shape::Kind::points: {
+      const PointCloud& c = *s.cloud;
+      p.field = &c.field;
+      bound = 0.5 * c.bounds.sizes().norm();
+      centre = pose * c.bounds.center();
+      break;
+    }
     case Shape::Kind::mesh: {
       const Mesh& m = *s.mesh;
       for (const auto& t : m.hull_triangles) {
@@ -322,6 +331,16 @@ LTLMP_SIMD_CLONES bool any_hits(const Prim& p, const Balls& a) {
         const float dz = lz - std::min(std::max(lz, -hy), hy);
         const float rr = r[i] + pad + hx;
         hit |= static_cast<int>(lx * lx + ly * ly + dz * dz < rr * rr);
+      }
+      break;
+    case Shape::Kind::points:
+      // The cloud's distance field: a lower bound of each centre's distance
+      // to its voxels.
+      for (std::size_t i = 0; i < n && !hit; ++i) {
+        const float lx = m0 * x[i] + m1 * y[i] + m2 * z[i] + m3;
+        const float ly = m4 * x[i] + m5 * y[i] + m6 * z[i] + m7;
+        const float lz = m8 * x[i] + m9 * y[i] + m10 * z[i] + m11;
+        hit = static_cast<int>(p.field->lower_bound(lx, ly, lz) < r[i] + pad);
       }
       break;
     case Shape::Kind::mesh:
@@ -508,6 +527,7 @@ bool ball_hits(const Prim& p, const Ball4& b) {
     const float lim = reach - std::min(std::max(dr, dz), 0.0F);
     return outr * outr + outz * outz < lim * lim;
   }
+  if (p.kind == Shape::Kind::points) return p.field->lower_bound(lx, ly, lz) < reach;
   if (p.kind == Shape::Kind::mesh) {
     float best = -std::numeric_limits<float>::infinity();
     for (const auto& pl : p.planes) best = std::max(best, pl.x() * lx + pl.y() * ly + pl.z() * lz - pl.w());

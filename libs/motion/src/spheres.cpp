@@ -33,6 +33,7 @@ struct Piece {
   // the neighbouring pieces is inside the shape and costs nothing.
   const Points* whole = nullptr;
   const std::vector<double>* whole_support = nullptr;  // its support in directions()
+  bool refined = false;  // overshoot measured by hill-climbing, not only the lattice
 };
 
 // 256 directions spread over the unit sphere (a Fibonacci lattice).
@@ -51,10 +52,26 @@ const std::vector<Eigen::Vector3d>& directions() {
   return dirs;
 }
 
+// The largest of f(i) for i < n, four running maxima at once: a single
+// running maximum is a chain of dependent max instructions, and these
+// loops are where a sphere set's time goes.
+template <class F>
+double max_of(std::size_t n, F&& f) {
+  double m0 = -std::numeric_limits<double>::infinity(), m1 = m0, m2 = m0, m3 = m0;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    m0 = std::max(m0, f(i));
+    m1 = std::max(m1, f(i + 1));
+    m2 = std::max(m2, f(i + 2));
+    m3 = std::max(m3, f(i + 3));
+  }
+  for (; i < n; ++i) m0 = std::max(m0, f(i));
+  return std::max(std::max(m0, m1), std::max(m2, m3));
+}
+
 double farthest(const Points& ps, const Eigen::Vector3d& c) {
-  double r = 0;
-  for (const auto& p : ps) r = std::max(r, (p - c).norm());
-  return r;
+  const double r2 = max_of(ps.size(), [&](std::size_t i) { return (ps[i] - c).squaredNorm(); });
+  return ps.empty() ? 0.0 : std::sqrt(r2);
 }
 
 // A sphere holding every point: Ritter's, or the bounding box's centre with
@@ -123,24 +140,35 @@ std::vector<double> support(const Points& ps) {
   return h;
 }
 
+// The lattice's estimate alone (a little low: the worst direction lies
+// between lattice points), what the split order and its stop go by.
+double lattice_overshoot(const Sphere& s, const std::vector<double>& h_lattice) {
+  const auto& dirs = directions();
+  return max_of(dirs.size(), [&](std::size_t i) { return s.center.dot(dirs[i]) + s.radius - h_lattice[i]; });
+}
+
 double overshoot_of(const Sphere& s, const Points& ps, const std::vector<double>& h_lattice) {
   auto gap = [&](const Eigen::Vector3d& u) {
-    double h = -std::numeric_limits<double>::infinity();
-    for (const auto& p : ps) h = std::max(h, p.dot(u));
+    const double h = max_of(ps.size(), [&](std::size_t i) { return ps[i].dot(u); });
     return s.center.dot(u) + s.radius - h;
   };
-  // Climb from the four best lattice directions (a piece off its
+  // Climb from the two best lattice directions (a piece off its
   // enclosing sphere's centre has several local maxima).
   const auto& dirs = directions();
-  std::vector<std::pair<double, Eigen::Vector3d>> starts;
-  starts.reserve(dirs.size());
-  for (std::size_t i = 0; i < dirs.size(); ++i)
-    starts.emplace_back(s.center.dot(dirs[i]) + s.radius - h_lattice[i], dirs[i]);
-  std::partial_sort(starts.begin(), starts.begin() + 4, starts.end(),
-                    [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::size_t first = 0, second = 1;  // the two largest lattice gaps
+  auto lattice = [&](std::size_t i) { return s.center.dot(dirs[i]) + s.radius - h_lattice[i]; };
+  if (lattice(second) > lattice(first)) std::swap(first, second);
+  for (std::size_t i = 2; i < dirs.size(); ++i) {
+    if (lattice(i) > lattice(first)) {
+      second = first;
+      first = i;
+    } else if (lattice(i) > lattice(second)) {
+      second = i;
+    }
+  }
   double worst = 0;
-  for (std::size_t k = 0; k < 4; ++k) {
-    Eigen::Vector3d u = starts[k].second;
+  for (std::size_t k : {first, second}) {
+    Eigen::Vector3d u = dirs[k];
     worst = std::max(worst, -descend(
                                 u, [&](const Eigen::Vector3d& v) { return -gap(v); }, 0.1, 1e-3,
                                 [](Eigen::Vector3d& v) { v.normalize(); }));
@@ -160,8 +188,7 @@ double overshoot_of(const Sphere& s, const Points& ps, const std::vector<double>
 Sphere least_overshoot(const Points& ps, const std::vector<double>& h, Sphere start) {
   const auto& dirs = directions();
   auto cost = [&](const Eigen::Vector3d& c) {
-    double bulge = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < dirs.size(); ++i) bulge = std::max(bulge, c.dot(dirs[i]) - h[i]);
+    const double bulge = max_of(dirs.size(), [&](std::size_t i) { return c.dot(dirs[i]) - h[i]; });
     return farthest(ps, c) + bulge;
   };
   Eigen::Vector3d c = start.center;
@@ -169,14 +196,16 @@ Sphere least_overshoot(const Points& ps, const std::vector<double>& h, Sphere st
   return {c, farthest(ps, c)};
 }
 
-void finish(Piece& p) {
+// A piece's sphere and its overshoot: the lattice's estimate while
+// splitting, refined by hill-climbing (`refine`) for the set's report.
+void finish(Piece& p, bool refine = false) {
   const bool in_whole = p.solid && p.whole && p.whole_support;
   const Points& outer = in_whole ? *p.whole : p.points;
   std::vector<double> own;
   if (!in_whole) own = support(p.points);
   const std::vector<double>& h = in_whole ? *p.whole_support : own;
-  p.sphere = least_overshoot(p.points, h, bounding_sphere(p.points));
-  p.overshoot = std::max(0.0, overshoot_of(p.sphere, outer, h));
+  if (!refine) p.sphere = least_overshoot(p.points, h, bounding_sphere(p.points));
+  p.overshoot = std::max(0.0, refine ? overshoot_of(p.sphere, outer, h) : lattice_overshoot(p.sphere, h));
 }
 
 // The crossing of segment a-b (a[axis] < m < b[axis] or the reverse) with x[axis] = m.
@@ -207,8 +236,8 @@ bool split_at(const Piece& p, int axis, Piece& lo, Piece& hi) {
   for (const auto& q : p.points) box.extend(q);
   if (box.sizes()[axis] < 1e-6) return false;
   const double m = box.center()[axis];
-  lo = Piece{p.solid, {}, {}, {}, 0, p.whole, p.whole_support};
-  hi = Piece{p.solid, {}, {}, {}, 0, p.whole, p.whole_support};
+  lo = Piece{p.solid, {}, {}, {}, 0, p.whole, p.whole_support, false};
+  hi = Piece{p.solid, {}, {}, {}, 0, p.whole, p.whole_support, false};
   if (p.solid) {
     // A convex polytope cut by a plane: its vertices on each side and its
     // edges' crossings (the hull's triangles give every edge, and diagonals
@@ -278,9 +307,19 @@ SphereSet cover(Piece whole, const SphereOptions& o) {
   while (!open.empty()) {
     Piece p = open.top();
     open.pop();
+    const bool room = open.size() + done.size() + 2 <= std::max<std::size_t>(o.max_spheres, 1);
+    if (p.overshoot <= o.max_overshoot && !p.refined) {
+      // Good enough by the lattice: measured properly before it is kept
+      // (a box's worst direction is an axis, between lattice points).
+      finish(p, true);
+      p.refined = true;
+      if (p.overshoot > o.max_overshoot && room) {
+        open.push(std::move(p));
+        continue;
+      }
+    }
     Piece lo, hi;
-    if (p.overshoot > o.max_overshoot && open.size() + done.size() + 2 <= std::max<std::size_t>(o.max_spheres, 1) &&
-        split(p, lo, hi)) {
+    if (p.overshoot > o.max_overshoot && room && split(p, lo, hi)) {
       open.push(std::move(lo));
       open.push(std::move(hi));
     } else {
@@ -288,7 +327,8 @@ SphereSet cover(Piece whole, const SphereOptions& o) {
     }
   }
   SphereSet out;
-  for (const auto& p : done) {
+  for (auto& p : done) {
+    if (!p.refined) finish(p, true);
     out.spheres.push_back({p.sphere.center, p.sphere.radius + o.padding});
     out.overshoot = std::max(out.overshoot, p.overshoot);
   }
@@ -328,6 +368,8 @@ SphereSet sphere_set(const Shape& s, const SphereOptions& o) {
   if (!(o.max_overshoot > 0) || !(o.padding >= 0))
     throw std::invalid_argument("sphere set: the overshoot must be positive and the padding not negative");
   Piece whole;
+  if (s.kind == Shape::Kind::points)
+    throw std::invalid_argument("sphere set: a point cloud is an obstacle and is not covered by spheres");
   switch (s.kind) {
     case Shape::Kind::sphere: {
       SphereSet out;
@@ -354,6 +396,7 @@ SphereSet sphere_set(const Shape& s, const SphereOptions& o) {
       whole.points = placed(whole.points, s.pose);
       break;
     }
+    case Shape::Kind::points: break;  // refused above
     case Shape::Kind::mesh: {
       if (!s.mesh) throw std::invalid_argument("sphere set: a mesh shape without its mesh");
       if (o.meshes == MeshCheck::convex) {

@@ -229,13 +229,33 @@ std::shared_ptr<const World> load_world_unchecked(const YAML::Node& root, const 
     std::set<std::string> seen;
     for (std::size_t i = 0; i < obs.size(); ++i) {
       const std::string k = "geometry.obstacles[" + std::to_string(i) + "]";
-      r.only_keys(obs[i], k, {"name", "box", "cylinder", "sphere", "mesh", "scale", "xyz", "rpy", "padding"});
+      r.only_keys(obs[i], k,
+                  {"name", "box", "cylinder", "sphere", "mesh", "scale", "points", "resolution", "pose", "xyz", "rpy",
+                   "padding"});
       Obstacle o;
       o.name = r.string(obs[i]["name"], k + ".name");
       if (!seen.insert(o.name).second) r.fail(k + ".name", "duplicate obstacle '" + o.name + "'");
-      o.shape = r.shape(obs[i], k);
-      o.shape.pose = pose_from_xyz_rpy(obs[i]["xyz"] ? r.vec3(obs[i]["xyz"], k + ".xyz") : Eigen::Vector3d::Zero(),
-                                       obs[i]["rpy"] ? r.vec3(obs[i]["rpy"], k + ".rpy") : Eigen::Vector3d::Zero());
+      // A point cloud (docs/point-clouds.md) or one shape.
+      if (obs[i]["points"]) {
+        for (const char* other : {"box", "cylinder", "sphere", "mesh"})
+          if (obs[i][other]) r.fail(k, std::string("expected points: FILE or one shape, not both points and ") + other);
+        o.shape = r.cloud(obs[i], k);
+      } else {
+        if (obs[i]["resolution"]) r.fail(k + ".resolution", "only a point cloud (points: FILE) has a resolution");
+        o.shape = r.shape(obs[i], k);
+      }
+      // Its pose: xyz and rpy, at the top or under pose: (contracts §7).
+      YAML::Node at = obs[i];
+      std::string at_key = k;
+      if (const auto pn = obs[i]["pose"]) {
+        if (obs[i]["xyz"] || obs[i]["rpy"]) r.fail(k + ".pose", "give pose: {xyz, rpy} or xyz and rpy, not both");
+        if (!pn.IsMap()) r.fail(k + ".pose", "expected a mapping {xyz: [x, y, z], rpy: [r, p, y]}");
+        r.only_keys(pn, k + ".pose", {"xyz", "rpy"});
+        at = pn;
+        at_key = k + ".pose";
+      }
+      o.shape.pose = pose_from_xyz_rpy(at["xyz"] ? r.vec3(at["xyz"], at_key + ".xyz") : Eigen::Vector3d::Zero(),
+                                       at["rpy"] ? r.vec3(at["rpy"], at_key + ".rpy") : Eigen::Vector3d::Zero());
       if (const auto pd = obs[i]["padding"]) {
         o.padding = r.number(pd, k + ".padding");
         if (*o.padding < 0.0) r.fail(k + ".padding", "expected a distance >= 0 (m), got " + pd.Scalar());

@@ -18,6 +18,7 @@
 
 #include "ltlmp/motion/errors.hpp"
 #include "ltlmp/motion/mesh.hpp"
+#include "ltlmp/motion/point_cloud.hpp"
 #include "ltlmp/motion/world.hpp"
 
 namespace ltlmp::motion::detail {
@@ -91,6 +92,20 @@ struct Reader {
   Eigen::Vector3d vec3(const YAML::Node& n, const std::string& key) const {
     auto v = numbers(n, key, 3);
     return {v[0], v[1], v[2]};
+  }
+
+  // A point-cloud obstacle: points: FILE (a path or package:// URI; PLY,
+  // PCD or XYZ), resolution: m (default 0.01, the voxel side it is
+  // down-sampled to).
+  Shape cloud(const YAML::Node& n, const std::string& key) const {
+    double res = 0.01;
+    if (const auto rn = n["resolution"]) res = positive(rn, key + ".resolution");
+    const auto uri = string(n["points"], key + ".points");
+    try {
+      return Shape::from_cloud(load_point_cloud(resolve_resource(uri, referrer, packages ? *packages : PackagePaths{}), res));
+    } catch (const GeometryError& e) {
+      fail(key + ".points", e.what());
+    }
   }
 
   // A shape from one of the keys box: [x,y,z], cylinder: [r, length], sphere:

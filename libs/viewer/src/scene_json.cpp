@@ -1,11 +1,13 @@
 // The static parts of the 3D replay's scene (scene_json.hpp).
 #include "scene_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include <ltlmp/motion/ik.hpp>
 #include <ltlmp/motion/mesh.hpp>
+#include <ltlmp/motion/point_cloud.hpp>
 
 #include "base64.hpp"
 
@@ -50,6 +52,16 @@ nlohmann::json shape_json(const motion::Shape& sh, MeshTable& meshes) {
                    {"size", {sh.size.x(), sh.size.y(), sh.size.z()}},
                    {"pose", pose_json(sh.pose)}};
   if (sh.kind == motion::Shape::Kind::mesh && sh.mesh) j["mesh"] = meshes.add(*sh.mesh);
+  if (sh.kind == motion::Shape::Kind::points && sh.cloud) {
+    // Its voxels' centres, at most 60,000 (every k-th beyond): float32 x, y, z.
+    const auto& v = sh.cloud->voxels;
+    const std::size_t step = std::max<std::size_t>(1, (v.size() + 59'999) / 60'000);
+    std::vector<unsigned char> b;
+    for (std::size_t i = 0; i < v.size(); i += step)
+      for (int c = 0; c < 3; ++c) append_le(b, static_cast<float>(v[i][c]));
+    j["points"] = base64(b);
+    j["resolution"] = sh.cloud->resolution;
+  }
   return j;
 }
 

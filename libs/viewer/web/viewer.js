@@ -283,7 +283,15 @@
     });
     var obstacleMat = new THREE.MeshStandardMaterial({ color: 0xd8ccb6, roughness: 0.9 });
     scn.obstacles.forEach(function (ob) {
-      var m = shapeMesh(ob.kind, ob.size, obstacleMat, ob.mesh);
+      var m;
+      if (ob.kind === 'points') {
+        // A point cloud: its voxels' centres (float32 x, y, z), drawn as dots.
+        var pg = new THREE.BufferGeometry();
+        pg.setAttribute('position', new THREE.BufferAttribute(new Float32Array(decodeBase64(ob.points)), 3));
+        m = new THREE.Points(pg, new THREE.PointsMaterial({ color: 0x8c7f6a, size: ob.resolution || 0.01 }));
+      } else {
+        m = shapeMesh(ob.kind, ob.size, obstacleMat, ob.mesh);
+      }
       setPose(m, ob.pose);
       m.userData.owner = 'obstacle ' + ob.name;
       scene.add(m);

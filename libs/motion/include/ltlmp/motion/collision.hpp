@@ -115,7 +115,7 @@ class CollisionScene {
   // The exact distance (no padding) from the robot's moving links and the
   // held object to the nearest static obstacle or resting object, and which
   // pair it is; nullopt when nothing is nearer than `horizon`. 0 when they
-  // touch or overlap. Robot self-distances are not looked at.
+  // touch or overlap. Robot self-distances and point clouds are not looked at.
   struct Clearance {
     double distance = 0.0;
     Contact pair;

@@ -10,22 +10,26 @@
 namespace ltlmp::motion {
 
 struct Mesh;
+struct PointCloud;
 
 struct Shape {
-  enum class Kind { box, cylinder, sphere, capsule, mesh };
+  enum class Kind { box, cylinder, sphere, capsule, mesh, points };
   Kind kind = Kind::box;
   // box: full extents x, y, z; cylinder/capsule: radius, length (along local
   // z, centred; a capsule's length excludes its end caps); sphere: radius;
   // mesh: the extents of its bounding box (information only: the triangles
-  // are in `mesh`, in the shape's own frame, which `pose` places).
+  // are in `mesh`, in the shape's own frame, which `pose` places); points
+  // (an obstacle only): the extents of its voxels, which are in `cloud`.
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // in the owner's frame
   std::shared_ptr<const Mesh> mesh;  // Kind::mesh only; shared by every shape of the same file
+  std::shared_ptr<const PointCloud> cloud;  // Kind::points only (point_cloud.hpp)
 
   static Shape box(double x, double y, double z);
   static Shape cylinder(double radius, double length);
   static Shape sphere(double radius);
   static Shape from_mesh(std::shared_ptr<const Mesh> mesh);
+  static Shape from_cloud(std::shared_ptr<const PointCloud> cloud);
 
   // Extent of the shape along its local z axis (height of a resting object).
   [[nodiscard]] double height() const;

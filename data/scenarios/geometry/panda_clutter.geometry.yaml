@@ -1,0 +1,44 @@
+# Geometry of the Panda clutter scene (panda_table.geometry.yaml with a crate
+# and a post beside the table, its source for the scan scene panda_scan.yaml): the Franka Emika Panda as published
+# (example-robot-data's panda.urdf: STL collision meshes behind package://
+# URIs, and its MoveIt SRDF), on a table with nine locations on two arcs in
+# front of it. World frame = panda_link0 on the table top. Schema:
+# docs/geometry.md; robot descriptions: docs/robots.md.
+packages: {example-robot-data: ../../robots/example-robot-data}
+robot:
+  urdf: ../../robots/example-robot-data/robots/panda_description/urdf/panda.urdf
+  srdf: ../../robots/example-robot-data/robots/panda_description/srdf/panda.srdf
+  group: arm             # panda_joint1..7; the tool is the end effector's panda_hand_tcp
+  state: default         # home and the fingers' joint from the SRDF's group_state
+  fingers: {links: [panda_leftfinger, panda_rightfinger]}   # opening from the finger joints' limits (0.08 m)
+obstacles:
+  # The table's top 1 mm below the locations' surface, so that its scan's
+  # voxels (5 mm) end below where the objects rest (docs/point-clouds.md).
+  - {name: table, box: [1.00, 1.60, 0.04], xyz: [0.35, 0.0, -0.021], padding: 0}   # the robot stands on it
+  - {name: wall, box: [0.04, 1.60, 0.60], xyz: [-0.30, 0.0, 0.30]}
+  - {name: crate, box: [0.10, 0.30, 0.16], xyz: [0.92, 0.0, 0.08], rpy: [0, 0, 0.2]}
+  - {name: post, cylinder: [0.035, 0.40], xyz: [0.05, -0.70, 0.20]}
+locations:             # on the table top (z 0), yawed so that a box's x faces the robot's base
+  T1: {xyz: [0.2600, -0.4503, 0.0], yaw: -1.0472}
+  T2: {xyz: [0.4503, -0.2600, 0.0], yaw: -0.5236}
+  T3: {xyz: [0.5200, 0.0000, 0.0], yaw: 0.0000}
+  T4: {xyz: [0.4503, 0.2600, 0.0], yaw: 0.5236}
+  T5: {xyz: [0.2600, 0.4503, 0.0], yaw: 1.0472}
+  U1: {xyz: [0.5091, -0.5091, 0.0], yaw: -0.7854}
+  U2: {xyz: [0.6955, -0.1863, 0.0], yaw: -0.2618}
+  U3: {xyz: [0.6955, 0.1863, 0.0], yaw: 0.2618}
+  U4: {xyz: [0.5091, 0.5091, 0.0], yaw: 0.7854}
+objects:
+  cup: {cylinder: [0.03, 0.10]}
+  can: {cylinder: [0.033, 0.12]}
+  juice: {box: [0.06, 0.05, 0.12]}   # 0.05 across the fingers
+  bottle: {cylinder: [0.03, 0.16], grasp_height: 0.09}
+  block: {box: [0.05, 0.05, 0.08], grasp_height: 0.05}
+grasp:
+  approach: side           # side grasps only, as this scene was laid out for (docs/geometry.md "Grasps")
+  approach_axis: z       # the hand's z points out between the fingers
+  closing_axis: y        # panda_finger_joint1/2 slide along y
+  approach_from: [0.0, 0.0]   # side grasps along the ray from the base
+  yaw_offsets_deg: [0, 15, -15, 30, -30]
+  pregrasp_distance: 0.10
+  lift: 0.05
