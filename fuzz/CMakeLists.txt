@@ -23,7 +23,7 @@ target_link_libraries(ltlmp_fuzz_planner PUBLIC ltlmp::motion ltlmp::scene ltlmp
                       ltlmp::search ltlmp::bgl PRIVATE ltlmp_warnings ltlmp_sanitizers nlohmann_json::nlohmann_json
                       fmt::fmt yaml-cpp)
 
-set(LTLMP_FUZZ_TARGETS formula hoa scenario geometry urdf srdf mesh plan sweep)
+set(LTLMP_FUZZ_TARGETS formula hoa scenario geometry urdf srdf mesh cloud plan sweep)
 set(LTLMP_FUZZ_TARGETS ${LTLMP_FUZZ_TARGETS} PARENT_SCOPE)
 add_custom_target(ltlmp_fuzzers)
 foreach(t IN LISTS LTLMP_FUZZ_TARGETS)

@@ -22,7 +22,7 @@ if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -lt 1 ]; then
   echo "usage: bash fuzz/run.sh [--smoke] SECONDS [TARGET...]" >&2; exit 2
 fi
 shift
-all=(formula hoa scenario geometry urdf srdf mesh plan sweep)
+all=(formula hoa scenario geometry urdf srdf mesh cloud plan sweep)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 for t in "${targets[@]}"; do

@@ -12,7 +12,7 @@ root=$PWD
 ltlmp=$root/build/release/apps/ltlmp
 [ -x "$ltlmp" ] || { echo "fuzz/seed.sh: needs $ltlmp (cmake --build --preset release)" >&2; exit 2; }
 c=$root/fuzz/corpus
-mkdir -p "$c"/{formula,hoa,scenario,geometry,urdf,srdf,mesh,plan,sweep}
+mkdir -p "$c"/{formula,hoa,scenario,geometry,urdf,srdf,mesh,cloud,plan,sweep}
 add() {  # add TARGET FILE: a seed named by its content, so that reruns add nothing twice
   local sum; sum=$(sha1sum "$2" | cut -c1-40)
   cp "$2" "$c/$1/seed-$sum"
@@ -111,6 +111,13 @@ STL
 add mesh "$tmp/m.stl"
 printf 'o tet\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' > "$tmp/m.obj"
 add mesh "$tmp/m.obj"
+# Point clouds: one tiny file of each format the reader takes.
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n0.1 0 0\n0 0.1 0.2\n3 0 1 2\n' > "$tmp/c.ply"
+add cloud "$tmp/c.ply"
+printf 'VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n0 0 0\n0.05 0.02 0.3\n' > "$tmp/c.pcd"
+add cloud "$tmp/c.pcd"
+printf '# x y z\n0 0 0\n0.2, 0.1, 0.05\n' > "$tmp/c.xyz"
+add cloud "$tmp/c.xyz"
 cat > "$tmp/m.dae" <<'DAE'
 <?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">

@@ -14,6 +14,7 @@
 #include "ltlmp/motion/collision.hpp"
 #include "ltlmp/motion/ik.hpp"
 #include "ltlmp/motion/ompl_backend.hpp"
+#include "ltlmp/motion/point_cloud.hpp"
 
 using namespace ltlmp::motion;
 
@@ -149,6 +150,40 @@ void sphere_conservative(benchmark::State& state, const char* file) {
 BENCHMARK_CAPTURE(sphere_conservative, panda, "panda_table.yaml")->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(sphere_conservative, baxter, "baxter_real.yaml")->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(sphere_conservative, ur5, "ur5_table.yaml")->Iterations(1)->Unit(benchmark::kSecond);
+
+// A sphere against a point cloud (docs/point-clouds.md): one read of the
+// distance field of panda_scan.yaml's table (35,306 points at 5 mm), at
+// random points over and around it.
+void BM_SphereVsCloud(benchmark::State& state) {
+  const auto cloud = load_point_cloud(std::filesystem::path(LTLMP_SOURCE_DIR) / "data/scenarios/scans/panda_table.ply", 0.005);
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<float> x(-0.3F, 1.0F), y(-0.9F, 0.9F), z(-0.1F, 0.6F);
+  std::vector<Eigen::Vector4f> q(4096);
+  for (auto& v : q) v = Eigen::Vector4f(x(rng), y(rng), z(rng), 0.05F);
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) {
+    const auto& v = q[i++ & 4095];
+    hits += cloud->field.lower_bound(v.x(), v.y(), v.z()) < v.w() ? 1 : 0;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.counters["touching_%"] = 100.0 * static_cast<double>(hits) / static_cast<double>(state.iterations());
+  state.counters["cells"] = static_cast<double>(cloud->field.cells());
+}
+BENCHMARK(BM_SphereVsCloud);
+// The Panda in panda_scan.yaml (its table and clutter point clouds): FCL
+// with the octree against spheres, the same configurations.
+const std::shared_ptr<const World>& panda_scan() {
+  static const auto w = [] {
+    LoadOptions o;
+    o.compute_images = false;
+    return load_world(std::filesystem::path(LTLMP_SOURCE_DIR) / "data/scenarios/panda_scan.yaml", o);
+  }();
+  return w;
+}
+void BM_ValidityPandaScanConvex(benchmark::State& s) { validity(s, *panda_scan(), false, MeshCheck::convex); }
+void BM_ValidityPandaScanSpheres(benchmark::State& s) { validity(s, *panda_scan(), false, MeshCheck::spheres); }
+BENCHMARK(BM_ValidityPandaScanConvex);
+BENCHMARK(BM_ValidityPandaScanSpheres);
 
 BENCHMARK(BM_ValidityPandaSpheres);
 BENCHMARK(BM_ValidityPandaSpheresHolding);

@@ -6,8 +6,8 @@
 if(NOT TARGET ltlmp::sweep)
   return()   # LTLMP_ONLY builds without the planner and sweeps
 endif()
-set(fuzz_targets formula hoa scenario geometry urdf srdf mesh plan sweep)
-# The replay driver compiled once for all nine.
+set(fuzz_targets formula hoa scenario geometry urdf srdf mesh cloud plan sweep)
+# The replay driver compiled once for all ten.
 add_library(ltlmp_fuzz_replay_main OBJECT replay_main.cpp)
 target_link_libraries(ltlmp_fuzz_replay_main PRIVATE ltlmp_warnings ltlmp_sanitizers)
 foreach(t IN LISTS fuzz_targets)

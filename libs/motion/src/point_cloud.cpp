@@ -153,7 +153,7 @@ std::vector<Eigen::Vector3d> read_ply(const std::filesystem::path& file, std::is
     if (vertex) {
       found = true;
       if (ix < 0 || iy < 0 || iz < 0) bad(file, "the vertex element has no x, y and z properties");
-      out.reserve(e.count);
+      out.reserve(std::min<std::size_t>(e.count, std::size_t{1} << 20));  // a header may lie
     }
     for (std::size_t k = 0; k < e.count; ++k) {
       std::array<double, 3> xyz{0, 0, 0};
@@ -273,6 +273,7 @@ std::vector<Eigen::Vector3d> read_pcd(const std::filesystem::path& file, std::is
     } catch (const std::exception&) {
       bad(file, "field '" + fields[i] + "' has COUNT '" + counts[i] + "'");
     }
+    if (c == 0 || c > 4096) bad(file, "field '" + fields[i] + "' has COUNT " + counts[i] + " (1 to 4096)");
     fs.push_back({Scalar{*k}, c});
     if (fields[i] == "x") ix = static_cast<int>(i);
     if (fields[i] == "y") iy = static_cast<int>(i);
@@ -280,7 +281,7 @@ std::vector<Eigen::Vector3d> read_pcd(const std::filesystem::path& file, std::is
   }
   if (ix < 0 || iy < 0 || iz < 0) bad(file, "FIELDS has no x, y and z");
   std::vector<Eigen::Vector3d> out;
-  out.reserve(points);
+  out.reserve(std::min<std::size_t>(points, std::size_t{1} << 20));  // a header may lie
   if (data == "ascii") {
     for (std::size_t k = 0; k < points; ++k) {
       if (!std::getline(in, line)) bad(file, "ends after " + std::to_string(k) + " of " + std::to_string(points) + " points");
@@ -455,6 +456,11 @@ std::shared_ptr<const PointCloud> make_point_cloud(const std::vector<Eigen::Vect
     if (!p.allFinite())
       throw GeometryError("point cloud '" + source + "': point " + std::to_string(i) + " is not finite (" +
                           std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " + std::to_string(p.z()) + ")");
+    // A robot's world is metres across; a kilometre off is a broken file
+    // (and beyond 1e16 m a voxel's index no longer fits in 64 bits).
+    if (p.cwiseAbs().maxCoeff() > 1e4)
+      throw GeometryError("point cloud '" + source + "': point " + std::to_string(i) + " is " +
+                          std::to_string(p.norm()) + " m from the origin (at most 10 km)");
     const std::array<std::int64_t, 3> k{static_cast<std::int64_t>(std::floor(p.x() / resolution)),
                                         static_cast<std::int64_t>(std::floor(p.y() / resolution)),
                                         static_cast<std::int64_t>(std::floor(p.z() / resolution))};

@@ -167,7 +167,7 @@ void read_fingers(const Reader& r, const YAML::Node& fn, const std::string& key,
 
 RobotRead read_robot(const Reader& r, const YAML::Node& rb, const std::string& key, const std::filesystem::path& gfile,
                      const PackagePaths& packages, World& w, const std::set<std::string>& inherited) {
-  RobotLoadOptions ro;
+  RobotLoadOptions ro{};
   ro.packages = packages;
   const auto at = [&](const std::string& sub) {
     return (inherited.count(sub) ? std::string("geometry.robot") : key) + "." + sub;
