@@ -108,9 +108,14 @@ TEST_CASE("the thesis case studies on the published Baxter and PR2 plan and vali
 }
 
 TEST_CASE("collision: spheres plans the real robots' scenes, every plan valid with exact meshes", "[planner][robots]") {
-  const std::vector<std::pair<std::string, std::string>> cases{
-      {"panda_table.yaml", "deliver"}, {"ur5_table.yaml", "ordered"}, {"baxter_real.yaml", "phi4"},
-      {"pr2_1_real.yaml", "phi1"}};
+  // Under the sanitizers the Panda alone (a UR5 plan's exact-mesh
+  // validation takes 40 s there; the sphere checks are the same code).
+  std::vector<std::pair<std::string, std::string>> cases{{"panda_table.yaml", "deliver"}};
+  if (seeds(3) > 1) {
+    cases.emplace_back("ur5_table.yaml", "ordered");
+    cases.emplace_back("baxter_real.yaml", "phi4");
+    cases.emplace_back("pr2_1_real.yaml", "phi1");
+  }
   for (const auto& [scene, task] : cases)
     for (int seed = 1; seed <= seeds(3); ++seed) {
       INFO(scene << " " << task << " seed " << seed);
