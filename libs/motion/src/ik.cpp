@@ -16,9 +16,11 @@ std::optional<Configuration> ik_descend(const RobotModel& robot, const Eigen::Is
   if (trace) ++trace->descents;
   std::vector<Eigen::Isometry3d> frames(n + 1);
   Eigen::MatrixXd jac(6, ni);
-  Eigen::VectorXd err(6);
-  const Eigen::Index rows = o.orientation ? 6 : 3;
-  Eigen::MatrixXd jjt(rows, rows);
+  Eigen::Matrix<double, 6, 1> err;
+  // The damped system J J^T + d^2 I is 6 x 6 (3 x 3 for position only)
+  // whatever the joint count: fixed-size matrices, so that an iteration
+  // allocates nothing (pre-images and tool lines run it millions of times).
+  Eigen::VectorXd dq(ni);
   for (int it = 0; it <= o.max_iterations; ++it) {
     const Eigen::Isometry3d tool = robot.tool_jacobian(q, frames, jac);
     err.head<3>() = target.translation() - tool.translation();
@@ -41,10 +43,19 @@ std::optional<Configuration> ik_descend(const RobotModel& robot, const Eigen::Is
       }
       break;
     }
-    const auto j = jac.topRows(rows);
-    jjt.noalias() = j * j.transpose();
-    jjt.diagonal().array() += o.damping * o.damping;
-    Eigen::VectorXd dq = j.transpose() * jjt.ldlt().solve(err.head(rows));
+    if (o.orientation) {
+      Eigen::Matrix<double, 6, 6> jjt;
+      jjt.noalias() = jac * jac.transpose();
+      jjt.diagonal().array() += o.damping * o.damping;
+      const Eigen::Matrix<double, 6, 1> y = jjt.ldlt().solve(err);
+      dq.noalias() = jac.transpose() * y;
+    } else {
+      Eigen::Matrix3d jjt;
+      jjt.noalias() = jac.topRows<3>() * jac.topRows<3>().transpose();
+      jjt.diagonal().array() += o.damping * o.damping;
+      const Eigen::Vector3d y = jjt.ldlt().solve(err.head<3>());
+      dq.noalias() = jac.topRows<3>().transpose() * y;
+    }
     const double m = dq.cwiseAbs().maxCoeff();
     if (m > o.max_step) dq *= o.max_step / m;
     for (std::size_t k = 0; k < n; ++k) q[k] += dq(static_cast<Eigen::Index>(k));
@@ -103,7 +114,8 @@ std::optional<TurnSolution> ik_descend_turn(const RobotModel& robot, const Eigen
   const Eigen::Vector3d axis = free.axis.normalized();
   std::vector<Eigen::Isometry3d> frames(n + 1);
   Eigen::MatrixXd jac(6, ni), a(6, ni + 1);
-  Eigen::VectorXd err(6);
+  Eigen::Matrix<double, 6, 1> err;
+  Eigen::VectorXd dx(ni + 1);
   for (int it = 0; it <= o.max_iterations; ++it) {
     const Eigen::Isometry3d tool = robot.tool_jacobian(q, frames, jac);
     const Eigen::Isometry3d want = turned(target, free, s.turn);
@@ -127,9 +139,11 @@ std::optional<TurnSolution> ik_descend_turn(const RobotModel& robot, const Eigen
     a.leftCols(ni) = jac;
     a.col(ni).head<3>() = -axis.cross(want.translation() - free.point);
     a.col(ni).tail<3>() = -axis;
-    Eigen::MatrixXd aat = a * a.transpose();
+    Eigen::Matrix<double, 6, 6> aat;
+    aat.noalias() = a * a.transpose();
     aat.diagonal().array() += o.damping * o.damping;
-    Eigen::VectorXd dx = a.transpose() * aat.ldlt().solve(err);
+    const Eigen::Matrix<double, 6, 1> y = aat.ldlt().solve(err);
+    dx.noalias() = a.transpose() * y;
     const double m = dx.cwiseAbs().maxCoeff();
     if (m > o.max_step) dx *= o.max_step / m;
     for (std::size_t k = 0; k < n; ++k) q[k] += dx(static_cast<Eigen::Index>(k));
