@@ -582,13 +582,15 @@ struct CollisionScene::Impl {
   static bool confirm_pair(void* self, const detail::Who& mine, const detail::Who& other) {
     return static_cast<Impl*>(self)->confirm(mine, other);
   }
-  std::vector<fcl::CollisionObjectd*> fcl_of(const detail::Who& w) {
+  // The FCL objects standing for w, into `out` (kept across calls: no
+  // allocation once warm).
+  void fcl_of(const detail::Who& w, std::vector<fcl::CollisionObjectd*>& out) {
     using detail::Role;
     if (!frames_ready && (w.role == Role::robot || w.role == Role::held)) {
       world.robot.forward(confirming, frames);
       frames_ready = true;
     }
-    std::vector<fcl::CollisionObjectd*> out;
+    out.clear();
     switch (w.role) {
       case Role::robot:
         if (world.robot.bodies()[w.index].frame == 0) {
@@ -616,13 +618,13 @@ struct CollisionScene::Impl {
         break;
       case Role::other_held: out.push_back(others[w.arm]->held[w.index].get()); break;
     }
-    return out;
   }
+  std::vector<fcl::CollisionObjectd*> confirm_a, confirm_b;
   bool confirm(const detail::Who& mine, const detail::Who& other) {
-    const auto a = fcl_of(mine);
-    const auto b = fcl_of(other);
-    for (auto* x : a)
-      for (auto* y : b) {
+    fcl_of(mine, confirm_a);
+    fcl_of(other, confirm_b);
+    for (auto* x : confirm_a)
+      for (auto* y : confirm_b) {
         if (!x->getAABB().overlap(y->getAABB())) continue;
         fcl::CollisionResultd result;
         if (fcl::collide(x, y, request, result) > 0) return true;

@@ -478,9 +478,11 @@ std::shared_ptr<const PointCloud> make_point_cloud(const std::vector<Eigen::Vect
     cloud->bounds.extend(v - Eigen::Vector3d::Constant(resolution / 2));
     cloud->bounds.extend(v + Eigen::Vector3d::Constant(resolution / 2));
   }
-  // 0.3 m around the voxels, a cell of the resolution's size or coarser
-  // (at most 8 million cells: 32 MB).
-  cloud->field = DistanceField(cloud->voxels, resolution, 0.3, 8'000'000);
+  // 0.3 m around the voxels, a cell of the resolution's size or coarser: at
+  // most 256 cells a voxel (a few points far apart need no fine grid), at
+  // least 262,144, at most 8 million (32 MB).
+  const std::size_t cells = std::clamp<std::size_t>(256 * cloud->voxels.size(), std::size_t{1} << 18, 8'000'000);
+  cloud->field = DistanceField(cloud->voxels, resolution, 0.3, cells);
   return cloud;
 }
 
