@@ -37,7 +37,9 @@ struct Options {
   double fov = 60.0, noise = 0.0, max_range = 5.0;
 };
 
-Eigen::Vector3d three_numbers(const std::string& option, const std::string& text) {
+// "A,B,C": three numbers, or BadInput saying what `option` expects (`what`,
+// e.g. "X,Y,Z in metres").
+std::vector<double> three_numbers(const std::string& option, const std::string& text, const std::string& what) {
   std::vector<double> v;
   std::stringstream ss(text);
   for (std::string part; std::getline(ss, part, ',');) {
@@ -46,10 +48,15 @@ Eigen::Vector3d three_numbers(const std::string& option, const std::string& text
       v.push_back(std::stod(part, &used));
       if (used != part.size()) throw std::invalid_argument(part);
     } catch (const std::exception&) {
-      throw BadInput(fmt::format("{} {}: expected X,Y,Z in metres", option, text));
+      throw BadInput(fmt::format("{} {}: expected {}", option, text, what));
     }
   }
-  if (v.size() != 3) throw BadInput(fmt::format("{} {}: expected three numbers X,Y,Z", option, text));
+  if (v.size() != 3) throw BadInput(fmt::format("{} {}: expected three numbers {}", option, text, what));
+  return v;
+}
+
+Eigen::Vector3d point(const std::string& option, const std::string& text) {
+  const auto v = three_numbers(option, text, "X,Y,Z in metres");
   return {v[0], v[1], v[2]};
 }
 
@@ -81,8 +88,8 @@ int run_scan(const Options& opt) {
   std::vector<Eigen::Vector3d> points;
   for (std::size_t i = 0; i < opt.cameras.size(); ++i) {
     motion::DepthCamera cam;
-    cam.position = three_numbers("--camera", opt.cameras[i]);
-    cam.look_at = three_numbers("--look-at", opt.look_ats[i]);
+    cam.position = point("--camera", opt.cameras[i]);
+    cam.look_at = point("--look-at", opt.look_ats[i]);
     cam.width = opt.width;
     cam.height = opt.height;
     cam.fov_deg = opt.fov;
@@ -106,22 +113,6 @@ int run_scan(const Options& opt) {
   }
   if (!opt.quiet) fmt::print(stderr, "ltlmp scene scan: wrote {} points to {}\n", points.size(), opt.scan_output);
   return kExitOk;
-}
-
-std::vector<double> table_numbers(const std::string& text) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  for (std::string part; std::getline(ss, part, ',');) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stod(part, &used));
-      if (used != part.size()) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      throw BadInput(fmt::format("--table {}: expected W,D,H in metres (width, depth, height of its top)", text));
-    }
-  }
-  if (v.size() != 3) throw BadInput(fmt::format("--table {}: expected three numbers W,D,H", text));
-  return v;
 }
 
 Runner setup(CLI::App& app) {
@@ -168,7 +159,7 @@ Runner setup(CLI::App& app) {
     if (!opt->tool_link.empty()) o.tool_link = opt->tool_link;
     if (o.base_link && !o.tool_link) throw BadInput("--base-link needs --tool-link");
     if (!opt->table.empty()) {
-      const auto t = table_numbers(opt->table);
+      const auto t = three_numbers("--table", opt->table, "W,D,H in metres (width, depth, height of its top)");
       o.table_width = t[0];
       o.table_depth = t[1];
       o.table_height = t[2];

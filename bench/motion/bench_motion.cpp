@@ -47,14 +47,19 @@ const std::shared_ptr<const World>& panda() {
   return w;
 }
 
-void validity(benchmark::State& state, const World& w, bool holding, std::optional<MeshCheck> meshes = {}) {
-  CollisionScene scene(w, w.padding, meshes.value_or(w.collision));
+// The scene's initial state, holding its first object when asked.
+WorldState bench_state(const World& w, bool holding) {
   WorldState s = w.initial;
   if (holding) {
     s.placement[0] = WorldState::nowhere;
     s.held = 0;
   }
-  scene.set_state(s);
+  return s;
+}
+
+void validity(benchmark::State& state, const World& w, bool holding, std::optional<MeshCheck> meshes = {}) {
+  CollisionScene scene(w, w.padding, meshes.value_or(w.collision));
+  scene.set_state(bench_state(w, holding));
   const auto qs = random_configurations(w.robot, 4096);
   std::size_t i = 0, hits = 0;
   for (auto _ : state) {
@@ -90,12 +95,7 @@ BENCHMARK(BM_ValidityPandaConvexHolding);
 // 4096 configurations as the rows above.
 void sphere_layer(benchmark::State& state, const World& w, bool holding) {
   CollisionScene scene(w, w.padding, MeshCheck::spheres);
-  WorldState s = w.initial;
-  if (holding) {
-    s.placement[0] = WorldState::nowhere;
-    s.held = 0;
-  }
-  scene.set_state(s);
+  scene.set_state(bench_state(w, holding));
   const auto qs = random_configurations(w.robot, 4096);
   std::size_t i = 0, hits = 0;
   for (auto _ : state) hits += *scene.sphere_free(qs[i++ & 4095]) ? 0 : 1;

@@ -64,7 +64,7 @@ struct Scalar {
       case Kind::u16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
       case Kind::i32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
       case Kind::u32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
-      case Kind::f32: { float v; std::memcpy(&v, b, 4); return v; }
+      case Kind::f32: { float v; std::memcpy(&v, b, 4); return static_cast<double>(v); }
       case Kind::f64: { double v; std::memcpy(&v, b, 8); return v; }
     }
     return 0;
@@ -479,9 +479,9 @@ std::shared_ptr<const PointCloud> make_point_cloud(const std::vector<Eigen::Vect
     cloud->bounds.extend(v + Eigen::Vector3d::Constant(resolution / 2));
   }
   // 0.3 m around the voxels, a cell of the resolution's size or coarser: at
-  // most 256 cells a voxel (a few points far apart need no fine grid), at
-  // least 262,144, at most 8 million (32 MB).
-  const std::size_t cells = std::clamp<std::size_t>(256 * cloud->voxels.size(), std::size_t{1} << 18, 8'000'000);
+  // most 1,024 cells a voxel (a few points far apart need no fine grid), at
+  // least 32,768, at most 8 million (32 MB).
+  const std::size_t cells = std::clamp<std::size_t>(1024 * cloud->voxels.size(), std::size_t{1} << 15, 8'000'000);
   cloud->field = DistanceField(cloud->voxels, resolution, 0.3, cells);
   return cloud;
 }

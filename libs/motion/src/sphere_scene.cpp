@@ -279,6 +279,36 @@ Prim make_prim(const Shape& s, const Eigen::Isometry3d& world_pose, double pad, 
   return p;
 }
 
+// Whether a point (in the primitive's frame) is nearer than `reach` to a
+// box of half extents h, a cylinder or a capsule of radius r and half length
+// hl along z: gap = |outside| + inside < reach, and as inside <= 0,
+// |outside| < reach - inside. Pure arithmetic, so that the loops below
+// vectorize them.
+inline bool box_near(float lx, float ly, float lz, float hx, float hy, float hz, float reach) {
+  const float dx = std::abs(lx) - hx, dy = std::abs(ly) - hy, dz = std::abs(lz) - hz;
+  const float ox = std::max(dx, 0.0F), oy = std::max(dy, 0.0F), oz = std::max(dz, 0.0F);
+  const float lim = reach - std::min(std::max(dx, std::max(dy, dz)), 0.0F);
+  return ox * ox + oy * oy + oz * oz < lim * lim;
+}
+inline bool cylinder_near(float lx, float ly, float lz, float r, float hl, float reach) {
+  const float dr = std::sqrt(lx * lx + ly * ly) - r, dz = std::abs(lz) - hl;
+  const float outr = std::max(dr, 0.0F), outz = std::max(dz, 0.0F);
+  const float lim = reach - std::min(std::max(dr, dz), 0.0F);
+  return outr * outr + outz * outz < lim * lim;
+}
+inline bool capsule_near(float lx, float ly, float lz, float r, float hl, float reach) {
+  const float dz = lz - std::min(std::max(lz, -hl), hl);
+  const float rr = reach + r;
+  return lx * lx + ly * ly + dz * dz < rr * rr;
+}
+inline bool planes_near(const std::vector<Eigen::Vector4f>& planes, float lx, float ly, float lz, float reach) {
+  // A hull's faces: a point is farther than its reach when some face's
+  // plane is (a lower bound of the distance to the hull).
+  float best = -std::numeric_limits<float>::infinity();
+  for (const auto& pl : planes) best = std::max(best, pl.x() * lx + pl.y() * ly + pl.z() * lz - pl.w());
+  return best < reach;
+}
+
 // Whether some sphere of `a` comes nearer to the primitive than its radius
 // plus the primitive's padding (a sphere's gap below its reach).
 LTLMP_SIMD_CLONES bool any_hits(const Prim& p, const Balls& a) {
@@ -289,6 +319,11 @@ LTLMP_SIMD_CLONES bool any_hits(const Prim& p, const Balls& a) {
   const float* __restrict r = a.r.data();
   LTLMP_POSE_ENTRIES(p.to_local.m);
   const float hx = p.hx, hy = p.hy, hz = p.hz, pad = p.pad, cx = p.bound.x, cy = p.bound.y, cz = p.bound.z;
+  // Sphere i's centre in the primitive's frame.
+#define LTLMP_LOCAL(i)                                         \
+  const float lx = m0 * x[i] + m1 * y[i] + m2 * z[i] + m3; \
+  const float ly = m4 * x[i] + m5 * y[i] + m6 * z[i] + m7; \
+  const float lz = m8 * x[i] + m9 * y[i] + m10 * z[i] + m11
   int hit = 0;
   switch (p.kind) {
     case Shape::Kind::sphere:
@@ -300,62 +335,38 @@ LTLMP_SIMD_CLONES bool any_hits(const Prim& p, const Balls& a) {
       break;
     case Shape::Kind::box:
       for (std::size_t i = 0; i < n; ++i) {
-        const float lx = m0 * x[i] + m1 * y[i] + m2 * z[i] + m3;
-        const float ly = m4 * x[i] + m5 * y[i] + m6 * z[i] + m7;
-        const float lz = m8 * x[i] + m9 * y[i] + m10 * z[i] + m11;
-        const float dx = std::abs(lx) - hx, dy = std::abs(ly) - hy, dz = std::abs(lz) - hz;
-        const float ox = std::max(dx, 0.0F), oy = std::max(dy, 0.0F), oz = std::max(dz, 0.0F);
-        const float inside = std::min(std::max(dx, std::max(dy, dz)), 0.0F);
-        // gap = |outside| + inside < reach; inside <= 0, so |outside| < reach - inside.
-        const float lim = r[i] + pad - inside;
-        hit |= static_cast<int>(ox * ox + oy * oy + oz * oz < lim * lim);
+        LTLMP_LOCAL(i);
+        hit |= static_cast<int>(box_near(lx, ly, lz, hx, hy, hz, r[i] + pad));
       }
       break;
     case Shape::Kind::cylinder:
       for (std::size_t i = 0; i < n; ++i) {
-        const float lx = m0 * x[i] + m1 * y[i] + m2 * z[i] + m3;
-        const float ly = m4 * x[i] + m5 * y[i] + m6 * z[i] + m7;
-        const float lz = m8 * x[i] + m9 * y[i] + m10 * z[i] + m11;
-        const float dr = std::sqrt(lx * lx + ly * ly) - hx, dz = std::abs(lz) - hy;
-        const float outr = std::max(dr, 0.0F), outz = std::max(dz, 0.0F);
-        const float inside = std::min(std::max(dr, dz), 0.0F);
-        const float lim = r[i] + pad - inside;
-        hit |= static_cast<int>(outr * outr + outz * outz < lim * lim);
+        LTLMP_LOCAL(i);
+        hit |= static_cast<int>(cylinder_near(lx, ly, lz, hx, hy, r[i] + pad));
       }
       break;
     case Shape::Kind::capsule:
       for (std::size_t i = 0; i < n; ++i) {
-        const float lx = m0 * x[i] + m1 * y[i] + m2 * z[i] + m3;
-        const float ly = m4 * x[i] + m5 * y[i] + m6 * z[i] + m7;
-        const float lz = m8 * x[i] + m9 * y[i] + m10 * z[i] + m11;
-        const float dz = lz - std::min(std::max(lz, -hy), hy);
-        const float rr = r[i] + pad + hx;
-        hit |= static_cast<int>(lx * lx + ly * ly + dz * dz < rr * rr);
+        LTLMP_LOCAL(i);
+        hit |= static_cast<int>(capsule_near(lx, ly, lz, hx, hy, r[i] + pad));
       }
       break;
     case Shape::Kind::points:
       // The cloud's distance field: a lower bound of each centre's distance
       // to its voxels.
       for (std::size_t i = 0; i < n && !hit; ++i) {
-        const float lx = m0 * x[i] + m1 * y[i] + m2 * z[i] + m3;
-        const float ly = m4 * x[i] + m5 * y[i] + m6 * z[i] + m7;
-        const float lz = m8 * x[i] + m9 * y[i] + m10 * z[i] + m11;
+        LTLMP_LOCAL(i);
         hit = static_cast<int>(p.field->lower_bound(lx, ly, lz) < r[i] + pad);
       }
       break;
     case Shape::Kind::mesh:
-      // A hull's faces: a point is farther than its reach when some face's
-      // plane is (a lower bound of the distance to the hull).
       for (std::size_t i = 0; i < n && !hit; ++i) {
-        const float lx = m0 * x[i] + m1 * y[i] + m2 * z[i] + m3;
-        const float ly = m4 * x[i] + m5 * y[i] + m6 * z[i] + m7;
-        const float lz = m8 * x[i] + m9 * y[i] + m10 * z[i] + m11;
-        float best = -std::numeric_limits<float>::infinity();
-        for (const auto& pl : p.planes) best = std::max(best, pl.x() * lx + pl.y() * ly + pl.z() * lz - pl.w());
-        hit = static_cast<int>(best < r[i] + pad);
+        LTLMP_LOCAL(i);
+        hit = static_cast<int>(planes_near(p.planes, lx, ly, lz, r[i] + pad));
       }
       break;
   }
+#undef LTLMP_LOCAL
   return hit != 0;
 }
 
@@ -449,7 +460,7 @@ struct Group {
   // Its spheres turned by r (Chain's Q(i)^T), once at construction.
   void turn(const Eigen::Matrix3d& r) {
     for (std::size_t i = 0; i < local.size(); ++i) {
-      const Eigen::Vector3d v = r * Eigen::Vector3d(local.x[i], local.y[i], local.z[i]);
+      const Eigen::Vector3d v = r * Eigen::Vector3f(local.x[i], local.y[i], local.z[i]).cast<double>();
       local.x[i] = static_cast<float>(v.x());
       local.y[i] = static_cast<float>(v.y());
       local.z[i] = static_cast<float>(v.z());
@@ -515,27 +526,15 @@ bool ball_hits(const Prim& p, const Ball4& b) {
   const float lx = m[0] * b.x + m[1] * b.y + m[2] * b.z + m[3];
   const float ly = m[4] * b.x + m[5] * b.y + m[6] * b.z + m[7];
   const float lz = m[8] * b.x + m[9] * b.y + m[10] * b.z + m[11];
-  if (p.kind == Shape::Kind::box) {
-    const float dx = std::abs(lx) - p.hx, dy = std::abs(ly) - p.hy, dz = std::abs(lz) - p.hz;
-    const float ox = std::max(dx, 0.0F), oy = std::max(dy, 0.0F), oz = std::max(dz, 0.0F);
-    const float lim = reach - std::min(std::max(dx, std::max(dy, dz)), 0.0F);
-    return ox * ox + oy * oy + oz * oz < lim * lim;
+  switch (p.kind) {
+    case Shape::Kind::box: return box_near(lx, ly, lz, p.hx, p.hy, p.hz, reach);
+    case Shape::Kind::cylinder: return cylinder_near(lx, ly, lz, p.hx, p.hy, reach);
+    case Shape::Kind::capsule: return capsule_near(lx, ly, lz, p.hx, p.hy, reach);
+    case Shape::Kind::points: return p.field->lower_bound(lx, ly, lz) < reach;
+    case Shape::Kind::mesh: return planes_near(p.planes, lx, ly, lz, reach);
+    case Shape::Kind::sphere: break;
   }
-  if (p.kind == Shape::Kind::cylinder) {
-    const float dr = std::sqrt(lx * lx + ly * ly) - p.hx, dz = std::abs(lz) - p.hy;
-    const float outr = std::max(dr, 0.0F), outz = std::max(dz, 0.0F);
-    const float lim = reach - std::min(std::max(dr, dz), 0.0F);
-    return outr * outr + outz * outz < lim * lim;
-  }
-  if (p.kind == Shape::Kind::points) return p.field->lower_bound(lx, ly, lz) < reach;
-  if (p.kind == Shape::Kind::mesh) {
-    float best = -std::numeric_limits<float>::infinity();
-    for (const auto& pl : p.planes) best = std::max(best, pl.x() * lx + pl.y() * ly + pl.z() * lz - pl.w());
-    return best < reach;
-  }
-  const float dz = lz - std::min(std::max(lz, -p.hy), p.hy);  // capsule
-  const float rr = reach + p.hx;
-  return lx * lx + ly * ly + dz * dz < rr * rr;
+  return true;
 }
 
 // The group's bounding sphere against the primitive's bounding sphere, then

@@ -27,7 +27,7 @@ class DistanceField {
   // At most the distance from p to the nearest voxel (negative never; 0
   // when p may be inside one). Beyond the grid: the margin.
   [[nodiscard]] float lower_bound(float x, float y, float z) const;
-  [[nodiscard]] double spacing() const { return spacing_; }
+  [[nodiscard]] double spacing() const { return static_cast<double>(spacing_); }
   [[nodiscard]] std::size_t cells() const { return dist_.size(); }
 
  private:
