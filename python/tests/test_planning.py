@@ -98,6 +98,18 @@ def test_infeasible_with_motions_says_why(scenarios):
     assert "PLACE of snack at T is impossible while bottle rests at F" in p.explanation["facts"][0]
 
 
+def test_spheres_plan_a_point_cloud_scene_valid_under_fcl(scenarios):
+    # collision="spheres" (docs/spheres.md) on panda_scan.yaml, whose table
+    # and clutter are point clouds (docs/point-clouds.md): validate checks
+    # with FCL's octree and the exact meshes.
+    s = ltlmp.Scenario.load(scenarios / "panda_scan.yaml")
+    p = ltlmp.plan(s, task="deliver", collision="spheres", seed=1)
+    assert p.status == "solved"
+    assert ltlmp.validate(s, p).valid
+    with pytest.raises(ValueError, match="collision='balls'.*'spheres'"):
+        ltlmp.plan(s, task="deliver", collision="balls")
+
+
 def test_plan_takes_back_a_left_out_object_in_the_way(scenarios):
     # blocker.yaml: no atom names the bottle or F, so the guide searches
     # leave it out; the motion to T finds it in the way (docs/planner.md).
