@@ -316,6 +316,22 @@ TEST_CASE("viewer in chromium: the Panda's STL link meshes are drawn, each where
   check_no_errors(tab);
 }
 
+TEST_CASE("viewer in chromium: panda_scan's point clouds are drawn, without errors", "[viewer][browser]") {
+  REQUIRE_CHROMIUM(exe);
+  const auto html = page("browser_panda_scan", "plan " + scenario_path("panda_scan.yaml") + " --task deliver --collision spheres");
+  Session s(exe, "panda_scan");
+  test::Tab tab(*s.browser, 1280, 800);
+  open_paused(tab, html);
+  REQUIRE(tab.eval("ltlmpViewer.mode") == "3d");
+  tab.eval("ltlmpViewer.seek(0)");
+  const auto p0 = tab.eval("ltlmpViewer.pixels()");
+  INFO(p0.dump());
+  CHECK(p0["distinct"].get<int>() > 50);
+  CHECK(p0["foreground"].get<double>() > 0.05);
+  tab.screenshot(artifacts() / "panda_scan_start.png");
+  check_no_errors(tab);
+}
+
 TEST_CASE("viewer in chromium: two arms hand the bottle over, and it ends where the plan leaves it",
           "[viewer][browser][arms]") {
   REQUIRE_CHROMIUM(exe);
