@@ -33,22 +33,23 @@ struct Ball {
 // A shape's spheres in its own frame (its pose not applied), computed once
 // per process for each mesh (file and scale: load_mesh shares the Mesh) and
 // each primitive size: every SphereScene of a world (one per query and
-// thread) shares them.
+// thread) shares them. Handed out shared: a mesh freed and another loaded
+// at its address replaces the entry while a scene may still read the old.
 struct Covered {
   std::vector<Ball> balls;
   double overshoot = 0;
 };
-const Covered& shape_spheres(const Shape& shape, MeshCheck meshes) {
+std::shared_ptr<const Covered> shape_spheres(const Shape& shape, MeshCheck meshes) {
   static std::mutex mutex;
   using Key = std::tuple<const Mesh*, int, int, double, double, double>;
-  static std::map<Key, std::pair<std::weak_ptr<const Mesh>, std::unique_ptr<Covered>>> cache;
+  static std::map<Key, std::pair<std::weak_ptr<const Mesh>, std::shared_ptr<const Covered>>> cache;
   const bool mesh = shape.kind == Shape::Kind::mesh;
   const Key key{mesh ? shape.mesh.get() : nullptr, static_cast<int>(shape.kind),
                 mesh ? static_cast<int>(meshes) : 0, mesh ? 0.0 : shape.size.x(), mesh ? 0.0 : shape.size.y(),
                 mesh ? 0.0 : shape.size.z()};
   std::lock_guard lock(mutex);
   if (auto it = cache.find(key); it != cache.end() && (!mesh || it->second.first.lock() == shape.mesh))
-    return *it->second.second;
+    return it->second.second;
   Shape s = shape;
   s.pose = Eigen::Isometry3d::Identity();
   SphereOptions o;
@@ -56,12 +57,12 @@ const Covered& shape_spheres(const Shape& shape, MeshCheck meshes) {
   o.max_spheres = kMaxSpheres;
   o.meshes = meshes == MeshCheck::exact ? MeshCheck::exact : MeshCheck::convex;
   const SphereSet set = sphere_set(s, o);
-  auto c = std::make_unique<Covered>();
+  auto c = std::make_shared<Covered>();
   c->overshoot = set.overshoot;
   for (const auto& sp : set.spheres) c->balls.push_back({sp.center, sp.radius + kSlack});
   auto& slot = cache[key];
   slot = {mesh ? std::weak_ptr<const Mesh>(shape.mesh) : std::weak_ptr<const Mesh>(), std::move(c)};
-  return *slot.second;
+  return slot.second;
 }
 
 Ball bounding(const std::vector<Ball>& balls) {
@@ -494,9 +495,9 @@ Group make_group(std::span<const Shape> shapes, bool capsules, MeshCheck meshes,
   std::vector<Ball> all;
   for (Shape s : shapes) {
     if (capsules && s.kind == Shape::Kind::cylinder) s.kind = Shape::Kind::capsule;
-    const Covered& c = shape_spheres(s, meshes);
-    overshoot = std::max(overshoot, c.overshoot);
-    for (const auto& b : c.balls) all.push_back({s.pose * b.c, b.r});
+    const auto c = shape_spheres(s, meshes);
+    overshoot = std::max(overshoot, c->overshoot);
+    for (const auto& b : c->balls) all.push_back({s.pose * b.c, b.r});
   }
   for (const auto& b : all) g.local.push(b.c, b.r);
   if (!all.empty()) g.local_bound = bounding(all);
