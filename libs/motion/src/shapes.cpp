@@ -30,18 +30,24 @@ Shape Shape::sphere(double radius) {
   return s;
 }
 
-Shape Shape::from_mesh(std::shared_ptr<const Mesh> mesh) {
+namespace {
+// A shape of `kind` sized by its geometry's bounds (a mesh's, a cloud's).
+Shape with_bounds(Shape::Kind kind, const Eigen::AlignedBox3d& bounds) {
   Shape s;
-  s.kind = Kind::mesh;
-  s.size = mesh->bounds.sizes();
+  s.kind = kind;
+  s.size = bounds.sizes();
+  return s;
+}
+}  // namespace
+
+Shape Shape::from_mesh(std::shared_ptr<const Mesh> mesh) {
+  Shape s = with_bounds(Kind::mesh, mesh->bounds);
   s.mesh = std::move(mesh);
   return s;
 }
 
 Shape Shape::from_cloud(std::shared_ptr<const PointCloud> cloud) {
-  Shape s;
-  s.kind = Kind::points;
-  s.size = cloud->bounds.sizes();
+  Shape s = with_bounds(Kind::points, cloud->bounds);
   s.cloud = std::move(cloud);
   return s;
 }

@@ -64,6 +64,16 @@ void open_paused(test::Tab& tab, const std::filesystem::path& html) {
   tab.wait_for("window.ltlmpViewer && window.ltlmpViewer.state().rendered > 0");
 }
 
+// A browser session with one 1280 x 800 tab on `html`, opened paused.
+struct OpenPage {
+  Session session;
+  test::Tab tab;
+  OpenPage(const std::string& exe, const std::string& name, const std::filesystem::path& html)
+      : session(exe, name), tab(*session.browser, 1280, 800) {
+    open_paused(tab, html);
+  }
+};
+
 // Final placements of the plan file: object -> location name.
 std::map<std::string, std::string> final_placements(const std::filesystem::path& plan_json) {
   auto p = planner::read_plan_file(plan_json);
@@ -94,9 +104,8 @@ void check_no_errors(const test::Tab& tab) {
 TEST_CASE("viewer in chromium: Baxter phi4 replays without errors and ends where the plan does", "[viewer][browser]") {
   REQUIRE_CHROMIUM(exe);
   const auto html = page("browser_baxter_phi4", "plan " + scenario_path("baxter.yaml") + " --task phi4");
-  Session s(exe, "baxter_phi4");
-  test::Tab tab(*s.browser, 1280, 800);
-  open_paused(tab, html);
+  OpenPage opened(exe, "baxter_phi4", html);
+  auto& tab = opened.tab;
   CHECK(tab.eval("ltlmpViewer.mode") == "3d");
   const double duration = tab.eval("ltlmpViewer.duration").get<double>();
   REQUIRE(duration > 1);
@@ -319,9 +328,8 @@ TEST_CASE("viewer in chromium: the Panda's STL link meshes are drawn, each where
 TEST_CASE("viewer in chromium: panda_scan's point clouds are drawn, without errors", "[viewer][browser]") {
   REQUIRE_CHROMIUM(exe);
   const auto html = page("browser_panda_scan", "plan " + scenario_path("panda_scan.yaml") + " --task deliver --collision spheres");
-  Session s(exe, "panda_scan");
-  test::Tab tab(*s.browser, 1280, 800);
-  open_paused(tab, html);
+  OpenPage opened(exe, "panda_scan", html);
+  auto& tab = opened.tab;
   REQUIRE(tab.eval("ltlmpViewer.mode") == "3d");
   tab.eval("ltlmpViewer.seek(0)");
   const auto p0 = tab.eval("ltlmpViewer.pixels()");
